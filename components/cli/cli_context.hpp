@@ -1,0 +1,29 @@
+#pragma once
+/// @file
+/// What every `ethoarena <verb>` subcommand shares: verbosity and the exit code it reports.
+/// Each area registers its verbs in its own `*_commands.cpp`; main.cpp only wires them together.
+
+#include <CLI/CLI.hpp>
+
+namespace ethoarena::cli {
+
+struct Context {
+  int verbosity = 0;  ///< -1 with -q, 0 by default, > 0 with -v (repeatable)
+  int exit_code = 0;  ///< set by the subcommand that ran
+
+  [[nodiscard]] bool quiet() const noexcept { return verbosity < 0; }
+  [[nodiscard]] bool verbose() const noexcept { return verbosity > 0; }
+};
+
+/// `ethoarena topic …`, `ethoarena component …` (components/runtime)
+void add_runtime_commands(CLI::App& app, Context& context);
+/// `ethoarena five …` (core/five)
+void add_five_commands(CLI::App& app, Context& context);
+/// `ethoarena friq …` (core/friq)
+void add_friq_commands(CLI::App& app, Context& context);
+/// `ethoarena sst …` (core/sst in process, and the distributed run)
+void add_sst_commands(CLI::App& app, Context& context);
+/// `ethoarena launch|record|replay` (distributed system)
+void add_system_commands(CLI::App& app, Context& context);
+
+}  // namespace ethoarena::cli
