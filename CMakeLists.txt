@@ -22,7 +22,8 @@ option(ETHOARENA_BENCH "Build benchmarks" ON)
 option(ETHOARENA_TESTS "Build tests" ON)
 set(ETHOARENA_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs under ctest")
 
-add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>
+                    $<$<COMPILE_LANGUAGE:CXX>:-Wno-missing-field-initializers>)
 if(ETHOARENA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -89,7 +89,7 @@ void Canvas::text(double x, double y, std::string_view content, double size,
                   std::string_view anchor, std::string_view color, double rotate_deg) {
   std::string transform;
   if (rotate_deg != 0) {
-    transform = fmt::format(R"( transform="rotate({:.1f} {:.2f} {:.2f})")", rotate_deg, x, y);
+    transform = fmt::format(R"svg( transform="rotate({:.1f} {:.2f} {:.2f})")svg", rotate_deg, x, y);
   }
   body_ += fmt::format(
       R"(<text x="{:.2f}" y="{:.2f}" font-family="sans-serif" font-size="{:.3g}" text-anchor="{}" fill="{}"{}>{}</text>)",
