@@ -1,0 +1,3 @@
+ethoarena_gtest(common_tests
+  SOURCES error_test.cpp svg_test.cpp staged_output_test.cpp
+  LIBS ethoarena_common)
