@@ -1,0 +1,97 @@
+#pragma once
+/// @file
+/// Plain C++ values of the Intelligent Space wire messages (idl/wire/*.proto). Components and the
+/// controller logic work on these; only the codec (packet.hpp) sees the generated protobuf classes.
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace ethoarena::wire {
+
+/// A planar pose: metres and radians (counter-clockwise from +x).
+struct Pose2 {
+  double x = 0.0;
+  double y = 0.0;
+  double heading = 0.0;
+  friend bool operator==(const Pose2&, const Pose2&) = default;
+};
+
+/// One tagged object the positioning system saw.
+struct TaggedObject {
+  std::uint32_t id = 0;
+  Pose2 pose;
+  float confidence = 1.0F;
+  friend bool operator==(const TaggedObject&, const TaggedObject&) = default;
+};
+
+/// One vision datagram.
+struct VisionFrame {
+  std::uint64_t seq = 0;
+  std::uint64_t capture_time_us = 0;
+  std::vector<TaggedObject> objects;
+  friend bool operator==(const VisionFrame&, const VisionFrame&) = default;
+};
+
+/// Base velocity in the robot frame: vx forward, vy left, omega counter-clockwise.
+struct BaseVelocity {
+  double vx = 0.0;
+  double vy = 0.0;
+  double omega = 0.0;
+  friend bool operator==(const BaseVelocity&, const BaseVelocity&) = default;
+};
+
+struct HeadPose {
+  double pan = 0.0;
+  double tilt = 0.0;
+  double roll = 0.0;
+  friend bool operator==(const HeadPose&, const HeadPose&) = default;
+};
+
+struct Tail {
+  double wag_rate_hz = 0.0;
+  double length = 0.0;
+  friend bool operator==(const Tail&, const Tail&) = default;
+};
+
+enum class GripperCommand : std::uint8_t { kKeep = 0, kOpen = 1, kClose = 2 };
+enum class GripperState : std::uint8_t {
+  kUnknown = 0,
+  kOpen = 1,
+  kMoving = 2,
+  kClosedEmpty = 3,
+  kHolding = 4
+};
+
+[[nodiscard]] const char* to_string(GripperState state) noexcept;
+
+/// A base motion: a velocity (robot frame) or a target pose (odometry frame).
+using Motion = std::variant<BaseVelocity, Pose2>;
+
+struct RobotCommand {
+  std::uint64_t seq = 0;
+  std::uint64_t time_us = 0;
+  Motion motion = BaseVelocity{};
+  HeadPose head;
+  GripperCommand gripper = GripperCommand::kKeep;
+  Tail tail;
+  bool stop = false;
+  friend bool operator==(const RobotCommand&, const RobotCommand&) = default;
+};
+
+struct RobotStatus {
+  std::uint64_t seq = 0;
+  std::uint64_t time_us = 0;
+  bool online = false;
+  float battery = 0.0F;
+  Pose2 odometry;
+  BaseVelocity velocity;
+  GripperState gripper = GripperState::kUnknown;
+  std::uint32_t error_code = 0;
+  std::string error_text;
+  std::uint64_t last_command_seq = 0;
+  friend bool operator==(const RobotStatus&, const RobotStatus&) = default;
+};
+
+}  // namespace ethoarena::wire

@@ -1,0 +1,105 @@
+#pragma once
+/// @file
+/// What the vision adapter does with the datagrams it found queued in one cycle: decode them all
+/// (so that every bad packet is counted), keep only the newest valid one (the positioning system
+/// sends faster than the model reads; older positions are worthless), refuse packets that are older
+/// than the last one published or too old to use, and map tag ids to devices.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ethoarena/wire/messages.hpp"
+#include "ethoarena/wire/packet.hpp"
+
+namespace ethoarena::wire {
+
+/// Tag id → device id (the key of the pose topics, e.g. "owner", "stranger", "toy", "dog").
+class TagMap {
+ public:
+  TagMap() = default;
+  explicit TagMap(std::map<std::uint32_t, std::string> tags, float min_confidence = 0.5F)
+      : tags_(std::move(tags)), min_confidence_(min_confidence) {}
+
+  /// Reads a YAML file: `tags: {1: owner, 2: stranger, 3: toy, 10: dog}` and optional
+  /// `min_confidence: 0.5`. Throws ethoarena::Error (parse/validation) naming the file.
+  [[nodiscard]] static TagMap load(const std::filesystem::path& file);
+  [[nodiscard]] static TagMap parse(const std::string& yaml, const std::string& name = "<string>");
+
+  [[nodiscard]] const std::string* device(std::uint32_t tag) const noexcept;
+  [[nodiscard]] float min_confidence() const noexcept { return min_confidence_; }
+  [[nodiscard]] const std::map<std::uint32_t, std::string>& tags() const noexcept { return tags_; }
+
+ private:
+  std::map<std::uint32_t, std::string> tags_;
+  float min_confidence_ = 0.5F;
+};
+
+struct IntakeStats {
+  std::uint64_t received = 0;      ///< datagrams read from the socket
+  std::uint64_t published = 0;     ///< frames handed on
+  std::uint64_t dropped = 0;       ///< valid, but a newer one arrived in the same cycle
+  std::uint64_t stale = 0;         ///< newest of its cycle, but older than max_age
+  std::uint64_t out_of_order = 0;  ///< sequence number not after the last published one
+  std::uint64_t malformed = 0;     ///< every decode failure (the kinds below add up to this)
+  std::uint64_t truncated = 0;
+  std::uint64_t oversized = 0;
+  std::uint64_t wrong_magic = 0;
+  std::uint64_t wrong_version = 0;
+  std::uint64_t unknown_tags = 0;    ///< objects whose tag is not in the map
+  std::uint64_t low_confidence = 0;  ///< objects below the map's min_confidence
+  friend bool operator==(const IntakeStats&, const IntakeStats&) = default;
+};
+
+struct DevicePose {
+  std::string device;
+  Pose2 pose;
+  float confidence = 0.0F;
+  std::uint64_t capture_time_us = 0;
+};
+
+struct IntakeConfig {
+  /// Packets whose capture time is further than this behind the receiver's clock are stale; 0 =
+  /// never (when the positioning system's clock is not synchronised with ours).
+  std::uint64_t max_age_us = 0;
+  /// A sequence number this far below the last one means the sender restarted, not reordering.
+  std::uint64_t restart_window = 1000;
+};
+
+class VisionIntake {
+ public:
+  explicit VisionIntake(TagMap map, IntakeConfig config = {})
+      : map_(std::move(map)), config_(config) {}
+
+  struct Result {
+    std::optional<VisionFrame> frame;  ///< the newest valid frame of this cycle, if any
+    std::vector<DevicePose> poses;     ///< its objects mapped to devices
+  };
+  /// One cycle: every datagram queued since the previous cycle, oldest first.
+  [[nodiscard]] Result process(std::span<const std::vector<std::byte>> datagrams,
+                               std::uint64_t now_us);
+
+  /// Counts one datagram that the transport already rejected (too big for its buffer).
+  void count_oversized() noexcept {
+    ++stats_.received;
+    ++stats_.malformed;
+    ++stats_.oversized;
+  }
+
+  [[nodiscard]] const IntakeStats& stats() const noexcept { return stats_; }
+  [[nodiscard]] const TagMap& map() const noexcept { return map_; }
+
+ private:
+  void count(DecodeStatus status) noexcept;
+
+  TagMap map_;
+  IntakeConfig config_;
+  IntakeStats stats_;
+  std::optional<std::uint64_t> last_seq_;
+};
+
+}  // namespace ethoarena::wire

@@ -1,0 +1,139 @@
+#include "ethoarena/wire/vision_intake.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/common/staged_output.hpp"
+
+namespace ethoarena::wire {
+
+TagMap TagMap::load(const std::filesystem::path& file) {
+  return parse(read_file(file), file.string());
+}
+
+TagMap TagMap::parse(const std::string& yaml, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw Error(ErrorCategory::kParse, SourceLocation{name, e.mark.line + 1, e.mark.column + 1},
+                e.msg);
+  }
+  const YAML::Node tags = root["tags"];
+  if (!tags || !tags.IsMap()) {
+    throw Error(ErrorCategory::kValidation, SourceLocation{name, 0, 0},
+                "expected a 'tags' map of tag id: device");
+  }
+  std::map<std::uint32_t, std::string> out;
+  for (const auto& entry : tags) {
+    const int line = entry.first.Mark().line + 1;
+    try {
+      const auto tag = entry.first.as<std::uint32_t>();
+      auto device = entry.second.as<std::string>();
+      if (device.empty() || device.size() > 32) {
+        throw Error(ErrorCategory::kValidation, SourceLocation{name, line, 0},
+                    "device id must have 1 to 32 characters");
+      }
+      if (!out.emplace(tag, std::move(device)).second) {
+        throw Error(ErrorCategory::kValidation, SourceLocation{name, line, 0}, "duplicate tag id");
+      }
+    } catch (const YAML::Exception&) {
+      throw Error(ErrorCategory::kValidation, SourceLocation{name, line, 0},
+                  "expected '<tag id>: <device id>' with a non-negative integer tag id");
+    }
+  }
+  float min_confidence = 0.5F;
+  if (const YAML::Node c = root["min_confidence"]) {
+    try {
+      min_confidence = c.as<float>();
+    } catch (const YAML::Exception&) {
+      min_confidence = -1.0F;
+    }
+    if (!(min_confidence >= 0.0F && min_confidence <= 1.0F)) {
+      throw Error(ErrorCategory::kValidation, SourceLocation{name, c.Mark().line + 1, 0},
+                  "min_confidence must be a number in [0, 1]");
+    }
+  }
+  return TagMap(std::move(out), min_confidence);
+}
+
+const std::string* TagMap::device(std::uint32_t tag) const noexcept {
+  const auto it = tags_.find(tag);
+  return it == tags_.end() ? nullptr : &it->second;
+}
+
+void VisionIntake::count(DecodeStatus status) noexcept {
+  ++stats_.malformed;
+  switch (status) {
+    case DecodeStatus::kTruncated:
+      ++stats_.truncated;
+      break;
+    case DecodeStatus::kOversized:
+      ++stats_.oversized;
+      break;
+    case DecodeStatus::kWrongMagic:
+    case DecodeStatus::kWrongKind:
+      ++stats_.wrong_magic;
+      break;
+    case DecodeStatus::kWrongVersion:
+      ++stats_.wrong_version;
+      break;
+    default:
+      break;
+  }
+}
+
+VisionIntake::Result VisionIntake::process(std::span<const std::vector<std::byte>> datagrams,
+                                           std::uint64_t now_us) {
+  Result result;
+  std::optional<VisionFrame> newest;
+  for (const std::vector<std::byte>& datagram : datagrams) {
+    ++stats_.received;
+    Decoded<VisionFrame> decoded = decode_vision(datagram);
+    if (!decoded.ok()) {
+      count(decoded.status);
+      continue;
+    }
+    VisionFrame& frame = *decoded.value;
+    const bool restarted = last_seq_ && frame.seq + config_.restart_window < *last_seq_;
+    if (last_seq_ && frame.seq <= *last_seq_ && !restarted) {
+      ++stats_.out_of_order;
+      continue;
+    }
+    if (newest) {
+      const bool newer =
+          frame.seq > newest->seq || frame.seq + config_.restart_window < newest->seq;
+      ++stats_.dropped;  // one of the two is superseded
+      if (!newer) continue;
+    }
+    newest = std::move(frame);
+  }
+  if (!newest) return result;
+  if (config_.max_age_us != 0 && now_us > newest->capture_time_us &&
+      now_us - newest->capture_time_us > config_.max_age_us) {
+    ++stats_.stale;
+    last_seq_ = newest->seq;
+    return result;
+  }
+  last_seq_ = newest->seq;
+  ++stats_.published;
+  for (const TaggedObject& object : newest->objects) {
+    const std::string* device = map_.device(object.id);
+    if (device == nullptr) {
+      ++stats_.unknown_tags;
+      continue;
+    }
+    if (object.confidence < map_.min_confidence()) {
+      ++stats_.low_confidence;
+      continue;
+    }
+    result.poses.push_back({.device = *device,
+                            .pose = object.pose,
+                            .confidence = object.confidence,
+                            .capture_time_us = newest->capture_time_us});
+  }
+  result.frame = std::move(newest);
+  return result;
+}
+
+}  // namespace ethoarena::wire

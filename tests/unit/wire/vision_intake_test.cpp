@@ -1,0 +1,101 @@
+#include "ethoarena/wire/vision_intake.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ethoarena/common/error.hpp"
+
+namespace ethoarena::wire {
+namespace {
+
+TagMap test_map() {
+  return TagMap::parse("tags: {1: owner, 2: stranger, 3: toy, 10: dog}\nmin_confidence: 0.5\n");
+}
+
+std::vector<std::byte> packet(std::uint64_t seq, std::uint64_t time_us = 1'000'000,
+                              double x = 0.0) {
+  return encode(VisionFrame{
+      .seq = seq,
+      .capture_time_us = time_us,
+      .objects = {{.id = 1, .pose = {.x = x, .y = 0.0, .heading = 0.0}, .confidence = 1.0F},
+                  {.id = 99, .pose = {}, .confidence = 1.0F},
+                  {.id = 3, .pose = {}, .confidence = 0.1F}}});
+}
+
+std::vector<std::vector<std::byte>> one(std::vector<std::byte> datagram) {
+  std::vector<std::vector<std::byte>> out;
+  out.push_back(std::move(datagram));
+  return out;
+}
+
+TEST(TagMap, ParsesAndRejects) {
+  const TagMap map = test_map();
+  ASSERT_NE(map.device(10), nullptr);
+  EXPECT_EQ(*map.device(10), "dog");
+  EXPECT_EQ(map.device(4), nullptr);
+  EXPECT_THROW((void)TagMap::parse("nothing: here"), Error);
+  EXPECT_THROW((void)TagMap::parse("tags: {x: owner}"), Error);
+  EXPECT_THROW((void)TagMap::parse("tags: {1: owner}\nmin_confidence: 3"), Error);
+  EXPECT_THROW((void)TagMap::parse("tags: [1, 2"), Error);
+}
+
+TEST(VisionIntake, BurstPublishesOnlyTheNewest) {
+  VisionIntake intake(test_map());
+  std::vector<std::vector<std::byte>> burst;
+  for (std::uint64_t seq = 1; seq <= 1000; ++seq)
+    burst.push_back(packet(seq, 1'000'000 + seq, static_cast<double>(seq)));
+  const auto result = intake.process(burst, 2'000'000);
+  ASSERT_TRUE(result.frame);
+  EXPECT_EQ(result.frame->seq, 1000U);
+  ASSERT_EQ(result.poses.size(), 1U);
+  EXPECT_EQ(result.poses[0].device, "owner");
+  EXPECT_DOUBLE_EQ(result.poses[0].pose.x, 1000.0);
+  EXPECT_EQ(intake.stats().received, 1000U);
+  EXPECT_EQ(intake.stats().published, 1U);
+  EXPECT_EQ(intake.stats().dropped, 999U);
+  EXPECT_EQ(intake.stats().unknown_tags, 1U);
+  EXPECT_EQ(intake.stats().low_confidence, 1U);
+}
+
+TEST(VisionIntake, BadPacketsAreCountedByKind) {
+  VisionIntake intake(test_map());
+  auto wrong_version = packet(5);
+  wrong_version[4] = std::byte{9};
+  auto truncated = packet(6);
+  truncated.resize(truncated.size() - 3);
+  std::vector<std::byte> oversized(kMaxPacketSize + 10, std::byte{'E'});
+  auto garbage = packet(7);
+  garbage[kHeaderSize] = std::byte{0xFF};
+  const std::vector<std::vector<std::byte>> queue{
+      packet(4), wrong_version, truncated,
+      oversized, garbage,       std::vector<std::byte>{std::byte{'x'}}};
+  const auto result = intake.process(queue, 0);
+  ASSERT_TRUE(result.frame);
+  EXPECT_EQ(result.frame->seq, 4U);
+  const IntakeStats& s = intake.stats();
+  EXPECT_EQ(s.wrong_version, 1U);
+  EXPECT_EQ(s.truncated, 1U);
+  EXPECT_EQ(s.oversized, 1U);
+  EXPECT_EQ(s.wrong_magic, 1U);
+  EXPECT_EQ(s.malformed, 5U);
+  EXPECT_EQ(s.published, 1U);
+}
+
+TEST(VisionIntake, OutOfOrderAndStaleAndRestart) {
+  VisionIntake intake(test_map(), {.max_age_us = 500'000, .restart_window = 100});
+  EXPECT_TRUE(intake.process(one(packet(50, 1'000'000)), 1'100'000).frame);
+  EXPECT_FALSE(intake.process(one(packet(49, 1'000'000)), 1'100'000).frame);
+  EXPECT_FALSE(intake.process(one(packet(50, 1'000'000)), 1'100'000).frame);  // duplicate
+  EXPECT_EQ(intake.stats().out_of_order, 2U);
+  EXPECT_FALSE(intake.process(one(packet(51, 1'000'000)), 2'000'000).frame);
+  EXPECT_EQ(intake.stats().stale, 1U);
+  // Far below the last sequence number: the sender restarted.
+  EXPECT_TRUE(intake.process(one(packet(51 + 1000, 3'000'000)), 3'000'000).frame);
+  EXPECT_TRUE(intake.process(one(packet(0, 3'000'001)), 3'000'001).frame);
+  // An empty cycle publishes nothing and counts nothing.
+  const IntakeStats before = intake.stats();
+  EXPECT_FALSE(intake.process({}, 4'000'000).frame);
+  EXPECT_EQ(intake.stats(), before);
+}
+
+}  // namespace
+}  // namespace ethoarena::wire
