@@ -1,0 +1,1 @@
+ethoarena_add_subdirectories()

@@ -1,0 +1,5 @@
+if(ETHOARENA_CORE_ONLY)
+  return()
+endif()
+add_executable(ethoarena-ping main.cpp)
+target_link_libraries(ethoarena-ping PRIVATE ethoarena_runtime)

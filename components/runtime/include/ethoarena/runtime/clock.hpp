@@ -1,0 +1,100 @@
+#pragma once
+/// @file
+/// Time for components. `realtime`: the component executes at its rate on the wall clock.
+/// `lockstep`: a master publishes tick N ("ethoarena/clock/tick") with the simulated time and waits
+/// until every registered participant acked N ("ethoarena/clock/ack") before tick N+1, so a
+/// distributed run is as fast as its slowest member and gives the same result every time.
+///
+/// A Component gets this for free with `--clock lockstep` (on_execute runs once per tick, the ack is
+/// sent when it returns). Stand-alone use:
+/// @code
+///   LockstepClient client(participant, "dog_brain");   // registers (ack 0)
+///   while (auto tick = client.wait_tick(5s)) { work(tick->sim_time); client.ack(*tick); if (tick->last) break; }
+///
+///   LockstepMaster master(participant, 50ms);
+///   master.wait_for_participants({"dog_brain", "arena"}, 10s);
+///   for (int i = 0; i < 100; ++i) master.step(5s);
+/// @endcode
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <map>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
+#include "ethoarena/runtime/writer.hpp"
+
+namespace ethoarena::runtime {
+
+enum class ClockMode { kRealtime, kLockstep };
+[[nodiscard]] std::string_view to_string(ClockMode mode) noexcept;
+/// "realtime" or "lockstep"; throws Error(kUsage) otherwise.
+[[nodiscard]] ClockMode clock_mode_from_string(std::string_view text);
+
+/// One execution step.
+struct Tick {
+  std::uint64_t seq = 0;               ///< 1, 2, …
+  std::chrono::nanoseconds sim_time{};  ///< simulated (lockstep) or elapsed wall time since activation
+  std::chrono::nanoseconds dt{};
+  bool last = false;                   ///< lockstep: the master stops after this tick
+};
+
+class LockstepMaster {
+ public:
+  LockstepMaster(const Participant& participant, std::chrono::nanoseconds dt,
+                 std::chrono::nanoseconds start_time = {});
+
+  /// Waits until every named participant registered; throws Error(kMiddleware) naming the missing ones.
+  void wait_for_participants(const std::vector<std::string>& names, std::chrono::nanoseconds timeout);
+  /// Waits until at least `count` participants registered.
+  void wait_for_participant_count(std::size_t count, std::chrono::nanoseconds timeout);
+  [[nodiscard]] std::set<std::string> registered();
+
+  /// Publishes the next tick and waits for every registered participant's ack; throws Error(kMiddleware)
+  /// naming the participants that did not answer within `timeout`.
+  Tick step(std::chrono::nanoseconds timeout, bool last = false);
+  [[nodiscard]] std::uint64_t ticks_done() const noexcept { return seq_; }
+
+ private:
+  void drain();
+
+  Topic<ClockTick> tick_topic_;
+  Topic<ClockAck> ack_topic_;
+  Writer<ClockTick> tick_writer_;
+  Reader<ClockAck> ack_reader_;
+  std::chrono::nanoseconds dt_;
+  std::chrono::nanoseconds sim_time_;
+  std::uint64_t seq_ = 0;
+  std::map<std::string, std::uint64_t> acked_;  ///< participant → last acked seq
+};
+
+class LockstepClient {
+ public:
+  /// Registers `name` with the master (ack 0).
+  LockstepClient(const Participant& participant, std::string name);
+
+  /// The next tick not yet seen, without blocking.
+  [[nodiscard]] std::optional<Tick> poll();
+  /// Waits for the next tick (nullopt on timeout).
+  [[nodiscard]] std::optional<Tick> wait_tick(std::chrono::nanoseconds timeout);
+  /// Tells the master that `tick` is done.
+  void ack(const Tick& tick);
+  /// The tick reader, to attach to a waitset.
+  [[nodiscard]] dds_entity_t tick_reader() const noexcept { return tick_reader_.handle(); }
+  [[nodiscard]] const std::string& name() const noexcept { return name_; }
+
+ private:
+  std::string name_;
+  Topic<ClockTick> tick_topic_;
+  Topic<ClockAck> ack_topic_;
+  Reader<ClockTick> tick_reader_;
+  Writer<ClockAck> ack_writer_;
+  std::uint64_t last_seen_ = 0;
+};
+
+}  // namespace ethoarena::runtime

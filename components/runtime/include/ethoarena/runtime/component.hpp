@@ -1,0 +1,104 @@
+#pragma once
+/// @file
+/// The base of every ethoarena process. Derive from Component, override the hooks you need, and call
+/// `run_component` from main (see components/runtime/README.md):
+/// @code
+///   class Talker : public Component {
+///     void declare(Parameters& p) override { p.declare("greeting", "hello"); }
+///     void on_configure(ComponentContext& ctx) override {
+///       topic_.emplace(ctx.participant(), "demo/state", TopicKind::kState);
+///       writer_.emplace(*topic_);
+///     }
+///     void on_execute(ComponentContext& ctx, const Tick& tick) override { ... writer_->write(s); }
+///     std::optional<Topic<DemoState>> topic_; std::optional<Writer<DemoState>> writer_;
+///   };
+///   int main(int argc, char** argv) { Talker t; return run_component(t, argc, argv, {.name = "talker", .rate_hz = 10}); }
+/// @endcode
+/// run_component parses the command line (`--name --namespace --param k=v --params FILE --domain
+/// --rate --clock realtime|lockstep --run-for --heartbeat-period`), prints the parameters, creates the
+/// participant (ETHOARENA_DOMAIN / CYCLONEDDS_URI), drives the lifecycle, publishes the heartbeat and
+/// stops cleanly on SIGINT/SIGTERM (exit 0). Exceptions from hooks move the component to the error
+/// state (heartbeat carries the message) and give a non-zero exit.
+
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ethoarena/runtime/clock.hpp"
+#include "ethoarena/runtime/lifecycle.hpp"
+#include "ethoarena/runtime/parameters.hpp"
+#include "ethoarena/runtime/participant.hpp"
+#include "ethoarena/runtime/reader.hpp"
+
+namespace ethoarena::runtime {
+
+/// Defaults of a component; each can be overridden on the command line.
+struct ComponentInfo {
+  std::string name;               ///< default --name
+  std::string description;        ///< --help text
+  double rate_hz = 0;             ///< default --rate (0 = only event driven)
+  std::string ns;                 ///< default --namespace
+  double heartbeat_period_s = 0.5;
+};
+
+class ComponentContext;
+
+class Component {
+ public:
+  virtual ~Component() = default;
+  /// Declare parameters and their defaults (called before the command line is applied).
+  virtual void declare(Parameters& /*params*/) {}
+  /// Create topics, readers and writers; read parameters.
+  virtual void on_configure(ComponentContext& /*ctx*/) {}
+  virtual void on_activate(ComponentContext& /*ctx*/) {}
+  /// Called at the rate (realtime) or once per clock tick (lockstep) while active.
+  virtual void on_execute(ComponentContext& /*ctx*/, const Tick& /*tick*/) {}
+  virtual void on_deactivate(ComponentContext& /*ctx*/) {}
+  virtual void on_shutdown(ComponentContext& /*ctx*/) {}
+  /// An exception escaped a hook or a data callback. Return true to recover (back to active),
+  /// false (default) to shut down with a non-zero exit code.
+  virtual bool on_error(ComponentContext& /*ctx*/, const std::exception& /*error*/) { return false; }
+};
+
+/// What a component sees of the runtime while it runs.
+class ComponentContext {
+ public:
+  virtual ~ComponentContext() = default;
+  [[nodiscard]] virtual const Participant& participant() const = 0;
+  [[nodiscard]] virtual const std::string& name() const = 0;
+  [[nodiscard]] virtual const std::string& ns() const = 0;
+  /// "<ns>/<name>" or "<name>"; the heartbeat key.
+  [[nodiscard]] virtual const std::string& qualified_name() const = 0;
+  [[nodiscard]] virtual const Parameters& params() const = 0;
+  [[nodiscard]] virtual ClockMode clock_mode() const = 0;
+  [[nodiscard]] virtual double rate_hz() const = 0;
+  /// Current time: simulated in lockstep, elapsed since activation in realtime.
+  [[nodiscard]] virtual std::chrono::nanoseconds now() const = 0;
+
+  /// Calls `fn` on the component's main thread whenever `reader` has data (fn must take the data).
+  virtual void on_data(dds_entity_t reader, std::function<void()> fn) = 0;
+  template <class T>
+  void on_data(const Reader<T>& reader, std::function<void()> fn) {
+    on_data(reader.handle(), std::move(fn));
+  }
+  /// Ends the run after the current step; `exit_code` becomes the process exit code. Thread-safe.
+  virtual void request_stop(int exit_code = 0) = 0;
+  /// Sets the exit code the process will return (e.g. from on_shutdown when a result is negative).
+  virtual void set_exit_code(int exit_code) = 0;
+  /// Reports an error raised on another thread (e.g. a listener callback). Thread-safe.
+  virtual void report_error(const std::string& message) = 0;
+  /// "<ns>/<relative>" when a namespace is set, else `relative`; a leading '/' makes a name absolute.
+  [[nodiscard]] std::string resolve(const std::string& relative) const;
+  /// One log line on stderr: "[name] message".
+  void log(const std::string& message) const;
+};
+
+/// Parses argv, runs the lifecycle of `component` and returns the process exit code. Never throws:
+/// errors are printed as one line on stderr ("<name>: <category> error: …").
+int run_component(Component& component, int argc, char** argv, const ComponentInfo& info);
+
+}  // namespace ethoarena::runtime

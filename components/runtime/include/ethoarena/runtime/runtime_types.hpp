@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// The runtime's own DDS types (idl/runtime/runtime.idl) and their topic names.
+
+#include <string_view>
+
+#include "ethoarena/runtime/topic.hpp"
+#include "runtime.h"  // idlc output of idl/runtime/runtime.idl
+
+namespace ethoarena::runtime {
+
+namespace topics {
+inline constexpr const char* kHeartbeat = "ethoarena/heartbeat";
+inline constexpr const char* kClockTick = "ethoarena/clock/tick";
+inline constexpr const char* kClockAck = "ethoarena/clock/ack";
+inline constexpr const char* kDemoPing = "ethoarena/demo/ping";
+inline constexpr const char* kDemoPong = "ethoarena/demo/pong";
+inline constexpr const char* kDemoState = "ethoarena/demo/state";
+}  // namespace topics
+
+using Heartbeat = ethoarena_runtime_Heartbeat;
+using ClockTick = ethoarena_runtime_ClockTick;
+using ClockAck = ethoarena_runtime_ClockAck;
+using Ping = ethoarena_runtime_Ping;
+using DemoState = ethoarena_runtime_DemoState;
+
+template <>
+struct TopicType<Heartbeat> {
+  static const dds_topic_descriptor_t& descriptor() { return ethoarena_runtime_Heartbeat_desc; }
+};
+template <>
+struct TopicType<ClockTick> {
+  static const dds_topic_descriptor_t& descriptor() { return ethoarena_runtime_ClockTick_desc; }
+};
+template <>
+struct TopicType<ClockAck> {
+  static const dds_topic_descriptor_t& descriptor() { return ethoarena_runtime_ClockAck_desc; }
+};
+template <>
+struct TopicType<Ping> {
+  static const dds_topic_descriptor_t& descriptor() { return ethoarena_runtime_Ping_desc; }
+};
+template <>
+struct TopicType<DemoState> {
+  static const dds_topic_descriptor_t& descriptor() { return ethoarena_runtime_DemoState_desc; }
+};
+
+/// Copies `text` into a bounded IDL string field (char[N]), truncating and always terminating.
+template <std::size_t N>
+void copy_bounded(char (&field)[N], std::string_view text) noexcept {
+  const std::size_t n = text.size() < N - 1 ? text.size() : N - 1;
+  for (std::size_t i = 0; i < n; ++i) field[i] = text[i];
+  field[n] = '\0';
+}
+
+}  // namespace ethoarena::runtime

@@ -1,0 +1,160 @@
+#include "ethoarena/runtime/clock.hpp"
+
+#include <fmt/format.h>
+
+#include "ethoarena/common/error.hpp"
+
+namespace ethoarena::runtime {
+namespace {
+// Ticks and acks: reliable, one outstanding value per writer/participant, transient-local so a
+// participant that matches late still gets the current tick and the master still sees a registration.
+QosSpec clock_qos() { return preset(TopicKind::kParameter); }
+
+Tick to_tick(const ClockTick& t) {
+  return Tick{t.seq, std::chrono::nanoseconds(t.sim_time_ns), std::chrono::nanoseconds(t.dt_ns), t.last};
+}
+
+std::string join_missing(const std::set<std::string>& missing) { return fmt::format("{}", fmt::join(missing, ", ")); }
+}  // namespace
+
+std::string_view to_string(ClockMode mode) noexcept { return mode == ClockMode::kRealtime ? "realtime" : "lockstep"; }
+
+ClockMode clock_mode_from_string(std::string_view text) {
+  if (text == "realtime") return ClockMode::kRealtime;
+  if (text == "lockstep") return ClockMode::kLockstep;
+  throw Error(ErrorCategory::kUsage, fmt::format("unknown clock mode '{}' (expected realtime or lockstep)", text));
+}
+
+LockstepMaster::LockstepMaster(const Participant& participant, std::chrono::nanoseconds dt,
+                               std::chrono::nanoseconds start_time)
+    : tick_topic_(participant, topics::kClockTick, clock_qos(), TopicType<ClockTick>::descriptor()),
+      ack_topic_(participant, topics::kClockAck, clock_qos(), TopicType<ClockAck>::descriptor()),
+      tick_writer_(tick_topic_),
+      ack_reader_(ack_topic_),
+      dt_(dt),
+      sim_time_(start_time) {}
+
+void LockstepMaster::drain() {
+  for (;;) {
+    auto samples = ack_reader_.take(64);
+    if (samples.empty()) return;
+    for (const auto& s : samples) {
+      const std::string name = s->participant;
+      if (!s.valid()) {
+        acked_.erase(name);  // the participant left: do not wait for it any more
+        continue;
+      }
+      auto& last = acked_[name];
+      last = std::max(last, s->seq);
+    }
+  }
+}
+
+std::set<std::string> LockstepMaster::registered() {
+  drain();
+  std::set<std::string> out;
+  for (const auto& [name, seq] : acked_) out.insert(name);
+  return out;
+}
+
+void LockstepMaster::wait_for_participants(const std::vector<std::string>& names, std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const auto have = registered();
+    std::set<std::string> missing;
+    for (const auto& n : names) {
+      if (have.count(n) == 0) missing.insert(n);
+    }
+    if (missing.empty()) return;
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) {
+      throw Error(ErrorCategory::kMiddleware,
+                  fmt::format("lockstep: participants did not register in time: {}", join_missing(missing)));
+    }
+    (void)ack_reader_.wait_for_data(left);
+  }
+}
+
+void LockstepMaster::wait_for_participant_count(std::size_t count, std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const auto have = registered();
+    if (have.size() >= count) return;
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) {
+      throw Error(ErrorCategory::kMiddleware,
+                  fmt::format("lockstep: only {} of {} participants registered in time", have.size(), count));
+    }
+    (void)ack_reader_.wait_for_data(left);
+  }
+}
+
+Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last) {
+  drain();
+  std::set<std::string> expected;
+  for (const auto& [name, seq] : acked_) expected.insert(name);
+  ++seq_;
+  ClockTick t{};
+  t.seq = seq_;
+  t.sim_time_ns = sim_time_.count();
+  t.dt_ns = dt_.count();
+  t.last = last;
+  tick_writer_.write(t);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    drain();
+    std::set<std::string> missing;
+    for (const auto& n : expected) {
+      const auto it = acked_.find(n);
+      if (it != acked_.end() && it->second < seq_) missing.insert(n);
+    }
+    if (missing.empty()) break;
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) {
+      throw Error(ErrorCategory::kMiddleware,
+                  fmt::format("lockstep: tick {} not acknowledged in time by: {}", seq_, join_missing(missing)));
+    }
+    (void)ack_reader_.wait_for_data(left);
+  }
+  const Tick done = to_tick(t);
+  sim_time_ += dt_;
+  return done;
+}
+
+LockstepClient::LockstepClient(const Participant& participant, std::string name)
+    : name_(std::move(name)),
+      tick_topic_(participant, topics::kClockTick, clock_qos(), TopicType<ClockTick>::descriptor()),
+      ack_topic_(participant, topics::kClockAck, clock_qos(), TopicType<ClockAck>::descriptor()),
+      tick_reader_(tick_topic_),
+      ack_writer_(ack_topic_) {
+  ack(Tick{});  // seq 0: registration
+}
+
+std::optional<Tick> LockstepClient::poll() {
+  std::optional<Tick> next;
+  for (const auto& s : tick_reader_.take(16)) {
+    if (!s.valid() || s->seq <= last_seen_) continue;
+    if (!next || s->seq > next->seq) next = to_tick(s.data());
+  }
+  if (next) last_seen_ = next->seq;
+  return next;
+}
+
+std::optional<Tick> LockstepClient::wait_tick(std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    if (auto t = poll()) return t;
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) return std::nullopt;
+    (void)tick_reader_.wait_for_data(left);
+  }
+}
+
+void LockstepClient::ack(const Tick& tick) {
+  ClockAck a{};
+  copy_bounded(a.participant, name_);
+  a.seq = tick.seq;
+  ack_writer_.write(a);
+}
+
+}  // namespace ethoarena::runtime

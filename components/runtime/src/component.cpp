@@ -1,0 +1,344 @@
+#include "ethoarena/runtime/component.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <mutex>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/runtime/heartbeat.hpp"
+#include "ethoarena/runtime/signals.hpp"
+#include "ethoarena/runtime/waitset.hpp"
+
+namespace ethoarena::runtime {
+
+std::string ComponentContext::resolve(const std::string& relative) const {
+  if (!relative.empty() && relative.front() == '/') return relative.substr(1);
+  if (ns().empty()) return relative;
+  return ns() + "/" + relative;
+}
+
+void ComponentContext::log(const std::string& message) const {
+  std::fprintf(stderr, "[%s] %s\n", qualified_name().c_str(), message.c_str());
+}
+
+namespace {
+using SteadyClock = std::chrono::steady_clock;
+using std::chrono::nanoseconds;
+
+struct Options {
+  std::string name;
+  std::string ns;
+  std::vector<std::string> params;
+  std::string params_file;
+  std::optional<int> domain;
+  std::string dds_config;
+  double rate_hz = 0;
+  std::string clock = "realtime";
+  double run_for_s = 0;
+  double heartbeat_period_s = 0.5;
+};
+
+class Runner final : public ComponentContext {
+ public:
+  Runner(Component& component, const Options& options, Parameters params, SignalWatcher& signals)
+      : component_(component),
+        name_(options.name),
+        ns_(options.ns),
+        qualified_(options.ns.empty() ? options.name : options.ns + "/" + options.name),
+        params_(std::move(params)),
+        mode_(clock_mode_from_string(options.clock)),
+        rate_hz_(options.rate_hz),
+        run_for_(std::chrono::duration_cast<nanoseconds>(std::chrono::duration<double>(options.run_for_s))),
+        participant_(make_domain(options)),
+        waitset_(participant_),
+        heartbeat_(participant_, qualified_, ns_,
+                   std::chrono::duration_cast<nanoseconds>(std::chrono::duration<double>(options.heartbeat_period_s))) {
+    signals.set_callback([this](int) { request_stop(0); });
+    if (signals.received() != 0) request_stop(0);
+  }
+
+  // ComponentContext
+  const Participant& participant() const override { return participant_; }
+  const std::string& name() const override { return name_; }
+  const std::string& ns() const override { return ns_; }
+  const std::string& qualified_name() const override { return qualified_; }
+  const Parameters& params() const override { return params_; }
+  ClockMode clock_mode() const override { return mode_; }
+  double rate_hz() const override { return rate_hz_; }
+  nanoseconds now() const override {
+    if (mode_ == ClockMode::kLockstep) return sim_now_;
+    return SteadyClock::now() - start_;
+  }
+  void on_data(dds_entity_t reader, std::function<void()> fn) override {
+    waitset_.attach_reader(reader, static_cast<dds_attach_t>(callbacks_.size()));
+    callbacks_.push_back(std::move(fn));
+  }
+  void request_stop(int exit_code) override {
+    {
+      const std::lock_guard lock(mutex_);
+      if (!stop_) exit_code_ = exit_code;
+      stop_ = true;
+    }
+    waitset_.trigger();
+  }
+  void set_exit_code(int exit_code) override {
+    const std::lock_guard lock(mutex_);
+    exit_code_ = exit_code;
+  }
+  void report_error(const std::string& message) override {
+    {
+      const std::lock_guard lock(mutex_);
+      async_errors_.push_back(message);
+    }
+    waitset_.trigger();
+  }
+
+  int run() {
+    if (!guarded([&] { component_.on_configure(*this); })) return finish();
+    transition(Transition::kConfigure);
+    if (!guarded([&] { component_.on_activate(*this); })) return finish();
+    if (mode_ == ClockMode::kLockstep) {
+      lockstep_.emplace(participant_, qualified_);
+      waitset_.attach_reader(lockstep_->tick_reader(), kLockstepToken);
+    }
+    start_ = SteadyClock::now();
+    transition(Transition::kActivate);
+    loop();
+    return finish();
+  }
+
+ private:
+  static constexpr dds_attach_t kLockstepToken = 1 << 30;
+
+  static Participant make_domain(const Options& options) {
+    DomainOptions d;
+    d.domain_id = options.domain;
+    if (!options.dds_config.empty()) d.config = options.dds_config;
+    return Participant(d);
+  }
+
+  nanoseconds period() const {
+    return std::chrono::duration_cast<nanoseconds>(std::chrono::duration<double>(1.0 / rate_hz_));
+  }
+
+  void transition(Transition t) {
+    lifecycle_.apply(t);
+    publish_heartbeat();
+  }
+
+  void publish_heartbeat() {
+    try {
+      heartbeat_.publish(lifecycle_.state(), rate_hz_, measured_rate_, last_error_);
+    } catch (const std::exception& e) {
+      log(fmt::format("heartbeat: {}", e.what()));
+    }
+  }
+
+  // Runs a hook; on an exception asks the component whether to carry on. False = leave the loop.
+  template <class Fn>
+  bool guarded(Fn&& fn) {
+    try {
+      fn();
+      return true;
+    } catch (const std::exception& e) {
+      return handle_error(e);
+    }
+  }
+
+  bool handle_error(const std::exception& e) {
+    last_error_ = e.what();
+    log(fmt::format("error: {}", last_error_));
+    bool recover = false;
+    try {
+      recover = component_.on_error(*this, e);
+    } catch (const std::exception& inner) {
+      log(fmt::format("on_error failed: {}", inner.what()));
+    }
+    if (recover) {
+      publish_heartbeat();
+      return true;
+    }
+    if (const auto* err = dynamic_cast<const Error*>(&e)) {
+      failure_code_ = exit_code_for(err->category());
+    } else {
+      failure_code_ = exit_code::kSoftware;
+    }
+    lifecycle_.apply(Transition::kError);
+    publish_heartbeat();
+    return false;
+  }
+
+  bool stop_requested() {
+    const std::lock_guard lock(mutex_);
+    return stop_;
+  }
+
+  bool execute(const Tick& tick) {
+    ++executions_;
+    return guarded([&] { component_.on_execute(*this, tick); });
+  }
+
+  void loop() {
+    const auto hb_period = heartbeat_.period();
+    auto next_hb = start_ + hb_period;
+    auto next_exec = start_ + (rate_hz_ > 0 ? period() : nanoseconds::zero());
+    const auto end = run_for_.count() > 0 ? start_ + run_for_ : SteadyClock::time_point::max();
+    std::uint64_t seq = 0;
+    std::uint64_t executions_at_last_hb = 0;
+    auto last_hb = start_;
+    while (!stop_requested()) {
+      auto wake = std::min(next_hb, end);
+      if (mode_ == ClockMode::kRealtime && rate_hz_ > 0) wake = std::min(wake, next_exec);
+      const auto tokens = waitset_.wait(wake - SteadyClock::now());
+      if (!drain_async_errors()) return;
+      for (const dds_attach_t token : tokens) {
+        if (token >= 0 && static_cast<std::size_t>(token) < callbacks_.size()) {
+          if (!guarded(callbacks_[static_cast<std::size_t>(token)])) return;
+        } else if (token == kLockstepToken) {
+          while (auto tick = lockstep_->poll()) {
+            sim_now_ = tick->sim_time;
+            if (!execute(*tick)) return;
+            lockstep_->ack(*tick);
+            if (tick->last) request_stop(0);
+          }
+        }
+      }
+      const auto now = SteadyClock::now();
+      if (mode_ == ClockMode::kRealtime && rate_hz_ > 0 && now >= next_exec) {
+        if (!execute(Tick{++seq, now - start_, period(), false})) return;
+        next_exec += period();
+        if (next_exec < now) next_exec = now + period();  // overran: skip, do not burst
+      }
+      if (now >= next_hb) {
+        const double dt = std::chrono::duration<double>(now - last_hb).count();
+        measured_rate_ = dt > 0 ? static_cast<double>(executions_ - executions_at_last_hb) / dt : 0;
+        executions_at_last_hb = executions_;
+        last_hb = now;
+        publish_heartbeat();
+        next_hb = now + hb_period;
+      }
+      if (now >= end) request_stop(0);
+    }
+  }
+
+  bool drain_async_errors() {
+    std::vector<std::string> errors;
+    {
+      const std::lock_guard lock(mutex_);
+      errors.swap(async_errors_);
+    }
+    for (const auto& message : errors) {
+      if (!handle_error(Error(ErrorCategory::kRuntime, message))) return false;
+    }
+    return true;
+  }
+
+  int finish() {
+    if (lifecycle_.state() == LifecycleState::kActive) {
+      (void)guarded([&] { component_.on_deactivate(*this); });
+      if (lifecycle_.state() == LifecycleState::kActive) transition(Transition::kDeactivate);
+    }
+    (void)guarded([&] { component_.on_shutdown(*this); });
+    lifecycle_.apply(Transition::kShutdown);
+    publish_heartbeat();
+    // Let readers (component list, launcher, tests) see the final state before the writer goes.
+    try {
+      (void)heartbeat_.flush(std::chrono::seconds(1));
+    } catch (const std::exception&) {
+    }
+    const std::lock_guard lock(mutex_);
+    return failure_code_ != 0 ? failure_code_ : exit_code_;
+  }
+
+  Component& component_;
+  std::string name_;
+  std::string ns_;
+  std::string qualified_;
+  Parameters params_;
+  ClockMode mode_;
+  double rate_hz_;
+  nanoseconds run_for_;
+  Participant participant_;
+  WaitSet waitset_;
+  HeartbeatPublisher heartbeat_;
+  std::optional<LockstepClient> lockstep_;
+  std::vector<std::function<void()>> callbacks_;
+  Lifecycle lifecycle_;
+  SteadyClock::time_point start_ = SteadyClock::now();
+  nanoseconds sim_now_{};
+  std::uint64_t executions_ = 0;
+  double measured_rate_ = 0;
+  std::string last_error_;
+  int failure_code_ = 0;
+
+  std::mutex mutex_;
+  bool stop_ = false;
+  int exit_code_ = 0;
+  std::vector<std::string> async_errors_;
+};
+
+}  // namespace
+
+int run_component(Component& component, int argc, char** argv, const ComponentInfo& info) {
+  const std::string program = info.name.empty() ? std::string("component") : info.name;
+  try {
+    // First, before DDS starts threads: they inherit the blocked SIGINT/SIGTERM.
+    SignalWatcher signals{nullptr};
+    Parameters params;
+    component.declare(params);
+
+    Options options;
+    options.name = info.name;
+    options.ns = info.ns;
+    options.rate_hz = info.rate_hz;
+    options.heartbeat_period_s = info.heartbeat_period_s;
+    CLI::App app{info.description, program};
+    app.add_option("--name", options.name, "Component name (heartbeat key)")->capture_default_str();
+    app.add_option("--namespace,--ns", options.ns, "Namespace prefixed to the name and relative topics");
+    app.add_option("--param,-p", options.params, "Set a parameter: key=value (repeatable, after --params)");
+    app.add_option("--params", options.params_file, "YAML file of parameters (key: value)");
+    app.add_option("--domain", options.domain, "DDS domain id (default: $ETHOARENA_DOMAIN, else 0)");
+    app.add_option("--dds-config", options.dds_config,
+                   "Cyclone DDS config (XML or file://…) instead of $CYCLONEDDS_URI");
+    app.add_option("--rate", options.rate_hz, "Execute rate in Hz (0 = event driven)")->capture_default_str();
+    app.add_option("--clock", options.clock, "realtime or lockstep")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"realtime", "lockstep"}));
+    app.add_option("--run-for", options.run_for_s, "Stop after this many seconds (0 = until signalled)");
+    app.add_option("--heartbeat-period", options.heartbeat_period_s, "Seconds between heartbeats")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    std::string footer = "Parameters (--param key=value):\n";
+    for (const auto& [key, p] : params.entries()) {
+      footer += fmt::format("  {} = {}    {}\n", key, Parameters::to_text(p.value), p.description);
+    }
+    if (params.entries().empty()) footer += "  (none)\n";
+    footer += "Environment: ETHOARENA_DOMAIN (domain id), CYCLONEDDS_URI (DDS config)";
+    app.footer(footer);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return app.exit(e);
+    }
+    if (options.name.empty()) throw Error(ErrorCategory::kUsage, "--name must not be empty");
+    if (!options.params_file.empty()) params.load_yaml_file(options.params_file);
+    for (const auto& p : options.params) params.set_assignment(p);
+    if (options.rate_hz < 0) throw Error(ErrorCategory::kUsage, "--rate must not be negative");
+
+    std::fprintf(stderr, "[%s] parameters:\n%s", options.name.c_str(),
+                 params.entries().empty() ? "  (none)\n" : params.dump().c_str());
+    Runner runner(component, options, std::move(params), signals);
+    return runner.run();
+  } catch (const Error& e) {
+    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+    return exit_code_for(e.category());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
+    return exit_code::kSoftware;
+  }
+}
+
+}  // namespace ethoarena::runtime
