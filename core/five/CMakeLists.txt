@@ -1,0 +1,24 @@
+# FIVE fuzzy rule interpolation engine (see README.md).
+add_library(ethoarena_five
+  src/universe.cpp
+  src/scaling.cpp
+  src/vague_environment.cpp
+  src/rule_base.cpp
+  src/reference.cpp
+  src/conclusion.cpp
+  src/kernels.cpp
+  src/reasoner.cpp
+  src/conclusion_table.cpp
+  src/q_model.cpp
+  src/fll.cpp
+  src/rule_table.cpp
+  src/presets.cpp
+  src/plot.cpp
+  src/bench.cpp)
+add_library(ethoarena::five ALIAS ethoarena_five)
+target_include_directories(ethoarena_five PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ethoarena_five PUBLIC ethoarena_common)
+# sqrt without errno lets the compiler vectorise the distance kernels; results are unchanged for the
+# non-negative arguments the kernels pass. The hot kernels are multi-versioned (AVX2/AVX-512/baseline)
+# and the loader picks one at run time.
+target_compile_options(ethoarena_five PRIVATE -fno-math-errno -ffp-contract=off)

@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// Ready-made FIVE set-ups from the design references: the FRIQ cart-pole model of friq.md §2 /
+/// five.md §9 (fixed-resolution 1001-point universes, constant scalings), used by the golden
+/// tests, the benchmarks and core/friq.
+
+#include <vector>
+
+#include "ethoarena/five/q_model.hpp"
+#include "ethoarena/five/rule_base.hpp"
+
+namespace ethoarena::five::presets {
+
+/// State universes s1..s4: -8:0.016:8, -16:0.032:16, -pi/2:pi/1000:pi/2, -8:0.016:8.
+[[nodiscard]] std::vector<Universe> cartpole_state_universes();
+/// Action universe -4:0.008:4.
+[[nodiscard]] Universe cartpole_action_universe();
+/// Constant-scaling VEs: 1, 1, 21.485917317405871, 1.
+[[nodiscard]] std::vector<VagueEnvironment> cartpole_state_ves();
+/// Constant scaling (21 - 1) / 2 = 10.
+[[nodiscard]] VagueEnvironment cartpole_action_ve();
+/// The action list -1:0.1:1 (MATLAB colon values).
+[[nodiscard]] std::vector<double> cartpole_actions();
+/// The possible state values per dimension (friq.md §2).
+[[nodiscard]] std::vector<std::vector<double>> cartpole_state_grids();
+/// An empty cart-pole QModel.
+[[nodiscard]] QModel cartpole_q_model(QModelOptions options = {});
+/// The full 2268-rule grid, in the order of five.md (rule index =
+/// ((((i1*3 + i2)*9 + i3)*2 + i4)*21 + ia)), q[index] as consequents (q must have 2268 values); as a QModel.
+[[nodiscard]] QModel cartpole_full_grid(const std::vector<double>& q, QModelOptions options = {});
+/// The same grid as a plain RuleBase (state dims then action), for the reference path.
+[[nodiscard]] RuleBase cartpole_full_grid_rule_base(const std::vector<double>& q);
+
+}  // namespace ethoarena::five::presets

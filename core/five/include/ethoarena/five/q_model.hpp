@@ -1,0 +1,92 @@
+#pragma once
+/// @file
+/// FIVE as the action-state value model of FRIQ-learning (five.md §8-9, friq.md §2): rules
+/// "If s_1 = S_k1 ... and a = A_k Then Q = q_k" with singleton consequents q_k and
+/// lambda = state dims + 1 by default.
+///
+/// Optimised for the FRIQ loop: rule antecedents are aligned once (VE values cached, structure of
+/// arrays); for an observed state the state part of every rule distance is computed once and
+/// reused for every action (dissertation 4.3); the Shepard step runs in an AVX-512 / AVX2 /
+/// baseline kernel picked at run time. Weights depend only on antecedents, so the per-action
+/// weights of recently seen quantised states are cached and reused until a rule is inserted or
+/// removed (changing q keeps them valid).
+///
+/// Semantics (same as reference::conclude / reference::weights on the equivalent RuleBase, see
+/// to_rule_base()): exact hit (distance exactly 0) -> Q = mean of the hit rules' q, weights 1 for
+/// each hit rule and 0 elsewhere; otherwise Shepard. NaN antecedents (rules) and NaN state values
+/// (observations) are "don't care". An empty model gives Q = NaN and best_action() = 0.
+/// Not safe for concurrent calls on one object (scratch buffers, weight cache).
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "ethoarena/five/rule_base.hpp"
+
+namespace ethoarena::five {
+
+struct QModelOptions {
+  /// Shepard exponent; empty = number of antecedents (state dims + 1).
+  std::optional<double> lambda;
+  /// Memory for cached per-state weights (0 disables the cache).
+  std::size_t weight_cache_bytes = std::size_t{64} << 20;
+  Alignment alignment = Alignment::kAuto;
+};
+
+class QModel {
+ public:
+  /// `actions`: the action list (values inside the action universe), in the order best_action()
+  /// scans. All VEs must be finite (no Inf scaling): kValidation otherwise.
+  QModel(std::vector<VagueEnvironment> state_ves, VagueEnvironment action_ve,
+         std::vector<double> actions, QModelOptions options = {});
+  QModel(const QModel&);
+  QModel& operator=(const QModel&);
+  QModel(QModel&&) noexcept;
+  QModel& operator=(QModel&&) noexcept;
+  ~QModel();
+
+  [[nodiscard]] std::size_t state_dims() const noexcept;
+  [[nodiscard]] std::size_t size() const noexcept;
+  [[nodiscard]] double lambda() const noexcept;
+  [[nodiscard]] const std::vector<double>& actions() const noexcept;
+  [[nodiscard]] const VagueEnvironment& state_ve(std::size_t i) const noexcept;
+  [[nodiscard]] const VagueEnvironment& action_ve() const noexcept;
+
+  /// Appends a rule (incremental: caches grow, nothing is rebuilt); returns its index.
+  std::size_t add_rule(std::span<const double> state, double action, double q);
+  /// Removes rule k (later rules move down).
+  void remove_rule(std::size_t k);
+  [[nodiscard]] double q(std::size_t k) const noexcept;
+  void set_q(std::size_t k, double q);
+  [[nodiscard]] std::span<const double> qs() const noexcept;
+  [[nodiscard]] std::span<const double> state_of(std::size_t k) const noexcept;
+  [[nodiscard]] double action_of(std::size_t k) const noexcept;
+  /// The rule whose antecedents equal (state, action) exactly (NaN matches NaN), if any.
+  [[nodiscard]] std::optional<std::size_t> find_rule(std::span<const double> state,
+                                                     double action) const;
+
+  /// Q~(s, a). Throws ethoarena::Error for wrong dims (kValidation) or out-of-universe (kNumeric).
+  [[nodiscard]] double evaluate(std::span<const double> state, double action) const;
+  /// dQ~/dq_k at (s, a) for every rule: exact hits 1 each (unnormalised), else normalised Shepard
+  /// weights; all NaN when there is no valid conclusion.
+  [[nodiscard]] std::vector<double> weights(std::span<const double> state, double action) const;
+  void weights(std::span<const double> state, double action, std::span<double> out) const;
+  /// Q~(s, a_v) for every action v, into out (actions().size() values).
+  void action_values(std::span<const double> state, std::span<double> out) const;
+  /// Index into actions() of the first maximum of Q~(s, a_v); NaN values never win; 0 if all
+  /// are NaN.
+  [[nodiscard]] std::size_t best_action(std::span<const double> state) const;
+
+  /// Drops the weight cache (it is also dropped automatically on insertion/removal).
+  void clear_weight_cache() const;
+  /// The equivalent plain rule base (state dims then the action dim), for the reference path.
+  [[nodiscard]] RuleBase to_rule_base() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ethoarena::five

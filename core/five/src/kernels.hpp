@@ -1,0 +1,48 @@
+#pragma once
+// Distance and Shepard kernels over structure-of-arrays rule caches. Each is compiled three times
+// (AVX-512, AVX2+FMA, baseline x86-64) and chosen at run time; FP contraction is off for the
+// library, so the squared distances are bit-identical across versions and to the reference path.
+
+#include <cstddef>
+
+namespace ethoarena::five::detail {
+
+enum class Isa { kBaseline, kAvx2, kAvx512 };
+
+/// The best ISA this CPU supports.
+[[nodiscard]] Isa detected_isa() noexcept;
+/// `wanted` if the CPU supports it, else the best supported one below it.
+[[nodiscard]] Isa usable_isa(Isa wanted) noexcept;
+[[nodiscard]] const char* isa_name(Isa isa) noexcept;
+
+/// Shepard exponent lambda; `integer` in 1..8 selects a specialised power, 0 = std::pow.
+struct Power {
+  double lambda = 1;
+  int integer = 0;
+  [[nodiscard]] static Power of(double lambda) noexcept;
+};
+
+struct ShepardSums {
+  double num = 0;      ///< sum of w*b over rules with x > 0
+  double den = 0;      ///< sum of w over rules with x > 0
+  double hit_sum = 0;  ///< sum of b over rules with x == 0
+  double hits = 0;     ///< number of rules with x == 0
+};
+
+/// acc[r] += (c[r] - o)^2, or nothing where c[r] is NaN.
+void accumulate_squares(Isa isa, double* acc, const double* c, double o, std::size_t n) noexcept;
+/// x[r] = base[r] + (a[r] - av)^2 (a[r] NaN: base[r]).
+void add_action_square(Isa isa, const double* base, const double* a, double av, double* x,
+                       std::size_t n) noexcept;
+/// Shepard sums of squared distances x (w = x^(-lambda/2)).
+[[nodiscard]] ShepardSums shepard(Isa isa, const double* x, const double* b, std::size_t n,
+                                  Power p) noexcept;
+/// The same on x[r] = base[r] + (a[r] - av)^2, without storing x.
+[[nodiscard]] ShepardSums shepard_action(Isa isa, const double* base, const double* a, double av,
+                                         const double* b, std::size_t n, Power p) noexcept;
+/// w[r] = x[r]^(-lambda/2) (x == 0 -> +Inf).
+void inverse_power(Isa isa, const double* x, double* w, std::size_t n, Power p) noexcept;
+/// sum of w[r]*q[r] (blocked, vectorised).
+[[nodiscard]] double dot(Isa isa, const double* w, const double* q, std::size_t n) noexcept;
+
+}  // namespace ethoarena::five::detail
