@@ -8,6 +8,7 @@ add_library(ethoarena_runtime STATIC
   src/component.cpp
   src/dds_error.cpp
   src/heartbeat.cpp
+  src/introspection.cpp
   src/lifecycle.cpp
   src/liveness.cpp
   src/parameters.cpp
