@@ -153,7 +153,7 @@ HeaderCheck check_header(std::span<const std::byte> packet, std::uint32_t magic,
   const std::size_t magic_bytes = std::min<std::size_t>(packet.size(), 4);
   std::byte expected[4];
   put_u32(expected, magic);
-  if (std::memcmp(packet.data(), expected, magic_bytes) != 0) {
+  if (magic_bytes > 0 && std::memcmp(packet.data(), expected, magic_bytes) != 0) {
     check.status = DecodeStatus::kWrongMagic;
     return check;
   }
