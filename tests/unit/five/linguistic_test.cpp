@@ -1,1 +1,179 @@
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/five/linguistic.hpp"
+#include "ethoarena/five/reference.hpp"
+
+namespace ethoarena::five {
+namespace {
+
+const std::string kExample = std::string(ETHOARENA_TEST_DATA_DIR) + "/five/example.fll";
+
+TEST(FiveFll, ReadsVariablesTermsRulesAndSettings) {
+  const auto rb = load_fll(kExample);
+  EXPECT_EQ(rb.name, "example");
+  ASSERT_EQ(rb.inputs.size(), 3u);
+  ASSERT_EQ(rb.outputs.size(), 2u);
+  EXPECT_EQ(rb.lambda, 3.0);
+  EXPECT_EQ(rb.inputs[0].name, "distance");
+  EXPECT_EQ(rb.inputs[0].points, 501u);
+  EXPECT_EQ(rb.inputs[0].terms[2].shape, Term::Shape::kTrapezoid);
+  EXPECT_EQ(rb.inputs[0].terms[2].core(), 9.0);
+  EXPECT_EQ(rb.inputs[1].min, -1.0);
+  ASSERT_TRUE(rb.inputs[1].colon.has_value());
+  EXPECT_EQ(rb.inputs[1].universe().size(), 201u);
+  EXPECT_EQ(rb.inputs[2].universe().size(), 1001u);  // the default resolution
+  EXPECT_TRUE(rb.outputs[0].singleton());
+  EXPECT_FALSE(rb.outputs[1].singleton());
+  ASSERT_EQ(rb.rules.size(), 6u);
+  EXPECT_EQ(rb.rules[0].antecedents[0], 0u);
+  EXPECT_FALSE(rb.rules[0].antecedents[2].has_value());  // missing = don't care
+  EXPECT_FALSE(rb.rules[4].antecedents[2].has_value());  // "is any"
+  EXPECT_FALSE(rb.rules[4].consequents[1].has_value());
+  EXPECT_EQ(rb.rules[5].where.line, 56);
+  EXPECT_EQ(*rb.output_index("throttle"), 1u);
+}
+
+TEST(FiveFll, CompilesToTheSameRuleBaseTheReferenceUses) {
+  const auto lrb = load_fll(kExample);
+  const RuleBase rb0 = lrb.to_rule_base(0);
+  EXPECT_EQ(rb0.size(), 5u);  // rule 6 says nothing about 'turn'
+  EXPECT_EQ(rb0.lambda(), 3.0);
+  EXPECT_FALSE(rb0.consequent_ve().has_value());
+  EXPECT_TRUE(std::isnan(rb0.antecedents(0)[2]));
+  const Reasoner r0 = lrb.compile(0);
+  const std::vector<double> hit = {0, 0, NAN};  // rule 1's cores, speed unknown
+  EXPECT_EQ(r0.conclude(hit), -1.0);
+  const std::vector<double> x = {3.3, 0.25, 1.2};
+  EXPECT_NEAR(r0.conclude(x), reference::conclude(rb0, x), 1e-12);
+  const RuleBase rb1 = lrb.to_rule_base(1);
+  EXPECT_EQ(rb1.size(), 5u);
+  ASSERT_TRUE(rb1.consequent_ve().has_value());
+  const double y = lrb.compile(1).conclude(x);
+  EXPECT_EQ(y, reference::conclude(rb1, x));
+  EXPECT_GE(y, 0.0);
+  EXPECT_LE(y, 1.0);
+}
+
+TEST(FiveFll, RoundTripsThroughText) {
+  const auto a = load_fll(kExample);
+  const std::string text = to_fll(a);
+  const auto b = parse_fll(text, "roundtrip.fll");
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(to_fll(b), text);
+}
+
+TEST(FiveFll, FuzzyliteOpensWhatWeWrite) {
+  const std::filesystem::path tool = "/usr/bin/fuzzylite";
+  if (!std::filesystem::exists(tool)) GTEST_SKIP() << "Debian package fuzzylite not installed";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("five-fll-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                    "-" + std::to_string(std::rand()));
+  std::filesystem::create_directories(dir);
+  const auto lrb = load_fll(kExample);
+  LinguisticRuleBase all_dont_care = lrb;
+  all_dont_care.rules[3].antecedents = {std::nullopt, std::nullopt, std::nullopt};
+  for (const auto& [name, rb] : {std::pair{"ours", lrb}, std::pair{"anyrule", all_dont_care}}) {
+    const auto fll = dir / (std::string(name) + ".fll");
+    const auto fld = dir / (std::string(name) + ".fld");
+    write_file_atomically(fll, to_fll(rb));
+    const std::string cmd = tool.string() + " -i " + fll.string() + " -of fld -o " + fld.string() +
+                            " -values 2 > " + (dir / "log.txt").string() + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << read_file(dir / "log.txt");
+    const std::string out = read_file(fld);
+    EXPECT_NE(out.find("distance angle speed turn throttle"), std::string::npos) << out;
+    EXPECT_EQ(out.find("nan nan"), std::string::npos);
+    EXPECT_EQ(parse_fll(read_file(fll)), rb);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+struct BadCase {
+  std::string text;
+  int line;
+  int column;
+  std::string expected;
+};
+
+class FiveFllErrors : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(FiveFllErrors, NameFileLineColumnAndWhatWasExpected) {
+  const auto& c = GetParam();
+  try {
+    (void)parse_fll(c.text, "bad.fll");
+    FAIL() << "no error for:\n" << c.text;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kParse);
+    ASSERT_TRUE(e.where().has_value());
+    EXPECT_EQ(e.where()->file, "bad.fll");
+    EXPECT_EQ(e.where()->line, c.line) << e.what();
+    EXPECT_EQ(e.where()->column, c.column) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.fll:"), std::string::npos) << e.what();
+  }
+}
+
+const std::string kHead =
+    "Engine: t\nInputVariable: x\n  range: 0 1\n  term: A Triangle 0 0 1\n"
+    "OutputVariable: y\n  range: 0 1\n  term: c Constant 1\nRuleBlock: b\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, FiveFllErrors,
+    ::testing::Values(
+        BadCase{"", 1, 1, "empty rule base"},
+        BadCase{"Engine: t\nInputVariable: x\n  range: 0 one\n", 3, 12, "expected a number"},
+        BadCase{"Engine: t\nInputVariable: x\n  range: 1 0\n", 3, 10, "min < max"},
+        BadCase{"Engine: t\nInputVariable: x\n  term: A Gaussian 0 1\n", 3, 11, "unsupported term type"},
+        BadCase{"Engine: t\nInputVariable: x\n  term: A Triangle 0 1\n", 3, 11, "expects 3 values"},
+        BadCase{"Engine: t\nInputVariable: x\n  term: A Triangle 0 2 1\n", 3, 20, "non-decreasing"},
+        BadCase{"Engine: t\nInputVariable: x\n  colour: red\n", 3, 3, "unknown variable setting"},
+        BadCase{"Engine: t\nrange: 0 1\n", 2, 1, "unexpected 'range:'"},
+        BadCase{"hello\n", 1, 1, "expected 'key: value'"},
+        BadCase{kHead + "  rule: x is A then y is c\n", 9, 9, "expected 'if'"},
+        BadCase{kHead + "  rule: if z is A then y is c\n", 9, 12, "unknown input variable 'z'"},
+        BadCase{kHead + "  rule: if x is B then y is c\n", 9, 17, "unknown term 'B'"},
+        BadCase{kHead + "  rule: if x is A or x is A then y is c\n", 9, 19, "'or' is not supported"},
+        BadCase{kHead + "  rule: if x is very A then y is c\n", 9, 17, "hedge 'very'"},
+        BadCase{kHead + "  rule: if x is A then y is d\n", 9, 29, "unknown term 'd' of output"},
+        BadCase{kHead + "  rule: if x is A then\n", 9, 23, "expected an output variable"},
+        BadCase{kHead + "  rule: if x is A then y is c with 0.5\n", 9, 31, "rule weights"},
+        BadCase{kHead + "  rule: if x is A and x is A then y is c\n", 9, 23, "appears twice"},
+        BadCase{"Engine: t\n#five: universe 0 0.1 1\n", 2, 8, "belongs to an InputVariable"},
+        BadCase{"Engine: t\n#five: colour 1\n", 2, 8, "unknown FIVE setting"},
+        BadCase{"Engine: t\n#five: lambda -1\n", 2, 15, "lambda > 0"},
+        BadCase{"Engine: t\nInputVariable: x\nInputVariable: x\n", 3, 16, "defined twice"}));
+
+TEST(FiveFll, SemanticErrorsNameTheRule) {
+  const std::string text =
+      "Engine: t\nInputVariable: x\n  range: 0 1\n  term: A Triangle 0 0.5 1\n  term: B Triangle 1 "
+      "2 3\nOutputVariable: y\n  range: 0 1\n  term: c Constant 1\nRuleBlock: b\n  rule: if x is B "
+      "then y is c\n";
+  const auto lrb = parse_fll(text, "sem.fll");
+  try {
+    (void)lrb.to_rule_base(0);
+    FAIL();
+  } catch (const Error& e) {
+    ASSERT_TRUE(e.where().has_value());
+    EXPECT_EQ(e.where()->line, 10);
+    EXPECT_NE(std::string(e.what()).find("outside its universe"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)lrb.to_rule_base(3), Error);
+}
+
+TEST(FiveFll, MissingFileIsAnIoError) {
+  try {
+    (void)load_fll("/nonexistent/x.fll");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kIo);
+  }
+}
+
+}  // namespace
+}  // namespace ethoarena::five

@@ -1,1 +1,134 @@
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/five/presets.hpp"
+#include "ethoarena/five/reference.hpp"
+
+namespace ethoarena::five {
+namespace {
+
+std::vector<double> RandomQ(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> d(-1000, 1000);
+  std::vector<double> q(n);
+  for (auto& v : q) v = d(rng);
+  return q;
+}
+
+// Quantised cart-pole states: on the rule grid, between grid points and 0 (not a grid value).
+std::vector<std::vector<double>> States() {
+  return {{0, -1, -0.1571, -1}, {1, 0, 0.0524, 1}, {-1, 1, 0, -1}, {0, 0, 0, 0},
+          {1, -1, 0.2094, 1},   {-1, 0, -0.0786, 0}};
+}
+
+TEST(FiveQModel, DefaultsFollowFriq) {
+  const QModel q = presets::cartpole_q_model();
+  EXPECT_EQ(q.state_dims(), 4u);
+  EXPECT_EQ(q.lambda(), 5.0);
+  EXPECT_EQ(q.actions().size(), 21u);
+  EXPECT_EQ(q.size(), 0u);
+  const std::vector<double> s = {0, 0, 0, 0};
+  EXPECT_TRUE(std::isnan(q.evaluate(s, 0.0)));
+  EXPECT_EQ(q.best_action(s), 0u);  // all NaN: the first action
+}
+
+TEST(FiveQModel, ActionValuesMatchReferenceColdAndCached) {
+  const auto qv = RandomQ(2268, 1);
+  QModelOptions cold;
+  cold.weight_cache_bytes = 0;
+  const QModel a = presets::cartpole_full_grid(qv, cold);
+  const QModel b = presets::cartpole_full_grid(qv);
+  const RuleBase rb = presets::cartpole_full_grid_rule_base(qv);
+  std::vector<double> va(21);
+  std::vector<double> vb(21);
+  const auto states = States();
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& s = states[i];
+    a.action_values(s, va);
+    b.action_values(s, vb);  // fills the cache
+    b.action_values(s, vb);  // uses it
+    for (std::size_t v = 0; v < 21; ++v) {
+      const double x[] = {s[0], s[1], s[2], s[3], a.actions()[v]};
+      const double ref = reference::conclude(rb, x);
+      EXPECT_EQ(va[v], vb[v]) << "cached and cold differ";
+      EXPECT_NEAR(va[v], ref, 1e-12 * 1000) << v;
+      EXPECT_EQ(va[v], a.evaluate(s, a.actions()[v]));
+    }
+  }
+}
+
+TEST(FiveQModel, BestActionIsTheFirstMaximum) {
+  QModel q = presets::cartpole_full_grid(std::vector<double>(2268, 0.0));
+  const std::vector<double> s = {1, 0, 0.0524, 1};
+  EXPECT_EQ(q.best_action(s), 0u);  // all zero: -1.0, the first action
+  // Make actions 7 and 12 (same state) equally best: the lower index wins.
+  const auto k7 = q.find_rule(s, q.actions()[7]);
+  const auto k12 = q.find_rule(s, q.actions()[12]);
+  ASSERT_TRUE(k7 && k12);
+  q.set_q(*k7, 5);
+  q.set_q(*k12, 5);
+  EXPECT_EQ(q.best_action(s), 7u);
+  q.set_q(*k12, 6);  // a q change must be seen through the weight cache
+  EXPECT_EQ(q.best_action(s), 12u);
+}
+
+TEST(FiveQModel, ExactHitWeightsAreOnePerHit) {
+  QModel q = presets::cartpole_q_model();
+  const std::vector<double> s = {1, 0, 0, 1};
+  q.add_rule(s, 0.5, 3);
+  q.add_rule(std::vector<double>{-1, 0, 0, 1}, 0.5, 7);
+  const auto w = q.weights(s, 0.5);
+  EXPECT_EQ(w, (std::vector<double>{1, 0}));
+  EXPECT_EQ(q.evaluate(s, 0.5), 3);
+  // A duplicate rule: both get weight 1 (unnormalised), Q is their mean.
+  q.add_rule(s, 0.5, 5);
+  EXPECT_EQ(q.weights(s, 0.5), (std::vector<double>{1, 0, 1}));
+  EXPECT_EQ(q.evaluate(s, 0.5), 4);
+}
+
+TEST(FiveQModel, InsertionInvalidatesTheWeightCache) {
+  QModel q = presets::cartpole_q_model();
+  const std::vector<double> s = {1, 0, 0, 1};
+  q.add_rule(std::vector<double>{-1, -1, -0.2094, -1}, -1, 10);
+  q.add_rule(std::vector<double>{1, 1, 0.2094, 1}, 1, 20);
+  const std::size_t before = q.best_action(s);
+  q.add_rule(s, q.actions()[3], 100);  // an exact hit for action 3
+  EXPECT_NE(before, 3u);
+  EXPECT_EQ(q.best_action(s), 3u);
+  q.remove_rule(2);
+  EXPECT_EQ(q.best_action(s), before);
+}
+
+TEST(FiveQModel, NaNAntecedentsAreDontCare) {
+  QModel q = presets::cartpole_q_model();
+  q.add_rule(std::vector<double>{NAN, 0, 0, NAN}, 0.0, 2);
+  q.add_rule(std::vector<double>{1, 1, 0.1, 1}, 1.0, 8);
+  const RuleBase rb = q.to_rule_base();
+  for (const auto& s : States()) {
+    for (const double a : {-1.0, 0.0, 0.3}) {
+      const double x[] = {s[0], s[1], s[2], s[3], a};
+      EXPECT_NEAR(q.evaluate(s, a), reference::conclude(rb, x), 1e-12 * 8);
+    }
+  }
+  EXPECT_TRUE(q.find_rule(std::vector<double>{NAN, 0, 0, NAN}, 0.0).has_value());
+}
+
+TEST(FiveQModel, BadInput) {
+  QModel q = presets::cartpole_q_model();
+  EXPECT_THROW(q.add_rule(std::vector<double>{0, 0, 0}, 0, 0), Error);
+  EXPECT_THROW(q.add_rule(std::vector<double>{0, 0, 0, 100}, 0, 0), Error);
+  EXPECT_THROW(q.add_rule(std::vector<double>{0, 0, 0, 0}, 9, 0), Error);
+  EXPECT_THROW(q.add_rule(std::vector<double>{0, 0, 0, 0}, 0, NAN), Error);
+  q.add_rule(std::vector<double>{0, 0, 0, 0}, 0, 1);
+  EXPECT_THROW((void)q.evaluate(std::vector<double>{0, 0, INFINITY, 0}, 0), Error);
+  EXPECT_THROW((void)q.best_action(std::vector<double>{0, 0}), Error);
+  EXPECT_THROW(q.set_q(5, 1), Error);
+  const VagueEnvironment inf(Universe::from_points({0, 1}), {1, INFINITY});
+  EXPECT_THROW(QModel({inf}, presets::cartpole_action_ve(), {0.0}), Error);
+}
+
+}  // namespace
+}  // namespace ethoarena::five

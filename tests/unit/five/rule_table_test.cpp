@@ -1,1 +1,74 @@
 #include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/five/presets.hpp"
+#include "ethoarena/five/reference.hpp"
+#include "ethoarena/five/rule_table.hpp"
+
+namespace ethoarena::five {
+namespace {
+
+TEST(FiveRuleTable, ReadsCsvWithHeaderCommentsAndDontCare) {
+  const auto t = parse_rule_table("# a comment\ns1,s2,q\n1, NaN ,3\n,2,4 # trailing\n\n", "t.csv");
+  EXPECT_EQ(t.names, (std::vector<std::string>{"s1", "s2", "q"}));
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.at(0, 0), 1);
+  EXPECT_TRUE(std::isnan(t.at(0, 1)));
+  EXPECT_TRUE(std::isnan(t.at(1, 0)));
+  EXPECT_EQ(t.at(1, 2), 4);
+}
+
+TEST(FiveRuleTable, ReadsWhitespaceTablesLikeTheFriqReference) {
+  const auto t = parse_rule_table("-1 -1 -0.2094 -1 -1 -12.5\n1 1 0.2094 1 1 1325.14\n");
+  EXPECT_TRUE(t.names.empty());
+  EXPECT_EQ(t.columns, 6u);
+  EXPECT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.at(1, 5), 1325.14);
+}
+
+TEST(FiveRuleTable, RoundTripsBitExactly) {
+  std::vector<double> q(2268);
+  for (std::size_t i = 0; i < q.size(); ++i) q[i] = std::sin(double(i)) * 1e3 / 7.0;
+  const RuleBase rb = presets::cartpole_full_grid_rule_base(q);
+  const auto t = to_rule_table(rb, {"s1", "s2", "s3", "s4", "a", "q"});
+  const auto back = parse_rule_table(to_csv(t), "rt.csv");
+  EXPECT_EQ(back.names, t.names);
+  ASSERT_EQ(back.values.size(), t.values.size());
+  for (std::size_t i = 0; i < t.values.size(); ++i) EXPECT_EQ(back.values[i], t.values[i]);
+  auto ves = presets::cartpole_state_ves();
+  ves.push_back(presets::cartpole_action_ve());
+  RuleBase rb2(ves);
+  add_rules(rb2, back);
+  const double x[] = {0, -1, -0.1571, -1, 0.2};
+  EXPECT_EQ(reference::conclude(rb2, x), reference::conclude(rb, x));
+}
+
+TEST(FiveRuleTable, ErrorsNameLineAndColumn) {
+  try {
+    (void)parse_rule_table("a,b,c\n1,2,3\n3,x,4\n", "e.csv");
+    FAIL();
+  } catch (const Error& e) {
+    ASSERT_TRUE(e.where().has_value());
+    EXPECT_EQ(e.where()->line, 3);
+    EXPECT_EQ(e.where()->column, 3);
+    EXPECT_NE(std::string(e.what()).find("expected a number"), std::string::npos);
+  }
+  try {
+    (void)parse_rule_table("1 2 3\n1 2\n", "e.txt");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where()->line, 2);
+    EXPECT_NE(std::string(e.what()).find("expected 3 values"), std::string::npos);
+  }
+  EXPECT_THROW((void)parse_rule_table("1,NaN\n"), Error);     // consequent must be finite
+  EXPECT_THROW((void)parse_rule_table("1,inf,2\n"), Error);   // antecedent infinite
+  EXPECT_THROW((void)parse_rule_table("5\n"), Error);         // one column
+  auto ves = presets::cartpole_state_ves();
+  RuleBase rb(ves);
+  EXPECT_THROW(add_rules(rb, parse_rule_table("1,2,3\n")), Error);
+}
+
+}  // namespace
+}  // namespace ethoarena::five

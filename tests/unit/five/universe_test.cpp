@@ -1,1 +1,102 @@
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/five/universe.hpp"
+
+namespace ethoarena::five {
+namespace {
+
+TEST(FiveUniverse, ColonCountsAndEnds) {
+  const Universe u = Universe::colon(-4, 0.008, 4);
+  EXPECT_EQ(u.size(), 1001u);
+  EXPECT_EQ(u.front(), -4.0);
+  EXPECT_EQ(u.back(), 4.0);
+  EXPECT_TRUE(u.is_uniform());
+  EXPECT_EQ(Universe::colon(0, 1, 10).size(), 11u);
+  EXPECT_EQ(Universe::colon(0, 0.3, 1).size(), 4u);  // 0, 0.3, 0.6, 0.9
+  EXPECT_EQ(Universe::colon(0, 0.3, 1).back(), 0.3 * 3);
+}
+
+TEST(FiveUniverse, ColonFirstHalfForwardSecondHalfMirrored) {
+  const double pi = std::acos(-1.0);
+  const Universe u = Universe::colon(-pi / 2, pi / 1000, pi / 2);
+  ASSERT_EQ(u.size(), 1001u);
+  EXPECT_EQ(u[10], -pi / 2 + 10 * (pi / 1000));
+  EXPECT_EQ(u[990], pi / 2 - 10 * (pi / 1000));
+  EXPECT_EQ(u[500], 0.0);
+}
+
+TEST(FiveUniverse, TiesGoToTheLowerIndex) {
+  const Universe u = Universe::from_points({0, 1, 2, 3});
+  for (const Alignment a : {Alignment::kArgmin, Alignment::kBisect, Alignment::kFixedResolution}) {
+    EXPECT_EQ(u.align(0.5, a), 0u);
+    EXPECT_EQ(u.align(1.5, a), 1u);
+    EXPECT_EQ(u.align(2.5, a), 2u);
+    EXPECT_EQ(u.align(3.0, a), 3u);
+    EXPECT_EQ(u.align(0.0, a), 0u);
+  }
+}
+
+TEST(FiveUniverse, FixedResolutionEqualsArgminEverywhere) {
+  std::mt19937_64 rng(7);
+  for (int g = 0; g < 30; ++g) {
+    std::uniform_real_distribution<double> a(-100, 100);
+    std::uniform_real_distribution<double> d(1e-3, 1);
+    const double first = a(rng);
+    const double step = d(rng);
+    const Universe u = Universe::colon(first, step, first + step * double(10 + g * 37));
+    std::uniform_real_distribution<double> x(u.front(), u.back());
+    for (int t = 0; t < 500; ++t) {
+      double v = x(rng);
+      if (t % 3 == 0) {  // midpoints and the points themselves
+        const std::size_t i = static_cast<std::size_t>(t) % (u.size() - 1);
+        v = t % 2 ? (u[i] + u[i + 1]) / 2 : u[i];
+      }
+      const auto ref = u.align(v, Alignment::kArgmin);
+      ASSERT_EQ(u.align(v, Alignment::kFixedResolution), ref) << v;
+      ASSERT_EQ(u.align(v, Alignment::kBisect), ref) << v;
+    }
+  }
+}
+
+TEST(FiveUniverse, BisectEqualsArgminOnArbitraryGrids) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> gap(1e-3, 2);
+  std::vector<double> p{-3};
+  for (int i = 0; i < 400; ++i) p.push_back(p.back() + gap(rng));
+  const Universe u = Universe::from_points(p);
+  EXPECT_FALSE(u.is_uniform());
+  std::uniform_real_distribution<double> x(u.front(), u.back());
+  for (int t = 0; t < 2000; ++t) {
+    const double v = t % 4 ? x(rng) : (p[t % 400] + p[t % 400 + 1]) / 2;
+    ASSERT_EQ(u.align(v, Alignment::kBisect), u.align(v, Alignment::kArgmin));
+    ASSERT_EQ(u.align(v, Alignment::kAuto), u.align(v, Alignment::kArgmin));
+  }
+  EXPECT_THROW((void)u.align(0.1, Alignment::kFixedResolution), Error);
+}
+
+TEST(FiveUniverse, RejectsBadGridsAndValues) {
+  EXPECT_THROW((void)Universe::from_points({0, 2, 1}), Error);
+  EXPECT_THROW((void)Universe::from_points({0, 1, 1}), Error);
+  EXPECT_THROW((void)Universe::from_points({}), Error);
+  EXPECT_THROW((void)Universe::from_points({0, NAN}), Error);
+  EXPECT_THROW((void)Universe::colon(0, 0, 1), Error);
+  EXPECT_THROW((void)Universe::colon(0, -1, 1), Error);
+  EXPECT_THROW((void)Universe::colon(1, 0.1, 0), Error);
+  const Universe u = Universe::colon(0, 0.5, 2);
+  EXPECT_THROW((void)u.align(NAN), Error);
+  EXPECT_THROW((void)u.align(INFINITY), Error);
+  EXPECT_THROW((void)u.align(2.0001), Error);
+  try {
+    (void)u.align(-1);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kNumeric);
+    EXPECT_NE(std::string(e.what()).find("outside the universe"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace ethoarena::five
