@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// Result files of the `ethoarena friq` verbs, written into a StagedOutputDir (complete or absent):
+/// - training: episodes.csv (episode,steps,reward,rules), rulebase.csv (antecedents then q, full
+///   precision), rulebase.txt (linguistic labels), summary.json, learning.svg (steps, reward and
+///   rule count per episode, as dissertation Figs. 12-14);
+/// - reduction: rulebase.csv / .txt of the reduced base, evaluations.csv, summary.json,
+///   reduction.svg (Figs. 16-18);
+/// - baseline: episodes.csv, summary.json, learning.svg.
+/// Every number is formatted deterministically (%.17g or fixed decimals), so the same run gives the
+/// same bytes.
+
+#include <filesystem>
+#include <string>
+
+#include "ethoarena/friq/learner.hpp"
+#include "ethoarena/friq/reduction.hpp"
+#include "ethoarena/friq/sarsa.hpp"
+
+namespace ethoarena::friq {
+
+[[nodiscard]] std::string format_episodes_csv(const std::vector<EpisodeRecord>& episodes);
+[[nodiscard]] std::string format_evaluations_csv(
+    const std::vector<ReductionEvaluation>& evaluations);
+
+/// Writes a training run into `dir` (staged; replaces an existing directory on success).
+void write_training_outputs(const std::filesystem::path& dir, const Problem& problem,
+                            const LearnerOptions& options, const ConstructionResult& result,
+                            const EvaluationResult& evaluation);
+void write_reduction_outputs(const std::filesystem::path& dir, const Problem& problem,
+                             const std::string& strategy, const ReductionOptions& options,
+                             const ReductionResult& result);
+void write_baseline_outputs(const std::filesystem::path& dir, const Problem& problem,
+                            const SarsaOptions& options, const SarsaResult& result);
+
+}  // namespace ethoarena::friq

@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// A FRIQ-learning problem: the environment factory plus everything FRIQ needs to model Q(s, a)
+/// with FIVE (state grids, insertion epsilons, steepness, universes), the observation quantiser,
+/// the learning parameters and the linguistic labels used to print rule bases. The built-in
+/// problems follow design friq.md (cart-pole) and the FRIQ framework's examples (mountain car,
+/// acrobot).
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ethoarena/friq/environment.hpp"
+
+namespace ethoarena::friq {
+
+/// One antecedent dimension (a state variable or the action).
+struct Dimension {
+  std::string name;                 ///< e.g. "s3" or "a"
+  std::string description;          ///< e.g. "angular offset of the pole"
+  std::vector<double> values;       ///< grid of possible rule positions ("possible states")
+  double insertion_epsilon = 1.0;   ///< FRIQ's statediv: mid-points need epsilon <= gap / 2
+  double steepness = 1.0;           ///< constant scaling of the vague environment
+  std::vector<double> universe;     ///< discrete, uniformly spaced universe
+  std::vector<std::string> labels;  ///< one linguistic label per grid value (may be empty)
+};
+
+/// Learning parameters (defaults: the cart-pole reference).
+struct LearningParameters {
+  double alpha = 0.3;
+  double gamma = 1.0;
+  double epsilon = 0.001;              ///< exploration probability (when exploration is on)
+  double epsilon_decay = 0.99;         ///< multiplied into epsilon after each construction episode
+  double qdiff_pos_boundary = 1.0;     ///< insert a rule when Qdiff > this …
+  double qdiff_neg_boundary = -200.0;  ///< … or Qdiff < this
+  double qdiff_final_tolerance = 250.0;  ///< stop needs max |q change| in an episode below this
+  double reward_good_above = 0.0;        ///< stop / reduction need a total reward above this
+  std::size_t max_steps = 1000;
+  std::size_t max_episodes = 2000;
+};
+
+/// Maps a raw observation to the point the rule base sees.
+using Quantiser = std::function<Observation(const Observation&)>;
+
+struct Problem {
+  std::string name;
+  std::string title;
+  std::function<std::unique_ptr<Environment>()> make_environment;  ///< without time limit
+  std::vector<Dimension> states;
+  Dimension action;  ///< values = the environment's action values
+  Quantiser quantise;
+  LearningParameters parameters;
+
+  [[nodiscard]] std::size_t state_count() const noexcept { return states.size(); }
+  [[nodiscard]] std::size_t antecedent_count() const noexcept { return states.size() + 1; }
+  /// Dimension i, counting the action as the last one.
+  [[nodiscard]] const Dimension& dimension(std::size_t i) const {
+    return i < states.size() ? states[i] : action;
+  }
+  /// A fresh environment wrapped in TimeLimit(parameters.max_steps).
+  [[nodiscard]] std::unique_ptr<Environment> environment() const;
+};
+
+/// Names of the built-in problems: cartpole, cartpole-martin, cartpole-v1, mountaincar, acrobot.
+[[nodiscard]] std::vector<std::string> problem_names();
+/// A built-in problem; throws ethoarena::Error (kValidation) naming the known ones otherwise.
+[[nodiscard]] Problem make_problem(std::string_view name);
+
+/// FRIQ's cart-pole quantiser (friq.md section 1): sign(x), round(x_dot) clipped to [-1, 1],
+/// floor(theta / 3 deg) * 3 deg clipped to +-12 deg, sign(theta_dot).
+[[nodiscard]] Observation quantise_cartpole_friq(const Observation& raw);
+
+}  // namespace ethoarena::friq

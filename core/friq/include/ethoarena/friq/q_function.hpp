@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// The action-value model Q(s, a) that FRIQ-learning updates, behind one small interface so the
+/// learner can run on either FIVE implementation:
+/// - QBackend::kFriq: the FRIQ-specialised evaluator in this library (constant scaling per
+///   dimension, so the FIVE distance is a weighted Euclidean distance of grid-aligned points). It
+///   caches, per observed state, the Shepard weights of every (rule, action) pair; appending a rule
+///   extends the cached rows in place (sums stay in rule order, so cached and uncached results are
+///   bit-identical), removing one drops the cache.
+/// - QBackend::kFive: core/five's `five::QModel` (when core/five is built).
+/// Semantics (design five.md sections 4-8): exact hit (distance exactly 0) -> mean q of the hit
+/// rules, weight 1 each; otherwise Shepard with lambda = number of antecedents.
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "ethoarena/friq/rule_base.hpp"
+
+namespace ethoarena::friq {
+
+struct Problem;
+
+enum class QBackend { kFriq, kFive };
+
+class QApproximator {
+ public:
+  virtual ~QApproximator() = default;
+
+  [[nodiscard]] virtual std::size_t size() const = 0;
+  [[nodiscard]] virtual double q(std::size_t k) const = 0;
+  virtual void set_q(std::size_t k, double q) = 0;
+  /// Index of the rule with exactly these antecedents (state values then action value), or size().
+  [[nodiscard]] virtual std::size_t find(std::span<const double> antecedents) const = 0;
+  /// Appends a rule at the end.
+  virtual void append(std::span<const double> antecedents, double q) = 0;
+
+  /// Q(s, a) with `action` an index into the problem's action list.
+  [[nodiscard]] virtual double evaluate(std::span<const double> state, std::size_t action) = 0;
+  /// Q at an arbitrary antecedent point (state values then action value).
+  [[nodiscard]] virtual double evaluate_point(std::span<const double> antecedents) = 0;
+  /// First maximum of Q(s, a_v) over the action list; its value goes to `value`.
+  virtual std::size_t best_action(std::span<const double> state, double& value) = 0;
+  /// dQ/dq_k at (s, a) for every rule (normalised Shepard weights, or 1 for each exact hit).
+  virtual void weights(std::span<const double> state, std::size_t action,
+                       std::vector<double>& out) = 0;
+
+  /// The current rule base (antecedents then q, rule order kept).
+  [[nodiscard]] virtual RuleBase rules() const = 0;
+};
+
+struct QOptions {
+  QBackend backend = QBackend::kFriq;
+  bool cache = true;  ///< per-state weight cache (results are identical without it)
+};
+
+/// A model of `rules` for `problem`. Throws ethoarena::Error (kValidation) when the rule base has
+/// the wrong number of antecedents or kFive is asked for without core/five.
+[[nodiscard]] std::unique_ptr<QApproximator> make_q_model(const Problem& problem,
+                                                          const RuleBase& rules,
+                                                          QOptions options = {});
+
+/// Whether QBackend::kFive is available in this build.
+[[nodiscard]] bool five_backend_available() noexcept;
+
+}  // namespace ethoarena::friq

@@ -1,0 +1,189 @@
+#include "ethoarena/friq/outputs.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/common/svg.hpp"
+
+namespace ethoarena::friq {
+
+namespace {
+
+nlohmann::ordered_json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json parameters_json(const LearningParameters& p) {
+  nlohmann::ordered_json j;
+  j["alpha"] = p.alpha;
+  j["gamma"] = p.gamma;
+  j["qdiff_pos_boundary"] = p.qdiff_pos_boundary;
+  j["qdiff_neg_boundary"] = p.qdiff_neg_boundary;
+  j["qdiff_final_tolerance"] = p.qdiff_final_tolerance;
+  j["reward_good_above"] = p.reward_good_above;
+  j["max_steps"] = p.max_steps;
+  return j;
+}
+
+svg::Panel panel(std::string title, std::string y_label, std::vector<double> x,
+                 std::vector<double> y, std::string color, bool step = false) {
+  svg::Panel p;
+  p.title = std::move(title);
+  p.x_label = "episode";
+  p.y_label = std::move(y_label);
+  svg::Series s;
+  s.label = p.title;
+  s.x = std::move(x);
+  s.y = std::move(y);
+  s.color = std::move(color);
+  s.step = step;
+  p.series.push_back(std::move(s));
+  return p;
+}
+
+svg::Chart learning_chart(const std::string& title, const std::vector<EpisodeRecord>& episodes,
+                          bool with_rules) {
+  std::vector<double> x, steps, reward, rules, added;
+  std::size_t prev = episodes.empty() ? 0 : episodes.front().rules;
+  for (const auto& e : episodes) {
+    x.push_back(static_cast<double>(e.episode));
+    steps.push_back(static_cast<double>(e.steps));
+    reward.push_back(e.reward);
+    rules.push_back(static_cast<double>(e.rules));
+    added.push_back(static_cast<double>(e.rules) - static_cast<double>(prev));
+    prev = e.rules;
+  }
+  svg::Chart chart;
+  chart.title = title;
+  chart.panels.push_back(panel("steps survived per episode", "steps", x, steps, "#2ca02c"));
+  chart.panels.push_back(panel("cumulative reward per episode", "reward", x, reward, "#d62728"));
+  if (with_rules) {
+    svg::Panel p = panel("number of rules", "rules", x, rules, "#1f77b4", true);
+    svg::Series s;
+    s.label = "rules added in the episode";
+    s.x = x;
+    s.y = added;
+    s.color = "magenta";
+    s.step = true;
+    p.series.push_back(std::move(s));
+    chart.panels.push_back(std::move(p));
+  }
+  return chart;
+}
+
+}  // namespace
+
+std::string format_episodes_csv(const std::vector<EpisodeRecord>& episodes) {
+  std::string out = "episode,steps,reward,rules\n";
+  for (const auto& e : episodes)
+    out += fmt::format("{},{},{:.17g},{}\n", e.episode, e.steps, e.reward, e.rules);
+  return out;
+}
+
+std::string format_evaluations_csv(const std::vector<ReductionEvaluation>& evaluations) {
+  std::string out = "evaluation,rules,steps,reward,removed,removed_q,accepted\n";
+  for (const auto& e : evaluations) {
+    out += fmt::format("{},{},{},{:.17g},{},{:.17g},{}\n", e.evaluation, e.rules, e.steps, e.reward,
+                       e.removed, e.removed_q, e.accepted ? 1 : 0);
+  }
+  return out;
+}
+
+void write_training_outputs(const std::filesystem::path& dir, const Problem& problem,
+                            const LearnerOptions& options, const ConstructionResult& result,
+                            const EvaluationResult& evaluation) {
+  StagedOutputDir out(dir);
+  write_file_atomically(out.path("episodes.csv"), format_episodes_csv(result.episodes));
+  write_file_atomically(out.path("rulebase.csv"), format_rule_base_csv(result.rules, problem));
+  write_file_atomically(out.path("rulebase.txt"), format_rule_base_human(result.rules, problem));
+  nlohmann::ordered_json j;
+  j["environment"] = problem.name;
+  j["title"] = problem.title;
+  j["episodes"] = result.episodes.size();
+  j["converged"] = result.converged;
+  j["total_steps"] = result.total_steps;
+  j["rules"] = result.rules.size();
+  if (!result.episodes.empty()) {
+    j["final_steps"] = result.episodes.back().steps;
+    j["final_reward"] = number_or_null(result.episodes.back().reward);
+  }
+  j["greedy_evaluation"] = {{"steps", evaluation.steps},
+                            {"reward", number_or_null(evaluation.reward)},
+                            {"terminated", evaluation.terminated},
+                            {"truncated", evaluation.truncated}};
+  j["seed"] = options.seed;
+  j["epsilon"] = options.epsilon;
+  j["update"] = options.update == UpdateForm::kReference ? "reference" : "gradient";
+  j["weight_threshold"] = options.weight_threshold;
+  j["exclude_newest_rule"] = options.exclude_newest_rule;
+  j["parameters"] = parameters_json(problem.parameters);
+  write_file_atomically(out.path("summary.json"), j.dump(2) + "\n");
+  svg::write_chart(learning_chart("FRIQ-learning: " + problem.title, result.episodes, true),
+                   out.path("learning.svg"));
+  out.commit();
+}
+
+void write_reduction_outputs(const std::filesystem::path& dir, const Problem& problem,
+                             const std::string& strategy, const ReductionOptions& options,
+                             const ReductionResult& result) {
+  StagedOutputDir out(dir);
+  write_file_atomically(out.path("rulebase.csv"), format_rule_base_csv(result.rules, problem));
+  write_file_atomically(out.path("rulebase.txt"), format_rule_base_human(result.rules, problem));
+  write_file_atomically(out.path("evaluations.csv"), format_evaluations_csv(result.evaluations));
+  nlohmann::ordered_json j;
+  j["environment"] = problem.name;
+  j["strategy"] = strategy;
+  j["tolerance"] = number_or_null(options.tolerance);
+  j["lenient"] = std::isinf(options.tolerance);
+  j["evaluations"] = result.evaluations.size();
+  j["initial_rules"] = result.evaluations.empty() ? 0 : result.evaluations.front().rules;
+  j["rules"] = result.rules.size();
+  j["steps"] = result.steps;
+  j["reward"] = number_or_null(result.reward);
+  write_file_atomically(out.path("summary.json"), j.dump(2) + "\n");
+  std::vector<double> x, steps, reward, rules, kept;
+  std::size_t current = result.evaluations.empty() ? 0 : result.evaluations.front().rules;
+  for (const auto& e : result.evaluations) {
+    x.push_back(static_cast<double>(e.evaluation));
+    steps.push_back(static_cast<double>(e.steps));
+    reward.push_back(e.reward);
+    if (e.accepted) current = e.rules;
+    rules.push_back(static_cast<double>(current));
+  }
+  svg::Chart chart;
+  chart.title = "Decremental reduction (" + strategy + "): " + problem.title;
+  chart.panels.push_back(panel("steps survived per evaluation", "steps", x, steps, "#2ca02c"));
+  chart.panels.push_back(panel("cumulative reward per evaluation", "reward", x, reward, "#d62728"));
+  chart.panels.push_back(panel("rules kept", "rules", x, rules, "#1f77b4", true));
+  for (auto& p : chart.panels)
+    p.x_label = "evaluation";
+  svg::write_chart(chart, out.path("reduction.svg"));
+  out.commit();
+}
+
+void write_baseline_outputs(const std::filesystem::path& dir, const Problem& problem,
+                            const SarsaOptions& options, const SarsaResult& result) {
+  StagedOutputDir out(dir);
+  write_file_atomically(out.path("episodes.csv"), format_episodes_csv(result.episodes));
+  nlohmann::ordered_json j;
+  j["environment"] = problem.name;
+  j["method"] = "discrete SARSA (Martin's table method)";
+  j["states"] = result.states;
+  j["actions"] = result.actions;
+  j["episodes"] = result.episodes.size();
+  j["first_success"] = result.first_success ? nlohmann::ordered_json(*result.first_success)
+                                            : nlohmann::ordered_json(nullptr);
+  j["alpha"] = options.alpha;
+  j["gamma"] = options.gamma;
+  j["epsilon"] = options.epsilon;
+  j["seed"] = options.seed;
+  write_file_atomically(out.path("summary.json"), j.dump(2) + "\n");
+  svg::write_chart(learning_chart("Discrete SARSA: " + problem.title, result.episodes, false),
+                   out.path("learning.svg"));
+  out.commit();
+}
+
+}  // namespace ethoarena::friq

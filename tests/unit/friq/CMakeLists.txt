@@ -1,0 +1,4 @@
+ethoarena_gtest(friq_tests
+  SOURCES environment_test.cpp construction_test.cpp golden_test.cpp reduction_test.cpp
+          sarsa_test.cpp io_test.cpp
+  LIBS ethoarena_friq ethoarena_common)

@@ -1,0 +1,135 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/friq/environments.hpp"
+#include "ethoarena/friq/learner.hpp"
+#include "ethoarena/friq/outputs.hpp"
+#include "test_data.hpp"
+
+namespace ethoarena::friq {
+namespace {
+
+Error parse_error(std::string_view text, std::size_t antecedents) {
+  try {
+    (void)parse_rule_base(text, antecedents, "bad.csv");
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for: " << text;
+  return Error(ErrorCategory::kRuntime, "none");
+}
+
+TEST(FriqRuleBaseIo, CsvRoundTripsExactly) {
+  const Problem problem = make_problem("cartpole");
+  const RuleBase golden = load_rule_base(testing::data_path("cartpole_58ep_rulebase.txt"), 5);
+  const std::string csv = format_rule_base_csv(golden, problem);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "s1,s2,s3,s4,a,q");
+  EXPECT_EQ(parse_rule_base(csv, 5), golden);
+  EXPECT_EQ(parse_rule_base(format_rule_base_text(golden), 5), golden);
+}
+
+TEST(FriqRuleBaseIo, HumanReadableUsesLinguisticLabels) {
+  const Problem problem = make_problem("cartpole");
+  RuleBase rules(5);
+  const std::vector<double> r{1.0, 0.0, 0.0, 1.0, 1.0};
+  rules.append(r, 1907.3312);
+  const std::string text = format_rule_base_human(rules, problem);
+  EXPECT_NE(text.find("P      Z      Z      P   AP10      1907.33"), std::string::npos) << text;
+}
+
+TEST(FriqRuleBaseIo, MalformedLinesAreReportedWithTheirLine) {
+  const Error e = parse_error("1 2 3 4 5 6\n1 2 x 4 5 6\n", 5);
+  EXPECT_EQ(e.category(), ErrorCategory::kParse);
+  ASSERT_TRUE(e.where().has_value());
+  EXPECT_EQ(e.where()->line, 2);
+  EXPECT_NE(std::string(e.what()).find("bad.csv:2"), std::string::npos);
+}
+
+TEST(FriqRuleBaseIo, DimensionMismatchIsReportedWithItsLine) {
+  const Error e = parse_error("# comment\n1 2 3 4 5 6\n\n1 2 3 4 5\n", 5);
+  EXPECT_EQ(e.category(), ErrorCategory::kValidation);
+  ASSERT_TRUE(e.where().has_value());
+  EXPECT_EQ(e.where()->line, 4);
+  const Error header = parse_error("x,y,q\n", 5);
+  EXPECT_EQ(header.where()->line, 1);
+  const Error nan_q = parse_error("1 2 3 4 5 nan\n", 5);
+  EXPECT_EQ(nan_q.category(), ErrorCategory::kNumeric);
+}
+
+TEST(FriqRuleBaseIo, RuleBaseOfTheWrongProblemIsRejected) {
+  const RuleBase three = parse_rule_base("-1 -1 -1 0\n1 1 1 0\n", 3);
+  EXPECT_THROW((void)make_q_model(make_problem("cartpole"), three), Error);
+  // Antecedents outside the universe are numeric errors.
+  const RuleBase outside = parse_rule_base("99 0 0 0 0 0\n", 5);
+  EXPECT_THROW((void)make_q_model(make_problem("cartpole"), outside), Error);
+  EXPECT_THROW((void)load_rule_base("/nonexistent/rules.csv", 5), Error);
+}
+
+/// An environment that goes wrong after a few steps.
+class NanRewardEnvironment final : public Environment {
+ public:
+  std::string name() const override { return "nan"; }
+  std::size_t observation_size() const override { return 2; }
+  const std::vector<double>& actions() const override { return actions_; }
+  Observation reset(std::optional<std::uint64_t>) override {
+    steps_ = 0;
+    return {-0.5, 0.0};
+  }
+  StepResult step(std::size_t) override {
+    ++steps_;
+    return {{-0.5, 0.0}, steps_ < 3 ? -1.0 : std::nan(""), false, false};
+  }
+
+ private:
+  std::vector<double> actions_{-1.0, 0.0, 1.0};
+  int steps_ = 0;
+};
+
+TEST(FriqLearner, NanRewardIsAClearNumericError) {
+  Problem problem = make_problem("mountaincar");
+  problem.make_environment = [] { return std::make_unique<NanRewardEnvironment>(); };
+  FriqLearner learner(problem);
+  try {
+    (void)learner.run_episode();
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kNumeric);
+    EXPECT_NE(std::string(e.what()).find("NaN reward"), std::string::npos);
+  }
+  // A failed run leaves no output directory behind.
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("friq_nan_" + std::to_string(::getpid()));
+  try {
+    StagedOutputDir out(dir);
+    (void)learner.construct();
+    out.commit();
+  } catch (const Error&) {
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+TEST(FriqOutputs, TrainingDirectoryHasEveryFile) {
+  const Problem problem = make_problem("cartpole");
+  LearnerOptions options;
+  options.max_episodes = 3;
+  FriqLearner learner(problem, options);
+  const ConstructionResult run = learner.construct();
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("friq_out_" + std::to_string(::getpid()));
+  write_training_outputs(dir, problem, options, run, evaluate_greedy(problem, run.rules));
+  const std::string episodes = read_file(dir / "episodes.csv");
+  EXPECT_EQ(episodes.substr(0, episodes.find('\n')), "episode,steps,reward,rules");
+  EXPECT_NE(episodes.find("\n1,32,-14310.82378"), std::string::npos) << episodes;
+  EXPECT_EQ(parse_rule_base(read_file(dir / "rulebase.csv"), 5), run.rules);
+  EXPECT_NE(read_file(dir / "summary.json").find("\"episodes\": 3"), std::string::npos);
+  EXPECT_NE(read_file(dir / "learning.svg").find("<svg"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ethoarena::friq
