@@ -1,8 +1,148 @@
-// Registration of the `ethoarena` verbs of this area. Owned by the area; see cli_context.hpp.
+// `ethoarena sst run|sweep`: the Strange Situation Test (core/sst). The run logic lives in
+// core/sst (InProcessRun, run_sweep, write_report); this file only maps the command line onto it.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
 #include "cli_context.hpp"
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst/report.hpp"
 
 namespace ethoarena::cli {
+namespace {
 
-void add_sst_commands(CLI::App& /*app*/, Context& /*context*/) {}
+struct SstInputs {
+  std::string scenario;
+  std::string profile;
+  std::string model;
+  std::uint64_t seed = 1;
+};
+
+void add_inputs(CLI::App& cmd, SstInputs& in) {
+  cmd.add_option("--scenario", in.scenario,
+                 "Scenario script (default: <scenes>/sst/standard.scenario)");
+  cmd.add_option("--profile", in.profile,
+                 "Dog profile (default: <scenes>/sst/profiles/typical.profile)");
+  cmd.add_option("--model", in.model, "Dog model file (default: <scenes>/sst/dog.model)");
+  cmd.add_option("--seed", in.seed, "Random seed (same seed = same run)")->capture_default_str();
+}
+
+sst::RunOptions resolve(const SstInputs& in) {
+  // The scenes directory is only looked up when a default is needed.
+  auto scenes = [] { return sst::find_scenes_dir() / "sst"; };
+  sst::RunOptions o;
+  o.scenario =
+      in.scenario.empty() ? scenes() / "standard.scenario" : std::filesystem::path(in.scenario);
+  o.model = in.model.empty() ? scenes() / "dog.model" : std::filesystem::path(in.model);
+  o.profile = sst::Profile::load(in.profile.empty() ? scenes() / "profiles" / "typical.profile"
+                                                    : std::filesystem::path(in.profile));
+  o.seed = in.seed;
+  return o;
+}
+
+}  // namespace
+
+void add_sst_commands(CLI::App& app, Context& context) {
+  auto* sst = app.add_subcommand("sst", "Strange Situation Test: the FRI fuzzy automaton dog");
+  sst->require_subcommand(1);
+
+  struct RunArgs {
+    SstInputs in;
+    bool inprocess = false;
+    std::string out;
+  };
+  auto run_args = std::make_shared<RunArgs>();
+  auto* run = sst->add_subcommand("run", "Run the whole test and write a report directory");
+  add_inputs(*run, run_args->in);
+  run->add_flag("--inprocess", run_args->inprocess,
+                "Run world, humans, dog and observer in this process");
+  run->add_option("--out", run_args->out,
+                  "Output directory (report.json, report.txt, timeline.csv, *.svg)")
+      ->required();
+  run->callback([run_args, &context] {
+    if (!run_args->inprocess) {
+      throw Error(
+          ErrorCategory::kUsage,
+          "the distributed SST run is not available yet; use `ethoarena sst run --inprocess`");
+    }
+    sst::InProcessRun runner(resolve(run_args->in));
+    const sst::RunResult result = runner.run();
+    sst::write_report(result, run_args->out);
+    if (!context.quiet()) {
+      std::fputs(sst::report_text(result).c_str(), stdout);
+      std::printf("\nwrote %s/{report.json,report.txt,timeline.csv,plan_view.svg,states.svg}\n",
+                  run_args->out.c_str());
+    }
+    context.exit_code = exit_code::kOk;
+  });
+
+  struct SweepArgs {
+    SstInputs in;
+    std::vector<std::string> params;
+    unsigned jobs = 0;
+    std::string out;
+  };
+  auto sweep_args = std::make_shared<SweepArgs>();
+  auto* sweep = sst->add_subcommand(
+      "sweep",
+      "Run profiles over a parameter grid in parallel and tabulate the observer's figures");
+  add_inputs(*sweep, sweep_args->in);
+  sweep
+      ->add_option("--param", sweep_args->params,
+                   "NAME=FROM:TO:STEP or NAME=VALUE (anxiety, acceptance, attachment); repeatable")
+      ->required();
+  sweep->add_option("--jobs", sweep_args->jobs, "Threads (default: hardware concurrency)");
+  sweep->add_option("--out", sweep_args->out, "Also write DIR/sweep.csv");
+  sweep->callback([sweep_args, &context] {
+    const sst::RunOptions base = resolve(sweep_args->in);
+    std::vector<std::pair<std::string, std::vector<double>>> params;
+    for (const auto& p : sweep_args->params)
+      params.push_back(sst::parse_sweep_param(p));
+    const auto profiles = sst::sweep_profiles(base.profile, params);
+    const unsigned jobs =
+        sweep_args->jobs ? sweep_args->jobs : std::max(1u, std::thread::hardware_concurrency());
+    const auto points = sst::run_sweep(base, profiles, jobs);
+    const std::vector<std::string> columns = {
+        "door_separation_s", "follow_owner",       "greeting_owner",       "greeting_stranger",
+        "contact_owner_s",   "contact_stranger_s", "play_with_stranger_s", "exploring_s",
+        "passive_s",         "circling_s"};
+    std::string table = "anxiety,acceptance,attachment";
+    for (const auto& c : columns)
+      table += "," + c;
+    table += "\n";
+    for (const auto& p : points) {
+      table += fmt::format("{:.3f},{:.3f},{:.3f}", p.profile.anxiety, p.profile.acceptance,
+                           p.profile.attachment);
+      for (const auto& c : columns)
+        table += fmt::format(",{:.1f}", p.figures.at(c));
+      table += "\n";
+    }
+    if (!sweep_args->out.empty()) {
+      StagedOutputDir out(sweep_args->out);
+      write_file_atomically(out.path("sweep.csv"), table);
+      out.commit();
+    }
+    if (!context.quiet()) {
+      std::printf("%-7s %-7s %-7s", "anx", "acc", "att");
+      for (const auto& c : columns)
+        std::printf(" %11.11s", c.c_str());
+      std::printf("\n");
+      for (const auto& p : points) {
+        std::printf("%-7.2f %-7.2f %-7.2f", p.profile.anxiety, p.profile.acceptance,
+                    p.profile.attachment);
+        for (const auto& c : columns)
+          std::printf(" %11.1f", p.figures.at(c));
+        std::printf("\n");
+      }
+    }
+    context.exit_code = exit_code::kOk;
+  });
+}
 
 }  // namespace ethoarena::cli

@@ -1,0 +1,113 @@
+#pragma once
+/// @file
+/// The whole Strange Situation Test in one process: World + scripted humans + DogModel + Observer,
+/// stepped with a fixed control period. Everything is loaded and checked in the constructor, so a
+/// bad scenario, profile or rule base fails before anything runs. Deterministic for a seed.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ethoarena/automaton/trace.hpp"
+#include "ethoarena/sst/dog_model.hpp"
+#include "ethoarena/sst/humans.hpp"
+#include "ethoarena/sst/observer.hpp"
+#include "ethoarena/sst/profile.hpp"
+#include "ethoarena/sst/scenario.hpp"
+#include "ethoarena/sst/world.hpp"
+
+namespace ethoarena::sst {
+
+struct RunOptions {
+  std::filesystem::path scenario;  ///< scenario file
+  std::filesystem::path model;     ///< dog model file (scenes/sst/dog.model)
+  Profile profile;                 ///< already loaded (Profile::load) or built in code
+  std::uint64_t seed = 1;
+  double dt = 0.1;     ///< control period [s] (one automaton step)
+  bool record = true;  ///< keep tracks, frames and the state trace
+};
+
+/// Positions over time (one entry per control step), for the plan view.
+struct Tracks {
+  std::vector<double> time;
+  std::vector<Vec2> dog;
+  std::array<std::vector<Vec2>, kHumanCount> humans;
+  std::array<std::vector<char>, kHumanCount> in_room;
+  std::vector<Vec2> toy;
+};
+
+struct RunResult {
+  std::string scenario_file;
+  Profile profile;
+  std::uint64_t seed = 0;
+  double dt = 0.1;
+  std::vector<EpisodeMark> episodes_marks;
+  std::vector<EpisodeSummary> episodes;
+  std::vector<Frame> frames;
+  automaton::Trace trace;
+  Tracks tracks;
+  std::vector<std::string> secondary_names;
+  std::vector<double> secondary_values;
+  std::uint64_t steps = 0;
+};
+
+class InProcessRun {
+ public:
+  explicit InProcessRun(RunOptions options);
+  /// One control step; false once the scenario has ended.
+  bool step();
+  /// Runs to the end of the scenario and returns the result.
+  [[nodiscard]] RunResult run();
+  /// The result so far.
+  [[nodiscard]] RunResult result() const;
+
+  [[nodiscard]] DogModel& dog() noexcept { return dog_; }
+  [[nodiscard]] const World& world() const noexcept { return world_; }
+  [[nodiscard]] const Scenario& scenario() const noexcept { return *scenario_; }
+
+ private:
+  RunOptions options_;
+  std::unique_ptr<Scenario> scenario_;  // stable address for the player
+  World world_;
+  DogModel dog_;
+  ScenarioPlayer player_;
+  Observer observer_;
+  Tracks tracks_;
+  std::uint64_t steps_ = 0;
+};
+
+/// Locates the scenes/ directory: $ETHOARENA_SCENES if set, else the first `scenes/` that holds
+/// `sst/dog.model` walking up from the running executable's directory (build/bin → the source
+/// tree; <prefix>/bin → <prefix>/share/ethoarena/scenes), else the source tree this library was
+/// built from. Throws ethoarena::Error (kIo) when none exists.
+[[nodiscard]] std::filesystem::path find_scenes_dir();
+
+/// One point of a parameter sweep.
+struct SweepPoint {
+  Profile profile;
+  std::map<std::string, double> figures;
+};
+
+/// The observer's headline figures of a run, by name (docs/sst.md lists them): these are what the
+/// sweep tabulates and the findings tests compare.
+[[nodiscard]] std::map<std::string, double> key_figures(
+    const std::vector<EpisodeSummary>& episodes);
+
+/// Runs `profiles` (each with `base`'s scenario, model, seed and dt) on up to `jobs` threads.
+/// Results are in the order of `profiles` and do not depend on `jobs`.
+[[nodiscard]] std::vector<SweepPoint> run_sweep(const RunOptions& base,
+                                                const std::vector<Profile>& profiles,
+                                                unsigned jobs);
+
+/// Parses `name=from:to:step` (name: anxiety, acceptance or attachment) into values; kUsage errors.
+[[nodiscard]] std::pair<std::string, std::vector<double>> parse_sweep_param(
+    const std::string& spec);
+/// The Cartesian product of the swept values applied to `base`.
+[[nodiscard]] std::vector<Profile> sweep_profiles(
+    const Profile& base, const std::vector<std::pair<std::string, std::vector<double>>>& params);
+
+}  // namespace ethoarena::sst

@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// What a run leaves for the ethologist: `report.txt` (a table per episode), `report.json` (the
+/// stable format documented in docs/sst.md, "format": "ethoarena.sst.report/1"), `timeline.csv`
+/// (time, episode, class, contact, every automaton state), `plan_view.svg` (the room with the dog's
+/// and the humans' tracks per episode, dissertation Figs. 30–31) and `states.svg` (states over
+/// time, Fig. 32). Numbers are rounded to the millisecond so equal runs give byte-identical files.
+
+#include <filesystem>
+#include <string>
+
+#include "ethoarena/sst/in_process_run.hpp"
+
+namespace ethoarena::sst {
+
+[[nodiscard]] std::string report_json(const RunResult& r);
+[[nodiscard]] std::string report_text(const RunResult& r);
+[[nodiscard]] std::string timeline_csv(const RunResult& r);
+[[nodiscard]] std::string plan_view_svg(const RunResult& r, const Room& room = {});
+[[nodiscard]] std::string states_svg(const RunResult& r);
+
+/// Writes all five files into `dir` (staged: the directory appears complete or not at all).
+void write_report(const RunResult& r, const std::filesystem::path& dir);
+
+}  // namespace ethoarena::sst

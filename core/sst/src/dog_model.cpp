@@ -1,0 +1,434 @@
+#include "ethoarena/sst/dog_model.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "ethoarena/automaton/five_transition.hpp"
+#include "ethoarena/automaton/fusion.hpp"
+#include "ethoarena/common/staged_output.hpp"
+
+namespace ethoarena::sst {
+namespace {
+
+// Observation indices (order of observation_names()).
+enum Obs : std::size_t {
+  kOir,
+  kSir,
+  kDdo,
+  kDds,
+  kDdd,
+  kDdt,
+  kOgo,
+  kSgo,
+  kOen,
+  kSen,
+  kOsg,
+  kSsg,
+  kOpt,
+  kSpt,
+  kHold,
+  kTmv,
+  kUnk,
+  kAlone,
+  kObsCount
+};
+// State indices (order of required_states()).
+enum St : std::size_t {
+  kMiss,
+  kAnx,
+  kExplore,
+  kDoor,
+  kGreetO,
+  kGoO,
+  kGreetS,
+  kGoS,
+  kFollowS,
+  kPlayO,
+  kPlayS,
+  kToy,
+  kCircles,
+  kPassive,
+  kPetting,
+  kStCount
+};
+
+constexpr double kFar = 8.0;           ///< distance reported for a person who is not in the room
+constexpr double kEnteredWindow = 20;  ///< "just entered" fades out over this many seconds
+constexpr double kCell = 0.5;          ///< exploration memory grid [m]
+constexpr double kContact = 0.6;       ///< the dog stops this far from a person's centre [m]
+
+double angle_of(const Vec2& v) {
+  return std::atan2(v.y(), v.x());
+}
+
+/// Arrive behaviour: full speed far away, slowing within `slow` metres, zero within `stop`.
+Vec2 arrive(const Vec2& from, const Vec2& to, double stop, double slow = 1.0) {
+  const Vec2 d = to - from;
+  const double n = d.norm();
+  if (n <= stop || n < 1e-9) return Vec2::Zero();
+  return d / n * std::min(1.0, (n - stop) / slow);
+}
+
+}  // namespace
+
+const std::vector<std::string>& observation_names() {
+  static const std::vector<std::string> names = {
+      "OwnerInTheRoom",    "StrangerInTheRoom",   "OwnerToDogDistance", "StrangerToDogDistance",
+      "DogToDoorDistance", "DogToToyDistance",    "OwnerGoingOutside",  "StrangerGoingOutside",
+      "OwnerJustEntered",  "StrangerJustEntered", "OwnerStartsGame",    "StrangerStartsGame",
+      "OwnerPetting",      "StrangerPetting",     "DogHoldsToy",        "ToyMoving",
+      "ThePlaceIsUnknown", "DogIsAlone"};
+  return names;
+}
+
+const std::vector<std::string>& factor_names() {
+  static const std::vector<std::string> names = {"Anxiety", "Acceptance", "Attachment"};
+  return names;
+}
+
+const std::vector<std::string>& required_states() {
+  static const std::vector<std::string> names = {
+      "DogMissTheOwner",    "DogAnxietyLevel",      "DogExploresTheRoom",      "DogGoesToDoor",
+      "DogGreetsOwner",     "DogGoesToOwner",       "DogGreetsStranger",       "DogGoesToStranger",
+      "DogFollowsStranger", "DogPlayMoodWithOwner", "DogPlayMoodWithStranger", "DogGoesToToy",
+      "DogRunsInCircles",   "DogPassivity",         "DogAcceptsPetting"};
+  return names;
+}
+
+DogModel DogModel::load(const std::filesystem::path& model_file, const Profile& profile,
+                        std::uint64_t seed, const Room& room) {
+  profile.validate();
+  DogModel m(room, seed);
+  m.profile_ = profile;
+  const std::string text = read_file(model_file);
+  const std::string file = model_file.string();
+  const auto dir = model_file.parent_path();
+  auto& a = m.automaton_;
+  for (const auto& n : observation_names())
+    m.obs_.push_back(a.add_input(n));
+  std::vector<std::size_t> factor_inputs;
+  for (const auto& n : factor_names())
+    factor_inputs.push_back(a.add_input(n));
+
+  struct PendingState {
+    automaton::StateSpec spec;
+    std::shared_ptr<const automaton::TransitionFunction> rule;
+  };
+  std::vector<PendingState> states;
+  std::vector<std::pair<std::string, std::string>> aliases;
+  std::istringstream in(text);
+  int line_no = 0;
+  for (std::string raw; std::getline(in, raw);) {
+    ++line_no;
+    if (const auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
+    std::istringstream ws(raw);
+    std::vector<std::string> w;
+    for (std::string s; ws >> s;)
+      w.push_back(s);
+    if (w.empty()) continue;
+    const SourceLocation where{file, line_no, 0};
+    auto fail = [&](const std::string& msg) { return Error(ErrorCategory::kParse, where, msg); };
+    auto number = [&](const std::string& s) {
+      double v = 0;
+      const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (ec != std::errc() || p != s.data() + s.size())
+        throw fail(fmt::format("expected a number, got '{}'", s));
+      return v;
+    };
+    if (w[0] == "secondary") {
+      if (w.size() != 3) throw fail("expected 'secondary <Name> <rule base file>'");
+      auto rule = automaton::load_five_transition(dir / w[2]);
+      for (const auto& ref : rule->inputs()) {
+        if (std::find(factor_names().begin(), factor_names().end(), ref.name) ==
+            factor_names().end()) {
+          throw Error(ErrorCategory::kValidation, ref.where,
+                      fmt::format("secondary rule base refers to unknown variable '{}' (expected "
+                                  "Anxiety, Acceptance or Attachment)",
+                                  ref.name));
+        }
+      }
+      m.secondary_names_.push_back(w[1]);
+      m.secondary_rules_.push_back(std::move(rule));
+      m.secondary_inputs_.push_back(a.add_input(w[1]));
+    } else if (w[0] == "state") {
+      if (w.size() != 5 && w.size() != 7) {
+        throw fail("expected 'state <Name> <rule base file> level|rate <speed> [initial <v>]'");
+      }
+      automaton::StateSpec spec;
+      spec.name = w[1];
+      spec.where = where;
+      if (w[3] == "level")
+        spec.mode = automaton::UpdateMode::kLevel;
+      else if (w[3] == "rate")
+        spec.mode = automaton::UpdateMode::kRate;
+      else
+        throw fail(fmt::format("expected level or rate, got '{}'", w[3]));
+      spec.speed = number(w[4]);
+      if (w.size() == 7) {
+        if (w[5] != "initial") throw fail(fmt::format("expected 'initial', got '{}'", w[5]));
+        spec.initial = number(w[6]);
+      }
+      states.push_back({std::move(spec), automaton::load_five_transition(dir / w[2])});
+    } else if (w[0] == "alias") {
+      if (w.size() != 3) throw fail("expected 'alias <name> <variable>'");
+      a.add_alias(w[1], w[2], where);
+      aliases.emplace_back(w[1], w[2]);
+    } else {
+      throw fail(fmt::format("unknown statement '{}' (expected secondary, state or alias)", w[0]));
+    }
+  }
+  for (auto& s : states) {
+    // The output variable must be the state itself (or an alias of it), so a file cannot silently
+    // drive the wrong state.
+    const std::string out = automaton::output_name(*s.rule);
+    const bool aliased = std::any_of(aliases.begin(), aliases.end(), [&](const auto& p) {
+      return p.first == out && p.second == s.spec.name;
+    });
+    if (out != s.spec.name && !aliased) {
+      throw Error(ErrorCategory::kValidation, automaton::output_location(*s.rule),
+                  fmt::format("output variable '{}' is not state '{}' (nor an alias of it)", out,
+                              s.spec.name));
+    }
+    a.add_state(std::move(s.spec), std::move(s.rule));
+  }
+  for (const auto& n : required_states()) {
+    const auto& names = a.state_names();
+    if (std::find(names.begin(), names.end(), n) == names.end()) {
+      throw Error(ErrorCategory::kValidation, SourceLocation{file, 0, 0},
+                  fmt::format("model lacks behaviour component '{}'", n));
+    }
+    m.states_.push_back(a.state_index(n));
+  }
+  a.compile();
+  const int cols = static_cast<int>(std::ceil(room.width / kCell));
+  const int rows = static_cast<int>(std::ceil(room.depth / kCell));
+  m.visited_.assign(static_cast<std::size_t>(cols * rows), false);
+  m.set_profile(profile);
+  return m;
+}
+
+void DogModel::set_profile(const Profile& profile) {
+  profile.validate();
+  profile_ = profile;
+  const std::array<double, 3> f = {profile.anxiety, profile.acceptance, profile.attachment};
+  for (std::size_t i = 0; i < 3; ++i)
+    automaton_.set_input(automaton_.input_index(factor_names()[i]), f[i]);
+  for (std::size_t k = 0; k < secondary_rules_.size(); ++k) {
+    const auto& rule = *secondary_rules_[k];
+    std::vector<double> x;
+    for (const auto& ref : rule.inputs()) {
+      x.push_back(ref.name == "Anxiety" ? f[0] : ref.name == "Acceptance" ? f[1] : f[2]);
+    }
+    const double y = rule.evaluate(x);
+    automaton_.set_input(secondary_inputs_[k], std::isfinite(y) ? std::clamp(y, 0.0, 1.0) : 0.0);
+  }
+}
+
+std::vector<double> DogModel::secondary_values() const {
+  std::vector<double> v;
+  for (const auto i : secondary_inputs_)
+    v.push_back(automaton_.input(i));
+  return v;
+}
+
+void DogModel::evaluate_symptoms(const Snapshot& view, double dt) {
+  (void)dt;
+  auto set = [&](Obs o, double v) { automaton_.set_input(obs_[o], v); };
+  const Vec2 dog = view.dog.position;
+  const double t = view.time;
+  for (int h = 0; h < kHumanCount; ++h) {
+    const HumanView& hv = view.humans[h];
+    // Whoever is already in the room at the first look has not just entered.
+    if (hv.in_room && !was_in_[h] && !first_look_) entered_at_[h] = t;
+    was_in_[h] = hv.in_room;
+  }
+  first_look_ = false;
+  // A throw is seen as the toy leaving a person's hand at speed.
+  if (view.toy.holder == ToyHolder::kNone && last_holder_ != ToyHolder::kNone &&
+      last_holder_ != ToyHolder::kDog) {
+    threw_at_[last_holder_ == ToyHolder::kOwner ? 0 : 1] = t;
+  }
+  last_holder_ = view.toy.holder;
+
+  const std::array<Obs, 2> in_obs{kOir, kSir}, dist_obs{kDdo, kDds}, going_obs{kOgo, kSgo},
+      entered_obs{kOen, kSen}, game_obs{kOsg, kSsg}, pet_obs{kOpt, kSpt};
+  for (int h = 0; h < kHumanCount; ++h) {
+    const HumanView& hv = view.humans[h];
+    set(in_obs[h], hv.in_room ? 1.0 : 0.0);
+    set(dist_obs[h], hv.in_room ? (hv.position - dog).norm() : kFar);
+    const Vec2 to_door = room_.door_outside() - hv.position;
+    const bool going = hv.in_room && hv.velocity.norm() > 0.3 && to_door.norm() < 3.5 &&
+                       hv.velocity.normalized().dot(to_door.normalized()) > 0.7;
+    set(going_obs[h], going ? 1.0 : 0.0);
+    set(entered_obs[h],
+        hv.in_room ? std::max(0.0, 1.0 - (t - entered_at_[h]) / kEnteredWindow) : 0.0);
+    const bool game =
+        hv.in_room && (hv.activity == HumanActivity::kInvitePlay || t - threw_at_[h] < 5.0);
+    set(game_obs[h], game ? 1.0 : 0.0);
+    set(pet_obs[h], hv.in_room && hv.activity == HumanActivity::kPetting ? 1.0 : 0.0);
+  }
+  set(kDdd, (room_.door_inside() - dog).norm());
+  set(kDdt, (view.toy.position - dog).norm());
+  set(kHold, view.toy.holder == ToyHolder::kDog ? 1.0 : 0.0);
+  set(kTmv, view.toy.holder == ToyHolder::kNone && view.toy.velocity.norm() > 0.3 ? 1.0 : 0.0);
+  set(kAlone, !view.humans[0].in_room && !view.humans[1].in_room ? 1.0 : 0.0);
+  // Familiarity: the share of the room the dog has been in (cells of kCell), saturating at 60 %.
+  const int cols = static_cast<int>(std::ceil(room_.width / kCell));
+  const int cx = std::clamp(static_cast<int>(dog.x() / kCell), 0, cols - 1);
+  const int cy = std::clamp(static_cast<int>(dog.y() / kCell), 0,
+                            static_cast<int>(visited_.size()) / cols - 1);
+  visited_[static_cast<std::size_t>(cy * cols + cx)] = true;
+  const double seen = static_cast<double>(std::count(visited_.begin(), visited_.end(), true));
+  set(kUnk, std::clamp(1.0 - seen / (0.6 * static_cast<double>(visited_.size())), 0.0, 1.0));
+}
+
+Vec2 DogModel::wander_target(const Snapshot& view, double dt) {
+  wander_age_ += dt;
+  const Vec2 dog = view.dog.position;
+  if (wander_age_ > 8.0 || (wander_ - dog).norm() < 0.4) {
+    // Prefer places not yet visited: best of a few random candidates.
+    const int cols = static_cast<int>(std::ceil(room_.width / kCell));
+    double best = -1;
+    for (int k = 0; k < 6; ++k) {
+      const Vec2 c{rng_.uniform(0.5, room_.width - 0.5), rng_.uniform(0.5, room_.depth - 0.5)};
+      const int cx = std::clamp(static_cast<int>(c.x() / kCell), 0, cols - 1);
+      const int cy = std::clamp(static_cast<int>(c.y() / kCell), 0,
+                                static_cast<int>(visited_.size()) / cols - 1);
+      const double score = (visited_[static_cast<std::size_t>(cy * cols + cx)] ? 0.0 : 2.0) +
+                           std::min(2.0, (c - dog).norm()) + rng_.uniform();
+      if (score > best) {
+        best = score;
+        wander_ = c;
+      }
+    }
+    wander_age_ = 0;
+  }
+  return wander_;
+}
+
+DogCommand DogModel::fuse(const Snapshot& view, double dt) {
+  const auto s = [&](St k) { return automaton_.state(states_[k]); };
+  const Vec2 dog = view.dog.position;
+  const HumanView& owner = view.human(Role::kOwner);
+  const HumanView& stranger = view.human(Role::kStranger);
+  const bool holding = view.toy.holder == ToyHolder::kDog;
+  const bool toy_free = view.toy.holder == ToyHolder::kNone;
+
+  struct Named {
+    automaton::MovementProposal p;
+    std::optional<Vec2> look_at;
+  };
+  std::vector<Named> props;
+  auto propose = [&](Vec2 dir, double w, int group, std::optional<Vec2> look) {
+    props.push_back({{dir, w, group}, look});
+  };
+  const Vec2 wander = wander_target(view, dt);
+  propose(0.6 * arrive(dog, wander, 0.0, 0.5), s(kExplore), 0, std::nullopt);
+  propose(arrive(dog, room_.door_inside(), 0.1, 0.8), s(kDoor), 0, room_.door_outside());
+  if (owner.in_room) {
+    propose(arrive(dog, owner.position, kContact, 0.6), s(kGoO), 0, owner.position);
+  }
+  if (stranger.in_room) {
+    propose(arrive(dog, stranger.position, kContact, 0.6), std::max(s(kGoS), s(kFollowS)), 0,
+            stranger.position);
+  }
+  if (toy_free && !holding) {
+    propose(arrive(dog, view.toy.position, 0.0, 0.3), s(kToy), 0, view.toy.position);
+  }
+  if (holding) {
+    // Bring the toy to the preferred play partner.
+    const bool to_owner = owner.in_room && (s(kPlayO) >= s(kPlayS) || !stranger.in_room);
+    const HumanView& partner = to_owner ? owner : stranger;
+    if (partner.in_room) {
+      propose(arrive(dog, partner.position, kContact + 0.1, 0.6), to_owner ? s(kPlayO) : s(kPlayS),
+              0, partner.position);
+    }
+  }
+  // Running in circles around a point fixed when the behaviour starts.
+  if (s(kCircles) > 0.2 && !circling_) {
+    circling_ = true;
+    circle_centre_ =
+        dog + 0.7 * Vec2(std::cos(view.dog.heading + 1.5708), std::sin(view.dog.heading + 1.5708));
+    circle_centre_.x() = std::clamp(circle_centre_.x(), 1.0, room_.width - 1.0);
+    circle_centre_.y() = std::clamp(circle_centre_.y(), 1.0, room_.depth - 1.0);
+  } else if (s(kCircles) < 0.1) {
+    circling_ = false;
+  }
+  if (circling_) {
+    const Vec2 r = dog - circle_centre_;
+    const Vec2 tangent = Vec2(-r.y(), r.x()).normalized();
+    const Vec2 radial = (0.7 - r.norm()) * r.normalized();
+    propose((tangent + radial).normalized(), s(kCircles), 0, std::nullopt);
+  }
+  // Accepting petting: approach the person who offers it, then stay still.
+  for (const HumanView* h : {&owner, &stranger}) {
+    if (h->in_room && h->activity == HumanActivity::kPetting) {
+      const double d = (h->position - dog).norm();
+      propose(d > 0.9 ? arrive(dog, h->position, kContact, 0.6) : Vec2::Zero(), s(kPetting),
+              d > 0.9 ? 0 : -1, h->position);
+    }
+  }
+  propose(Vec2::Zero(), s(kPassive), -1, std::nullopt);
+
+  std::vector<automaton::MovementProposal> plain;
+  for (const auto& n : props)
+    plain.push_back(n.p);
+  const automaton::Fusion fusion({.sharpness = 2.0, .min_weight = 0.03, .max_speed = 1.0});
+  const Vec2 v = fusion.fuse_movement(plain);
+  const auto w = fusion.resolved_weights(plain);
+
+  DogCommand cmd;
+  constexpr double kMaxSpeed = 1.8;
+  cmd.velocity = kMaxSpeed * v;
+  // Head: towards the target of the strongest component that has one, else along the motion.
+  double best = 0.05;
+  std::optional<Vec2> look;
+  for (std::size_t i = 0; i < props.size(); ++i) {
+    if (props[i].look_at && w[i] > best) {
+      best = w[i];
+      look = props[i].look_at;
+    }
+  }
+  if (look)
+    gaze_ = angle_of(*look - dog);
+  else if (v.norm() > 0.1)
+    gaze_ = angle_of(v);
+  cmd.gaze = gaze_;
+  // Tail: wagging with greeting, play and being petted; tucked with anxiety.
+  const double wag =
+      std::max({s(kGreetO), s(kGreetS), 0.7 * s(kPlayO), 0.7 * s(kPlayS), 0.6 * s(kPetting)});
+  cmd.tail_rate = 3.5 * wag;
+  cmd.tail_length = std::clamp(0.9 - 0.7 * s(kAnx), 0.1, 1.0);
+  // Toy: pick up when going for it and within reach, drop when with the partner or bored.
+  // After dropping the toy the dog leaves it for the person to throw (no pick-up for a while).
+  drop_cooldown_ = std::max(0.0, drop_cooldown_ - dt);
+  if (!holding && toy_free && drop_cooldown_ <= 0.0 && s(kToy) > 0.35 &&
+      (view.toy.position - dog).norm() < 0.6) {
+    cmd.toy = ToyAction::kPick;
+  } else if (holding) {
+    const double play = std::max(s(kPlayO), s(kPlayS));
+    const bool at_partner =
+        (owner.in_room && (owner.position - dog).norm() < kContact + 0.35) ||
+        (stranger.in_room && (stranger.position - dog).norm() < kContact + 0.35);
+    if (at_partner || play < 0.2) {
+      cmd.toy = ToyAction::kDrop;
+      drop_cooldown_ = 4.0;
+    }
+  }
+  return cmd;
+}
+
+DogCommand DogModel::step(const Snapshot& view, double dt) {
+  evaluate_symptoms(view, dt);
+  automaton_.step(dt);
+  time_ += dt;
+  return fuse(view, dt);
+}
+
+}  // namespace ethoarena::sst
