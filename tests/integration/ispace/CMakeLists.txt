@@ -3,3 +3,16 @@ ethoarena_gtest(ispace_io_tests
   SOURCES udp_test.cpp serial_link_test.cpp
   LIBS ethoarena_ispace_io ethoarena_wire
   LABELS integration)
+
+# The components as processes on DDS (domains 100-149); needs the distributed SST's topics.
+if(TARGET ethoarena_idl_sst)
+  add_executable(ispace_fake_dog fake_dog.cpp)
+  target_link_libraries(ispace_fake_dog PRIVATE ethoarena_idl_sst ethoarena_runtime)
+  ethoarena_gtest(ispace_component_tests
+    SOURCES components_test.cpp
+    LIBS ethoarena_ispace_io ethoarena_idl_ispace ethoarena_idl_sst ethoarena_runtime ethoarena_wire
+    LABELS integration
+    PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  add_dependencies(ispace_component_tests ispace_fake_dog ethoarena-vision-adapter ethoarena-robot-bridge
+    ethoarena-robot-sim ethoarena-vision-sim)
+endif()

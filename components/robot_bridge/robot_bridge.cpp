@@ -1,0 +1,163 @@
+#include "robot_bridge.hpp"
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
+
+namespace ethoarena::robot_bridge {
+namespace {
+
+std::uint64_t wall_us() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+}  // namespace
+
+wire::DogIntent to_intent(const sst_dds::DogCommand& command, double robot_heading,
+                          double speed_scale) {
+  wire::DogIntent intent;
+  intent.move_x = command.vx * speed_scale;
+  intent.move_y = command.vy * speed_scale;
+  intent.head.pan = wire::wrap_angle(command.gaze - robot_heading);
+  intent.tail = {.wag_rate_hz = command.tail_rate, .length = command.tail_length};
+  // sst::ToyAction: 0 none, 1 pick, 2 drop.
+  intent.action = command.toy == 1   ? wire::DogIntent::Action::kFetchToy
+                  : command.toy == 2 ? wire::DogIntent::Action::kReleaseToy
+                                     : wire::DogIntent::Action::kMove;
+  return intent;
+}
+
+void RobotBridge::declare(runtime::Parameters& params) {
+  params.declare("udp", "", "robot at UDP ADDR:PORT (--udp); exclusive with serial");
+  params.declare("serial", "", "robot on a serial device (--serial /dev/ttyX)");
+  params.declare("baud", 115200, "serial baud rate (--baud)");
+  params.declare("dog_id", "dog", "device id of the dog the robot embodies");
+  params.declare("toy_id", "toy", "device id of the toy");
+  params.declare("pose_topic", sst_dds::topics::kPose,
+                 "observed poses (the vision adapter's topic)");
+  params.declare("command_timeout", 0.5, "s without a dog command before the robot is stopped");
+  params.declare("vision_timeout", 0.3, "s without a vision pose before odometry is used");
+  params.declare("max_speed", 0.5, "m/s");
+  params.declare("max_omega", 2.0, "rad/s");
+  params.declare("max_accel", 1.5, "m/s^2");
+  params.declare("speed_scale", 1.0, "dog velocity (simulated room) -> robot velocity (real room)");
+  params.declare("grasp_distance", 0.25, "robot centre to toy centre when gripping, m");
+}
+
+void RobotBridge::on_configure(runtime::ComponentContext& ctx) {
+  const auto& p = ctx.params();
+  const std::string udp = p.get_string("udp");
+  const std::string serial = p.get_string("serial");
+  if (udp.empty() == serial.empty())
+    throw Error(ErrorCategory::kUsage, "give exactly one of --udp ADDR:PORT, --serial DEV");
+  link_ = udp.empty() ? ispace_io::make_serial_link(serial, static_cast<int>(p.get_int("baud")))
+                      : ispace_io::make_udp_link(ispace_io::parse_endpoint(udp));
+  dog_id_ = p.get_string("dog_id");
+  toy_id_ = p.get_string("toy_id");
+  speed_scale_ = p.get_double("speed_scale");
+  wire::ControllerConfig config;
+  config.command_timeout = p.get_double("command_timeout");
+  config.vision_timeout = p.get_double("vision_timeout");
+  config.limits.max_speed = p.get_double("max_speed");
+  config.limits.max_omega = p.get_double("max_omega");
+  config.limits.max_accel = p.get_double("max_accel");
+  config.grip.grasp_distance = p.get_double("grasp_distance");
+  controller_.emplace(config);
+  command_topic_.emplace(ctx.participant(), ctx.resolve(sst_dds::topics::kDogCommand),
+                         sst_dds::dog_command_qos(),
+                         runtime::TopicType<sst_dds::DogCommand>::descriptor());
+  command_reader_.emplace(*command_topic_);
+  pose_topic_.emplace(ctx.participant(), ctx.resolve(p.get_string("pose_topic")),
+                      sst_dds::pose_qos(), runtime::TopicType<sst_dds::DevicePose>::descriptor());
+  pose_reader_.emplace(*pose_topic_);
+  state_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::kRobotStatus),
+                       ispace_dds::robot_status_qos(),
+                       runtime::TopicType<ispace_dds::RobotState>::descriptor());
+  state_writer_.emplace(*state_topic_);
+  ctx.log(std::string("robot link ") + (udp.empty() ? "serial " + serial : "udp " + udp) +
+          (link_->connected() ? " (open)" : " (not yet open, retrying)"));
+}
+
+double RobotBridge::now_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void RobotBridge::send(wire::RobotCommand command) {
+  command.seq = ++seq_;
+  command.time_us = wall_us();
+  last_command_ = command;
+  (void)link_->send(command);
+}
+
+void RobotBridge::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& /*tick*/) {
+  const double now = now_s();
+  for (const auto& sample : pose_reader_->take()) {
+    if (!sample.valid()) continue;
+    const std::string_view id = sst_dds::view(sample->id);
+    const wire::Pose2 pose{.x = sample->x, .y = sample->y, .heading = sample->heading};
+    if (id == dog_id_) controller_->on_vision_robot(pose, now);
+    if (id == toy_id_) controller_->on_vision_toy(pose, now);
+  }
+  for (const auto& sample : command_reader_->take()) {
+    if (!sample.valid() || sst_dds::view(sample->id) != dog_id_) continue;
+    controller_->on_intent(
+        to_intent(sample.data(), controller_->state().pose.heading, speed_scale_), now);
+  }
+  statuses_.clear();
+  link_->poll(statuses_);
+  for (const wire::RobotStatus& status : statuses_) {
+    controller_->on_status(status, now);
+    last_status_ = status;
+  }
+  send(controller_->tick(now));
+  publish_state(ctx);
+}
+
+void RobotBridge::on_deactivate(runtime::ComponentContext& /*ctx*/) {
+  // Stop the robot before we go: a robot must never keep driving on a bridge that is gone.
+  if (link_) send(wire::RobotController::stop_command());
+}
+
+void RobotBridge::on_shutdown(runtime::ComponentContext& /*ctx*/) {
+  if (link_) send(wire::RobotController::stop_command());
+}
+
+void RobotBridge::publish_state(const runtime::ComponentContext& /*ctx*/) {
+  const wire::ControllerState& c = controller_->state();
+  const ispace_io::LinkStats s = link_->stats();
+  ispace_dds::RobotState out{};
+  runtime::copy_bounded(out.id, dog_id_);
+  out.link_up = link_->connected();
+  out.x = c.pose.x;
+  out.y = c.pose.y;
+  out.heading = c.pose.heading;
+  out.pose_source = static_cast<std::uint8_t>(c.pose_source);
+  if (const auto* v = std::get_if<wire::BaseVelocity>(&last_command_.motion)) {
+    out.vx = v->vx;
+    out.vy = v->vy;
+    out.omega = v->omega;
+  }
+  out.grip_phase = static_cast<std::uint8_t>(c.grip_phase);
+  out.timed_out = c.timed_out;
+  if (last_status_) {
+    out.online = last_status_->online;
+    out.battery = last_status_->battery;
+    out.odom_x = last_status_->odometry.x;
+    out.odom_y = last_status_->odometry.y;
+    out.odom_heading = last_status_->odometry.heading;
+    out.gripper = static_cast<std::uint8_t>(last_status_->gripper);
+    out.error_code = last_status_->error_code;
+    runtime::copy_bounded(out.error_text, last_status_->error_text);
+  }
+  out.commands_sent = s.sent;
+  out.status_received = s.received;
+  out.crc_errors = s.crc_errors;
+  out.skipped_bytes = s.skipped_bytes;
+  out.malformed = s.malformed;
+  out.connects = s.connects;
+  out.disconnects = s.disconnects;
+  state_writer_->write(out);
+}
+
+}  // namespace ethoarena::robot_bridge

@@ -1,0 +1,122 @@
+#include "vision_adapter.hpp"
+
+#include <chrono>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
+
+namespace ethoarena::vision_adapter {
+namespace {
+
+std::uint64_t wall_us() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+/// DevicePose.kind: 0 dog, 1 human, 2 toy.
+std::uint8_t kind_of(const std::string& device) {
+  if (device == "dog") return 0;
+  if (device == "toy") return 2;
+  return 1;
+}
+
+}  // namespace
+
+void VisionAdapter::declare(runtime::Parameters& params) {
+  params.declare("listen", "127.0.0.1:7600",
+                 "UDP ADDR:PORT the positioning system sends to (--listen)");
+  params.declare("map", "", "YAML file: tag id -> device id (--map)");
+  params.declare("max_age_ms", 0.0,
+                 "packets older than this (capture time vs our clock) are stale; 0 = off");
+  params.declare("pose_topic", sst_dds::topics::kPose, "topic the device poses are published on");
+  params.declare("stats_period", 0.5, "seconds between VisionStats samples");
+}
+
+void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
+  const auto& p = ctx.params();
+  if (p.get_string("map").empty()) throw Error(ErrorCategory::kUsage, "--map FILE is required");
+  wire::TagMap map = wire::TagMap::load(p.get_string("map"));
+  intake_.emplace(std::move(map), wire::IntakeConfig{.max_age_us = static_cast<std::uint64_t>(
+                                                         p.get_double("max_age_ms") * 1000.0)});
+  socket_.emplace(ispace_io::parse_endpoint(p.get_string("listen")));
+  pose_topic_.emplace(ctx.participant(), ctx.resolve(p.get_string("pose_topic")),
+                      sst_dds::pose_qos(), runtime::TopicType<sst_dds::DevicePose>::descriptor());
+  pose_writer_.emplace(*pose_topic_);
+  stats_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::kVisionStats),
+                       ispace_dds::vision_stats_qos(),
+                       runtime::TopicType<ispace_dds::VisionStats>::descriptor());
+  stats_writer_.emplace(*stats_topic_);
+  stats_period_ =
+      std::chrono::milliseconds(static_cast<std::int64_t>(p.get_double("stats_period") * 1000.0));
+  ctx.log("listening on " + socket_->local_endpoint().str() + ", " +
+          std::to_string(intake_->map().tags().size()) + " tags mapped");
+}
+
+void VisionAdapter::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& /*tick*/) {
+  queue_.clear();
+  const ispace_io::DrainResult drained = socket_->drain(queue_, wire::kMaxPacketSize);
+  kernel_drops_ += drained.kernel_drops;
+  for (std::size_t i = 0; i < drained.oversized; ++i)
+    intake_->count_oversized();
+  const std::uint64_t now_us = wall_us();
+  const wire::VisionIntake::Result result = intake_->process(queue_, now_us);
+  if (result.frame) {
+    last_seq_ = result.frame->seq;
+    last_age_s_ =
+        (static_cast<double>(now_us) - static_cast<double>(result.frame->capture_time_us)) * 1e-6;
+    for (const wire::DevicePose& pose : result.poses) {
+      const double t = static_cast<double>(pose.capture_time_us) * 1e-6;
+      sst_dds::DevicePose out{};
+      runtime::copy_bounded(out.id, pose.device);
+      out.kind = kind_of(pose.device);
+      out.x = pose.pose.x;
+      out.y = pose.pose.y;
+      out.heading = pose.pose.heading;
+      const auto track = tracks_.find(pose.device);
+      if (track != tracks_.end() && t > track->second.time_s) {
+        const double dt = t - track->second.time_s;
+        out.vx = (pose.pose.x - track->second.pose.x) / dt;
+        out.vy = (pose.pose.y - track->second.pose.y) / dt;
+      }
+      tracks_[pose.device] = {pose.pose, t};
+      out.in_room = true;
+      out.step = result.frame->seq;
+      out.time = t;
+      pose_writer_->write(out);
+    }
+  }
+  if (std::chrono::steady_clock::now() >= next_stats_) publish_stats(ctx);
+}
+
+void VisionAdapter::on_shutdown(runtime::ComponentContext& ctx) {
+  if (stats_writer_) {
+    publish_stats(ctx);
+    (void)stats_writer_->wait_for_acks(std::chrono::milliseconds(500));
+  }
+}
+
+void VisionAdapter::publish_stats(const runtime::ComponentContext& ctx) {
+  next_stats_ = std::chrono::steady_clock::now() + stats_period_;
+  const wire::IntakeStats& s = intake_->stats();
+  ispace_dds::VisionStats out{};
+  runtime::copy_bounded(out.component, ctx.qualified_name());
+  out.received = s.received;
+  out.published = s.published;
+  out.dropped = s.dropped;
+  out.stale = s.stale;
+  out.out_of_order = s.out_of_order;
+  out.malformed = s.malformed;
+  out.truncated = s.truncated;
+  out.oversized = s.oversized;
+  out.wrong_magic = s.wrong_magic;
+  out.wrong_version = s.wrong_version;
+  out.kernel_drops = kernel_drops_;
+  out.unknown_tags = s.unknown_tags;
+  out.low_confidence = s.low_confidence;
+  out.last_seq = last_seq_;
+  out.last_capture_age_s = last_age_s_;
+  stats_writer_->write(out);
+}
+
+}  // namespace ethoarena::vision_adapter

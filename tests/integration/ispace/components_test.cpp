@@ -1,0 +1,316 @@
+// The Intelligent Space components as real processes on real DDS (loopback config, domains
+// 100-149), real UDP sockets and real pseudo-terminals.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "child_process.hpp"
+#include "ethoarena/ispace_dds/topics.hpp"
+#include "ethoarena/ispace_io/udp.hpp"
+#include "ethoarena/runtime/participant.hpp"
+#include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/runtime/topic.hpp"
+#include "ethoarena/sst_dds/topics.hpp"
+#include "ethoarena/wire/packet.hpp"
+#include "wait_until.hpp"
+
+namespace ethoarena::ispace_io {
+namespace {
+
+using testing::ChildProcess;
+using testing::wait_until;
+using namespace std::chrono_literals;
+
+const std::string kBin = ETHOARENA_BIN_DIR;
+const std::string kLoopback =
+    std::string("file://") + ETHOARENA_SOURCE_DIR + "/deploy/cyclonedds/loopback.xml";
+
+std::uint16_t free_udp_port() {
+  const UdpSocket probe(Endpoint{.address = 0x7F000001U, .port = 0});
+  return probe.local_endpoint().port;
+}
+
+class IspaceProcesses : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = std::filesystem::temp_directory_path() /
+           ("ethoarena-ispace-" + std::to_string(::getpid()) + "-" + info->name());
+    std::filesystem::create_directories(dir_);
+    std::ofstream(dir_ / "tags.yaml")
+        << "tags: {1: owner, 2: stranger, 3: toy, 10: dog}\nmin_confidence: 0.5\n";
+  }
+  void TearDown() override {
+    if (HasFailure()) {
+      for (const auto& [name, child] : children_)
+        std::cerr << "---- " << name << "\n" << child->output() << "\n";
+    }
+    children_.clear();
+    std::filesystem::remove_all(dir_);
+  }
+
+  ChildProcess& start(const std::string& name, const std::string& program,
+                      std::vector<std::string> args) {
+    args.insert(args.end(),
+                {"--domain", std::to_string(domain_), "--dds-config", kLoopback, "--name", name});
+    children_.emplace_back(
+        name, std::make_unique<ChildProcess>(kBin + "/" + program, args, dir_ / (name + ".log")));
+    return *children_.back().second;
+  }
+
+  void use_domain(int domain) {
+    domain_ = domain;
+    participant_.emplace(runtime::DomainOptions{.domain_id = domain, .config = kLoopback});
+  }
+
+  std::filesystem::path dir_;
+  int domain_ = 100;
+  std::optional<runtime::Participant> participant_;
+  std::vector<std::pair<std::string, std::unique_ptr<ChildProcess>>> children_;
+};
+
+std::vector<std::byte> vision_packet(std::uint64_t seq, double x) {
+  return wire::encode(wire::VisionFrame{
+      .seq = seq,
+      .capture_time_us = seq,
+      .objects = {{.id = 1, .pose = {.x = x, .y = 0.5, .heading = 0.0}, .confidence = 1.0F},
+                  {.id = 42, .pose = {}, .confidence = 1.0F}}});
+}
+
+TEST_F(IspaceProcesses, VisionAdapterPublishesTheNewestOfABurstAndCountsBadPackets) {
+  use_domain(101);
+  const std::uint16_t port = free_udp_port();
+  runtime::Topic<sst_dds::DevicePose> poses(*participant_, sst_dds::topics::kPose,
+                                            sst_dds::pose_qos(),
+                                            runtime::TopicType<sst_dds::DevicePose>::descriptor());
+  auto deep = sst_dds::pose_qos();
+  deep.depth = 0;  // keep every pose the adapter publishes
+  runtime::Reader<sst_dds::DevicePose> pose_reader(poses, {}, deep);
+  runtime::Topic<ispace_dds::VisionStats> stats(
+      *participant_, ispace_dds::topics::kVisionStats, ispace_dds::vision_stats_qos(),
+      runtime::TopicType<ispace_dds::VisionStats>::descriptor());
+  runtime::Reader<ispace_dds::VisionStats> stats_reader(stats);
+  // A slow cycle (2 Hz) so that the whole burst lands in one or two cycles.
+  ChildProcess& adapter =
+      start("vision_adapter", "ethoarena-vision-adapter",
+            {"--listen", "127.0.0.1:" + std::to_string(port), "--map",
+             (dir_ / "tags.yaml").string(), "--rate", "2", "--param", "stats_period=0.1"});
+  std::optional<ispace_dds::VisionStats> last;
+  const auto poll_stats = [&] {
+    for (const auto& s : stats_reader.take()) {
+      if (s.valid()) last = s.data();
+    }
+  };
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll_stats();
+        return last.has_value();
+      },
+      {}, 15s))
+      << "adapter never came up";
+
+  UdpSocket sender(Endpoint{.address = 0x7F000001U, .port = 0});
+  const Endpoint to{.address = 0x7F000001U, .port = port};
+  for (std::uint64_t seq = 1; seq <= 1000; ++seq)
+    ASSERT_TRUE(sender.send_to(vision_packet(seq, 0.001 * seq), to));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll_stats();
+        return last->received >= 1000;
+      },
+      {}, 10s));
+  EXPECT_LE(last->published, 2U) << "one publication per cycle at most";
+  EXPECT_EQ(last->published + last->dropped, 1000U);
+  EXPECT_EQ(last->kernel_drops, 0U);
+  EXPECT_EQ(last->unknown_tags, last->published);
+
+  // Bad packets of every kind, then one good one: all counted, the adapter still publishes.
+  auto truncated = vision_packet(2000, 9.0);
+  truncated.resize(truncated.size() / 2);
+  auto wrong_version = vision_packet(2001, 9.0);
+  wrong_version[4] = std::byte{7};
+  const std::vector<std::byte> oversized(wire::kMaxPacketSize + 1, std::byte{'E'});
+  auto garbage = vision_packet(2002, 9.0);
+  for (std::size_t i = wire::kHeaderSize; i < garbage.size(); ++i)
+    garbage[i] = std::byte{0xFF};
+  const std::vector<std::byte> foreign{std::byte{'G'}, std::byte{'E'}, std::byte{'T'},
+                                       std::byte{' '}};
+  for (const std::vector<std::byte>* d : std::initializer_list<const std::vector<std::byte>*>{
+           &truncated, &wrong_version, &oversized, &garbage, &foreign}) {
+    ASSERT_TRUE(sender.send_to(*d, to));
+  }
+  ASSERT_TRUE(sender.send_to(vision_packet(1001, 1.5), to));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll_stats();
+        return last->received >= 1006;
+      },
+      {}, 10s));
+  EXPECT_EQ(last->malformed, 5U);
+  EXPECT_EQ(last->truncated, 1U);
+  EXPECT_EQ(last->wrong_version, 1U);
+  EXPECT_EQ(last->oversized, 1U);
+  EXPECT_EQ(last->wrong_magic, 1U);
+  EXPECT_EQ(last->last_seq, 1001U);
+  EXPECT_TRUE(adapter.running());
+
+  std::vector<double> xs;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        for (const auto& s : pose_reader.take()) {
+          if (s.valid() && sst_dds::view(s->id) == "owner") xs.push_back(s->x);
+        }
+        return !xs.empty() && xs.back() == 1.5;
+      },
+      {}, 10s));
+  EXPECT_EQ(xs.size(), last->published);
+  EXPECT_DOUBLE_EQ(xs[xs.size() - 2], 1.0) << "the burst's newest packet (seq 1000) was published";
+  EXPECT_EQ(adapter.stop(), std::optional<int>(0));
+}
+
+/// The whole loop: robot simulator (pty) -> truth -> vision simulator -> UDP -> vision adapter ->
+/// pose
+/// -> robot bridge (serial) -> robot simulator, driven by a fake dog brain.
+class IspaceLoop : public IspaceProcesses {
+ protected:
+  void start_loop(int domain, const std::vector<std::string>& robot_params,
+                  const std::vector<std::string>& bridge_params) {
+    use_domain(domain);
+    const std::uint16_t port = free_udp_port();
+    const std::string link = (dir_ / "robot").string();
+    const std::string map = (dir_ / "tags.yaml").string();
+    std::vector<std::string> sim_args{"--pty", link};
+    sim_args.insert(sim_args.end(), robot_params.begin(), robot_params.end());
+    start("robot_sim", "ethoarena-robot-sim", sim_args);
+    start("vision_adapter", "ethoarena-vision-adapter",
+          {"--listen", "127.0.0.1:" + std::to_string(port), "--map", map});
+    start("vision_sim", "ethoarena-vision-sim",
+          {"--send-to", "127.0.0.1:" + std::to_string(port), "--map", map, "--param",
+           "noise_m=0.002", "--param", "noise_rad=0.005"});
+    std::vector<std::string> bridge_args{"--serial", link};
+    bridge_args.insert(bridge_args.end(), bridge_params.begin(), bridge_params.end());
+    start("robot_bridge", "ethoarena-robot-bridge", bridge_args);
+    sim_topic_.emplace(*participant_, ispace_dds::topics::kSimRobot, ispace_dds::robot_status_qos(),
+                       runtime::TopicType<ispace_dds::RobotState>::descriptor());
+    sim_reader_.emplace(*sim_topic_);
+    bridge_topic_.emplace(*participant_, ispace_dds::topics::kRobotStatus,
+                          ispace_dds::robot_status_qos(),
+                          runtime::TopicType<ispace_dds::RobotState>::descriptor());
+    bridge_reader_.emplace(*bridge_topic_);
+  }
+
+  ChildProcess& start_dog(const std::string& name, double vx, double vy, int toy) {
+    return start(name, "ispace_fake_dog",
+                 {"--param", "vx=" + std::to_string(vx), "--param", "vy=" + std::to_string(vy),
+                  "--param", "toy=" + std::to_string(toy)});
+  }
+
+  void poll() {
+    for (const auto& s : sim_reader_->take()) {
+      if (s.valid()) robot_ = s.data();
+    }
+    for (const auto& s : bridge_reader_->take()) {
+      if (s.valid()) bridge_ = s.data();
+    }
+  }
+
+  [[nodiscard]] double speed() const { return robot_ ? std::hypot(robot_->vx, robot_->vy) : 0.0; }
+
+  std::optional<runtime::Topic<ispace_dds::RobotState>> sim_topic_;
+  std::optional<runtime::Reader<ispace_dds::RobotState>> sim_reader_;
+  std::optional<runtime::Topic<ispace_dds::RobotState>> bridge_topic_;
+  std::optional<runtime::Reader<ispace_dds::RobotState>> bridge_reader_;
+  std::optional<ispace_dds::RobotState> robot_;   ///< simulator's truth
+  std::optional<ispace_dds::RobotState> bridge_;  ///< bridge's view
+};
+
+TEST_F(IspaceLoop, BridgeStopsTheRobotWithinItsTimeoutAfterTheDogBrainIsKilled) {
+  // The simulator's own failsafe is off: only the bridge can stop it.
+  start_loop(110, {"--param", "failsafe_timeout=0"}, {"--param", "command_timeout=0.5"});
+  ChildProcess& dog = start_dog("dog_brain", 0.25, 0.0, 0);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return speed() > 0.2;
+      },
+      {}, 20s))
+      << "robot never started moving";
+  EXPECT_EQ(bridge_->pose_source, 1) << "steering with the vision pose";
+  dog.kill_hard();
+  const auto killed = std::chrono::steady_clock::now();
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return speed() < 1e-3;
+      },
+      {}, 5s));
+  const double stopped_after =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  // 0.5 s timeout + one 50 ms bridge cycle + deceleration at the robot's 2 m/s² limit (0.125 s) +
+  // the simulator's 50 ms status period, with room for scheduling on a loaded 2-core machine.
+  EXPECT_LT(stopped_after, 1.2);
+  std::cerr << "robot stopped " << stopped_after << " s after the dog brain was killed\n";
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return bridge_ && bridge_->timed_out;
+      },
+      {}, 2s));
+}
+
+TEST_F(IspaceLoop, GripSequenceEndsWithTheToyHeldThenReleaseLeavesItBehind) {
+  start_loop(111, {"--param", "start_heading=2.5", "--param", "toy_x=1.0", "--param", "toy_y=-0.6"},
+             {});
+  ChildProcess& fetch = start_dog("dog_brain", 0.0, 0.0, 1);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return robot_ && robot_->gripper == 4;
+      },
+      {}, 40s))
+      << "toy never held; bridge phase " << (bridge_ ? int{bridge_->grip_phase} : -1);
+  // The bridge hears "holding" one status report after the simulator's truth says so.
+  EXPECT_TRUE(wait_until(
+      [&] {
+        poll();
+        return bridge_ && bridge_->grip_phase == 4;
+      },
+      {}, 2s));
+  fetch.stop();
+  start_dog("dog_brain_release", 0.0, 0.0, 2);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return robot_->gripper == 1 && bridge_ && bridge_->grip_phase == 0;
+      },
+      {}, 20s));
+  EXPECT_GT(std::hypot(robot_->x - robot_->toy_x, robot_->y - robot_->toy_y), 0.45)
+      << "backed off the toy";
+}
+
+TEST_F(IspaceLoop, BridgeReconnectsAfterTheSerialLineDropsAndComesBack) {
+  start_loop(112, {"--param", "reopen_every=1.0", "--param", "reopen_gap=0.3"}, {});
+  start_dog("dog_brain", 0.05, 0.0, 0);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return bridge_ && bridge_->connects >= 3 && bridge_->link_up;
+      },
+      {}, 20s));
+  EXPECT_GE(bridge_->disconnects, 2U);
+  const std::uint64_t received = bridge_->status_received;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return bridge_->status_received > received + 5;
+      },
+      {}, 5s))
+      << "status flows again after the reconnect";
+}
+
+}  // namespace
+}  // namespace ethoarena::ispace_io
