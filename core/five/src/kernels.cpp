@@ -1,6 +1,11 @@
 #include "kernels.hpp"
 
+// GCC 12 reports a false "may be used uninitialized" inside its own _mm512_sqrt_pd.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+
 #include <cmath>
+#include <type_traits>
 
 namespace ethoarena::five::detail {
 
@@ -8,19 +13,14 @@ namespace {
 
 constexpr std::size_t kLanes = 8;
 
-template <int L>
-[[gnu::always_inline]] inline double inv_pow(double x, double lambda) {
-  if constexpr (L == 0) {
-    return std::pow(x, -0.5 * lambda);
-  } else if constexpr (L % 2 == 0) {
-    double p = x;
-    for (int i = 1; i < L / 2; ++i) p *= x;
-    return 1.0 / p;
-  } else {
-    double p = std::sqrt(x);
-    for (int i = 0; i < L / 2; ++i) p *= x;
-    return 1.0 / p;
-  }
+// x^(-lambda/2) with the same operation sequence as the SIMD kernels: for integer lambda,
+// p = sqrt(x) (odd lambda) or x, times x until p = x^(lambda/2), then 1/p.
+[[gnu::always_inline]] inline double inv_pow(double x, const Power& pw) {
+  if (pw.integer == 0) return std::pow(x, -0.5 * pw.lambda);
+  const int l = pw.integer;
+  double p = l % 2 == 1 ? std::sqrt(x) : x;
+  for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i) p *= x;
+  return 1.0 / p;
 }
 
 [[gnu::always_inline]] inline void accumulate_body(double* acc, const double* c, double o,
@@ -40,10 +40,10 @@ template <int L>
 }
 
 // Lane-wise accumulators so the compiler vectorises the reductions without reassociating.
-template <int L, bool Action>
+template <bool Action>
 [[gnu::always_inline]] inline ShepardSums shepard_body(const double* base, const double* a,
                                                        double av, const double* b, std::size_t n,
-                                                       double lambda) {
+                                                       const Power& pw) {
   double num[kLanes] = {};
   double den[kLanes] = {};
   double hs[kLanes] = {};
@@ -56,7 +56,7 @@ template <int L, bool Action>
       x = x + (t == t ? t * t : 0.0);
     }
     const bool hit = x == 0;
-    const double w = inv_pow<L>(hit ? 1.0 : x, lambda);
+    const double w = inv_pow(hit ? 1.0 : x, pw);
     num[j] += hit ? 0.0 : w * b[r];
     den[j] += hit ? 0.0 : w;
     hs[j] += hit ? b[r] : 0.0;
@@ -65,7 +65,7 @@ template <int L, bool Action>
   for (std::size_t r = 0; r < blocks; r += kLanes) {
     for (std::size_t j = 0; j < kLanes; ++j) one(r + j, j);
   }
-  for (std::size_t r = blocks; r < n; ++r) one(r, 0);
+  for (std::size_t r = blocks; r < n; ++r) one(r, r - blocks);
   ShepardSums s;
   for (std::size_t j = 0; j < kLanes; ++j) {
     s.num += num[j];
@@ -80,38 +80,12 @@ template <bool Action>
 [[gnu::always_inline]] inline ShepardSums shepard_dispatch(const double* base, const double* a,
                                                            double av, const double* b,
                                                            std::size_t n, Power p) {
-  switch (p.integer) {
-    case 1: return shepard_body<1, Action>(base, a, av, b, n, p.lambda);
-    case 2: return shepard_body<2, Action>(base, a, av, b, n, p.lambda);
-    case 3: return shepard_body<3, Action>(base, a, av, b, n, p.lambda);
-    case 4: return shepard_body<4, Action>(base, a, av, b, n, p.lambda);
-    case 5: return shepard_body<5, Action>(base, a, av, b, n, p.lambda);
-    case 6: return shepard_body<6, Action>(base, a, av, b, n, p.lambda);
-    case 7: return shepard_body<7, Action>(base, a, av, b, n, p.lambda);
-    case 8: return shepard_body<8, Action>(base, a, av, b, n, p.lambda);
-    default: return shepard_body<0, Action>(base, a, av, b, n, p.lambda);
-  }
-}
-
-template <int L>
-[[gnu::always_inline]] inline void inverse_power_body(const double* x, double* w, std::size_t n,
-                                                      double lambda) {
-  for (std::size_t r = 0; r < n; ++r) w[r] = inv_pow<L>(x[r], lambda);
+  return shepard_body<Action>(base, a, av, b, n, p);
 }
 
 [[gnu::always_inline]] inline void inverse_power_dispatch(const double* x, double* w,
                                                           std::size_t n, Power p) {
-  switch (p.integer) {
-    case 1: return inverse_power_body<1>(x, w, n, p.lambda);
-    case 2: return inverse_power_body<2>(x, w, n, p.lambda);
-    case 3: return inverse_power_body<3>(x, w, n, p.lambda);
-    case 4: return inverse_power_body<4>(x, w, n, p.lambda);
-    case 5: return inverse_power_body<5>(x, w, n, p.lambda);
-    case 6: return inverse_power_body<6>(x, w, n, p.lambda);
-    case 7: return inverse_power_body<7>(x, w, n, p.lambda);
-    case 8: return inverse_power_body<8>(x, w, n, p.lambda);
-    default: return inverse_power_body<0>(x, w, n, p.lambda);
-  }
+  for (std::size_t r = 0; r < n; ++r) w[r] = inv_pow(x[r], p);
 }
 
 [[gnu::always_inline]] inline double dot_body(const double* w, const double* q, std::size_t n) {
@@ -120,7 +94,7 @@ template <int L>
   for (std::size_t r = 0; r < blocks; r += kLanes) {
     for (std::size_t j = 0; j < kLanes; ++j) acc[j] += w[r + j] * q[r + j];
   }
-  for (std::size_t r = blocks; r < n; ++r) acc[0] += w[r] * q[r];
+  for (std::size_t r = blocks; r < n; ++r) acc[r - blocks] += w[r] * q[r];
   double s = 0;
   for (double v : acc) s += v;
   return s;
@@ -135,11 +109,11 @@ template <int L>
                                   std::size_t n) {                                              \
     add_action_body(base, a, av, x, n);                                                         \
   }                                                                                             \
-  TARGET ShepardSums shepard_##SUFFIX(const double* x, const double* b, std::size_t n,         \
+  [[maybe_unused]] TARGET ShepardSums shepard_##SUFFIX(const double* x, const double* b, std::size_t n,         \
                                       Power p) {                                                \
     return shepard_dispatch<false>(x, nullptr, 0.0, b, n, p);                                   \
   }                                                                                             \
-  TARGET ShepardSums shepard_action_##SUFFIX(const double* base, const double* a, double av,   \
+  [[maybe_unused]] TARGET ShepardSums shepard_action_##SUFFIX(const double* base, const double* a, double av,   \
                                              const double* b, std::size_t n, Power p) {         \
     return shepard_dispatch<true>(base, a, av, b, n, p);                                        \
   }                                                                                             \
@@ -155,6 +129,115 @@ ETHOARENA_FIVE_KERNELS(baseline, )
 ETHOARENA_FIVE_KERNELS(avx2, [[gnu::target("avx2,fma")]])
 ETHOARENA_FIVE_KERNELS(avx512, [[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]])
 #undef ETHOARENA_FIVE_KERNELS
+
+// Explicit SIMD Shepard kernels. Lane j of the 8 accumulators always takes the rules r with
+// r % 8 == j, in order, exactly like the scalar kernel above, and the operations are the same
+// (no FMA: contraction is off and the intrinsics are separate mul/add), so all versions agree bit
+// for bit.
+template <bool Action>
+[[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] ShepardSums shepard_simd512(
+    const double* base, const double* a, double av, const double* b, std::size_t n, int l) {
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d one = _mm512_set1_pd(1.0);
+  const __m512d vav = _mm512_set1_pd(av);
+  __m512d num = zero, den = zero, hs = zero, hc = zero;
+  for (std::size_t r = 0; r < n; r += 8) {
+    const std::size_t left = n - r;
+    const __mmask8 active = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1);
+    __m512d x = _mm512_maskz_loadu_pd(active, base + r);
+    if constexpr (Action) {
+      const __m512d t = _mm512_sub_pd(_mm512_maskz_loadu_pd(active, a + r), vav);
+      const __mmask8 ordered = _mm512_cmp_pd_mask(t, t, _CMP_ORD_Q);
+      x = _mm512_add_pd(x, _mm512_maskz_mul_pd(ordered, t, t));
+    }
+    const __m512d q = _mm512_maskz_loadu_pd(active, b + r);
+    const __mmask8 hit = _mm512_cmp_pd_mask(x, zero, _CMP_EQ_OQ) & active;
+    const __mmask8 miss = __mmask8(~hit) & active;
+    const __m512d xs = _mm512_mask_blend_pd(hit, x, one);
+    __m512d p = l % 2 == 1 ? _mm512_sqrt_pd(xs) : xs;
+    for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i) p = _mm512_mul_pd(p, xs);
+    const __m512d w = _mm512_div_pd(one, p);
+    num = _mm512_mask_add_pd(num, miss, num, _mm512_mul_pd(w, q));
+    den = _mm512_mask_add_pd(den, miss, den, w);
+    hs = _mm512_mask_add_pd(hs, hit, hs, q);
+    hc = _mm512_mask_add_pd(hc, hit, hc, one);
+  }
+  alignas(64) double lanes[4][8];
+  _mm512_store_pd(lanes[0], num);
+  _mm512_store_pd(lanes[1], den);
+  _mm512_store_pd(lanes[2], hs);
+  _mm512_store_pd(lanes[3], hc);
+  ShepardSums s;
+  for (std::size_t j = 0; j < 8; ++j) {
+    s.num += lanes[0][j];
+    s.den += lanes[1][j];
+    s.hit_sum += lanes[2][j];
+    s.hits += lanes[3][j];
+  }
+  return s;
+}
+
+template <bool Action>
+[[gnu::target("avx2,fma")]] ShepardSums shepard_simd256(const double* base, const double* a,
+                                                        double av, const double* b,
+                                                        std::size_t n, int l) {
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d vav = _mm256_set1_pd(av);
+  __m256d num[2] = {zero, zero}, den[2] = {zero, zero}, hs[2] = {zero, zero}, hc[2] = {zero, zero};
+  const __m256i lane = _mm256_set_epi64x(3, 2, 1, 0);
+  for (std::size_t r = 0; r < n; r += 4) {
+    const std::size_t half = (r / 4) % 2;
+    const long long left = static_cast<long long>(n - r);
+    const __m256d active = _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(left), lane));
+    __m256d x = _mm256_maskload_pd(base + r, _mm256_castpd_si256(active));
+    if constexpr (Action) {
+      const __m256d t = _mm256_sub_pd(_mm256_maskload_pd(a + r, _mm256_castpd_si256(active)), vav);
+      const __m256d ordered = _mm256_cmp_pd(t, t, _CMP_ORD_Q);
+      x = _mm256_add_pd(x, _mm256_and_pd(ordered, _mm256_mul_pd(t, t)));
+    }
+    const __m256d q = _mm256_maskload_pd(b + r, _mm256_castpd_si256(active));
+    const __m256d hit = _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_EQ_OQ), active);
+    const __m256d miss = _mm256_andnot_pd(hit, active);
+    const __m256d xs = _mm256_blendv_pd(x, one, hit);
+    __m256d p = l % 2 == 1 ? _mm256_sqrt_pd(xs) : xs;
+    for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i) p = _mm256_mul_pd(p, xs);
+    const __m256d w = _mm256_div_pd(one, p);
+    num[half] = _mm256_blendv_pd(num[half], _mm256_add_pd(num[half], _mm256_mul_pd(w, q)), miss);
+    den[half] = _mm256_blendv_pd(den[half], _mm256_add_pd(den[half], w), miss);
+    hs[half] = _mm256_blendv_pd(hs[half], _mm256_add_pd(hs[half], q), hit);
+    hc[half] = _mm256_blendv_pd(hc[half], _mm256_add_pd(hc[half], one), hit);
+  }
+  alignas(32) double lanes[4][8];
+  for (int h = 0; h < 2; ++h) {
+    _mm256_store_pd(lanes[0] + 4 * h, num[h]);
+    _mm256_store_pd(lanes[1] + 4 * h, den[h]);
+    _mm256_store_pd(lanes[2] + 4 * h, hs[h]);
+    _mm256_store_pd(lanes[3] + 4 * h, hc[h]);
+  }
+  ShepardSums s;
+  for (std::size_t j = 0; j < 8; ++j) {
+    s.num += lanes[0][j];
+    s.den += lanes[1][j];
+    s.hit_sum += lanes[2][j];
+    s.hits += lanes[3][j];
+  }
+  return s;
+}
+
+template <bool Action>
+ShepardSums shepard512(const double* base, const double* a, double av, const double* b,
+                       std::size_t n, Power p) {
+  if (p.integer == 0) return shepard_dispatch<Action>(base, a, av, b, n, p);  // std::pow: scalar
+  return shepard_simd512<Action>(base, a, av, b, n, p.integer);
+}
+
+template <bool Action>
+ShepardSums shepard256(const double* base, const double* a, double av, const double* b,
+                       std::size_t n, Power p) {
+  if (p.integer == 0) return shepard_dispatch<Action>(base, a, av, b, n, p);
+  return shepard_simd256<Action>(base, a, av, b, n, p.integer);
+}
 
 }  // namespace
 
@@ -188,7 +271,7 @@ const char* isa_name(Isa isa) noexcept {
 Power Power::of(double lambda) noexcept {
   Power p;
   p.lambda = lambda;
-  if (lambda == std::floor(lambda) && lambda >= 1 && lambda <= 8) p.integer = int(lambda);
+  if (lambda == std::floor(lambda) && lambda >= 1 && lambda <= 64) p.integer = int(lambda);
   return p;
 }
 
@@ -211,8 +294,8 @@ void add_action_square(Isa isa, const double* base, const double* a, double av, 
 
 ShepardSums shepard(Isa isa, const double* x, const double* b, std::size_t n, Power p) noexcept {
   switch (isa) {
-    case Isa::kAvx512: return shepard_avx512(x, b, n, p);
-    case Isa::kAvx2: return shepard_avx2(x, b, n, p);
+    case Isa::kAvx512: return shepard512<false>(x, nullptr, 0.0, b, n, p);
+    case Isa::kAvx2: return shepard256<false>(x, nullptr, 0.0, b, n, p);
     case Isa::kBaseline: break;
   }
   return shepard_baseline(x, b, n, p);
@@ -221,8 +304,8 @@ ShepardSums shepard(Isa isa, const double* x, const double* b, std::size_t n, Po
 ShepardSums shepard_action(Isa isa, const double* base, const double* a, double av,
                            const double* b, std::size_t n, Power p) noexcept {
   switch (isa) {
-    case Isa::kAvx512: return shepard_action_avx512(base, a, av, b, n, p);
-    case Isa::kAvx2: return shepard_action_avx2(base, a, av, b, n, p);
+    case Isa::kAvx512: return shepard512<true>(base, a, av, b, n, p);
+    case Isa::kAvx2: return shepard256<true>(base, a, av, b, n, p);
     case Isa::kBaseline: break;
   }
   return shepard_action_baseline(base, a, av, b, n, p);

@@ -15,7 +15,7 @@ enum class Isa { kBaseline, kAvx2, kAvx512 };
 [[nodiscard]] Isa usable_isa(Isa wanted) noexcept;
 [[nodiscard]] const char* isa_name(Isa isa) noexcept;
 
-/// Shepard exponent lambda; `integer` in 1..8 selects a specialised power, 0 = std::pow.
+/// Shepard exponent lambda; `integer` (1..64) selects repeated multiplication, 0 = std::pow.
 struct Power {
   double lambda = 1;
   int integer = 0;

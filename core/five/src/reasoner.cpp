@@ -56,7 +56,13 @@ struct Reasoner::Impl {
       }
     }
     values.push_back(consequent_value(k));
-    if (values.back() < 0) ++negative_values;
+    if (is_negative_position(values.back())) ++negative_values;
+  }
+
+  // A negative vague position of a consequent (Inf-flag consequent VE) needs the general path;
+  // negative singleton consequents are ordinary values.
+  [[nodiscard]] bool is_negative_position(double v) const noexcept {
+    return rb.consequent_ve().has_value() && v < 0;
   }
 
   [[nodiscard]] double consequent_value(std::size_t k) const {
@@ -190,9 +196,9 @@ std::size_t Reasoner::add_rule(std::span<const double> antecedents, double conse
 
 void Reasoner::set_consequent(std::size_t k, double consequent) {
   impl_->rb.set_consequent(k, consequent);
-  if (impl_->values[k] < 0) --impl_->negative_values;
+  if (impl_->is_negative_position(impl_->values[k])) --impl_->negative_values;
   impl_->values[k] = impl_->consequent_value(k);
-  if (impl_->values[k] < 0) ++impl_->negative_values;
+  if (impl_->is_negative_position(impl_->values[k])) ++impl_->negative_values;
 }
 
 const RuleBase& Reasoner::rule_base() const noexcept { return impl_->rb; }

@@ -144,9 +144,19 @@ std::size_t Universe::align_bisect(double x) const noexcept {
 std::size_t Universe::align_fixed(double x) const noexcept {
   const std::size_t n = points_.size();
   if (n == 1 || x >= points_.back()) return settle(n - 1, x);
-  const double f = std::floor((x - points_.front()) * inv_span_);
-  const std::size_t w = f <= 0 ? 0 : std::min(static_cast<std::size_t>(f), n - 1);
-  return settle(w, x);
+  // Truncation is floor here: the scaled offset is >= 0 for x in range.
+  const double f = (x - points_.front()) * inv_span_;
+  const std::size_t w = f <= 0 ? 0 : std::min(static_cast<std::size_t>(f), n - 2);
+  // The nearer of the two neighbours without a data-dependent branch (ties: the lower one);
+  // settle() only runs when the estimate was off, which rounding makes rare.
+  const double dw = std::abs(points_[w] - x);
+  const double dn = std::abs(points_[w + 1] - x);
+  const std::size_t r = w + static_cast<std::size_t>(dn < dw);
+  const double dr = std::min(dn, dw);
+  const bool left_ok = r == 0 || std::abs(points_[r - 1] - x) > dr;
+  const bool right_ok = r + 1 == n || std::abs(points_[r + 1] - x) >= dr;
+  if (left_ok && right_ok) [[likely]] return r;
+  return settle(r, x);
 }
 
 }  // namespace ethoarena::five
