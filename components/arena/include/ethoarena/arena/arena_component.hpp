@@ -1,0 +1,110 @@
+#pragma once
+/// @file
+/// ethoarena-arena: owns the World (through ArenaSim), fires the humans' announced actions, applies
+/// the dog brain's commands, publishes the authoritative state (WorldUpdate, DevicePose per device)
+/// and, in lock-step mode, is the clock master. Renders the room offscreen and publishes JPEG
+/// frames (and PNG files with `frames_out`).
+///
+/// Lock-step protocol, one tick per step (docs/distributed.md):
+///   tick 1: phase initial — devices announce their first actions;
+///   tick n: ArenaSim::begin_step → update(decision, after of the previous step) → tick → dog brain
+///           answers with DogCommand(tick n), devices with DeviceIntent(tick n), observer codes
+///           `after` → all acked → ArenaSim::end_step(command);
+///   last:   phase final with the state after the last step; the observer writes the report.
+/// A dog brain that is not (or no longer) registered gets the dog stopped, and so does one whose
+/// command does not arrive within `command_timeout_s` (real-time mode: no fresh command).
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ethoarena/arena/arena_sim.hpp"
+#include "ethoarena/render/gl_context.hpp"
+#include "ethoarena/render/jpeg.hpp"
+#include "ethoarena/render/scene_renderer.hpp"
+#include "ethoarena/runtime/clock.hpp"
+#include "ethoarena/runtime/component.hpp"
+#include "ethoarena/sst_dds/topics.hpp"
+
+namespace ethoarena::arena {
+
+class ArenaComponent final : public runtime::Component {
+ public:
+  ArenaComponent();
+  ~ArenaComponent() override;
+  ArenaComponent(const ArenaComponent&) = delete;
+  ArenaComponent& operator=(const ArenaComponent&) = delete;
+
+  void declare(runtime::Parameters& p) override;
+  void on_configure(runtime::ComponentContext& ctx) override;
+  void on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) override;
+  void on_shutdown(runtime::ComponentContext& ctx) override;
+
+  /// Frames rendered so far (for tests).
+  [[nodiscard]] std::uint64_t frames() const noexcept { return frame_seq_; }
+
+ private:
+  struct Topics;
+
+  void lockstep_step(runtime::ComponentContext& ctx);
+  void realtime_step(runtime::ComponentContext& ctx);
+  void publish_update(std::uint64_t tick, std::uint8_t phase,
+                      const std::optional<sst::Snapshot>& decision);
+  void publish_poses(const sst::Snapshot& view);
+  void take_intents(std::uint64_t tick, std::set<std::string>* heard);
+  void wait_for_intents(runtime::ComponentContext& ctx, std::uint64_t tick);
+  [[nodiscard]] sst::DogCommand wait_for_command(runtime::ComponentContext& ctx,
+                                                 std::uint64_t tick);
+  [[nodiscard]] sst::DogCommand latest_command(runtime::ComponentContext& ctx);
+  void take_dog_state();
+  void maybe_render(const sst::Snapshot& view, bool force);
+
+  // parameters
+  std::string scenario_path_;
+  std::uint64_t seed_ = 1;
+  double dt_ = 0.1;
+  bool lockstep_ = true;
+  std::vector<std::string> participants_;
+  std::vector<std::string> devices_;
+  std::string dog_brain_;
+  std::chrono::nanoseconds step_timeout_{};
+  std::chrono::nanoseconds start_timeout_{};
+  std::chrono::nanoseconds command_timeout_{};
+  double frame_rate_ = 0;
+  int frame_width_ = 640;
+  int frame_height_ = 480;
+  std::string frames_out_;
+  std::string dog_id_, owner_id_, stranger_id_, toy_id_;
+  std::string anxiety_state_;
+
+  std::unique_ptr<Topics> topics_;
+  std::optional<runtime::LockstepMaster> master_;
+  std::unique_ptr<ArenaSim> sim_;
+  sst::Room room_;
+  std::optional<sst::Snapshot> last_after_;
+  bool started_ = false;
+  bool done_ = false;
+  bool dog_stopped_reported_ = false;
+  std::set<std::string> lost_devices_;
+
+  // real-time: the newest command and when it arrived
+  std::optional<sst::DogCommand> latest_;
+  std::chrono::steady_clock::time_point latest_at_{};
+  std::chrono::steady_clock::time_point next_realtime_step_{};
+
+  // dog state → anxiety colour
+  std::optional<std::size_t> anxiety_index_;
+  double anxiety_ = 0.0;
+
+  // rendering
+  std::unique_ptr<render::GlContext> gl_;
+  std::unique_ptr<render::SceneRenderer> renderer_;
+  std::unique_ptr<render::JpegEncoder> jpeg_;
+  double next_frame_time_ = 0.0;
+  std::uint64_t frame_seq_ = 0;
+};
+
+}  // namespace ethoarena::arena

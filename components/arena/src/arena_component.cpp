@@ -1,0 +1,414 @@
+#include "ethoarena/arena/arena_component.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "ethoarena/arena/scene_view.hpp"
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/render/png.hpp"
+#include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
+#include "ethoarena/runtime/writer.hpp"
+#include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst_dds/convert.hpp"
+
+namespace ethoarena::arena {
+namespace {
+
+using namespace std::chrono_literals;
+using runtime::Reader;
+using runtime::Topic;
+using runtime::Writer;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::uint8_t kPhaseInitial = 0;
+constexpr std::uint8_t kPhaseDecision = 1;
+constexpr std::uint8_t kPhaseFinal = 2;
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    std::string item = text.substr(start, end - start);
+    const auto first = item.find_first_not_of(' ');
+    const auto last = item.find_last_not_of(' ');
+    if (first != std::string::npos) out.push_back(item.substr(first, last - first + 1));
+    start = end + 1;
+  }
+  return out;
+}
+
+std::chrono::nanoseconds seconds(double s) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
+}
+
+sst::DogCommand stop_command(const std::optional<sst::Snapshot>& view) {
+  sst::DogCommand stop;
+  if (view) {
+    stop.gaze = view->dog.gaze;
+    stop.tail_length = view->dog.tail_length;
+  }
+  return stop;
+}
+
+}  // namespace
+
+struct ArenaComponent::Topics {
+  Topics(const runtime::Participant& p)
+      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos(),
+              runtime::TopicType<sst_dds::WorldUpdate>::descriptor()),
+        pose(p, sst_dds::topics::kPose, sst_dds::pose_qos(),
+             runtime::TopicType<sst_dds::DevicePose>::descriptor()),
+        command(p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos(),
+                runtime::TopicType<sst_dds::DogCommand>::descriptor()),
+        intent(p, sst_dds::topics::kDeviceIntent, sst_dds::device_intent_qos(),
+               runtime::TopicType<sst_dds::DeviceIntent>::descriptor()),
+        dog_state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos(),
+                  runtime::TopicType<sst_dds::DogState>::descriptor()),
+        dog_info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos(),
+                 runtime::TopicType<sst_dds::DogInfo>::descriptor()),
+        frame(p, sst_dds::topics::kFrame, sst_dds::frame_qos(),
+              runtime::TopicType<sst_dds::Frame>::descriptor()),
+        world_writer(world),
+        pose_writer(pose),
+        frame_writer(frame),
+        command_reader(command),
+        intent_reader(intent),
+        dog_state_reader(dog_state),
+        dog_info_reader(dog_info) {}
+
+  Topic<sst_dds::WorldUpdate> world;
+  Topic<sst_dds::DevicePose> pose;
+  Topic<sst_dds::DogCommand> command;
+  Topic<sst_dds::DeviceIntent> intent;
+  Topic<sst_dds::DogState> dog_state;
+  Topic<sst_dds::DogInfo> dog_info;
+  Topic<sst_dds::Frame> frame;
+  Writer<sst_dds::WorldUpdate> world_writer;
+  Writer<sst_dds::DevicePose> pose_writer;
+  Writer<sst_dds::Frame> frame_writer;
+  Reader<sst_dds::DogCommand> command_reader;
+  Reader<sst_dds::DeviceIntent> intent_reader;
+  Reader<sst_dds::DogState> dog_state_reader;
+  Reader<sst_dds::DogInfo> dog_info_reader;
+};
+
+ArenaComponent::ArenaComponent() = default;
+ArenaComponent::~ArenaComponent() = default;
+
+void ArenaComponent::declare(runtime::Parameters& p) {
+  p.declare("scenario", "", "scenario file (default: scenes/sst/standard.scenario)");
+  p.declare("seed", 1, "seed of the World and the humans (as `ethoarena sst run --seed`)");
+  p.declare("dt", 0.1, "control period [s]");
+  p.declare("sync", "lockstep", "lockstep (clock master, deterministic) or realtime (wall clock)");
+  p.declare("participants", "dog_brain,owner,stranger,observer",
+            "lock-step participants to wait for before the first tick");
+  p.declare("devices", "owner,stranger",
+            "lock-step names of the scripted devices (one intent per tick)");
+  p.declare("dog_brain", "dog_brain", "lock-step name of the dog brain");
+  p.declare("step_timeout_s", 10.0, "lock-step: longest wait for the acks of one tick");
+  p.declare("start_timeout_s", 30.0, "lock-step: longest wait for every participant at the start");
+  p.declare("command_timeout_s", 0.5, "the dog stops when no command came for this long");
+  p.declare("frame_rate", 2.0, "frames per simulated second (0: no frames)");
+  p.declare("frame_width", 640, "frame width [px]");
+  p.declare("frame_height", 480, "frame height [px]");
+  p.declare("jpeg_quality", 75, "JPEG quality of published frames");
+  p.declare("frames_out", "", "directory for PNG frames (empty: none)");
+  p.declare("dog_id", "dog", "device id of the dog");
+  p.declare("owner_id", "owner", "device id of the owner");
+  p.declare("stranger_id", "stranger", "device id of the stranger");
+  p.declare("toy_id", "toy", "device id of the toy");
+  p.declare("anxiety_state", "DogAnxietyLevel", "dog state shown as the dog's colour");
+}
+
+void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
+  const auto& p = ctx.params();
+  scenario_path_ = p.get_string("scenario");
+  if (scenario_path_.empty())
+    scenario_path_ = (sst::find_scenes_dir() / "sst" / "standard.scenario").string();
+  seed_ = static_cast<std::uint64_t>(p.get_int("seed"));
+  dt_ = p.get_double("dt");
+  const std::string sync = p.get_string("sync");
+  if (sync != "lockstep" && sync != "realtime") {
+    throw Error(ErrorCategory::kValidation,
+                fmt::format("sync '{}': expected lockstep or realtime", sync));
+  }
+  lockstep_ = sync == "lockstep";
+  participants_ = split_list(p.get_string("participants"));
+  devices_ = split_list(p.get_string("devices"));
+  dog_brain_ = p.get_string("dog_brain");
+  step_timeout_ = seconds(p.get_double("step_timeout_s"));
+  start_timeout_ = seconds(p.get_double("start_timeout_s"));
+  command_timeout_ = seconds(p.get_double("command_timeout_s"));
+  frame_rate_ = p.get_double("frame_rate");
+  frame_width_ = static_cast<int>(p.get_int("frame_width"));
+  frame_height_ = static_cast<int>(p.get_int("frame_height"));
+  frames_out_ = p.get_string("frames_out");
+  dog_id_ = p.get_string("dog_id");
+  owner_id_ = p.get_string("owner_id");
+  stranger_id_ = p.get_string("stranger_id");
+  toy_id_ = p.get_string("toy_id");
+  anxiety_state_ = p.get_string("anxiety_state");
+
+  const sst::Scenario scenario = sst::Scenario::load(scenario_path_);
+  sim_ = std::make_unique<ArenaSim>(seed_, dt_, scenario.duration());
+  room_ = sim_->world().settings().room;
+  topics_ = std::make_unique<Topics>(ctx.participant());
+  if (lockstep_) master_.emplace(ctx.participant(), seconds(dt_));
+  if (frame_rate_ > 0 || !frames_out_.empty()) {
+    gl_ = render::make_osmesa_context(frame_width_, frame_height_);
+    renderer_ = std::make_unique<render::SceneRenderer>(*gl_);
+    jpeg_ = std::make_unique<render::JpegEncoder>(static_cast<int>(p.get_int("jpeg_quality")));
+    if (!frames_out_.empty()) std::filesystem::create_directories(frames_out_);
+  }
+  ctx.log(fmt::format("scenario {} ({:.0f} s), {} mode, dt {} s", scenario_path_,
+                      scenario.duration(), sync, dt_));
+}
+
+void ArenaComponent::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& /*tick*/) {
+  if (done_) return;
+  if (!lockstep_) {
+    realtime_step(ctx);
+    return;
+  }
+  // Run steps for a while, then give the runtime its turn (heartbeat, signals).
+  const auto until = Clock::now() + 50ms;
+  while (!done_ && Clock::now() < until)
+    lockstep_step(ctx);
+}
+
+void ArenaComponent::publish_update(std::uint64_t tick, std::uint8_t phase,
+                                    const std::optional<sst::Snapshot>& decision) {
+  sst_dds::WorldUpdate u{};
+  u.tick = tick;
+  u.phase = phase;
+  if (last_after_) {
+    u.has_after = true;
+    u.after = sst_dds::to_idl(*last_after_);
+  }
+  if (decision) {
+    u.has_decision = true;
+    u.decision = sst_dds::to_idl(*decision);
+  }
+  topics_->world_writer.write(u);
+}
+
+void ArenaComponent::publish_poses(const sst::Snapshot& view) {
+  const auto pose = [&](const std::string& id, std::uint8_t kind, const sst::Vec2& position,
+                        double heading, const sst::Vec2& velocity, bool in_room) {
+    sst_dds::DevicePose p{};
+    runtime::copy_bounded(p.id, id);
+    p.kind = kind;
+    p.x = position.x();
+    p.y = position.y();
+    p.heading = heading;
+    p.vx = velocity.x();
+    p.vy = velocity.y();
+    p.in_room = in_room;
+    p.step = view.step;
+    p.time = view.time;
+    topics_->pose_writer.write(p);
+  };
+  pose(dog_id_, 0, view.dog.position, view.dog.heading, view.dog.velocity, true);
+  const auto& o = view.human(sst::Role::kOwner);
+  pose(owner_id_, 1, o.position, o.heading, o.velocity, o.in_room);
+  const auto& s = view.human(sst::Role::kStranger);
+  pose(stranger_id_, 1, s.position, s.heading, s.velocity, s.in_room);
+  pose(toy_id_, 2, view.toy.position, 0.0, view.toy.velocity, room_.inside(view.toy.position));
+}
+
+void ArenaComponent::take_intents(std::uint64_t tick, std::set<std::string>* heard) {
+  for (const auto& s : topics_->intent_reader.take(64)) {
+    if (!s.valid()) continue;
+    for (std::uint32_t i = 0; i < s->actions._length; ++i) {
+      const auto& a = s->actions._buffer[i];
+      sim_->announce(sst_dds::from_idl(a), a.index);
+    }
+    if (heard != nullptr && s->tick == tick)
+      heard->insert(std::string(sst_dds::view(s->component)));
+  }
+}
+
+void ArenaComponent::wait_for_intents(runtime::ComponentContext& ctx, std::uint64_t tick) {
+  std::set<std::string> heard;
+  const auto deadline = Clock::now() + step_timeout_;
+  for (;;) {
+    take_intents(tick, &heard);
+    const auto registered = master_->registered();
+    std::vector<std::string> missing;
+    for (const auto& d : devices_) {
+      if (heard.count(d) != 0) continue;
+      if (registered.count(d) == 0) {
+        if (lost_devices_.insert(d).second) {
+          ctx.log(fmt::format(
+              "device '{}' is not running: its human carries on with the last action", d));
+        }
+        continue;
+      }
+      lost_devices_.erase(d);
+      missing.push_back(d);
+    }
+    if (missing.empty()) return;
+    if (Clock::now() >= deadline) {
+      throw Error(ErrorCategory::kMiddleware, fmt::format("tick {}: no intent from device(s) {}",
+                                                          tick, fmt::join(missing, ", ")));
+    }
+    (void)topics_->intent_reader.wait_for_data(deadline - Clock::now());
+  }
+}
+
+sst::DogCommand ArenaComponent::wait_for_command(runtime::ComponentContext& ctx,
+                                                 std::uint64_t tick) {
+  const bool brain_running = master_->registered().count(dog_brain_) != 0;
+  const auto deadline = Clock::now() + (brain_running ? command_timeout_ + 1s : 0s);
+  for (;;) {
+    std::optional<sst::DogCommand> found;
+    for (const auto& s : topics_->command_reader.take(16)) {
+      if (s.valid() && s->tick == tick) found = sst_dds::from_idl(s.data());
+    }
+    if (found) {
+      if (dog_stopped_reported_) ctx.log("dog brain is back: the dog moves again");
+      dog_stopped_reported_ = false;
+      return *found;
+    }
+    if (Clock::now() >= deadline) break;
+    (void)topics_->command_reader.wait_for_data(deadline - Clock::now());
+  }
+  if (!dog_stopped_reported_) {
+    ctx.log(fmt::format("no command from the dog brain for tick {}: the dog is stopped", tick));
+    dog_stopped_reported_ = true;
+  }
+  return stop_command(last_after_);
+}
+
+sst::DogCommand ArenaComponent::latest_command(runtime::ComponentContext& ctx) {
+  for (const auto& s : topics_->command_reader.take(16)) {
+    if (s.valid()) {
+      latest_ = sst_dds::from_idl(s.data());
+      latest_at_ = Clock::now();
+    }
+  }
+  if (latest_ && Clock::now() - latest_at_ <= command_timeout_) {
+    if (dog_stopped_reported_) ctx.log("dog brain is back: the dog moves again");
+    dog_stopped_reported_ = false;
+    return *latest_;
+  }
+  if (!dog_stopped_reported_) {
+    ctx.log("no fresh command from the dog brain: the dog is stopped");
+    dog_stopped_reported_ = true;
+  }
+  return stop_command(last_after_);
+}
+
+void ArenaComponent::take_dog_state() {
+  for (const auto& s : topics_->dog_info_reader.take(4)) {
+    if (!s.valid()) continue;
+    anxiety_index_.reset();
+    for (std::uint32_t i = 0; i < s->state_names._length; ++i) {
+      if (anxiety_state_ == s->state_names._buffer[i]) anxiety_index_ = i;
+    }
+  }
+  for (const auto& s : topics_->dog_state_reader.take(16)) {
+    if (s.valid() && anxiety_index_ && *anxiety_index_ < s->states._length) {
+      anxiety_ = s->states._buffer[*anxiety_index_];
+    }
+  }
+}
+
+void ArenaComponent::lockstep_step(runtime::ComponentContext& ctx) {
+  if (!started_) {
+    ctx.log(fmt::format("waiting for {}", fmt::join(participants_, ", ")));
+    master_->wait_for_participants(participants_, start_timeout_);
+    const sst::Snapshot initial = sim_->world().snapshot();
+    publish_poses(initial);
+    const std::uint64_t tick = master_->ticks_done() + 1;
+    publish_update(tick, kPhaseInitial, initial);
+    (void)master_->step(step_timeout_);
+    wait_for_intents(ctx, tick);
+    started_ = true;
+    maybe_render(initial, true);
+    return;
+  }
+  const std::uint64_t tick = master_->ticks_done() + 1;
+  if (sim_->finished()) {
+    publish_update(tick, kPhaseFinal, std::nullopt);
+    (void)master_->step(step_timeout_, true);
+    if (last_after_) maybe_render(*last_after_, true);
+    ctx.log(fmt::format("done: {} steps, {} frames", sim_->steps(), frame_seq_));
+    done_ = true;
+    ctx.request_stop(0);
+    return;
+  }
+  const sst::Snapshot decision = sim_->begin_step();
+  publish_update(tick, kPhaseDecision, decision);
+  (void)master_->step(step_timeout_);
+  const sst::DogCommand command = wait_for_command(ctx, tick);
+  wait_for_intents(ctx, tick);
+  take_dog_state();
+  last_after_ = sim_->end_step(command);
+  publish_poses(*last_after_);
+  maybe_render(*last_after_, false);
+}
+
+void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
+  // The runtime calls this at its (high) rate; the World advances by dt per dt of wall time.
+  const auto now = Clock::now();
+  if (next_realtime_step_ == Clock::time_point{}) next_realtime_step_ = now;
+  if (now < next_realtime_step_) return;
+  next_realtime_step_ += seconds(dt_);
+  if (next_realtime_step_ < now) next_realtime_step_ = now + seconds(dt_);  // overran: no burst
+  take_intents(0, nullptr);
+  take_dog_state();
+  if (sim_->finished()) {
+    publish_update(0, kPhaseFinal, std::nullopt);
+    done_ = true;
+    ctx.log(fmt::format("done: {} steps, {} frames", sim_->steps(), frame_seq_));
+    ctx.request_stop(0);
+    return;
+  }
+  const sst::Snapshot decision = sim_->begin_step();
+  publish_update(0, kPhaseDecision, decision);
+  last_after_ = sim_->end_step(latest_command(ctx));
+  publish_poses(*last_after_);
+  maybe_render(*last_after_, false);
+}
+
+void ArenaComponent::maybe_render(const sst::Snapshot& view, bool force) {
+  if (!renderer_) return;
+  if (!force && (frame_rate_ <= 0 || view.time + 1e-9 < next_frame_time_)) return;
+  if (frame_rate_ > 0) next_frame_time_ = view.time + 1.0 / frame_rate_ - 1e-9;
+  const render::Image& image = renderer_->render(to_scene(room_, view, anxiety_));
+  const auto jpeg = jpeg_->encode(image);
+  sst_dds::Frame f{};
+  runtime::copy_bounded(f.camera, "overview");
+  f.seq = frame_seq_;
+  f.step = view.step;
+  f.time = view.time;
+  f.width = static_cast<std::uint32_t>(image.width);
+  f.height = static_cast<std::uint32_t>(image.height);
+  runtime::copy_bounded(f.encoding, "jpeg");
+  f.rendered_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
+  f.data._buffer = const_cast<std::uint8_t*>(jpeg.data());  // borrowed for the write, never freed
+  f.data._length = static_cast<std::uint32_t>(jpeg.size());
+  f.data._maximum = f.data._length;
+  f.data._release = false;
+  topics_->frame_writer.write(f);
+  if (!frames_out_.empty()) {
+    render::write_png(
+        std::filesystem::path(frames_out_) / fmt::format("frame_{:06d}.png", frame_seq_), image);
+  }
+  ++frame_seq_;
+}
+
+void ArenaComponent::on_shutdown(runtime::ComponentContext& /*ctx*/) {
+  renderer_.reset();
+  gl_.reset();
+}
+
+}  // namespace ethoarena::arena

@@ -1,0 +1,70 @@
+#pragma once
+/// @file
+/// ethoarena-cyberdevice --role owner|stranger|toy --id ID: one participant of the test. A human
+/// device announces its intent — the scenario's actions for its role, or an operator's command from
+/// the operator topic — ahead of time on the intent topic; the arena fires each when the World
+/// reaches its time and moves the person's body (a VirCA cyberdevice: intent here, body in the
+/// arena). In lock-step mode it answers every tick with exactly one intent (often empty). A toy
+/// device has no script; it takes operator commands (e.g. `throw_toy`) for the person who holds it.
+/// It publishes its own DeviceState (transient-local) for consoles.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ethoarena/runtime/component.hpp"
+#include "ethoarena/sst/scenario.hpp"
+#include "ethoarena/sst_dds/topics.hpp"
+
+namespace ethoarena::cyberdevice {
+
+enum class DeviceRole : std::uint8_t { kOwner = 0, kStranger = 1, kToy = 2 };
+/// "owner", "stranger", "toy"; throws Error(kValidation) otherwise.
+[[nodiscard]] DeviceRole device_role_from_string(const std::string& text);
+
+/// Index offset of operator actions: above every scripted action, so a scenario never reorders
+/// them.
+inline constexpr std::uint32_t kOperatorIndexBase = 1'000'000;
+
+/// Parses an operator command ("walk_to 2.0,3.5", "sit owner_chair", "leave") for `who` at `time`.
+/// Throws ethoarena::Error (parse) naming the command.
+[[nodiscard]] sst::Action parse_operator_command(const std::string& command, sst::Role who,
+                                                 double time);
+
+class CyberdeviceComponent final : public runtime::Component {
+ public:
+  CyberdeviceComponent();
+  ~CyberdeviceComponent() override;
+  CyberdeviceComponent(const CyberdeviceComponent&) = delete;
+  CyberdeviceComponent& operator=(const CyberdeviceComponent&) = delete;
+
+  void declare(runtime::Parameters& p) override;
+  void on_configure(runtime::ComponentContext& ctx) override;
+  void on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) override;
+
+ private:
+  struct Topics;
+  void handle_update(runtime::ComponentContext& ctx, const sst_dds::WorldUpdate& update,
+                     bool always_send);
+  void take_operator_commands(runtime::ComponentContext& ctx);
+  void publish_state(std::uint64_t step);
+
+  std::string id_;
+  DeviceRole role_ = DeviceRole::kOwner;
+  bool scripted_ = true;
+  double lookahead_ = 0.25;
+  std::unique_ptr<Topics> topics_;
+  std::unique_ptr<sst::Scenario> scenario_;
+  std::vector<std::pair<std::uint32_t, sst::Action>> script_;  ///< this role's actions, in order
+  std::size_t next_ = 0;
+  std::vector<std::pair<std::uint32_t, sst::Action>> operator_queue_;
+  std::uint32_t operator_seq_ = 0;
+  std::uint32_t sent_ = 0;
+  std::string current_ = "-";
+  double time_ = 0.0;
+  bool finished_ = false;
+};
+
+}  // namespace ethoarena::cyberdevice

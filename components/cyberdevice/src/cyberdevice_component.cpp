@@ -1,0 +1,209 @@
+#include "ethoarena/cyberdevice/cyberdevice_component.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
+#include "ethoarena/runtime/writer.hpp"
+#include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst_dds/convert.hpp"
+
+namespace ethoarena::cyberdevice {
+namespace {
+using runtime::Reader;
+using runtime::Topic;
+using runtime::Writer;
+using Clock = std::chrono::steady_clock;
+constexpr std::uint8_t kPhaseFinal = 2;
+
+std::string describe(const sst::Action& a) {
+  std::string out = sst::to_string(a.kind);
+  if (a.target) out += " " + a.target->text;
+  return out;
+}
+}  // namespace
+
+DeviceRole device_role_from_string(const std::string& text) {
+  if (text == "owner") return DeviceRole::kOwner;
+  if (text == "stranger") return DeviceRole::kStranger;
+  if (text == "toy") return DeviceRole::kToy;
+  throw Error(ErrorCategory::kValidation,
+              fmt::format("role '{}': expected owner, stranger or toy", text));
+}
+
+sst::Action parse_operator_command(const std::string& command, sst::Role who, double time) {
+  // An operator command is a scenario statement without its time: reuse the scenario parser.
+  const std::string text =
+      fmt::format("duration {}\n{} {} {}\n", time + 1.0, time, sst::to_string(who), command);
+  const sst::Scenario one =
+      sst::Scenario::parse(text, fmt::format("operator command '{}'", command));
+  if (one.actions().size() != 1) {
+    throw Error(ErrorCategory::kParse,
+                fmt::format("operator command '{}': expected one action", command));
+  }
+  return one.actions().front();
+}
+
+struct CyberdeviceComponent::Topics {
+  explicit Topics(const runtime::Participant& p)
+      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos(),
+              runtime::TopicType<sst_dds::WorldUpdate>::descriptor()),
+        intent(p, sst_dds::topics::kDeviceIntent, sst_dds::device_intent_qos(),
+               runtime::TopicType<sst_dds::DeviceIntent>::descriptor()),
+        state(p, sst_dds::topics::kDeviceState, sst_dds::device_state_qos(),
+              runtime::TopicType<sst_dds::DeviceState>::descriptor()),
+        op(p, sst_dds::topics::kOperator, sst_dds::operator_qos(),
+           runtime::TopicType<sst_dds::OperatorCommand>::descriptor()),
+        world_reader(world),
+        operator_reader(op),
+        intent_writer(intent),
+        state_writer(state) {}
+  Topic<sst_dds::WorldUpdate> world;
+  Topic<sst_dds::DeviceIntent> intent;
+  Topic<sst_dds::DeviceState> state;
+  Topic<sst_dds::OperatorCommand> op;
+  Reader<sst_dds::WorldUpdate> world_reader;
+  Reader<sst_dds::OperatorCommand> operator_reader;
+  Writer<sst_dds::DeviceIntent> intent_writer;
+  Writer<sst_dds::DeviceState> state_writer;
+};
+
+CyberdeviceComponent::CyberdeviceComponent() = default;
+CyberdeviceComponent::~CyberdeviceComponent() = default;
+
+void CyberdeviceComponent::declare(runtime::Parameters& p) {
+  p.declare("role", "owner", "owner, stranger or toy");
+  p.declare("id", "", "device id (default: the role)");
+  p.declare("mode", "script",
+            "script (scenario actions and operator commands) or operator (only operator commands)");
+  p.declare("scenario", "", "scenario file (default: scenes/sst/standard.scenario)");
+  p.declare("lookahead_s", 0.25,
+            "announce actions this long before they are due (at least the control period)");
+}
+
+void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
+  const auto& p = ctx.params();
+  role_ = device_role_from_string(p.get_string("role"));
+  id_ = p.get_string("id");
+  if (id_.empty()) id_ = p.get_string("role");
+  const std::string mode = p.get_string("mode");
+  if (mode != "script" && mode != "operator") {
+    throw Error(ErrorCategory::kValidation,
+                fmt::format("mode '{}': expected script or operator", mode));
+  }
+  scripted_ = mode == "script" && role_ != DeviceRole::kToy;
+  lookahead_ = p.get_double("lookahead_s");
+  if (scripted_) {
+    std::string path = p.get_string("scenario");
+    if (path.empty()) path = (sst::find_scenes_dir() / "sst" / "standard.scenario").string();
+    scenario_ = std::make_unique<sst::Scenario>(sst::Scenario::load(path));
+    const auto& actions = scenario_->actions();
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+      if (static_cast<std::uint8_t>(actions[i].who) == static_cast<std::uint8_t>(role_)) {
+        script_.emplace_back(static_cast<std::uint32_t>(i), actions[i]);
+      }
+    }
+    ctx.log(fmt::format("{} actions for {} from {}", script_.size(), p.get_string("role"), path));
+  }
+  topics_ = std::make_unique<Topics>(ctx.participant());
+  publish_state(0);
+  if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
+    ctx.on_data(topics_->world_reader, [this, &ctx] {
+      take_operator_commands(ctx);
+      for (const auto& s : topics_->world_reader.take(16)) {
+        if (s.valid()) handle_update(ctx, s.data(), false);
+      }
+    });
+    ctx.on_data(topics_->operator_reader, [this, &ctx] { take_operator_commands(ctx); });
+  }
+}
+
+void CyberdeviceComponent::publish_state(std::uint64_t step) {
+  sst_dds::DeviceState s{};
+  runtime::copy_bounded(s.id, id_);
+  s.role = static_cast<std::uint8_t>(role_);
+  runtime::copy_bounded(s.mode, scripted_ ? "script" : "operator");
+  runtime::copy_bounded(s.current_action, current_);
+  s.actions_sent = sent_;
+  s.step = step;
+  topics_->state_writer.write(s);
+}
+
+void CyberdeviceComponent::take_operator_commands(runtime::ComponentContext& ctx) {
+  for (const auto& s : topics_->operator_reader.take(16)) {
+    if (!s.valid() || sst_dds::view(s->id) != id_) continue;
+    const std::string command(sst_dds::view(s->command));
+    // The toy device acts through whoever holds the toy; by default the owner.
+    const sst::Role who = role_ == DeviceRole::kStranger ? sst::Role::kStranger : sst::Role::kOwner;
+    try {
+      sst::Action a = parse_operator_command(command, who, time_);
+      operator_queue_.emplace_back(kOperatorIndexBase + operator_seq_++, std::move(a));
+      ctx.log(fmt::format("operator: {}", command));
+    } catch (const Error& e) {
+      ctx.log(fmt::format("operator command rejected: {}", e.what()));
+    }
+  }
+}
+
+void CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
+                                         const sst_dds::WorldUpdate& u, bool always_send) {
+  if (u.phase == kPhaseFinal) {
+    finished_ = true;
+    if (ctx.clock_mode() == runtime::ClockMode::kRealtime) ctx.request_stop(0);
+    if (!always_send) return;
+  }
+  std::vector<sst_dds::HumanAction> actions;
+  std::uint64_t step = 0;
+  if (u.has_decision) {
+    time_ = u.decision.time;
+    step = u.decision.step;
+    while (next_ < script_.size() && script_[next_].second.time <= time_ + lookahead_) {
+      actions.push_back(sst_dds::to_idl(script_[next_].second, script_[next_].first));
+      current_ = describe(script_[next_].second);
+      ++next_;
+    }
+  }
+  for (auto& [index, action] : operator_queue_) {
+    action.time = time_;  // due now
+    actions.push_back(sst_dds::to_idl(action, index));
+    current_ = describe(action);
+  }
+  operator_queue_.clear();
+  if (actions.empty() && !always_send) return;
+  sst_dds::DeviceIntent intent{};
+  runtime::copy_bounded(intent.id, id_);
+  runtime::copy_bounded(intent.component, ctx.qualified_name());
+  intent.role = static_cast<std::uint8_t>(role_);
+  intent.tick = u.tick;
+  intent.actions._buffer = actions.data();
+  intent.actions._length = intent.actions._maximum = static_cast<std::uint32_t>(actions.size());
+  topics_->intent_writer.write(intent);
+  if (!actions.empty()) {
+    sent_ += static_cast<std::uint32_t>(actions.size());
+    publish_state(step);
+  }
+}
+
+void CyberdeviceComponent::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) {
+  take_operator_commands(ctx);
+  const auto deadline = Clock::now() + std::chrono::seconds(10);
+  for (;;) {
+    bool seen = false;
+    for (const auto& s : topics_->world_reader.take(16)) {
+      if (!s.valid() || s->tick != tick.seq) continue;
+      seen = true;
+      handle_update(ctx, s.data(), true);
+    }
+    if (seen) return;
+    if (Clock::now() >= deadline) {
+      throw Error(ErrorCategory::kMiddleware,
+                  fmt::format("tick {}: no world update from the arena", tick.seq));
+    }
+    (void)topics_->world_reader.wait_for_data(deadline - Clock::now());
+  }
+}
+
+}  // namespace ethoarena::cyberdevice

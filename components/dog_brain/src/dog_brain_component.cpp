@@ -1,0 +1,194 @@
+#include "ethoarena/dog_brain/dog_brain_component.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
+#include "ethoarena/runtime/writer.hpp"
+#include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst_dds/convert.hpp"
+
+namespace ethoarena::dog_brain {
+namespace {
+using runtime::Reader;
+using runtime::Topic;
+using runtime::Writer;
+using Clock = std::chrono::steady_clock;
+constexpr std::uint8_t kPhaseDecision = 1;
+constexpr std::uint8_t kPhaseFinal = 2;
+}  // namespace
+
+struct DogBrainComponent::Topics {
+  explicit Topics(const runtime::Participant& p)
+      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos(),
+              runtime::TopicType<sst_dds::WorldUpdate>::descriptor()),
+        command(p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos(),
+                runtime::TopicType<sst_dds::DogCommand>::descriptor()),
+        state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos(),
+              runtime::TopicType<sst_dds::DogState>::descriptor()),
+        info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos(),
+             runtime::TopicType<sst_dds::DogInfo>::descriptor()),
+        profile(p, sst_dds::topics::kDogProfile, sst_dds::dog_profile_qos(),
+                runtime::TopicType<sst_dds::DogProfile>::descriptor()),
+        world_reader(world),
+        profile_reader(profile),
+        command_writer(command),
+        state_writer(state),
+        info_writer(info) {}
+  Topic<sst_dds::WorldUpdate> world;
+  Topic<sst_dds::DogCommand> command;
+  Topic<sst_dds::DogState> state;
+  Topic<sst_dds::DogInfo> info;
+  Topic<sst_dds::DogProfile> profile;
+  Reader<sst_dds::WorldUpdate> world_reader;
+  Reader<sst_dds::DogProfile> profile_reader;
+  Writer<sst_dds::DogCommand> command_writer;
+  Writer<sst_dds::DogState> state_writer;
+  Writer<sst_dds::DogInfo> info_writer;
+};
+
+DogBrainComponent::DogBrainComponent() = default;
+DogBrainComponent::~DogBrainComponent() = default;
+
+void DogBrainComponent::declare(runtime::Parameters& p) {
+  p.declare("model", "", "dog model file (default: scenes/sst/dog.model)");
+  p.declare("profile", "", "profile file (default: scenes/sst/profiles/typical.profile)");
+  p.declare("seed", 1, "seed of the dog model (as `ethoarena sst run --seed`)");
+  p.declare("dt", 0.1, "control period [s]");
+  p.declare("id", "dog", "device id of the dog");
+}
+
+void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
+  const auto& p = ctx.params();
+  id_ = p.get_string("id");
+  dt_ = p.get_double("dt");
+  const auto scenes = sst::find_scenes_dir();
+  std::string model = p.get_string("model");
+  if (model.empty()) model = (scenes / "sst" / "dog.model").string();
+  std::string profile_file = p.get_string("profile");
+  if (profile_file.empty())
+    profile_file = (scenes / "sst" / "profiles" / "typical.profile").string();
+  const sst::Profile profile = sst::Profile::load(profile_file);
+  profile.validate();
+  model_ = std::make_unique<sst::DogModel>(
+      sst::DogModel::load(model, profile, static_cast<std::uint64_t>(p.get_int("seed"))));
+  model_->automaton().enable_trace(true);
+  topics_ = std::make_unique<Topics>(ctx.participant());
+  publish_info();
+  if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
+    ctx.on_data(topics_->world_reader, [this, &ctx] {
+      take_profile_changes(ctx);
+      for (const auto& s : topics_->world_reader.take(16)) {
+        if (s.valid()) handle_update(s.data());
+      }
+      if (finished_) ctx.request_stop(0);
+    });
+  }
+  ctx.log(fmt::format("model {}, profile {} (anxiety {}, acceptance {}, attachment {})", model,
+                      profile.name, profile.anxiety, profile.acceptance, profile.attachment));
+}
+
+void DogBrainComponent::publish_info() {
+  const sst::Profile& profile = model_->profile();
+  sst_dds::DogInfo info{};
+  runtime::copy_bounded(info.id, id_);
+  runtime::copy_bounded(info.profile_name, profile.name);
+  runtime::copy_bounded(info.profile_file, profile.file);
+  info.anxiety = profile.anxiety;
+  info.acceptance = profile.acceptance;
+  info.attachment = profile.attachment;
+  const auto& names = model_->secondary_names();
+  const auto values = model_->secondary_values();
+  std::vector<sst_dds::NamedValue> secondary(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    runtime::copy_bounded(secondary[i].name, names[i]);
+    secondary[i].value = values[i];
+  }
+  info.secondary._buffer = secondary.data();
+  info.secondary._length = info.secondary._maximum = static_cast<std::uint32_t>(secondary.size());
+  const auto& state_names = model_->automaton().state_names();
+  std::vector<std::array<char, 49>> name_buffers(state_names.size());
+  for (std::size_t i = 0; i < state_names.size(); ++i) {
+    const auto n = std::min<std::size_t>(state_names[i].size(), 48);
+    std::copy_n(state_names[i].data(), n, name_buffers[i].data());
+    name_buffers[i][n] = '\0';
+  }
+  static_assert(sizeof(info.state_names._buffer[0]) == 49);
+  info.state_names._buffer =
+      reinterpret_cast<decltype(info.state_names._buffer)>(name_buffers.data());
+  info.state_names._length = info.state_names._maximum =
+      static_cast<std::uint32_t>(name_buffers.size());
+  topics_->info_writer.write(info);
+}
+
+void DogBrainComponent::take_profile_changes(runtime::ComponentContext& ctx) {
+  for (const auto& s : topics_->profile_reader.take(4)) {
+    if (!s.valid() || sst_dds::view(s->id) != id_) continue;
+    sst::Profile profile = model_->profile();
+    profile.anxiety = s->anxiety;
+    profile.acceptance = s->acceptance;
+    profile.attachment = s->attachment;
+    try {
+      profile.validate();
+    } catch (const Error& e) {
+      ctx.log(fmt::format("profile change ignored: {}", e.what()));
+      continue;
+    }
+    model_->set_profile(profile);
+    publish_info();
+    ctx.log(fmt::format("profile changed: anxiety {}, acceptance {}, attachment {}",
+                        profile.anxiety, profile.acceptance, profile.attachment));
+  }
+}
+
+void DogBrainComponent::handle_update(const sst_dds::WorldUpdate& update) {
+  if (update.phase == kPhaseFinal) {
+    finished_ = true;
+    return;
+  }
+  if (update.phase != kPhaseDecision || !update.has_decision) return;
+  const sst::Snapshot view = sst_dds::from_idl(update.decision);
+  const sst::DogCommand command = model_->step(view, dt_);
+  ++decisions_;
+  sst_dds::DogState state{};
+  runtime::copy_bounded(state.id, id_);
+  state.tick = update.tick;
+  state.step = view.step;
+  const auto& trace = model_->automaton().trace();
+  std::vector<double> values;
+  if (trace.size() > 0) {
+    state.time = trace.time(trace.size() - 1);
+    const auto last = trace.at(trace.size() - 1);
+    values.assign(last.begin(), last.end());
+  }
+  state.states._buffer = values.data();
+  state.states._length = state.states._maximum = static_cast<std::uint32_t>(values.size());
+  // The state first: whoever acts on the command (the arena) may also want the state of that tick.
+  topics_->state_writer.write(state);
+  topics_->command_writer.write(sst_dds::to_idl(command, id_, update.tick, view.step));
+}
+
+void DogBrainComponent::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) {
+  // Lock-step: the arena published this tick's update before the tick; wait for it to arrive.
+  take_profile_changes(ctx);
+  const auto deadline = Clock::now() + std::chrono::seconds(10);
+  for (;;) {
+    bool seen = false;
+    for (const auto& s : topics_->world_reader.take(16)) {
+      if (!s.valid() || s->tick > tick.seq) continue;
+      if (s->tick == tick.seq) seen = true;
+      handle_update(s.data());
+    }
+    if (seen) break;
+    if (Clock::now() >= deadline) {
+      throw Error(ErrorCategory::kMiddleware,
+                  fmt::format("tick {}: no world update from the arena", tick.seq));
+    }
+    (void)topics_->world_reader.wait_for_data(deadline - Clock::now());
+  }
+}
+
+}  // namespace ethoarena::dog_brain

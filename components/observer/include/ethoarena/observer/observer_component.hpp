@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// ethoarena-observer: core/sst's Observer on the outside view only (the `after` state of every
+/// step the arena publishes; never the dog's automaton). Publishes each step's classification
+/// (ObserverEvent) and, when the arena announces the end, writes the same report directory as
+/// `ethoarena sst run --inprocess` (report.json, report.txt, timeline.csv, plan_view.svg,
+/// states.svg) and publishes the report (ObserverSummary). The timeline's state columns come from
+/// the dog brain's DogState samples — what a lab's logging would record next to the coding.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "ethoarena/automaton/trace.hpp"
+#include "ethoarena/runtime/component.hpp"
+#include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst/observer.hpp"
+#include "ethoarena/sst_dds/topics.hpp"
+
+namespace ethoarena::observer {
+
+class ObserverComponent final : public runtime::Component {
+ public:
+  ObserverComponent();
+  ~ObserverComponent() override;
+  ObserverComponent(const ObserverComponent&) = delete;
+  ObserverComponent& operator=(const ObserverComponent&) = delete;
+
+  void declare(runtime::Parameters& p) override;
+  void on_configure(runtime::ComponentContext& ctx) override;
+  void on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) override;
+
+  [[nodiscard]] bool finished() const noexcept { return finished_; }
+
+ private:
+  struct Topics;
+  /// Returns true when the update for `tick` (or any, if tick == 0) was seen.
+  bool take_updates(runtime::ComponentContext& ctx, std::uint64_t tick);
+  void observe(const sst::Snapshot& after);
+  void take_dog_topics();
+  void finish(runtime::ComponentContext& ctx);
+
+  std::string out_;
+  std::string scenario_path_;
+  std::uint64_t seed_ = 1;
+  double dt_ = 0.1;
+  std::unique_ptr<Topics> topics_;
+  std::unique_ptr<sst::Scenario> scenario_;
+  std::unique_ptr<sst::Observer> observer_;
+  sst::Room room_;
+  sst::Tracks tracks_;
+  std::uint64_t steps_ = 0;
+  std::uint64_t last_step_ = 0;
+  sst::Profile profile_;
+  std::vector<std::string> secondary_names_;
+  std::vector<double> secondary_values_;
+  std::vector<std::string> state_names_;
+  automaton::Trace trace_;
+  std::uint64_t last_state_step_ = 0;
+  std::size_t states_seen_ = 0;
+  bool have_info_ = false;
+  bool finished_ = false;
+};
+
+}  // namespace ethoarena::observer
