@@ -107,13 +107,20 @@ GenericReader::GenericReader(const Participant& participant, const std::string& 
   // Find a writer of the topic: its type name, QoS and type information.
   const Entity pubs(dds_check(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
                               "dds_create_reader(DCPSPublication)"));
-  const dds_typeinfo_t* type_info = nullptr;
   bool found = false;
   const auto deadline = SteadyClock::now() + timeout;
   while (!found) {
     void* buffers[32] = {};
     dds_sample_info_t infos[32];
     const dds_return_t n = dds_check(dds_take(pubs.get(), buffers, infos, 32, 32), "dds_take(DCPSPublication)");
+    struct Loan {
+      dds_entity_t reader;
+      void** buffers;
+      dds_return_t n;
+      ~Loan() {
+        if (n > 0) dds_return_loan(reader, buffers, n);
+      }
+    } loan{pubs.get(), buffers, n};
     for (dds_return_t i = 0; i < n && !found; ++i) {
       auto* ep = static_cast<dds_builtintopic_endpoint_t*>(buffers[i]);
       if (!infos[i].valid_data || topic != ep->topic_name) continue;
@@ -121,9 +128,8 @@ GenericReader::GenericReader(const Participant& participant, const std::string& 
       type_name_ = ep->type_name;
       qos_ = read_qos(ep->qos);
       known_ = registry.find(type_name_);
-      if (known_ == nullptr) (void)dds_builtintopic_get_endpoint_type_info(ep, &type_info);
+      if (known_ == nullptr) resolve_type(participant, ep, deadline);
     }
-    if (n > 0) dds_return_loan(pubs.get(), buffers, n);
     if (found) break;
     const auto left = deadline - SteadyClock::now();
     if (left <= std::chrono::nanoseconds::zero()) {
@@ -134,29 +140,44 @@ GenericReader::GenericReader(const Participant& participant, const std::string& 
   }
   qos_.depth = 64;  // keep a backlog for echo; history is not part of matching
   const Qos q(qos_);
-  if (known_ != nullptr) {
-    topic_ = Entity(dds_check(dds_create_topic(participant.handle(), known_->descriptor, topic.c_str(), nullptr, nullptr),
-                              "dds_create_topic(" + topic + ")"));
-  } else {
-    if (type_info == nullptr) {
-      throw Error(ErrorCategory::kMiddleware,
-                  fmt::format("topic '{}' has type '{}', which is not known here and whose writer sent no type "
-                              "information", topic, type_name_));
-    }
-    const auto left = std::max<std::chrono::nanoseconds>(deadline - SteadyClock::now(), std::chrono::seconds(1));
-    const dds_entity_t t = dds_find_topic(DDS_FIND_SCOPE_GLOBAL, participant.handle(), topic.c_str(), type_info, left.count());
-    if (t <= 0) {
-      throw Error(ErrorCategory::kMiddleware,
-                  fmt::format("topic '{}' (type '{}'): cannot resolve the type from discovery ({})", topic,
-                              type_name_, t == 0 ? "not found" : dds_strretcode(t)));
-    }
-    topic_ = Entity(t);
-  }
+  const dds_topic_descriptor_t* descriptor = known_ != nullptr ? known_->descriptor : discovered_.get();
+  topic_ = Entity(dds_check(dds_create_topic(participant.handle(), descriptor, topic.c_str(), nullptr, nullptr),
+                            "dds_create_topic(" + topic + ")"));
   reader_ = Entity(dds_check(dds_create_reader(participant.handle(), topic_.get(), q.get(), nullptr),
                              "dds_create_reader(" + topic + ")"));
 }
 
-GenericReader::~GenericReader() { reader_.reset(); }
+void GenericReader::resolve_type(const Participant& participant, dds_builtintopic_endpoint_t* endpoint,
+                                 std::chrono::steady_clock::time_point deadline) {
+  const dds_typeinfo_t* type_info = nullptr;
+  if (dds_builtintopic_get_endpoint_type_info(endpoint, &type_info) != DDS_RETCODE_OK || type_info == nullptr) {
+    throw Error(ErrorCategory::kMiddleware,
+                fmt::format("topic '{}' has type '{}', which is not known here, and its writer sent no type "
+                            "information", topic_name_, type_name_));
+  }
+  const auto left = std::max<std::chrono::nanoseconds>(deadline - SteadyClock::now(), std::chrono::seconds(1));
+  dds_topic_descriptor_t* descriptor = nullptr;
+  const dds_return_t rc =
+      dds_create_topic_descriptor(DDS_FIND_SCOPE_GLOBAL, participant.handle(), type_info, left.count(), &descriptor);
+  if (rc != DDS_RETCODE_OK || descriptor == nullptr) {
+    throw Error(ErrorCategory::kMiddleware, fmt::format("topic '{}' (type '{}'): cannot resolve the type from "
+                                                        "discovery: {}{}", topic_name_, type_name_, dds_strretcode(rc),
+                                                        rc == DDS_RETCODE_UNSUPPORTED
+                                                            ? " (Cyclone 0.10.2 rebuilds only @final types from "
+                                                              "discovery; add the type to the registry)"
+                                                            : ""));
+  }
+  discovered_.reset(descriptor);
+}
+
+void GenericReader::DescriptorDeleter::operator()(dds_topic_descriptor_t* d) const noexcept {
+  (void)dds_delete_topic_descriptor(d);
+}
+
+GenericReader::~GenericReader() {
+  reader_.reset();
+  topic_.reset();
+}
 
 bool GenericReader::wait_for_data(std::chrono::nanoseconds timeout) const { return wait_for_data_on(reader_.get(), timeout); }
 

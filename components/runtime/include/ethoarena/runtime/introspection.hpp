@@ -8,6 +8,7 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,9 +72,16 @@ class GenericReader {
   bool wait_for_data(std::chrono::nanoseconds timeout) const;
 
  private:
+  struct DescriptorDeleter {
+    void operator()(dds_topic_descriptor_t* d) const noexcept;
+  };
+  void resolve_type(const Participant& participant, dds_builtintopic_endpoint_t* endpoint,
+                    std::chrono::steady_clock::time_point deadline);
+
   std::string topic_name_;
   std::string type_name_;
   const RegisteredType* known_ = nullptr;
+  std::unique_ptr<dds_topic_descriptor_t, DescriptorDeleter> discovered_;
   QosSpec qos_;
   Entity topic_;
   Entity reader_;

@@ -1,0 +1,11 @@
+if(ETHOARENA_CORE_ONLY)
+  return()
+endif()
+ethoarena_gtest(runtime_integration_tests
+  SOURCES runtime_integration_test.cpp
+  LIBS ethoarena_runtime
+  LABELS integration
+  PROPERTIES TIMEOUT 120)
+target_include_directories(runtime_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The tests spawn these binaries.
+add_dependencies(runtime_integration_tests ethoarena-ping ethoarena-pong ethoarena)

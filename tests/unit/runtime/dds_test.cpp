@@ -1,0 +1,245 @@
+// In-process DDS tests: each test creates its own domain (dds_create_domain with a loopback config
+// string) with its own id in the runtime range 1–49, so they run in parallel with anything else.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "ethoarena/runtime/clock.hpp"
+#include "ethoarena/runtime/heartbeat.hpp"
+#include "ethoarena/runtime/introspection.hpp"
+#include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
+#include "ethoarena/runtime/writer.hpp"
+
+namespace ethoarena::runtime {
+namespace {
+using namespace std::chrono_literals;
+
+// Loopback only, never leaves the machine. Local endpoints in one process match each other.
+std::string LoopbackConfig() {
+  return R"(<CycloneDDS><Domain Id="any"><General><Interfaces><NetworkInterface name="lo" multicast="true"/>)"
+         R"(</Interfaces></General><Discovery><LeaseDuration>2s</LeaseDuration></Discovery></Domain></CycloneDDS>)";
+}
+
+Participant MakeParticipant(int domain) { return Participant(DomainOptions{.domain_id = domain, .config = LoopbackConfig()}); }
+
+DemoState State(const char* id, std::uint64_t value) {
+  DemoState s{};
+  copy_bounded(s.id, id);
+  s.value = value;
+  copy_bounded(s.source, "test");
+  return s;
+}
+
+template <class T>
+std::vector<Sample<T>> TakeAtLeast(const Reader<T>& reader, std::size_t n, std::chrono::nanoseconds timeout) {
+  std::vector<Sample<T>> all;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (all.size() < n) {
+    for (auto& s : reader.take()) all.push_back(std::move(s));
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (all.size() >= n || left <= 0ns) break;
+    (void)reader.wait_for_data(left);
+  }
+  return all;
+}
+
+TEST(Dds, WriteThenTakeRoundTrip) {
+  const Participant p = MakeParticipant(1);
+  const Topic<DemoState> topic(p, "test/state", TopicKind::kState);
+  const Writer<DemoState> writer(topic);
+  const Reader<DemoState> reader(topic);
+  writer.write(State("a", 42));
+  const auto samples = TakeAtLeast(reader, 1, 5s);
+  ASSERT_EQ(samples.size(), 1u);
+  EXPECT_TRUE(samples[0].valid());
+  EXPECT_EQ(samples[0].event(), SampleEvent::kData);
+  EXPECT_STREQ(samples[0]->id, "a");
+  EXPECT_EQ(samples[0]->value, 42u);
+}
+
+TEST(Dds, DisposeIsSurfacedAsAnEventWithTheKey) {
+  const Participant p = MakeParticipant(2);
+  const Topic<DemoState> topic(p, "test/state", TopicKind::kState);
+  const Writer<DemoState> writer(topic);
+  const Reader<DemoState> reader(topic);
+  writer.write(State("k", 1));
+  ASSERT_EQ(TakeAtLeast(reader, 1, 5s).size(), 1u);
+  writer.dispose(State("k", 0));
+  const auto samples = TakeAtLeast(reader, 1, 5s);
+  ASSERT_EQ(samples.size(), 1u);
+  const auto& last = samples.back();
+  EXPECT_FALSE(last.valid());
+  EXPECT_EQ(last.event(), SampleEvent::kDisposed);
+  EXPECT_STREQ(last->id, "k");
+}
+
+TEST(Dds, LoanedSamplesAreReturned) {
+  const Participant p = MakeParticipant(3);
+  const Topic<Ping> topic(p, "test/ping", TopicKind::kFrame);
+  const Writer<Ping> writer(topic);
+  const Reader<Ping> reader(topic, {}, [] {
+    auto q = preset(TopicKind::kFrame);
+    q.depth = 0;
+    return q;
+  }());
+  unsigned char payload[3] = {1, 2, 3};
+  for (std::uint64_t i = 1; i <= 200; ++i) {
+    Ping ping{};
+    ping.seq = i;
+    ping.payload._buffer = payload;
+    ping.payload._length = ping.payload._maximum = 3;
+    writer.write(ping);
+  }
+  std::size_t seen = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  // Far more loans than Cyclone's loan pool would allow without returning them.
+  while (seen < 200 && std::chrono::steady_clock::now() < deadline) {
+    seen += reader.for_each_loaned([](const Ping& ping, const dds_sample_info_t&) { EXPECT_EQ(ping.payload._length, 3u); }, 1);
+    if (seen < 200) (void)reader.wait_for_data(100ms);
+  }
+  EXPECT_EQ(seen, 200u);
+}
+
+TEST(Dds, TransientLocalLateReaderGetsLatestOfEveryKey) {
+  const Participant p = MakeParticipant(4);
+  const Topic<DemoState> topic(p, "test/state", TopicKind::kState);
+  const Writer<DemoState> writer(topic);
+  for (std::uint64_t v = 1; v <= 3; ++v) {
+    writer.write(State("x", v));
+    writer.write(State("y", 10 * v));
+  }
+  const Reader<DemoState> late(topic);
+  const auto samples = TakeAtLeast(late, 2, 5s);
+  std::map<std::string, std::uint64_t> latest;
+  for (const auto& s : samples) latest[s->id] = s->value;
+  EXPECT_EQ(latest, (std::map<std::string, std::uint64_t>{{"x", 3}, {"y", 30}}));
+}
+
+TEST(Dds, ErrorsNameTheOperationAndReturnCode) {
+  const Participant p = MakeParticipant(5);
+  try {
+    // Heartbeat is keyed on 'name'; a topic of another type with the same name is inconsistent.
+    const Topic<DemoState> a(p, "test/clash", TopicKind::kState);
+    const Topic<Ping> b(p, "test/clash", TopicKind::kState);
+    FAIL() << "expected a middleware error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kMiddleware);
+    EXPECT_NE(std::string(e.what()).find("dds_create_topic(test/clash) failed"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Dds, DomainFromEnvironmentIsValidated) {
+  ::setenv("ETHOARENA_DOMAIN", "abc", 1);
+  EXPECT_THROW((void)domain_from_environment(), Error);
+  ::setenv("ETHOARENA_DOMAIN", "17", 1);
+  EXPECT_EQ(domain_from_environment(), 17);
+  EXPECT_EQ(resolve_domain(3), 3);
+  ::unsetenv("ETHOARENA_DOMAIN");
+  EXPECT_EQ(domain_from_environment(), std::nullopt);
+  EXPECT_THROW((void)resolve_domain(500), Error);
+}
+
+TEST(Dds, HeartbeatMonitorSeesPublisherAndFinalState) {
+  const Participant p = MakeParticipant(6);
+  HeartbeatMonitor monitor(p);
+  {
+    HeartbeatPublisher hb(p, "unit/component", "unit", 200ms);
+    hb.publish(LifecycleState::kActive, 10, 9.5, "");
+    ASSERT_TRUE(monitor.wait_until(
+        [](const auto& peers) { return peers.size() == 1 && peers[0].liveness == Liveness::kAlive; }, 5s));
+    hb.publish(LifecycleState::kFinalized, 10, 0, "bye");
+    ASSERT_TRUE(monitor.wait_until(
+        [](const auto& peers) { return peers.size() == 1 && peers[0].state == LifecycleState::kFinalized; }, 5s));
+  }
+  // The writer is gone: dead, and the last known state is kept.
+  ASSERT_TRUE(monitor.wait_until([](const auto& peers) { return peers[0].liveness == Liveness::kDead; }, 5s));
+  const auto peer = monitor.peer("unit/component");
+  ASSERT_TRUE(peer);
+  EXPECT_EQ(peer->last_error, "bye");
+  EXPECT_EQ(peer->state, LifecycleState::kFinalized);
+}
+
+TEST(Dds, LockstepMasterWaitsForEveryParticipant) {
+  const Participant p = MakeParticipant(7);
+  LockstepMaster master(p, 50ms);
+  constexpr int kTicks = 20;
+  auto client = [&p](const std::string& name, std::vector<std::pair<std::uint64_t, std::int64_t>>* log) {
+    LockstepClient c(p, name);
+    while (auto t = c.wait_tick(10s)) {
+      log->emplace_back(t->seq, t->sim_time.count());
+      c.ack(*t);
+      if (t->last) break;
+    }
+  };
+  std::vector<std::pair<std::uint64_t, std::int64_t>> a, b;
+  std::thread ta(client, "a", &a);
+  std::thread tb(client, "b", &b);
+  master.wait_for_participants({"a", "b"}, 10s);
+  for (int i = 0; i < kTicks; ++i) (void)master.step(10s, i == kTicks - 1);
+  ta.join();
+  tb.join();
+  std::vector<std::pair<std::uint64_t, std::int64_t>> expected;
+  for (int i = 0; i < kTicks; ++i) expected.emplace_back(i + 1, i * 50'000'000LL);
+  EXPECT_EQ(a, expected);
+  EXPECT_EQ(b, expected);
+  EXPECT_EQ(master.ticks_done(), static_cast<std::uint64_t>(kTicks));
+}
+
+TEST(Dds, LockstepMasterNamesMissingParticipants) {
+  const Participant p = MakeParticipant(8);
+  LockstepMaster master(p, 10ms);
+  try {
+    master.wait_for_participants({"ghost"}, 200ms);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("ghost"), std::string::npos);
+  }
+}
+
+TEST(Dds, GenericReaderPrintsKnownTypesAsJson) {
+  const Participant p = MakeParticipant(9);
+  const Participant other = MakeParticipant(9);  // endpoints of another participant, as a tool sees them
+  const Topic<DemoState> topic(other, "test/generic", TopicKind::kState);
+  const Writer<DemoState> writer(topic);
+  writer.write(State("g", 7));
+  GenericReader reader(p, "test/generic", with_runtime_types(), 5s);
+  EXPECT_TRUE(reader.known_type());
+  EXPECT_EQ(reader.type_name(), "ethoarena::runtime::DemoState");
+  std::vector<GenericSample> got;
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (got.empty() && std::chrono::steady_clock::now() < deadline) {
+    got = reader.take();
+    if (got.empty()) (void)reader.wait_for_data(100ms);
+  }
+  ASSERT_EQ(got.size(), 1u);
+  ASSERT_TRUE(got[0].json);
+  EXPECT_EQ((*got[0].json)["value"], 7);
+}
+
+// The unknown-type path (type information from discovery) needs a writer in another process:
+// tests/integration/runtime (TopicEchoRawShowsCdr).
+
+TEST(Dds, DiscoveryListsTopicsOfOtherParticipants) {
+  const Participant p = MakeParticipant(11);
+  const Participant other = MakeParticipant(11);
+  const Topic<Ping> topic(other, "test/listed", TopicKind::kFrame);
+  const Writer<Ping> writer(topic);
+  const auto endpoints = discover_endpoints(p, 5s, [](const std::vector<EndpointInfo>& e) {
+    return std::any_of(e.begin(), e.end(), [](const EndpointInfo& x) { return x.topic == "test/listed"; });
+  });
+  const auto topics = summarize(endpoints);
+  const auto it = std::find_if(topics.begin(), topics.end(), [](const TopicSummary& t) { return t.topic == "test/listed"; });
+  ASSERT_NE(it, topics.end());
+  EXPECT_EQ(it->type, "ethoarena::runtime::Ping");
+  EXPECT_EQ(it->writers, 1);
+}
+
+TEST(TypeRegistry, HexDumpGroupsWordsAndTruncates) {
+  const unsigned char bytes[6] = {0, 1, 0xab, 0xff, 0x10, 0x20};
+  EXPECT_EQ(hex_dump(bytes, 6), "0001abff 1020");
+  EXPECT_EQ(hex_dump(bytes, 6, 4), "0001abff … (+2 bytes)");
+}
+
+}  // namespace
+}  // namespace ethoarena::runtime
