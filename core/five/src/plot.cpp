@@ -39,7 +39,11 @@ svg::Chart partition_chart(const Variable& v) {
   svg::Panel rec{"reconstructed partition (vague environment)", v.name, "membership", {},
                  std::pair{0.0, 1.05}};
   for (const auto& t : v.terms) {
-    svg::Series s{t.name, x, {}, "", t.shape == Term::Shape::kConstant, false};
+    if (t.shape == Term::Shape::kConstant) {  // a singleton: one stem
+      part.series.push_back(svg::Series{t.name, {t.core(), t.core()}, {0.0, 1.0}, "", false, false});
+      continue;
+    }
+    svg::Series s{t.name, x, {}, "", false, false};
     for (const double xi : x) s.y.push_back(membership(t, xi));
     part.series.push_back(std::move(s));
   }

@@ -1,1 +1,4 @@
-
+ethoarena_fuzz(five_fll_fuzz
+  SOURCES fll_fuzz.cpp
+  LIBS ethoarena_five
+  CORPUS ${CMAKE_SOURCE_DIR}/tests/data/five/fuzz)

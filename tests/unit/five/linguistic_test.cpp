@@ -177,3 +177,35 @@ TEST(FiveFll, MissingFileIsAnIoError) {
 
 }  // namespace
 }  // namespace ethoarena::five
+
+namespace ethoarena::five {
+namespace {
+
+// The CLI is built only in full (non core-only) builds; skip where it is absent.
+TEST(FiveCli, EvalPrintsJsonAndPlotWritesOneSvgPerVariable) {
+  const std::filesystem::path cli = std::filesystem::path(ETHOARENA_BIN_DIR) / "ethoarena";
+  if (!std::filesystem::exists(cli)) GTEST_SKIP() << "ethoarena CLI not built";
+  const auto dir = std::filesystem::temp_directory_path() / ("five-cli-" + std::to_string(std::rand()));
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "eval.json").string();
+  const std::string cmd = cli.string() + " five eval --rulebase " + kExample +
+                          " --obs 0,0,nan --json --weights --output turn > " + out;
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string json = read_file(out);
+  EXPECT_NE(json.find("\"value\": -1.0"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"weights\""), std::string::npos) << json;
+  const auto plots = dir / "plots";
+  ASSERT_EQ(std::system((cli.string() + " -q five plot --rulebase " + kExample + " --out " +
+                         plots.string())
+                            .c_str()),
+            0);
+  for (const char* v : {"distance", "angle", "speed", "turn", "throttle"}) {
+    EXPECT_TRUE(std::filesystem::exists(plots / (std::string(v) + ".svg"))) << v;
+  }
+  const std::string bad = cli.string() + " five eval --rulebase " + kExample + " --obs 1,2 2>/dev/null";
+  EXPECT_NE(std::system(bad.c_str()), 0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ethoarena::five
