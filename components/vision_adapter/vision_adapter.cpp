@@ -36,7 +36,7 @@ void VisionAdapter::declare(runtime::Parameters& params) {
 void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
   const auto& p = ctx.params();
   if (p.get_string("map").empty()) throw Error(ErrorCategory::kUsage, "--map FILE is required");
-  wire::TagMap map = wire::TagMap::load(p.get_string("map"));
+  wire::TagMap map = wire::TagMap::from_argument(p.get_string("map"));
   intake_.emplace(std::move(map), wire::IntakeConfig{.max_age_us = static_cast<std::uint64_t>(
                                                          p.get_double("max_age_ms") * 1000.0)});
   socket_.emplace(ispace_io::parse_endpoint(p.get_string("listen")));

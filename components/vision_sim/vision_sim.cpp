@@ -28,7 +28,7 @@ void VisionSim::declare(runtime::Parameters& params) {
 void VisionSim::on_configure(runtime::ComponentContext& ctx) {
   const auto& p = ctx.params();
   if (p.get_string("map").empty()) throw Error(ErrorCategory::kUsage, "--map FILE is required");
-  const wire::TagMap map = wire::TagMap::load(p.get_string("map"));
+  const wire::TagMap map = wire::TagMap::from_argument(p.get_string("map"));
   for (const auto& [tag, device] : map.tags())
     tag_of_[device] = tag;
   to_ = ispace_io::parse_endpoint(p.get_string("send_to"));

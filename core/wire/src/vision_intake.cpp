@@ -11,6 +11,12 @@ TagMap TagMap::load(const std::filesystem::path& file) {
   return parse(read_file(file), file.string());
 }
 
+TagMap TagMap::from_argument(const std::string& file_or_yaml) {
+  const auto first = file_or_yaml.find_first_not_of(" \t");
+  if (first != std::string::npos && file_or_yaml[first] == '{') return parse(file_or_yaml, "--map");
+  return load(file_or_yaml);
+}
+
 TagMap TagMap::parse(const std::string& yaml, const std::string& name) {
   YAML::Node root;
   try {

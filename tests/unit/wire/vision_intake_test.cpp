@@ -36,6 +36,10 @@ TEST(TagMap, ParsesAndRejects) {
   EXPECT_THROW((void)TagMap::parse("tags: {x: owner}"), Error);
   EXPECT_THROW((void)TagMap::parse("tags: {1: owner}\nmin_confidence: 3"), Error);
   EXPECT_THROW((void)TagMap::parse("tags: [1, 2"), Error);
+  const TagMap inline_map = TagMap::from_argument(" {tags: {10: dog}, min_confidence: 0.2}");
+  ASSERT_NE(inline_map.device(10), nullptr);
+  EXPECT_FLOAT_EQ(inline_map.min_confidence(), 0.2F);
+  EXPECT_THROW((void)TagMap::from_argument("/nonexistent/tags.yaml"), Error);
 }
 
 TEST(VisionIntake, BurstPublishesOnlyTheNewest) {

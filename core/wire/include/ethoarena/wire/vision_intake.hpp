@@ -29,6 +29,10 @@ class TagMap {
   /// `min_confidence: 0.5`. Throws ethoarena::Error (parse/validation) naming the file.
   [[nodiscard]] static TagMap load(const std::filesystem::path& file);
   [[nodiscard]] static TagMap parse(const std::string& yaml, const std::string& name = "<string>");
+  /// A --map value: a file name, or the YAML itself when it starts with '{' (launch files inline
+  /// it:
+  /// `--map "{tags: {1: owner, 10: dog}}"`).
+  [[nodiscard]] static TagMap from_argument(const std::string& file_or_yaml);
 
   [[nodiscard]] const std::string* device(std::uint32_t tag) const noexcept;
   [[nodiscard]] float min_confidence() const noexcept { return min_confidence_; }
