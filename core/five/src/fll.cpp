@@ -201,8 +201,16 @@ class Parser {
       rb_.lambda = l;
     } else if (key == "universe") {
       need(3);
-      current_variable(tok[0].column).colon =
-          std::vector<double>{number(tok[1]), number(tok[2]), number(tok[3])};
+      const double a = number(tok[1]);
+      const double d = number(tok[2]);
+      const double b = number(tok[3]);
+      if (!std::isfinite(a) || !std::isfinite(b) || !(a < b)) {
+        fail(tok[1].column, "expected a finite universe with first < last");
+      }
+      if (!(d > 0) || !std::isfinite(d) || (b - a) / d > 1e7) {
+        fail(tok[2].column, "expected a step > 0 giving at most 1e7 points");
+      }
+      current_variable(tok[0].column).colon = std::vector<double>{a, d, b};
     } else if (key == "points") {
       need(1);
       const double n = number(tok[1]);
@@ -457,7 +465,7 @@ LinguisticRuleBase load_fll(const std::filesystem::path& file) {
 }
 
 std::string to_fll(const LinguisticRuleBase& rb) {
-  std::string out = fmt::format("Engine: {}\n", rb.name.empty() ? "five" : rb.name);
+  std::string out = fmt::format("Engine: {}\n", rb.name);
   if (rb.lambda) out += fmt::format("#five: lambda {}\n", num(*rb.lambda));
   auto variable = [&](const Variable& v, bool input) {
     out += fmt::format("{}: {}\n", input ? "InputVariable" : "OutputVariable", v.name);

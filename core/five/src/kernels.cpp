@@ -1,7 +1,9 @@
 #include "kernels.hpp"
 
 // GCC 12 reports a false "may be used uninitialized" inside its own _mm512_sqrt_pd.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
 
 #include <cmath>

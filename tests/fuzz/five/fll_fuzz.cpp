@@ -18,7 +18,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!(again == rb)) __builtin_trap();
     if (!rb.outputs.empty() && !rb.inputs.empty() && rb.inputs.size() <= 4) {
       bool small = true;
-      for (const auto& v : rb.inputs) small = small && (!v.points || *v.points <= 5000);
+      for (const auto& v : rb.inputs) {
+        small = small && (!v.points || *v.points <= 5000) &&
+                (!v.colon || ((*v.colon)[2] - (*v.colon)[0]) / (*v.colon)[1] <= 5000);
+      }
       if (small) {
         try {
           const auto r = rb.compile(0);

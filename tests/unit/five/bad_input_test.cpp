@@ -35,7 +35,8 @@ ErrorCategory CategoryOf(const std::function<void()>& f) {
 TEST(FiveBadInput, ObservationsOutsideOrInfiniteAreNumericErrors) {
   const RuleBase rb = TwoDims();
   const Reasoner r(rb);
-  for (const std::vector<double> x : {std::vector<double>{0.5, 1.5}, {kInf, 0}, {-kInf, 0}, {-0.01, 0}}) {
+  const std::vector<std::vector<double>> bad = {{0.5, 1.5}, {kInf, 0}, {-kInf, 0}, {-0.01, 0}};
+  for (const auto& x : bad) {
     EXPECT_EQ(CategoryOf([&] { (void)r.conclude(x); }), ErrorCategory::kNumeric);
     EXPECT_EQ(CategoryOf([&] { (void)r.weights(x); }), ErrorCategory::kNumeric);
     EXPECT_EQ(CategoryOf([&] { (void)reference::conclude(rb, x); }), ErrorCategory::kNumeric);

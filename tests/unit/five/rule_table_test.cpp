@@ -72,3 +72,33 @@ TEST(FiveRuleTable, ErrorsNameLineAndColumn) {
 
 }  // namespace
 }  // namespace ethoarena::five
+
+namespace ethoarena::five {
+namespace {
+
+// The reference 182-rule FRIQ base (friq.md §4, copied into tests/data/five): it loads, and the
+// QModel and the reference path agree on it.
+TEST(FiveRuleTable, LoadsTheReferenceFriqRuleBase) {
+  const auto t =
+      load_rule_table(std::string(ETHOARENA_TEST_DATA_DIR) + "/five/cartpole_58ep_rulebase.txt");
+  ASSERT_EQ(t.rows(), 182u);
+  ASSERT_EQ(t.columns, 6u);
+  QModel q = presets::cartpole_q_model();
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const double s[] = {t.at(r, 0), t.at(r, 1), t.at(r, 2), t.at(r, 3)};
+    q.add_rule(s, t.at(r, 4), t.at(r, 5));
+  }
+  const RuleBase rb = q.to_rule_base();
+  const std::vector<double> s = {1, 0, 0, 0};  // the FRIQ start state, quantised
+  std::vector<double> qv(21);
+  q.action_values(s, qv);
+  double scale = 0;
+  for (std::size_t k = 0; k < rb.size(); ++k) scale = std::max(scale, std::abs(rb.consequent(k)));
+  for (std::size_t v = 0; v < 21; v += 5) {
+    const double x[] = {s[0], s[1], s[2], s[3], q.actions()[v]};
+    EXPECT_NEAR(qv[v], reference::conclude(rb, x), 1e-12 * scale);
+  }
+}
+
+}  // namespace
+}  // namespace ethoarena::five
