@@ -17,6 +17,8 @@ struct Context {
 
 /// `ethoarena topic …`, `ethoarena component …` (components/runtime)
 void add_runtime_commands(CLI::App& app, Context& context);
+/// `ethoarena launch FILE.yaml` (components/launch)
+void add_launch_commands(CLI::App& app, Context& context);
 /// `ethoarena five …` (core/five)
 void add_five_commands(CLI::App& app, Context& context);
 /// `ethoarena friq …` (core/friq)

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.fallthrough();
 
   cli::add_runtime_commands(app, context);
+  cli::add_launch_commands(app, context);
   cli::add_five_commands(app, context);
   cli::add_friq_commands(app, context);
   cli::add_sst_commands(app, context);

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <mutex>
+#include <nlohmann/json.hpp>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
@@ -311,6 +312,9 @@ int run_component(Component& component, int argc, char** argv, const ComponentIn
     app.add_option("--heartbeat-period", options.heartbeat_period_s, "Seconds between heartbeats")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    bool describe = false;
+    app.add_flag("--describe", describe,
+                 "Print the component's declared parameters as JSON and exit (used by `ethoarena launch`)");
     std::string footer = "Parameters (--param key=value):\n";
     for (const auto& [key, p] : params.entries()) {
       footer += fmt::format("  {} = {}    {}\n", key, Parameters::to_text(p.value), p.description);
@@ -322,6 +326,18 @@ int run_component(Component& component, int argc, char** argv, const ComponentIn
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
       return app.exit(e);
+    }
+    if (describe) {
+      nlohmann::json j{{"name", options.name}, {"description", info.description}, {"rate_hz", options.rate_hz}};
+      j["parameters"] = nlohmann::json::object();
+      for (const auto& [key, p] : params.entries()) {
+        static constexpr const char* kTypes[] = {"bool", "int", "double", "string"};
+        j["parameters"][key] = {{"type", kTypes[p.value.index()]},
+                                {"default", Parameters::to_text(p.value)},
+                                {"description", p.description}};
+      }
+      std::printf("%s\n", j.dump(2).c_str());
+      return exit_code::kOk;
     }
     if (options.name.empty()) throw Error(ErrorCategory::kUsage, "--name must not be empty");
     if (!options.params_file.empty()) params.load_yaml_file(options.params_file);

@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// A launch file (YAML, see docs/launch.md): the components of one run, their parameters and
+/// restart policies, the DDS domain and config. Parsing checks everything that can be checked
+/// before starting anything — unknown keys, binaries that do not exist, parameters a component
+/// does not declare (asked from the binary with `--describe`) — and names file:line:col.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ethoarena/common/error.hpp"
+
+namespace ethoarena::launch {
+
+enum class RestartPolicy { kNever, kOnFailure, kAlways };
+
+struct Parameter {
+  std::string key;
+  std::string value;
+  SourceLocation where;
+};
+
+struct ComponentSpec {
+  std::string name;
+  std::string ns;
+  std::string binary;                 ///< as written
+  std::filesystem::path binary_path;  ///< resolved
+  std::vector<std::string> args;
+  std::vector<Parameter> params;
+  RestartPolicy restart = RestartPolicy::kNever;
+  int max_restarts = 3;
+  bool wait = false;  ///< the launch is done when every `wait: true` component exited with 0
+  SourceLocation where;
+
+  /// The heartbeat key ("<ns>/<name>" or "<name>").
+  [[nodiscard]] std::string qualified_name() const { return ns.empty() ? name : ns + "/" + name; }
+};
+
+struct LaunchSpec {
+  std::filesystem::path file;
+  std::optional<int> domain;
+  std::optional<std::string> dds_config;  ///< a CYCLONEDDS_URI value (file:// URI or XML)
+  double grace_period_s = 3.0;            ///< SIGTERM → SIGKILL
+  double startup_timeout_s = 10.0;        ///< first heartbeat after start
+  std::vector<ComponentSpec> components;
+};
+
+struct ParseOptions {
+  /// Where bare binary names are looked up first (then $PATH); usually the ethoarena bin dir.
+  std::vector<std::filesystem::path> search_path;
+  /// Ask each binary for its parameters (`--describe`) and reject unknown ones.
+  bool check_parameters = true;
+};
+
+/// Throws Error (kParse for malformed YAML, kValidation for wrong content, kIo for a missing file).
+[[nodiscard]] LaunchSpec parse_launch_file(const std::filesystem::path& file, const ParseOptions& options);
+[[nodiscard]] LaunchSpec parse_launch_text(const std::string& text, const std::filesystem::path& file,
+                                           const ParseOptions& options);
+
+}  // namespace ethoarena::launch

@@ -1,0 +1,246 @@
+#include "ethoarena/launch/launch_file.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+extern char** environ;
+
+namespace ethoarena::launch {
+namespace {
+namespace fs = std::filesystem;
+
+SourceLocation at(const fs::path& file, const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  return SourceLocation{file.string(), m.line + 1, m.column + 1};
+}
+
+[[noreturn]] void fail(const fs::path& file, const YAML::Node& node, const std::string& message) {
+  throw Error(ErrorCategory::kValidation, at(file, node), message);
+}
+
+void check_keys(const fs::path& file, const YAML::Node& map, const std::set<std::string>& allowed,
+                const std::string& what) {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (allowed.count(key) == 0) {
+      fail(file, kv.first,
+           fmt::format("unknown key '{}' in {} (allowed: {})", key, what, fmt::join(allowed, ", ")));
+    }
+  }
+}
+
+std::string scalar(const fs::path& file, const YAML::Node& node, const std::string& what) {
+  if (!node.IsScalar()) fail(file, node, fmt::format("{} must be a single value", what));
+  return node.Scalar();
+}
+
+template <class T>
+T number(const fs::path& file, const YAML::Node& node, const std::string& what) {
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(file, node, fmt::format("{} must be a number, got '{}'", what, node.IsScalar() ? node.Scalar() : "…"));
+  }
+}
+
+bool executable(const fs::path& p) { return ::access(p.c_str(), X_OK) == 0 && fs::is_regular_file(p); }
+
+std::optional<fs::path> find_binary(const std::string& binary, const fs::path& base, const ParseOptions& o) {
+  if (binary.find('/') != std::string::npos) {
+    const fs::path p = fs::path(binary).is_absolute() ? fs::path(binary) : base / binary;
+    if (executable(p)) return fs::absolute(p).lexically_normal();
+    return std::nullopt;
+  }
+  for (const auto& dir : o.search_path) {
+    if (executable(dir / binary)) return fs::absolute(dir / binary).lexically_normal();
+  }
+  if (const char* path = std::getenv("PATH")) {
+    std::stringstream ss(path);
+    for (std::string dir; std::getline(ss, dir, ':');) {
+      if (!dir.empty() && executable(fs::path(dir) / binary)) return fs::path(dir) / binary;
+    }
+  }
+  return std::nullopt;
+}
+
+// Runs `binary --describe` and returns its stdout (empty on failure).
+std::optional<std::string> describe(const fs::path& binary) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return std::nullopt;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  std::string b = binary.string();
+  std::string flag = "--describe";
+  char* argv[] = {b.data(), flag.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, b.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  if (rc != 0) {
+    ::close(fds[0]);
+    return std::nullopt;
+  }
+  std::string out;
+  char buf[4096];
+  pollfd p{fds[0], POLLIN, 0};
+  // --describe answers before touching DDS; 10 s is generous.
+  while (::poll(&p, 1, 10000) > 0) {
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n <= 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  ::kill(pid, SIGKILL);  // no-op when it already exited
+  ::waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return out;
+}
+
+RestartPolicy restart_policy(const fs::path& file, const YAML::Node& node) {
+  const std::string s = scalar(file, node, "restart");
+  if (s == "never" || s == "no") return RestartPolicy::kNever;
+  if (s == "on-failure") return RestartPolicy::kOnFailure;
+  if (s == "always") return RestartPolicy::kAlways;
+  fail(file, node, fmt::format("restart must be never, on-failure or always, got '{}'", s));
+}
+
+ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, const ParseOptions& o) {
+  if (!node.IsMap()) fail(file, node, "a component must be a mapping (name, binary, args, params, restart, …)");
+  check_keys(file, node, {"name", "namespace", "binary", "args", "params", "restart", "max_restarts", "wait"},
+             "a component");
+  ComponentSpec c;
+  c.where = at(file, node);
+  if (!node["name"]) fail(file, node, "component without 'name'");
+  if (!node["binary"]) fail(file, node, "component without 'binary'");
+  c.name = scalar(file, node["name"], "name");
+  if (node["namespace"]) c.ns = scalar(file, node["namespace"], "namespace");
+  c.binary = scalar(file, node["binary"], "binary");
+  const auto path = find_binary(c.binary, fs::absolute(file).parent_path(), o);
+  if (!path) {
+    std::string dirs;
+    for (const auto& d : o.search_path) dirs += d.string() + ", ";
+    fail(file, node["binary"],
+         fmt::format("component '{}': binary '{}' not found (looked in {}and $PATH)", c.name, c.binary, dirs));
+  }
+  c.binary_path = *path;
+  if (const auto args = node["args"]) {
+    if (!args.IsSequence()) fail(file, args, "args must be a list");
+    for (const auto& a : args) c.args.push_back(scalar(file, a, "an argument"));
+  }
+  if (const auto params = node["params"]) {
+    if (!params.IsMap()) fail(file, params, "params must be a mapping of name: value");
+    std::function<void(const YAML::Node&, const std::string&)> flatten = [&](const YAML::Node& map,
+                                                                            const std::string& prefix) {
+      for (const auto& kv : map) {
+        const std::string key = prefix + kv.first.as<std::string>();
+        if (kv.second.IsMap()) {
+          flatten(kv.second, key + ".");
+        } else {
+          c.params.push_back(Parameter{key, scalar(file, kv.second, "parameter '" + key + "'"), at(file, kv.first)});
+        }
+      }
+    };
+    flatten(params, "");
+  }
+  if (const auto r = node["restart"]) c.restart = restart_policy(file, r);
+  if (const auto m = node["max_restarts"]) c.max_restarts = number<int>(file, m, "max_restarts");
+  if (const auto w = node["wait"]) {
+    const std::string s = scalar(file, w, "wait");
+    if (s != "true" && s != "false") fail(file, w, "wait must be true or false");
+    c.wait = s == "true";
+  }
+  if (o.check_parameters) {
+    const auto text = describe(c.binary_path);
+    if (!text) {
+      fail(file, node["binary"], fmt::format("component '{}': '{}' did not describe its parameters (is it an "
+                                             "ethoarena component? `{} --describe` failed)",
+                                             c.name, c.binary_path.string(), c.binary_path.filename().string()));
+    }
+    nlohmann::json declared;
+    try {
+      declared = nlohmann::json::parse(*text).at("parameters");
+    } catch (const std::exception&) {
+      fail(file, node["binary"], fmt::format("component '{}': unreadable --describe output", c.name));
+    }
+    for (const auto& p : c.params) {
+      if (!declared.contains(p.key)) {
+        std::vector<std::string> known;
+        for (const auto& [k, v] : declared.items()) known.push_back(k);
+        throw Error(ErrorCategory::kValidation, p.where,
+                    fmt::format("component '{}' has no parameter '{}' (known: {})", c.name, p.key,
+                                known.empty() ? std::string("none") : fmt::format("{}", fmt::join(known, ", "))));
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+LaunchSpec parse_launch_text(const std::string& text, const fs::path& file, const ParseOptions& options) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(ErrorCategory::kParse, SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  if (!root.IsMap()) throw Error(ErrorCategory::kParse, at(file, root), "a launch file is a mapping with 'components'");
+  check_keys(file, root, {"domain", "dds_config", "grace_period", "startup_timeout", "components"}, "the launch file");
+  LaunchSpec spec;
+  spec.file = file;
+  if (const auto d = root["domain"]) {
+    spec.domain = number<int>(file, d, "domain");
+    if (*spec.domain < 0 || *spec.domain > 232) fail(file, d, "domain must be 0..232");
+  }
+  if (const auto c = root["dds_config"]) {
+    const std::string s = scalar(file, c, "dds_config");
+    if (s.rfind("file://", 0) == 0 || s.rfind("<", 0) == 0) {
+      spec.dds_config = s;
+    } else {
+      const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : fs::absolute(file).parent_path() / s;
+      if (!fs::exists(p)) fail(file, c, fmt::format("dds_config '{}' does not exist", p.string()));
+      spec.dds_config = "file://" + fs::absolute(p).lexically_normal().string();
+    }
+  }
+  if (const auto g = root["grace_period"]) spec.grace_period_s = number<double>(file, g, "grace_period");
+  if (const auto s = root["startup_timeout"]) spec.startup_timeout_s = number<double>(file, s, "startup_timeout");
+  const auto components = root["components"];
+  if (!components || !components.IsSequence() || components.size() == 0) {
+    fail(file, components ? components : root, "'components' must be a non-empty list");
+  }
+  std::set<std::string> names;
+  for (const auto& node : components) {
+    auto c = parse_component(file, node, options);
+    if (!names.insert(c.qualified_name()).second) {
+      fail(file, node["name"], fmt::format("component name '{}' is used twice", c.qualified_name()));
+    }
+    spec.components.push_back(std::move(c));
+  }
+  return spec;
+}
+
+LaunchSpec parse_launch_file(const fs::path& file, const ParseOptions& options) {
+  std::ifstream in(file);
+  if (!in) throw Error(ErrorCategory::kIo, SourceLocation{file.string()}, "cannot read launch file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_launch_text(text.str(), file, options);
+}
+
+}  // namespace ethoarena::launch
