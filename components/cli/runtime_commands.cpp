@@ -74,11 +74,11 @@ std::string instance_note(const dds_sample_info_t& info) {
   return info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED ? "disposed" : "no writers";
 }
 
-int topic_echo(const std::string& topic, const DdsOptions& o, long count, double duration_s) {
+int topic_echo(const std::string& topic, const DdsOptions& o, long count, double duration_s, bool raw) {
   std::atomic<bool> stop{false};
   rt::SignalWatcher signals{[&stop](int) { stop = true; }};
   const rt::Participant participant = make_participant(o);
-  const rt::TypeRegistry registry = rt::with_runtime_types();
+  const rt::TypeRegistry registry = raw ? rt::TypeRegistry{} : rt::with_runtime_types();
   rt::GenericReader reader(participant, topic, registry, to_ns(o.timeout_s));
   if (!o.json) {
     std::fprintf(stderr, "echo: %s [%s]%s, %s\n", topic.c_str(), reader.type_name().c_str(),
@@ -244,11 +244,13 @@ void add_runtime_commands(CLI::App& app, Context& context) {
     auto name = std::make_shared<std::string>();
     auto count = std::make_shared<long>(0);
     auto duration = std::make_shared<double>(0);
+    auto raw = std::make_shared<bool>(false);
     cmd->add_option("topic", *name, "Topic name")->required();
     add_dds_options(*cmd, *o, 5, "Seconds to wait for a writer of the topic");
     cmd->add_option("-n,--count", *count, "Exit after this many samples (0 = until Ctrl-C)");
     cmd->add_option("--duration", *duration, "Stop after this many seconds (0 = no limit)");
-    cmd->callback([=, &context] { context.exit_code = topic_echo(*name, *o, *count, *duration); });
+    cmd->add_flag("--raw", *raw, "Print the serialized CDR (size + hex) even for known types");
+    cmd->callback([=, &context] { context.exit_code = topic_echo(*name, *o, *count, *duration, *raw); });
   }
   {
     auto* cmd = topic->add_subcommand("hz", "Measure the publishing rate of a topic");
