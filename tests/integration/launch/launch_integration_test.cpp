@@ -1,0 +1,213 @@
+// `ethoarena launch` with the ping/pong demo: real processes, loopback config, domains 150–159.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "ethoarena/launch/launch_file.hpp"
+#include "ethoarena/runtime/heartbeat.hpp"
+#include "test_process.hpp"
+
+namespace ethoarena::launch {
+namespace {
+using namespace std::chrono_literals;
+using testing::Bin;
+using testing::Process;
+using testing::TempDir;
+
+class Launch : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& name, const std::string& body) {
+    const auto path = dir_.path() / name;
+    std::ofstream(path) << body;
+    return path.string();
+  }
+  std::string Header(int domain) const {
+    return "domain: " + std::to_string(domain) + "\ndds_config: " + ETHOARENA_SOURCE_DIR +
+           "/deploy/cyclonedds/loopback.xml\ngrace_period: 3\n";
+  }
+  std::unique_ptr<Process> Run(const std::string& file, const std::string& label) {
+    return std::make_unique<Process>(std::vector<std::string>{Bin("ethoarena"), "launch", file},
+                                     std::map<std::string, std::string>{}, dir_.path(), label);
+  }
+  static runtime::Participant Observer(int domain) {
+    return runtime::Participant(runtime::DomainOptions{.domain_id = domain, .config = testing::LoopbackUri()});
+  }
+  static std::optional<runtime::PeerStatus> AlivePeer(runtime::HeartbeatMonitor& m, const std::string& name,
+                                                      std::chrono::seconds timeout) {
+    std::optional<runtime::PeerStatus> found;
+    (void)m.wait_until(
+        [&](const auto& peers) {
+          for (const auto& p : peers) {
+            if (p.name == name && p.liveness == runtime::Liveness::kAlive) found = p;
+          }
+          return found.has_value();
+        },
+        timeout);
+    return found;
+  }
+  TempDir dir_;
+};
+
+TEST_F(Launch, DemoRunsToCompletionAndStopsEverything) {
+  const auto file = Write("demo.yaml", Header(150) + R"(components:
+  - name: pong
+    binary: ethoarena-pong
+  - name: ping
+    binary: ethoarena-ping
+    args: [--rate, "50"]
+    params: {count: 20}
+    wait: true
+)");
+  auto launch = Run(file, "launch");
+  const auto st = launch->wait(60s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 0) << launch->err();
+  EXPECT_NE(launch->out().find("ping: 20 samples"), std::string::npos) << launch->out();
+  EXPECT_NE(launch->err().find("launch: 'pong' stopped (exited with code 0)"), std::string::npos) << launch->err();
+}
+
+TEST_F(Launch, FailedComponentIsReportedByNameWithNonZeroExit) {
+  // No pong: ping collects nothing and exits 1 after its run time.
+  const auto file = Write("fail.yaml", Header(151) + R"(components:
+  - name: lonely
+    binary: ethoarena-ping
+    args: [--run-for, "1"]
+    params: {count: 5}
+)");
+  auto launch = Run(file, "launch");
+  const auto st = launch->wait(60s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 1) << launch->err();
+  EXPECT_NE(launch->err().find("launch: FAILED: component 'lonely' exited with code 1"), std::string::npos)
+      << launch->err();
+}
+
+TEST_F(Launch, KilledComponentFailsTheLaunchAndTheOthersAreStopped) {
+  constexpr int kDomain = 152;
+  const auto file = Write("kill.yaml", Header(kDomain) + R"(components:
+  - name: pong
+    binary: ethoarena-pong
+  - name: ping
+    binary: ethoarena-ping
+    params: {count: 0}
+)");
+  const auto observer = Observer(kDomain);
+  runtime::HeartbeatMonitor monitor(observer);
+  auto launch = Run(file, "launch");
+  const auto pong = AlivePeer(monitor, "pong", 20s);
+  ASSERT_TRUE(pong);
+  ASSERT_TRUE(AlivePeer(monitor, "ping", 20s));
+  ::kill(static_cast<pid_t>(pong->pid), SIGKILL);
+  const auto st = launch->wait(30s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 1) << launch->err();
+  const auto err = launch->err();
+  EXPECT_NE(err.find("FAILED: component 'pong' killed by signal 9"), std::string::npos) << err;
+  EXPECT_NE(err.find("launch: 'ping' stopped"), std::string::npos) << err;
+}
+
+TEST_F(Launch, RestartPolicyRestartsAndSigtermStopsAllCleanly) {
+  constexpr int kDomain = 153;
+  const auto file = Write("restart.yaml", Header(kDomain) + R"(components:
+  - name: pong
+    binary: ethoarena-pong
+    restart: on-failure
+    max_restarts: 2
+)");
+  const auto observer = Observer(kDomain);
+  runtime::HeartbeatMonitor monitor(observer);
+  auto launch = Run(file, "launch");
+  const auto first = AlivePeer(monitor, "pong", 20s);
+  ASSERT_TRUE(first);
+  ::kill(static_cast<pid_t>(first->pid), SIGKILL);
+  std::optional<runtime::PeerStatus> second;
+  ASSERT_TRUE(monitor.wait_until(
+      [&](const auto& peers) {
+        for (const auto& p : peers) {
+          if (p.name == "pong" && p.pid != first->pid && p.liveness == runtime::Liveness::kAlive) second = p;
+        }
+        return second.has_value();
+      },
+      20s));
+  launch->signal(SIGTERM);
+  const auto st = launch->wait(30s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 0) << launch->err();
+  EXPECT_NE(launch->err().find("launch: restarted 'pong' (1/2)"), std::string::npos) << launch->err();
+  EXPECT_NE(launch->err().find("launch: 'pong' stopped (exited with code 0)"), std::string::npos) << launch->err();
+}
+
+TEST_F(Launch, UnknownBinaryIsAnErrorWithFileAndLine) {
+  const auto file = Write("nobin.yaml", "components:\n  - name: x\n    binary: ethoarena-does-not-exist\n");
+  auto launch = Run(file, "launch");
+  const auto st = launch->wait(20s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 65);
+  EXPECT_NE(launch->err().find(file + ":3:13: validation error: component 'x': binary 'ethoarena-does-not-exist' not found"),
+            std::string::npos)
+      << launch->err();
+}
+
+TEST_F(Launch, UnknownParameterIsAnErrorWithFileAndLine) {
+  const auto file = Write("param.yaml", "components:\n  - name: p\n    binary: ethoarena-ping\n    params:\n"
+                                        "      count: 3\n      speed: 9\n");
+  auto launch = Run(file, "launch");
+  const auto st = launch->wait(20s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 65);
+  EXPECT_NE(launch->err().find(file + ":6:7: validation error: component 'p' has no parameter 'speed'"),
+            std::string::npos)
+      << launch->err();
+}
+
+TEST(LaunchFile, ParsesEveryField) {
+  const std::string text = R"(domain: 7
+grace_period: 1.5
+startup_timeout: 4
+components:
+  - name: pong
+    namespace: lab
+    binary: ethoarena-pong
+    restart: always
+    max_restarts: 5
+  - name: ping
+    binary: ethoarena-ping
+    args: [--rate, "10"]
+    params:
+      count: 3
+      back_to_back: true
+    wait: true
+)";
+  const auto spec = parse_launch_text(text, "t.yaml", ParseOptions{.search_path = {ETHOARENA_BIN_DIR}});
+  EXPECT_EQ(spec.domain, 7);
+  EXPECT_DOUBLE_EQ(spec.grace_period_s, 1.5);
+  ASSERT_EQ(spec.components.size(), 2u);
+  EXPECT_EQ(spec.components[0].qualified_name(), "lab/pong");
+  EXPECT_EQ(spec.components[0].restart, RestartPolicy::kAlways);
+  EXPECT_EQ(spec.components[0].max_restarts, 5);
+  EXPECT_EQ(spec.components[1].args, (std::vector<std::string>{"--rate", "10"}));
+  ASSERT_EQ(spec.components[1].params.size(), 2u);
+  EXPECT_TRUE(spec.components[1].wait);
+}
+
+TEST(LaunchFile, RejectsUnknownKeysAndBadValuesWithLocation) {
+  const ParseOptions o{.search_path = {ETHOARENA_BIN_DIR}, .check_parameters = false};
+  auto expect_error = [&](const std::string& text, const std::string& where) {
+    try {
+      (void)parse_launch_text(text, "t.yaml", o);
+      ADD_FAILURE() << "no error for:\n" << text;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+    }
+  };
+  expect_error("components:\n  - name: a\n    binary: ethoarena-pong\n    colour: red\n", "t.yaml:4:5");
+  expect_error("domians: 3\ncomponents: []\n", "t.yaml:1:1");
+  expect_error("components:\n  - name: a\n    binary: ethoarena-pong\n    restart: sometimes\n", "t.yaml:4:14");
+  expect_error("components:\n  - name: a\n    binary: ethoarena-pong\n  - name: a\n    binary: ethoarena-pong\n",
+               "used twice");
+  expect_error("components: [\n", "t.yaml:");
+  expect_error("domain: 999\ncomponents:\n  - {name: a, binary: ethoarena-pong}\n", "t.yaml:1:9");
+}
+
+}  // namespace
+}  // namespace ethoarena::launch
