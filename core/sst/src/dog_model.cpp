@@ -59,7 +59,7 @@ enum St : std::size_t {
 };
 
 constexpr double kFar = 8.0;           ///< distance reported for a person who is not in the room
-constexpr double kEnteredWindow = 20;  ///< "just entered" fades out over this many seconds
+constexpr double kEnteredWindow = 30;  ///< "just entered" fades out over this many seconds
 constexpr double kCell = 0.5;          ///< exploration memory grid [m]
 constexpr double kContact = 0.6;       ///< the dog stops this far from a person's centre [m]
 
@@ -370,8 +370,9 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
   for (const HumanView* h : {&owner, &stranger}) {
     if (h->in_room && h->activity == HumanActivity::kPetting) {
       const double d = (h->position - dog).norm();
-      propose(d > 0.9 ? arrive(dog, h->position, kContact, 0.6) : Vec2::Zero(), s(kPetting),
-              d > 0.9 ? 0 : -1, h->position);
+      const bool reached = d <= kContact + 0.15;
+      propose(reached ? Vec2::Zero() : arrive(dog, h->position, kContact, 0.6), s(kPetting),
+              reached ? -1 : 0, h->position);
     }
   }
   propose(Vec2::Zero(), s(kPassive), -1, std::nullopt);

@@ -47,7 +47,7 @@ void HumanActor::start(const Action& action, World& world) {
   switch (action.kind) {
     case ActionKind::kEnter:
       if (!me.in_room)
-        path_ = {room_.door_outside(), room_.door_inside(), room_.door_inside() + Vec2(0, -0.8)};
+        path_ = {room_.door_outside(), room_.door_inside(), room_.door_inside() + Vec2(0, -1.4)};
       break;
     case ActionKind::kLeave:
       world.human_drop_toy(role_);

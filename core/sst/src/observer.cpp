@@ -225,9 +225,10 @@ const Frame& Observer::observe(const Snapshot& view, double dt) {
     }
     it->time += dt;
     it->distance_sum += std::min(distance[h], 8.0) * dt;
-    if (distance[h] <= cfg.near_distance) {
-      if (g.latency_s < 0) g.latency_s = since;
-    }
+    // Approach: the dog comes close to the person once they are inside (away from the door), so a
+    // dog that happens to wait at the door is not scored as approaching.
+    const bool person_inside = (view.humans[h].position - door).norm() > 1.2;
+    if (distance[h] <= cfg.near_distance && person_inside && g.latency_s < 0) g.latency_s = since;
     if (distance[h] <= 1.5) {
       it->near_tail_sum += dog.tail_rate * dt;
       it->near_time += dt;

@@ -77,7 +77,7 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
   bool have_duration = false;
   int line_no = 0;
   std::size_t pos = 0;
-  while (pos <= text.size()) {
+  while (pos < text.size()) {
     const auto nl = text.find('\n', pos);
     std::string_view line =
         text.substr(pos, nl == std::string_view::npos ? text.size() - pos : nl - pos);

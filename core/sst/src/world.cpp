@@ -246,6 +246,9 @@ struct World::Impl {
     dog->setLinearVelocity(to_bt(v, 0));
     if (v.norm() > 0.05) {
       dog_heading = turn_towards(dog_heading, std::atan2(v.y(), v.x()), s.dog_turn_rate * h);
+    } else if (std::abs(wrap_angle(dog_command.gaze - dog_heading)) > 0.8 * s.head_range) {
+      // Standing still and wanting to look behind: the dog turns on the spot.
+      dog_heading = turn_towards(dog_heading, dog_command.gaze, s.dog_turn_rate * h);
     }
     const double rel =
         std::clamp(wrap_angle(dog_command.gaze - dog_heading), -s.head_range, s.head_range);

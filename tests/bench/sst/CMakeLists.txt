@@ -1,0 +1,1 @@
+ethoarena_benchmark(sst_bench SOURCES sst_bench.cpp LIBS ethoarena_sst)

@@ -1,0 +1,97 @@
+// The five real-dog findings of sst.md for the typical profile on the standard scenario, judged on
+// the observer's figures only (never the automaton), for several seeds: a different seed changes
+// the tracks but not the findings.
+#include <gtest/gtest.h>
+
+#include "sst_test_support.hpp"
+
+namespace ethoarena::sst {
+namespace {
+
+class TypicalDogFindings : public ::testing::TestWithParam<std::uint64_t> {
+ protected:
+  const RunResult& run() const { return testing::standard_run("typical", GetParam()); }
+  const EpisodeSummary& ep(int n) const { return testing::episode(run(), n); }
+};
+
+TEST_P(TypicalDogFindings, MoreContactAndProximityWithOwnerThanStranger) {
+  double contact_o = 0, contact_s = 0, near_o = 0, near_s = 0, present_o = 0, present_s = 0;
+  for (const auto& e : run().episodes) {
+    contact_o += e.contact_owner_s;
+    contact_s += e.contact_stranger_s;
+    near_o += e.near_owner_s;
+    near_s += e.near_stranger_s;
+    for (const auto& p : e.present)
+      (p == "owner" ? present_o : present_s) += e.duration_s;
+  }
+  EXPECT_GT(contact_o, contact_s);
+  EXPECT_GT(near_o, near_s);
+  EXPECT_GT(near_o / present_o, near_s / present_s);  // also per minute of presence
+}
+
+TEST_P(TypicalDogFindings, MoreDoorStandingWhenOwnerAbsent) {
+  // Alone (ep 5) >= with the stranger only (eps 3, 6) > with the owner (eps 1, 2, 4, 7).
+  const double alone = ep(5).door_s;
+  const double stranger_only = (ep(3).door_s + ep(6).door_s) / 2;
+  const double with_owner = (ep(1).door_s + ep(2).door_s + ep(4).door_s + ep(7).door_s) / 4;
+  EXPECT_GE(alone, stranger_only);
+  EXPECT_GT(stranger_only, with_owner + 20);
+}
+
+TEST_P(TypicalDogFindings, FollowsTheLeavingOwnerNotTheStranger) {
+  int owner_exits = 0, owner_follows = 0, stranger_exits = 0, stranger_follows = 0;
+  for (const auto& e : run().episodes) {
+    for (const auto& s : e.separations) {
+      if (s.who == Role::kOwner) {
+        ++owner_exits;
+        owner_follows += s.follows;
+      } else {
+        ++stranger_exits;
+        stranger_follows += s.follows;
+      }
+    }
+  }
+  ASSERT_EQ(owner_exits, 2);     // eps 3 and 5
+  ASSERT_EQ(stranger_exits, 2);  // eps 4 and 7
+  EXPECT_GE(owner_follows, 1);
+  EXPECT_GT(owner_follows, stranger_follows);
+}
+
+TEST_P(TypicalDogFindings, GreetsTheOwnerMoreIntenselyAndLongerThanTheStranger) {
+  double score_o = 0, score_s = 0, contact_o = 0, contact_s = 0;
+  int n_o = 0, n_s = 0;
+  for (const auto& e : run().episodes) {
+    for (const auto& g : e.greetings) {
+      if (g.who == Role::kOwner) {
+        score_o += g.total();
+        contact_o += g.contact_s;
+        ++n_o;
+      } else {
+        score_s += g.total();
+        contact_s += g.contact_s;
+        ++n_s;
+      }
+    }
+  }
+  ASSERT_EQ(n_o, 2);  // reunions: eps 4 and 7
+  ASSERT_EQ(n_s, 2);  // the stranger's entries: eps 2 and 6
+  EXPECT_GT(score_o / n_o, score_s / n_s);
+  EXPECT_GT(contact_o / n_o, contact_s / n_s);
+}
+
+TEST_P(TypicalDogFindings, PlaysWithStrangerMoreWhileOwnerPresentAndExploresLess) {
+  EXPECT_GT(ep(2).play_with_stranger_s, ep(3).play_with_stranger_s);
+  EXPECT_GT(ep(2).play_with_stranger_s, ep(6).play_with_stranger_s);
+  EXPECT_GT(ep(2).playing_s, std::max(ep(3).playing_s, ep(6).playing_s));
+  // Exploration declines over the test.
+  double later = 0;
+  for (int n = 2; n <= 7; ++n)
+    later += ep(n).exploring_s;
+  EXPECT_GT(ep(1).exploring_s, later / 6);
+  EXPECT_GT(ep(1).exploring_s, ep(7).exploring_s);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, TypicalDogFindings, ::testing::Values(1u, 2u, 3u));
+
+}  // namespace
+}  // namespace ethoarena::sst

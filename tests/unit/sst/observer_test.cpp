@@ -1,0 +1,118 @@
+#include "ethoarena/sst/observer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ethoarena::sst {
+namespace {
+
+// Hand-made outside views: the observer must code them without any model state.
+Snapshot base_view(double t) {
+  Snapshot s;
+  s.time = t;
+  s.dog.position = {3.0, 2.5};
+  s.toy.position = {5.0, 4.0};
+  s.humans[0].role = Role::kOwner;
+  s.humans[0].position = {1.0, 1.0};
+  s.humans[0].in_room = true;
+  s.humans[1].role = Role::kStranger;
+  s.humans[1].position = {3.0, 7.0};
+  return s;
+}
+
+Observer make() {
+  return Observer(Room{}, {{1, 0.0, "one", {}}, {2, 10.0, "two", {}}}, 20.0);
+}
+
+TEST(Observer, ClassifiesByPriority) {
+  Observer o = make();
+  Snapshot s = base_view(0.1);
+  s.dog.velocity = {1.0, 0.0};
+  EXPECT_EQ(o.observe(s, 0.1).activity, Activity::kExploring);
+  s.time = 0.2;
+  s.toy.holder = ToyHolder::kDog;
+  EXPECT_EQ(o.observe(s, 0.1).activity, Activity::kPlaying);
+  s.time = 0.3;
+  s.toy.holder = ToyHolder::kNone;
+  s.dog.velocity = Vec2::Zero();
+  s.dog.position = Room{}.door_inside();
+  s.dog.gaze = M_PI / 2;  // facing the door (up)
+  EXPECT_EQ(o.observe(s, 0.1).activity, Activity::kDoor);
+  s.time = 0.4;
+  s.dog.gaze = -M_PI / 2;  // back to the door
+  EXPECT_EQ(o.observe(s, 0.1).activity, Activity::kPassive);
+}
+
+TEST(Observer, ContactNeedsProximityGazeAndOneSecond) {
+  Observer o = make();
+  Snapshot s = base_view(0);
+  s.dog.position = s.humans[0].position + Vec2(0.7, 0);
+  s.dog.gaze = M_PI;  // looking at the owner
+  for (int i = 1; i <= 5; ++i) {
+    s.time = 0.1 * i;
+    EXPECT_FALSE(o.observe(s, 0.1).contact_owner);  // not yet a second
+  }
+  for (int i = 6; i <= 20; ++i) {
+    s.time = 0.1 * i;
+    o.observe(s, 0.1);
+  }
+  EXPECT_TRUE(o.frames().back().contact_owner);
+  EXPECT_NEAR(o.summary()[0].contact_owner_s, 2.0, 1e-9);  // the whole bout counts
+  s.dog.gaze = 0;                                          // looks away: no contact
+  s.time = 2.1;
+  EXPECT_FALSE(o.observe(s, 0.1).contact_owner);
+}
+
+TEST(Observer, ScoresAGreetingAfterAnEntryAndASeparationAfterAnExit) {
+  Observer o = make();
+  Snapshot s = base_view(0.1);
+  s.humans[0].in_room = false;
+  s.humans[0].position = Room{}.door_outside();
+  o.observe(s, 0.1);
+  // The owner enters at t = 1 and the dog is at the owner within 2 s, wagging.
+  for (int i = 2; i <= 60; ++i) {
+    s.time = 0.1 * i + 0.9;
+    s.humans[0].in_room = true;
+    s.humans[0].position = {3.0, 3.0};
+    s.dog.position = i < 20 ? Vec2(3.0, 0.8) : Vec2(3.0, 2.3);
+    s.dog.gaze = M_PI / 2;
+    s.dog.tail_rate = 3.0;
+    o.observe(s, 0.1);
+  }
+  // The owner leaves at 7 s; the dog stays near the door.
+  for (int i = 1; i <= 80; ++i) {
+    s.time = 6.9 + 0.1 * i;
+    s.humans[0].in_room = false;
+    s.humans[0].position = Room{}.door_outside();
+    s.dog.position = Room{}.door_inside();
+    s.dog.tail_rate = 0;
+    o.observe(s, 0.1);
+  }
+  const auto sum = o.summary();
+  ASSERT_EQ(sum[0].greetings.size(), 1u);
+  const GreetingScore& g = sum[0].greetings[0];
+  EXPECT_EQ(g.who, Role::kOwner);
+  EXPECT_EQ(g.approach, 3);
+  EXPECT_TRUE(g.contact_reached);
+  EXPECT_DOUBLE_EQ(g.tail, 3.0);
+  ASSERT_EQ(sum[0].separations.size(), 1u);
+  EXPECT_EQ(sum[0].separations[0].follows, 1);
+  EXPECT_GT(sum[1].door_s, 4.5);  // episode 2 starts at 10 s
+}
+
+TEST(Observer, DetectsRunningInCircles) {
+  Observer o = make();
+  Snapshot s = base_view(0);
+  for (int i = 1; i <= 80; ++i) {
+    const double a = 0.25 * i;
+    s.time = 0.1 * i;
+    s.dog.position = Vec2(3, 2.5) + 0.6 * Vec2(std::cos(a), std::sin(a));
+    s.dog.velocity = 1.5 * Vec2(-std::sin(a), std::cos(a));
+    o.observe(s, 0.1);
+  }
+  EXPECT_GT(o.summary()[0].circling_s, 1.0);
+}
+
+}  // namespace
+}  // namespace ethoarena::sst

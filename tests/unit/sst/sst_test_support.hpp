@@ -1,0 +1,47 @@
+#pragma once
+// Shared by the sst tests: paths to the scenes and test data, and cached runs of the standard test
+// (a run takes a fraction of a second; the cache keeps the sanitizer build fast).
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+#include "ethoarena/sst/in_process_run.hpp"
+
+namespace ethoarena::sst::testing {
+
+inline std::filesystem::path scenes() {
+  return std::filesystem::path(ETHOARENA_SOURCE_DIR) / "scenes" / "sst";
+}
+inline std::filesystem::path data() {
+  return std::filesystem::path(ETHOARENA_TEST_DATA_DIR) / "sst";
+}
+
+inline RunOptions options(const std::string& profile = "typical", std::uint64_t seed = 1) {
+  RunOptions o;
+  o.scenario = scenes() / "standard.scenario";
+  o.model = scenes() / "dog.model";
+  o.profile = Profile::load(scenes() / "profiles" / (profile + ".profile"));
+  o.seed = seed;
+  return o;
+}
+
+/// The standard test with a profile and seed, run once per process.
+inline const RunResult& standard_run(const std::string& profile = "typical",
+                                     std::uint64_t seed = 1) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, std::uint64_t>, RunResult> cache;
+  const std::lock_guard lock(mutex);
+  const auto key = std::pair{profile, seed};
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  InProcessRun run(options(profile, seed));
+  return cache.emplace(key, run.run()).first->second;
+}
+
+inline const EpisodeSummary& episode(const RunResult& r, int n) {
+  for (const auto& e : r.episodes) {
+    if (e.episode == n) return e;
+  }
+  throw std::out_of_range("no such episode");
+}
+
+}  // namespace ethoarena::sst::testing
