@@ -1,8 +1,230 @@
-// Registration of the `ethoarena` verbs of this area. Owned by the area; see cli_context.hpp.
+// `ethoarena friq …`: FRIQ-learning (core/friq). Thin: parse options, call the library, print.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
 #include "cli_context.hpp"
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/friq/learner.hpp"
+#include "ethoarena/friq/outputs.hpp"
+#include "ethoarena/friq/reduction.hpp"
+#include "ethoarena/friq/sarsa.hpp"
 
 namespace ethoarena::cli {
 
-void add_friq_commands(CLI::App& /*app*/, Context& /*context*/) {}
+namespace {
+
+using namespace ethoarena::friq;
+
+double parse_tolerance(const std::string& text) {
+  if (text == "inf" || text == "infinity" || text == "lenient") {
+    return std::numeric_limits<double>::infinity();
+  }
+  if (text == "strict") return 0.0;
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && v >= 0) return v;
+  } catch (const std::exception&) {
+  }
+  throw Error(ErrorCategory::kUsage,
+              "--tolerance must be a number >= 0, 'inf'/'lenient' or 'strict', not '" + text + "'");
+}
+
+QBackend parse_backend(const std::string& text) {
+  if (text == "friq") return QBackend::kFriq;
+  if (text == "five") return QBackend::kFive;
+  throw Error(ErrorCategory::kUsage, "--backend must be friq or five, not '" + text + "'");
+}
+
+struct TrainArgs {
+  std::string env;
+  std::string out;
+  std::size_t episodes = 0;  // 0 = the problem's cap
+  std::uint64_t seed = 0;
+  double epsilon = 0.0;
+  bool no_stop = false;
+  std::string update = "reference";
+  bool keep_newest = false;
+  bool no_cache = false;
+  std::string backend = "friq";
+};
+
+void run_train(const TrainArgs& args, Context& context) {
+  const Problem problem = make_problem(args.env);
+  LearnerOptions options;
+  options.seed = args.seed;
+  options.epsilon = args.epsilon;
+  if (args.episodes > 0) options.max_episodes = args.episodes;
+  options.stop_on_convergence = !args.no_stop;
+  if (args.update == "gradient") {
+    options.update = UpdateForm::kGradient;
+  } else if (args.update != "reference") {
+    throw Error(ErrorCategory::kUsage, "--update must be reference or gradient");
+  }
+  options.exclude_newest_rule = !args.keep_newest;
+  options.q.cache = !args.no_cache;
+  options.q.backend = parse_backend(args.backend);
+  FriqLearner learner(problem, options);
+  const ConstructionResult result = learner.construct([&](const EpisodeRecord& e) {
+    if (!context.quiet()) {
+      fmt::print("episode {:4}  steps {:5}  reward {:12.4f}  rules {:4}\n", e.episode, e.steps,
+                 e.reward, e.rules);
+      std::fflush(stdout);
+    }
+  });
+  const EvaluationResult eval = evaluate_greedy(problem, result.rules, options.q);
+  write_training_outputs(args.out, problem, options, result, eval);
+  fmt::print(
+      "{}: {} episodes ({}), {} steps, {} rules in {:.3f} s; greedy evaluation {} steps, reward "
+      "{:.4f}\n",
+      problem.name, result.episodes.size(),
+      result.converged ? fmt::format("stop criterion met at episode {}", result.converged_episode)
+                       : std::string("stop criterion not met"),
+      result.total_steps, result.rules.size(), result.seconds, eval.steps, eval.reward);
+  if (context.verbose()) fmt::print("{}", format_rule_base_human(result.rules, problem));
+  fmt::print("wrote {}\n", args.out);
+}
+
+struct ReduceArgs {
+  std::string rulebase;
+  std::string env = "cartpole";
+  std::string strategy = "min-q";
+  std::string tolerance = "0";
+  std::string out;
+};
+
+void run_reduce(const ReduceArgs& args, Context& context) {
+  const Problem problem = make_problem(args.env);
+  const RuleBase rules = load_rule_base(args.rulebase, problem.antecedent_count());
+  auto strategy = make_reduction_strategy(args.strategy);
+  ReductionOptions options;
+  options.tolerance = parse_tolerance(args.tolerance);
+  const ReductionResult result =
+      reduce_rule_base(problem, rules, *strategy, options, [&](const ReductionEvaluation& e) {
+        if (context.verbose()) {
+          fmt::print("evaluation {:4}  rules {:4}  steps {:5}  reward {:12.4f}  {}\n", e.evaluation,
+                     e.rules, e.steps, e.reward, e.accepted ? "kept" : "restored");
+        }
+      });
+  write_reduction_outputs(args.out, problem, strategy->name(), options, result);
+  if (!context.quiet()) fmt::print("{}", format_rule_base_human(result.rules, problem));
+  fmt::print("{}: {} -> {} rules in {} evaluations, reward {:.4f}, steps {}\nwrote {}\n",
+             strategy->name(), rules.size(), result.rules.size(), result.evaluations.size(),
+             result.reward, result.steps, args.out);
+}
+
+}  // namespace
+
+void add_friq_commands(CLI::App& app, Context& context) {
+  CLI::App* friq =
+      app.add_subcommand("friq", "FRIQ-learning: construct, reduce and evaluate rule bases");
+  friq->require_subcommand(1);
+  std::string known;
+  for (const auto& n : problem_names())
+    known += (known.empty() ? "" : ", ") + n;
+
+  auto train_args = std::make_shared<TrainArgs>();
+  CLI::App* train =
+      friq->add_subcommand("train", "Incremental rule-base construction (FRIQ-learning)");
+  train->add_option("env", train_args->env, "Environment: " + known)->required();
+  train->add_option("--out", train_args->out, "Output directory (written atomically)")->required();
+  train->add_option("--episodes", train_args->episodes, "Episode cap (default: the problem's)");
+  train->add_option("--seed", train_args->seed, "Seed of exploration and resets");
+  train->add_option("--epsilon", train_args->epsilon,
+                    "Exploration probability (0 = greedy, the reference)");
+  train->add_flag("--no-stop", train_args->no_stop,
+                  "Run all --episodes, ignoring the stop criterion");
+  train->add_option("--update", train_args->update,
+                    "reference (q = Q + Qdiff*w) or gradient (eq. 18)");
+  train->add_flag("--keep-newest", train_args->keep_newest,
+                  "Update the newest rule too (drops the reference numofrules quirk)");
+  train->add_flag("--no-cache", train_args->no_cache, "Disable the Q-model weight cache");
+  train->add_option("--backend", train_args->backend,
+                    "Q model: friq (default) or five (core/five QModel)");
+  train->callback([train_args, &context] { run_train(*train_args, context); });
+
+  auto reduce_args = std::make_shared<ReduceArgs>();
+  CLI::App* reduce = friq->add_subcommand("reduce", "Decremental rule-base reduction");
+  reduce->add_option("--rulebase", reduce_args->rulebase, "Rule base file (csv or text)")
+      ->required();
+  reduce->add_option("--env", reduce_args->env, "Environment: " + known);
+  reduce->add_option("--strategy", reduce_args->strategy, "min-q, max-q or group");
+  reduce->add_option("--tolerance", reduce_args->tolerance,
+                     "Reward tolerance: 0 = strict (exact match), inf = lenient");
+  reduce->add_option("--out", reduce_args->out, "Output directory (written atomically)")
+      ->required();
+  reduce->callback([reduce_args, &context] { run_reduce(*reduce_args, context); });
+
+  auto eval_args = std::make_shared<ReduceArgs>();
+  CLI::App* eval = friq->add_subcommand("eval", "One greedy episode with a rule base");
+  eval->add_option("--rulebase", eval_args->rulebase, "Rule base file (csv or text)")->required();
+  eval->add_option("--env", eval_args->env, "Environment: " + known);
+  eval->callback([eval_args, &context] {
+    const Problem problem = make_problem(eval_args->env);
+    const RuleBase rules = load_rule_base(eval_args->rulebase, problem.antecedent_count());
+    const EvaluationResult r = evaluate_greedy(problem, rules);
+    if (context.verbose()) fmt::print("{}", format_rule_base_human(rules, problem));
+    fmt::print("{}: {} rules, {} steps, reward {:.4f}, {}\n", problem.name, rules.size(), r.steps,
+               r.reward,
+               r.terminated ? "terminated" : (r.truncated ? "time limit reached" : "running"));
+  });
+
+  auto show_args = std::make_shared<ReduceArgs>();
+  CLI::App* show = friq->add_subcommand("show", "Print a rule base with linguistic labels");
+  show->add_option("--rulebase", show_args->rulebase, "Rule base file (csv or text)")->required();
+  show->add_option("--env", show_args->env, "Environment: " + known);
+  show->callback([show_args] {
+    const Problem problem = make_problem(show_args->env);
+    fmt::print("{}", format_rule_base_human(
+                         load_rule_base(show_args->rulebase, problem.antecedent_count()), problem));
+  });
+
+  CLI::App* baseline = friq->add_subcommand("baseline", "Baselines on the same environments");
+  baseline->require_subcommand(1);
+  struct SarsaArgs {
+    std::string env;
+    std::string out;
+    std::size_t episodes = 2000;
+    double epsilon = 0.0;
+    std::uint64_t seed = 0;
+    bool friq_start = false;
+  };
+  auto sarsa_args = std::make_shared<SarsaArgs>();
+  CLI::App* sarsa = baseline->add_subcommand("sarsa", "Martin's discrete SARSA (table method)");
+  sarsa->add_option("env", sarsa_args->env, "Environment: " + known)->required();
+  sarsa->add_option("--out", sarsa_args->out, "Output directory (optional)");
+  sarsa->add_option("--episodes", sarsa_args->episodes, "Episode cap");
+  sarsa->add_option("--epsilon", sarsa_args->epsilon, "Exploration probability (0 = greedy)");
+  sarsa->add_option("--seed", sarsa_args->seed, "Seed of exploration");
+  sarsa->add_flag("--friq-start", sarsa_args->friq_start,
+                  "Cart-pole: start at [1,0,0,0] instead of [0,0,0,0.01]");
+  sarsa->callback([sarsa_args, &context] {
+    const Problem problem = make_problem(sarsa_args->env);
+    SarsaOptions options;
+    options.max_episodes = sarsa_args->episodes;
+    options.epsilon = sarsa_args->epsilon;
+    options.seed = sarsa_args->seed;
+    options.martin_start = !sarsa_args->friq_start;
+    const SarsaResult r = run_discrete_sarsa(problem, options);
+    if (context.verbose()) {
+      for (const auto& e : r.episodes)
+        fmt::print("episode {:4}  steps {:5}  reward {:12.4f}\n", e.episode, e.steps, e.reward);
+    }
+    if (!sarsa_args->out.empty()) write_baseline_outputs(sarsa_args->out, problem, options, r);
+    if (r.first_success) {
+      fmt::print("{}: discrete SARSA ({} x {} table) first reached {} steps at episode {}\n",
+                 problem.name, r.states, r.actions, problem.parameters.max_steps, *r.first_success);
+    } else {
+      fmt::print("{}: discrete SARSA ({} x {} table) never reached {} steps in {} episodes\n",
+                 problem.name, r.states, r.actions, problem.parameters.max_steps,
+                 r.episodes.size());
+      context.exit_code = exit_code::kFailure;
+    }
+  });
+}
 
 }  // namespace ethoarena::cli

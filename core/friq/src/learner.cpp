@@ -95,16 +95,13 @@ std::size_t FriqLearner::select_action(std::span<const double> state) {
 
 void FriqLearner::weighted_update(std::span<const double> s, std::size_t a, double q_now,
                                   double qdiff) {
-  model_->weights(s, a, weights_);
-  const std::size_t limit =
-      options_.exclude_newest_rule ? std::min(active_rules_, weights_.size()) : weights_.size();
-  for (std::size_t k = 0; k < limit; ++k) {
-    const double w = weights_[k];
-    if (w > options_.weight_threshold) {
-      const double updated =
-          options_.update == UpdateForm::kReference ? q_now + qdiff * w : model_->q(k) + qdiff * w;
-      model_->set_q(k, updated);
-    }
+  model_->significant_weights(s, a, options_.weight_threshold, significant_);
+  const std::size_t limit = options_.exclude_newest_rule ? active_rules_ : model_->size();
+  for (const auto& [k, w] : significant_) {
+    if (k >= limit) break;
+    const double updated =
+        options_.update == UpdateForm::kReference ? q_now + qdiff * w : model_->q(k) + qdiff * w;
+    model_->set_q(k, updated);
   }
 }
 
@@ -187,6 +184,7 @@ ConstructionResult FriqLearner::construct(
       const bool same = prev.rules == record.rules && prev.steps == record.steps &&
                         record.reward > p.reward_good_above && prev.reward == record.reward;
       if (same && record.max_q_change < p.qdiff_final_tolerance) {
+        if (!result.converged) result.converged_episode = record.episode;
         result.converged = true;
         if (options_.stop_on_convergence) break;
       }

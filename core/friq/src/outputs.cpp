@@ -104,6 +104,7 @@ void write_training_outputs(const std::filesystem::path& dir, const Problem& pro
   j["title"] = problem.title;
   j["episodes"] = result.episodes.size();
   j["converged"] = result.converged;
+  j["converged_episode"] = result.converged_episode;
   j["total_steps"] = result.total_steps;
   j["rules"] = result.rules.size();
   if (!result.episodes.empty()) {

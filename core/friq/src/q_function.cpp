@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -223,6 +224,31 @@ class FriqModel final : public QApproximator {
       out[k] = e.w[k * stride_ + action] / sum;
   }
 
+  void significant_weights(std::span<const double> state, std::size_t action, double threshold,
+                           std::vector<std::pair<std::size_t, double>>& out) override {
+    check_state(state);
+    const StateEntry& e = cache_enabled_ ? entry(state) : fresh_entry(state);
+    out.clear();
+    if (!e.hits[action].empty()) {
+      if (1.0 > threshold) {
+        for (const auto k : e.hits[action])
+          out.emplace_back(k, 1.0);
+      }
+      return;
+    }
+    // w / sum > threshold, tested exactly only for the few rules that pass a conservative
+    // multiply-based pre-filter (divisions for every rule dominated the update otherwise).
+    const double sum = e.wsum[action];
+    const double bound = threshold * sum * (1.0 - 1e-9);
+    for (std::size_t k = 0; k < e.rows; ++k) {
+      const double w = e.w[k * stride_ + action];
+      if (w >= bound) {
+        const double normalised = w / sum;
+        if (normalised > threshold) out.emplace_back(k, normalised);
+      }
+    }
+  }
+
   RuleBase rules() const override { return rules_; }
 
  private:
@@ -300,10 +326,21 @@ class FriqModel final : public QApproximator {
   }
 
   StateEntry& entry(std::span<const double> state) {
+    // The learner asks about s and s' alternately: two most-recent entries skip the hash look-up.
+    for (auto& [key, cached] : recent_) {
+      if (cached != nullptr && key.size() == state.size() &&
+          std::memcmp(key.data(), state.data(), state.size() * sizeof(double)) == 0) {
+        extend(*cached);
+        return *cached;
+      }
+    }
     key_.assign(state.begin(), state.end());
     auto it = cache_.find(key_);
     if (it == cache_.end()) {
-      if (cache_.size() >= kMaxEntries) cache_.clear();
+      if (cache_.size() >= kMaxEntries) {
+        cache_.clear();
+        recent_ = {};
+      }
       StateEntry e;
       fill_state_ve(state, e.state_ve);
       e.epoch = epoch_;
@@ -312,6 +349,8 @@ class FriqModel final : public QApproximator {
       it = cache_.emplace(key_, std::move(e)).first;
     }
     extend(it->second);
+    recent_[next_recent_] = {key_, &it->second};
+    next_recent_ = 1 - next_recent_;
     return it->second;
   }
 
@@ -338,6 +377,8 @@ class FriqModel final : public QApproximator {
   std::uint64_t epoch_ = 0;
   std::unordered_map<std::vector<double>, StateEntry, StateKeyHash, StateKeyEqual> cache_;
   std::vector<double> key_;
+  std::array<std::pair<std::vector<double>, StateEntry*>, 2> recent_{};
+  std::size_t next_recent_ = 0;
   std::vector<double> values_;
   std::vector<double> scratch_state_ve_;
   StateEntry scratch_entry_;
@@ -351,6 +392,17 @@ bool five_backend_available() noexcept {
 #else
   return false;
 #endif
+}
+
+void QApproximator::significant_weights(std::span<const double> state, std::size_t action,
+                                        double threshold,
+                                        std::vector<std::pair<std::size_t, double>>& out) {
+  std::vector<double> all;
+  weights(state, action, all);
+  out.clear();
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (all[k] > threshold) out.emplace_back(k, all[k]);
+  }
 }
 
 std::unique_ptr<QApproximator> make_five_model(const Problem& problem, const RuleBase& rules,

@@ -46,6 +46,7 @@ TEST(FriqCartPoleGolden, TraceOfAll58EpisodesMatches) {
   ASSERT_EQ(golden.size(), 58U);
   const auto& run = reference_run();
   EXPECT_TRUE(run.converged);
+  EXPECT_EQ(run.converged_episode, 58U);
   ASSERT_EQ(run.episodes.size(), golden.size());
   for (std::size_t i = 0; i < golden.size(); ++i) {
     SCOPED_TRACE("episode " + std::to_string(golden[i].episode));

@@ -49,7 +49,8 @@ struct EpisodeRecord {
 struct ConstructionResult {
   std::vector<EpisodeRecord> episodes;
   RuleBase rules;
-  bool converged = false;  ///< the stop criterion was met
+  bool converged = false;             ///< the stop criterion was met
+  std::size_t converged_episode = 0;  ///< first episode that met it (0 = never)
   std::size_t total_steps = 0;
   double seconds = 0.0;
 };
@@ -103,7 +104,7 @@ class FriqLearner {
   std::mt19937_64 rng_;
   std::size_t episode_ = 0;
   std::size_t total_steps_ = 0;
-  std::vector<double> weights_;
+  std::vector<std::pair<std::size_t, double>> significant_;
   std::vector<double> point_;
 };
 

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "ethoarena/friq/rule_base.hpp"
@@ -45,6 +46,10 @@ class QApproximator {
   /// dQ/dq_k at (s, a) for every rule (normalised Shepard weights, or 1 for each exact hit).
   virtual void weights(std::span<const double> state, std::size_t action,
                        std::vector<double>& out) = 0;
+  /// The (rule, weight) pairs of weights() with weight > threshold, in rule order.
+  virtual void significant_weights(std::span<const double> state, std::size_t action,
+                                   double threshold,
+                                   std::vector<std::pair<std::size_t, double>>& out);
 
   /// The current rule base (antecedents then q, rule order kept).
   [[nodiscard]] virtual RuleBase rules() const = 0;
