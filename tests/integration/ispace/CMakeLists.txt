@@ -15,4 +15,11 @@ if(TARGET ethoarena_idl_sst)
     PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   add_dependencies(ispace_component_tests ispace_fake_dog ethoarena-vision-adapter ethoarena-robot-bridge
     ethoarena-robot-sim ethoarena-vision-sim)
+  # deploy/launch/ispace.yaml: launcher variables only, binaries exist, components wired consistently.
+  ethoarena_gtest(ispace_launch_tests
+    SOURCES launch_file_test.cpp
+    LIBS ethoarena_wire yaml-cpp
+    LABELS integration)
+  add_dependencies(ispace_launch_tests ethoarena-vision-adapter ethoarena-robot-bridge ethoarena-robot-sim
+    ethoarena-vision-sim)
 endif()

@@ -1,0 +1,97 @@
+// deploy/launch/ispace.yaml is consistent: the launcher's variables only, the Intelligent Space
+// binaries exist, and the components agree on the pty link, the UDP port, the tag map and the pose
+// topic.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "ethoarena/wire/vision_intake.hpp"
+
+namespace {
+
+struct Component {
+  std::string executable;
+  std::vector<std::string> args;
+  std::map<std::string, std::string> params;
+  [[nodiscard]] std::string arg(const std::string& flag) const {
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+      if (args[i] == flag) return args[i + 1];
+    }
+    return {};
+  }
+};
+
+class IspaceLaunchFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = YAML::LoadFile(file_.string());
+    for (const auto& c : root_["components"]) {
+      Component comp{.executable = c["executable"].as<std::string>(), .args = {}, .params = {}};
+      if (c["args"]) {
+        for (const auto& a : c["args"])
+          comp.args.push_back(a.as<std::string>());
+      }
+      if (c["params"]) {
+        for (const auto& kv : c["params"])
+          comp.params[kv.first.as<std::string>()] = kv.second.as<std::string>();
+      }
+      components_[c["name"].as<std::string>()] = comp;
+    }
+  }
+  const std::filesystem::path file_ =
+      std::filesystem::path(ETHOARENA_SOURCE_DIR) / "deploy/launch/ispace.yaml";
+  YAML::Node root_;
+  std::map<std::string, Component> components_;
+};
+
+TEST_F(IspaceLaunchFile, UsesOnlyTheLaunchersVariables) {
+  // The variables the SST launcher fills in (components/recorder sst_distributed.cpp).
+  const std::set<std::string> known{"seed",       "scenario",   "profile", "model", "out",
+                                    "frames_out", "frame_rate", "clock",   "sync"};
+  std::ifstream in(file_);
+  std::string line;
+  const std::regex var(R"(\$\{([a-z_]+)\})");
+  while (std::getline(in, line)) {
+    if (line.find('#') != std::string::npos) line = line.substr(0, line.find('#'));
+    for (std::sregex_iterator it(line.begin(), line.end(), var), end; it != end; ++it) {
+      EXPECT_TRUE(known.count((*it)[1])) << "unknown variable " << (*it)[1];
+    }
+  }
+  EXPECT_EQ(root_["launch"].as<std::string>(), "ispace");
+  EXPECT_TRUE(std::filesystem::exists(file_.parent_path() / root_["dds_config"].as<std::string>()));
+}
+
+TEST_F(IspaceLaunchFile, TheLoopIsWiredConsistently) {
+  for (const char* name : {"robot_sim", "vision_sim", "vision_adapter", "robot_bridge", "dog_brain",
+                           "arena", "observer"}) {
+    ASSERT_TRUE(components_.count(name)) << name;
+  }
+  for (const char* name : {"robot_sim", "vision_sim", "vision_adapter", "robot_bridge"}) {
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(ETHOARENA_BIN_DIR) /
+                                        components_[name].executable))
+        << components_[name].executable;
+  }
+  EXPECT_EQ(components_["robot_sim"].arg("--pty"), components_["robot_bridge"].arg("--serial"));
+  EXPECT_EQ(components_["vision_sim"].arg("--send-to"),
+            components_["vision_adapter"].arg("--listen"));
+  EXPECT_EQ(components_["vision_sim"].arg("--map"), components_["vision_adapter"].arg("--map"));
+  EXPECT_EQ(components_["vision_adapter"].params["pose_topic"],
+            components_["robot_bridge"].params["pose_topic"]);
+  EXPECT_EQ(components_["robot_sim"].params["toy_id"],
+            components_["robot_bridge"].params["toy_id"]);
+  const auto map =
+      ethoarena::wire::TagMap::from_argument(components_["vision_adapter"].arg("--map"));
+  std::set<std::string> devices;
+  for (const auto& [tag, device] : map.tags())
+    devices.insert(device);
+  for (const char* device : {"dog", "owner", "stranger", "toy"})
+    EXPECT_TRUE(devices.count(device)) << device;
+  EXPECT_TRUE(devices.count(components_["robot_bridge"].params["toy_id"]));
+}
+
+}  // namespace
