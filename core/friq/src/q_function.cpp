@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -57,11 +58,44 @@ struct StateKeyEqual {
 };
 
 /// Per observed state: the Shepard weights of every (rule, action) pair, rule-major.
-/// acc[v] += w[k * stride + v] * q[k] for every rule k in order: one running sum per action, so the
-/// result is bit-identical to a scalar loop; vectorised across actions (AVX2 when the CPU has it,
-/// no FMA so rounding is unchanged).
+/// acc[v] += w[k * stride + v] * q[k] over the rules in order, with the `Blocks * 4` running sums
+/// held in registers (one sum per action, so the result is bit-identical to a scalar loop).
+template <std::size_t Blocks>
+[[gnu::always_inline]] inline void accumulate_blocks(const double* w, const double* q,
+                                                     std::size_t rows, double* acc) {
+  constexpr std::size_t kWidth = Blocks * 4;
+  double local[kWidth] = {};
+  for (std::size_t k = 0; k < rows; ++k) {
+    const double qk = q[k];
+    const double* wk = w + k * kWidth;
+    for (std::size_t v = 0; v < kWidth; ++v)
+      local[v] += wk[v] * qk;
+  }
+  for (std::size_t v = 0; v < kWidth; ++v)
+    acc[v] = local[v];
+}
+
+/// Vectorised across actions (AVX2 when the CPU has it; no FMA, so rounding is unchanged).
 __attribute__((target_clones("avx2", "default"))) void accumulate_actions(
     const double* w, const double* q, std::size_t rows, std::size_t stride, double* acc) {
+  switch (stride) {
+    case 4:
+      return accumulate_blocks<1>(w, q, rows, acc);
+    case 8:
+      return accumulate_blocks<2>(w, q, rows, acc);
+    case 12:
+      return accumulate_blocks<3>(w, q, rows, acc);
+    case 16:
+      return accumulate_blocks<4>(w, q, rows, acc);
+    case 20:
+      return accumulate_blocks<5>(w, q, rows, acc);
+    case 24:
+      return accumulate_blocks<6>(w, q, rows, acc);
+    default:
+      break;
+  }
+  for (std::size_t v = 0; v < stride; ++v)
+    acc[v] = 0.0;
   for (std::size_t k = 0; k < rows; ++k) {
     const double qk = q[k];
     const double* wk = w + k * stride;
@@ -110,10 +144,18 @@ class FriqModel final : public QApproximator {
     rules_.set_q(k, q);
   }
   std::size_t find(std::span<const double> antecedents) const override {
-    return rules_.find(antecedents);
+    lookup_.assign(antecedents.begin(), antecedents.end());
+    for (double& v : lookup_)
+      v += 0.0;  // -0.0 == 0.0, as the reference's comparison
+    const auto it = index_.find(lookup_);
+    return it == index_.end() ? rules_.size() : it->second;
   }
 
   void append(std::span<const double> antecedents, double q) override {
+    std::vector<double> key(antecedents.begin(), antecedents.end());
+    for (double& v : key)
+      v += 0.0;
+    index_.emplace(std::move(key), rules_.size());
     rules_.append(antecedents, q);
     qs_.push_back(q);
     for (std::size_t d = 0; d < antecedents.size(); ++d) {
@@ -326,15 +368,17 @@ class FriqModel final : public QApproximator {
   }
 
   StateEntry& entry(std::span<const double> state) {
+    // Keyed by the aligned (vague) coordinates: raw values that align to the same universe points
+    // (e.g. a quantised 3 deg and the grid's 0.0524) share one entry.
+    fill_state_ve(state, key_);
     // The learner asks about s and s' alternately: two most-recent entries skip the hash look-up.
     for (auto& [key, cached] : recent_) {
-      if (cached != nullptr && key.size() == state.size() &&
-          std::memcmp(key.data(), state.data(), state.size() * sizeof(double)) == 0) {
+      if (cached != nullptr && key.size() == key_.size() &&
+          std::memcmp(key.data(), key_.data(), key_.size() * sizeof(double)) == 0) {
         extend(*cached);
         return *cached;
       }
     }
-    key_.assign(state.begin(), state.end());
     auto it = cache_.find(key_);
     if (it == cache_.end()) {
       if (cache_.size() >= kMaxEntries) {
@@ -342,14 +386,16 @@ class FriqModel final : public QApproximator {
         recent_ = {};
       }
       StateEntry e;
-      fill_state_ve(state, e.state_ve);
+      e.state_ve = key_;
       e.epoch = epoch_;
       e.wsum.assign(action_ve_.size(), 0.0);
       e.hits.assign(action_ve_.size(), {});
+      e.w.reserve(std::max<std::size_t>(64, 2 * size()) * stride_);
       it = cache_.emplace(key_, std::move(e)).first;
     }
     extend(it->second);
-    recent_[next_recent_] = {key_, &it->second};
+    recent_[next_recent_].first = key_;
+    recent_[next_recent_].second = &it->second;
     next_recent_ = 1 - next_recent_;
     return it->second;
   }
@@ -377,6 +423,8 @@ class FriqModel final : public QApproximator {
   std::uint64_t epoch_ = 0;
   std::unordered_map<std::vector<double>, StateEntry, StateKeyHash, StateKeyEqual> cache_;
   std::vector<double> key_;
+  std::unordered_map<std::vector<double>, std::size_t, StateKeyHash, StateKeyEqual> index_;
+  mutable std::vector<double> lookup_;
   std::array<std::pair<std::vector<double>, StateEntry*>, 2> recent_{};
   std::size_t next_recent_ = 0;
   std::vector<double> values_;
