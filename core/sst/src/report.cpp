@@ -200,7 +200,13 @@ std::string plan_view_svg(const RunResult& r, const Room& room) {
           const double t = r.tracks.time[i];
           const bool inside = !in || (*in)[i];
           if (t > t0 && t <= t1 + 1e-9 && inside) {
-            line.push_back(px(pts[i]));
+            // Skip points within half a pixel of the last one: standing still adds nothing.
+            const auto p = px(pts[i]);
+            if (line.empty() ||
+                std::abs(p.first - line.back().first) + std::abs(p.second - line.back().second) >
+                    0.5) {
+              line.push_back(p);
+            }
           } else if (line.size() > 1) {
             c.polyline(line, st);
             line.clear();
