@@ -178,12 +178,13 @@ TEST_F(IspaceProcesses, VisionAdapterPublishesTheNewestOfABurstAndCountsBadPacke
 class IspaceLoop : public IspaceProcesses {
  protected:
   void start_loop(int domain, const std::vector<std::string>& robot_params,
-                  const std::vector<std::string>& bridge_params) {
+                  const std::vector<std::string>& bridge_params, bool udp_robot = false) {
     use_domain(domain);
     const std::uint16_t port = free_udp_port();
+    const std::string robot_udp = "127.0.0.1:" + std::to_string(free_udp_port());
     const std::string link = (dir_ / "robot").string();
     const std::string map = (dir_ / "tags.yaml").string();
-    std::vector<std::string> sim_args{"--pty", link};
+    std::vector<std::string> sim_args{udp_robot ? "--udp" : "--pty", udp_robot ? robot_udp : link};
     sim_args.insert(sim_args.end(), robot_params.begin(), robot_params.end());
     start("robot_sim", "ethoarena-robot-sim", sim_args);
     start("vision_adapter", "ethoarena-vision-adapter",
@@ -191,7 +192,8 @@ class IspaceLoop : public IspaceProcesses {
     start("vision_sim", "ethoarena-vision-sim",
           {"--send-to", "127.0.0.1:" + std::to_string(port), "--map", map, "--param",
            "noise_m=0.002", "--param", "noise_rad=0.005"});
-    std::vector<std::string> bridge_args{"--serial", link};
+    std::vector<std::string> bridge_args{udp_robot ? "--udp" : "--serial",
+                                         udp_robot ? robot_udp : link};
     bridge_args.insert(bridge_args.end(), bridge_params.begin(), bridge_params.end());
     start("robot_bridge", "ethoarena-robot-bridge", bridge_args);
     sim_topic_.emplace(*participant_, ispace_dds::topics::kSimRobot, ispace_dds::robot_status_qos(),
@@ -290,6 +292,26 @@ TEST_F(IspaceLoop, GripSequenceEndsWithTheToyHeldThenReleaseLeavesItBehind) {
       {}, 20s));
   EXPECT_GT(std::hypot(robot_->x - robot_->toy_x, robot_->y - robot_->toy_y), 0.45)
       << "backed off the toy";
+}
+
+TEST_F(IspaceLoop, BridgeDrivesTheRobotOverUdpToo) {
+  start_loop(113, {}, {}, /*udp_robot=*/true);
+  start_dog("dog_brain", 0.0, 0.2, 0);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return speed() > 0.15 && bridge_ && bridge_->link_up;
+      },
+      {}, 20s));
+  // Facing its direction of motion (+y) after the turn.
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return std::abs(robot_->heading - 1.5707963) < 0.1;
+      },
+      {}, 10s));
+  EXPECT_GT(bridge_->status_received, 0U);
+  EXPECT_EQ(bridge_->crc_errors, 0U);
 }
 
 TEST_F(IspaceLoop, BridgeReconnectsAfterTheSerialLineDropsAndComesBack) {
