@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 
 #include "child_process.hpp"
 #include "ethoarena/ispace_dds/topics.hpp"
@@ -60,6 +61,13 @@ class IspaceProcesses : public ::testing::Test {
     children_.emplace_back(
         name, std::make_unique<ChildProcess>(kBin + "/" + program, args, dir_ / (name + ".log")));
     return *children_.back().second;
+  }
+
+  ChildProcess& child(const std::string& name) {
+    for (auto& [n, c] : children_) {
+      if (n == name) return *c;
+    }
+    throw std::runtime_error("no child " + name);
   }
 
   void use_domain(int domain) {
@@ -262,6 +270,30 @@ TEST_F(IspaceLoop, BridgeStopsTheRobotWithinItsTimeoutAfterTheDogBrainIsKilled) 
         return bridge_ && bridge_->timed_out;
       },
       {}, 2s));
+}
+
+TEST_F(IspaceLoop, BridgeStopsTheRobotWhenItShutsDown) {
+  start_loop(114, {"--param", "failsafe_timeout=0"}, {});
+  start_dog("dog_brain", 0.25, 0.0, 0);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return speed() > 0.2;
+      },
+      {}, 20s))
+      << "robot never started moving";
+  const auto stopping = std::chrono::steady_clock::now();
+  EXPECT_EQ(child("robot_bridge").stop(), std::optional<int>(0));
+  // The dog brain still commands motion and the robot's failsafe is off: only the bridge's last
+  // command can have stopped it.
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return speed() < 1e-3;
+      },
+      {}, 3s));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - stopping).count(),
+            1.5);
 }
 
 TEST_F(IspaceLoop, GripSequenceEndsWithTheToyHeldThenReleaseLeavesItBehind) {
