@@ -11,4 +11,10 @@ if(NOT ETHOARENA_CORE_ONLY AND TARGET ethoarena_idl_sst)
     ethoarena_wire fmt::fmt)
   target_compile_definitions(ispace_latency_bench PRIVATE ETHOARENA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     ETHOARENA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_executable(ispace_flood_bench flood_bench.cpp)
+  target_include_directories(ispace_flood_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/ispace)
+  target_link_libraries(ispace_flood_bench PRIVATE ethoarena_ispace_io ethoarena_idl_ispace ethoarena_runtime
+    ethoarena_wire fmt::fmt)
+  target_compile_definitions(ispace_flood_bench PRIVATE ETHOARENA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+    ETHOARENA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
