@@ -1,5 +1,8 @@
 # Intelligent Space benchmarks: adapter throughput (Google Benchmark) and the vision packet -> robot
 # command latency through the real processes (a bench CLI). Numbers in docs/perf.md.
+if(NOT ETHOARENA_BENCH)
+  return()
+endif()
 ethoarena_benchmark(ispace_bench SOURCES intake_bench.cpp LIBS ethoarena_wire $<TARGET_NAME_IF_EXISTS:ethoarena_ispace_io>)
 if(TARGET ethoarena_ispace_io)
   target_compile_definitions(ispace_bench PRIVATE ETHOARENA_HAVE_ISPACE_IO=1)
