@@ -186,7 +186,8 @@ TEST_F(IspaceProcesses, VisionAdapterPublishesTheNewestOfABurstAndCountsBadPacke
 class IspaceLoop : public IspaceProcesses {
  protected:
   void start_loop(int domain, const std::vector<std::string>& robot_params,
-                  const std::vector<std::string>& bridge_params, bool udp_robot = false) {
+                  const std::vector<std::string>& bridge_params, bool udp_robot = false,
+                  const std::vector<std::string>& vision_params = {}) {
     use_domain(domain);
     const std::uint16_t port = free_udp_port();
     const std::string robot_udp = "127.0.0.1:" + std::to_string(free_udp_port());
@@ -197,9 +198,12 @@ class IspaceLoop : public IspaceProcesses {
     start("robot_sim", "ethoarena-robot-sim", sim_args);
     start("vision_adapter", "ethoarena-vision-adapter",
           {"--listen", "127.0.0.1:" + std::to_string(port), "--map", map});
-    start("vision_sim", "ethoarena-vision-sim",
-          {"--send-to", "127.0.0.1:" + std::to_string(port), "--map", map, "--param",
-           "noise_m=0.002", "--param", "noise_rad=0.005"});
+    std::vector<std::string> vision_args{"--send-to", "127.0.0.1:" + std::to_string(port),
+                                         "--map",     map,
+                                         "--param",   "noise_m=0.002",
+                                         "--param",   "noise_rad=0.005"};
+    vision_args.insert(vision_args.end(), vision_params.begin(), vision_params.end());
+    start("vision_sim", "ethoarena-vision-sim", vision_args);
     std::vector<std::string> bridge_args{udp_robot ? "--udp" : "--serial",
                                          udp_robot ? robot_udp : link};
     bridge_args.insert(bridge_args.end(), bridge_params.begin(), bridge_params.end());
@@ -344,6 +348,31 @@ TEST_F(IspaceLoop, BridgeDrivesTheRobotOverUdpToo) {
       {}, 10s));
   EXPECT_GT(bridge_->status_received, 0U);
   EXPECT_EQ(bridge_->crc_errors, 0U);
+}
+
+TEST_F(IspaceLoop, BridgeKeepsDrivingOnOdometryWhileVisionLosesTheRobot) {
+  // Long occlusions (0.8 s, beyond the bridge's 0.3 s vision timeout), often.
+  start_loop(115, {"--param", "failsafe_timeout=0"}, {}, false,
+             {"--param", "occlusion_rate=1.5", "--param", "occlusion_s=0.8"});
+  start_dog("dog_brain", 0.15, 0.0, 0);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return speed() > 0.1 && bridge_ && bridge_->pose_source == 2;
+      },
+      {}, 20s))
+      << "never drove on odometry";
+  // Still moving while blind, and the odometry estimate stays near the truth.
+  EXPECT_GT(speed(), 0.1);
+  EXPECT_NEAR(bridge_->x, robot_->x, 0.1);
+  EXPECT_NEAR(bridge_->y, robot_->y, 0.1);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return bridge_->pose_source == 1;
+      },
+      {}, 10s))
+      << "vision never came back";
 }
 
 TEST_F(IspaceLoop, BridgeReconnectsAfterTheSerialLineDropsAndComesBack) {
