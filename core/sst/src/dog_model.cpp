@@ -364,7 +364,9 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
     const Vec2 r = dog - circle_centre_;
     const Vec2 tangent = Vec2(-r.y(), r.x()).normalized();
     const Vec2 radial = (0.7 - r.norm()) * r.normalized();
-    propose((tangent + radial).normalized(), s(kCircles), 0, std::nullopt);
+    // Own group: circling near the door or a person is not a competing goal, it is how the dog
+    // moves.
+    propose((tangent + radial).normalized(), s(kCircles), 1, std::nullopt);
   }
   // Accepting petting: approach the person who offers it, then stay still.
   for (const HumanView* h : {&owner, &stranger}) {
@@ -375,11 +377,16 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
               reached ? -1 : 0, h->position);
     }
   }
-  propose(Vec2::Zero(), s(kPassive), -1, std::nullopt);
+  // Running in circles and lying still exclude each other: agitation wins over withdrawal.
+  propose(Vec2::Zero(), s(kPassive) * (1.0 - s(kCircles)), -1, std::nullopt);
 
+  // Running in circles overrides the goal-directed components (an agitated dog does not settle at a
+  // goal) the same way it overrides lying still.
   std::vector<automaton::MovementProposal> plain;
-  for (const auto& n : props)
+  for (auto& n : props) {
+    if (n.p.group == 0) n.p.weight *= 1.0 - 0.8 * s(kCircles);
     plain.push_back(n.p);
+  }
   const automaton::Fusion fusion({.sharpness = 2.0, .min_weight = 0.03, .max_speed = 1.0});
   const Vec2 v = fusion.fuse_movement(plain);
   const auto w = fusion.resolved_weights(plain);
