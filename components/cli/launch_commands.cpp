@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cli_context.hpp"
+#include "ethoarena/common/error.hpp"
 #include "ethoarena/launch/launcher.hpp"
 
 namespace ethoarena::cli {
@@ -17,22 +18,34 @@ std::filesystem::path own_bin_dir() {
 }  // namespace
 
 void add_launch_commands(CLI::App& app, Context& context) {
-  auto* cmd = app.add_subcommand("launch", "Start the components of a YAML launch file, watch them, stop them all");
+  auto* cmd = app.add_subcommand(
+      "launch", "Start the components of a YAML launch file, watch them, stop them all");
   auto file = std::make_shared<std::string>();
   auto check_only = std::make_shared<bool>(false);
   auto domain = std::make_shared<std::optional<int>>();
+  auto vars = std::make_shared<std::vector<std::string>>();
   cmd->add_option("file", *file, "Launch file (see docs/launch.md)")->required();
   cmd->add_flag("--check", *check_only, "Validate the file (binaries, parameters) and exit");
   cmd->add_option("--domain", *domain, "Override the file's DDS domain id");
-  cmd->footer("Exit code: 0 when done or stopped by SIGINT/SIGTERM, 1 when a component failed, "
-              "65 for an invalid launch file.");
+  cmd->add_option("--set", *vars, "Value for ${NAME} in the file: NAME=VALUE (repeatable)");
+  cmd->footer(
+      "Exit code: 0 when done or stopped by SIGINT/SIGTERM, 1 when a component failed, "
+      "65 for an invalid launch file.");
   cmd->callback([=, &context] {
     launch::ParseOptions options;
     if (const auto dir = own_bin_dir(); !dir.empty()) options.search_path.push_back(dir);
+    for (const auto& v : *vars) {
+      const auto eq = v.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw Error(ErrorCategory::kUsage, "--set expects NAME=VALUE, got '" + v + "'");
+      }
+      options.variables[v.substr(0, eq)] = v.substr(eq + 1);
+    }
     auto spec = launch::parse_launch_file(*file, options);
     if (*domain) spec.domain = **domain;
     if (*check_only) {
-      if (!context.quiet()) std::printf("%s: %zu components OK\n", file->c_str(), spec.components.size());
+      if (!context.quiet())
+        std::printf("%s: %zu components OK\n", file->c_str(), spec.components.size());
       return;
     }
     const auto result = launch::run_launch(spec);

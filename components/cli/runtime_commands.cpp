@@ -29,16 +29,23 @@ struct DdsOptions {
   bool json = false;
 };
 
-void add_dds_options(CLI::App& cmd, DdsOptions& o, double default_timeout, const char* timeout_help) {
+void add_dds_options(CLI::App& cmd, DdsOptions& o, double default_timeout,
+                     const char* timeout_help) {
   o.timeout_s = default_timeout;
   cmd.add_option("--domain", o.domain, "DDS domain id (default: $ETHOARENA_DOMAIN, else 0)");
-  cmd.add_option("--timeout", o.timeout_s, timeout_help)->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd.add_option("--timeout", o.timeout_s, timeout_help)
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--json", o.json, "Machine-readable output (one JSON document or one per line)");
 }
 
-nanoseconds to_ns(double s) { return duration_cast<nanoseconds>(duration<double>(s)); }
+nanoseconds to_ns(double s) {
+  return duration_cast<nanoseconds>(duration<double>(s));
+}
 
-rt::Participant make_participant(const DdsOptions& o) { return rt::Participant(rt::DomainOptions{.domain_id = o.domain}); }
+rt::Participant make_participant(const DdsOptions& o) {
+  return rt::Participant(rt::DomainOptions{.domain_id = o.domain});
+}
 
 void topic_list(const DdsOptions& o, bool verbose) {
   const rt::SignalWatcher signals{nullptr};
@@ -47,7 +54,10 @@ void topic_list(const DdsOptions& o, bool verbose) {
   if (o.json) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& t : topics) {
-      j.push_back({{"topic", t.topic}, {"type", t.type}, {"writers", t.writers}, {"readers", t.readers},
+      j.push_back({{"topic", t.topic},
+                   {"type", t.type},
+                   {"writers", t.writers},
+                   {"readers", t.readers},
                    {"qos", t.writer_qos ? rt::describe(*t.writer_qos) : std::string()}});
     }
     std::printf("%s\n", j.dump(2).c_str());
@@ -59,22 +69,24 @@ void topic_list(const DdsOptions& o, bool verbose) {
     w = std::max(w, t.topic.size());
     tw = std::max(tw, t.type.size());
   }
-  std::printf("%-*s  %-*s  %7s  %7s%s\n", static_cast<int>(w), "TOPIC", static_cast<int>(tw), "TYPE", "WRITERS",
-              "READERS", verbose ? "  QOS (writer)" : "");
+  std::printf("%-*s  %-*s  %7s  %7s%s\n", static_cast<int>(w), "TOPIC", static_cast<int>(tw),
+              "TYPE", "WRITERS", "READERS", verbose ? "  QOS (writer)" : "");
   for (const auto& t : topics) {
-    std::printf("%-*s  %-*s  %7d  %7d%s\n", static_cast<int>(w), t.topic.c_str(), static_cast<int>(tw), t.type.c_str(),
-                t.writers, t.readers,
+    std::printf("%-*s  %-*s  %7d  %7d%s\n", static_cast<int>(w), t.topic.c_str(),
+                static_cast<int>(tw), t.type.c_str(), t.writers, t.readers,
                 verbose && t.writer_qos ? ("  " + rt::describe(*t.writer_qos)).c_str() : "");
   }
-  if (topics.empty()) std::fprintf(stderr, "topic list: no topics seen in %.1f s on domain %d\n", o.timeout_s,
-                                   static_cast<int>(participant.domain_id()));
+  if (topics.empty())
+    std::fprintf(stderr, "topic list: no topics seen in %.1f s on domain %d\n", o.timeout_s,
+                 static_cast<int>(participant.domain_id()));
 }
 
 std::string instance_note(const dds_sample_info_t& info) {
   return info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED ? "disposed" : "no writers";
 }
 
-int topic_echo(const std::string& topic, const DdsOptions& o, long count, double duration_s, bool raw) {
+int topic_echo(const std::string& topic, const DdsOptions& o, long count, double duration_s,
+               bool raw) {
   std::atomic<bool> stop{false};
   rt::SignalWatcher signals{[&stop](int) { stop = true; }};
   const rt::Participant participant = make_participant(o);
@@ -86,7 +98,8 @@ int topic_echo(const std::string& topic, const DdsOptions& o, long count, double
                  rt::describe(reader.qos()).c_str());
   }
   long printed = 0;
-  const auto end = duration_s > 0 ? steady_clock::now() + to_ns(duration_s) : steady_clock::time_point::max();
+  const auto end =
+      duration_s > 0 ? steady_clock::now() + to_ns(duration_s) : steady_clock::time_point::max();
   while (!stop && (count <= 0 || printed < count)) {
     for (const auto& s : reader.take()) {
       if (count > 0 && printed >= count) break;
@@ -102,10 +115,14 @@ int topic_echo(const std::string& topic, const DdsOptions& o, long count, double
       if (s.json) {
         std::printf("%s\n", s.json->dump().c_str());
       } else if (o.json) {
-        std::printf("%s\n", nlohmann::json{{"cdr_bytes", s.cdr.size()},
-                                           {"cdr_hex", rt::hex_dump(s.cdr.data(), s.cdr.size(), 4096)}}.dump().c_str());
+        std::printf("%s\n",
+                    nlohmann::json{{"cdr_bytes", s.cdr.size()},
+                                   {"cdr_hex", rt::hex_dump(s.cdr.data(), s.cdr.size(), 4096)}}
+                        .dump()
+                        .c_str());
       } else {
-        std::printf("[%zu bytes] %s\n", s.cdr.size(), rt::hex_dump(s.cdr.data(), s.cdr.size()).c_str());
+        std::printf("[%zu bytes] %s\n", s.cdr.size(),
+                    rt::hex_dump(s.cdr.data(), s.cdr.size()).c_str());
       }
     }
     std::fflush(stdout);
@@ -126,7 +143,8 @@ int topic_hz(const std::string& topic, const DdsOptions& o, double window_s, dou
   const rt::Participant participant = make_participant(o);
   const rt::TypeRegistry registry = rt::with_runtime_types();
   rt::GenericReader reader(participant, topic, registry, to_ns(o.timeout_s));
-  const auto end = duration_s > 0 ? steady_clock::now() + to_ns(duration_s) : steady_clock::time_point::max();
+  const auto end =
+      duration_s > 0 ? steady_clock::now() + to_ns(duration_s) : steady_clock::time_point::max();
   std::vector<double> gaps;
   std::optional<steady_clock::time_point> last;
   auto window_start = steady_clock::now();
@@ -135,22 +153,30 @@ int topic_hz(const std::string& topic, const DdsOptions& o, double window_s, dou
   auto report = [&] {
     if (gaps.empty()) {
       if (o.json) {
-        std::printf("%s\n", nlohmann::json{{"topic", topic}, {"rate_hz", 0.0}, {"samples", 0}}.dump().c_str());
+        std::printf(
+            "%s\n",
+            nlohmann::json{{"topic", topic}, {"rate_hz", 0.0}, {"samples", 0}}.dump().c_str());
       } else {
         std::printf("no new samples\n");
       }
       return;
     }
     double sum = 0;
-    for (const double g : gaps) sum += g;
+    for (const double g : gaps)
+      sum += g;
     const double mean = sum / static_cast<double>(gaps.size());
     const auto [mn, mx] = std::minmax_element(gaps.begin(), gaps.end());
     if (o.json) {
-      std::printf("%s\n", nlohmann::json{{"topic", topic}, {"rate_hz", 1.0 / mean}, {"samples", gaps.size()},
-                                         {"min_gap_s", *mn}, {"max_gap_s", *mx}}.dump().c_str());
+      std::printf("%s\n", nlohmann::json{{"topic", topic},
+                                         {"rate_hz", 1.0 / mean},
+                                         {"samples", gaps.size()},
+                                         {"min_gap_s", *mn},
+                                         {"max_gap_s", *mx}}
+                              .dump()
+                              .c_str());
     } else {
-      std::printf("average rate: %.3f Hz  min %.2f ms  max %.2f ms  n=%zu\n", 1.0 / mean, *mn * 1e3, *mx * 1e3,
-                  gaps.size());
+      std::printf("average rate: %.3f Hz  min %.2f ms  max %.2f ms  n=%zu\n", 1.0 / mean, *mn * 1e3,
+                  *mx * 1e3, gaps.size());
     }
     std::fflush(stdout);
     any_window = true;
@@ -170,7 +196,8 @@ int topic_hz(const std::string& topic, const DdsOptions& o, double window_s, dou
       window_start = now;
     }
     if (now >= end) break;
-    (void)reader.wait_for_data(std::min<nanoseconds>({end - now, window_start + to_ns(window_s) - now, milliseconds(100)}));
+    (void)reader.wait_for_data(std::min<nanoseconds>(
+        {end - now, window_start + to_ns(window_s) - now, milliseconds(100)}));
   }
   (void)any_window;
   return total > 0 ? exit_code::kOk : exit_code::kFailure;
@@ -196,23 +223,31 @@ int component_list(const DdsOptions& o, const std::vector<std::string>& wait_for
   if (o.json) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& p : peers) {
-      j.push_back({{"name", p.name}, {"state", std::string(rt::to_string(p.state))},
-                   {"alive", std::string(rt::to_string(p.liveness))}, {"rate_hz", p.rate_hz},
-                   {"measured_rate_hz", p.measured_rate_hz}, {"age_s", p.age_s}, {"pid", p.pid},
-                   {"host", p.host}, {"last_error", p.last_error}});
+      j.push_back({{"name", p.name},
+                   {"state", std::string(rt::to_string(p.state))},
+                   {"alive", std::string(rt::to_string(p.liveness))},
+                   {"rate_hz", p.rate_hz},
+                   {"measured_rate_hz", p.measured_rate_hz},
+                   {"age_s", p.age_s},
+                   {"pid", p.pid},
+                   {"host", p.host},
+                   {"last_error", p.last_error}});
     }
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::size_t w = 4;
-    for (const auto& p : peers) w = std::max(w, p.name.size());
-    std::printf("%-*s  %-12s  %-5s  %8s  %8s  %6s  %7s  %s\n", static_cast<int>(w), "NAME", "STATE", "ALIVE", "RATE",
-                "MEASURED", "AGE", "PID", "LAST ERROR");
+    for (const auto& p : peers)
+      w = std::max(w, p.name.size());
+    std::printf("%-*s  %-12s  %-5s  %8s  %8s  %6s  %7s  %s\n", static_cast<int>(w), "NAME", "STATE",
+                "ALIVE", "RATE", "MEASURED", "AGE", "PID", "LAST ERROR");
     for (const auto& p : peers) {
-      std::printf("%-*s  %-12s  %-5s  %8.2f  %8.2f  %5.1fs  %7u  %s\n", static_cast<int>(w), p.name.c_str(),
-                  std::string(rt::to_string(p.state)).c_str(), std::string(rt::to_string(p.liveness)).c_str(),
-                  p.rate_hz, p.measured_rate_hz, p.age_s, p.pid, p.last_error.c_str());
+      std::printf("%-*s  %-12s  %-5s  %8.2f  %8.2f  %5.1fs  %7u  %s\n", static_cast<int>(w),
+                  p.name.c_str(), std::string(rt::to_string(p.state)).c_str(),
+                  std::string(rt::to_string(p.liveness)).c_str(), p.rate_hz, p.measured_rate_hz,
+                  p.age_s, p.pid, p.last_error.c_str());
     }
-    if (peers.empty()) std::fprintf(stderr, "component list: no heartbeats seen in %.1f s\n", o.timeout_s);
+    if (peers.empty())
+      std::fprintf(stderr, "component list: no heartbeats seen in %.1f s\n", o.timeout_s);
   }
   for (const auto& n : wait_for) {
     const bool ok = std::any_of(peers.begin(), peers.end(), [&](const rt::PeerStatus& p) {
@@ -233,13 +268,15 @@ void add_runtime_commands(CLI::App& app, Context& context) {
   topic->require_subcommand(1);
 
   {
-    auto* cmd = topic->add_subcommand("list", "List topics with their type names, writers and readers");
+    auto* cmd =
+        topic->add_subcommand("list", "List topics with their type names, writers and readers");
     auto o = std::make_shared<DdsOptions>();
     add_dds_options(*cmd, *o, 1.5, "Seconds to collect discovery data");
     cmd->callback([o, &context] { topic_list(*o, context.verbose()); });
   }
   {
-    auto* cmd = topic->add_subcommand("echo", "Print samples of a topic (JSON for known types, CDR hex otherwise)");
+    auto* cmd = topic->add_subcommand(
+        "echo", "Print samples of a topic (JSON for known types, CDR hex otherwise)");
     auto o = std::make_shared<DdsOptions>();
     auto name = std::make_shared<std::string>();
     auto count = std::make_shared<long>(0);
@@ -250,7 +287,8 @@ void add_runtime_commands(CLI::App& app, Context& context) {
     cmd->add_option("-n,--count", *count, "Exit after this many samples (0 = until Ctrl-C)");
     cmd->add_option("--duration", *duration, "Stop after this many seconds (0 = no limit)");
     cmd->add_flag("--raw", *raw, "Print the serialized CDR (size + hex) even for known types");
-    cmd->callback([=, &context] { context.exit_code = topic_echo(*name, *o, *count, *duration, *raw); });
+    cmd->callback(
+        [=, &context] { context.exit_code = topic_echo(*name, *o, *count, *duration, *raw); });
   }
   {
     auto* cmd = topic->add_subcommand("hz", "Measure the publishing rate of a topic");
@@ -260,20 +298,25 @@ void add_runtime_commands(CLI::App& app, Context& context) {
     auto duration = std::make_shared<double>(0);
     cmd->add_option("topic", *name, "Topic name")->required();
     add_dds_options(*cmd, *o, 5, "Seconds to wait for a writer of the topic");
-    cmd->add_option("--window", *window, "Seconds per report")->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--window", *window, "Seconds per report")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--duration", *duration, "Stop after this many seconds (0 = until Ctrl-C)");
     cmd->callback([=, &context] { context.exit_code = topic_hz(*name, *o, *window, *duration); });
   }
 
-  auto* component = app.add_subcommand("component", "Inspect running ethoarena components (heartbeats)");
+  auto* component =
+      app.add_subcommand("component", "Inspect running ethoarena components (heartbeats)");
   component->require_subcommand(1);
   {
-    auto* cmd = component->add_subcommand("list", "List components: name, state, rate, liveness, last error");
+    auto* cmd = component->add_subcommand(
+        "list", "List components: name, state, rate, liveness, last error");
     auto o = std::make_shared<DdsOptions>();
     auto wait_for = std::make_shared<std::vector<std::string>>();
     add_dds_options(*cmd, *o, 1.5, "Seconds to collect heartbeats");
-    cmd->add_option("--wait-for", *wait_for,
-                    "Return as soon as these components are alive; exit 1 if one is not (repeatable)");
+    cmd->add_option(
+        "--wait-for", *wait_for,
+        "Return as soon as these components are alive; exit 1 if one is not (repeatable)");
     cmd->callback([=, &context] { context.exit_code = component_list(*o, *wait_for); });
   }
 }

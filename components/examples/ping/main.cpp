@@ -1,7 +1,7 @@
-// ethoarena-ping: sends Ping samples to ethoarena-pong and measures one-way latency (round trip / 2).
-// At --rate R it sends one ping per execute step; with `--param back_to_back=true` it sends the next
-// ping as soon as the previous pong arrives (like `ddsperf ping` without a rate). After `count`
-// answers it prints median/p99 and exits 0; exit 1 if it stopped earlier.
+// ethoarena-ping: sends Ping samples to ethoarena-pong and measures one-way latency (round trip /
+// 2). At --rate R it sends one ping per execute step; with `--param back_to_back=true` it sends the
+// next ping as soon as the previous pong arrives (like `ddsperf ping` without a rate). After
+// `count` answers it prints median/p99 and exits 0; exit 1 if it stopped earlier.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -22,7 +22,8 @@ using namespace ethoarena::runtime;
 using SteadyClock = std::chrono::steady_clock;
 
 std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now().time_since_epoch()).count();
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(SteadyClock::now().time_since_epoch())
+      .count();
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -38,11 +39,13 @@ class PingComponent final : public Component {
     p.declare("count", 200, "Answers to collect, then exit (0 = run until stopped)");
     p.declare("warmup", 10, "Answers discarded before measuring");
     p.declare("payload", 0, "Extra payload bytes per ping");
-    p.declare("back_to_back", false, "Send the next ping when the pong arrives (ignores --rate pacing)");
+    p.declare("back_to_back", false,
+              "Send the next ping when the pong arrives (ignores --rate pacing)");
     p.declare("json", false, "Print the result as one JSON line on stdout");
     p.declare("state_keys", 0, "Publish this many keys on ethoarena/demo/state at activation");
     p.declare("state_updates", 1, "Values written per state key (the last one is `state_updates`)");
-    p.declare("tick_log", "", "Append 'seq sim_time_ns' per executed tick to this file (lock-step tests)");
+    p.declare("tick_log", "",
+              "Append 'seq sim_time_ns' per executed tick to this file (lock-step tests)");
   }
 
   void on_configure(ComponentContext& ctx) override {
@@ -51,8 +54,10 @@ class PingComponent final : public Component {
     warmup_ = p.get_int("warmup");
     back_to_back_ = p.get_bool("back_to_back");
     json_ = p.get_bool("json");
-    payload_.assign(static_cast<std::size_t>(std::max<std::int64_t>(0, p.get_int("payload"))), 0x5a);
-    if (const auto& path = p.get_string("tick_log"); !path.empty()) tick_log_.emplace(path, std::ios::app);
+    payload_.assign(static_cast<std::size_t>(std::max<std::int64_t>(0, p.get_int("payload"))),
+                    0x5a);
+    if (const auto& path = p.get_string("tick_log"); !path.empty())
+      tick_log_.emplace(path, std::ios::app);
     ping_topic_.emplace(ctx.participant(), ctx.resolve(topics::kDemoPing), TopicKind::kFrame);
     pong_topic_.emplace(ctx.participant(), ctx.resolve(topics::kDemoPong), TopicKind::kFrame);
     state_topic_.emplace(ctx.participant(), ctx.resolve(topics::kDemoState), TopicKind::kState);
@@ -79,7 +84,8 @@ class PingComponent final : public Component {
   void on_execute(ComponentContext& /*ctx*/, const Tick& tick) override {
     if (tick_log_) *tick_log_ << tick.seq << ' ' << tick.sim_time.count() << std::endl;
     if (!started_) {
-      // Reliable but volatile: pings sent before pong matched are lost, so wait for both directions.
+      // Reliable but volatile: pings sent before pong matched are lost, so wait for both
+      // directions.
       if (writer_->matched() < 1 || reader_->matched() < 1) return;
       started_ = true;
       last_send_ = SteadyClock::now();
@@ -103,11 +109,13 @@ class PingComponent final : public Component {
     const double p99 = percentile(us, 0.99);
     const std::string mode = back_to_back_ ? "back-to-back" : fmt::format("{} Hz", ctx.rate_hz());
     if (json_) {
-      std::printf("{\"mode\":\"%s\",\"samples\":%zu,\"payload\":%zu,\"median_us\":%.2f,\"p99_us\":%.2f}\n",
-                  mode.c_str(), us.size(), payload_.size(), median, p99);
+      std::printf(
+          "{\"mode\":\"%s\",\"samples\":%zu,\"payload\":%zu,\"median_us\":%.2f,\"p99_us\":%.2f}\n",
+          mode.c_str(), us.size(), payload_.size(), median, p99);
     } else {
-      std::printf("ping: %zu samples (%s, payload %zu B): one-way latency median %.1f us, p99 %.1f us\n",
-                  us.size(), mode.c_str(), payload_.size(), median, p99);
+      std::printf(
+          "ping: %zu samples (%s, payload %zu B): one-way latency median %.1f us, p99 %.1f us\n",
+          us.size(), mode.c_str(), payload_.size(), median, p99);
     }
     std::fflush(stdout);
     if (count_ > 0 && static_cast<std::int64_t>(us.size()) < count_) ctx.set_exit_code(1);

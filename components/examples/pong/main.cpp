@@ -13,13 +13,15 @@ using namespace ethoarena::runtime;
 class Pong final : public Component {
  public:
   void declare(Parameters& p) override {
-    p.declare("tick_log", "", "Append 'seq sim_time_ns' per executed tick to this file (lock-step tests)");
+    p.declare("tick_log", "",
+              "Append 'seq sim_time_ns' per executed tick to this file (lock-step tests)");
   }
   void on_configure(ComponentContext& ctx) override {
     ping_topic_.emplace(ctx.participant(), ctx.resolve(topics::kDemoPing), TopicKind::kFrame);
     pong_topic_.emplace(ctx.participant(), ctx.resolve(topics::kDemoPong), TopicKind::kFrame);
     writer_.emplace(*pong_topic_);
-    if (const auto& path = ctx.params().get_string("tick_log"); !path.empty()) tick_log_.emplace(path, std::ios::app);
+    if (const auto& path = ctx.params().get_string("tick_log"); !path.empty())
+      tick_log_.emplace(path, std::ios::app);
     reader_.emplace(*ping_topic_, ReaderListeners{.on_data_available = [this, &ctx] {
       try {
         reader_->for_each_loaned([this](const Ping& ping, const dds_sample_info_t& info) {
@@ -45,6 +47,8 @@ class Pong final : public Component {
 
 int main(int argc, char** argv) {
   Pong pong;
-  return run_component(pong, argc, argv,
-                       {.name = "pong", .description = "ethoarena demo: echoes pings (see components/examples/pong)"});
+  return run_component(
+      pong, argc, argv,
+      {.name = "pong",
+       .description = "ethoarena demo: echoes pings (see components/examples/pong)"});
 }

@@ -1,14 +1,14 @@
 #include "ethoarena/launch/launch_file.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <poll.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -36,8 +36,9 @@ void check_keys(const fs::path& file, const YAML::Node& map, const std::set<std:
   for (const auto& kv : map) {
     const std::string key = kv.first.as<std::string>();
     if (allowed.count(key) == 0) {
-      fail(file, kv.first,
-           fmt::format("unknown key '{}' in {} (allowed: {})", key, what, fmt::join(allowed, ", ")));
+      fail(
+          file, kv.first,
+          fmt::format("unknown key '{}' in {} (allowed: {})", key, what, fmt::join(allowed, ", ")));
     }
   }
 }
@@ -47,18 +48,49 @@ std::string scalar(const fs::path& file, const YAML::Node& node, const std::stri
   return node.Scalar();
 }
 
+// Replaces ${name} from `vars`; an unknown name is an error at the node.
+std::string substitute(const fs::path& file, const YAML::Node& node, const std::string& text,
+                       const std::map<std::string, std::string>& vars) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto start = text.find("${", i);
+    if (start == std::string::npos) {
+      out += text.substr(i);
+      break;
+    }
+    const auto end = text.find('}', start);
+    if (end == std::string::npos) fail(file, node, fmt::format("unterminated '${{' in '{}'", text));
+    out += text.substr(i, start - i);
+    const std::string name = text.substr(start + 2, end - start - 2);
+    const auto it = vars.find(name);
+    if (it == vars.end()) {
+      fail(file, node,
+           fmt::format("variable '${{{}}}' is not set (ethoarena launch --set {}=VALUE)", name,
+                       name));
+    }
+    out += it->second;
+    i = end + 1;
+  }
+  return out;
+}
+
 template <class T>
 T number(const fs::path& file, const YAML::Node& node, const std::string& what) {
   try {
     return node.as<T>();
   } catch (const YAML::Exception&) {
-    fail(file, node, fmt::format("{} must be a number, got '{}'", what, node.IsScalar() ? node.Scalar() : "…"));
+    fail(file, node,
+         fmt::format("{} must be a number, got '{}'", what, node.IsScalar() ? node.Scalar() : "…"));
   }
 }
 
-bool executable(const fs::path& p) { return ::access(p.c_str(), X_OK) == 0 && fs::is_regular_file(p); }
+bool executable(const fs::path& p) {
+  return ::access(p.c_str(), X_OK) == 0 && fs::is_regular_file(p);
+}
 
-std::optional<fs::path> find_binary(const std::string& binary, const fs::path& base, const ParseOptions& o) {
+std::optional<fs::path> find_binary(const std::string& binary, const fs::path& base,
+                                    const ParseOptions& o) {
   if (binary.find('/') != std::string::npos) {
     const fs::path p = fs::path(binary).is_absolute() ? fs::path(binary) : base / binary;
     if (executable(p)) return fs::absolute(p).lexically_normal();
@@ -121,70 +153,95 @@ RestartPolicy restart_policy(const fs::path& file, const YAML::Node& node) {
 }
 
 ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, const ParseOptions& o) {
-  if (!node.IsMap()) fail(file, node, "a component must be a mapping (name, binary, args, params, restart, …)");
-  check_keys(file, node, {"name", "namespace", "binary", "args", "params", "restart", "max_restarts", "wait"},
+  if (!node.IsMap())
+    fail(file, node, "a component must be a mapping (name, binary, args, params, restart, …)");
+  check_keys(file, node,
+             {"name", "namespace", "binary", "executable", "args", "params", "restart",
+              "max_restarts", "wait", "required", "clock"},
              "a component");
+  const auto value = [&](const YAML::Node& n, const std::string& what) {
+    return substitute(file, n, scalar(file, n, what), o.variables);
+  };
   ComponentSpec c;
   c.where = at(file, node);
   if (!node["name"]) fail(file, node, "component without 'name'");
-  if (!node["binary"]) fail(file, node, "component without 'binary'");
-  c.name = scalar(file, node["name"], "name");
-  if (node["namespace"]) c.ns = scalar(file, node["namespace"], "namespace");
-  c.binary = scalar(file, node["binary"], "binary");
+  // `executable` is the same as `binary` (the spelling of deploy/launch/sst.yaml).
+  const YAML::Node binary_node = node["binary"] ? node["binary"] : node["executable"];
+  if (!binary_node) fail(file, node, "component without 'binary'");
+  c.name = value(node["name"], "name");
+  if (node["namespace"]) c.ns = value(node["namespace"], "namespace");
+  c.binary = value(binary_node, "binary");
   const auto path = find_binary(c.binary, fs::absolute(file).parent_path(), o);
   if (!path) {
     std::string dirs;
-    for (const auto& d : o.search_path) dirs += d.string() + ", ";
-    fail(file, node["binary"],
-         fmt::format("component '{}': binary '{}' not found (looked in {}and $PATH)", c.name, c.binary, dirs));
+    for (const auto& d : o.search_path)
+      dirs += d.string() + ", ";
+    fail(file, binary_node,
+         fmt::format("component '{}': binary '{}' not found (looked in {}and $PATH)", c.name,
+                     c.binary, dirs));
   }
   c.binary_path = *path;
   if (const auto args = node["args"]) {
     if (!args.IsSequence()) fail(file, args, "args must be a list");
-    for (const auto& a : args) c.args.push_back(scalar(file, a, "an argument"));
+    for (const auto& a : args)
+      c.args.push_back(value(a, "an argument"));
+  }
+  if (const auto clock = node["clock"]) {
+    const std::string mode = value(clock, "clock");
+    if (mode != "realtime" && mode != "lockstep")
+      fail(file, clock, "clock must be realtime or lockstep");
+    c.args.insert(c.args.end(), {"--clock", mode});
   }
   if (const auto params = node["params"]) {
     if (!params.IsMap()) fail(file, params, "params must be a mapping of name: value");
-    std::function<void(const YAML::Node&, const std::string&)> flatten = [&](const YAML::Node& map,
-                                                                            const std::string& prefix) {
-      for (const auto& kv : map) {
-        const std::string key = prefix + kv.first.as<std::string>();
-        if (kv.second.IsMap()) {
-          flatten(kv.second, key + ".");
-        } else {
-          c.params.push_back(Parameter{key, scalar(file, kv.second, "parameter '" + key + "'"), at(file, kv.first)});
-        }
-      }
-    };
+    std::function<void(const YAML::Node&, const std::string&)> flatten =
+        [&](const YAML::Node& map, const std::string& prefix) {
+          for (const auto& kv : map) {
+            const std::string key = prefix + kv.first.as<std::string>();
+            if (kv.second.IsMap()) {
+              flatten(kv.second, key + ".");
+            } else {
+              c.params.push_back(
+                  Parameter{key, value(kv.second, "parameter '" + key + "'"), at(file, kv.first)});
+            }
+          }
+        };
     flatten(params, "");
   }
   if (const auto r = node["restart"]) c.restart = restart_policy(file, r);
   if (const auto m = node["max_restarts"]) c.max_restarts = number<int>(file, m, "max_restarts");
-  if (const auto w = node["wait"]) {
-    const std::string s = scalar(file, w, "wait");
-    if (s != "true" && s != "false") fail(file, w, "wait must be true or false");
-    c.wait = s == "true";
-  }
+  const auto flag = [&](const char* key, bool& out) {
+    if (const auto n = node[key]) {
+      const std::string s = value(n, key);
+      if (s != "true" && s != "false") fail(file, n, fmt::format("{} must be true or false", key));
+      out = s == "true";
+    }
+  };
+  flag("wait", c.wait);
+  flag("required", c.required);
   if (o.check_parameters) {
     const auto text = describe(c.binary_path);
     if (!text) {
-      fail(file, node["binary"], fmt::format("component '{}': '{}' did not describe its parameters (is it an "
-                                             "ethoarena component? `{} --describe` failed)",
-                                             c.name, c.binary_path.string(), c.binary_path.filename().string()));
+      fail(file, binary_node,
+           fmt::format("component '{}': '{}' did not describe its parameters (is it an "
+                       "ethoarena component? `{} --describe` failed)",
+                       c.name, c.binary_path.string(), c.binary_path.filename().string()));
     }
     nlohmann::json declared;
     try {
       declared = nlohmann::json::parse(*text).at("parameters");
     } catch (const std::exception&) {
-      fail(file, node["binary"], fmt::format("component '{}': unreadable --describe output", c.name));
+      fail(file, binary_node, fmt::format("component '{}': unreadable --describe output", c.name));
     }
     for (const auto& p : c.params) {
       if (!declared.contains(p.key)) {
         std::vector<std::string> known;
-        for (const auto& [k, v] : declared.items()) known.push_back(k);
+        for (const auto& [k, v] : declared.items())
+          known.push_back(k);
         throw Error(ErrorCategory::kValidation, p.where,
                     fmt::format("component '{}' has no parameter '{}' (known: {})", c.name, p.key,
-                                known.empty() ? std::string("none") : fmt::format("{}", fmt::join(known, ", "))));
+                                known.empty() ? std::string("none")
+                                              : fmt::format("{}", fmt::join(known, ", "))));
       }
     }
   }
@@ -193,33 +250,44 @@ ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, cons
 
 }  // namespace
 
-LaunchSpec parse_launch_text(const std::string& text, const fs::path& file, const ParseOptions& options) {
+LaunchSpec parse_launch_text(const std::string& text, const fs::path& file,
+                             const ParseOptions& options) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw Error(ErrorCategory::kParse, SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
+    throw Error(ErrorCategory::kParse,
+                SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
   }
-  if (!root.IsMap()) throw Error(ErrorCategory::kParse, at(file, root), "a launch file is a mapping with 'components'");
-  check_keys(file, root, {"domain", "dds_config", "grace_period", "startup_timeout", "components"}, "the launch file");
+  if (!root.IsMap())
+    throw Error(ErrorCategory::kParse, at(file, root),
+                "a launch file is a mapping with 'components'");
+  check_keys(
+      file, root,
+      {"launch", "domain", "dds_config", "grace_period", "startup_timeout", "main", "components"},
+      "the launch file");
   LaunchSpec spec;
   spec.file = file;
+  if (const auto n = root["launch"]) spec.name = scalar(file, n, "launch");
   if (const auto d = root["domain"]) {
     spec.domain = number<int>(file, d, "domain");
     if (*spec.domain < 0 || *spec.domain > 232) fail(file, d, "domain must be 0..232");
   }
   if (const auto c = root["dds_config"]) {
-    const std::string s = scalar(file, c, "dds_config");
+    const std::string s = substitute(file, c, scalar(file, c, "dds_config"), options.variables);
     if (s.rfind("file://", 0) == 0 || s.rfind("<", 0) == 0) {
       spec.dds_config = s;
     } else {
-      const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : fs::absolute(file).parent_path() / s;
+      const fs::path p =
+          fs::path(s).is_absolute() ? fs::path(s) : fs::absolute(file).parent_path() / s;
       if (!fs::exists(p)) fail(file, c, fmt::format("dds_config '{}' does not exist", p.string()));
       spec.dds_config = "file://" + fs::absolute(p).lexically_normal().string();
     }
   }
-  if (const auto g = root["grace_period"]) spec.grace_period_s = number<double>(file, g, "grace_period");
-  if (const auto s = root["startup_timeout"]) spec.startup_timeout_s = number<double>(file, s, "startup_timeout");
+  if (const auto g = root["grace_period"])
+    spec.grace_period_s = number<double>(file, g, "grace_period");
+  if (const auto s = root["startup_timeout"])
+    spec.startup_timeout_s = number<double>(file, s, "startup_timeout");
   const auto components = root["components"];
   if (!components || !components.IsSequence() || components.size() == 0) {
     fail(file, components ? components : root, "'components' must be a non-empty list");
@@ -228,16 +296,28 @@ LaunchSpec parse_launch_text(const std::string& text, const fs::path& file, cons
   for (const auto& node : components) {
     auto c = parse_component(file, node, options);
     if (!names.insert(c.qualified_name()).second) {
-      fail(file, node["name"], fmt::format("component name '{}' is used twice", c.qualified_name()));
+      fail(file, node["name"],
+           fmt::format("component name '{}' is used twice", c.qualified_name()));
     }
     spec.components.push_back(std::move(c));
+  }
+  // `main: NAME` (sst.yaml): the launch is done when that component is.
+  if (const auto m = root["main"]) {
+    const std::string main = scalar(file, m, "main");
+    const auto it =
+        std::find_if(spec.components.begin(), spec.components.end(),
+                     [&](const ComponentSpec& c) { return c.qualified_name() == main; });
+    if (it == spec.components.end())
+      fail(file, m, fmt::format("main component '{}' is not in components", main));
+    it->wait = true;
   }
   return spec;
 }
 
 LaunchSpec parse_launch_file(const fs::path& file, const ParseOptions& options) {
   std::ifstream in(file);
-  if (!in) throw Error(ErrorCategory::kIo, SourceLocation{file.string()}, "cannot read launch file");
+  if (!in)
+    throw Error(ErrorCategory::kIo, SourceLocation{file.string()}, "cannot read launch file");
   std::ostringstream text;
   text << in.rdbuf();
   return parse_launch_text(text.str(), file, options);

@@ -1,5 +1,6 @@
 #include "ethoarena/launch/launcher.hpp"
 
+#include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
@@ -7,8 +8,6 @@
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <fmt/format.h>
 
 #include <atomic>
 #include <chrono>
@@ -62,7 +61,8 @@ std::vector<std::string> child_environment(const LaunchSpec& spec) {
   if (spec.dds_config) env["CYCLONEDDS_URI"] = *spec.dds_config;
   if (spec.domain) env["ETHOARENA_DOMAIN"] = std::to_string(*spec.domain);
   std::vector<std::string> out;
-  for (const auto& [k, v] : env) out.push_back(k + "=" + v);
+  for (const auto& [k, v] : env)
+    out.push_back(k + "=" + v);
   return out;
 }
 
@@ -70,13 +70,16 @@ void spawn(Child& c, const std::vector<std::string>& env_strings) {
   std::vector<std::string> argv{c.spec->binary_path.string(), "--name", c.spec->name};
   if (!c.spec->ns.empty()) argv.insert(argv.end(), {"--namespace", c.spec->ns});
   argv.insert(argv.end(), c.spec->args.begin(), c.spec->args.end());
-  for (const auto& p : c.spec->params) argv.insert(argv.end(), {"--param", p.key + "=" + p.value});
+  for (const auto& p : c.spec->params)
+    argv.insert(argv.end(), {"--param", p.key + "=" + p.value});
   std::vector<char*> args;
-  for (auto& a : argv) args.push_back(a.data());
+  for (auto& a : argv)
+    args.push_back(a.data());
   args.push_back(nullptr);
   std::vector<std::string> env_copy = env_strings;
   std::vector<char*> envp;
-  for (auto& e : env_copy) envp.push_back(e.data());
+  for (auto& e : env_copy)
+    envp.push_back(e.data());
   envp.push_back(nullptr);
 
   posix_spawnattr_t attr;
@@ -90,12 +93,13 @@ void spawn(Child& c, const std::vector<std::string>& env_strings) {
   sigaddset(&defaults, SIGINT);
   sigaddset(&defaults, SIGTERM);
   posix_spawnattr_setsigdefault(&attr, &defaults);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setflags(&attr,
+                           POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   const int rc = posix_spawn(&c.pid, args[0], nullptr, &attr, args.data(), envp.data());
   posix_spawnattr_destroy(&attr);
   if (rc != 0) {
-    throw Error(ErrorCategory::kRuntime,
-                fmt::format("component '{}': cannot start {}: {}", c.spec->name, argv[0], std::strerror(rc)));
+    throw Error(ErrorCategory::kRuntime, fmt::format("component '{}': cannot start {}: {}",
+                                                     c.spec->name, argv[0], std::strerror(rc)));
   }
   c.pidfd = static_cast<int>(::syscall(SYS_pidfd_open, c.pid, 0));
   c.running = true;
@@ -118,27 +122,35 @@ std::optional<int> reap(Child& c, bool block) {
 
 std::string describe_status(int status) {
   if (WIFEXITED(status)) return fmt::format("exited with code {}", WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
+  if (WIFSIGNALED(status))
+    return fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
   return "ended";
 }
 
-void stop_all(std::vector<Child>& children, double grace_s, const std::function<void(const std::string&)>& log) {
+void stop_all(std::vector<Child>& children, double grace_s,
+              const std::function<void(const std::string&)>& log) {
   for (auto& c : children) {
     if (c.running) ::kill(-c.pid, SIGTERM);
   }
-  const auto deadline = SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(grace_s));
+  const auto deadline = SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
+                                                 std::chrono::duration<double>(grace_s));
   for (auto& c : children) {
     while (c.running) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - SteadyClock::now()).count();
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - SteadyClock::now())
+              .count();
       if (left <= 0) break;
       pollfd p{c.pidfd, POLLIN, 0};
       if (c.pidfd >= 0) (void)::poll(&p, 1, static_cast<int>(std::min<long>(left, 100)));
-      if (const auto st = reap(c, false)) log(fmt::format("launch: '{}' stopped ({})", c.spec->qualified_name(), describe_status(*st)));
+      if (const auto st = reap(c, false))
+        log(fmt::format("launch: '{}' stopped ({})", c.spec->qualified_name(),
+                        describe_status(*st)));
     }
   }
   for (auto& c : children) {
     if (!c.running) continue;
-    log(fmt::format("launch: '{}' did not stop within {:.1f} s: SIGKILL", c.spec->qualified_name(), grace_s));
+    log(fmt::format("launch: '{}' did not stop within {:.1f} s: SIGKILL", c.spec->qualified_name(),
+                    grace_s));
     ::kill(-c.pid, SIGKILL);
     (void)reap(c, true);
   }
@@ -146,8 +158,10 @@ void stop_all(std::vector<Child>& children, double grace_s, const std::function<
 
 }  // namespace
 
-LaunchResult run_launch(const LaunchSpec& spec, const std::function<void(const std::string&)>& log_fn) {
-  const auto log = log_fn ? log_fn : [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+LaunchResult run_launch(const LaunchSpec& spec,
+                        const std::function<void(const std::string&)>& log_fn) {
+  const auto log =
+      log_fn ? log_fn : [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   const Fd wake(::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK));
   std::atomic<int> signalled{0};
   rt::SignalWatcher signals([&](int signo) {
@@ -155,7 +169,8 @@ LaunchResult run_launch(const LaunchSpec& spec, const std::function<void(const s
     const std::uint64_t one = 1;
     (void)!::write(wake.get(), &one, sizeof one);
   });
-  const rt::Participant participant(rt::DomainOptions{.domain_id = spec.domain, .config = spec.dds_config});
+  const rt::Participant participant(
+      rt::DomainOptions{.domain_id = spec.domain, .config = spec.dds_config});
   rt::HeartbeatMonitor monitor(participant);
   const auto env = child_environment(spec);
 
@@ -169,13 +184,15 @@ LaunchResult run_launch(const LaunchSpec& spec, const std::function<void(const s
   try {
     for (auto& c : children) {
       spawn(c, env);
-      log(fmt::format("launch: started '{}' (pid {}): {}", c.spec->qualified_name(), c.pid, c.spec->binary_path.string()));
+      log(fmt::format("launch: started '{}' (pid {}): {}", c.spec->qualified_name(), c.pid,
+                      c.spec->binary_path.string()));
     }
   } catch (const Error& e) {
     stop_all(children, spec.grace_period_s, log);
     throw;
   }
-  const auto startup = std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(spec.startup_timeout_s));
+  const auto startup = std::chrono::duration_cast<SteadyClock::duration>(
+      std::chrono::duration<double>(spec.startup_timeout_s));
 
   for (;;) {
     std::vector<pollfd> fds{{wake.get(), POLLIN, 0}};
@@ -202,13 +219,20 @@ LaunchResult run_launch(const LaunchSpec& spec, const std::function<void(const s
       if (restart && c.restarts < c.spec->max_restarts) {
         ++c.restarts;
         spawn(c, env);
-        log(fmt::format("launch: restarted '{}' ({}/{}) as pid {}", c.spec->qualified_name(), c.restarts,
-                        c.spec->max_restarts, c.pid));
+        log(fmt::format("launch: restarted '{}' ({}/{}) as pid {}", c.spec->qualified_name(),
+                        c.restarts, c.spec->max_restarts, c.pid));
+        continue;
+      }
+      if (!ok && !c.spec->required) {
+        log(fmt::format("launch: '{}' failed but is not required: continuing",
+                        c.spec->qualified_name()));
+        c.done = true;
         continue;
       }
       if (!ok) {
-        result = LaunchResult{1, c.spec->qualified_name(),
-                              restart ? fmt::format("{} (gave up after {} restarts)", why, c.restarts) : why};
+        result = LaunchResult{
+            1, c.spec->qualified_name(),
+            restart ? fmt::format("{} (gave up after {} restarts)", why, c.restarts) : why};
         failed = true;
         break;
       }
@@ -221,9 +245,13 @@ LaunchResult run_launch(const LaunchSpec& spec, const std::function<void(const s
     const auto now = SteadyClock::now();
     for (const auto& peer : monitor.snapshot()) {
       for (auto& c : children) {
-        if (!c.running || peer.name != c.spec->qualified_name() || peer.pid != static_cast<std::uint32_t>(c.pid)) continue;
+        if (!c.running || peer.name != c.spec->qualified_name() ||
+            peer.pid != static_cast<std::uint32_t>(c.pid))
+          continue;
         if (peer.liveness == rt::Liveness::kAlive) {
-          if (!c.seen_alive) log(fmt::format("launch: '{}' is alive ({})", c.spec->qualified_name(), rt::to_string(peer.state)));
+          if (!c.seen_alive)
+            log(fmt::format("launch: '{}' is alive ({})", c.spec->qualified_name(),
+                            rt::to_string(peer.state)));
           c.seen_alive = true;
         } else if (peer.liveness == rt::Liveness::kDead && c.seen_alive && c.kill_reason.empty() &&
                    peer.state != rt::LifecycleState::kFinalized) {
@@ -234,15 +262,17 @@ LaunchResult run_launch(const LaunchSpec& spec, const std::function<void(const s
     }
     for (auto& c : children) {
       if (c.running && !c.seen_alive && c.kill_reason.empty() && now - c.started > startup) {
-        c.kill_reason = fmt::format("sent no heartbeat within {:.1f} s: killed", spec.startup_timeout_s);
+        c.kill_reason =
+            fmt::format("sent no heartbeat within {:.1f} s: killed", spec.startup_timeout_s);
         ::kill(-c.pid, SIGKILL);
       }
     }
 
-    const bool waits_done = any_wait && std::all_of(children.begin(), children.end(), [](const Child& c) {
-      return !c.spec->wait || c.done;
-    });
-    const bool all_done = std::all_of(children.begin(), children.end(), [](const Child& c) { return c.done; });
+    const bool waits_done =
+        any_wait && std::all_of(children.begin(), children.end(),
+                                [](const Child& c) { return !c.spec->wait || c.done; });
+    const bool all_done =
+        std::all_of(children.begin(), children.end(), [](const Child& c) { return c.done; });
     if (waits_done || all_done) {
       log("launch: done");
       result = LaunchResult{0, "", "done"};
@@ -250,7 +280,8 @@ LaunchResult run_launch(const LaunchSpec& spec, const std::function<void(const s
     }
   }
   stop_all(children, spec.grace_period_s, log);
-  if (result.exit_code != 0) log(fmt::format("launch: FAILED: component '{}' {}", result.failed, result.reason));
+  if (result.exit_code != 0)
+    log(fmt::format("launch: FAILED: component '{}' {}", result.failed, result.reason));
   return result;
 }
 

@@ -7,22 +7,31 @@
 namespace ethoarena::runtime {
 namespace {
 // Ticks and acks: reliable, one outstanding value per writer/participant, transient-local so a
-// participant that matches late still gets the current tick and the master still sees a registration.
-QosSpec clock_qos() { return preset(TopicKind::kParameter); }
-
-Tick to_tick(const ClockTick& t) {
-  return Tick{t.seq, std::chrono::nanoseconds(t.sim_time_ns), std::chrono::nanoseconds(t.dt_ns), t.last};
+// participant that matches late still gets the current tick and the master still sees a
+// registration.
+QosSpec clock_qos() {
+  return preset(TopicKind::kParameter);
 }
 
-std::string join_missing(const std::set<std::string>& missing) { return fmt::format("{}", fmt::join(missing, ", ")); }
+Tick to_tick(const ClockTick& t) {
+  return Tick{t.seq, std::chrono::nanoseconds(t.sim_time_ns), std::chrono::nanoseconds(t.dt_ns),
+              t.last};
+}
+
+std::string join_missing(const std::set<std::string>& missing) {
+  return fmt::format("{}", fmt::join(missing, ", "));
+}
 }  // namespace
 
-std::string_view to_string(ClockMode mode) noexcept { return mode == ClockMode::kRealtime ? "realtime" : "lockstep"; }
+std::string_view to_string(ClockMode mode) noexcept {
+  return mode == ClockMode::kRealtime ? "realtime" : "lockstep";
+}
 
 ClockMode clock_mode_from_string(std::string_view text) {
   if (text == "realtime") return ClockMode::kRealtime;
   if (text == "lockstep") return ClockMode::kLockstep;
-  throw Error(ErrorCategory::kUsage, fmt::format("unknown clock mode '{}' (expected realtime or lockstep)", text));
+  throw Error(ErrorCategory::kUsage,
+              fmt::format("unknown clock mode '{}' (expected realtime or lockstep)", text));
 }
 
 LockstepMaster::LockstepMaster(const Participant& participant, std::chrono::nanoseconds dt,
@@ -53,11 +62,13 @@ void LockstepMaster::drain() {
 std::set<std::string> LockstepMaster::registered() {
   drain();
   std::set<std::string> out;
-  for (const auto& [name, seq] : acked_) out.insert(name);
+  for (const auto& [name, seq] : acked_)
+    out.insert(name);
   return out;
 }
 
-void LockstepMaster::wait_for_participants(const std::vector<std::string>& names, std::chrono::nanoseconds timeout) {
+void LockstepMaster::wait_for_participants(const std::vector<std::string>& names,
+                                           std::chrono::nanoseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     const auto have = registered();
@@ -69,13 +80,15 @@ void LockstepMaster::wait_for_participants(const std::vector<std::string>& names
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds::zero()) {
       throw Error(ErrorCategory::kMiddleware,
-                  fmt::format("lockstep: participants did not register in time: {}", join_missing(missing)));
+                  fmt::format("lockstep: participants did not register in time: {}",
+                              join_missing(missing)));
     }
     (void)ack_reader_.wait_for_data(left);
   }
 }
 
-void LockstepMaster::wait_for_participant_count(std::size_t count, std::chrono::nanoseconds timeout) {
+void LockstepMaster::wait_for_participant_count(std::size_t count,
+                                                std::chrono::nanoseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     const auto have = registered();
@@ -83,7 +96,8 @@ void LockstepMaster::wait_for_participant_count(std::size_t count, std::chrono::
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds::zero()) {
       throw Error(ErrorCategory::kMiddleware,
-                  fmt::format("lockstep: only {} of {} participants registered in time", have.size(), count));
+                  fmt::format("lockstep: only {} of {} participants registered in time",
+                              have.size(), count));
     }
     (void)ack_reader_.wait_for_data(left);
   }
@@ -92,7 +106,8 @@ void LockstepMaster::wait_for_participant_count(std::size_t count, std::chrono::
 Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last) {
   drain();
   std::set<std::string> expected;
-  for (const auto& [name, seq] : acked_) expected.insert(name);
+  for (const auto& [name, seq] : acked_)
+    expected.insert(name);
   ++seq_;
   ClockTick t{};
   t.seq = seq_;
@@ -112,7 +127,8 @@ Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last) {
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds::zero()) {
       throw Error(ErrorCategory::kMiddleware,
-                  fmt::format("lockstep: tick {} not acknowledged in time by: {}", seq_, join_missing(missing)));
+                  fmt::format("lockstep: tick {} not acknowledged in time by: {}", seq_,
+                              join_missing(missing)));
     }
     (void)ack_reader_.wait_for_data(left);
   }

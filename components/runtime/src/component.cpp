@@ -1,8 +1,8 @@
 #include "ethoarena/runtime/component.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <cstdlib>
 #include <mutex>
@@ -52,11 +52,13 @@ class Runner final : public ComponentContext {
         params_(std::move(params)),
         mode_(clock_mode_from_string(options.clock)),
         rate_hz_(options.rate_hz),
-        run_for_(std::chrono::duration_cast<nanoseconds>(std::chrono::duration<double>(options.run_for_s))),
+        run_for_(std::chrono::duration_cast<nanoseconds>(
+            std::chrono::duration<double>(options.run_for_s))),
         participant_(make_domain(options)),
         waitset_(participant_),
         heartbeat_(participant_, qualified_, ns_,
-                   std::chrono::duration_cast<nanoseconds>(std::chrono::duration<double>(options.heartbeat_period_s))) {
+                   std::chrono::duration_cast<nanoseconds>(
+                       std::chrono::duration<double>(options.heartbeat_period_s))) {
     signals.set_callback([this](int) { request_stop(0); });
     if (signals.received() != 0) request_stop(0);
   }
@@ -298,23 +300,29 @@ int run_component(Component& component, int argc, char** argv, const ComponentIn
     options.heartbeat_period_s = info.heartbeat_period_s;
     CLI::App app{info.description, program};
     app.add_option("--name", options.name, "Component name (heartbeat key)")->capture_default_str();
-    app.add_option("--namespace,--ns", options.ns, "Namespace prefixed to the name and relative topics");
-    app.add_option("--param,-p", options.params, "Set a parameter: key=value (repeatable, after --params)");
+    app.add_option("--namespace,--ns", options.ns,
+                   "Namespace prefixed to the name and relative topics");
+    app.add_option("--param,-p", options.params,
+                   "Set a parameter: key=value (repeatable, after --params)");
     app.add_option("--params", options.params_file, "YAML file of parameters (key: value)");
-    app.add_option("--domain", options.domain, "DDS domain id (default: $ETHOARENA_DOMAIN, else 0)");
+    app.add_option("--domain", options.domain,
+                   "DDS domain id (default: $ETHOARENA_DOMAIN, else 0)");
     app.add_option("--dds-config", options.dds_config,
                    "Cyclone DDS config (XML or file://…) instead of $CYCLONEDDS_URI");
-    app.add_option("--rate", options.rate_hz, "Execute rate in Hz (0 = event driven)")->capture_default_str();
+    app.add_option("--rate", options.rate_hz, "Execute rate in Hz (0 = event driven)")
+        ->capture_default_str();
     app.add_option("--clock", options.clock, "realtime or lockstep")
         ->capture_default_str()
         ->check(CLI::IsMember({"realtime", "lockstep"}));
-    app.add_option("--run-for", options.run_for_s, "Stop after this many seconds (0 = until signalled)");
+    app.add_option("--run-for", options.run_for_s,
+                   "Stop after this many seconds (0 = until signalled)");
     app.add_option("--heartbeat-period", options.heartbeat_period_s, "Seconds between heartbeats")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     bool describe = false;
-    app.add_flag("--describe", describe,
-                 "Print the component's declared parameters as JSON and exit (used by `ethoarena launch`)");
+    app.add_flag(
+        "--describe", describe,
+        "Print the component's declared parameters as JSON and exit (used by `ethoarena launch`)");
     std::string footer = "Parameters (--param key=value):\n";
     for (const auto& [key, p] : params.entries()) {
       footer += fmt::format("  {} = {}    {}\n", key, Parameters::to_text(p.value), p.description);
@@ -328,7 +336,8 @@ int run_component(Component& component, int argc, char** argv, const ComponentIn
       return app.exit(e);
     }
     if (describe) {
-      nlohmann::json j{{"name", options.name}, {"description", info.description}, {"rate_hz", options.rate_hz}};
+      nlohmann::json j{
+          {"name", options.name}, {"description", info.description}, {"rate_hz", options.rate_hz}};
       j["parameters"] = nlohmann::json::object();
       for (const auto& [key, p] : params.entries()) {
         static constexpr const char* kTypes[] = {"bool", "int", "double", "string"};
@@ -341,7 +350,8 @@ int run_component(Component& component, int argc, char** argv, const ComponentIn
     }
     if (options.name.empty()) throw Error(ErrorCategory::kUsage, "--name must not be empty");
     if (!options.params_file.empty()) params.load_yaml_file(options.params_file);
-    for (const auto& p : options.params) params.set_assignment(p);
+    for (const auto& p : options.params)
+      params.set_assignment(p);
     if (options.rate_hz < 0) throw Error(ErrorCategory::kUsage, "--rate must not be negative");
 
     std::fprintf(stderr, "[%s] parameters:\n%s", options.name.c_str(),

@@ -13,8 +13,8 @@ std::string host_name() {
 }
 }  // namespace
 
-HeartbeatPublisher::HeartbeatPublisher(const Participant& participant, std::string name, std::string ns,
-                                       std::chrono::nanoseconds period)
+HeartbeatPublisher::HeartbeatPublisher(const Participant& participant, std::string name,
+                                       std::string ns, std::chrono::nanoseconds period)
     : topic_(participant, topics::kHeartbeat, TopicKind::kHeartbeat),
       writer_(topic_),
       name_(std::move(name)),
@@ -34,13 +34,15 @@ void HeartbeatPublisher::publish(LifecycleState state, double rate_hz, double me
   copy_bounded(hb.last_error, last_error);
   hb.seq = ++seq_;
   hb.stamp_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                    std::chrono::system_clock::now().time_since_epoch()).count();
+                    std::chrono::system_clock::now().time_since_epoch())
+                    .count();
   hb.pid = static_cast<std::uint32_t>(::getpid());
   copy_bounded(hb.host, host);
   writer_.write(hb);
 }
 
-HeartbeatMonitor::HeartbeatMonitor(const Participant& participant, LivenessTracker::Thresholds thresholds)
+HeartbeatMonitor::HeartbeatMonitor(const Participant& participant,
+                                   LivenessTracker::Thresholds thresholds)
     : topic_(participant, topics::kHeartbeat, TopicKind::kHeartbeat),
       tracker_(std::make_shared<LivenessTracker>(thresholds)),
       reader_(topic_, ReaderListeners{
@@ -75,7 +77,8 @@ void HeartbeatMonitor::poll() {
       p.pid = s->pid;
       p.seq = s->seq;
       tracker_->on_sample(name, s.info().publication_handle,
-                          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s->period_s)),
+                          std::chrono::duration_cast<std::chrono::nanoseconds>(
+                              std::chrono::duration<double>(s->period_s)),
                           now);
     }
   }
@@ -88,7 +91,8 @@ void HeartbeatMonitor::poll() {
 std::vector<PeerStatus> HeartbeatMonitor::snapshot() {
   poll();
   std::vector<PeerStatus> out;
-  for (const auto& [name, p] : peers_) out.push_back(p);
+  for (const auto& [name, p] : peers_)
+    out.push_back(p);
   return out;
 }
 
@@ -99,15 +103,17 @@ std::optional<PeerStatus> HeartbeatMonitor::peer(const std::string& name) {
   return it->second;
 }
 
-bool HeartbeatMonitor::wait_until(const std::function<bool(const std::vector<PeerStatus>&)>& predicate,
-                                  std::chrono::nanoseconds timeout) {
+bool HeartbeatMonitor::wait_until(
+    const std::function<bool(const std::vector<PeerStatus>&)>& predicate,
+    std::chrono::nanoseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     if (predicate(snapshot())) return true;
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds::zero()) return false;
     // Liveness also changes without new samples (age): re-check at least every 100 ms.
-    (void)reader_.wait_for_data(std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(100)));
+    (void)reader_.wait_for_data(
+        std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(100)));
   }
 }
 

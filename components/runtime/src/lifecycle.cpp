@@ -8,23 +8,34 @@ namespace ethoarena::runtime {
 
 std::string_view to_string(LifecycleState state) noexcept {
   switch (state) {
-    case LifecycleState::kUnconfigured: return "unconfigured";
-    case LifecycleState::kInactive: return "inactive";
-    case LifecycleState::kActive: return "active";
-    case LifecycleState::kFinalized: return "finalized";
-    case LifecycleState::kError: return "error";
+    case LifecycleState::kUnconfigured:
+      return "unconfigured";
+    case LifecycleState::kInactive:
+      return "inactive";
+    case LifecycleState::kActive:
+      return "active";
+    case LifecycleState::kFinalized:
+      return "finalized";
+    case LifecycleState::kError:
+      return "error";
   }
   return "unknown";
 }
 
 std::string_view to_string(Transition transition) noexcept {
   switch (transition) {
-    case Transition::kConfigure: return "configure";
-    case Transition::kActivate: return "activate";
-    case Transition::kDeactivate: return "deactivate";
-    case Transition::kShutdown: return "shutdown";
-    case Transition::kError: return "error";
-    case Transition::kRecover: return "recover";
+    case Transition::kConfigure:
+      return "configure";
+    case Transition::kActivate:
+      return "activate";
+    case Transition::kDeactivate:
+      return "deactivate";
+    case Transition::kShutdown:
+      return "shutdown";
+    case Transition::kError:
+      return "error";
+    case Transition::kRecover:
+      return "recover";
   }
   return "unknown";
 }
@@ -35,15 +46,30 @@ bool Lifecycle::allowed(LifecycleState from, Transition transition, LifecycleSta
   S next = from;
   bool ok = false;
   switch (transition) {
-    case T::kConfigure: ok = from == S::kUnconfigured; next = S::kInactive; break;
-    case T::kActivate: ok = from == S::kInactive; next = S::kActive; break;
-    case T::kDeactivate: ok = from == S::kActive; next = S::kInactive; break;
+    case T::kConfigure:
+      ok = from == S::kUnconfigured;
+      next = S::kInactive;
+      break;
+    case T::kActivate:
+      ok = from == S::kInactive;
+      next = S::kActive;
+      break;
+    case T::kDeactivate:
+      ok = from == S::kActive;
+      next = S::kInactive;
+      break;
     case T::kShutdown:
       ok = from == S::kUnconfigured || from == S::kInactive || from == S::kError;
       next = S::kFinalized;
       break;
-    case T::kError: ok = from != S::kFinalized; next = S::kError; break;
-    case T::kRecover: ok = from == S::kError; next = S::kUnconfigured; break;
+    case T::kError:
+      ok = from != S::kFinalized;
+      next = S::kError;
+      break;
+    case T::kRecover:
+      ok = from == S::kError;
+      next = S::kUnconfigured;
+      break;
   }
   if (ok && to != nullptr) *to = next;
   return ok;
@@ -52,8 +78,8 @@ bool Lifecycle::allowed(LifecycleState from, Transition transition, LifecycleSta
 LifecycleState Lifecycle::apply(Transition transition) {
   LifecycleState next{};
   if (!allowed(state_, transition, &next)) {
-    throw Error(ErrorCategory::kRuntime, fmt::format("lifecycle: cannot {} from state {}", to_string(transition),
-                                                     to_string(state_)));
+    throw Error(ErrorCategory::kRuntime, fmt::format("lifecycle: cannot {} from state {}",
+                                                     to_string(transition), to_string(state_)));
   }
   state_ = next;
   return state_;

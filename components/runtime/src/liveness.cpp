@@ -7,9 +7,12 @@ namespace ethoarena::runtime {
 
 std::string_view to_string(Liveness liveness) noexcept {
   switch (liveness) {
-    case Liveness::kAlive: return "alive";
-    case Liveness::kStale: return "stale";
-    case Liveness::kDead: return "dead";
+    case Liveness::kAlive:
+      return "alive";
+    case Liveness::kStale:
+      return "stale";
+    case Liveness::kDead:
+      return "dead";
   }
   return "?";
 }
@@ -61,7 +64,8 @@ Liveness LivenessTracker::liveness(const std::string& peer, Clock::time_point no
 std::vector<std::string> LivenessTracker::peers() const {
   const std::lock_guard lock(mutex_);
   std::vector<std::string> out;
-  for (const auto& [name, p] : peers_) out.push_back(name);
+  for (const auto& [name, p] : peers_)
+    out.push_back(name);
   return out;
 }
 

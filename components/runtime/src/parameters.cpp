@@ -13,18 +13,24 @@ namespace {
 
 std::string type_name(const ParameterValue& v) {
   switch (v.index()) {
-    case 0: return "a boolean (true/false)";
-    case 1: return "an integer";
-    case 2: return "a number";
-    default: return "a string";
+    case 0:
+      return "a boolean (true/false)";
+    case 1:
+      return "an integer";
+    case 2:
+      return "a number";
+    default:
+      return "a string";
   }
 }
 
 std::optional<ParameterValue> convert(const ParameterValue& like, std::string_view text) {
   switch (like.index()) {
     case 0:
-      if (text == "true" || text == "1" || text == "yes" || text == "on") return ParameterValue(true);
-      if (text == "false" || text == "0" || text == "no" || text == "off") return ParameterValue(false);
+      if (text == "true" || text == "1" || text == "yes" || text == "on")
+        return ParameterValue(true);
+      if (text == "false" || text == "0" || text == "no" || text == "off")
+        return ParameterValue(false);
       return std::nullopt;
     case 1: {
       std::int64_t v = 0;
@@ -35,24 +41,29 @@ std::optional<ParameterValue> convert(const ParameterValue& like, std::string_vi
     case 2: {
       double v = 0;
       const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (ec != std::errc() || p != text.data() + text.size() || text.empty() || !std::isfinite(v)) {
+      if (ec != std::errc() || p != text.data() + text.size() || text.empty() ||
+          !std::isfinite(v)) {
         return std::nullopt;
       }
       return ParameterValue(v);
     }
-    default: return ParameterValue(std::string(text));
+    default:
+      return ParameterValue(std::string(text));
   }
 }
 
 }  // namespace
 
-void Parameters::declare_value(const std::string& name, ParameterValue value, std::string description) {
+void Parameters::declare_value(const std::string& name, ParameterValue value,
+                               std::string description) {
   if (name.empty()) throw Error(ErrorCategory::kValidation, "parameter name must not be empty");
   if (!entries_.emplace(name, ParameterInfo{std::move(value), std::move(description)}).second) {
     throw Error(ErrorCategory::kValidation, fmt::format("parameter '{}' declared twice", name));
   }
 }
-void Parameters::declare(const std::string& name, bool value, std::string d) { declare_value(name, value, std::move(d)); }
+void Parameters::declare(const std::string& name, bool value, std::string d) {
+  declare_value(name, value, std::move(d));
+}
 void Parameters::declare(const std::string& name, std::int64_t value, std::string d) {
   declare_value(name, value, std::move(d));
 }
@@ -65,7 +76,8 @@ void Parameters::declare(const std::string& name, std::string value, std::string
 
 std::vector<std::string> Parameters::names() const {
   std::vector<std::string> out;
-  for (const auto& [k, v] : entries_) out.push_back(k);
+  for (const auto& [k, v] : entries_)
+    out.push_back(k);
   return out;
 }
 
@@ -73,7 +85,8 @@ void Parameters::set(const std::string& name, std::string_view text, const std::
                      const SourceLocation& where) {
   const auto it = entries_.find(name);
   if (it == entries_.end()) {
-    const std::string known = names().empty() ? std::string("none") : fmt::format("{}", fmt::join(names(), ", "));
+    const std::string known =
+        names().empty() ? std::string("none") : fmt::format("{}", fmt::join(names(), ", "));
     const std::string msg = fmt::format("unknown parameter '{}' (known: {})", name, known);
     if (where.file.empty()) throw Error(ErrorCategory::kValidation, msg);
     throw Error(ErrorCategory::kValidation, where, msg);
@@ -92,24 +105,28 @@ void Parameters::set(const std::string& name, std::string_view text, const std::
 void Parameters::set_assignment(std::string_view assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0) {
-    throw Error(ErrorCategory::kUsage, fmt::format("--param expects key=value, got '{}'", assignment));
+    throw Error(ErrorCategory::kUsage,
+                fmt::format("--param expects key=value, got '{}'", assignment));
   }
   set(std::string(assignment.substr(0, eq)), assignment.substr(eq + 1), "--param");
 }
 
 namespace {
-void load_node(Parameters& params, const YAML::Node& node, const std::string& prefix, const std::string& file) {
+void load_node(Parameters& params, const YAML::Node& node, const std::string& prefix,
+               const std::string& file) {
   for (const auto& kv : node) {
     const YAML::Mark mark = kv.first.Mark();
     const SourceLocation where{file, mark.line + 1, mark.column + 1};
-    if (!kv.first.IsScalar()) throw Error(ErrorCategory::kParse, where, "parameter names must be scalars");
+    if (!kv.first.IsScalar())
+      throw Error(ErrorCategory::kParse, where, "parameter names must be scalars");
     const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
     if (kv.second.IsMap()) {
       load_node(params, kv.second, key, file);
     } else if (kv.second.IsScalar()) {
       params.set(key, kv.second.Scalar(), fmt::format("{}:{}", file, mark.line + 1), where);
     } else if (kv.second.IsNull()) {
-      throw Error(ErrorCategory::kValidation, where, fmt::format("parameter '{}' has no value", key));
+      throw Error(ErrorCategory::kValidation, where,
+                  fmt::format("parameter '{}' has no value", key));
     } else {
       throw Error(ErrorCategory::kValidation, where,
                   fmt::format("parameter '{}' must be a scalar, not a list", key));
@@ -123,11 +140,13 @@ void Parameters::load_yaml_text(const std::string& text, const std::string& file
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw Error(ErrorCategory::kParse, SourceLocation{file_name, e.mark.line + 1, e.mark.column + 1}, e.msg);
+    throw Error(ErrorCategory::kParse,
+                SourceLocation{file_name, e.mark.line + 1, e.mark.column + 1}, e.msg);
   }
   if (root.IsNull()) return;  // an empty file sets nothing
   if (!root.IsMap()) {
-    throw Error(ErrorCategory::kParse, SourceLocation{file_name, root.Mark().line + 1, root.Mark().column + 1},
+    throw Error(ErrorCategory::kParse,
+                SourceLocation{file_name, root.Mark().line + 1, root.Mark().column + 1},
                 "expected a mapping of parameter: value");
   }
   load_node(*this, root, "", file_name);
@@ -143,7 +162,8 @@ void Parameters::load_yaml_file(const std::string& path) {
 
 const ParameterInfo& Parameters::at(const std::string& name) const {
   const auto it = entries_.find(name);
-  if (it == entries_.end()) throw Error(ErrorCategory::kValidation, fmt::format("parameter '{}' was not declared", name));
+  if (it == entries_.end())
+    throw Error(ErrorCategory::kValidation, fmt::format("parameter '{}' was not declared", name));
   return it->second;
 }
 
@@ -171,16 +191,21 @@ const std::string& Parameters::get_string(const std::string& name) const {
 
 std::string Parameters::to_text(const ParameterValue& value) {
   switch (value.index()) {
-    case 0: return std::get<bool>(value) ? "true" : "false";
-    case 1: return std::to_string(std::get<std::int64_t>(value));
-    case 2: return fmt::format("{}", std::get<double>(value));
-    default: return std::get<std::string>(value);
+    case 0:
+      return std::get<bool>(value) ? "true" : "false";
+    case 1:
+      return std::to_string(std::get<std::int64_t>(value));
+    case 2:
+      return fmt::format("{}", std::get<double>(value));
+    default:
+      return std::get<std::string>(value);
   }
 }
 
 std::string Parameters::dump() const {
   std::string out;
-  for (const auto& [name, info] : entries_) out += fmt::format("  {} = {}  ({})\n", name, to_text(info.value), info.source);
+  for (const auto& [name, info] : entries_)
+    out += fmt::format("  {} = {}  ({})\n", name, to_text(info.value), info.source);
   return out;
 }
 

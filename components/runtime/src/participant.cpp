@@ -19,7 +19,8 @@ std::optional<int> domain_from_environment() {
   errno = 0;
   const long id = std::strtol(text, &end, 10);
   if (errno != 0 || *end != '\0' || id < 0 || id > 232) {
-    throw Error(ErrorCategory::kUsage, fmt::format("ETHOARENA_DOMAIN='{}' is not a domain id (0..232)", text));
+    throw Error(ErrorCategory::kUsage,
+                fmt::format("ETHOARENA_DOMAIN='{}' is not a domain id (0..232)", text));
   }
   return static_cast<int>(id);
 }
@@ -27,7 +28,8 @@ std::optional<int> domain_from_environment() {
 dds_domainid_t resolve_domain(std::optional<int> explicit_id) {
   if (explicit_id) {
     if (*explicit_id < 0 || *explicit_id > 232) {
-      throw Error(ErrorCategory::kUsage, fmt::format("domain id {} is out of range (0..232)", *explicit_id));
+      throw Error(ErrorCategory::kUsage,
+                  fmt::format("domain id {} is out of range (0..232)", *explicit_id));
     }
     return static_cast<dds_domainid_t>(*explicit_id);
   }
@@ -35,7 +37,8 @@ dds_domainid_t resolve_domain(std::optional<int> explicit_id) {
   return DDS_DOMAIN_DEFAULT;
 }
 
-Participant::Participant(const DomainOptions& options) : domain_id_(resolve_domain(options.domain_id)) {
+Participant::Participant(const DomainOptions& options)
+    : domain_id_(resolve_domain(options.domain_id)) {
   if (options.config) {
     if (domain_id_ == DDS_DOMAIN_DEFAULT) domain_id_ = 0;
     domain_ = dds_create_domain(domain_id_, options.config->c_str());
@@ -55,7 +58,8 @@ Participant::Participant(const DomainOptions& options) : domain_id_(resolve_doma
     if (!options.config && uri != nullptr) hint = fmt::format(" (check CYCLONEDDS_URI='{}')", uri);
     throw Error(ErrorCategory::kMiddleware,
                 fmt::format("dds_create_participant(domain {}) failed: {}{}",
-                            domain_id_ == DDS_DOMAIN_DEFAULT ? std::string("default") : std::to_string(domain_id_),
+                            domain_id_ == DDS_DOMAIN_DEFAULT ? std::string("default")
+                                                             : std::to_string(domain_id_),
                             dds_strretcode(rc), hint));
   }
   if (domain_id_ == DDS_DOMAIN_DEFAULT) {

@@ -10,29 +10,42 @@ namespace ethoarena::runtime {
 namespace {
 using std::chrono::milliseconds;
 
-dds_duration_t to_dds(milliseconds d) { return DDS_MSECS(d.count()); }
-milliseconds from_dds(dds_duration_t d) { return milliseconds(d / DDS_NSECS_IN_MSEC); }
+dds_duration_t to_dds(milliseconds d) {
+  return DDS_MSECS(d.count());
+}
+milliseconds from_dds(dds_duration_t d) {
+  return milliseconds(d / DDS_NSECS_IN_MSEC);
+}
 }  // namespace
 
 std::string_view to_string(TopicKind kind) noexcept {
   switch (kind) {
-    case TopicKind::kState: return "state";
-    case TopicKind::kSensorStream: return "sensor";
-    case TopicKind::kCommand: return "command";
-    case TopicKind::kFrame: return "frame";
-    case TopicKind::kParameter: return "parameter";
-    case TopicKind::kHeartbeat: return "heartbeat";
+    case TopicKind::kState:
+      return "state";
+    case TopicKind::kSensorStream:
+      return "sensor";
+    case TopicKind::kCommand:
+      return "command";
+    case TopicKind::kFrame:
+      return "frame";
+    case TopicKind::kParameter:
+      return "parameter";
+    case TopicKind::kHeartbeat:
+      return "heartbeat";
   }
   return "?";
 }
 
 TopicKind topic_kind_from_string(std::string_view name) {
-  for (const TopicKind k : {TopicKind::kState, TopicKind::kSensorStream, TopicKind::kCommand, TopicKind::kFrame,
-                            TopicKind::kParameter, TopicKind::kHeartbeat}) {
+  for (const TopicKind k : {TopicKind::kState, TopicKind::kSensorStream, TopicKind::kCommand,
+                            TopicKind::kFrame, TopicKind::kParameter, TopicKind::kHeartbeat}) {
     if (to_string(k) == name) return k;
   }
-  throw Error(ErrorCategory::kValidation,
-              fmt::format("unknown topic kind '{}' (known: state, sensor, command, frame, parameter, heartbeat)", name));
+  throw Error(
+      ErrorCategory::kValidation,
+      fmt::format(
+          "unknown topic kind '{}' (known: state, sensor, command, frame, parameter, heartbeat)",
+          name));
 }
 
 QosSpec preset(TopicKind kind) noexcept {
@@ -71,8 +84,10 @@ Qos::Qos(const QosSpec& spec) : qos_(dds_create_qos()) {
   } else {
     dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, spec.depth);
   }
-  dds_qset_durability(qos_, spec.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
-  if (spec.liveliness_lease) dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, to_dds(*spec.liveliness_lease));
+  dds_qset_durability(
+      qos_, spec.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  if (spec.liveliness_lease)
+    dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, to_dds(*spec.liveliness_lease));
   if (spec.lifespan) dds_qset_lifespan(qos_, to_dds(*spec.lifespan));
   if (spec.deadline) dds_qset_deadline(qos_, to_dds(*spec.deadline));
 }
@@ -96,7 +111,8 @@ QosSpec read_qos(const dds_qos_t* qos) {
   if (dds_qget_durability(qos, &dur)) spec.transient_local = dur != DDS_DURABILITY_VOLATILE;
   dds_liveliness_kind_t lk{};
   dds_duration_t lease = 0;
-  if (dds_qget_liveliness(qos, &lk, &lease) && lease != DDS_INFINITY) spec.liveliness_lease = from_dds(lease);
+  if (dds_qget_liveliness(qos, &lk, &lease) && lease != DDS_INFINITY)
+    spec.liveliness_lease = from_dds(lease);
   dds_duration_t d = 0;
   if (dds_qget_lifespan(qos, &d) && d != DDS_INFINITY) spec.lifespan = from_dds(d);
   if (dds_qget_deadline(qos, &d) && d != DDS_INFINITY) spec.deadline = from_dds(d);

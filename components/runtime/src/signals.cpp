@@ -26,7 +26,8 @@ struct SignalWatcher::State {
   }
 };
 
-SignalWatcher::SignalWatcher(std::function<void(int)> on_signal) : state_(std::make_shared<State>()) {
+SignalWatcher::SignalWatcher(std::function<void(int)> on_signal)
+    : state_(std::make_shared<State>()) {
   state_->callback = std::move(on_signal);
   sigset_t mask;
   sigemptyset(&mask);
@@ -51,7 +52,8 @@ SignalWatcher::SignalWatcher(std::function<void(int)> on_signal) : state_(std::m
       if (fds[1].revents != 0) return;
       if (fds[0].revents != 0) {
         signalfd_siginfo info{};
-        if (::read(state->signal_fd, &info, sizeof info) != static_cast<ssize_t>(sizeof info)) continue;
+        if (::read(state->signal_fd, &info, sizeof info) != static_cast<ssize_t>(sizeof info))
+          continue;
         const int signo = static_cast<int>(info.ssi_signo);
         int expected = 0;
         state->received.compare_exchange_strong(expected, signo);
@@ -69,7 +71,8 @@ SignalWatcher::~SignalWatcher() {
   // Unblocking with a signal pending would run its default action (termination) after a clean stop.
   sigset_t pending;
   sigemptyset(&pending);
-  if (sigpending(&pending) == 0 && !sigismember(&pending, SIGINT) && !sigismember(&pending, SIGTERM)) {
+  if (sigpending(&pending) == 0 && !sigismember(&pending, SIGINT) &&
+      !sigismember(&pending, SIGTERM)) {
     pthread_sigmask(SIG_SETMASK, &previous_mask_, nullptr);
   }
 }
@@ -79,6 +82,8 @@ void SignalWatcher::set_callback(std::function<void(int)> on_signal) {
   state_->callback = std::move(on_signal);
 }
 
-int SignalWatcher::received() const noexcept { return state_->received.load(); }
+int SignalWatcher::received() const noexcept {
+  return state_->received.load();
+}
 
 }  // namespace ethoarena::runtime

@@ -23,11 +23,15 @@ TypeRegistry with_runtime_types() {
                           {"host", h.host}};
   });
   r.add<ClockTick>([](const ClockTick& t) {
-    return nlohmann::json{{"seq", t.seq}, {"sim_time_ns", t.sim_time_ns}, {"dt_ns", t.dt_ns}, {"last", t.last}};
+    return nlohmann::json{
+        {"seq", t.seq}, {"sim_time_ns", t.sim_time_ns}, {"dt_ns", t.dt_ns}, {"last", t.last}};
   });
-  r.add<ClockAck>([](const ClockAck& a) { return nlohmann::json{{"participant", a.participant}, {"seq", a.seq}}; });
+  r.add<ClockAck>([](const ClockAck& a) {
+    return nlohmann::json{{"participant", a.participant}, {"seq", a.seq}};
+  });
   r.add<Ping>([](const Ping& p) {
-    return nlohmann::json{{"seq", p.seq}, {"sent_ns", p.sent_ns}, {"payload_bytes", p.payload._length}};
+    return nlohmann::json{
+        {"seq", p.seq}, {"sent_ns", p.sent_ns}, {"payload_bytes", p.payload._length}};
   });
   r.add<DemoState>([](const DemoState& s) {
     return nlohmann::json{{"id", s.id}, {"value", s.value}, {"source", s.source}};

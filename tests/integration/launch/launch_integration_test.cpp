@@ -30,9 +30,11 @@ class Launch : public ::testing::Test {
                                      std::map<std::string, std::string>{}, dir_.path(), label);
   }
   static runtime::Participant Observer(int domain) {
-    return runtime::Participant(runtime::DomainOptions{.domain_id = domain, .config = testing::LoopbackUri()});
+    return runtime::Participant(
+        runtime::DomainOptions{.domain_id = domain, .config = testing::LoopbackUri()});
   }
-  static std::optional<runtime::PeerStatus> AlivePeer(runtime::HeartbeatMonitor& m, const std::string& name,
+  static std::optional<runtime::PeerStatus> AlivePeer(runtime::HeartbeatMonitor& m,
+                                                      const std::string& name,
                                                       std::chrono::seconds timeout) {
     std::optional<runtime::PeerStatus> found;
     (void)m.wait_until(
@@ -63,7 +65,8 @@ TEST_F(Launch, DemoRunsToCompletionAndStopsEverything) {
   ASSERT_TRUE(st);
   EXPECT_EQ(st->code, 0) << launch->err();
   EXPECT_NE(launch->out().find("ping: 20 samples"), std::string::npos) << launch->out();
-  EXPECT_NE(launch->err().find("launch: 'pong' stopped (exited with code 0)"), std::string::npos) << launch->err();
+  EXPECT_NE(launch->err().find("launch: 'pong' stopped (exited with code 0)"), std::string::npos)
+      << launch->err();
 }
 
 TEST_F(Launch, FailedComponentIsReportedByNameWithNonZeroExit) {
@@ -78,7 +81,8 @@ TEST_F(Launch, FailedComponentIsReportedByNameWithNonZeroExit) {
   const auto st = launch->wait(60s);
   ASSERT_TRUE(st);
   EXPECT_EQ(st->code, 1) << launch->err();
-  EXPECT_NE(launch->err().find("launch: FAILED: component 'lonely' exited with code 1"), std::string::npos)
+  EXPECT_NE(launch->err().find("launch: FAILED: component 'lonely' exited with code 1"),
+            std::string::npos)
       << launch->err();
 }
 
@@ -124,7 +128,8 @@ TEST_F(Launch, RestartPolicyRestartsAndSigtermStopsAllCleanly) {
   ASSERT_TRUE(monitor.wait_until(
       [&](const auto& peers) {
         for (const auto& p : peers) {
-          if (p.name == "pong" && p.pid != first->pid && p.liveness == runtime::Liveness::kAlive) second = p;
+          if (p.name == "pong" && p.pid != first->pid && p.liveness == runtime::Liveness::kAlive)
+            second = p;
         }
         return second.has_value();
       },
@@ -133,30 +138,38 @@ TEST_F(Launch, RestartPolicyRestartsAndSigtermStopsAllCleanly) {
   const auto st = launch->wait(30s);
   ASSERT_TRUE(st);
   EXPECT_EQ(st->code, 0) << launch->err();
-  EXPECT_NE(launch->err().find("launch: restarted 'pong' (1/2)"), std::string::npos) << launch->err();
-  EXPECT_NE(launch->err().find("launch: 'pong' stopped (exited with code 0)"), std::string::npos) << launch->err();
+  EXPECT_NE(launch->err().find("launch: restarted 'pong' (1/2)"), std::string::npos)
+      << launch->err();
+  EXPECT_NE(launch->err().find("launch: 'pong' stopped (exited with code 0)"), std::string::npos)
+      << launch->err();
 }
 
 TEST_F(Launch, UnknownBinaryIsAnErrorWithFileAndLine) {
-  const auto file = Write("nobin.yaml", "components:\n  - name: x\n    binary: ethoarena-does-not-exist\n");
+  const auto file =
+      Write("nobin.yaml", "components:\n  - name: x\n    binary: ethoarena-does-not-exist\n");
   auto launch = Run(file, "launch");
   const auto st = launch->wait(20s);
   ASSERT_TRUE(st);
   EXPECT_EQ(st->code, 65);
-  EXPECT_NE(launch->err().find(file + ":3:13: validation error: component 'x': binary 'ethoarena-does-not-exist' not found"),
-            std::string::npos)
+  EXPECT_NE(
+      launch->err().find(
+          file +
+          ":3:13: validation error: component 'x': binary 'ethoarena-does-not-exist' not found"),
+      std::string::npos)
       << launch->err();
 }
 
 TEST_F(Launch, UnknownParameterIsAnErrorWithFileAndLine) {
-  const auto file = Write("param.yaml", "components:\n  - name: p\n    binary: ethoarena-ping\n    params:\n"
-                                        "      count: 3\n      speed: 9\n");
+  const auto file = Write("param.yaml",
+                          "components:\n  - name: p\n    binary: ethoarena-ping\n    params:\n"
+                          "      count: 3\n      speed: 9\n");
   auto launch = Run(file, "launch");
   const auto st = launch->wait(20s);
   ASSERT_TRUE(st);
   EXPECT_EQ(st->code, 65);
-  EXPECT_NE(launch->err().find(file + ":6:7: validation error: component 'p' has no parameter 'speed'"),
-            std::string::npos)
+  EXPECT_NE(
+      launch->err().find(file + ":6:7: validation error: component 'p' has no parameter 'speed'"),
+      std::string::npos)
       << launch->err();
 }
 
@@ -178,7 +191,8 @@ components:
       back_to_back: true
     wait: true
 )";
-  const auto spec = parse_launch_text(text, "t.yaml", ParseOptions{.search_path = {ETHOARENA_BIN_DIR}});
+  const auto spec =
+      parse_launch_text(text, "t.yaml", ParseOptions{.search_path = {ETHOARENA_BIN_DIR}});
   EXPECT_EQ(spec.domain, 7);
   EXPECT_DOUBLE_EQ(spec.grace_period_s, 1.5);
   ASSERT_EQ(spec.components.size(), 2u);
@@ -188,6 +202,39 @@ components:
   EXPECT_EQ(spec.components[1].args, (std::vector<std::string>{"--rate", "10"}));
   ASSERT_EQ(spec.components[1].params.size(), 2u);
   EXPECT_TRUE(spec.components[1].wait);
+}
+
+TEST(LaunchFile, AcceptsTheSstSchemaSpellingsAndVariables) {
+  // deploy/launch/sst.yaml spells binary `executable`, names the component that ends the run
+  // `main`, sets `clock:` and `required:` and uses ${…} variables.
+  const std::string text = R"(launch: demo
+main: ping
+components:
+  - name: pong
+    executable: ethoarena-pong
+    clock: ${clock}
+    required: false
+  - name: ping
+    executable: ethoarena-ping
+    params: {count: "${n}"}
+)";
+  ParseOptions o{.search_path = {ETHOARENA_BIN_DIR}};
+  o.variables = {{"clock", "lockstep"}, {"n", "7"}};
+  const auto spec = parse_launch_text(text, "t.yaml", o);
+  EXPECT_EQ(spec.name, "demo");
+  ASSERT_EQ(spec.components.size(), 2u);
+  EXPECT_EQ(spec.components[0].args, (std::vector<std::string>{"--clock", "lockstep"}));
+  EXPECT_FALSE(spec.components[0].required);
+  EXPECT_TRUE(spec.components[1].wait);
+  EXPECT_EQ(spec.components[1].params.at(0).value, "7");
+  o.variables.erase("n");
+  try {
+    (void)parse_launch_text(text, "t.yaml", o);
+    ADD_FAILURE() << "unset variable accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml:10:21"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--set n=VALUE"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LaunchFile, RejectsUnknownKeysAndBadValuesWithLocation) {
@@ -200,11 +247,15 @@ TEST(LaunchFile, RejectsUnknownKeysAndBadValuesWithLocation) {
       EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
     }
   };
-  expect_error("components:\n  - name: a\n    binary: ethoarena-pong\n    colour: red\n", "t.yaml:4:5");
+  expect_error("components:\n  - name: a\n    binary: ethoarena-pong\n    colour: red\n",
+               "t.yaml:4:5");
   expect_error("domians: 3\ncomponents: []\n", "t.yaml:1:1");
-  expect_error("components:\n  - name: a\n    binary: ethoarena-pong\n    restart: sometimes\n", "t.yaml:4:14");
-  expect_error("components:\n  - name: a\n    binary: ethoarena-pong\n  - name: a\n    binary: ethoarena-pong\n",
-               "used twice");
+  expect_error("components:\n  - name: a\n    binary: ethoarena-pong\n    restart: sometimes\n",
+               "t.yaml:4:14");
+  expect_error(
+      "components:\n  - name: a\n    binary: ethoarena-pong\n  - name: a\n    binary: "
+      "ethoarena-pong\n",
+      "used twice");
   expect_error("components: [\n", "t.yaml:");
   expect_error("domain: 999\ncomponents:\n  - {name: a, binary: ethoarena-pong}\n", "t.yaml:1:9");
 }

@@ -21,9 +21,11 @@ using testing::TempDir;
 class RuntimeIntegration : public ::testing::Test {
  protected:
   std::map<std::string, std::string> Env(int domain) const {
-    return {{"CYCLONEDDS_URI", testing::LoopbackUri()}, {"ETHOARENA_DOMAIN", std::to_string(domain)}};
+    return {{"CYCLONEDDS_URI", testing::LoopbackUri()},
+            {"ETHOARENA_DOMAIN", std::to_string(domain)}};
   }
-  std::unique_ptr<Process> Start(int domain, std::vector<std::string> argv, const std::string& label) {
+  std::unique_ptr<Process> Start(int domain, std::vector<std::string> argv,
+                                 const std::string& label) {
     return std::make_unique<Process>(std::move(argv), Env(domain), dir_.path(), label);
   }
   static Participant Observer(int domain) {
@@ -41,7 +43,9 @@ class RuntimeIntegration : public ::testing::Test {
 TEST_F(RuntimeIntegration, PingAndPongDiscoverEachOtherAndExchangeData) {
   constexpr int kDomain = 20;
   auto pong = Start(kDomain, {Bin("ethoarena-pong")}, "pong");
-  auto ping = Start(kDomain, {Bin("ethoarena-ping"), "--rate", "100", "--param", "count=30", "--run-for", "30"}, "ping");
+  auto ping = Start(
+      kDomain, {Bin("ethoarena-ping"), "--rate", "100", "--param", "count=30", "--run-for", "30"},
+      "ping");
   const auto st = ping->wait(40s);
   ASSERT_TRUE(st) << "ping did not finish";
   EXPECT_TRUE(st->exited);
@@ -52,14 +56,17 @@ TEST_F(RuntimeIntegration, PingAndPongDiscoverEachOtherAndExchangeData) {
 TEST_F(RuntimeIntegration, LateJoinerGetsLatestStateOfEveryKey) {
   constexpr int kDomain = 21;
   auto ping = Start(kDomain,
-                    {Bin("ethoarena-ping"), "--param", "count=0", "--param", "state_keys=3", "--param",
-                     "state_updates=5"},
+                    {Bin("ethoarena-ping"), "--param", "count=0", "--param", "state_keys=3",
+                     "--param", "state_updates=5"},
                     "ping");
   const Participant p = Observer(kDomain);
   HeartbeatMonitor monitor(p);
   // The ping is active (it wrote its state in on_activate) before the reader exists.
   ASSERT_TRUE(monitor.wait_until(
-      [](const auto& peers) { return HasPeer(peers, "ping", Liveness::kAlive, LifecycleState::kActive); }, 15s));
+      [](const auto& peers) {
+        return HasPeer(peers, "ping", Liveness::kAlive, LifecycleState::kActive);
+      },
+      15s));
   const Topic<DemoState> topic(p, topics::kDemoState, TopicKind::kState);
   const Reader<DemoState> late(topic);
   std::map<std::string, std::uint64_t> latest;
@@ -78,18 +85,21 @@ TEST_F(RuntimeIntegration, KilledWriterIsReportedDeadWithinThreeSecondsAndRestar
   const Participant p = Observer(kDomain);
   HeartbeatMonitor monitor(p);
   auto pong = Start(kDomain, {Bin("ethoarena-pong")}, "pong");
-  ASSERT_TRUE(monitor.wait_until([](const auto& peers) { return HasPeer(peers, "pong", Liveness::kAlive); }, 15s));
+  ASSERT_TRUE(monitor.wait_until(
+      [](const auto& peers) { return HasPeer(peers, "pong", Liveness::kAlive); }, 15s));
   const auto killed_at = std::chrono::steady_clock::now();
   pong->signal(SIGKILL);
   ASSERT_TRUE(pong->wait(5s));
-  ASSERT_TRUE(monitor.wait_until([](const auto& peers) { return HasPeer(peers, "pong", Liveness::kDead); }, 5s));
+  ASSERT_TRUE(monitor.wait_until(
+      [](const auto& peers) { return HasPeer(peers, "pong", Liveness::kDead); }, 5s));
   const auto detected = std::chrono::steady_clock::now() - killed_at;
   EXPECT_LT(detected, 3s) << "took " << std::chrono::duration<double>(detected).count() << " s";
   // Its last state is still known: it never said goodbye.
   EXPECT_EQ(monitor.peer("pong")->state, LifecycleState::kActive);
 
   auto restarted = Start(kDomain, {Bin("ethoarena-pong")}, "pong2");
-  ASSERT_TRUE(monitor.wait_until([](const auto& peers) { return HasPeer(peers, "pong", Liveness::kAlive); }, 15s));
+  ASSERT_TRUE(monitor.wait_until(
+      [](const auto& peers) { return HasPeer(peers, "pong", Liveness::kAlive); }, 15s));
   EXPECT_EQ(monitor.peer("pong")->pid, static_cast<std::uint32_t>(restarted->pid()));
 }
 
@@ -99,7 +109,10 @@ TEST_F(RuntimeIntegration, SigtermShutsDownCleanlyAndHeartbeatShowsFinalState) {
   HeartbeatMonitor monitor(p);
   auto pong = Start(kDomain, {Bin("ethoarena-pong")}, "pong");
   ASSERT_TRUE(monitor.wait_until(
-      [](const auto& peers) { return HasPeer(peers, "pong", Liveness::kAlive, LifecycleState::kActive); }, 15s));
+      [](const auto& peers) {
+        return HasPeer(peers, "pong", Liveness::kAlive, LifecycleState::kActive);
+      },
+      15s));
   pong->signal(SIGTERM);
   const auto st = pong->wait(10s);
   ASSERT_TRUE(st);
@@ -117,7 +130,8 @@ TEST_F(RuntimeIntegration, SigtermShutsDownCleanlyAndHeartbeatShowsFinalState) {
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
+  for (std::string line; std::getline(in, line);)
+    out.push_back(line);
   return out;
 }
 
@@ -128,14 +142,17 @@ TEST_F(RuntimeIntegration, LockstepClockCompletesTicksDeterministically) {
   const auto pong_log = dir_.path() / "pong.ticks";
   const Participant p = Observer(kDomain);
   LockstepMaster master(p, 25ms, 1s);
-  auto pong = Start(kDomain, {Bin("ethoarena-pong"), "--clock", "lockstep", "--param", "tick_log=" + pong_log.string()},
-                    "pong");
+  auto pong = Start(
+      kDomain,
+      {Bin("ethoarena-pong"), "--clock", "lockstep", "--param", "tick_log=" + pong_log.string()},
+      "pong");
   auto ping = Start(kDomain,
                     {Bin("ethoarena-ping"), "--clock", "lockstep", "--param", "count=0", "--param",
                      "tick_log=" + ping_log.string()},
                     "ping");
   master.wait_for_participants({"ping", "pong"}, 15s);
-  for (int i = 0; i < kTicks; ++i) (void)master.step(10s, i == kTicks - 1);
+  for (int i = 0; i < kTicks; ++i)
+    (void)master.step(10s, i == kTicks - 1);
   // The last tick stops both components.
   for (auto* proc : {ping.get(), pong.get()}) {
     const auto st = proc->wait(10s);
@@ -143,7 +160,8 @@ TEST_F(RuntimeIntegration, LockstepClockCompletesTicksDeterministically) {
     EXPECT_EQ(st->code, 0) << proc->err();
   }
   std::vector<std::string> expected;
-  for (int i = 0; i < kTicks; ++i) expected.push_back(fmt::format("{} {}", i + 1, 1'000'000'000LL + i * 25'000'000LL));
+  for (int i = 0; i < kTicks; ++i)
+    expected.push_back(fmt::format("{} {}", i + 1, 1'000'000'000LL + i * 25'000'000LL));
   EXPECT_EQ(Lines(testing::ReadFile(ping_log)), expected);
   EXPECT_EQ(Lines(testing::ReadFile(pong_log)), expected);
 }
@@ -191,15 +209,19 @@ class CliIntegration : public RuntimeIntegration {
   // ctest runs each test in its own process, possibly in parallel: one domain per test.
   static int DomainFor(const std::string& test) {
     static const std::map<std::string, int> kDomains = {
-        {"TopicListShowsDemoTopicsWithTypes", 28},      {"TopicEchoPrintsSamplesAsJson", 29},
-        {"TopicEchoRawShowsCdrForTypesResolvedFromDiscovery", 30}, {"TopicHzMeasuresRate", 31},
-        {"ComponentListShowsLiveComponentsAndStates", 32}, {"EchoOfMissingTopicFailsClearly", 33}};
+        {"TopicListShowsDemoTopicsWithTypes", 28},
+        {"TopicEchoPrintsSamplesAsJson", 29},
+        {"TopicEchoRawShowsCdrForTypesResolvedFromDiscovery", 30},
+        {"TopicHzMeasuresRate", 31},
+        {"ComponentListShowsLiveComponentsAndStates", 32},
+        {"EchoOfMissingTopicFailsClearly", 33}};
     return kDomains.at(test);
   }
   void SetUp() override {
     kDomain = DomainFor(::testing::UnitTest::GetInstance()->current_test_info()->name());
     pong_ = Start(kDomain, {Bin("ethoarena-pong")}, "pong");
-    ping_ = Start(kDomain, {Bin("ethoarena-ping"), "--param", "count=0", "--param", "state_keys=2"}, "ping");
+    ping_ = Start(kDomain, {Bin("ethoarena-ping"), "--param", "count=0", "--param", "state_keys=2"},
+                  "ping");
     const Participant p = Observer(kDomain);
     HeartbeatMonitor monitor(p);
     ASSERT_TRUE(monitor.wait_until(
@@ -225,8 +247,10 @@ TEST_F(CliIntegration, TopicListShowsDemoTopicsWithTypes) {
   const auto [code, out] = Cli({"topic", "list", "--timeout", "2"}, "list");
   EXPECT_EQ(code, 0) << out;
   EXPECT_NE(out.find("ethoarena/demo/ping   ethoarena::runtime::Ping"), std::string::npos) << out;
-  EXPECT_NE(out.find("ethoarena/demo/state  ethoarena::runtime::DemoState"), std::string::npos) << out;
-  EXPECT_NE(out.find("ethoarena/heartbeat   ethoarena::runtime::Heartbeat"), std::string::npos) << out;
+  EXPECT_NE(out.find("ethoarena/demo/state  ethoarena::runtime::DemoState"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("ethoarena/heartbeat   ethoarena::runtime::Heartbeat"), std::string::npos)
+      << out;
 }
 
 TEST_F(CliIntegration, TopicEchoPrintsSamplesAsJson) {
@@ -237,13 +261,15 @@ TEST_F(CliIntegration, TopicEchoPrintsSamplesAsJson) {
 }
 
 TEST_F(CliIntegration, TopicEchoRawShowsCdrForTypesResolvedFromDiscovery) {
-  const auto [code, out] = Cli({"topic", "echo", "--raw", "ethoarena/demo/ping", "-n", "1"}, "echo-raw");
+  const auto [code, out] =
+      Cli({"topic", "echo", "--raw", "ethoarena/demo/ping", "-n", "1"}, "echo-raw");
   EXPECT_EQ(code, 0) << out;
   EXPECT_NE(out.find("[24 bytes] 00010000"), std::string::npos) << out;
 }
 
 TEST_F(CliIntegration, TopicHzMeasuresRate) {
-  const auto [code, out] = Cli({"topic", "hz", "ethoarena/demo/ping", "--duration", "2.5", "--json"}, "hz");
+  const auto [code, out] =
+      Cli({"topic", "hz", "ethoarena/demo/ping", "--duration", "2.5", "--json"}, "hz");
   EXPECT_EQ(code, 0) << out;
   const auto pos = out.rfind("\"rate_hz\":");
   ASSERT_NE(pos, std::string::npos) << out;
@@ -252,7 +278,8 @@ TEST_F(CliIntegration, TopicHzMeasuresRate) {
 }
 
 TEST_F(CliIntegration, ComponentListShowsLiveComponentsAndStates) {
-  const auto [code, out] = Cli({"component", "list", "--wait-for", "ping", "--wait-for", "pong"}, "components");
+  const auto [code, out] =
+      Cli({"component", "list", "--wait-for", "ping", "--wait-for", "pong"}, "components");
   EXPECT_EQ(code, 0) << out;
   EXPECT_NE(out.find("ping  active        alive"), std::string::npos) << out;
   EXPECT_NE(out.find("pong  active        alive"), std::string::npos) << out;

@@ -1,6 +1,7 @@
 #pragma once
 // Child processes for integration tests: posix_spawn of a built binary with extra environment,
-// stdout/stderr captured to files, waits with deadlines on a pidfd (no sleeps), SIGKILL on destruction.
+// stdout/stderr captured to files, waits with deadlines on a pidfd (no sleeps), SIGKILL on
+// destruction.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -68,20 +69,26 @@ class Process {
       const auto eq = kv.find('=');
       if (eq != std::string::npos) merged[kv.substr(0, eq)] = kv.substr(eq + 1);
     }
-    for (const auto& [k, v] : env) merged[k] = v;
+    for (const auto& [k, v] : env)
+      merged[k] = v;
     std::vector<std::string> env_strings;
-    for (const auto& [k, v] : merged) env_strings.push_back(k + "=" + v);
+    for (const auto& [k, v] : merged)
+      env_strings.push_back(k + "=" + v);
     std::vector<char*> envp;
-    for (auto& s : env_strings) envp.push_back(s.data());
+    for (auto& s : env_strings)
+      envp.push_back(s.data());
     envp.push_back(nullptr);
     std::vector<char*> args;
-    for (auto& a : argv) args.push_back(a.data());
+    for (auto& a : argv)
+      args.push_back(a.data());
     args.push_back(nullptr);
 
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
     // The test runner may have SIGINT/SIGTERM blocked or ignored: give children the defaults.
@@ -140,7 +147,9 @@ class Process {
   std::optional<ExitStatus> status_;
 };
 
-inline std::string Bin(const std::string& name) { return std::string(ETHOARENA_BIN_DIR) + "/" + name; }
+inline std::string Bin(const std::string& name) {
+  return std::string(ETHOARENA_BIN_DIR) + "/" + name;
+}
 inline std::string LoopbackUri() {
   return std::string("file://") + ETHOARENA_SOURCE_DIR + "/deploy/cyclonedds/loopback.xml";
 }

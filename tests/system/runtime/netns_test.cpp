@@ -33,25 +33,33 @@ class ThreeHosts : public ::testing::Test {
       const std::string ns = "ea" + tag_ + "h" + std::to_string(i);
       const std::string host_end = "eav" + tag_ + std::to_string(i);
       const std::string ns_end = "eai" + tag_ + std::to_string(i);
-      if (!Ip({"netns", "add", ns}, &why)) GTEST_SKIP() << "cannot create network namespaces: " << why;
+      if (!Ip({"netns", "add", ns}, &why))
+        GTEST_SKIP() << "cannot create network namespaces: " << why;
       namespaces_.push_back(ns);
-      ASSERT_TRUE(Ip({"link", "add", host_end, "type", "veth", "peer", "name", ns_end}, &why)) << why;
+      ASSERT_TRUE(Ip({"link", "add", host_end, "type", "veth", "peer", "name", ns_end}, &why))
+          << why;
       ASSERT_TRUE(Ip({"link", "set", ns_end, "netns", ns}, &why)) << why;
       ASSERT_TRUE(Ip({"link", "set", host_end, "master", bridge_, "up"}, &why)) << why;
-      ASSERT_TRUE(Ip({"-n", ns, "addr", "add", "10.231.7." + std::to_string(i + 1) + "/24", "dev", ns_end}, &why)) << why;
+      ASSERT_TRUE(
+          Ip({"-n", ns, "addr", "add", "10.231.7." + std::to_string(i + 1) + "/24", "dev", ns_end},
+             &why))
+          << why;
       ASSERT_TRUE(Ip({"-n", ns, "link", "set", ns_end, "up"}, &why)) << why;
       ASSERT_TRUE(Ip({"-n", ns, "link", "set", "lo", "up"}, &why)) << why;
       const auto config = dir_.path() / ("host" + std::to_string(i) + ".xml");
-      std::ofstream(config) << "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface name=\"" << ns_end
-                            << "\" multicast=\"true\"/></Interfaces></General><Discovery><LeaseDuration>2s"
-                               "</LeaseDuration></Discovery></Domain></CycloneDDS>\n";
+      std::ofstream(config)
+          << "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface name=\""
+          << ns_end
+          << "\" multicast=\"true\"/></Interfaces></General><Discovery><LeaseDuration>2s"
+             "</LeaseDuration></Discovery></Domain></CycloneDDS>\n";
       configs_.push_back("file://" + config.string());
     }
   }
 
   void TearDown() override {
     processes_.clear();  // SIGKILLs whatever is still running, before its namespace goes
-    for (const auto& ns : namespaces_) (void)Ip({"netns", "del", ns}, nullptr);  // veths go with them
+    for (const auto& ns : namespaces_)
+      (void)Ip({"netns", "del", ns}, nullptr);  // veths go with them
     if (created_bridge_) (void)Ip({"link", "del", bridge_}, nullptr);
   }
 
@@ -65,12 +73,14 @@ class ThreeHosts : public ::testing::Test {
   }
 
   Process& StartOn(int host, std::vector<std::string> argv, const std::string& label) {
-    argv.insert(argv.begin(), {"/usr/sbin/ip", "netns", "exec", namespaces_[static_cast<std::size_t>(host)]});
-    processes_.push_back(std::make_unique<Process>(
-        std::move(argv),
-        std::map<std::string, std::string>{{"CYCLONEDDS_URI", configs_[static_cast<std::size_t>(host)]},
-                                           {"ETHOARENA_DOMAIN", std::to_string(kDomain)}},
-        dir_.path(), label));
+    argv.insert(argv.begin(),
+                {"/usr/sbin/ip", "netns", "exec", namespaces_[static_cast<std::size_t>(host)]});
+    processes_.push_back(
+        std::make_unique<Process>(std::move(argv),
+                                  std::map<std::string, std::string>{
+                                      {"CYCLONEDDS_URI", configs_[static_cast<std::size_t>(host)]},
+                                      {"ETHOARENA_DOMAIN", std::to_string(kDomain)}},
+                                  dir_.path(), label));
     return *processes_.back();
   }
 
@@ -85,15 +95,18 @@ class ThreeHosts : public ::testing::Test {
 
 TEST_F(ThreeHosts, ComponentsInThreeNamespacesDiscoverEachOtherAndExchangeData) {
   Process& pong = StartOn(0, {Bin("ethoarena-pong")}, "pong");
-  Process& ping = StartOn(1, {Bin("ethoarena-ping"), "--rate", "50", "--param", "count=20", "--param", "state_keys=2",
-                              "--run-for", "60"},
+  Process& ping = StartOn(1,
+                          {Bin("ethoarena-ping"), "--rate", "50", "--param", "count=20", "--param",
+                           "state_keys=2", "--run-for", "60"},
                           "ping");
   // Host 2 sees both components (heartbeats) and receives ping's state.
-  Process& list = StartOn(2, {Bin("ethoarena"), "component", "list", "--timeout", "30", "--wait-for", "ping",
-                              "--wait-for", "pong"},
+  Process& list = StartOn(2,
+                          {Bin("ethoarena"), "component", "list", "--timeout", "30", "--wait-for",
+                           "ping", "--wait-for", "pong"},
                           "list");
-  Process& echo = StartOn(2, {Bin("ethoarena"), "topic", "echo", "ethoarena/demo/state", "-n", "2", "--timeout", "30"},
-                          "echo");
+  Process& echo = StartOn(
+      2, {Bin("ethoarena"), "topic", "echo", "ethoarena/demo/state", "-n", "2", "--timeout", "30"},
+      "echo");
   const auto list_st = list.wait(40s);
   ASSERT_TRUE(list_st);
   EXPECT_EQ(list_st->code, 0) << list.out() << list.err();

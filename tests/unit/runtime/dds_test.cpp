@@ -21,7 +21,9 @@ std::string LoopbackConfig() {
          R"(</Interfaces></General><Discovery><LeaseDuration>2s</LeaseDuration></Discovery></Domain></CycloneDDS>)";
 }
 
-Participant MakeParticipant(int domain) { return Participant(DomainOptions{.domain_id = domain, .config = LoopbackConfig()}); }
+Participant MakeParticipant(int domain) {
+  return Participant(DomainOptions{.domain_id = domain, .config = LoopbackConfig()});
+}
 
 DemoState State(const char* id, std::uint64_t value) {
   DemoState s{};
@@ -32,11 +34,13 @@ DemoState State(const char* id, std::uint64_t value) {
 }
 
 template <class T>
-std::vector<Sample<T>> TakeAtLeast(const Reader<T>& reader, std::size_t n, std::chrono::nanoseconds timeout) {
+std::vector<Sample<T>> TakeAtLeast(const Reader<T>& reader, std::size_t n,
+                                   std::chrono::nanoseconds timeout) {
   std::vector<Sample<T>> all;
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (all.size() < n) {
-    for (auto& s : reader.take()) all.push_back(std::move(s));
+    for (auto& s : reader.take())
+      all.push_back(std::move(s));
     const auto left = deadline - std::chrono::steady_clock::now();
     if (all.size() >= n || left <= 0ns) break;
     (void)reader.wait_for_data(left);
@@ -95,7 +99,8 @@ TEST(Dds, LoanedSamplesAreReturned) {
   const auto deadline = std::chrono::steady_clock::now() + 5s;
   // Far more loans than Cyclone's loan pool would allow without returning them.
   while (seen < 200 && std::chrono::steady_clock::now() < deadline) {
-    seen += reader.for_each_loaned([](const Ping& ping, const dds_sample_info_t&) { EXPECT_EQ(ping.payload._length, 3u); }, 1);
+    seen += reader.for_each_loaned(
+        [](const Ping& ping, const dds_sample_info_t&) { EXPECT_EQ(ping.payload._length, 3u); }, 1);
     if (seen < 200) (void)reader.wait_for_data(100ms);
   }
   EXPECT_EQ(seen, 200u);
@@ -112,7 +117,8 @@ TEST(Dds, TransientLocalLateReaderGetsLatestOfEveryKey) {
   const Reader<DemoState> late(topic);
   const auto samples = TakeAtLeast(late, 2, 5s);
   std::map<std::string, std::uint64_t> latest;
-  for (const auto& s : samples) latest[s->id] = s->value;
+  for (const auto& s : samples)
+    latest[s->id] = s->value;
   EXPECT_EQ(latest, (std::map<std::string, std::uint64_t>{{"x", 3}, {"y", 30}}));
 }
 
@@ -125,7 +131,8 @@ TEST(Dds, ErrorsNameTheOperationAndReturnCode) {
     FAIL() << "expected a middleware error";
   } catch (const Error& e) {
     EXPECT_EQ(e.category(), ErrorCategory::kMiddleware);
-    EXPECT_NE(std::string(e.what()).find("dds_create_topic(test/clash) failed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("dds_create_topic(test/clash) failed"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -147,13 +154,20 @@ TEST(Dds, HeartbeatMonitorSeesPublisherAndFinalState) {
     HeartbeatPublisher hb(p, "unit/component", "unit", 200ms);
     hb.publish(LifecycleState::kActive, 10, 9.5, "");
     ASSERT_TRUE(monitor.wait_until(
-        [](const auto& peers) { return peers.size() == 1 && peers[0].liveness == Liveness::kAlive; }, 5s));
+        [](const auto& peers) {
+          return peers.size() == 1 && peers[0].liveness == Liveness::kAlive;
+        },
+        5s));
     hb.publish(LifecycleState::kFinalized, 10, 0, "bye");
     ASSERT_TRUE(monitor.wait_until(
-        [](const auto& peers) { return peers.size() == 1 && peers[0].state == LifecycleState::kFinalized; }, 5s));
+        [](const auto& peers) {
+          return peers.size() == 1 && peers[0].state == LifecycleState::kFinalized;
+        },
+        5s));
   }
   // The writer is gone: dead, and the last known state is kept.
-  ASSERT_TRUE(monitor.wait_until([](const auto& peers) { return peers[0].liveness == Liveness::kDead; }, 5s));
+  ASSERT_TRUE(monitor.wait_until(
+      [](const auto& peers) { return peers[0].liveness == Liveness::kDead; }, 5s));
   const auto peer = monitor.peer("unit/component");
   ASSERT_TRUE(peer);
   EXPECT_EQ(peer->last_error, "bye");
@@ -164,7 +178,8 @@ TEST(Dds, LockstepMasterWaitsForEveryParticipant) {
   const Participant p = MakeParticipant(7);
   LockstepMaster master(p, 50ms);
   constexpr int kTicks = 20;
-  auto client = [&p](const std::string& name, std::vector<std::pair<std::uint64_t, std::int64_t>>* log) {
+  auto client = [&p](const std::string& name,
+                     std::vector<std::pair<std::uint64_t, std::int64_t>>* log) {
     LockstepClient c(p, name);
     while (auto t = c.wait_tick(10s)) {
       log->emplace_back(t->seq, t->sim_time.count());
@@ -176,11 +191,13 @@ TEST(Dds, LockstepMasterWaitsForEveryParticipant) {
   std::thread ta(client, "a", &a);
   std::thread tb(client, "b", &b);
   master.wait_for_participants({"a", "b"}, 10s);
-  for (int i = 0; i < kTicks; ++i) (void)master.step(10s, i == kTicks - 1);
+  for (int i = 0; i < kTicks; ++i)
+    (void)master.step(10s, i == kTicks - 1);
   ta.join();
   tb.join();
   std::vector<std::pair<std::uint64_t, std::int64_t>> expected;
-  for (int i = 0; i < kTicks; ++i) expected.emplace_back(i + 1, i * 50'000'000LL);
+  for (int i = 0; i < kTicks; ++i)
+    expected.emplace_back(i + 1, i * 50'000'000LL);
   EXPECT_EQ(a, expected);
   EXPECT_EQ(b, expected);
   EXPECT_EQ(master.ticks_done(), static_cast<std::uint64_t>(kTicks));
@@ -199,7 +216,8 @@ TEST(Dds, LockstepMasterNamesMissingParticipants) {
 
 TEST(Dds, GenericReaderPrintsKnownTypesAsJson) {
   const Participant p = MakeParticipant(9);
-  const Participant other = MakeParticipant(9);  // endpoints of another participant, as a tool sees them
+  const Participant other =
+      MakeParticipant(9);  // endpoints of another participant, as a tool sees them
   const Topic<DemoState> topic(other, "test/generic", TopicKind::kState);
   const Writer<DemoState> writer(topic);
   writer.write(State("g", 7));
@@ -226,10 +244,12 @@ TEST(Dds, DiscoveryListsTopicsOfOtherParticipants) {
   const Topic<Ping> topic(other, "test/listed", TopicKind::kFrame);
   const Writer<Ping> writer(topic);
   const auto endpoints = discover_endpoints(p, 5s, [](const std::vector<EndpointInfo>& e) {
-    return std::any_of(e.begin(), e.end(), [](const EndpointInfo& x) { return x.topic == "test/listed"; });
+    return std::any_of(e.begin(), e.end(),
+                       [](const EndpointInfo& x) { return x.topic == "test/listed"; });
   });
   const auto topics = summarize(endpoints);
-  const auto it = std::find_if(topics.begin(), topics.end(), [](const TopicSummary& t) { return t.topic == "test/listed"; });
+  const auto it = std::find_if(topics.begin(), topics.end(),
+                               [](const TopicSummary& t) { return t.topic == "test/listed"; });
   ASSERT_NE(it, topics.end());
   EXPECT_EQ(it->type, "ethoarena::runtime::Ping");
   EXPECT_EQ(it->writers, 1);

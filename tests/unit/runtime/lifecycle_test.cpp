@@ -23,7 +23,8 @@ TEST(Lifecycle, NormalRun) {
 TEST(Lifecycle, ErrorFromAnyLiveStateThenShutdownOrRecover) {
   for (const auto path : {std::vector<T>{}, {T::kConfigure}, {T::kConfigure, T::kActivate}}) {
     Lifecycle l;
-    for (const T t : path) l.apply(t);
+    for (const T t : path)
+      l.apply(t);
     EXPECT_EQ(l.apply(T::kError), S::kError);
     Lifecycle copy = l;
     EXPECT_EQ(copy.apply(T::kRecover), S::kUnconfigured);
@@ -46,7 +47,8 @@ TEST(Lifecycle, IllegalTransitionsThrowAndKeepState) {
 TEST(Lifecycle, FinalizedIsTerminal) {
   Lifecycle l;
   l.apply(T::kShutdown);
-  for (const T t : {T::kConfigure, T::kActivate, T::kDeactivate, T::kShutdown, T::kError, T::kRecover}) {
+  for (const T t :
+       {T::kConfigure, T::kActivate, T::kDeactivate, T::kShutdown, T::kError, T::kRecover}) {
     EXPECT_FALSE(Lifecycle::allowed(S::kFinalized, t)) << to_string(t);
   }
 }

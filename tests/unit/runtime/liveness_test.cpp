@@ -12,7 +12,9 @@ class LivenessTrackerTest : public ::testing::Test {
   LivenessTracker::Clock::time_point t0 = LivenessTracker::Clock::now();
 };
 
-TEST_F(LivenessTrackerTest, UnknownPeerIsDead) { EXPECT_EQ(tracker.liveness("x", t0), Liveness::kDead); }
+TEST_F(LivenessTrackerTest, UnknownPeerIsDead) {
+  EXPECT_EQ(tracker.liveness("x", t0), Liveness::kDead);
+}
 
 TEST_F(LivenessTrackerTest, AgeMovesAliveToStaleToDead) {
   tracker.on_sample("a", 11, 500ms, t0);
@@ -41,7 +43,8 @@ TEST_F(LivenessTrackerTest, RestartedWriterIsAliveAgainAndOldWriterLossIgnored) 
 }
 
 TEST_F(LivenessTrackerTest, DeadlineMissedIsStaleUntilNextSample) {
-  // Cyclone 0.10.2: after a missed deadline the instance may never turn NOT_ALIVE; the age still works.
+  // Cyclone 0.10.2: after a missed deadline the instance may never turn NOT_ALIVE; the age still
+  // works.
   tracker.on_sample("a", 11, 500ms, t0);
   tracker.on_deadline_missed("a");
   EXPECT_EQ(tracker.liveness("a", t0 + 10ms), Liveness::kStale);

@@ -48,7 +48,8 @@ TEST(Parameters, UnknownParameterNamesTheKnownOnes) {
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_EQ(e.category(), ErrorCategory::kValidation);
-    EXPECT_NE(std::string(e.what()).find("unknown parameter 'nope'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown parameter 'nope'"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("rate"), std::string::npos) << e.what();
   }
 }

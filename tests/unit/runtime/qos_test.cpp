@@ -21,12 +21,13 @@ class QosPreset : public ::testing::TestWithParam<PresetCase> {};
 // The table of middleware.md ("QoS per kind of topic").
 INSTANTIATE_TEST_SUITE_P(
     MiddlewareTable, QosPreset,
-    ::testing::Values(PresetCase{TopicKind::kState, true, true, milliseconds(2000), std::nullopt},
-                      PresetCase{TopicKind::kSensorStream, false, false, std::nullopt, std::nullopt},
-                      PresetCase{TopicKind::kCommand, true, false, std::nullopt, milliseconds(300)},
-                      PresetCase{TopicKind::kFrame, true, false, std::nullopt, std::nullopt},
-                      PresetCase{TopicKind::kParameter, true, true, std::nullopt, std::nullopt},
-                      PresetCase{TopicKind::kHeartbeat, true, true, milliseconds(1000), std::nullopt}),
+    ::testing::Values(
+        PresetCase{TopicKind::kState, true, true, milliseconds(2000), std::nullopt},
+        PresetCase{TopicKind::kSensorStream, false, false, std::nullopt, std::nullopt},
+        PresetCase{TopicKind::kCommand, true, false, std::nullopt, milliseconds(300)},
+        PresetCase{TopicKind::kFrame, true, false, std::nullopt, std::nullopt},
+        PresetCase{TopicKind::kParameter, true, true, std::nullopt, std::nullopt},
+        PresetCase{TopicKind::kHeartbeat, true, true, milliseconds(1000), std::nullopt}),
     [](const auto& info) { return std::string(to_string(info.param.kind)); });
 
 TEST_P(QosPreset, MatchesTable) {
@@ -58,7 +59,9 @@ TEST(Qos, KeepAllAndDeadline) {
   EXPECT_EQ(describe(q), "reliable keep-all transient-local liveliness 2000ms deadline 250ms");
 }
 
-TEST(Qos, UnknownKindNameThrows) { EXPECT_THROW((void)topic_kind_from_string("video"), Error); }
+TEST(Qos, UnknownKindNameThrows) {
+  EXPECT_THROW((void)topic_kind_from_string("video"), Error);
+}
 
 }  // namespace
 }  // namespace ethoarena::runtime

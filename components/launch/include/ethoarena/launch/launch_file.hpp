@@ -6,6 +6,7 @@
 /// does not declare (asked from the binary with `--describe`) — and names file:line:col.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,7 +32,8 @@ struct ComponentSpec {
   std::vector<Parameter> params;
   RestartPolicy restart = RestartPolicy::kNever;
   int max_restarts = 3;
-  bool wait = false;  ///< the launch is done when every `wait: true` component exited with 0
+  bool wait = false;     ///< the launch is done when every `wait: true` component exited with 0
+  bool required = true;  ///< false: its failure is logged, the others keep running
   SourceLocation where;
 
   /// The heartbeat key ("<ns>/<name>" or "<name>").
@@ -40,6 +42,7 @@ struct ComponentSpec {
 
 struct LaunchSpec {
   std::filesystem::path file;
+  std::string name;  ///< optional `launch:` name
   std::optional<int> domain;
   std::optional<std::string> dds_config;  ///< a CYCLONEDDS_URI value (file:// URI or XML)
   double grace_period_s = 3.0;            ///< SIGTERM → SIGKILL
@@ -52,11 +55,16 @@ struct ParseOptions {
   std::vector<std::filesystem::path> search_path;
   /// Ask each binary for its parameters (`--describe`) and reject unknown ones.
   bool check_parameters = true;
+  /// Values for `${name}` in the file (`ethoarena launch --set name=value`); an unset one is an
+  /// error.
+  std::map<std::string, std::string> variables;
 };
 
 /// Throws Error (kParse for malformed YAML, kValidation for wrong content, kIo for a missing file).
-[[nodiscard]] LaunchSpec parse_launch_file(const std::filesystem::path& file, const ParseOptions& options);
-[[nodiscard]] LaunchSpec parse_launch_text(const std::string& text, const std::filesystem::path& file,
+[[nodiscard]] LaunchSpec parse_launch_file(const std::filesystem::path& file,
+                                           const ParseOptions& options);
+[[nodiscard]] LaunchSpec parse_launch_text(const std::string& text,
+                                           const std::filesystem::path& file,
                                            const ParseOptions& options);
 
 }  // namespace ethoarena::launch

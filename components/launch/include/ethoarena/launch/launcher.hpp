@@ -12,9 +12,9 @@
 namespace ethoarena::launch {
 
 struct LaunchResult {
-  int exit_code = 0;           ///< 0 done/stopped, 1 a component failed
-  std::string failed;          ///< the component that failed, if any
-  std::string reason;          ///< why ("exited with code 3", "heartbeat lost", …)
+  int exit_code = 0;   ///< 0 done/stopped, 1 a component failed
+  std::string failed;  ///< the component that failed, if any
+  std::string reason;  ///< why ("exited with code 3", "heartbeat lost", …)
 };
 
 /// Runs until done; `log` receives one line per event (default: stderr).

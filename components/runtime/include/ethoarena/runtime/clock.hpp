@@ -5,11 +5,12 @@
 /// until every registered participant acked N ("ethoarena/clock/ack") before tick N+1, so a
 /// distributed run is as fast as its slowest member and gives the same result every time.
 ///
-/// A Component gets this for free with `--clock lockstep` (on_execute runs once per tick, the ack is
-/// sent when it returns). Stand-alone use:
+/// A Component gets this for free with `--clock lockstep` (on_execute runs once per tick, the ack
+/// is sent when it returns). Stand-alone use:
 /// @code
 ///   LockstepClient client(participant, "dog_brain");   // registers (ack 0)
-///   while (auto tick = client.wait_tick(5s)) { work(tick->sim_time); client.ack(*tick); if (tick->last) break; }
+///   while (auto tick = client.wait_tick(5s)) { work(tick->sim_time); client.ack(*tick); if
+///   (tick->last) break; }
 ///
 ///   LockstepMaster master(participant, 50ms);
 ///   master.wait_for_participants({"dog_brain", "arena"}, 10s);
@@ -18,8 +19,8 @@
 
 #include <chrono>
 #include <cstdint>
-#include <optional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -38,10 +39,11 @@ enum class ClockMode { kRealtime, kLockstep };
 
 /// One execution step.
 struct Tick {
-  std::uint64_t seq = 0;               ///< 1, 2, …
-  std::chrono::nanoseconds sim_time{};  ///< simulated (lockstep) or elapsed wall time since activation
+  std::uint64_t seq = 0;  ///< 1, 2, …
+  std::chrono::nanoseconds
+      sim_time{};  ///< simulated (lockstep) or elapsed wall time since activation
   std::chrono::nanoseconds dt{};
-  bool last = false;                   ///< lockstep: the master stops after this tick
+  bool last = false;  ///< lockstep: the master stops after this tick
 };
 
 class LockstepMaster {
@@ -49,14 +51,16 @@ class LockstepMaster {
   LockstepMaster(const Participant& participant, std::chrono::nanoseconds dt,
                  std::chrono::nanoseconds start_time = {});
 
-  /// Waits until every named participant registered; throws Error(kMiddleware) naming the missing ones.
-  void wait_for_participants(const std::vector<std::string>& names, std::chrono::nanoseconds timeout);
+  /// Waits until every named participant registered; throws Error(kMiddleware) naming the missing
+  /// ones.
+  void wait_for_participants(const std::vector<std::string>& names,
+                             std::chrono::nanoseconds timeout);
   /// Waits until at least `count` participants registered.
   void wait_for_participant_count(std::size_t count, std::chrono::nanoseconds timeout);
   [[nodiscard]] std::set<std::string> registered();
 
-  /// Publishes the next tick and waits for every registered participant's ack; throws Error(kMiddleware)
-  /// naming the participants that did not answer within `timeout`.
+  /// Publishes the next tick and waits for every registered participant's ack; throws
+  /// Error(kMiddleware) naming the participants that did not answer within `timeout`.
   Tick step(std::chrono::nanoseconds timeout, bool last = false);
   [[nodiscard]] std::uint64_t ticks_done() const noexcept { return seq_; }
 

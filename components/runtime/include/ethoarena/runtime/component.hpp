@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// The base of every ethoarena process. Derive from Component, override the hooks you need, and call
-/// `run_component` from main (see components/runtime/README.md):
+/// The base of every ethoarena process. Derive from Component, override the hooks you need, and
+/// call `run_component` from main (see components/runtime/README.md):
 /// @code
 ///   class Talker : public Component {
 ///     void declare(Parameters& p) override { p.declare("greeting", "hello"); }
@@ -12,13 +12,14 @@
 ///     void on_execute(ComponentContext& ctx, const Tick& tick) override { ... writer_->write(s); }
 ///     std::optional<Topic<DemoState>> topic_; std::optional<Writer<DemoState>> writer_;
 ///   };
-///   int main(int argc, char** argv) { Talker t; return run_component(t, argc, argv, {.name = "talker", .rate_hz = 10}); }
+///   int main(int argc, char** argv) { Talker t; return run_component(t, argc, argv, {.name =
+///   "talker", .rate_hz = 10}); }
 /// @endcode
 /// run_component parses the command line (`--name --namespace --param k=v --params FILE --domain
-/// --rate --clock realtime|lockstep --run-for --heartbeat-period`), prints the parameters, creates the
-/// participant (ETHOARENA_DOMAIN / CYCLONEDDS_URI), drives the lifecycle, publishes the heartbeat and
-/// stops cleanly on SIGINT/SIGTERM (exit 0). Exceptions from hooks move the component to the error
-/// state (heartbeat carries the message) and give a non-zero exit.
+/// --rate --clock realtime|lockstep --run-for --heartbeat-period`), prints the parameters, creates
+/// the participant (ETHOARENA_DOMAIN / CYCLONEDDS_URI), drives the lifecycle, publishes the
+/// heartbeat and stops cleanly on SIGINT/SIGTERM (exit 0). Exceptions from hooks move the component
+/// to the error state (heartbeat carries the message) and give a non-zero exit.
 
 #include <chrono>
 #include <cstdio>
@@ -38,10 +39,10 @@ namespace ethoarena::runtime {
 
 /// Defaults of a component; each can be overridden on the command line.
 struct ComponentInfo {
-  std::string name;               ///< default --name
-  std::string description;        ///< --help text
-  double rate_hz = 0;             ///< default --rate (0 = only event driven)
-  std::string ns;                 ///< default --namespace
+  std::string name;         ///< default --name
+  std::string description;  ///< --help text
+  double rate_hz = 0;       ///< default --rate (0 = only event driven)
+  std::string ns;           ///< default --namespace
   double heartbeat_period_s = 0.5;
 };
 
@@ -61,7 +62,9 @@ class Component {
   virtual void on_shutdown(ComponentContext& /*ctx*/) {}
   /// An exception escaped a hook or a data callback. Return true to recover (back to active),
   /// false (default) to shut down with a non-zero exit code.
-  virtual bool on_error(ComponentContext& /*ctx*/, const std::exception& /*error*/) { return false; }
+  virtual bool on_error(ComponentContext& /*ctx*/, const std::exception& /*error*/) {
+    return false;
+  }
 };
 
 /// What a component sees of the runtime while it runs.
@@ -91,7 +94,8 @@ class ComponentContext {
   virtual void set_exit_code(int exit_code) = 0;
   /// Reports an error raised on another thread (e.g. a listener callback). Thread-safe.
   virtual void report_error(const std::string& message) = 0;
-  /// "<ns>/<relative>" when a namespace is set, else `relative`; a leading '/' makes a name absolute.
+  /// "<ns>/<relative>" when a namespace is set, else `relative`; a leading '/' makes a name
+  /// absolute.
   [[nodiscard]] std::string resolve(const std::string& relative) const;
   /// One log line on stderr: "[name] message".
   void log(const std::string& message) const;

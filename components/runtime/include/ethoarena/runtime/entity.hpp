@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// A move-only owner of one DDS entity handle (deleted on destruction; errors there are ignored because
-/// the participant may already have deleted it).
+/// A move-only owner of one DDS entity handle (deleted on destruction; errors there are ignored
+/// because the participant may already have deleted it).
 
 #include <dds/dds.h>
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// The heartbeat topic ("ethoarena/heartbeat", keyed by component name): HeartbeatPublisher is what
-/// every Component runs; HeartbeatMonitor is what `ethoarena component list`, the launcher and tests
-/// use to see which peers are alive, stale or dead.
+/// every Component runs; HeartbeatMonitor is what `ethoarena component list`, the launcher and
+/// tests use to see which peers are alive, stale or dead.
 
 #include <chrono>
 #include <functional>
@@ -25,7 +25,8 @@ class HeartbeatPublisher {
                      std::chrono::nanoseconds period);
 
   /// Publishes now (also call it on every state change).
-  void publish(LifecycleState state, double rate_hz, double measured_rate_hz, const std::string& last_error);
+  void publish(LifecycleState state, double rate_hz, double measured_rate_hz,
+               const std::string& last_error);
   /// Waits until readers acknowledged the last heartbeat (used for the final state at shutdown).
   bool flush(std::chrono::nanoseconds timeout) const { return writer_.wait_for_acks(timeout); }
   [[nodiscard]] std::chrono::nanoseconds period() const noexcept { return period_; }
@@ -56,9 +57,11 @@ struct PeerStatus {
 
 class HeartbeatMonitor {
  public:
-  explicit HeartbeatMonitor(const Participant& participant, LivenessTracker::Thresholds thresholds = {});
+  explicit HeartbeatMonitor(const Participant& participant,
+                            LivenessTracker::Thresholds thresholds = {});
 
-  /// Takes pending heartbeats. Called by snapshot() and wait_until(); call it yourself when polling.
+  /// Takes pending heartbeats. Called by snapshot() and wait_until(); call it yourself when
+  /// polling.
   void poll();
   [[nodiscard]] std::vector<PeerStatus> snapshot();
   [[nodiscard]] std::optional<PeerStatus> peer(const std::string& name);

@@ -47,7 +47,7 @@ struct TopicSummary {
 
 /// One sample of a topic read without compile-time knowledge of its type.
 struct GenericSample {
-  bool valid = true;          ///< false: an instance-state change only
+  bool valid = true;                   ///< false: an instance-state change only
   std::optional<nlohmann::json> json;  ///< when the type is in the registry
   std::vector<unsigned char> cdr;      ///< serialized form (always, for known and unknown types)
   dds_sample_info_t info{};
@@ -55,12 +55,13 @@ struct GenericSample {
 
 /// Reads any topic a writer announced: a typed reader when the type is in `registry`, else a reader
 /// on the discovered type (dds_find_topic + dds_takecdr) that yields the serialized bytes.
-/// The reader's QoS follows the writer's (reliability, durability, liveliness), so it always matches.
+/// The reader's QoS follows the writer's (reliability, durability, liveliness), so it always
+/// matches.
 class GenericReader {
  public:
   /// Throws Error(kMiddleware) if no writer of `topic` shows up within `timeout`.
-  GenericReader(const Participant& participant, const std::string& topic, const TypeRegistry& registry,
-                std::chrono::nanoseconds timeout);
+  GenericReader(const Participant& participant, const std::string& topic,
+                const TypeRegistry& registry, std::chrono::nanoseconds timeout);
   ~GenericReader();
   GenericReader(const GenericReader&) = delete;
   GenericReader& operator=(const GenericReader&) = delete;

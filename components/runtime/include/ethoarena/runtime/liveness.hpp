@@ -1,10 +1,10 @@
 #pragma once
 /// @file
-/// Per-peer alive/stale/dead judgement that does not rely on DDS instance state alone (Cyclone 0.10.2:
-/// once a deadline was missed, a killed writer's instance never becomes NOT_ALIVE). Three inputs are
-/// combined: the age of the peer's last sample (against its announced period), liveliness-changed
-/// events of the writer that sent it, and deadline-missed / instance-state events. Pure logic and
-/// thread-safe; HeartbeatMonitor feeds it from DDS.
+/// Per-peer alive/stale/dead judgement that does not rely on DDS instance state alone (Cyclone
+/// 0.10.2: once a deadline was missed, a killed writer's instance never becomes NOT_ALIVE). Three
+/// inputs are combined: the age of the peer's last sample (against its announced period),
+/// liveliness-changed events of the writer that sent it, and deadline-missed / instance-state
+/// events. Pure logic and thread-safe; HeartbeatMonitor feeds it from DDS.
 
 #include <dds/dds.h>
 
@@ -35,8 +35,8 @@ class LivenessTracker {
   explicit LivenessTracker(Thresholds thresholds) : thresholds_(thresholds) {}
 
   /// A sample from `peer`, written by publication `writer`, announcing its period.
-  void on_sample(const std::string& peer, dds_instance_handle_t writer, std::chrono::nanoseconds period,
-                 Clock::time_point now);
+  void on_sample(const std::string& peer, dds_instance_handle_t writer,
+                 std::chrono::nanoseconds period, Clock::time_point now);
   /// The writer lost liveliness (killed, lease expired) or was deleted.
   void on_writer_not_alive(dds_instance_handle_t writer);
   /// A deadline was missed on the peer's instance: at least stale until the next sample.

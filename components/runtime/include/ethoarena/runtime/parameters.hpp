@@ -53,7 +53,9 @@ class Parameters {
   [[nodiscard]] double get_double(const std::string& name) const;  ///< ints convert
   [[nodiscard]] const std::string& get_string(const std::string& name) const;
 
-  [[nodiscard]] const std::map<std::string, ParameterInfo>& entries() const noexcept { return entries_; }
+  [[nodiscard]] const std::map<std::string, ParameterInfo>& entries() const noexcept {
+    return entries_;
+  }
   [[nodiscard]] std::vector<std::string> names() const;
   /// "name = value  (source)" lines, for printing at start.
   [[nodiscard]] std::string dump() const;

@@ -14,16 +14,19 @@
 namespace ethoarena::runtime {
 
 enum class TopicKind {
-  kState,         ///< latest state of a device, keyed per device: reliable, keep-last 1, transient-local, liveliness 2 s
+  kState,  ///< latest state of a device, keyed per device: reliable, keep-last 1, transient-local,
+           ///< liveliness 2 s
   kSensorStream,  ///< high-rate sensor stream: best-effort, keep-last 1, volatile
   kCommand,       ///< commands to a device: reliable, keep-last 1, volatile, lifespan 300 ms
-  kFrame,         ///< rendered frames (and other large, replaceable data): reliable, keep-last 1, volatile
-  kParameter,     ///< parameters, world description: reliable, keep-last 1, transient-local
-  kHeartbeat,     ///< component health, keyed per component: reliable, keep-last 1, transient-local, liveliness 1 s
+  kFrame,  ///< rendered frames (and other large, replaceable data): reliable, keep-last 1, volatile
+  kParameter,  ///< parameters, world description: reliable, keep-last 1, transient-local
+  kHeartbeat,  ///< component health, keyed per component: reliable, keep-last 1, transient-local,
+               ///< liveliness 1 s
 };
 
 [[nodiscard]] std::string_view to_string(TopicKind kind) noexcept;
-/// "state", "sensor", "command", "frame", "parameter", "heartbeat"; throws Error(kValidation) otherwise.
+/// "state", "sensor", "command", "frame", "parameter", "heartbeat"; throws Error(kValidation)
+/// otherwise.
 [[nodiscard]] TopicKind topic_kind_from_string(std::string_view name);
 
 /// The QoS policies ethoarena sets; everything else keeps Cyclone's default.

@@ -67,7 +67,9 @@ class Reader {
   /// Takes up to `max` samples (valid and invalid), oldest first.
   [[nodiscard]] std::vector<Sample<T>> take(std::size_t max = 64) const { return fetch(max, true); }
   /// Like take() but leaves the samples in the reader (marked read).
-  [[nodiscard]] std::vector<Sample<T>> read(std::size_t max = 64) const { return fetch(max, false); }
+  [[nodiscard]] std::vector<Sample<T>> read(std::size_t max = 64) const {
+    return fetch(max, false);
+  }
 
   /// Zero-copy: calls fn(const T&, const dds_sample_info_t&) on loaned samples; returns the count.
   /// The loan is returned even if fn throws.
@@ -86,7 +88,8 @@ class Reader {
         if (n > 0) (void)dds_return_loan(reader, buffers.data(), n);
       }
     } guard{reader_.get(), buffers, n};
-    for (dds_return_t i = 0; i < n; ++i) fn(*static_cast<const T*>(buffers[i]), infos[i]);
+    for (dds_return_t i = 0; i < n; ++i)
+      fn(*static_cast<const T*>(buffers[i]), infos[i]);
     return static_cast<std::size_t>(n);
   }
 
@@ -96,7 +99,8 @@ class Reader {
   /// Number of matched writers.
   [[nodiscard]] int matched() const {
     dds_subscription_matched_status_t status{};
-    dds_check(dds_get_subscription_matched_status(reader_.get(), &status), "dds_get_subscription_matched_status");
+    dds_check(dds_get_subscription_matched_status(reader_.get(), &status),
+              "dds_get_subscription_matched_status");
     return static_cast<int>(status.current_count);
   }
 
@@ -115,11 +119,13 @@ class Reader {
       samples.emplace_back(*descriptor_);
       buffers.push_back(samples.back().raw_data());
     }
-    const dds_return_t n =
-        take ? dds_take(reader_.get(), buffers.data(), infos.data(), max, static_cast<uint32_t>(max))
-             : dds_read(reader_.get(), buffers.data(), infos.data(), max, static_cast<uint32_t>(max));
+    const dds_return_t n = take ? dds_take(reader_.get(), buffers.data(), infos.data(), max,
+                                           static_cast<uint32_t>(max))
+                                : dds_read(reader_.get(), buffers.data(), infos.data(), max,
+                                           static_cast<uint32_t>(max));
     dds_check(n, (take ? "dds_take(" : "dds_read(") + topic_name_ + ")");
-    for (dds_return_t i = 0; i < n; ++i) *samples[static_cast<std::size_t>(i)].raw_info() = infos[i];
+    for (dds_return_t i = 0; i < n; ++i)
+      *samples[static_cast<std::size_t>(i)].raw_info() = infos[i];
     samples.erase(samples.begin() + n, samples.end());
     return samples;
   }

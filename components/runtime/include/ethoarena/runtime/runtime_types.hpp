@@ -49,7 +49,8 @@ struct TopicType<DemoState> {
 template <std::size_t N>
 void copy_bounded(char (&field)[N], std::string_view text) noexcept {
   const std::size_t n = text.size() < N - 1 ? text.size() : N - 1;
-  for (std::size_t i = 0; i < n; ++i) field[i] = text[i];
+  for (std::size_t i = 0; i < n; ++i)
+    field[i] = text[i];
   field[n] = '\0';
 }
 

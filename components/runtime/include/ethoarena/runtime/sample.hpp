@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// One taken sample: an owned copy of the C struct (its strings/sequences are freed with it) and its
-/// sample info. Samples without valid data only report an instance-state change (dispose/unregister);
-/// their key fields are still filled in, so `event()` tells which instance went away.
+/// One taken sample: an owned copy of the C struct (its strings/sequences are freed with it) and
+/// its sample info. Samples without valid data only report an instance-state change
+/// (dispose/unregister); their key fields are still filled in, so `event()` tells which instance
+/// went away.
 
 #include <dds/dds.h>
 
@@ -30,7 +31,8 @@ class Sample {
   ~Sample() { free_contents(); }
   Sample(const Sample&) = delete;
   Sample& operator=(const Sample&) = delete;
-  Sample(Sample&& other) noexcept : descriptor_(other.descriptor_), data_(other.data_), info_(other.info_) {
+  Sample(Sample&& other) noexcept
+      : descriptor_(other.descriptor_), data_(other.data_), info_(other.info_) {
     std::memset(static_cast<void*>(&other.data_), 0, sizeof other.data_);
   }
   Sample& operator=(Sample&& other) noexcept {
@@ -54,7 +56,9 @@ class Sample {
     return SampleEvent::kNoWriters;
   }
   /// True when the instance is still alive (has a writer and is not disposed).
-  [[nodiscard]] bool instance_alive() const noexcept { return info_.instance_state == DDS_IST_ALIVE; }
+  [[nodiscard]] bool instance_alive() const noexcept {
+    return info_.instance_state == DDS_IST_ALIVE;
+  }
 
   /// For Reader: the raw buffers Cyclone deserialises into.
   [[nodiscard]] T* raw_data() noexcept { return &data_; }

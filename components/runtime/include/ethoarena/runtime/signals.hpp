@@ -4,11 +4,11 @@
 /// calling thread (construct it first in main, before DDS starts its threads, so they inherit the
 /// mask), and a watcher thread reads them from a signalfd and calls `on_signal(signo)`.
 
+#include <signal.h>
+
 #include <functional>
 #include <memory>
 #include <thread>
-
-#include <signal.h>
 
 namespace ethoarena::runtime {
 

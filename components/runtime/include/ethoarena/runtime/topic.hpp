@@ -29,10 +29,14 @@ class Topic {
       : Topic(participant, std::move(name), preset(kind), descriptor) {}
   Topic(const Participant& participant, std::string name, const QosSpec& qos,
         const dds_topic_descriptor_t& descriptor)
-      : participant_(participant.handle()), name_(std::move(name)), qos_(qos), descriptor_(&descriptor) {
+      : participant_(participant.handle()),
+        name_(std::move(name)),
+        qos_(qos),
+        descriptor_(&descriptor) {
     const Qos q(qos_);
-    topic_ = Entity(dds_check(dds_create_topic(participant_, descriptor_, name_.c_str(), q.get(), nullptr),
-                              "dds_create_topic(" + name_ + ")"));
+    topic_ = Entity(
+        dds_check(dds_create_topic(participant_, descriptor_, name_.c_str(), q.get(), nullptr),
+                  "dds_create_topic(" + name_ + ")"));
   }
 
   [[nodiscard]] dds_entity_t handle() const noexcept { return topic_.get(); }

@@ -37,7 +37,8 @@ class TypeRegistry {
   }
   [[nodiscard]] std::vector<std::string> names() const {
     std::vector<std::string> out;
-    for (const auto& [k, v] : types_) out.push_back(k);
+    for (const auto& [k, v] : types_)
+      out.push_back(k);
     return out;
   }
 
@@ -49,6 +50,7 @@ class TypeRegistry {
 [[nodiscard]] TypeRegistry with_runtime_types();
 
 /// Lower-case hex of `bytes`, grouped in 4-byte words ("00010000 2a000000 …"), at most `max` bytes.
-[[nodiscard]] std::string hex_dump(const unsigned char* bytes, std::size_t size, std::size_t max = 256);
+[[nodiscard]] std::string hex_dump(const unsigned char* bytes, std::size_t size,
+                                   std::size_t max = 256);
 
 }  // namespace ethoarena::runtime

@@ -19,12 +19,13 @@ class WaitSet {
 
   /// Wake-up source any thread may trigger; `wait` reports it as kGuard.
   void trigger() const;
-  /// Attaches a read condition (any sample state) on `reader`; `wait` reports `token` when it has data.
+  /// Attaches a read condition (any sample state) on `reader`; `wait` reports `token` when it has
+  /// data.
   void attach_reader(dds_entity_t reader, dds_attach_t token);
 
   static constexpr dds_attach_t kGuard = -1;
-  /// Waits until something triggers or `timeout` passes; returns the tokens that triggered (the guard
-  /// is reset before returning).
+  /// Waits until something triggers or `timeout` passes; returns the tokens that triggered (the
+  /// guard is reset before returning).
   [[nodiscard]] std::vector<dds_attach_t> wait(std::chrono::nanoseconds timeout);
 
  private:

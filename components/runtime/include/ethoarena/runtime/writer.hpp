@@ -20,21 +20,26 @@ class Writer {
   explicit Writer(const Topic<T>& topic, const std::optional<QosSpec>& qos = std::nullopt)
       : topic_name_(topic.name()) {
     const Qos q(qos.value_or(topic.qos()));
-    writer_ = Entity(dds_check(dds_create_writer(topic.participant(), topic.handle(), q.get(), nullptr),
-                               "dds_create_writer(" + topic_name_ + ")"));
+    writer_ =
+        Entity(dds_check(dds_create_writer(topic.participant(), topic.handle(), q.get(), nullptr),
+                         "dds_create_writer(" + topic_name_ + ")"));
   }
 
-  void write(const T& sample) const { dds_check(dds_write(writer_.get(), &sample), "dds_write(" + topic_name_ + ")"); }
+  void write(const T& sample) const {
+    dds_check(dds_write(writer_.get(), &sample), "dds_write(" + topic_name_ + ")");
+  }
   /// Write with an explicit source timestamp (ns since the epoch), e.g. for replay.
   void write(const T& sample, dds_time_t source_time) const {
-    dds_check(dds_write_ts(writer_.get(), &sample, source_time), "dds_write_ts(" + topic_name_ + ")");
+    dds_check(dds_write_ts(writer_.get(), &sample, source_time),
+              "dds_write_ts(" + topic_name_ + ")");
   }
   /// Marks the instance (by the sample's key fields) disposed for every reader.
   void dispose(const T& key_sample) const {
     dds_check(dds_dispose(writer_.get(), &key_sample), "dds_dispose(" + topic_name_ + ")");
   }
   void unregister(const T& key_sample) const {
-    dds_check(dds_unregister_instance(writer_.get(), &key_sample), "dds_unregister_instance(" + topic_name_ + ")");
+    dds_check(dds_unregister_instance(writer_.get(), &key_sample),
+              "dds_unregister_instance(" + topic_name_ + ")");
   }
   /// Blocks until every matched reliable reader acknowledged everything written (false on timeout).
   bool wait_for_acks(std::chrono::nanoseconds timeout) const {
@@ -46,7 +51,8 @@ class Writer {
   /// Number of matched readers.
   [[nodiscard]] int matched() const {
     dds_publication_matched_status_t status{};
-    dds_check(dds_get_publication_matched_status(writer_.get(), &status), "dds_get_publication_matched_status");
+    dds_check(dds_get_publication_matched_status(writer_.get(), &status),
+              "dds_get_publication_matched_status");
     return static_cast<int>(status.current_count);
   }
 
