@@ -165,6 +165,7 @@ class FriqModel final : public QApproximator {
 
   double evaluate(std::span<const double> state, std::size_t action) override {
     check_state(state);
+    check_action(action);
     if (!cache_enabled_) {
       // Same arithmetic as a cache row, for one action only.
       const std::size_t n = size();
@@ -254,6 +255,7 @@ class FriqModel final : public QApproximator {
   void weights(std::span<const double> state, std::size_t action,
                std::vector<double>& out) override {
     check_state(state);
+    check_action(action);
     const StateEntry& e = cache_enabled_ ? entry(state) : fresh_entry(state);
     out.assign(e.rows, 0.0);
     if (!e.hits[action].empty()) {
@@ -269,6 +271,7 @@ class FriqModel final : public QApproximator {
   void significant_weights(std::span<const double> state, std::size_t action, double threshold,
                            std::vector<std::pair<std::size_t, double>>& out) override {
     check_state(state);
+    check_action(action);
     const StateEntry& e = cache_enabled_ ? entry(state) : fresh_entry(state);
     out.clear();
     if (!e.hits[action].empty()) {
@@ -294,6 +297,14 @@ class FriqModel final : public QApproximator {
   RuleBase rules() const override { return rules_; }
 
  private:
+  void check_action(std::size_t action) const {
+    if (action >= action_ve_.size()) {
+      throw Error(
+          ErrorCategory::kValidation,
+          fmt::format("action index {} out of range ({} actions)", action, action_ve_.size()));
+    }
+  }
+
   void check_state(std::span<const double> state) const {
     if (state.size() != states_) {
       throw Error(ErrorCategory::kValidation,

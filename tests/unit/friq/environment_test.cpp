@@ -11,7 +11,7 @@
 namespace ethoarena::friq {
 namespace {
 
-TEST(MatlabColon, BuildsSymmetricallyLikeTheReference) {
+TEST(FriqMatlabColon, BuildsSymmetricallyLikeTheReference) {
   const auto a = matlab_colon(-1.0, 0.1, 1.0);
   ASSERT_EQ(a.size(), 21U);
   // five.md section 9: the action list contains these exact doubles.
@@ -23,7 +23,7 @@ TEST(MatlabColon, BuildsSymmetricallyLikeTheReference) {
   EXPECT_EQ(matlab_colon(-8.0, 0.016, 8.0).size(), 1001U);
 }
 
-TEST(Universe, FixedResolutionTiesGoToTheLowerIndex) {
+TEST(FriqUniverse, FixedResolutionTiesGoToTheLowerIndex) {
   const Universe u(matlab_colon(-8.0, 0.016, 8.0), 1.0);
   // five.md section 4: +1 aligns to 0.992 and -1 to -1.008 (both exact ties).
   EXPECT_DOUBLE_EQ(u.points()[u.align(1.0)], 0.992);
@@ -34,7 +34,7 @@ TEST(Universe, FixedResolutionTiesGoToTheLowerIndex) {
   EXPECT_THROW((void)u.align(std::nan("")), Error);
 }
 
-TEST(CartPoleFriq, StartsOffCentreAndRewardsTheNextState) {
+TEST(FriqCartPoleEnv, StartsOffCentreAndRewardsTheNextState) {
   CartPoleFriq env;
   const Observation s = env.reset();
   EXPECT_EQ(s, (Observation{1.0, 0.0, 0.0, 0.0}));
@@ -47,7 +47,7 @@ TEST(CartPoleFriq, StartsOffCentreAndRewardsTheNextState) {
   EXPECT_THROW((void)env.step(21), Error);
 }
 
-TEST(CartPoleFriq, FailsBeyondFortyFiveDegrees) {
+TEST(FriqCartPoleEnv, FailsBeyondFortyFiveDegrees) {
   CartPoleFriq env({0.0, 0.0, 0.78, 2.0});
   (void)env.reset();
   const StepResult r = env.step(20);
@@ -57,7 +57,7 @@ TEST(CartPoleFriq, FailsBeyondFortyFiveDegrees) {
               1e-9);
 }
 
-TEST(TimeLimit, TruncatesAtTheLimit) {
+TEST(FriqTimeLimit, TruncatesAtTheLimit) {
   TimeLimit env(std::make_unique<MountainCar>(), 3);
   (void)env.reset();
   EXPECT_FALSE(env.step(1).truncated);
@@ -69,7 +69,7 @@ TEST(TimeLimit, TruncatesAtTheLimit) {
   EXPECT_EQ(env.elapsed_steps(), 0U);
 }
 
-TEST(CartPoleV1, GymnasiumTerminationAndReward) {
+TEST(FriqCartPoleV1, GymnasiumTerminationAndReward) {
   CartPoleV1 env;
   const Observation a = env.reset(42);
   const Observation b = env.reset(42);
@@ -92,7 +92,7 @@ TEST(CartPoleV1, GymnasiumTerminationAndReward) {
   EXPECT_EQ(env.step(1).reward, 0.0);  // stepping past termination
 }
 
-TEST(MountainCar, GoalGivesThousandAndTerminates) {
+TEST(FriqMountainCar, GoalGivesThousandAndTerminates) {
   MountainCar env;
   EXPECT_EQ(env.reset(), (Observation{-0.5, 0.0}));
   const StepResult r = env.step(2);
@@ -101,7 +101,7 @@ TEST(MountainCar, GoalGivesThousandAndTerminates) {
   EXPECT_NEAR(r.observation[1], (0.001 - 0.0025 * std::cos(-1.5)) * 0.999, 1e-15);
 }
 
-TEST(Acrobot, HangsStillWithoutTorque) {
+TEST(FriqAcrobot, HangsStillWithoutTorque) {
   Acrobot env;
   (void)env.reset();
   const StepResult r = env.step(1);
@@ -110,7 +110,7 @@ TEST(Acrobot, HangsStillWithoutTorque) {
     EXPECT_NEAR(v, 0.0, 1e-12);
 }
 
-TEST(Problems, UnknownEnvironmentNamesTheKnownOnes) {
+TEST(FriqProblems, UnknownEnvironmentNamesTheKnownOnes) {
   try {
     (void)make_problem("pendulum");
     FAIL() << "no error";
@@ -122,7 +122,7 @@ TEST(Problems, UnknownEnvironmentNamesTheKnownOnes) {
     EXPECT_EQ(make_problem(name).name, name);
 }
 
-TEST(Problems, CartPoleQuantiser) {
+TEST(FriqProblems, CartPoleQuantiser) {
   const Observation q = quantise_cartpole_friq({0.3, -1.7, 0.06, -0.2});
   EXPECT_EQ(q[0], 1.0);
   EXPECT_EQ(q[1], -1.0);

@@ -6,7 +6,7 @@
 namespace ethoarena::friq {
 namespace {
 
-TEST(DiscreteSarsa, MartinSettingsFirstSucceedAtEpisode134) {
+TEST(FriqDiscreteSarsa, MartinSettingsFirstSucceedAtEpisode134) {
   const SarsaResult r = run_discrete_sarsa(make_problem("cartpole"));
   EXPECT_EQ(r.states, 108U);
   EXPECT_EQ(r.actions, 21U);
@@ -18,7 +18,7 @@ TEST(DiscreteSarsa, MartinSettingsFirstSucceedAtEpisode134) {
     EXPECT_LT(r.episodes[i].steps, 1000U);
 }
 
-TEST(DiscreteSarsa, FriqStartStateFirstSucceedsAtEpisode36) {
+TEST(FriqDiscreteSarsa, FriqStartStateFirstSucceedsAtEpisode36) {
   SarsaOptions options;
   options.martin_start = false;
   const SarsaResult r = run_discrete_sarsa(make_problem("cartpole"), options);
@@ -26,7 +26,7 @@ TEST(DiscreteSarsa, FriqStartStateFirstSucceedsAtEpisode36) {
   EXPECT_EQ(*r.first_success, 36U);
 }
 
-TEST(DiscreteSarsa, ExplorationIsSeeded) {
+TEST(FriqDiscreteSarsa, ExplorationIsSeeded) {
   SarsaOptions options;
   options.epsilon = 0.05;
   options.max_episodes = 20;
