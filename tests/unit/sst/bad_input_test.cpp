@@ -1,5 +1,6 @@
 // Bad input: an error naming the file and line, and nothing runs half-configured.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace ethoarena::sst {
 namespace {
@@ -37,10 +38,10 @@ TEST(Observer, ClassifiesByPriority) {
   s.toy.holder = ToyHolder::kNone;
   s.dog.velocity = Vec2::Zero();
   s.dog.position = Room{}.door_inside();
-  s.dog.gaze = M_PI / 2;  // facing the door (up)
+  s.dog.gaze = std::numbers::pi / 2;  // facing the door (up)
   EXPECT_EQ(o.observe(s, 0.1).activity, Activity::kDoor);
   s.time = 0.4;
-  s.dog.gaze = -M_PI / 2;  // back to the door
+  s.dog.gaze = -std::numbers::pi / 2;  // back to the door
   EXPECT_EQ(o.observe(s, 0.1).activity, Activity::kPassive);
 }
 
@@ -48,7 +49,7 @@ TEST(Observer, ContactNeedsProximityGazeAndOneSecond) {
   Observer o = make();
   Snapshot s = base_view(0);
   s.dog.position = s.humans[0].position + Vec2(0.7, 0);
-  s.dog.gaze = M_PI;  // looking at the owner
+  s.dog.gaze = std::numbers::pi;  // looking at the owner
   for (int i = 1; i <= 5; ++i) {
     s.time = 0.1 * i;
     EXPECT_FALSE(o.observe(s, 0.1).contact_owner);  // not yet a second
@@ -76,7 +77,7 @@ TEST(Observer, ScoresAGreetingAfterAnEntryAndASeparationAfterAnExit) {
     s.humans[0].in_room = true;
     s.humans[0].position = {3.0, 3.0};
     s.dog.position = i < 20 ? Vec2(3.0, 0.8) : Vec2(3.0, 2.3);
-    s.dog.gaze = M_PI / 2;
+    s.dog.gaze = std::numbers::pi / 2;
     s.dog.tail_rate = 3.0;
     o.observe(s, 0.1);
   }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 
 #include "sst_test_support.hpp"
 
@@ -14,12 +15,9 @@ class PublishedExample : public ::testing::Test {
     RunOptions o = testing::options("typical", 1);
     o.scenario = testing::data() / "published_example.scenario";
     InProcessRun run(std::move(o));
-    result_ = new RunResult(run.run());  // NOLINT: suite-lifetime fixture data
+    result_ = std::make_unique<RunResult>(run.run());
   }
-  static void TearDownTestSuite() {
-    delete result_;
-    result_ = nullptr;
-  }
+  static void TearDownTestSuite() { result_.reset(); }
   static double at(const char* state, double t) {
     const auto& names = result_->trace.names();
     const auto idx =
@@ -42,9 +40,8 @@ class PublishedExample : public ::testing::Test {
     }
     return -1;
   }
-  static RunResult* result_;
+  static inline std::unique_ptr<RunResult> result_;
 };
-RunResult* PublishedExample::result_ = nullptr;
 
 TEST_F(PublishedExample, OwnerInAndPlaceUnknownTheDogExplores) {
   EXPECT_GT(max_between("DogExploresTheRoom", 2, 17), 0.8);
