@@ -1,7 +1,8 @@
 #include "ethoarena/five/bench.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <time.h>
+
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -19,20 +20,26 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// ns per call of f, repeated until min_seconds have passed (at least one call). The results are
-// summed into `sink` so the calls cannot be optimised away.
+// Seconds of CPU time of this thread: on a shared machine wall time mostly measures the others.
+double thread_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// CPU ns per call of f, repeated until min_seconds have passed (at least one call). The results
+// are summed into `sink` so the calls cannot be optimised away.
 template <class F>
 double time_ns(F&& f, double min_seconds, double& sink) {
-  using clock = std::chrono::steady_clock;
   sink += f();  // warm-up
   std::size_t calls = 0;
-  const auto start = clock::now();
+  const double start = thread_seconds();
   double elapsed = 0;
   std::size_t batch = 1;
   while (elapsed < min_seconds) {
     for (std::size_t i = 0; i < batch; ++i) sink += f();
     calls += batch;
-    elapsed = std::chrono::duration<double>(clock::now() - start).count();
+    elapsed = thread_seconds() - start;
     batch = std::min<std::size_t>(batch * 2, 1 << 16);
   }
   return elapsed * 1e9 / double(calls);
@@ -128,9 +135,19 @@ std::vector<Row> run(const Options& o) {
         o.min_seconds, sink);
     const double c = time_ns([&] { return double(cold.best_action(s)); }, o.min_seconds, sink);
     const double w = time_ns([&] { return double(cached.best_action(s)); }, o.min_seconds, sink);
+    QModel learning = presets::cartpole_full_grid(q);
+    double dq = 0;
+    const double wq = time_ns(
+        [&] {
+          learning.set_q(17, dq += 1e-3);
+          return double(learning.best_action(s));
+        },
+        o.min_seconds, sink);
     rows.push_back({"best action, 21 actions, 2268 rules (cold)", ref, c, "QModel, no weight cache"});
-    rows.push_back({"best action, 21 actions, 2268 rules (repeated state)", ref, w,
-                    "QModel, cached weights"});
+    rows.push_back({"best action, 21 actions, 2268 rules (repeated state, q changed)", ref, wq,
+                    "QModel, cached weights, 21 weighted sums"});
+    rows.push_back({"best action, 21 actions, 2268 rules (repeated state, q unchanged)", ref, w,
+                    "QModel, cached action values"});
   }
 
   conclusion_rows(rows, "conclusion, 10 antecedents, 11 rules", random_rule_base(10, 11, 2, 0.3), o,
@@ -177,7 +194,7 @@ std::vector<Row> run(const Options& o) {
 }
 
 std::string format(const std::vector<Row>& rows) {
-  std::string out = "| benchmark | reference ns/call | optimised ns/call | speed-up | note |\n"
+  std::string out = "| benchmark (thread CPU time) | reference ns/call | optimised ns/call | speed-up | note |\n"
                     "|---|---:|---:|---:|---|\n";
   for (const auto& r : rows) {
     const bool ref = !std::isnan(r.reference_ns);

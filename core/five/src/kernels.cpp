@@ -156,9 +156,10 @@ template <bool Action>
     const __mmask8 hit = _mm512_cmp_pd_mask(x, zero, _CMP_EQ_OQ) & active;
     const __mmask8 miss = __mmask8(~hit) & active;
     const __m512d xs = _mm512_mask_blend_pd(hit, x, one);
+    __m512d w;
     __m512d p = l % 2 == 1 ? _mm512_sqrt_pd(xs) : xs;
     for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i) p = _mm512_mul_pd(p, xs);
-    const __m512d w = _mm512_div_pd(one, p);
+    w = _mm512_div_pd(one, p);
     num = _mm512_mask_add_pd(num, miss, num, _mm512_mul_pd(w, q));
     den = _mm512_mask_add_pd(den, miss, den, w);
     hs = _mm512_mask_add_pd(hs, hit, hs, q);

@@ -10,6 +10,7 @@
 
 #include "ethoarena/common/error.hpp"
 #include "fmt/format.h"
+#include "isa.hpp"
 #include "kernels.hpp"
 
 namespace ethoarena::five {
@@ -42,7 +43,10 @@ struct QModel::Impl {
     std::vector<double> w;    // actions x rules
     std::vector<double> den;  // per action
     std::vector<char> hit;    // per action
+    std::vector<double> q_values;        // last action values computed from this entry
+    std::uint64_t q_version = ~std::uint64_t{0};  // q_version_ they belong to
   };
+  std::uint64_t q_version = 0;  // bumped by every q change; entries' q_values are then stale
   mutable std::unordered_map<std::string, Entry> cache;
   mutable std::size_t cache_bytes = 0;
   mutable std::vector<double> base;
@@ -55,7 +59,7 @@ struct QModel::Impl {
         actions(std::move(acts)),
         options(o),
         power(detail::Power::of(o.lambda ? *o.lambda : double(state_ves.size() + 1))),
-        isa(detail::detected_isa()) {
+        isa(detail::isa_for(o.kernel)) {
     if (state_ves.empty()) throw Error(ErrorCategory::kValidation, "QModel: no state dimensions");
     if (o.lambda && (!(*o.lambda > 0) || !std::isfinite(*o.lambda))) {
       throw Error(ErrorCategory::kValidation, "QModel: lambda must be > 0");
@@ -95,20 +99,36 @@ struct QModel::Impl {
     }
   }
 
-  // Aligned indices of the state (the cache key) and the state part of every rule distance.
-  std::string state_part(std::span<const double> s) const {
+  // Aligned indices of the state: the weight-cache key (results depend only on them).
+  std::string state_key(std::span<const double> s) const {
     check_state(s);
     std::string key(m() * sizeof(std::uint32_t), '\0');
-    base.assign(n(), 0.0);
     for (std::size_t i = 0; i < m(); ++i) {
       std::uint32_t j = kDontCare;
       if (!std::isnan(s[i])) {
-        const auto& ve = state_ves[i];
-        j = static_cast<std::uint32_t>(ve.universe().align_unchecked(s[i], options.alignment));
-        detail::accumulate_squares(isa, base.data(), state_cache[i].data(), ve.values()[j], n());
+        j = static_cast<std::uint32_t>(
+            state_ves[i].universe().align_unchecked(s[i], options.alignment));
       }
       std::memcpy(key.data() + i * sizeof j, &j, sizeof j);
     }
+    return key;
+  }
+
+  // The state part of every rule distance into `base`, from a key of state_key().
+  void state_part_from_key(const std::string& key) const {
+    base.assign(n(), 0.0);
+    for (std::size_t i = 0; i < m(); ++i) {
+      std::uint32_t j = kDontCare;
+      std::memcpy(&j, key.data() + i * sizeof j, sizeof j);
+      if (j == kDontCare) continue;
+      detail::accumulate_squares(isa, base.data(), state_cache[i].data(),
+                                 state_ves[i].values()[j], n());
+    }
+  }
+
+  std::string state_part(std::span<const double> s) const {
+    std::string key = state_key(s);
+    state_part_from_key(key);
     return key;
   }
 
@@ -123,7 +143,7 @@ struct QModel::Impl {
     cache_bytes = 0;
   }
 
-  const Entry& build_entry(const std::string& key) const {
+  Entry& build_entry(const std::string& key) const {
     const std::size_t na = actions.size();
     const std::size_t bytes = na * n() * sizeof(double);
     if (cache_bytes + bytes > options.weight_cache_bytes) invalidate();
@@ -158,19 +178,26 @@ struct QModel::Impl {
     if (out.size() != actions.size()) {
       throw Error(ErrorCategory::kValidation, "action_values: output buffer has the wrong size");
     }
-    const std::string key = state_part(s);
+    const std::string key = state_key(s);
     const bool use_cache = options.weight_cache_bytes >= actions.size() * n() * sizeof(double) &&
                            n() > 0;
     if (use_cache) {
       auto it = cache.find(key);
-      const Entry& e = it != cache.end() ? it->second : build_entry(key);
-      for (std::size_t v = 0; v < actions.size(); ++v) {
-        const double num = detail::dot(isa, e.w.data() + v * n(), q.data(), n());
-        const double den = e.den[v];
-        out[v] = (e.hit[v] || (den != 0 && !std::isnan(den))) ? num / den : kNaN;
+      if (it == cache.end()) state_part_from_key(key);
+      Entry& e = it != cache.end() ? it->second : build_entry(key);
+      if (e.q_version != q_version) {
+        e.q_values.resize(actions.size());
+        for (std::size_t v = 0; v < actions.size(); ++v) {
+          const double num = detail::dot(isa, e.w.data() + v * n(), q.data(), n());
+          const double den = e.den[v];
+          e.q_values[v] = (e.hit[v] || (den != 0 && !std::isnan(den))) ? num / den : kNaN;
+        }
+        e.q_version = q_version;
       }
+      std::copy(e.q_values.begin(), e.q_values.end(), out.begin());
       return;
     }
+    state_part_from_key(key);
     for (std::size_t v = 0; v < actions.size(); ++v) {
       out[v] = finish(detail::shepard_action(isa, base.data(), action_cache.data(),
                                              action_ve_values[v], q.data(), n(), power));
@@ -217,6 +244,7 @@ std::size_t QModel::add_rule(std::span<const double> state, double action, doubl
   d.raw_states.insert(d.raw_states.end(), state.begin(), state.end());
   d.raw_actions.push_back(action);
   d.q.push_back(q);
+  ++d.q_version;
   d.invalidate();
   return d.n() - 1;
 }
@@ -231,6 +259,7 @@ void QModel::remove_rule(std::size_t k) {
                      d.raw_states.begin() + (kk + 1) * static_cast<std::ptrdiff_t>(d.m()));
   d.raw_actions.erase(d.raw_actions.begin() + kk);
   d.q.erase(d.q.begin() + kk);
+  ++d.q_version;
   d.invalidate();
 }
 
@@ -239,6 +268,7 @@ void QModel::set_q(std::size_t k, double q) {
   if (k >= size()) throw Error(ErrorCategory::kValidation, fmt::format("no rule {}", k));
   if (!std::isfinite(q)) throw Error(ErrorCategory::kNumeric, "q must be finite");
   impl_->q[k] = q;
+  ++impl_->q_version;
 }
 std::span<const double> QModel::qs() const noexcept { return impl_->q; }
 std::span<const double> QModel::state_of(std::size_t k) const noexcept {

@@ -59,11 +59,32 @@ void BestActionQModelCold(benchmark::State& st) {
 }
 BENCHMARK(BestActionQModelCold)->Unit(benchmark::kMicrosecond);
 
+void BestActionQModelColdBaselineKernel(benchmark::State& st) {
+  five::QModelOptions o;
+  o.weight_cache_bytes = 0;
+  o.kernel = five::Kernel::kBaseline;
+  const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1), o);
+  for (auto _ : st) benchmark::DoNotOptimize(q.best_action(kState));
+}
+BENCHMARK(BestActionQModelColdBaselineKernel)->Unit(benchmark::kMicrosecond);
+
 void BestActionQModelCachedState(benchmark::State& st) {
   const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1));
   for (auto _ : st) benchmark::DoNotOptimize(q.best_action(kState));
 }
 BENCHMARK(BestActionQModelCachedState)->Unit(benchmark::kMicrosecond);
+
+// The FRIQ learning case: the state repeats but a q changes between calls (weights stay cached,
+// the 21 weighted sums are recomputed).
+void BestActionQModelCachedWeightsQChanged(benchmark::State& st) {
+  auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1));
+  double v = 0;
+  for (auto _ : st) {
+    q.set_q(17, v += 1e-3);
+    benchmark::DoNotOptimize(q.best_action(kState));
+  }
+}
+BENCHMARK(BestActionQModelCachedWeightsQChanged)->Unit(benchmark::kMicrosecond);
 
 five::VagueEnvironment Ruspini(std::size_t terms) {
   std::vector<five::ScalingPoint> p;

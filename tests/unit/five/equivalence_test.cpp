@@ -73,10 +73,10 @@ Implementation Table() {
 }
 
 // QModel: the last dimension is the action (singleton consequents, finite VEs only).
-Implementation QModelWith(std::size_t cache_bytes, std::string name) {
+Implementation QModelWith(std::size_t cache_bytes, std::string name, Kernel kernel = Kernel::kAuto) {
   return {std::move(name),
           [](const RandomSpec& s) { return !s.consequent_ve && !s.infinite && s.dims >= 2; },
-          [cache_bytes](const RuleBase& rb) {
+          [cache_bytes, kernel](const RuleBase& rb) {
             std::vector<VagueEnvironment> states(rb.antecedent_ves().begin(),
                                                  rb.antecedent_ves().end() - 1);
             const auto& ave = rb.antecedent_ves().back();
@@ -85,6 +85,7 @@ Implementation QModelWith(std::size_t cache_bytes, std::string name) {
                                         ave.universe().back()};
             QModelOptions o;
             o.weight_cache_bytes = cache_bytes;
+            o.kernel = kernel;
             auto q = std::make_shared<QModel>(states, ave, acts, o);
             const std::size_t m = rb.dims() - 1;
             for (std::size_t k = 0; k < rb.size(); ++k) {
@@ -109,7 +110,8 @@ std::vector<Implementation> Implementations() {
           IncrementalReasoner(),
           Table(),
           QModelWith(0, "QModelCold"),
-          QModelWith(std::size_t{1} << 24, "QModelCached")};
+          QModelWith(std::size_t{1} << 24, "QModelCached"),
+          QModelWith(0, "QModelBaselineKernel", Kernel::kBaseline)};
 }
 
 struct Case {

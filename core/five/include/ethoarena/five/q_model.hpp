@@ -23,6 +23,7 @@
 #include <span>
 #include <vector>
 
+#include "ethoarena/five/reasoner.hpp"
 #include "ethoarena/five/rule_base.hpp"
 
 namespace ethoarena::five {
@@ -33,6 +34,8 @@ struct QModelOptions {
   /// Memory for cached per-state weights (0 disables the cache).
   std::size_t weight_cache_bytes = std::size_t{64} << 20;
   Alignment alignment = Alignment::kAuto;
+  /// Kernel version (see Kernel).
+  Kernel kernel = Kernel::kAuto;
 };
 
 class QModel {

@@ -20,7 +20,8 @@
 namespace ethoarena::five {
 
 /// Which compiled version of the kernels runs. Requests the CPU cannot run fall back to the best
-/// one it can; all versions give bit-identical results.
+/// one it can; all versions give bit-identical results. (An rsqrt14 + Newton variant of the
+/// Shepard step was measured slower than sqrt + division on this machine and is not offered.)
 enum class Kernel { kAuto, kBaseline, kAvx2, kAvx512 };
 
 struct ReasonerOptions {
