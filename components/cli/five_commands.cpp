@@ -26,8 +26,10 @@ std::vector<double> parse_observation(const std::string& text) {
   while (true) {
     const std::size_t end = std::min(text.find(',', pos), text.size());
     std::string_view f(text.data() + pos, end - pos);
-    while (!f.empty() && f.front() == ' ') f.remove_prefix(1);
-    while (!f.empty() && f.back() == ' ') f.remove_suffix(1);
+    while (!f.empty() && f.front() == ' ')
+      f.remove_prefix(1);
+    while (!f.empty() && f.back() == ' ')
+      f.remove_suffix(1);
     double v = 0;
     if (f == "nan" || f == "NaN" || f == "x" || f == "-") {
       v = std::numeric_limits<double>::quiet_NaN();
@@ -35,8 +37,9 @@ std::vector<double> parse_observation(const std::string& text) {
       if (!f.empty() && f.front() == '+') f.remove_prefix(1);
       const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
       if (f.empty() || r.ec != std::errc() || r.ptr != f.data() + f.size()) {
-        throw Error(ErrorCategory::kUsage,
-                    fmt::format("--obs: value {} is '{}', expected a number or nan", x.size() + 1, f));
+        throw Error(
+            ErrorCategory::kUsage,
+            fmt::format("--obs: value {} is '{}', expected a number or nan", x.size() + 1, f));
       }
     }
     x.push_back(v);
@@ -46,7 +49,9 @@ std::vector<double> parse_observation(const std::string& text) {
   return x;
 }
 
-nlohmann::json number(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+nlohmann::json number(double v) {
+  return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+}
 
 struct EvalArgs {
   std::string rulebase;
@@ -61,8 +66,7 @@ void run_eval(const EvalArgs& a, Context& ctx) {
   const auto x = parse_observation(a.obs);
   if (x.size() != lrb.inputs.size()) {
     throw Error(ErrorCategory::kUsage, fmt::format("--obs has {} values, {} has {} inputs ({})",
-                                                   x.size(), a.rulebase, lrb.inputs.size(),
-                                                   [&] {
+                                                   x.size(), a.rulebase, lrb.inputs.size(), [&] {
                                                      std::string n;
                                                      for (const auto& v : lrb.inputs) {
                                                        n += (n.empty() ? "" : ",") + v.name;
@@ -76,18 +80,21 @@ void run_eval(const EvalArgs& a, Context& ctx) {
     if (!o) throw Error(ErrorCategory::kUsage, fmt::format("no output variable '{}'", a.output));
     outs.push_back(*o);
   } else {
-    for (std::size_t o = 0; o < lrb.outputs.size(); ++o) outs.push_back(o);
+    for (std::size_t o = 0; o < lrb.outputs.size(); ++o)
+      outs.push_back(o);
   }
   nlohmann::json j;
   j["rulebase"] = a.rulebase;
   j["observation"] = nlohmann::json::array();
-  for (const double v : x) j["observation"].push_back(number(v));
+  for (const double v : x)
+    j["observation"].push_back(number(v));
   j["outputs"] = nlohmann::json::array();
   for (const std::size_t o : outs) {
     const auto reasoner = lrb.compile(o);
     const double y = reasoner.conclude(x);
     nlohmann::json jo{{"name", lrb.outputs[o].name}, {"value", number(y)}};
-    if (!a.json) std::printf("%s = %s\n", lrb.outputs[o].name.c_str(), fmt::format("{}", y).c_str());
+    if (!a.json)
+      std::printf("%s = %s\n", lrb.outputs[o].name.c_str(), fmt::format("{}", y).c_str());
     if (a.weights) {
       const auto w = reasoner.weights(x);
       // The rules of this output in file order (the compiled rule base keeps that order).
@@ -99,7 +106,8 @@ void run_eval(const EvalArgs& a, Context& ctx) {
       for (std::size_t k = 0; k < w.size(); ++k) {
         jo["weights"].push_back({{"rule", k + 1}, {"line", lines[k]}, {"weight", number(w[k])}});
         if (!a.json) {
-          std::printf("  rule %zu (line %d): %s\n", k + 1, lines[k], fmt::format("{}", w[k]).c_str());
+          std::printf("  rule %zu (line %d): %s\n", k + 1, lines[k],
+                      fmt::format("{}", w[k]).c_str());
         }
       }
     }
@@ -133,7 +141,8 @@ void add_five_commands(CLI::App& app, Context& context) {
   plot->callback([plot_rb, plot_out, &context] {
     const auto files = five::write_partition_plots(five::load_fll(*plot_rb), *plot_out);
     if (!context.quiet()) {
-      for (const auto& f : files) std::printf("%s\n", f.string().c_str());
+      for (const auto& f : files)
+        std::printf("%s\n", f.string().c_str());
     }
     context.exit_code = exit_code::kOk;
   });

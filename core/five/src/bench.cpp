@@ -1,8 +1,8 @@
 #include "ethoarena/five/bench.hpp"
 
-#include <algorithm>
 #include <time.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -37,7 +37,8 @@ double time_ns(F&& f, double min_seconds, double& sink) {
   double elapsed = 0;
   std::size_t batch = 1;
   while (elapsed < min_seconds) {
-    for (std::size_t i = 0; i < batch; ++i) sink += f();
+    for (std::size_t i = 0; i < batch; ++i)
+      sink += f();
     calls += batch;
     elapsed = thread_seconds() - start;
     batch = std::min<std::size_t>(batch * 2, 1 << 16);
@@ -49,7 +50,8 @@ std::vector<double> random_q(std::size_t n, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> d(-1000, 1000);
   std::vector<double> q(n);
-  for (auto& v : q) v = d(rng);
+  for (auto& v : q)
+    v = d(rng);
   return q;
 }
 
@@ -71,7 +73,8 @@ RuleBase random_rule_base(std::size_t dims, std::size_t rules, unsigned seed, do
   std::bernoulli_distribution nan(nan_rate);
   std::vector<double> a(dims);
   for (std::size_t r = 0; r < rules; ++r) {
-    for (auto& v : a) v = nan(rng) ? kNaN : x(rng);
+    for (auto& v : a)
+      v = nan(rng) ? kNaN : x(rng);
     rb.add_rule(a, q(rng));
   }
   return rb;
@@ -95,10 +98,9 @@ void conclusion_rows(std::vector<Row>& rows, const std::string& name, const Rule
   const auto xs = observations(rb, 64, 5);
   std::size_t i = 0;
   const Reasoner r(rb);
-  const double ref = time_ns([&] { return reference::conclude(rb, xs[i++ % xs.size()]); },
-                             o.min_seconds, sink);
-  const double opt =
-      time_ns([&] { return r.conclude(xs[i++ % xs.size()]); }, o.min_seconds, sink);
+  const double ref =
+      time_ns([&] { return reference::conclude(rb, xs[i++ % xs.size()]); }, o.min_seconds, sink);
+  const double opt = time_ns([&] { return r.conclude(xs[i++ % xs.size()]); }, o.min_seconds, sink);
   rows.push_back({name, ref, opt, fmt::format("kernel {}", r.kernel_name())});
 }
 
@@ -143,7 +145,8 @@ std::vector<Row> run(const Options& o) {
           return double(learning.best_action(s));
         },
         o.min_seconds, sink);
-    rows.push_back({"best action, 21 actions, 2268 rules (cold)", ref, c, "QModel, no weight cache"});
+    rows.push_back(
+        {"best action, 21 actions, 2268 rules (cold)", ref, c, "QModel, no weight cache"});
     rows.push_back({"best action, 21 actions, 2268 rules (repeated state, q changed)", ref, wq,
                     "QModel, cached weights, 21 weighted sums"});
     rows.push_back({"best action, 21 actions, 2268 rules (repeated state, q unchanged)", ref, w,
@@ -160,7 +163,8 @@ std::vector<Row> run(const Options& o) {
     const RuleBase full = presets::cartpole_full_grid_rule_base(random_q(2268, 4));
     auto ves = full.antecedent_ves();
     RuleBase rb(ves);
-    for (std::size_t k = 0; k < 182; ++k) rb.add_rule(full.antecedents(idx[k]), full.consequent(idx[k]));
+    for (std::size_t k = 0; k < 182; ++k)
+      rb.add_rule(full.antecedents(idx[k]), full.consequent(idx[k]));
     conclusion_rows(rows, "conclusion, 5 antecedents, 182 rules", rb, o, sink);
   }
   {
@@ -169,8 +173,8 @@ std::vector<Row> run(const Options& o) {
     const ConclusionTable t(r);
     const auto xs = observations(rb, 64, 7);
     std::size_t i = 0;
-    const double ref = time_ns([&] { return reference::conclude(rb, xs[i++ % 64]); }, o.min_seconds,
-                               sink);
+    const double ref =
+        time_ns([&] { return reference::conclude(rb, xs[i++ % 64]); }, o.min_seconds, sink);
     const double opt = time_ns([&] { return t.conclude(xs[i++ % 64]); }, o.min_seconds, sink);
     rows.push_back({"conclusion, 1 antecedent, 9 rules, look-up table", ref, opt,
                     fmt::format("{} entries", t.entries())});
@@ -182,8 +186,8 @@ std::vector<Row> run(const Options& o) {
         const Reasoner r(rb);
         const auto xs = observations(rb, 16, 9);
         std::size_t i = 0;
-        const double opt = time_ns([&] { return r.conclude(xs[i++ % 16]); }, o.min_seconds / 4,
-                                   sink);
+        const double opt =
+            time_ns([&] { return r.conclude(xs[i++ % 16]); }, o.min_seconds / 4, sink);
         rows.push_back({fmt::format("scaling: {} dims x {} rules", dims, rules), kNaN, opt,
                         fmt::format("{:.3f} ns per rule x dim", opt / double(dims * rules))});
       }
@@ -194,8 +198,9 @@ std::vector<Row> run(const Options& o) {
 }
 
 std::string format(const std::vector<Row>& rows) {
-  std::string out = "| benchmark (thread CPU time) | reference ns/call | optimised ns/call | speed-up | note |\n"
-                    "|---|---:|---:|---:|---|\n";
+  std::string out =
+      "| benchmark (thread CPU time) | reference ns/call | optimised ns/call | speed-up | note |\n"
+      "|---|---:|---:|---:|---|\n";
   for (const auto& r : rows) {
     const bool ref = !std::isnan(r.reference_ns);
     out += fmt::format("| {} | {} | {:.1f} | {} | {} |\n", r.name,

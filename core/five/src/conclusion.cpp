@@ -35,7 +35,8 @@ void weights_from_distances(std::span<const double> rd, double lambda, std::span
     any_pos = any_pos || r > 0;
   }
   if (hit) {
-    for (std::size_t k = 0; k < rd.size(); ++k) w[k] = rd[k] == 0 ? 1.0 : 0.0;
+    for (std::size_t k = 0; k < rd.size(); ++k)
+      w[k] = rd[k] == 0 ? 1.0 : 0.0;
     return;
   }
   double sum = 0;
@@ -48,7 +49,8 @@ void weights_from_distances(std::span<const double> rd, double lambda, std::span
     std::fill(w.begin(), w.end(), kNaN);
     return;
   }
-  for (auto& v : w) v /= sum;
+  for (auto& v : w)
+    v /= sum;
 }
 
 double consequent_value(const VagueEnvironment& ve, double vagc) {
@@ -73,7 +75,8 @@ double conclude_from_distances(const RuleBase& rb, std::span<const double> rd) {
   if (hit) {
     bool any_hit_vneg = false;
     if (cve) {
-      for (std::size_t k = 0; k < n; ++k) any_hit_vneg = any_hit_vneg || (rd[k] == 0 && v[k] < 0);
+      for (std::size_t k = 0; k < n; ++k)
+        any_hit_vneg = any_hit_vneg || (rd[k] == 0 && v[k] < 0);
     }
     double sum = 0;
     double count = 0;

@@ -29,7 +29,8 @@ ConclusionTable::ConclusionTable(const Reasoner& reasoner, std::size_t max_entri
   for (std::size_t e = 0; e < total; ++e) {
     for (std::size_t i = 0; i < m; ++i) {
       const std::size_t j = idx[i];
-      x[i] = j == universes_[i].size() ? std::numeric_limits<double>::quiet_NaN() : universes_[i][j];
+      x[i] =
+          j == universes_[i].size() ? std::numeric_limits<double>::quiet_NaN() : universes_[i][j];
     }
     table_[e] = reasoner.conclude(x);
     for (std::size_t i = m; i-- > 0;) {  // last dimension fastest, matching strides_
@@ -41,8 +42,8 @@ ConclusionTable::ConclusionTable(const Reasoner& reasoner, std::size_t max_entri
 
 double ConclusionTable::conclude(std::span<const double> x) const {
   if (x.size() != universes_.size()) {
-    throw Error(ErrorCategory::kValidation,
-                fmt::format("observation has {} values, the table {}", x.size(), universes_.size()));
+    throw Error(ErrorCategory::kValidation, fmt::format("observation has {} values, the table {}",
+                                                        x.size(), universes_.size()));
   }
   std::size_t e = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {

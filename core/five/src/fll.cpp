@@ -16,9 +16,12 @@ namespace ethoarena::five {
 
 double Term::core() const {
   switch (shape) {
-    case Shape::kTriangle: return params.at(1);
-    case Shape::kTrapezoid: return (params.at(1) + params.at(2)) / 2;
-    case Shape::kConstant: return params.at(0);
+    case Shape::kTriangle:
+      return params.at(1);
+    case Shape::kTrapezoid:
+      return (params.at(1) + params.at(2)) / 2;
+    case Shape::kConstant:
+      return params.at(0);
   }
   return params.at(0);
 }
@@ -93,7 +96,8 @@ RuleBase LinguisticRuleBase::to_rule_base(std::size_t output) const {
   }
   const Variable& out = outputs[output];
   std::vector<VagueEnvironment> ves;
-  for (const auto& v : inputs) ves.push_back(v.vague_environment());
+  for (const auto& v : inputs)
+    ves.push_back(v.vague_environment());
   std::optional<VagueEnvironment> cve;
   if (!out.singleton()) cve = out.vague_environment();
   RuleBase rb(std::move(ves), std::move(cve));
@@ -160,9 +164,11 @@ class Parser {
     std::vector<Token> out;
     std::size_t i = 0;
     while (i < s.size()) {
-      while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+      while (i < s.size() && (s[i] == ' ' || s[i] == '\t'))
+        ++i;
       const std::size_t b = i;
-      while (i < s.size() && s[i] != ' ' && s[i] != '\t') ++i;
+      while (i < s.size() && s[i] != ' ' && s[i] != '\t')
+        ++i;
       if (i > b) out.push_back({s.substr(b, i - b), base_column + int(b)});
     }
     return out;
@@ -299,8 +305,12 @@ class Parser {
                                "variable)",
                                key));
       case Section::kInput:
-      case Section::kOutput: variable_key(key, tok, kcol, vcol); return;
-      case Section::kRules: rule_key(key, value, tok, kcol, vcol); return;
+      case Section::kOutput:
+        variable_key(key, tok, kcol, vcol);
+        return;
+      case Section::kRules:
+        rule_key(key, value, tok, kcol, vcol);
+        return;
     }
   }
 
@@ -319,7 +329,8 @@ class Parser {
       if (tok.size() < 2) fail(vcol, "expected 'term: NAME Triangle|Trapezoid|Constant values'");
       Term t;
       t.name = std::string(tok[0].text);
-      if (v.term_index(t.name)) fail(tok[0].column, fmt::format("term '{}' is defined twice", t.name));
+      if (v.term_index(t.name))
+        fail(tok[0].column, fmt::format("term '{}' is defined twice", t.name));
       std::size_t want = 0;
       if (tok[1].text == "Triangle") {
         t.shape = Term::Shape::kTriangle;
@@ -350,8 +361,8 @@ class Parser {
       v.terms.push_back(std::move(t));
       return;
     }
-    static constexpr std::string_view kIgnored[] = {
-        "lock-range", "aggregation", "defuzzifier", "default", "lock-previous", "lock-valid"};
+    static constexpr std::string_view kIgnored[] = {"lock-range", "aggregation",   "defuzzifier",
+                                                    "default",    "lock-previous", "lock-valid"};
     if (std::find(std::begin(kIgnored), std::end(kIgnored), key) != std::end(kIgnored)) return;
     fail(kcol, fmt::format("unknown variable setting '{}' (expected range, term, enabled, "
                            "description, lock-range, aggregation, defuzzifier, default or "
@@ -375,7 +386,9 @@ class Parser {
     r.consequents.assign(rb_.outputs.size(), std::nullopt);
     std::size_t i = 0;
     auto expect = [&](std::string_view word) {
-      if (i >= tok.size()) fail(tok.empty() ? vcol : tok.back().column, fmt::format("expected '{}' at end of rule", word));
+      if (i >= tok.size())
+        fail(tok.empty() ? vcol : tok.back().column,
+             fmt::format("expected '{}' at end of rule", word));
       if (tok[i].text != word) {
         fail(tok[i].column, fmt::format("expected '{}', found '{}'", word, tok[i].text));
       }
@@ -399,8 +412,8 @@ class Parser {
       const Token& term = word("a term");
       if (term.text == "not" || term.text == "very" || term.text == "somewhat" ||
           term.text == "seldom" || term.text == "extremely") {
-        fail(term.column, fmt::format("hedge '{}' is not supported by FIVE (expected a term)",
-                                      term.text));
+        fail(term.column,
+             fmt::format("hedge '{}' is not supported by FIVE (expected a term)", term.text));
       }
       if (mentioned[*vi]) {
         fail(var.column, fmt::format("input '{}' appears twice in the rule", var.text));
@@ -430,14 +443,16 @@ class Parser {
       expect("is");
       const Token& term = word("a term");
       const auto ti = rb_.outputs[*oi].term_index(term.text);
-      if (!ti) fail(term.column, fmt::format("unknown term '{}' of output '{}'", term.text, var.text));
+      if (!ti)
+        fail(term.column, fmt::format("unknown term '{}' of output '{}'", term.text, var.text));
       if (r.consequents[*oi]) fail(var.column, fmt::format("output '{}' appears twice", var.text));
       r.consequents[*oi] = *ti;
       any_consequent = true;
       if (i == tok.size()) break;
       const Token& next = word("'and'");
       if (next.text == "with") fail(next.column, "rule weights ('with') are not supported by FIVE");
-      if (next.text != "and") fail(next.column, fmt::format("expected 'and', found '{}'", next.text));
+      if (next.text != "and")
+        fail(next.column, fmt::format("expected 'and', found '{}'", next.text));
     }
     if (!any_consequent) fail(vcol, "expected a consequent");
     rb_.rules.push_back(std::move(r));
@@ -451,7 +466,9 @@ class Parser {
   LinguisticRuleBase rb_;
 };
 
-std::string num(double v) { return fmt::format("{}", v); }
+std::string num(double v) {
+  return fmt::format("{}", v);
+}
 
 }  // namespace
 
@@ -492,14 +509,18 @@ std::string to_fll(const LinguisticRuleBase& rb) {
                           : t.shape == Term::Shape::kTrapezoid ? "Trapezoid"
                                                                : "Constant";
       out += fmt::format("  term: {} {}", t.name, shape);
-      for (const double p : t.params) out += " " + num(p);
+      for (const double p : t.params)
+        out += " " + num(p);
       out += "\n";
     }
   };
-  for (const auto& v : rb.inputs) variable(v, true);
-  for (const auto& v : rb.outputs) variable(v, false);
-  out += "RuleBlock: five\n  enabled: true\n  conjunction: AlgebraicProduct\n"
-         "  disjunction: none\n  implication: AlgebraicProduct\n  activation: General\n";
+  for (const auto& v : rb.inputs)
+    variable(v, true);
+  for (const auto& v : rb.outputs)
+    variable(v, false);
+  out +=
+      "RuleBlock: five\n  enabled: true\n  conjunction: AlgebraicProduct\n"
+      "  disjunction: none\n  implication: AlgebraicProduct\n  activation: General\n";
   for (const auto& r : rb.rules) {
     std::string ante;
     for (std::size_t i = 0; i < rb.inputs.size(); ++i) {

@@ -21,7 +21,8 @@ constexpr std::size_t kLanes = 8;
   if (pw.integer == 0) return std::pow(x, -0.5 * pw.lambda);
   const int l = pw.integer;
   double p = l % 2 == 1 ? std::sqrt(x) : x;
-  for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i) p *= x;
+  for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i)
+    p *= x;
   return 1.0 / p;
 }
 
@@ -65,9 +66,11 @@ template <bool Action>
     hc[j] += hit ? 1.0 : 0.0;
   };
   for (std::size_t r = 0; r < blocks; r += kLanes) {
-    for (std::size_t j = 0; j < kLanes; ++j) one(r + j, j);
+    for (std::size_t j = 0; j < kLanes; ++j)
+      one(r + j, j);
   }
-  for (std::size_t r = blocks; r < n; ++r) one(r, r - blocks);
+  for (std::size_t r = blocks; r < n; ++r)
+    one(r, r - blocks);
   ShepardSums s;
   for (std::size_t j = 0; j < kLanes; ++j) {
     s.num += num[j];
@@ -85,45 +88,49 @@ template <bool Action>
   return shepard_body<Action>(base, a, av, b, n, p);
 }
 
-[[gnu::always_inline]] inline void inverse_power_dispatch(const double* x, double* w,
-                                                          std::size_t n, Power p) {
-  for (std::size_t r = 0; r < n; ++r) w[r] = inv_pow(x[r], p);
+[[gnu::always_inline]] inline void inverse_power_dispatch(const double* x, double* w, std::size_t n,
+                                                          Power p) {
+  for (std::size_t r = 0; r < n; ++r)
+    w[r] = inv_pow(x[r], p);
 }
 
 [[gnu::always_inline]] inline double dot_body(const double* w, const double* q, std::size_t n) {
   double acc[kLanes] = {};
   const std::size_t blocks = n / kLanes * kLanes;
   for (std::size_t r = 0; r < blocks; r += kLanes) {
-    for (std::size_t j = 0; j < kLanes; ++j) acc[j] += w[r + j] * q[r + j];
+    for (std::size_t j = 0; j < kLanes; ++j)
+      acc[j] += w[r + j] * q[r + j];
   }
-  for (std::size_t r = blocks; r < n; ++r) acc[r - blocks] += w[r] * q[r];
+  for (std::size_t r = blocks; r < n; ++r)
+    acc[r - blocks] += w[r] * q[r];
   double s = 0;
-  for (double v : acc) s += v;
+  for (double v : acc)
+    s += v;
   return s;
 }
 
 // One set of entry points per ISA. The bodies are identical; only the code generation differs.
-#define ETHOARENA_FIVE_KERNELS(SUFFIX, TARGET)                                                  \
-  TARGET void accumulate_##SUFFIX(double* acc, const double* c, double o, std::size_t n) {     \
-    accumulate_body(acc, c, o, n);                                                              \
-  }                                                                                             \
-  TARGET void add_action_##SUFFIX(const double* base, const double* a, double av, double* x,   \
-                                  std::size_t n) {                                              \
-    add_action_body(base, a, av, x, n);                                                         \
-  }                                                                                             \
-  [[maybe_unused]] TARGET ShepardSums shepard_##SUFFIX(const double* x, const double* b, std::size_t n,         \
-                                      Power p) {                                                \
-    return shepard_dispatch<false>(x, nullptr, 0.0, b, n, p);                                   \
-  }                                                                                             \
-  [[maybe_unused]] TARGET ShepardSums shepard_action_##SUFFIX(const double* base, const double* a, double av,   \
-                                             const double* b, std::size_t n, Power p) {         \
-    return shepard_dispatch<true>(base, a, av, b, n, p);                                        \
-  }                                                                                             \
-  TARGET void inverse_power_##SUFFIX(const double* x, double* w, std::size_t n, Power p) {     \
-    inverse_power_dispatch(x, w, n, p);                                                         \
-  }                                                                                             \
-  TARGET double dot_##SUFFIX(const double* w, const double* q, std::size_t n) {                \
-    return dot_body(w, q, n);                                                                   \
+#define ETHOARENA_FIVE_KERNELS(SUFFIX, TARGET)                                                   \
+  TARGET void accumulate_##SUFFIX(double* acc, const double* c, double o, std::size_t n) {       \
+    accumulate_body(acc, c, o, n);                                                               \
+  }                                                                                              \
+  TARGET void add_action_##SUFFIX(const double* base, const double* a, double av, double* x,     \
+                                  std::size_t n) {                                               \
+    add_action_body(base, a, av, x, n);                                                          \
+  }                                                                                              \
+  [[maybe_unused]] TARGET ShepardSums shepard_##SUFFIX(const double* x, const double* b,         \
+                                                       std::size_t n, Power p) {                 \
+    return shepard_dispatch<false>(x, nullptr, 0.0, b, n, p);                                    \
+  }                                                                                              \
+  [[maybe_unused]] TARGET ShepardSums shepard_action_##SUFFIX(                                   \
+      const double* base, const double* a, double av, const double* b, std::size_t n, Power p) { \
+    return shepard_dispatch<true>(base, a, av, b, n, p);                                         \
+  }                                                                                              \
+  TARGET void inverse_power_##SUFFIX(const double* x, double* w, std::size_t n, Power p) {       \
+    inverse_power_dispatch(x, w, n, p);                                                          \
+  }                                                                                              \
+  TARGET double dot_##SUFFIX(const double* w, const double* q, std::size_t n) {                  \
+    return dot_body(w, q, n);                                                                    \
   }
 
 // A macro is the only way to stamp out the same functions with different target attributes.
@@ -158,7 +165,8 @@ template <bool Action>
     const __m512d xs = _mm512_mask_blend_pd(hit, x, one);
     __m512d w;
     __m512d p = l % 2 == 1 ? _mm512_sqrt_pd(xs) : xs;
-    for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i) p = _mm512_mul_pd(p, xs);
+    for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i)
+      p = _mm512_mul_pd(p, xs);
     w = _mm512_div_pd(one, p);
     num = _mm512_mask_add_pd(num, miss, num, _mm512_mul_pd(w, q));
     den = _mm512_mask_add_pd(den, miss, den, w);
@@ -182,8 +190,8 @@ template <bool Action>
 
 template <bool Action>
 [[gnu::target("avx2,fma")]] ShepardSums shepard_simd256(const double* base, const double* a,
-                                                        double av, const double* b,
-                                                        std::size_t n, int l) {
+                                                        double av, const double* b, std::size_t n,
+                                                        int l) {
   const __m256d zero = _mm256_setzero_pd();
   const __m256d one = _mm256_set1_pd(1.0);
   const __m256d vav = _mm256_set1_pd(av);
@@ -204,7 +212,8 @@ template <bool Action>
     const __m256d miss = _mm256_andnot_pd(hit, active);
     const __m256d xs = _mm256_blendv_pd(x, one, hit);
     __m256d p = l % 2 == 1 ? _mm256_sqrt_pd(xs) : xs;
-    for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i) p = _mm256_mul_pd(p, xs);
+    for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i)
+      p = _mm256_mul_pd(p, xs);
     const __m256d w = _mm256_div_pd(one, p);
     num[half] = _mm256_blendv_pd(num[half], _mm256_add_pd(num[half], _mm256_mul_pd(w, q)), miss);
     den[half] = _mm256_blendv_pd(den[half], _mm256_add_pd(den[half], w), miss);
@@ -264,9 +273,12 @@ Isa usable_isa(Isa wanted) noexcept {
 
 const char* isa_name(Isa isa) noexcept {
   switch (isa) {
-    case Isa::kAvx512: return "avx512";
-    case Isa::kAvx2: return "avx2";
-    case Isa::kBaseline: return "baseline";
+    case Isa::kAvx512:
+      return "avx512";
+    case Isa::kAvx2:
+      return "avx2";
+    case Isa::kBaseline:
+      return "baseline";
   }
   return "baseline";
 }
@@ -280,53 +292,71 @@ Power Power::of(double lambda) noexcept {
 
 void accumulate_squares(Isa isa, double* acc, const double* c, double o, std::size_t n) noexcept {
   switch (isa) {
-    case Isa::kAvx512: return accumulate_avx512(acc, c, o, n);
-    case Isa::kAvx2: return accumulate_avx2(acc, c, o, n);
-    case Isa::kBaseline: return accumulate_baseline(acc, c, o, n);
+    case Isa::kAvx512:
+      return accumulate_avx512(acc, c, o, n);
+    case Isa::kAvx2:
+      return accumulate_avx2(acc, c, o, n);
+    case Isa::kBaseline:
+      return accumulate_baseline(acc, c, o, n);
   }
 }
 
 void add_action_square(Isa isa, const double* base, const double* a, double av, double* x,
                        std::size_t n) noexcept {
   switch (isa) {
-    case Isa::kAvx512: return add_action_avx512(base, a, av, x, n);
-    case Isa::kAvx2: return add_action_avx2(base, a, av, x, n);
-    case Isa::kBaseline: return add_action_baseline(base, a, av, x, n);
+    case Isa::kAvx512:
+      return add_action_avx512(base, a, av, x, n);
+    case Isa::kAvx2:
+      return add_action_avx2(base, a, av, x, n);
+    case Isa::kBaseline:
+      return add_action_baseline(base, a, av, x, n);
   }
 }
 
 ShepardSums shepard(Isa isa, const double* x, const double* b, std::size_t n, Power p) noexcept {
   switch (isa) {
-    case Isa::kAvx512: return shepard512<false>(x, nullptr, 0.0, b, n, p);
-    case Isa::kAvx2: return shepard256<false>(x, nullptr, 0.0, b, n, p);
-    case Isa::kBaseline: break;
+    case Isa::kAvx512:
+      return shepard512<false>(x, nullptr, 0.0, b, n, p);
+    case Isa::kAvx2:
+      return shepard256<false>(x, nullptr, 0.0, b, n, p);
+    case Isa::kBaseline:
+      break;
   }
   return shepard_baseline(x, b, n, p);
 }
 
-ShepardSums shepard_action(Isa isa, const double* base, const double* a, double av,
-                           const double* b, std::size_t n, Power p) noexcept {
+ShepardSums shepard_action(Isa isa, const double* base, const double* a, double av, const double* b,
+                           std::size_t n, Power p) noexcept {
   switch (isa) {
-    case Isa::kAvx512: return shepard512<true>(base, a, av, b, n, p);
-    case Isa::kAvx2: return shepard256<true>(base, a, av, b, n, p);
-    case Isa::kBaseline: break;
+    case Isa::kAvx512:
+      return shepard512<true>(base, a, av, b, n, p);
+    case Isa::kAvx2:
+      return shepard256<true>(base, a, av, b, n, p);
+    case Isa::kBaseline:
+      break;
   }
   return shepard_action_baseline(base, a, av, b, n, p);
 }
 
 void inverse_power(Isa isa, const double* x, double* w, std::size_t n, Power p) noexcept {
   switch (isa) {
-    case Isa::kAvx512: return inverse_power_avx512(x, w, n, p);
-    case Isa::kAvx2: return inverse_power_avx2(x, w, n, p);
-    case Isa::kBaseline: return inverse_power_baseline(x, w, n, p);
+    case Isa::kAvx512:
+      return inverse_power_avx512(x, w, n, p);
+    case Isa::kAvx2:
+      return inverse_power_avx2(x, w, n, p);
+    case Isa::kBaseline:
+      return inverse_power_baseline(x, w, n, p);
   }
 }
 
 double dot(Isa isa, const double* w, const double* q, std::size_t n) noexcept {
   switch (isa) {
-    case Isa::kAvx512: return dot_avx512(w, q, n);
-    case Isa::kAvx2: return dot_avx2(w, q, n);
-    case Isa::kBaseline: break;
+    case Isa::kAvx512:
+      return dot_avx512(w, q, n);
+    case Isa::kAvx2:
+      return dot_avx2(w, q, n);
+    case Isa::kBaseline:
+      break;
   }
   return dot_baseline(w, q, n);
 }

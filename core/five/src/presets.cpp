@@ -12,7 +12,9 @@ std::vector<Universe> cartpole_state_universes() {
           Universe::colon(-pi / 2, pi / 1000, pi / 2), Universe::colon(-8, 0.016, 8)};
 }
 
-Universe cartpole_action_universe() { return Universe::colon(-4, 0.008, 4); }
+Universe cartpole_action_universe() {
+  return Universe::colon(-4, 0.008, 4);
+}
 
 std::vector<VagueEnvironment> cartpole_state_ves() {
   const double scaling[] = {1.0, 1.0, 21.485917317405871, 1.0};
@@ -28,7 +30,9 @@ VagueEnvironment cartpole_action_ve() {
   return VagueEnvironment::constant(cartpole_action_universe(), (21.0 - 1.0) / 2.0);
 }
 
-std::vector<double> cartpole_actions() { return Universe::colon(-1, 0.1, 1).points(); }
+std::vector<double> cartpole_actions() {
+  return Universe::colon(-1, 0.1, 1).points();
+}
 
 std::vector<std::vector<double>> cartpole_state_grids() {
   return {{-1, 1},

@@ -19,7 +19,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::uint32_t kDontCare = std::numeric_limits<std::uint32_t>::max();
 
-bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+bool same(double a, double b) {
+  return a == b || (std::isnan(a) && std::isnan(b));
+}
 }  // namespace
 
 struct QModel::Impl {
@@ -31,19 +33,19 @@ struct QModel::Impl {
   detail::Isa isa;
   std::vector<double> action_ve_values;  // VE value of every entry of `actions`
 
-  std::vector<double> raw_states;                 // row-major rule states (m per rule)
-  std::vector<double> raw_actions;                // rule actions
-  std::vector<std::vector<double>> state_cache;   // [dim][rule] VE values, NaN = don't care
-  std::vector<double> action_cache;               // [rule] VE value, NaN = don't care
+  std::vector<double> raw_states;                // row-major rule states (m per rule)
+  std::vector<double> raw_actions;               // rule actions
+  std::vector<std::vector<double>> state_cache;  // [dim][rule] VE values, NaN = don't care
+  std::vector<double> action_cache;              // [rule] VE value, NaN = don't care
   std::vector<double> q;
 
   // Per quantised state (aligned indices): unnormalised weights per action (hit masks for exact
   // hits) and their denominators (sum of weights or the number of hits).
   struct Entry {
-    std::vector<double> w;    // actions x rules
-    std::vector<double> den;  // per action
-    std::vector<char> hit;    // per action
-    std::vector<double> q_values;        // last action values computed from this entry
+    std::vector<double> w;                        // actions x rules
+    std::vector<double> den;                      // per action
+    std::vector<char> hit;                        // per action
+    std::vector<double> q_values;                 // last action values computed from this entry
     std::uint64_t q_version = ~std::uint64_t{0};  // q_version_ they belong to
   };
   std::uint64_t q_version = 0;  // bumped by every q change; entries' q_values are then stale
@@ -66,14 +68,16 @@ struct QModel::Impl {
     }
     for (const auto& ve : state_ves) {
       if (ve.is_infinite()) {
-        throw Error(ErrorCategory::kValidation, "QModel: state VEs must be finite (no Inf scaling)");
+        throw Error(ErrorCategory::kValidation,
+                    "QModel: state VEs must be finite (no Inf scaling)");
       }
     }
     if (action_ve.is_infinite()) {
       throw Error(ErrorCategory::kValidation, "QModel: the action VE must be finite");
     }
     if (actions.empty()) throw Error(ErrorCategory::kValidation, "QModel: no actions");
-    for (const double av : actions) action_ve_values.push_back(action_value(av));
+    for (const double av : actions)
+      action_ve_values.push_back(action_value(av));
     state_cache.resize(state_ves.size());
   }
 
@@ -121,8 +125,8 @@ struct QModel::Impl {
       std::uint32_t j = kDontCare;
       std::memcpy(&j, key.data() + i * sizeof j, sizeof j);
       if (j == kDontCare) continue;
-      detail::accumulate_squares(isa, base.data(), state_cache[i].data(),
-                                 state_ves[i].values()[j], n());
+      detail::accumulate_squares(isa, base.data(), state_cache[i].data(), state_ves[i].values()[j],
+                                 n());
     }
   }
 
@@ -157,9 +161,11 @@ struct QModel::Impl {
       detail::add_action_square(isa, base.data(), action_cache.data(), action_ve_values[v],
                                 x2.data(), n());
       std::size_t hits = 0;
-      for (std::size_t r = 0; r < n(); ++r) hits += x2[r] == 0 ? 1 : 0;
+      for (std::size_t r = 0; r < n(); ++r)
+        hits += x2[r] == 0 ? 1 : 0;
       if (hits > 0) {
-        for (std::size_t r = 0; r < n(); ++r) w[r] = x2[r] == 0 ? 1.0 : 0.0;
+        for (std::size_t r = 0; r < n(); ++r)
+          w[r] = x2[r] == 0 ? 1.0 : 0.0;
         e.den[v] = double(hits);
         e.hit[v] = 1;
       } else {
@@ -179,8 +185,8 @@ struct QModel::Impl {
       throw Error(ErrorCategory::kValidation, "action_values: output buffer has the wrong size");
     }
     const std::string key = state_key(s);
-    const bool use_cache = options.weight_cache_bytes >= actions.size() * n() * sizeof(double) &&
-                           n() > 0;
+    const bool use_cache =
+        options.weight_cache_bytes >= actions.size() * n() * sizeof(double) && n() > 0;
     if (use_cache) {
       auto it = cache.find(key);
       if (it == cache.end()) state_part_from_key(key);
@@ -218,14 +224,24 @@ QModel::QModel(QModel&&) noexcept = default;
 QModel& QModel::operator=(QModel&&) noexcept = default;
 QModel::~QModel() = default;
 
-std::size_t QModel::state_dims() const noexcept { return impl_->m(); }
-std::size_t QModel::size() const noexcept { return impl_->n(); }
-double QModel::lambda() const noexcept { return impl_->power.lambda; }
-const std::vector<double>& QModel::actions() const noexcept { return impl_->actions; }
+std::size_t QModel::state_dims() const noexcept {
+  return impl_->m();
+}
+std::size_t QModel::size() const noexcept {
+  return impl_->n();
+}
+double QModel::lambda() const noexcept {
+  return impl_->power.lambda;
+}
+const std::vector<double>& QModel::actions() const noexcept {
+  return impl_->actions;
+}
 const VagueEnvironment& QModel::state_ve(std::size_t i) const noexcept {
   return impl_->state_ves[i];
 }
-const VagueEnvironment& QModel::action_ve() const noexcept { return impl_->action_ve; }
+const VagueEnvironment& QModel::action_ve() const noexcept {
+  return impl_->action_ve;
+}
 
 std::size_t QModel::add_rule(std::span<const double> state, double action, double q) {
   auto& d = *impl_;
@@ -236,9 +252,9 @@ std::size_t QModel::add_rule(std::span<const double> state, double action, doubl
   if (!std::isfinite(q)) throw Error(ErrorCategory::kNumeric, "q must be finite");
   for (std::size_t i = 0; i < d.m(); ++i) {
     const auto& ve = d.state_ves[i];
-    d.state_cache[i].push_back(std::isnan(state[i])
-                                   ? kNaN
-                                   : ve.values()[ve.universe().align(state[i], Alignment::kArgmin)]);
+    d.state_cache[i].push_back(
+        std::isnan(state[i]) ? kNaN
+                             : ve.values()[ve.universe().align(state[i], Alignment::kArgmin)]);
   }
   d.action_cache.push_back(std::isnan(action) ? kNaN : d.action_value(action));
   d.raw_states.insert(d.raw_states.end(), state.begin(), state.end());
@@ -253,7 +269,8 @@ void QModel::remove_rule(std::size_t k) {
   auto& d = *impl_;
   if (k >= d.n()) throw Error(ErrorCategory::kValidation, fmt::format("no rule {}", k));
   const auto kk = static_cast<std::ptrdiff_t>(k);
-  for (auto& c : d.state_cache) c.erase(c.begin() + kk);
+  for (auto& c : d.state_cache)
+    c.erase(c.begin() + kk);
   d.action_cache.erase(d.action_cache.begin() + kk);
   d.raw_states.erase(d.raw_states.begin() + kk * static_cast<std::ptrdiff_t>(d.m()),
                      d.raw_states.begin() + (kk + 1) * static_cast<std::ptrdiff_t>(d.m()));
@@ -263,18 +280,24 @@ void QModel::remove_rule(std::size_t k) {
   d.invalidate();
 }
 
-double QModel::q(std::size_t k) const noexcept { return impl_->q[k]; }
+double QModel::q(std::size_t k) const noexcept {
+  return impl_->q[k];
+}
 void QModel::set_q(std::size_t k, double q) {
   if (k >= size()) throw Error(ErrorCategory::kValidation, fmt::format("no rule {}", k));
   if (!std::isfinite(q)) throw Error(ErrorCategory::kNumeric, "q must be finite");
   impl_->q[k] = q;
   ++impl_->q_version;
 }
-std::span<const double> QModel::qs() const noexcept { return impl_->q; }
+std::span<const double> QModel::qs() const noexcept {
+  return impl_->q;
+}
 std::span<const double> QModel::state_of(std::size_t k) const noexcept {
   return {impl_->raw_states.data() + k * impl_->m(), impl_->m()};
 }
-double QModel::action_of(std::size_t k) const noexcept { return impl_->raw_actions[k]; }
+double QModel::action_of(std::size_t k) const noexcept {
+  return impl_->raw_actions[k];
+}
 
 std::optional<std::size_t> QModel::find_rule(std::span<const double> state, double action) const {
   const auto& d = *impl_;
@@ -283,7 +306,8 @@ std::optional<std::size_t> QModel::find_rule(std::span<const double> state, doub
     if (!same(d.raw_actions[k], action)) continue;
     const double* s = d.raw_states.data() + k * d.m();
     bool eq = true;
-    for (std::size_t i = 0; i < d.m() && eq; ++i) eq = same(s[i], state[i]);
+    for (std::size_t i = 0; i < d.m() && eq; ++i)
+      eq = same(s[i], state[i]);
     if (eq) return k;
   }
   return std::nullopt;
@@ -316,17 +340,20 @@ void QModel::weights(std::span<const double> state, double action, std::span<dou
   detail::add_action_square(d.isa, d.base.data(), d.action_cache.data(), d.action_value(action),
                             d.x2.data(), d.n());
   if (std::any_of(d.x2.begin(), d.x2.end(), [](double v) { return v == 0; })) {
-    for (std::size_t k = 0; k < d.n(); ++k) out[k] = d.x2[k] == 0 ? 1.0 : 0.0;
+    for (std::size_t k = 0; k < d.n(); ++k)
+      out[k] = d.x2[k] == 0 ? 1.0 : 0.0;
     return;
   }
   detail::inverse_power(d.isa, d.x2.data(), out.data(), d.n(), d.power);
   double sum = 0;
-  for (const double w : out) sum += w;
+  for (const double w : out)
+    sum += w;
   if (sum == 0 || std::isnan(sum)) {
     std::fill(out.begin(), out.end(), kNaN);
     return;
   }
-  for (auto& w : out) w /= sum;
+  for (auto& w : out)
+    w /= sum;
 }
 
 void QModel::action_values(std::span<const double> state, std::span<double> out) const {
@@ -349,7 +376,9 @@ std::size_t QModel::best_action(std::span<const double> state) const {
   return best;
 }
 
-void QModel::clear_weight_cache() const { impl_->invalidate(); }
+void QModel::clear_weight_cache() const {
+  impl_->invalidate();
+}
 
 RuleBase QModel::to_rule_base() const {
   const auto& d = *impl_;

@@ -36,10 +36,12 @@ struct Reasoner::Impl {
         isa(detail::isa_for(o.kernel)),
         power(detail::Power::of(rb.lambda())) {
     const std::size_t m = rb.dims();
-    for (std::size_t i = 0; i < m; ++i) any_infinite = any_infinite || rb.antecedent_ve(i).is_infinite();
+    for (std::size_t i = 0; i < m; ++i)
+      any_infinite = any_infinite || rb.antecedent_ve(i).is_infinite();
     ve_cache.resize(m);
     idx_cache.resize(m);
-    for (std::size_t k = 0; k < rb.size(); ++k) cache_rule(k);
+    for (std::size_t k = 0; k < rb.size(); ++k)
+      cache_rule(k);
   }
 
   void cache_rule(std::size_t k) {
@@ -138,17 +140,20 @@ struct Reasoner::Impl {
     squared(x);
     const std::size_t n = rb.size();
     if (std::any_of(acc.begin(), acc.end(), [](double v) { return v == 0; })) {
-      for (std::size_t k = 0; k < n; ++k) out[k] = acc[k] == 0 ? 1.0 : 0.0;
+      for (std::size_t k = 0; k < n; ++k)
+        out[k] = acc[k] == 0 ? 1.0 : 0.0;
       return;
     }
     detail::inverse_power(isa, acc.data(), out.data(), n, power);
     double sum = 0;
-    for (const double w : out) sum += w;
+    for (const double w : out)
+      sum += w;
     if (sum == 0 || std::isnan(sum)) {
       std::fill(out.begin(), out.end(), kNaN);
       return;
     }
-    for (auto& w : out) w /= sum;
+    for (auto& w : out)
+      w /= sum;
   }
 };
 
@@ -163,7 +168,9 @@ Reasoner::Reasoner(Reasoner&&) noexcept = default;
 Reasoner& Reasoner::operator=(Reasoner&&) noexcept = default;
 Reasoner::~Reasoner() = default;
 
-double Reasoner::conclude(std::span<const double> x) const { return impl_->conclude(x); }
+double Reasoner::conclude(std::span<const double> x) const {
+  return impl_->conclude(x);
+}
 
 std::vector<double> Reasoner::weights(std::span<const double> x) const {
   std::vector<double> w(size());
@@ -184,7 +191,8 @@ std::vector<double> Reasoner::rule_distances(std::span<const double> x) const {
   }
   impl_->squared(x);
   rd.resize(size());
-  for (std::size_t k = 0; k < rd.size(); ++k) rd[k] = std::sqrt(impl_->acc[k]);
+  for (std::size_t k = 0; k < rd.size(); ++k)
+    rd[k] = std::sqrt(impl_->acc[k]);
   return rd;
 }
 
@@ -201,7 +209,11 @@ void Reasoner::set_consequent(std::size_t k, double consequent) {
   if (impl_->is_negative_position(impl_->values[k])) ++impl_->negative_values;
 }
 
-const RuleBase& Reasoner::rule_base() const noexcept { return impl_->rb; }
-const char* Reasoner::kernel_name() const noexcept { return detail::isa_name(impl_->isa); }
+const RuleBase& Reasoner::rule_base() const noexcept {
+  return impl_->rb;
+}
+const char* Reasoner::kernel_name() const noexcept {
+  return detail::isa_name(impl_->isa);
+}
 
 }  // namespace ethoarena::five

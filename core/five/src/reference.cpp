@@ -14,7 +14,8 @@ std::vector<double> rule_distances(const RuleBase& rb, std::span<const double> x
   std::vector<double> d(rb.dims());
   for (std::size_t k = 0; k < rb.size(); ++k) {
     const auto a = rb.antecedents(k);
-    for (std::size_t i = 0; i < rb.dims(); ++i) d[i] = rb.antecedent_ve(i).distance(a[i], x[i], how);
+    for (std::size_t i = 0; i < rb.dims(); ++i)
+      d[i] = rb.antecedent_ve(i).distance(a[i], x[i], how);
     rd[k] = detail::combine_dimension_distances(d);
   }
   return rd;

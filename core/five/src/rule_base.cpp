@@ -22,9 +22,10 @@ void RuleBase::check_rule(std::span<const double> a, double b) const {
   }
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (!std::isnan(a[i]) && !antecedents_[i].universe().contains(a[i])) {
-      throw Error(ErrorCategory::kNumeric,
-                  fmt::format("antecedent {} = {} is outside its universe [{}, {}]", i + 1, a[i],
-                              antecedents_[i].universe().front(), antecedents_[i].universe().back()));
+      throw Error(
+          ErrorCategory::kNumeric,
+          fmt::format("antecedent {} = {} is outside its universe [{}, {}]", i + 1, a[i],
+                      antecedents_[i].universe().front(), antecedents_[i].universe().back()));
     }
   }
   if (consequent_) {
@@ -67,16 +68,17 @@ void RuleBase::set_lambda(double lambda) {
 
 void RuleBase::check_observation(std::span<const double> x) const {
   if (x.size() != dims()) {
-    throw Error(ErrorCategory::kValidation,
-                fmt::format("observation has {} values, the rule base {} antecedents", x.size(),
-                            dims()));
+    throw Error(
+        ErrorCategory::kValidation,
+        fmt::format("observation has {} values, the rule base {} antecedents", x.size(), dims()));
   }
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (std::isnan(x[i])) continue;
     if (!antecedents_[i].universe().contains(x[i])) {
-      throw Error(ErrorCategory::kNumeric,
-                  fmt::format("observation {} = {} is outside its universe [{}, {}]", i + 1, x[i],
-                              antecedents_[i].universe().front(), antecedents_[i].universe().back()));
+      throw Error(
+          ErrorCategory::kNumeric,
+          fmt::format("observation {} = {} is outside its universe [{}, {}]", i + 1, x[i],
+                      antecedents_[i].universe().front(), antecedents_[i].universe().back()));
     }
   }
 }

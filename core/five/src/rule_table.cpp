@@ -25,9 +25,11 @@ std::vector<Field> fields(std::string_view line, bool comma) {
       const std::size_t e = std::min(line.find(',', i), line.size());
       std::string_view f = line.substr(i, e - i);
       std::size_t lead = 0;
-      while (lead < f.size() && (f[lead] == ' ' || f[lead] == '\t')) ++lead;
+      while (lead < f.size() && (f[lead] == ' ' || f[lead] == '\t'))
+        ++lead;
       f.remove_prefix(lead);
-      while (!f.empty() && (f.back() == ' ' || f.back() == '\t')) f.remove_suffix(1);
+      while (!f.empty() && (f.back() == ' ' || f.back() == '\t'))
+        f.remove_suffix(1);
       out.push_back({f, int(i + lead) + 1});
       if (e == line.size()) break;
       i = e + 1;
@@ -35,9 +37,11 @@ std::vector<Field> fields(std::string_view line, bool comma) {
     return out;
   }
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t'))
+      ++i;
     const std::size_t b = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t')
+      ++i;
     if (i > b) out.push_back({line.substr(b, i - b), int(b) + 1});
   }
   return out;
@@ -84,9 +88,11 @@ RuleTable parse_rule_table(std::string_view text, std::string_view file) {
       if (!parse_number(f[0].text, probe) || f[0].text.empty()) {
         // A header line of names.
         bool header = true;
-        for (const auto& x : f) header = header && !x.text.empty();
+        for (const auto& x : f)
+          header = header && !x.text.empty();
         if (header) {
-          for (const auto& x : f) t.names.emplace_back(x.text);
+          for (const auto& x : f)
+            t.names.emplace_back(x.text);
           t.columns = f.size();
           if (t.columns < 2) {
             throw Error(ErrorCategory::kParse, SourceLocation{std::string(file), line_no, 1},
@@ -128,7 +134,8 @@ RuleTable load_rule_table(const std::filesystem::path& file) {
 
 std::string to_csv(const RuleTable& t) {
   std::string out;
-  for (std::size_t i = 0; i < t.names.size(); ++i) out += (i ? "," : "") + t.names[i];
+  for (std::size_t i = 0; i < t.names.size(); ++i)
+    out += (i ? "," : "") + t.names[i];
   if (!t.names.empty()) out += "\n";
   for (std::size_t r = 0; r < t.rows(); ++r) {
     for (std::size_t c = 0; c < t.columns; ++c) {
@@ -154,9 +161,9 @@ RuleTable to_rule_table(const RuleBase& rb, std::vector<std::string> names) {
 
 void add_rules(RuleBase& rb, const RuleTable& t) {
   if (t.rows() > 0 && t.columns != rb.dims() + 1) {
-    throw Error(ErrorCategory::kValidation,
-                fmt::format("rule table has {} columns, the rule base needs {}", t.columns,
-                            rb.dims() + 1));
+    throw Error(
+        ErrorCategory::kValidation,
+        fmt::format("rule table has {} columns, the rule base needs {}", t.columns, rb.dims() + 1));
   }
   for (std::size_t r = 0; r < t.rows(); ++r) {
     rb.add_rule(std::span<const double>(t.values.data() + r * t.columns, t.columns - 1),

@@ -13,7 +13,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double slope(double width) { return width == 0 ? kInf : 1.0 / width; }
+double slope(double width) {
+  return width == 0 ? kInf : 1.0 / width;
+}
 
 [[noreturn]] void invalid(const std::string& what) {
   throw Error(ErrorCategory::kValidation, "scaling: " + what);
@@ -71,7 +73,8 @@ std::vector<double> scaling_function(const Universe& u, std::span<const ScalingP
   std::size_t p = 0;  // first row with core > u (rows before it have core <= u)
   for (std::size_t i = 0; i < u.size(); ++i) {
     const double x = u[i];
-    while (p < np && psc[p].core <= x) ++p;
+    while (p < np && psc[p].core <= x)
+      ++p;
     if (p == 0) {
       s[i] = psc[0].left;
     } else if (p == np) {

@@ -29,7 +29,8 @@ bool spacing_is_uniform(const std::vector<double>& p) {
 
 Universe::Universe(std::vector<double> points) : points_(std::move(points)) {
   uniform_ = spacing_is_uniform(points_);
-  if (points_.size() > 1) inv_span_ = double(points_.size() - 1) / (points_.back() - points_.front());
+  if (points_.size() > 1)
+    inv_span_ = double(points_.size() - 1) / (points_.back() - points_.front());
 }
 
 Universe Universe::from_points(std::vector<double> points) {
@@ -47,7 +48,8 @@ Universe Universe::from_points(std::vector<double> points) {
 // MATLAB colon operator (colonop.m): the number of intervals n, the end point c, then the first
 // half from the start and the second half from the end, so the vector is symmetric.
 Universe Universe::colon(double a, double d, double b) {
-  if (!std::isfinite(a) || !std::isfinite(d) || !std::isfinite(b)) invalid("colon: non-finite bound");
+  if (!std::isfinite(a) || !std::isfinite(d) || !std::isfinite(b))
+    invalid("colon: non-finite bound");
   if (!(d > 0)) invalid(fmt::format("colon: step must be > 0 (got {})", d));
   if (b < a) invalid(fmt::format("colon: empty range {}:{}:{}", a, d, b));
   if (a == b) return Universe({a});
@@ -83,12 +85,15 @@ Universe Universe::linspace(double first, double last, std::size_t n) {
   std::vector<double> v(n);
   // MATLAB linspace: first + (0:n-1)*(last-first)/(n-1), with the last point exact.
   const double step = (last - first) / double(n - 1);
-  for (std::size_t i = 0; i < n; ++i) v[i] = first + double(i) * step;
+  for (std::size_t i = 0; i < n; ++i)
+    v[i] = first + double(i) * step;
   v.back() = last;
   return from_points(std::move(v));
 }
 
-bool Universe::contains(double x) const noexcept { return x >= front() && x <= back(); }
+bool Universe::contains(double x) const noexcept {
+  return x >= front() && x <= back();
+}
 
 std::size_t Universe::align(double x, Alignment how) const {
   if (std::isnan(x)) throw Error(ErrorCategory::kNumeric, "cannot align NaN");
@@ -105,10 +110,14 @@ std::size_t Universe::align(double x, Alignment how) const {
 
 std::size_t Universe::align_unchecked(double x, Alignment how) const noexcept {
   switch (how) {
-    case Alignment::kArgmin: return align_argmin(x);
-    case Alignment::kBisect: return align_bisect(x);
-    case Alignment::kFixedResolution: return align_fixed(x);
-    case Alignment::kAuto: return uniform_ ? align_fixed(x) : align_bisect(x);
+    case Alignment::kArgmin:
+      return align_argmin(x);
+    case Alignment::kBisect:
+      return align_bisect(x);
+    case Alignment::kFixedResolution:
+      return align_fixed(x);
+    case Alignment::kAuto:
+      return uniform_ ? align_fixed(x) : align_bisect(x);
   }
   return align_argmin(x);
 }
@@ -130,8 +139,10 @@ std::size_t Universe::align_argmin(double x) const noexcept {
 // and non-decreasing after it (subtraction is monotone), so this finds argmin's answer.
 std::size_t Universe::settle(std::size_t w, double x) const noexcept {
   const std::size_t n = points_.size();
-  while (w + 1 < n && std::abs(points_[w + 1] - x) < std::abs(points_[w] - x)) ++w;
-  while (w > 0 && std::abs(points_[w - 1] - x) <= std::abs(points_[w] - x)) --w;
+  while (w + 1 < n && std::abs(points_[w + 1] - x) < std::abs(points_[w] - x))
+    ++w;
+  while (w > 0 && std::abs(points_[w - 1] - x) <= std::abs(points_[w] - x))
+    --w;
   return w;
 }
 
@@ -155,7 +166,8 @@ std::size_t Universe::align_fixed(double x) const noexcept {
   const double dr = std::min(dn, dw);
   const bool left_ok = r == 0 || std::abs(points_[r - 1] - x) > dr;
   const bool right_ok = r + 1 == n || std::abs(points_[r + 1] - x) >= dr;
-  if (left_ok && right_ok) [[likely]] return r;
+  if (left_ok && right_ok) [[likely]]
+    return r;
   return settle(r, x);
 }
 

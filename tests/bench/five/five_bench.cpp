@@ -26,7 +26,8 @@ std::vector<double> RandomQ(std::size_t n, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> d(-1000, 1000);
   std::vector<double> q(n);
-  for (auto& v : q) v = d(rng);
+  for (auto& v : q)
+    v = d(rng);
   return q;
 }
 
@@ -55,7 +56,8 @@ void BestActionQModelCold(benchmark::State& st) {
   five::QModelOptions o;
   o.weight_cache_bytes = 0;
   const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1), o);
-  for (auto _ : st) benchmark::DoNotOptimize(q.best_action(kState));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(q.best_action(kState));
 }
 BENCHMARK(BestActionQModelCold)->Unit(benchmark::kMicrosecond);
 
@@ -64,13 +66,15 @@ void BestActionQModelColdBaselineKernel(benchmark::State& st) {
   o.weight_cache_bytes = 0;
   o.kernel = five::Kernel::kBaseline;
   const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1), o);
-  for (auto _ : st) benchmark::DoNotOptimize(q.best_action(kState));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(q.best_action(kState));
 }
 BENCHMARK(BestActionQModelColdBaselineKernel)->Unit(benchmark::kMicrosecond);
 
 void BestActionQModelCachedState(benchmark::State& st) {
   const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1));
-  for (auto _ : st) benchmark::DoNotOptimize(q.best_action(kState));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(q.best_action(kState));
 }
 BENCHMARK(BestActionQModelCachedState)->Unit(benchmark::kMicrosecond);
 
@@ -101,7 +105,8 @@ five::RuleBase RandomRuleBase(std::size_t dims, std::size_t rules, unsigned seed
   std::bernoulli_distribution nan(0.1);
   std::vector<double> a(dims);
   for (std::size_t r = 0; r < rules; ++r) {
-    for (auto& v : a) v = nan(rng) ? std::numeric_limits<double>::quiet_NaN() : x(rng);
+    for (auto& v : a)
+      v = nan(rng) ? std::numeric_limits<double>::quiet_NaN() : x(rng);
     rb.add_rule(a, x(rng) - 0.5);
   }
   return rb;
@@ -133,7 +138,8 @@ five::RuleBase Cartpole182() {
 template <class F>
 void Loop(benchmark::State& st, const std::vector<std::vector<double>>& xs, F&& f) {
   std::size_t i = 0;
-  for (auto _ : st) benchmark::DoNotOptimize(f(xs[i++ % xs.size()]));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(f(xs[i++ % xs.size()]));
 }
 
 void Conclusion10x11Reference(benchmark::State& st) {
@@ -177,10 +183,12 @@ void Scaling(benchmark::State& st) {
   const five::Reasoner r(rb);
   Loop(st, Observations(rb, 16), [&](const auto& x) { return r.conclude(x); });
   st.counters["ns_per_rule_dim"] = benchmark::Counter(
-      double(st.range(0) * st.range(1)), benchmark::Counter::kIsIterationInvariantRate |
-                                             benchmark::Counter::kInvert);
+      double(st.range(0) * st.range(1)),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(Scaling)->ArgsProduct({{10, 100, 1000, 10000, 100000}, {1, 2, 4, 8, 16}})->ArgNames({"rules", "dims"});
+BENCHMARK(Scaling)
+    ->ArgsProduct({{10, 100, 1000, 10000, 100000}, {1, 2, 4, 8, 16}})
+    ->ArgNames({"rules", "dims"});
 
 // A complete Takagi-Sugeno rule base: `inputs` inputs with `terms` Ruspini triangles each and a
 // constant per rule, the same FLL text for fuzzylite and for FIVE.
@@ -195,7 +203,8 @@ five::LinguisticRuleBase CompleteTs(std::size_t inputs, std::size_t terms) {
     for (std::size_t t = 0; t < terms; ++t) {
       const double c = double(t) / double(terms - 1);
       const double h = 1.0 / double(terms - 1);
-      v.terms.push_back({"t" + std::to_string(t), five::Term::Shape::kTriangle,
+      v.terms.push_back({"t" + std::to_string(t),
+                         five::Term::Shape::kTriangle,
                          {std::max(0.0, c - h), c, std::min(1.0, c + h)}});
     }
     rb.inputs.push_back(v);
@@ -205,10 +214,12 @@ five::LinguisticRuleBase CompleteTs(std::size_t inputs, std::size_t terms) {
   y.min = -1;
   y.max = 1;
   std::size_t total = 1;
-  for (std::size_t i = 0; i < inputs; ++i) total *= terms;
+  for (std::size_t i = 0; i < inputs; ++i)
+    total *= terms;
   std::mt19937_64 rng(5);
   for (std::size_t k = 0; k < total; ++k) {
-    y.terms.push_back({"c" + std::to_string(k), five::Term::Shape::kConstant,
+    y.terms.push_back({"c" + std::to_string(k),
+                       five::Term::Shape::kConstant,
                        {std::uniform_real_distribution<double>(-1, 1)(rng)}});
     five::LinguisticRule r;
     std::size_t code = k;
@@ -227,7 +238,8 @@ std::vector<std::vector<double>> UnitObservations(std::size_t dims) {
   std::mt19937_64 rng(11);
   std::vector<std::vector<double>> xs(64, std::vector<double>(dims));
   for (auto& x : xs)
-    for (auto& v : x) v = std::uniform_real_distribution<double>(0, 1)(rng);
+    for (auto& v : x)
+      v = std::uniform_real_distribution<double>(0, 1)(rng);
   return xs;
 }
 
@@ -237,7 +249,11 @@ void FiveTakagiSugeno(benchmark::State& st) {
   Loop(st, UnitObservations(lrb.inputs.size()), [&](const auto& x) { return r.conclude(x); });
   st.counters["calls_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(FiveTakagiSugeno)->Args({3, 5})->Args({5, 3})->Args({2, 11})->ArgNames({"inputs", "terms"});
+BENCHMARK(FiveTakagiSugeno)
+    ->Args({3, 5})
+    ->Args({5, 3})
+    ->Args({2, 11})
+    ->ArgNames({"inputs", "terms"});
 
 #ifdef ETHOARENA_HAVE_FUZZYLITE
 void FuzzyliteTakagiSugeno(benchmark::State& st) {
@@ -249,19 +265,25 @@ void FuzzyliteTakagiSugeno(benchmark::State& st) {
     return;
   }
   std::vector<fl::InputVariable*> in;
-  for (std::size_t i = 0; i < engine->numberOfInputVariables(); ++i) in.push_back(engine->getInputVariable(i));
+  for (std::size_t i = 0; i < engine->numberOfInputVariables(); ++i)
+    in.push_back(engine->getInputVariable(i));
   fl::OutputVariable* out = engine->getOutputVariable(0);
   const auto xs = UnitObservations(in.size());
   std::size_t i = 0;
   for (auto _ : st) {
     const auto& x = xs[i++ % xs.size()];
-    for (std::size_t k = 0; k < in.size(); ++k) in[k]->setValue(x[k]);
+    for (std::size_t k = 0; k < in.size(); ++k)
+      in[k]->setValue(x[k]);
     engine->process();
     benchmark::DoNotOptimize(out->getValue());
   }
   st.counters["calls_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(FuzzyliteTakagiSugeno)->Args({3, 5})->Args({5, 3})->Args({2, 11})->ArgNames({"inputs", "terms"});
+BENCHMARK(FuzzyliteTakagiSugeno)
+    ->Args({3, 5})
+    ->Args({5, 3})
+    ->Args({2, 11})
+    ->ArgNames({"inputs", "terms"});
 #endif
 
 }  // namespace

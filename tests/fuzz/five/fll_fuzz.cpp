@@ -26,7 +26,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         try {
           const auto r = rb.compile(0);
           std::vector<double> x;
-          for (const auto& v : rb.inputs) x.push_back((v.min + v.max) / 2);
+          for (const auto& v : rb.inputs)
+            x.push_back((v.min + v.max) / 2);
           (void)r.conclude(x);
         } catch (const ethoarena::Error&) {
         }

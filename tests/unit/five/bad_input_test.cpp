@@ -58,9 +58,13 @@ TEST(FiveBadInput, MismatchedDimensionsAreValidationErrors) {
   const Reasoner r(rb);
   const std::vector<double> x = {0.5};
   EXPECT_EQ(CategoryOf([&] { (void)r.conclude(x); }), ErrorCategory::kValidation);
-  EXPECT_EQ(CategoryOf([&] { rb.add_rule(std::vector<double>{1, 2, 3}, 0); }),
+  EXPECT_EQ(CategoryOf([&] {
+              rb.add_rule(std::vector<double>{1, 2, 3}, 0);
+            }),
             ErrorCategory::kValidation);
-  EXPECT_EQ(CategoryOf([&] { rb.add_rule(std::vector<double>{0.5, 0.5}, NAN); }),
+  EXPECT_EQ(CategoryOf([&] {
+              rb.add_rule(std::vector<double>{0.5, 0.5}, NAN);
+            }),
             ErrorCategory::kNumeric);
   std::vector<double> out(1);
   const std::vector<double> ok = {0.5, 0.5};
@@ -99,7 +103,10 @@ TEST(FiveBadInput, AllRulesInfinitelyFarUsesTheInfRank) {
 }
 
 TEST(FiveBadInput, NonMonotoneGridsAndBadLambda) {
-  EXPECT_EQ(CategoryOf([] { (void)Universe::from_points({0, 1, 0.5}); }), ErrorCategory::kValidation);
+  EXPECT_EQ(CategoryOf([] {
+              (void)Universe::from_points({0, 1, 0.5});
+            }),
+            ErrorCategory::kValidation);
   RuleBase rb = TwoDims();
   EXPECT_EQ(CategoryOf([&] { rb.set_lambda(0); }), ErrorCategory::kValidation);
   EXPECT_EQ(CategoryOf([&] { rb.set_lambda(NAN); }), ErrorCategory::kValidation);

@@ -21,8 +21,8 @@ using testing::RandomSpec;
 // An implementation under test, built from a rule base.
 struct Engine {
   std::function<double(std::span<const double>)> conclude;
-  std::function<std::vector<double>(std::span<const double>)> weights;      // may be empty
-  std::function<std::vector<double>(std::span<const double>)> distances;    // may be empty
+  std::function<std::vector<double>(std::span<const double>)> weights;    // may be empty
+  std::function<std::vector<double>(std::span<const double>)> distances;  // may be empty
 };
 
 struct Implementation {
@@ -32,7 +32,8 @@ struct Implementation {
 };
 
 Implementation ReferenceWith(Alignment a, std::string name) {
-  return {std::move(name), [a](const RandomSpec& s) { return a != Alignment::kFixedResolution || s.uniform; },
+  return {std::move(name),
+          [a](const RandomSpec& s) { return a != Alignment::kFixedResolution || s.uniform; },
           [a](const RuleBase& rb) {
             auto p = std::make_shared<RuleBase>(rb);
             return Engine{[p, a](auto x) { return reference::conclude(*p, x, a); },
@@ -42,7 +43,8 @@ Implementation ReferenceWith(Alignment a, std::string name) {
 }
 
 Implementation ReasonerWith(Kernel k, Alignment a, std::string name) {
-  return {std::move(name), [a](const RandomSpec& s) { return a != Alignment::kFixedResolution || s.uniform; },
+  return {std::move(name),
+          [a](const RandomSpec& s) { return a != Alignment::kFixedResolution || s.uniform; },
           [k, a](const RuleBase& rb) {
             auto p = std::make_shared<Reasoner>(rb, ReasonerOptions{a, k});
             return Engine{[p](auto x) { return p->conclude(x); },
@@ -57,7 +59,8 @@ Implementation IncrementalReasoner() {
           [](const RuleBase& rb) {
             RuleBase empty(rb.antecedent_ves(), rb.consequent_ve());
             auto p = std::make_shared<Reasoner>(std::move(empty));
-            for (std::size_t k = 0; k < rb.size(); ++k) p->add_rule(rb.antecedents(k), rb.consequent(k));
+            for (std::size_t k = 0; k < rb.size(); ++k)
+              p->add_rule(rb.antecedents(k), rb.consequent(k));
             return Engine{[p](auto x) { return p->conclude(x); },
                           [p](auto x) { return p->weights(x); },
                           [p](auto x) { return p->rule_distances(x); }};
@@ -73,7 +76,8 @@ Implementation Table() {
 }
 
 // QModel: the last dimension is the action (singleton consequents, finite VEs only).
-Implementation QModelWith(std::size_t cache_bytes, std::string name, Kernel kernel = Kernel::kAuto) {
+Implementation QModelWith(std::size_t cache_bytes, std::string name,
+                          Kernel kernel = Kernel::kAuto) {
   return {std::move(name),
           [](const RandomSpec& s) { return !s.consequent_ve && !s.infinite && s.dims >= 2; },
           [cache_bytes, kernel](const RuleBase& rb) {
@@ -81,7 +85,8 @@ Implementation QModelWith(std::size_t cache_bytes, std::string name, Kernel kern
                                                  rb.antecedent_ves().end() - 1);
             const auto& ave = rb.antecedent_ves().back();
             // A few actions on the action universe, so best_action's cache path runs too.
-            std::vector<double> acts = {ave.universe().front(), ave.universe()[ave.universe().size() / 3],
+            std::vector<double> acts = {ave.universe().front(),
+                                        ave.universe()[ave.universe().size() / 3],
                                         ave.universe().back()};
             QModelOptions o;
             o.weight_cache_bytes = cache_bytes;
@@ -92,10 +97,9 @@ Implementation QModelWith(std::size_t cache_bytes, std::string name, Kernel kern
               const auto a = rb.antecedents(k);
               q->add_rule(a.first(m), a[m], rb.consequent(k));
             }
-            return Engine{
-                [q, m](auto x) { return q->evaluate(x.first(m), x[m]); },
-                [q, m](auto x) { return q->weights(x.first(m), x[m]); },
-                {}};
+            return Engine{[q, m](auto x) { return q->evaluate(x.first(m), x[m]); },
+                          [q, m](auto x) { return q->weights(x.first(m), x[m]); },
+                          {}};
           }};
 }
 
@@ -135,7 +139,9 @@ using Param = std::tuple<std::size_t, std::size_t>;  // implementation, case
 
 class FiveEquivalence : public ::testing::TestWithParam<Param> {};
 
-bool SameOrBothNaN(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+bool SameOrBothNaN(double a, double b) {
+  return a == b || (std::isnan(a) && std::isnan(b));
+}
 
 TEST_P(FiveEquivalence, MatchesReference) {
   const auto impl = Implementations()[std::get<0>(GetParam())];
@@ -153,7 +159,8 @@ TEST_P(FiveEquivalence, MatchesReference) {
       if (e.distances) {
         const auto rd2 = e.distances(x);
         ASSERT_EQ(rd2.size(), rd.size());
-        for (std::size_t k = 0; k < rd.size(); ++k) ASSERT_EQ(rd2[k], rd[k]) << "rule " << k;
+        for (std::size_t k = 0; k < rd.size(); ++k)
+          ASSERT_EQ(rd2[k], rd[k]) << "rule " << k;
       }
       if (e.weights) {
         const auto w = e.weights(x);
@@ -193,14 +200,14 @@ TEST_P(FiveEquivalence, MatchesReference) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllPaths, FiveEquivalence,
-    ::testing::Combine(::testing::Range<std::size_t>(0, Implementations().size()),
-                       ::testing::Range<std::size_t>(0, Cases().size())),
-    [](const ::testing::TestParamInfo<Param>& info) {
-      return Implementations()[std::get<0>(info.param)].name + "_" +
-             Cases()[std::get<1>(info.param)].name;
-    });
+INSTANTIATE_TEST_SUITE_P(AllPaths, FiveEquivalence,
+                         ::testing::Combine(::testing::Range<std::size_t>(0,
+                                                                          Implementations().size()),
+                                            ::testing::Range<std::size_t>(0, Cases().size())),
+                         [](const ::testing::TestParamInfo<Param>& info) {
+                           return Implementations()[std::get<0>(info.param)].name + "_" +
+                                  Cases()[std::get<1>(info.param)].name;
+                         });
 
 TEST(FiveKernels, AllVersionsBitIdentical) {
   std::mt19937_64 rng(99);

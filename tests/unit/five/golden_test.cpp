@@ -55,11 +55,12 @@ TEST(FiveGolden, AlignmentAsymmetryOnMinus8To8) {
 
 TEST(FiveGolden, ColonOperatorIsSymmetric) {
   const Universe u = Universe::colon(-8, 0.016, 8);
-  for (std::size_t i = 0; i < u.size(); ++i) EXPECT_EQ(u[i], -u[u.size() - 1 - i]) << i;
+  for (std::size_t i = 0; i < u.size(); ++i)
+    EXPECT_EQ(u[i], -u[u.size() - 1 - i]) << i;
   EXPECT_EQ(u[500], 0.0);
   const auto acts = presets::cartpole_actions();
   ASSERT_EQ(acts.size(), 21u);
-  EXPECT_EQ(acts[6], -0.3999999999999999);   // five.md §9
+  EXPECT_EQ(acts[6], -0.3999999999999999);  // five.md §9
   EXPECT_EQ(acts[11], 0.09999999999999998);
 }
 

@@ -1,3 +1,5 @@
+#include "ethoarena/five/linguistic.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
-#include "ethoarena/five/linguistic.hpp"
 #include "ethoarena/five/reference.hpp"
 
 namespace ethoarena::five {
@@ -72,9 +73,10 @@ TEST(FiveFll, RoundTripsThroughText) {
 TEST(FiveFll, FuzzyliteOpensWhatWeWrite) {
   const std::filesystem::path tool = "/usr/bin/fuzzylite";
   if (!std::filesystem::exists(tool)) GTEST_SKIP() << "Debian package fuzzylite not installed";
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("five-fll-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                    "-" + std::to_string(std::rand()));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("five-fll-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+       std::to_string(std::rand()));
   std::filesystem::create_directories(dir);
   const auto lrb = load_fll(kExample);
   LinguisticRuleBase all_dont_care = lrb;
@@ -129,7 +131,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"", 1, 1, "empty rule base"},
         BadCase{"Engine: t\nInputVariable: x\n  range: 0 one\n", 3, 12, "expected a number"},
         BadCase{"Engine: t\nInputVariable: x\n  range: 1 0\n", 3, 10, "min < max"},
-        BadCase{"Engine: t\nInputVariable: x\n  term: A Gaussian 0 1\n", 3, 11, "unsupported term type"},
+        BadCase{"Engine: t\nInputVariable: x\n  term: A Gaussian 0 1\n", 3, 11,
+                "unsupported term type"},
         BadCase{"Engine: t\nInputVariable: x\n  term: A Triangle 0 1\n", 3, 11, "expects 3 values"},
         BadCase{"Engine: t\nInputVariable: x\n  term: A Triangle 0 2 1\n", 3, 20, "non-decreasing"},
         BadCase{"Engine: t\nInputVariable: x\n  colour: red\n", 3, 3, "unknown variable setting"},
@@ -138,7 +141,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{kHead + "  rule: x is A then y is c\n", 9, 9, "expected 'if'"},
         BadCase{kHead + "  rule: if z is A then y is c\n", 9, 12, "unknown input variable 'z'"},
         BadCase{kHead + "  rule: if x is B then y is c\n", 9, 17, "unknown term 'B'"},
-        BadCase{kHead + "  rule: if x is A or x is A then y is c\n", 9, 19, "'or' is not supported"},
+        BadCase{kHead + "  rule: if x is A or x is A then y is c\n", 9, 19,
+                "'or' is not supported"},
         BadCase{kHead + "  rule: if x is very A then y is c\n", 9, 17, "hedge 'very'"},
         BadCase{kHead + "  rule: if x is A then y is d\n", 9, 29, "unknown term 'd' of output"},
         BadCase{kHead + "  rule: if x is A then\n", 9, 23, "expected an output variable"},
@@ -185,7 +189,8 @@ namespace {
 TEST(FiveCli, EvalPrintsJsonAndPlotWritesOneSvgPerVariable) {
   const std::filesystem::path cli = std::filesystem::path(ETHOARENA_BIN_DIR) / "ethoarena";
   if (!std::filesystem::exists(cli)) GTEST_SKIP() << "ethoarena CLI not built";
-  const auto dir = std::filesystem::temp_directory_path() / ("five-cli-" + std::to_string(std::rand()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("five-cli-" + std::to_string(std::rand()));
   std::filesystem::create_directories(dir);
   const std::string out = (dir / "eval.json").string();
   const std::string cmd = cli.string() + " five eval --rulebase " + kExample +
@@ -195,14 +200,15 @@ TEST(FiveCli, EvalPrintsJsonAndPlotWritesOneSvgPerVariable) {
   EXPECT_NE(json.find("\"value\": -1.0"), std::string::npos) << json;
   EXPECT_NE(json.find("\"weights\""), std::string::npos) << json;
   const auto plots = dir / "plots";
-  ASSERT_EQ(std::system((cli.string() + " -q five plot --rulebase " + kExample + " --out " +
-                         plots.string())
-                            .c_str()),
+  ASSERT_EQ(std::system(
+                (cli.string() + " -q five plot --rulebase " + kExample + " --out " + plots.string())
+                    .c_str()),
             0);
   for (const char* v : {"distance", "angle", "speed", "turn", "throttle"}) {
     EXPECT_TRUE(std::filesystem::exists(plots / (std::string(v) + ".svg"))) << v;
   }
-  const std::string bad = cli.string() + " five eval --rulebase " + kExample + " --obs 1,2 2>/dev/null";
+  const std::string bad =
+      cli.string() + " five eval --rulebase " + kExample + " --obs 1,2 2>/dev/null";
   EXPECT_NE(std::system(bad.c_str()), 0);
   std::filesystem::remove_all(dir);
 }

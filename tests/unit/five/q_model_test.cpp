@@ -14,14 +14,15 @@ std::vector<double> RandomQ(std::size_t n, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> d(-1000, 1000);
   std::vector<double> q(n);
-  for (auto& v : q) v = d(rng);
+  for (auto& v : q)
+    v = d(rng);
   return q;
 }
 
 // Quantised cart-pole states: on the rule grid, between grid points and 0 (not a grid value).
 std::vector<std::vector<double>> States() {
-  return {{0, -1, -0.1571, -1}, {1, 0, 0.0524, 1}, {-1, 1, 0, -1}, {0, 0, 0, 0},
-          {1, -1, 0.2094, 1},   {-1, 0, -0.0786, 0}};
+  return {{0, -1, -0.1571, -1}, {1, 0, 0.0524, 1},  {-1, 1, 0, -1},
+          {0, 0, 0, 0},         {1, -1, 0.2094, 1}, {-1, 0, -0.0786, 0}};
 }
 
 TEST(FiveQModel, DefaultsFollowFriq) {

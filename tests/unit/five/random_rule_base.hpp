@@ -28,7 +28,8 @@ inline Universe random_universe(std::mt19937_64& rng, bool uniform, std::size_t 
   if (uniform) return Universe::linspace(a, b, n);
   std::uniform_real_distribution<double> gap(0.1, 1.0);
   std::vector<double> p{a};
-  for (std::size_t i = 1; i < n; ++i) p.push_back(p.back() + gap(rng));
+  for (std::size_t i = 1; i < n; ++i)
+    p.push_back(p.back() + gap(rng));
   return Universe::from_points(std::move(p));
 }
 

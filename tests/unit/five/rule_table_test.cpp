@@ -1,3 +1,5 @@
+#include "ethoarena/five/rule_table.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -5,7 +7,6 @@
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/five/presets.hpp"
 #include "ethoarena/five/reference.hpp"
-#include "ethoarena/five/rule_table.hpp"
 
 namespace ethoarena::five {
 namespace {
@@ -30,13 +31,15 @@ TEST(FiveRuleTable, ReadsWhitespaceTablesLikeTheFriqReference) {
 
 TEST(FiveRuleTable, RoundTripsBitExactly) {
   std::vector<double> q(2268);
-  for (std::size_t i = 0; i < q.size(); ++i) q[i] = std::sin(double(i)) * 1e3 / 7.0;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    q[i] = std::sin(double(i)) * 1e3 / 7.0;
   const RuleBase rb = presets::cartpole_full_grid_rule_base(q);
   const auto t = to_rule_table(rb, {"s1", "s2", "s3", "s4", "a", "q"});
   const auto back = parse_rule_table(to_csv(t), "rt.csv");
   EXPECT_EQ(back.names, t.names);
   ASSERT_EQ(back.values.size(), t.values.size());
-  for (std::size_t i = 0; i < t.values.size(); ++i) EXPECT_EQ(back.values[i], t.values[i]);
+  for (std::size_t i = 0; i < t.values.size(); ++i)
+    EXPECT_EQ(back.values[i], t.values[i]);
   auto ves = presets::cartpole_state_ves();
   ves.push_back(presets::cartpole_action_ve());
   RuleBase rb2(ves);
@@ -62,9 +65,9 @@ TEST(FiveRuleTable, ErrorsNameLineAndColumn) {
     EXPECT_EQ(e.where()->line, 2);
     EXPECT_NE(std::string(e.what()).find("expected 3 values"), std::string::npos);
   }
-  EXPECT_THROW((void)parse_rule_table("1,NaN\n"), Error);     // consequent must be finite
-  EXPECT_THROW((void)parse_rule_table("1,inf,2\n"), Error);   // antecedent infinite
-  EXPECT_THROW((void)parse_rule_table("5\n"), Error);         // one column
+  EXPECT_THROW((void)parse_rule_table("1,NaN\n"), Error);    // consequent must be finite
+  EXPECT_THROW((void)parse_rule_table("1,inf,2\n"), Error);  // antecedent infinite
+  EXPECT_THROW((void)parse_rule_table("5\n"), Error);        // one column
   auto ves = presets::cartpole_state_ves();
   RuleBase rb(ves);
   EXPECT_THROW(add_rules(rb, parse_rule_table("1,2,3\n")), Error);
@@ -93,7 +96,8 @@ TEST(FiveRuleTable, LoadsTheReferenceFriqRuleBase) {
   std::vector<double> qv(21);
   q.action_values(s, qv);
   double scale = 0;
-  for (std::size_t k = 0; k < rb.size(); ++k) scale = std::max(scale, std::abs(rb.consequent(k)));
+  for (std::size_t k = 0; k < rb.size(); ++k)
+    scale = std::max(scale, std::abs(rb.consequent(k)));
   for (std::size_t v = 0; v < 21; v += 5) {
     const double x[] = {s[0], s[1], s[2], s[3], q.actions()[v]};
     EXPECT_NEAR(qv[v], reference::conclude(rb, x), 1e-12 * scale);

@@ -1,10 +1,11 @@
+#include "ethoarena/five/scaling.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/five/scaling.hpp"
 
 namespace ethoarena::five {
 namespace {
@@ -35,7 +36,8 @@ TEST(FiveScaling, RuspiniPartitionGivesConstantBetweenCores) {
 TEST(FiveScaling, LinearBetweenDifferentSlopesAndDissertationFig20Points) {
   // Fig. 20 points [0 3; 0.5 1; 1 3] on 0:0.25:1.
   const Universe u = Universe::colon(0, 0.25, 1);
-  const std::vector<ScalingPoint> p = {ScalingPoint::symmetric(0, 3), ScalingPoint::symmetric(0.5, 1),
+  const std::vector<ScalingPoint> p = {ScalingPoint::symmetric(0, 3),
+                                       ScalingPoint::symmetric(0.5, 1),
                                        ScalingPoint::symmetric(1, 3)};
   const auto s = scaling_function(u, p);
   EXPECT_DOUBLE_EQ(s[0], 3);
@@ -70,7 +72,8 @@ TEST(FiveScaling, UnsortedPointsAreSortedStably) {
 
 TEST(FiveScaling, NonLinearModeStaysBetweenTheSlopes) {
   const Universe u = Universe::colon(0, 0.5, 10);
-  const std::vector<ScalingPoint> p = {ScalingPoint::symmetric(0, 3), ScalingPoint::symmetric(10, 1)};
+  const std::vector<ScalingPoint> p = {ScalingPoint::symmetric(0, 3),
+                                       ScalingPoint::symmetric(10, 1)};
   const auto lin = scaling_function(u, p);
   const auto nl = scaling_function(u, p, 1.0);
   EXPECT_DOUBLE_EQ(nl.front(), 3);
@@ -80,9 +83,11 @@ TEST(FiveScaling, NonLinearModeStaysBetweenTheSlopes) {
     EXPECT_NE(nl[i], lin[i]);
   }
   // s1 < s2 mirrors the shape.
-  const std::vector<ScalingPoint> q = {ScalingPoint::symmetric(0, 1), ScalingPoint::symmetric(10, 3)};
+  const std::vector<ScalingPoint> q = {ScalingPoint::symmetric(0, 1),
+                                       ScalingPoint::symmetric(10, 3)};
   const auto nl2 = scaling_function(u, q, 1.0);
-  for (std::size_t i = 0; i < u.size(); ++i) EXPECT_NEAR(nl2[i], nl[u.size() - 1 - i], 1e-9);
+  for (std::size_t i = 0; i < u.size(); ++i)
+    EXPECT_NEAR(nl2[i], nl[u.size() - 1 - i], 1e-9);
 }
 
 TEST(FiveScaling, MergeFollowsFiveMergeScF) {

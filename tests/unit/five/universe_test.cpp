@@ -1,10 +1,11 @@
+#include "ethoarena/five/universe.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/five/universe.hpp"
 
 namespace ethoarena::five {
 namespace {
@@ -66,7 +67,8 @@ TEST(FiveUniverse, BisectEqualsArgminOnArbitraryGrids) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> gap(1e-3, 2);
   std::vector<double> p{-3};
-  for (int i = 0; i < 400; ++i) p.push_back(p.back() + gap(rng));
+  for (int i = 0; i < 400; ++i)
+    p.push_back(p.back() + gap(rng));
   const Universe u = Universe::from_points(p);
   EXPECT_FALSE(u.is_uniform());
   std::uniform_real_distribution<double> x(u.front(), u.back());

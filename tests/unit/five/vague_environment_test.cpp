@@ -1,10 +1,11 @@
+#include "ethoarena/five/vague_environment.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/five/vague_environment.hpp"
 
 namespace ethoarena::five {
 namespace {
@@ -53,7 +54,8 @@ TEST(FiveVagueEnvironment, ValueOfVaguePosition) {
   EXPECT_THROW((void)ve.value_of(7.5), Error);
   EXPECT_THROW((void)ve.value_of(-0.1), Error);
   EXPECT_THROW((void)ve.value_of(NAN), Error);
-  for (std::size_t i = 0; i < u.size(); ++i) EXPECT_EQ(ve.value_of(ve.values()[i]), u[i]);
+  for (std::size_t i = 0; i < u.size(); ++i)
+    EXPECT_EQ(ve.value_of(ve.values()[i]), u[i]);
 }
 
 TEST(FiveVagueEnvironment, ValueOfInInfiniteForm) {

@@ -9,9 +9,9 @@
 namespace ethoarena::five::bench {
 
 struct Row {
-  std::string name;      ///< what was measured
-  double reference_ns;   ///< reference path, ns per call (NaN if not measured)
-  double optimised_ns;   ///< optimised path, ns per call
+  std::string name;     ///< what was measured
+  double reference_ns;  ///< reference path, ns per call (NaN if not measured)
+  double optimised_ns;  ///< optimised path, ns per call
   std::string note;
 };
 

@@ -26,7 +26,8 @@ namespace ethoarena::five::presets {
 /// An empty cart-pole QModel.
 [[nodiscard]] QModel cartpole_q_model(QModelOptions options = {});
 /// The full 2268-rule grid, in the order of five.md (rule index =
-/// ((((i1*3 + i2)*9 + i3)*2 + i4)*21 + ia)), q[index] as consequents (q must have 2268 values); as a QModel.
+/// ((((i1*3 + i2)*9 + i3)*2 + i4)*21 + ia)), q[index] as consequents (q must have 2268 values); as
+/// a QModel.
 [[nodiscard]] QModel cartpole_full_grid(const std::vector<double>& q, QModelOptions options = {});
 /// The same grid as a plain RuleBase (state dims then action), for the reference path.
 [[nodiscard]] RuleBase cartpole_full_grid_rule_base(const std::vector<double>& q);

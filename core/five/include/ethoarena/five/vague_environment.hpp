@@ -19,7 +19,8 @@ class VagueEnvironment {
   /// From a scaling function sampled on `u` (FIVEGVagEnv). Sizes must match; s >= 0 or +Inf.
   VagueEnvironment(Universe u, std::vector<double> scaling);
   /// From set definitions (FIVEGScFunc + FIVEGVagEnv).
-  [[nodiscard]] static VagueEnvironment from_points(Universe u, std::span<const ScalingPoint> points,
+  [[nodiscard]] static VagueEnvironment from_points(Universe u,
+                                                    std::span<const ScalingPoint> points,
                                                     std::optional<double> nls = std::nullopt);
   /// Constant scaling s (FRIQ state and action dimensions).
   [[nodiscard]] static VagueEnvironment constant(Universe u, double s);
