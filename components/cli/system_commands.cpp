@@ -1,8 +1,111 @@
-// Registration of the `ethoarena` verbs of this area. Owned by the area; see cli_context.hpp.
+// Registration of the `ethoarena` verbs of the distributed system area (see cli_context.hpp), and
+// the distributed path of `ethoarena sst run` (components/recorder: ethoarena_system).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
 #include "cli_context.hpp"
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/runtime/participant.hpp"
+#include "ethoarena/system/recorder.hpp"
+#include "ethoarena/system/sst_distributed.hpp"
 
 namespace ethoarena::cli {
 
-void add_system_commands(CLI::App& /*app*/, Context& /*context*/) {}
+int run_sst_distributed(const DistributedSstRequest& request, Context& context) {
+  system::DistributedSstOptions o;
+  o.scenario = request.scenario;
+  o.profile = request.profile;
+  o.model = request.model;
+  o.seed = request.seed;
+  o.out = request.out;
+  o.realtime = request.realtime;
+  o.frame_rate = request.frame_rate;
+  // A private domain per run (200–231), so concurrent runs and other demos never mix.
+  o.domain = request.domain >= 0 ? request.domain : 200 + static_cast<int>(::getpid() % 32);
+  o.quiet = false;
+  if (!context.quiet()) {
+    std::fprintf(stderr, "sst: distributed %s run on DDS domain %d (launch file %s)\n",
+                 o.realtime ? "real-time" : "lock-step", o.domain,
+                 system::default_launch_file().c_str());
+  }
+  const auto result = system::run_distributed_sst(o);
+  const std::filesystem::path out = std::filesystem::absolute(o.out);
+  if (std::filesystem::exists(out / "report.txt") && !context.quiet()) {
+    std::fputs(read_file(out / "report.txt").c_str(), stdout);
+    std::printf("\nwrote %s/{report.json,report.txt,timeline.csv,plan_view.svg,states.svg}\n",
+                out.c_str());
+    std::printf("frames %s/frames/ (PNG), component logs %s/logs/\n", out.c_str(), out.c_str());
+    std::printf("distributed run took %.1f s wall-clock\n", result.wall_s);
+  }
+  for (const auto& f : result.failures)
+    std::fprintf(stderr, "sst: %s\n", f.c_str());
+  return result.exit_code;
+}
+
+void add_system_commands(CLI::App& app, Context& context) {
+  struct RecordArgs {
+    std::vector<std::string> topics;
+    std::string out;
+    double duration = 0;
+    int domain = -1;
+  };
+  auto rec = std::make_shared<RecordArgs>();
+  auto* record =
+      app.add_subcommand("record", "Record DDS topics (type, QoS, source timestamps) to a file");
+  record->add_option("--topic,-t", rec->topics, "Topic to record (repeatable)")->required();
+  record->add_option("--out,-o", rec->out, "Recording file")->required();
+  record->add_option("--duration", rec->duration, "Seconds to record (0: until SIGINT/SIGTERM)");
+  record->add_option("--domain", rec->domain, "DDS domain (default: $ETHOARENA_DOMAIN)");
+  record->callback([rec, &context] {
+    runtime::DomainOptions d;
+    if (rec->domain >= 0) d.domain_id = rec->domain;
+    const runtime::Participant participant(d);
+    system::Recorder recorder(participant, rec->topics);
+    const std::atomic<bool> stop{false};
+    const auto deadline = rec->duration > 0
+                              ? std::chrono::steady_clock::now() +
+                                    std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::duration<double>(rec->duration))
+                              : std::chrono::steady_clock::time_point::max();
+    const auto n = recorder.record(rec->out, deadline, stop);
+    if (!context.quiet())
+      std::printf("recorded %llu samples to %s\n", static_cast<unsigned long long>(n),
+                  rec->out.c_str());
+    context.exit_code = exit_code::kOk;
+  });
+
+  struct ReplayArgs {
+    std::string file;
+    double rate = 1.0;
+    int domain = -1;
+  };
+  auto rep = std::make_shared<ReplayArgs>();
+  auto* replay =
+      app.add_subcommand("replay", "Replay a recording at its original pace (or --rate times it)");
+  replay->add_option("file", rep->file, "Recording file")->required();
+  replay->add_option("--rate", rep->rate,
+                     "Pace factor (2 = twice as fast, 0 = as fast as possible)");
+  replay->add_option("--domain", rep->domain, "DDS domain (default: $ETHOARENA_DOMAIN)");
+  replay->callback([rep, &context] {
+    const system::Recording recording =
+        system::read_recording(rep->file);  // checked before anything is sent
+    runtime::DomainOptions d;
+    if (rep->domain >= 0) d.domain_id = rep->domain;
+    const runtime::Participant participant(d);
+    const auto n = system::replay(participant, recording, rep->rate);
+    if (!context.quiet())
+      std::printf("replayed %llu samples from %s\n", static_cast<unsigned long long>(n),
+                  rep->file.c_str());
+    context.exit_code = exit_code::kOk;
+  });
+}
 
 }  // namespace ethoarena::cli

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -287,6 +288,11 @@ sst::DogCommand ArenaComponent::wait_for_command(runtime::ComponentContext& ctx,
 
 sst::DogCommand ArenaComponent::latest_command(runtime::ComponentContext& ctx) {
   for (const auto& s : topics_->command_reader.take(16)) {
+    if (s.valid() && s->step == last_decision_step_ && last_decision_at_ != Clock::time_point{}) {
+      // sense → decide → act: the view went out, the dog brain's answer to it came back.
+      latencies_us_.push_back(
+          std::chrono::duration<double, std::micro>(Clock::now() - last_decision_at_).count());
+    }
     if (s.valid()) {
       latest_ = sst_dds::from_idl(s.data());
       latest_at_ = Clock::now();
@@ -330,6 +336,7 @@ void ArenaComponent::lockstep_step(runtime::ComponentContext& ctx) {
     (void)master_->step(step_timeout_);
     wait_for_intents(ctx, tick);
     started_ = true;
+    started_at_ = Clock::now();
     maybe_render(initial, true);
     return;
   }
@@ -338,7 +345,10 @@ void ArenaComponent::lockstep_step(runtime::ComponentContext& ctx) {
     publish_update(tick, kPhaseFinal, std::nullopt);
     (void)master_->step(step_timeout_, true);
     if (last_after_) maybe_render(*last_after_, true);
-    ctx.log(fmt::format("done: {} steps, {} frames", sim_->steps(), frame_seq_));
+    const double wall = std::chrono::duration<double>(Clock::now() - started_at_).count();
+    ctx.log(fmt::format(
+        "done: {} steps, {} frames in {:.2f} s wall-clock ({:.0f} us per lock-step step)",
+        sim_->steps(), frame_seq_, wall, 1e6 * wall / std::max<double>(1, sim_->steps())));
     done_ = true;
     ctx.request_stop(0);
     return;
@@ -372,6 +382,8 @@ void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
   }
   const sst::Snapshot decision = sim_->begin_step();
   publish_update(0, kPhaseDecision, decision);
+  last_decision_step_ = decision.step;
+  last_decision_at_ = Clock::now();
   last_after_ = sim_->end_step(latest_command(ctx));
   publish_poses(*last_after_);
   maybe_render(*last_after_, false);
@@ -406,7 +418,16 @@ void ArenaComponent::maybe_render(const sst::Snapshot& view, bool force) {
   ++frame_seq_;
 }
 
-void ArenaComponent::on_shutdown(runtime::ComponentContext& /*ctx*/) {
+void ArenaComponent::on_shutdown(runtime::ComponentContext& ctx) {
+  if (!latencies_us_.empty()) {
+    std::sort(latencies_us_.begin(), latencies_us_.end());
+    const auto at = [&](double q) {
+      return latencies_us_[std::min(latencies_us_.size() - 1,
+                                    static_cast<std::size_t>(q * latencies_us_.size()))];
+    };
+    ctx.log(fmt::format("sense-decide-act latency over {} steps: median {:.0f} us, p99 {:.0f} us",
+                        latencies_us_.size(), at(0.5), at(0.99)));
+  }
   renderer_.reset();
   gl_.reset();
 }

@@ -178,8 +178,9 @@ void DogBrainComponent::on_execute(runtime::ComponentContext& ctx, const runtime
   for (;;) {
     bool seen = false;
     for (const auto& s : topics_->world_reader.take(16)) {
-      if (!s.valid() || s->tick > tick.seq) continue;
-      if (s->tick == tick.seq) seen = true;
+      // Only this tick's update: a restarted brain also gets the latched older ones, which are stale.
+      if (!s.valid() || s->tick != tick.seq) continue;
+      seen = true;
       handle_update(s.data());
     }
     if (seen) break;

@@ -94,6 +94,10 @@ class ArenaComponent final : public runtime::Component {
   std::optional<sst::DogCommand> latest_;
   std::chrono::steady_clock::time_point latest_at_{};
   std::chrono::steady_clock::time_point next_realtime_step_{};
+  std::chrono::steady_clock::time_point started_at_{};
+  std::uint64_t last_decision_step_ = 0;
+  std::chrono::steady_clock::time_point last_decision_at_{};
+  std::vector<double> latencies_us_;
 
   // dog state → anxiety colour
   std::optional<std::size_t> anxiety_index_;

@@ -1,0 +1,8 @@
+# ethoarena_system: the distributed SST's launcher (launch files, process groups) and the recorder.
+if(ETHOARENA_CORE_ONLY)
+  return()
+endif()
+add_library(ethoarena_system STATIC src/launch_file.cpp src/process_group.cpp src/sst_distributed.cpp src/recorder.cpp)
+target_include_directories(ethoarena_system PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ethoarena_system PUBLIC ethoarena_common ethoarena_runtime PRIVATE ethoarena_idl_sst ethoarena_idl_recorder yaml-cpp fmt::fmt)
+target_compile_definitions(ethoarena_system PRIVATE ETHOARENA_LAUNCH_DIR="${CMAKE_SOURCE_DIR}/deploy/launch")

@@ -1,0 +1,253 @@
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/render/jpeg.hpp"
+#include "ethoarena/render/png.hpp"
+#include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst/report.hpp"
+#include "ethoarena/sst_dds/topics.hpp"
+#include "sst_test_support.hpp"
+
+namespace ethoarena::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+std::string in_process_report(const system::DistributedSstOptions& o, const fs::path& dir) {
+  sst::RunOptions r;
+  r.scenario = o.scenario;
+  r.model = o.model;
+  r.profile = sst::Profile::load(o.profile);
+  r.seed = o.seed;
+  sst::InProcessRun run(r);
+  sst::write_report(run.run(), dir);
+  return read_file(dir / "report.json");
+}
+
+bool has_colour_variety(const render::Image& image) {
+  std::set<int> colours;
+  for (int y = 0; y < image.height; y += 4) {
+    for (int x = 0; x < image.width; x += 4) {
+      const auto p = image.at(x, y);
+      colours.insert(p[0] << 16 | p[1] << 8 | p[2]);
+    }
+  }
+  return colours.size() > 15;
+}
+
+// The acceptance test of the distributed run: same seed, same report.json, byte for byte.
+TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
+  const fs::path dir = fresh_dir("lockstep");
+  auto options = standard_options(50, dir / "distributed");
+  options.seed = 3;
+  options.frame_rate = 0.05;  // a frame every 20 simulated seconds
+  const std::string expected = in_process_report(options, dir / "inprocess");
+  const auto result = system::run_distributed_sst(options);
+  ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front())
+                                 << "; logs in " << (dir / "distributed" / "logs");
+  EXPECT_EQ(read_file(dir / "distributed" / "report.json"), expected);
+  for (const char* f : {"report.txt", "timeline.csv", "plan_view.svg", "states.svg"}) {
+    EXPECT_EQ(read_file(dir / "distributed" / f), read_file(dir / "inprocess" / f)) << f;
+  }
+  // Plus the frames: 840 s at 0.05 Hz → 43 frames (first and last included), none blank.
+  std::size_t frames = 0;
+  for (const auto& e : fs::directory_iterator(dir / "distributed" / "frames")) {
+    ++frames;
+    if (frames == 1) EXPECT_TRUE(has_colour_variety(render::read_png(e.path())));
+  }
+  EXPECT_GE(frames, 40U);
+  EXPECT_TRUE(fs::exists(dir / "distributed" / "logs" / "arena.log"));
+}
+
+// Waits for a sample satisfying `pred` on `reader`.
+template <class T, class Pred>
+bool wait_for(const runtime::Reader<T>& reader, Pred pred, std::chrono::seconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    for (const auto& s : reader.take(64)) {
+      if (s.valid() && pred(s.data())) return true;
+    }
+    (void)reader.wait_for_data(deadline - Clock::now());
+  }
+  return false;
+}
+
+runtime::Topic<sst_dds::DevicePose> pose_topic(const runtime::Participant& p) {
+  return {p, sst_dds::topics::kPose, sst_dds::pose_qos(),
+          runtime::TopicType<sst_dds::DevicePose>::descriptor()};
+}
+
+bool is_dog(const sst_dds::DevicePose& p) {
+  return sst_dds::view(p.id) == "dog";
+}
+
+TEST(DistributedSst, KilledDogBrainStopsTheDogAndARestartResumes) {
+  const fs::path dir = fresh_dir("kill_brain");
+  auto options = standard_options(51, dir / "out");
+  options.frames = false;
+  options.realtime = true;  // wall-clock pace, so there is time to look
+  const auto participant = test_participant(51);
+  const auto topic = pose_topic(participant);
+  const runtime::Reader<sst_dds::DevicePose> poses(topic);
+  system::SstLaunch launch(options);
+  launch.start();
+  // The dog moves under the brain's commands.
+  ASSERT_TRUE(wait_for(
+      poses, [](const auto& p) { return is_dog(p) && std::hypot(p.vx, p.vy) > 0.05; }, 20s));
+  ASSERT_TRUE(launch.processes().kill("dog_brain", SIGKILL));
+  // The launcher reports the failure.
+  const auto exit = launch.supervise(5000ms);
+  ASSERT_TRUE(exit.has_value());
+  EXPECT_EQ(exit->name, "dog_brain");
+  ASSERT_EQ(launch.failures().size(), 1U);
+  EXPECT_NE(launch.failures().front().find("dog_brain killed by signal 9"), std::string::npos);
+  // No stale commands: within the command timeout (+ a step) the dog is still …
+  ASSERT_TRUE(wait_for(
+      poses, [](const auto& p) { return is_dog(p) && std::hypot(p.vx, p.vy) < 1e-3; }, 5s));
+  // … and stays still.
+  const auto quiet_until = Clock::now() + 1s;
+  bool moved = false;
+  while (Clock::now() < quiet_until) {
+    for (const auto& s : poses.take(64)) {
+      if (s.valid() && is_dog(s.data()) && std::hypot(s->vx, s->vy) > 1e-3) moved = true;
+    }
+    (void)poses.wait_for_data(quiet_until - Clock::now());
+  }
+  EXPECT_FALSE(moved);
+  // Restarting the brain resumes the dog.
+  launch.start_component("dog_brain");
+  EXPECT_TRUE(wait_for(
+      poses, [](const auto& p) { return is_dog(p) && std::hypot(p.vx, p.vy) > 0.05; }, 20s));
+  EXPECT_TRUE(launch.processes().running("arena"));
+  const std::string arena_log = read_file(launch.log_dir() / "arena.log");
+  EXPECT_NE(arena_log.find("the dog is stopped"), std::string::npos);
+  EXPECT_NE(arena_log.find("dog brain is back"), std::string::npos);
+  (void)launch.processes().stop_all();
+}
+
+TEST(DistributedSst, KilledCyberdeviceIsReportedAndTheRunCarriesOn) {
+  const fs::path dir = fresh_dir("kill_device");
+  auto options = standard_options(52, dir / "out");
+  options.frames = false;
+  const auto participant = test_participant(52);
+  const auto topic = pose_topic(participant);
+  const runtime::Reader<sst_dds::DevicePose> poses(topic);
+  system::SstLaunch launch(options);
+  launch.start();
+  ASSERT_TRUE(wait_for(
+      poses, [](const auto& p) { return is_dog(p) && p.time > 60.0; }, 60s));
+  ASSERT_TRUE(launch.processes().kill("stranger", SIGKILL));
+  const auto result = launch.wait(std::chrono::seconds(120));
+  // Reported, and the rest finished the test: the observer wrote its report.
+  ASSERT_FALSE(result.failures.empty());
+  EXPECT_NE(result.failures.front().find("stranger killed by signal 9"), std::string::npos);
+  EXPECT_EQ(result.exit_code, exit_code::kFailure);
+  EXPECT_TRUE(fs::exists(dir / "out" / "report.json"));
+  EXPECT_NE(read_file(dir / "out" / "logs" / "arena.log").find("device 'stranger' is not running"),
+            std::string::npos);
+}
+
+TEST(DistributedSst, LateJoinerGetsEveryDeviceAtOnce) {
+  const fs::path dir = fresh_dir("late_joiner");
+  auto options = standard_options(53, dir / "out");
+  options.frames = false;
+  options.realtime = true;
+  system::SstLaunch launch(options);
+  launch.start();
+  {
+    const auto early = test_participant(53);
+    const auto topic = pose_topic(early);
+    const runtime::Reader<sst_dds::DevicePose> poses(topic);
+    ASSERT_TRUE(wait_for(
+        poses, [](const auto& p) { return is_dog(p) && p.time > 2.0; }, 30s));
+  }
+  // A new participant, as a console started now would be.
+  const auto late = test_participant(53);
+  const auto topic = pose_topic(late);
+  const auto joined = Clock::now();
+  const runtime::Reader<sst_dds::DevicePose> poses(topic);
+  std::set<std::string> ids;
+  while (ids.size() < 4 && Clock::now() < joined + 5s) {
+    for (const auto& s : poses.take(64)) {
+      if (s.valid()) ids.insert(std::string(sst_dds::view(s->id)));
+    }
+    if (ids.size() < 4) (void)poses.wait_for_data(joined + 5s - Clock::now());
+  }
+  EXPECT_EQ(ids, (std::set<std::string>{"dog", "owner", "stranger", "toy"}));
+  // Transient-local history arrives with discovery, well before the next 10 Hz publication round
+  // would have filled all four.
+  EXPECT_LT(Clock::now() - joined, 3s);
+  const runtime::Topic<sst_dds::DeviceState> state_topic(
+      late, sst_dds::topics::kDeviceState, sst_dds::device_state_qos(),
+      runtime::TopicType<sst_dds::DeviceState>::descriptor());
+  const runtime::Reader<sst_dds::DeviceState> states(state_topic);
+  std::set<std::string> devices;
+  const auto until = Clock::now() + 5s;
+  while (devices.size() < 3 && Clock::now() < until) {
+    for (const auto& s : states.take(16)) {
+      if (s.valid()) devices.insert(std::string(sst_dds::view(s->id)));
+    }
+    if (devices.size() < 3) (void)states.wait_for_data(until - Clock::now());
+  }
+  EXPECT_EQ(devices, (std::set<std::string>{"owner", "stranger", "toy"}));
+  (void)launch.processes().stop_all();
+}
+
+TEST(DistributedSst, FramesArriveOnTheFrameTopicAsJpeg) {
+  const fs::path dir = fresh_dir("frames");
+  auto options = standard_options(54, dir / "out");
+  options.frames = false;
+  options.realtime = true;
+  options.frame_rate = 5.0;
+  const auto participant = test_participant(54);
+  const runtime::Topic<sst_dds::Frame> topic(participant, sst_dds::topics::kFrame,
+                                             sst_dds::frame_qos(),
+                                             runtime::TopicType<sst_dds::Frame>::descriptor());
+  const runtime::Reader<sst_dds::Frame> frames(topic);
+  system::SstLaunch launch(options);
+  launch.start();
+  ASSERT_TRUE(frames.wait_for_data(30s));
+  const auto deadline = Clock::now() + 10s;
+  bool checked = false;
+  std::vector<double> latency_ms;
+  while ((!checked || latency_ms.size() < 20) && Clock::now() < deadline) {
+    for (const auto& s : frames.take(4)) {
+      if (!s.valid()) continue;
+      const auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                              std::chrono::system_clock::now().time_since_epoch())
+                              .count();
+      latency_ms.push_back(static_cast<double>(now_ns - s->rendered_ns) / 1e6);
+      if (checked) continue;
+      EXPECT_EQ(std::string(sst_dds::view(s->encoding)), "jpeg");
+      const render::Image image = render::decode_jpeg({s->data._buffer, s->data._length});
+      EXPECT_EQ(image.width, 640);
+      EXPECT_EQ(image.height, 480);
+      EXPECT_TRUE(has_colour_variety(image));
+      checked = true;
+    }
+    (void)frames.wait_for_data(deadline - Clock::now());
+  }
+  EXPECT_TRUE(checked);
+  if (!latency_ms.empty()) {
+    std::sort(latency_ms.begin(), latency_ms.end());
+    std::printf(
+        "frame topic latency (encoded -> taken, %zu frames, ~25 KB JPEG): median %.2f ms, max %.2f "
+        "ms\n",
+        latency_ms.size(), latency_ms[latency_ms.size() / 2], latency_ms.back());
+  }
+  (void)launch.processes().stop_all();
+}
+
+}  // namespace
+}  // namespace ethoarena::testing

@@ -1,0 +1,46 @@
+#pragma once
+// Shared by the distributed SST tests: the standard inputs, and a DDS participant on a test domain.
+#include <filesystem>
+#include <string>
+
+#include "ethoarena/runtime/participant.hpp"
+#include "ethoarena/system/sst_distributed.hpp"
+
+namespace ethoarena::testing {
+
+inline std::filesystem::path scenes() {
+  return std::filesystem::path(ETHOARENA_SOURCE_DIR) / "scenes" / "sst";
+}
+inline std::filesystem::path loopback_config() {
+  return std::filesystem::path(ETHOARENA_SOURCE_DIR) / "deploy" / "cyclonedds" / "loopback.xml";
+}
+
+inline system::DistributedSstOptions standard_options(int domain,
+                                                      const std::filesystem::path& out) {
+  system::DistributedSstOptions o;
+  o.scenario = (scenes() / "standard.scenario").string();
+  o.profile = (scenes() / "profiles" / "typical.profile").string();
+  o.model = (scenes() / "dog.model").string();
+  o.seed = 1;
+  o.out = out;
+  o.domain = domain;
+  o.bin_dir = ETHOARENA_BIN_DIR;
+  o.launch_file = std::filesystem::path(ETHOARENA_SOURCE_DIR) / "deploy" / "launch" / "sst.yaml";
+  o.quiet = true;
+  return o;
+}
+
+inline runtime::Participant test_participant(int domain) {
+  runtime::DomainOptions d;
+  d.domain_id = domain;
+  d.config = "file://" + loopback_config().string();
+  return runtime::Participant(d);
+}
+
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / ("ethoarena_sst_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+}  // namespace ethoarena::testing

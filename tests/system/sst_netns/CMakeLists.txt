@@ -1,0 +1,11 @@
+# The distributed SST with dog brain, arena (+ observer) and devices in three network namespaces
+# joined by a bridge: the same report as on loopback. Skips when namespaces cannot be created.
+if(ETHOARENA_CORE_ONLY OR NOT TARGET ethoarena_arena)
+  return()
+endif()
+ethoarena_gtest(sst_netns_tests
+  SOURCES netns_test.cpp
+  LIBS ethoarena_system ethoarena_sst
+  LABELS system
+  PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+add_dependencies(sst_netns_tests ethoarena-arena ethoarena-dog-brain ethoarena-cyberdevice ethoarena-observer)
