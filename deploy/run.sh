@@ -1,21 +1,16 @@
 #!/usr/bin/env bash
-# The main job: builds ethoarena, then runs the demo that exists so far — the ping/pong component pair
-# on the loopback DDS config — and prints its latency result. (A later issue switches this to the full
-# Strange Situation Test.)
+# The main job: builds ethoarena, then runs the full Strange Situation Test distributed on this
+# machine — arena (Bullet world, offscreen camera), dog brain, owner/stranger/toy cyberdevices and
+# observer as separate processes on a private Cyclone DDS domain (loopback) — and prints the
+# observer's report and where the frames and files are.
+#   deploy/run.sh              lock-step: as fast as the slowest component (≈ 10 s), deterministic
+#   deploy/run.sh --realtime   wall-clock speed (14 minutes), for people watching the frames
+# Extra arguments go to `ethoarena sst run` (e.g. --seed 7 --profile scenes/sst/profiles/anxious.profile).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ETHOARENA_BUILD_DIR:-$root/build}"
 "$root/deploy/setup.sh"
 
-export CYCLONEDDS_URI="file://$root/deploy/cyclonedds/loopback.xml"
-export ETHOARENA_DOMAIN="${ETHOARENA_DOMAIN:-42}"
-bin="$build/bin"
-echo "run: ping/pong demo on domain $ETHOARENA_DOMAIN (loopback)"
-"$bin/ethoarena-pong" --run-for 60 2>/dev/null &
-pong=$!
-trap 'kill "$pong" 2>/dev/null || true' EXIT
-status=0
-"$bin/ethoarena-ping" --rate 20 --param count=100 --run-for 50 2>/dev/null || status=$?
-kill -TERM "$pong" 2>/dev/null || true
-wait "$pong" || true
-exit "$status"
+out="${ETHOARENA_OUT:-$root/out/sst}"
+echo "run: Strange Situation Test, distributed (report in $out)"
+exec "$build/bin/ethoarena" sst run --out "$out" "$@"

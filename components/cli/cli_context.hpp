@@ -4,6 +4,8 @@
 /// Each area registers its verbs in its own `*_commands.cpp`; main.cpp only wires them together.
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
 
 namespace ethoarena::cli {
 
@@ -27,5 +29,16 @@ void add_friq_commands(CLI::App& app, Context& context);
 void add_sst_commands(CLI::App& app, Context& context);
 /// `ethoarena launch|record|replay` (distributed system)
 void add_system_commands(CLI::App& app, Context& context);
+
+/// What `ethoarena sst run` without --inprocess asks of the distributed system (system_commands.cpp).
+struct DistributedSstRequest {
+  std::string scenario, profile, model, out;
+  std::uint64_t seed = 1;
+  bool realtime = false;
+  double frame_rate = 1.0;
+  int domain = -1;  ///< -1: a private one
+};
+/// Runs the SST as separate processes (deploy/launch/sst.yaml); returns the exit code.
+int run_sst_distributed(const DistributedSstRequest& request, Context& context);
 
 }  // namespace ethoarena::cli

@@ -55,6 +55,7 @@ void add_sst_commands(CLI::App& app, Context& context) {
   struct RunArgs {
     SstInputs in;
     bool inprocess = false;
+    bool realtime = false;
     std::string out;
   };
   auto run_args = std::make_shared<RunArgs>();
@@ -62,14 +63,23 @@ void add_sst_commands(CLI::App& app, Context& context) {
   add_inputs(*run, run_args->in);
   run->add_flag("--inprocess", run_args->inprocess,
                 "Run world, humans, dog and observer in this process");
+  run->add_flag("--realtime", run_args->realtime,
+                "Distributed run at wall-clock speed (default: lock-step, as fast as possible)");
   run->add_option("--out", run_args->out,
                   "Output directory (report.json, report.txt, timeline.csv, *.svg)")
       ->required();
   run->callback([run_args, &context] {
     if (!run_args->inprocess) {
-      throw Error(
-          ErrorCategory::kUsage,
-          "the distributed SST run is not available yet; use `ethoarena sst run --inprocess`");
+      // Distributed: the same inputs, resolved here, run as separate processes (system_commands.cpp).
+      const sst::RunOptions o = resolve(run_args->in);
+      context.exit_code = run_sst_distributed({.scenario = o.scenario.string(),
+                                               .profile = o.profile.file,
+                                               .model = o.model.string(),
+                                               .out = run_args->out,
+                                               .seed = o.seed,
+                                               .realtime = run_args->realtime},
+                                              context);
+      return;
     }
     sst::InProcessRun runner(resolve(run_args->in));
     const sst::RunResult result = runner.run();
