@@ -135,7 +135,7 @@ std::map<std::string, double> key_figures(const std::vector<EpisodeSummary>& epi
   double follow_o = 0, follow_s = 0, greet_o = 0, greet_s = 0, greet_contact_o = 0,
          greet_contact_s = 0;
   int n_go = 0, n_gs = 0;
-  double play_s = 0, contact_s_absent_o = 0;
+  double play_s = 0;
   for (const auto& e : episodes) {
     for (const auto& s : e.separations)
       (s.who == Role::kOwner ? follow_o : follow_s) += s.follows;
@@ -151,7 +151,6 @@ std::map<std::string, double> key_figures(const std::vector<EpisodeSummary>& epi
       }
     }
     play_s += e.play_with_stranger_s;
-    contact_s_absent_o += e.contact_stranger_s;
   }
   f["follow_owner"] = follow_o;
   f["follow_stranger"] = follow_s;

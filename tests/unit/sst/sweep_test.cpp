@@ -69,9 +69,9 @@ TEST(Sweep, ParsesParameterRanges) {
   EXPECT_EQ(name, "attachment");
   EXPECT_EQ(values, (std::vector<double>{0, 0.25, 0.5, 0.75, 1.0}));
   EXPECT_EQ(parse_sweep_param("anxiety=0.3").second, std::vector<double>{0.3});
-  EXPECT_THROW(parse_sweep_param("fear=0:1:0.5"), Error);
-  EXPECT_THROW(parse_sweep_param("anxiety=0:2:0.5"), Error);
-  EXPECT_THROW(parse_sweep_param("anxiety=1:0:0.5"), Error);
+  EXPECT_THROW((void)parse_sweep_param("fear=0:1:0.5"), Error);
+  EXPECT_THROW((void)parse_sweep_param("anxiety=0:2:0.5"), Error);
+  EXPECT_THROW((void)parse_sweep_param("anxiety=1:0:0.5"), Error);
   EXPECT_EQ(
       sweep_profiles(testing::options().profile, {{"anxiety", {0, 1}}, {"attachment", {0, 0.5, 1}}})
           .size(),

@@ -126,8 +126,6 @@ class Observer {
     Vec2 position;
   };
   std::vector<Sample> recent_;  ///< motion of the last seconds, for circling
-  double last_heading_ = 0;
-  bool have_heading_ = false;
   bool first_look_ = true;
 };
 
