@@ -100,7 +100,8 @@ void add_system_commands(CLI::App& app, Context& context) {
     runtime::DomainOptions d;
     if (rep->domain >= 0) d.domain_id = rep->domain;
     const runtime::Participant participant(d);
-    const auto n = system::replay(participant, recording, rep->rate);
+    system::Replayer replayer(participant, recording);
+    const auto n = replayer.run(rep->rate);
     if (!context.quiet())
       std::printf("replayed %llu samples from %s\n", static_cast<unsigned long long>(n),
                   rep->file.c_str());

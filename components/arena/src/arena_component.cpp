@@ -288,10 +288,12 @@ sst::DogCommand ArenaComponent::wait_for_command(runtime::ComponentContext& ctx,
 
 sst::DogCommand ArenaComponent::latest_command(runtime::ComponentContext& ctx) {
   for (const auto& s : topics_->command_reader.take(16)) {
-    if (s.valid() && s->step == last_decision_step_ && last_decision_at_ != Clock::time_point{}) {
+    if (s.valid() && s->step == last_decision_step_ && last_decision_at_ != Clock::time_point{} &&
+        !fresh_command_) {
       // sense → decide → act: the view went out, the dog brain's answer to it came back.
       latencies_us_.push_back(
           std::chrono::duration<double, std::micro>(Clock::now() - last_decision_at_).count());
+      fresh_command_ = true;
     }
     if (s.valid()) {
       latest_ = sst_dds::from_idl(s.data());
@@ -384,6 +386,14 @@ void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
   publish_update(0, kPhaseDecision, decision);
   last_decision_step_ = decision.step;
   last_decision_at_ = Clock::now();
+  // Act on the answer to this very view if the brain gives it within half a step (it normally does
+  // in well under a millisecond); otherwise on its newest command, until that is too old.
+  const auto budget = last_decision_at_ + seconds(dt_ / 2);
+  while (!fresh_command_ && Clock::now() < budget) {
+    if (!topics_->command_reader.wait_for_data(budget - Clock::now())) break;
+    (void)latest_command(ctx);
+  }
+  fresh_command_ = false;
   last_after_ = sim_->end_step(latest_command(ctx));
   publish_poses(*last_after_);
   maybe_render(*last_after_, false);

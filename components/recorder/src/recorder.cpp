@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+#include <zlib.h>
 
 #include <thread>
 
@@ -177,6 +178,8 @@ std::uint64_t Recorder::record(const std::filesystem::path& file,
       s->set_topic_id(id);
       s->set_source_ns(info.source_timestamp);
       s->set_received_ns(now_ns());
+      s->set_crc32(static_cast<std::uint32_t>(
+          ::crc32(0L, reinterpret_cast<const Bytef*>(cdr.data()), static_cast<uInt>(cdr.size()))));
       s->set_cdr(std::move(cdr));
       s->set_valid_data(info.valid_data);
       s->set_instance_state(static_cast<std::uint32_t>(info.instance_state));
@@ -260,6 +263,9 @@ Recording read_recording(const std::filesystem::path& file) {
     const auto& s = r.sample();
     if (s.topic_id() >= rec.topics.size())
       throw fail(offset, fmt::format("unknown topic id {}", s.topic_id()));
+    const auto crc = static_cast<std::uint32_t>(::crc32(
+        0L, reinterpret_cast<const Bytef*>(s.cdr().data()), static_cast<uInt>(s.cdr().size())));
+    if (crc != s.crc32()) throw fail(offset, "sample payload damaged (checksum mismatch)");
     rec.samples.push_back({s.topic_id(), s.source_ns(), s.received_ns(), s.cdr(), s.valid_data()});
   }
   if (!have_header) throw fail(0, "empty file");
@@ -271,15 +277,20 @@ Recording read_recording(const std::filesystem::path& file) {
   return rec;
 }
 
-std::uint64_t replay(const runtime::Participant& participant, const Recording& recording,
-                     double rate) {
-  const auto known = known_topics();
+struct Replayer::Impl {
   struct Pub {
     Handle topic;
     Handle writer;
     const dds_topic_descriptor_t* descriptor = nullptr;
   };
   std::vector<Pub> pubs;
+  const Recording* recording = nullptr;
+};
+
+Replayer::Replayer(const runtime::Participant& participant, const Recording& recording)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->recording = &recording;
+  const auto known = known_topics();
   for (const auto& t : recording.topics) {
     const KnownTopic& k = find_known(known, t.name);
     const runtime::Qos qos(k.qos);
@@ -289,8 +300,15 @@ std::uint64_t replay(const runtime::Participant& participant, const Recording& r
     Handle writer(
         runtime::dds_check(dds_create_writer(participant.handle(), topic.h, qos.get(), nullptr),
                            "dds_create_writer(" + t.name + ")"));
-    pubs.push_back({std::move(topic), std::move(writer), k.descriptor});
+    impl_->pubs.push_back({std::move(topic), std::move(writer), k.descriptor});
   }
+}
+
+Replayer::~Replayer() = default;
+
+std::uint64_t Replayer::run(double rate) {
+  const Recording& recording = *impl_->recording;
+  const auto& pubs = impl_->pubs;
   const auto start = std::chrono::steady_clock::now();
   const std::int64_t first = recording.samples.empty() ? 0 : recording.samples.front().received_ns;
   std::uint64_t written = 0;
@@ -303,7 +321,7 @@ std::uint64_t replay(const runtime::Participant& participant, const Recording& r
       std::this_thread::sleep_until(due);
     }
     if (!s.valid_data) continue;
-    const Pub& p = pubs[s.topic];
+    const Impl::Pub& p = pubs[s.topic];
     const std::string& name = recording.topics[s.topic].name;
     // Encapsulation header: 2 bytes representation id, 2 bytes options. Little-endian XCDR1/XCDR2.
     if (s.cdr.size() < 4)

@@ -75,11 +75,8 @@ TEST(Recorder, RecordsAndReplaysSamplesWithSourceTimestampsAndRestoresLatchedTop
   const auto p = test_participant(57);
   const auto topic = command_topic(p);
   const runtime::Reader<sst_dds::DogCommand> reader(topic);
-  std::thread replayer([&] {
-    // Give discovery its time by replaying only once the reader is matched.
-    const system::Recording r = system::read_recording(file);
-    (void)system::replay(p, r, 4.0);
-  });
+  system::Replayer replay(p, rec);
+  std::thread replayer([&] { (void)replay.run(4.0); });
   std::vector<std::pair<double, dds_time_t>> got;
   const auto deadline = Clock::now() + 20s;
   while (got.size() < 5 && Clock::now() < deadline) {

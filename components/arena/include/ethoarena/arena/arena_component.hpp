@@ -98,6 +98,7 @@ class ArenaComponent final : public runtime::Component {
   std::uint64_t last_decision_step_ = 0;
   std::chrono::steady_clock::time_point last_decision_at_{};
   std::vector<double> latencies_us_;
+  bool fresh_command_ = false;
 
   // dog state → anxiety colour
   std::optional<std::size_t> anxiety_index_;

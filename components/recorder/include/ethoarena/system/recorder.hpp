@@ -71,9 +71,21 @@ struct Recording {
 /// damaged file, (io) for an unreadable one, (validation) for a topic this build does not know.
 [[nodiscard]] Recording read_recording(const std::filesystem::path& file);
 
-/// Replays `recording`; returns the number of samples written (dispose/unregister records are
-/// counted but not replayed).
-std::uint64_t replay(const runtime::Participant& participant, const Recording& recording,
-                     double rate);
+/// Replays a recording on writers with the recorded QoS. The writers live as long as the Replayer,
+/// so transient-local topics stay latched for late joiners after `run` returns.
+class Replayer {
+ public:
+  Replayer(const runtime::Participant& participant, const Recording& recording);
+  ~Replayer();
+  Replayer(const Replayer&) = delete;
+  Replayer& operator=(const Replayer&) = delete;
+  /// Writes every sample at the recorded pace scaled by `rate` (0: as fast as possible); returns
+  /// the number written (dispose/unregister records are not replayed).
+  std::uint64_t run(double rate);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace ethoarena::system
