@@ -11,6 +11,7 @@ if(TARGET ethoarena_idl_sst)
   ethoarena_gtest(ispace_component_tests
     SOURCES components_test.cpp
     LIBS ethoarena_ispace_io ethoarena_idl_ispace ethoarena_idl_sst ethoarena_runtime ethoarena_wire
+      ethoarena_test_support
     LABELS integration
     PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   add_dependencies(ispace_component_tests ispace_fake_dog ethoarena-vision-adapter ethoarena-robot-bridge

@@ -6,10 +6,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <stdexcept>
 
-#include "child_process.hpp"
+#include "ethoarena/testing/process.hpp"
 #include "ethoarena/ispace_dds/topics.hpp"
 #include "ethoarena/ispace_io/udp.hpp"
 #include "ethoarena/runtime/participant.hpp"
@@ -22,7 +23,7 @@
 namespace ethoarena::ispace_io {
 namespace {
 
-using testing::ChildProcess;
+using ChildProcess = ethoarena::testing::Process;
 using testing::wait_until;
 using namespace std::chrono_literals;
 
@@ -58,8 +59,10 @@ class IspaceProcesses : public ::testing::Test {
                       std::vector<std::string> args) {
     args.insert(args.end(),
                 {"--domain", std::to_string(domain_), "--dds-config", kLoopback, "--name", name});
-    children_.emplace_back(
-        name, std::make_unique<ChildProcess>(kBin + "/" + program, args, dir_ / (name + ".log")));
+    args.insert(args.begin(), kBin + "/" + program);
+    children_.emplace_back(name, std::make_unique<ChildProcess>(std::move(args),
+                                                                std::map<std::string, std::string>{},
+                                                                dir_, name));
     return *children_.back().second;
   }
 

@@ -5,7 +5,7 @@
 
 #include "ethoarena/launch/launch_file.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
-#include "test_process.hpp"
+#include "ethoarena/testing/process.hpp"
 
 namespace ethoarena::launch {
 namespace {

@@ -3,9 +3,8 @@ if(ETHOARENA_CORE_ONLY)
 endif()
 ethoarena_gtest(runtime_integration_tests
   SOURCES runtime_integration_test.cpp
-  LIBS ethoarena_runtime
+  LIBS ethoarena_runtime ethoarena_test_support
   LABELS integration
   PROPERTIES TIMEOUT 120)
-target_include_directories(runtime_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The tests spawn these binaries.
 add_dependencies(runtime_integration_tests ethoarena-ping ethoarena-pong ethoarena)

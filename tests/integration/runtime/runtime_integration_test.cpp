@@ -9,7 +9,7 @@
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
-#include "test_process.hpp"
+#include "ethoarena/testing/process.hpp"
 
 namespace ethoarena::runtime {
 namespace {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <random>
 
-#include "test_process.hpp"
+#include "ethoarena/testing/process.hpp"
 
 namespace ethoarena::testing {
 namespace {

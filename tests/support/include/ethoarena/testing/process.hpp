@@ -1,7 +1,7 @@
 #pragma once
-// Child processes for integration tests: posix_spawn of a built binary with extra environment,
-// stdout/stderr captured to files, waits with deadlines on a pidfd (no sleeps), SIGKILL on
-// destruction.
+// Child processes for integration and system tests: posix_spawn of a built binary with extra
+// environment, stdout/stderr captured to files, waits with deadlines on a pidfd (no sleeps),
+// SIGKILL on destruction.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -118,7 +118,35 @@ class Process {
   Process& operator=(const Process&) = delete;
 
   [[nodiscard]] pid_t pid() const { return pid_; }
-  void signal(int signo) const { ::kill(pid_, signo); }
+  void signal(int signo) const {
+    if (!status_) ::kill(pid_, signo);
+  }
+
+  /// True while the process has not ended.
+  [[nodiscard]] bool running() { return !wait(std::chrono::milliseconds(0)).has_value(); }
+
+  /// SIGTERM, then SIGKILL if it has not ended within `grace`. Returns the exit code if it exited
+  /// normally (nullopt if a signal ended it).
+  std::optional<int> stop(std::chrono::milliseconds grace = std::chrono::seconds(5)) {
+    signal(SIGTERM);
+    if (!wait(grace)) {
+      signal(SIGKILL);
+      (void)wait(std::chrono::seconds(10));
+    }
+    return exit_code();
+  }
+
+  /// SIGKILL and reap.
+  void kill_hard() {
+    signal(SIGKILL);
+    (void)wait(std::chrono::seconds(10));
+  }
+
+  /// The exit code once the process has exited normally.
+  [[nodiscard]] std::optional<int> exit_code() const {
+    if (status_ && status_->exited) return status_->code;
+    return std::nullopt;
+  }
 
   /// Waits for the process to end; nullopt on timeout.
   std::optional<ExitStatus> wait(std::chrono::milliseconds timeout) {
@@ -138,6 +166,8 @@ class Process {
 
   [[nodiscard]] std::string out() const { return ReadFile(out_); }
   [[nodiscard]] std::string err() const { return ReadFile(err_); }
+  /// stdout followed by stderr, for failure messages.
+  [[nodiscard]] std::string output() const { return out() + err(); }
 
  private:
   std::filesystem::path out_;
