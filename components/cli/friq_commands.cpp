@@ -34,12 +34,6 @@ double parse_tolerance(const std::string& text) {
               "--tolerance must be a number >= 0, 'inf'/'lenient' or 'strict', not '" + text + "'");
 }
 
-QBackend parse_backend(const std::string& text) {
-  if (text == "friq") return QBackend::kFriq;
-  if (text == "five") return QBackend::kFive;
-  throw Error(ErrorCategory::kUsage, "--backend must be friq or five, not '" + text + "'");
-}
-
 struct TrainArgs {
   std::string env;
   std::string out;
@@ -50,7 +44,6 @@ struct TrainArgs {
   std::string update = "reference";
   bool keep_newest = false;
   bool no_cache = false;
-  std::string backend = "friq";
 };
 
 void run_train(const TrainArgs& args, Context& context) {
@@ -67,7 +60,6 @@ void run_train(const TrainArgs& args, Context& context) {
   }
   options.exclude_newest_rule = !args.keep_newest;
   options.q.cache = !args.no_cache;
-  options.q.backend = parse_backend(args.backend);
   FriqLearner learner(problem, options);
   const ConstructionResult result = learner.construct([&](const EpisodeRecord& e) {
     if (!context.quiet()) {
@@ -142,9 +134,8 @@ void add_friq_commands(CLI::App& app, Context& context) {
                     "reference (q = Q + Qdiff*w) or gradient (eq. 18)");
   train->add_flag("--keep-newest", train_args->keep_newest,
                   "Update the newest rule too (drops the reference numofrules quirk)");
-  train->add_flag("--no-cache", train_args->no_cache, "Disable the Q-model weight cache");
-  train->add_option("--backend", train_args->backend,
-                    "Q model: friq (default) or five (core/five QModel)");
+  train->add_flag("--no-cache", train_args->no_cache,
+                  "Disable the FIVE QModel weight cache (results are bit-identical)");
   train->callback([train_args, &context] { run_train(*train_args, context); });
 
   auto reduce_args = std::make_shared<ReduceArgs>();

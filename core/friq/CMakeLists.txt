@@ -6,15 +6,11 @@ add_library(ethoarena_friq
   src/problem.cpp
   src/rule_base.cpp
   src/q_function.cpp
-  src/q_five_adapter.cpp
   src/learner.cpp
   src/reduction.cpp
   src/sarsa.cpp
   src/outputs.cpp)
 add_library(ethoarena::friq ALIAS ethoarena_friq)
 target_include_directories(ethoarena_friq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ethoarena_friq PUBLIC ethoarena_common PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
-if(TARGET ethoarena_five)
-  target_link_libraries(ethoarena_friq PUBLIC ethoarena_five)
-  target_compile_definitions(ethoarena_friq PUBLIC ETHOARENA_FRIQ_HAS_FIVE=1)
-endif()
+# The Q model is core/five's five::QModel.
+target_link_libraries(ethoarena_friq PUBLIC ethoarena_common ethoarena_five PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

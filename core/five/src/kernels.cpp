@@ -251,6 +251,135 @@ ShepardSums shepard256(const double* base, const double* a, double av, const dou
   return shepard_simd256<Action>(base, a, av, b, n, p.integer);
 }
 
+// Rule-major kernels (QModel with a shared action grid). Same operation sequence in every
+// version: x = base + (t == t ? t * t : 0), w = x == 0 ? 0 : inv_pow(x), den += w, acc += w * q.
+[[gnu::always_inline]] inline void action_rows_body(const double* base, const double* a,
+                                                    const double* av, std::size_t stride,
+                                                    std::size_t n, const Power& pw, double* w,
+                                                    double* den, unsigned char* row_hit) {
+  for (std::size_t r = 0; r < n; ++r) {
+    const double b = base[r];
+    const double ar = a[r];
+    double* wr = w + r * stride;
+    unsigned char hit = 0;
+    for (std::size_t v = 0; v < stride; ++v) {
+      const double t = ar - av[v];
+      const double x = b + (t == t ? t * t : 0.0);
+      const bool h = x == 0;
+      hit |= h ? 1 : 0;
+      wr[v] = h ? 0.0 : inv_pow(x, pw);
+      den[v] += wr[v];
+    }
+    row_hit[r] = hit;
+  }
+}
+
+[[gnu::always_inline]] inline void accumulate_rows_body(const double* w, const double* q,
+                                                        std::size_t n, std::size_t stride,
+                                                        double* acc) {
+  for (std::size_t r = 0; r < n; ++r) {
+    const double qr = q[r];
+    const double* wr = w + r * stride;
+    for (std::size_t v = 0; v < stride; ++v)
+      acc[v] += wr[v] * qr;
+  }
+}
+
+[[gnu::target("avx2,fma")]] void action_rows_simd256(const double* base, const double* a,
+                                                     const double* av, std::size_t stride,
+                                                     std::size_t n, int l, double* w, double* den,
+                                                     unsigned char* row_hit) {
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d one = _mm256_set1_pd(1.0);
+  for (std::size_t r = 0; r < n; ++r) {
+    const __m256d b = _mm256_set1_pd(base[r]);
+    const __m256d ar = _mm256_set1_pd(a[r]);
+    double* wr = w + r * stride;
+    int hit_bits = 0;
+    for (std::size_t v = 0; v < stride; v += 4) {
+      const __m256d t = _mm256_sub_pd(ar, _mm256_loadu_pd(av + v));
+      const __m256d ordered = _mm256_cmp_pd(t, t, _CMP_ORD_Q);
+      const __m256d x = _mm256_add_pd(b, _mm256_and_pd(ordered, _mm256_mul_pd(t, t)));
+      const __m256d hit = _mm256_cmp_pd(x, zero, _CMP_EQ_OQ);
+      hit_bits |= _mm256_movemask_pd(hit);
+      const __m256d xs = _mm256_blendv_pd(x, one, hit);
+      __m256d p = l % 2 == 1 ? _mm256_sqrt_pd(xs) : xs;
+      for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i)
+        p = _mm256_mul_pd(p, xs);
+      const __m256d wv = _mm256_andnot_pd(hit, _mm256_div_pd(one, p));
+      _mm256_storeu_pd(wr + v, wv);
+      _mm256_storeu_pd(den + v, _mm256_add_pd(_mm256_loadu_pd(den + v), wv));
+    }
+    row_hit[r] = hit_bits != 0 ? 1 : 0;
+  }
+}
+
+[[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] void action_rows_simd512(
+    const double* base, const double* a, const double* av, std::size_t stride, std::size_t n, int l,
+    double* w, double* den, unsigned char* row_hit) {
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d one = _mm512_set1_pd(1.0);
+  for (std::size_t r = 0; r < n; ++r) {
+    const __m512d b = _mm512_set1_pd(base[r]);
+    const __m512d ar = _mm512_set1_pd(a[r]);
+    double* wr = w + r * stride;
+    unsigned hit_bits = 0;
+    for (std::size_t v = 0; v < stride; v += 8) {
+      const __m512d t = _mm512_sub_pd(ar, _mm512_loadu_pd(av + v));
+      const __mmask8 ordered = _mm512_cmp_pd_mask(t, t, _CMP_ORD_Q);
+      const __m512d x = _mm512_add_pd(b, _mm512_maskz_mul_pd(ordered, t, t));
+      const __mmask8 hit = _mm512_cmp_pd_mask(x, zero, _CMP_EQ_OQ);
+      hit_bits |= hit;
+      const __m512d xs = _mm512_mask_blend_pd(hit, x, one);
+      __m512d p = l % 2 == 1 ? _mm512_sqrt_pd(xs) : xs;
+      for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i)
+        p = _mm512_mul_pd(p, xs);
+      const __m512d wv = _mm512_maskz_div_pd(__mmask8(~hit), one, p);
+      _mm512_storeu_pd(wr + v, wv);
+      _mm512_storeu_pd(den + v, _mm512_add_pd(_mm512_loadu_pd(den + v), wv));
+    }
+    row_hit[r] = hit_bits != 0 ? 1 : 0;
+  }
+}
+
+// Running sums held in registers for the common widths (FRIQ: 21 actions -> 24 lanes).
+template <std::size_t Blocks>
+[[gnu::target("avx2,fma")]] void accumulate_rows_fixed256(const double* w, const double* q,
+                                                          std::size_t n, double* acc) {
+  __m256d s[Blocks];
+  for (std::size_t b = 0; b < Blocks; ++b)
+    s[b] = _mm256_loadu_pd(acc + 4 * b);
+  for (std::size_t r = 0; r < n; ++r) {
+    const __m256d qr = _mm256_set1_pd(q[r]);
+    const double* wr = w + r * Blocks * 4;
+    for (std::size_t b = 0; b < Blocks; ++b)
+      s[b] = _mm256_add_pd(s[b], _mm256_mul_pd(_mm256_loadu_pd(wr + 4 * b), qr));
+  }
+  for (std::size_t b = 0; b < Blocks; ++b)
+    _mm256_storeu_pd(acc + 4 * b, s[b]);
+}
+
+[[gnu::target("avx2,fma")]] void accumulate_rows_simd256(const double* w, const double* q,
+                                                         std::size_t n, std::size_t stride,
+                                                         double* acc) {
+  switch (stride) {
+    case 4:
+      return accumulate_rows_fixed256<1>(w, q, n, acc);
+    case 8:
+      return accumulate_rows_fixed256<2>(w, q, n, acc);
+    case 12:
+      return accumulate_rows_fixed256<3>(w, q, n, acc);
+    case 16:
+      return accumulate_rows_fixed256<4>(w, q, n, acc);
+    case 20:
+      return accumulate_rows_fixed256<5>(w, q, n, acc);
+    case 24:
+      return accumulate_rows_fixed256<6>(w, q, n, acc);
+    default:
+      return accumulate_rows_body(w, q, n, stride, acc);
+  }
+}
+
 }  // namespace
 
 Isa detected_isa() noexcept {
@@ -359,6 +488,51 @@ double dot(Isa isa, const double* w, const double* q, std::size_t n) noexcept {
       break;
   }
   return dot_baseline(w, q, n);
+}
+
+}  // namespace ethoarena::five::detail
+
+namespace ethoarena::five::detail {
+
+void action_rows(Isa isa, const double* base, const double* a, const double* av, std::size_t stride,
+                 std::size_t n, Power p, double* w, double* den, unsigned char* row_hit) noexcept {
+  if (p.integer != 0 && stride % 4 == 0) {
+    if (isa == Isa::kAvx512 && stride % 8 == 0) {
+      return action_rows_simd512(base, a, av, stride, n, p.integer, w, den, row_hit);
+    }
+    if (isa != Isa::kBaseline) {
+      return action_rows_simd256(base, a, av, stride, n, p.integer, w, den, row_hit);
+    }
+  }
+  action_rows_body(base, a, av, stride, n, p, w, den, row_hit);
+}
+
+void accumulate_rows(Isa isa, const double* w, const double* q, std::size_t n, std::size_t stride,
+                     double* acc) noexcept {
+  if (isa != Isa::kBaseline) return accumulate_rows_simd256(w, q, n, stride, acc);
+  accumulate_rows_body(w, q, n, stride, acc);
+}
+
+double inverse_power_of(double x, Power p) noexcept {
+  return inv_pow(x, p);
+}
+
+ShepardSums shepard_ordered(const double* base, const double* a, double av, const double* b,
+                            std::size_t n, Power p) noexcept {
+  ShepardSums s;
+  for (std::size_t r = 0; r < n; ++r) {
+    const double t = a[r] - av;
+    const double x = base[r] + (t == t ? t * t : 0.0);
+    if (x == 0) {
+      s.hit_sum += b[r];
+      s.hits += 1.0;
+    } else {
+      const double w = inv_pow(x, p);
+      s.num += w * b[r];
+      s.den += w;
+    }
+  }
+  return s;
 }
 
 }  // namespace ethoarena::five::detail

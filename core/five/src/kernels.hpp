@@ -45,4 +45,22 @@ void inverse_power(Isa isa, const double* x, double* w, std::size_t n, Power p) 
 /// sum of w[r]*q[r] (blocked, vectorised).
 [[nodiscard]] double dot(Isa isa, const double* w, const double* q, std::size_t n) noexcept;
 
+// Rule-major kernels for models whose actions form one shared grid (QModel): one row of `stride`
+// action lanes per rule (stride a multiple of 4, padded lanes have av = NaN). Every sum runs over
+// the rules in order, one running sum per action, so cached, cold and single-action results agree
+// bit for bit whatever the ISA.
+
+/// For rules r in [0, n): x = base[r] + (a[r] - av[v])^2 (NaN term: 0); w[r*stride+v] = 0 where
+/// x == 0 (exact hit), else x^(-lambda/2); den[v] += w in rule order; row_hit[r] = any x == 0.
+void action_rows(Isa isa, const double* base, const double* a, const double* av, std::size_t stride,
+                 std::size_t n, Power p, double* w, double* den, unsigned char* row_hit) noexcept;
+/// acc[v] += w[r*stride+v] * q[r] for r in [0, n), in rule order.
+void accumulate_rows(Isa isa, const double* w, const double* q, std::size_t n, std::size_t stride,
+                     double* acc) noexcept;
+/// x^(-lambda/2) exactly as the kernels compute it.
+[[nodiscard]] double inverse_power_of(double x, Power p) noexcept;
+/// Shepard sums in rule order (scalar), the single-action counterpart of action_rows.
+[[nodiscard]] ShepardSums shepard_ordered(const double* base, const double* a, double av,
+                                          const double* b, std::size_t n, Power p) noexcept;
+
 }  // namespace ethoarena::five::detail

@@ -32,27 +32,45 @@ struct QModel::Impl {
   detail::Power power;
   detail::Isa isa;
   std::vector<double> action_ve_values;  // VE value of every entry of `actions`
+  std::size_t stride = 0;                // actions padded to a multiple of 4 (SIMD lanes)
+  std::vector<double> action_lanes;      // action_ve_values padded with NaN to `stride`
 
   std::vector<double> raw_states;                // row-major rule states (m per rule)
   std::vector<double> raw_actions;               // rule actions
   std::vector<std::vector<double>> state_cache;  // [dim][rule] VE values, NaN = don't care
   std::vector<double> action_cache;              // [rule] VE value, NaN = don't care
   std::vector<double> q;
+  // Exact-antecedent index for find_rule (first rule with that key).
+  std::unordered_map<std::string, std::size_t> rule_index;
 
-  // Per quantised state (aligned indices): unnormalised weights per action (hit masks for exact
-  // hits) and their denominators (sum of weights or the number of hits).
+  // Per quantised state (aligned indices): the Shepard weight of every (rule, action) pair,
+  // rule-major (w = 0 for exact hits), the per-action weight sums in rule order and the exact
+  // hits. Appending a rule extends the rows in place (sums stay in rule order, so results are
+  // bit-identical to a cold evaluation); removing one drops every entry (`epoch`).
   struct Entry {
-    std::vector<double> w;                        // actions x rules
-    std::vector<double> den;                      // per action
-    std::vector<char> hit;                        // per action
-    std::vector<double> q_values;                 // last action values computed from this entry
-    std::uint64_t q_version = ~std::uint64_t{0};  // q_version_ they belong to
+    std::vector<double> o;  // VE value of each state coordinate (NaN = don't care)
+    std::size_t rows = 0;
+    std::uint64_t epoch = 0;
+    std::vector<double> w;                         // rows x stride
+    std::vector<double> den;                       // stride
+    std::vector<std::vector<std::uint32_t>> hits;  // per action
+    std::vector<double> q_values;                  // last action values computed from this entry
+    std::uint64_t q_version = ~std::uint64_t{0};   // q_version they belong to
   };
-  std::uint64_t q_version = 0;  // bumped by every q change; entries' q_values are then stale
+  std::uint64_t q_version = 0;  // bumped by every q or rule change
+  std::uint64_t epoch = 0;      // bumped by removals
   mutable std::unordered_map<std::string, Entry> cache;
   mutable std::size_t cache_bytes = 0;
   mutable std::vector<double> base;
   mutable std::vector<double> x2;
+  mutable std::vector<double> chunk_w;
+  mutable std::vector<unsigned char> chunk_hit;
+  mutable std::vector<double> num;
+  mutable std::vector<double> den;
+  mutable std::vector<double> hit_sum;
+  mutable std::vector<double> hit_count;
+  mutable std::vector<double> values;
+  mutable Entry scratch;
 
   Impl(std::vector<VagueEnvironment> s, VagueEnvironment a, std::vector<double> acts,
        QModelOptions o)
@@ -78,15 +96,55 @@ struct QModel::Impl {
     if (actions.empty()) throw Error(ErrorCategory::kValidation, "QModel: no actions");
     for (const double av : actions)
       action_ve_values.push_back(action_value(av));
+    stride = (actions.size() + 3) / 4 * 4;
+    action_lanes = action_ve_values;
+    action_lanes.resize(stride, kNaN);
     state_cache.resize(state_ves.size());
   }
 
   [[nodiscard]] std::size_t m() const noexcept { return state_ves.size(); }
   [[nodiscard]] std::size_t n() const noexcept { return q.size(); }
+  [[nodiscard]] std::size_t na() const noexcept { return actions.size(); }
+  [[nodiscard]] bool cache_enabled() const noexcept {
+    return options.weight_cache_bytes >= stride * sizeof(double);
+  }
 
   [[nodiscard]] double action_value(double a) const {
     if (std::isnan(a)) return kNaN;
     return action_ve.values()[action_ve.universe().align(a, options.alignment)];
+  }
+
+  void check_action(double a) const {
+    if (!std::isnan(a) && !action_ve.universe().contains(a)) {
+      throw Error(ErrorCategory::kNumeric, fmt::format("action {} is outside its universe", a));
+    }
+  }
+
+  // Index into `actions` of an action value listed there (weights of listed actions are cached).
+  [[nodiscard]] std::optional<std::size_t> listed(double a) const noexcept {
+    for (std::size_t v = 0; v < na(); ++v) {
+      if (actions[v] == a) return v;
+    }
+    return std::nullopt;
+  }
+
+  static std::string rule_key(std::span<const double> state, double action) {
+    std::string key((state.size() + 1) * sizeof(double), '\0');
+    auto put = [&](std::size_t i, double v) {
+      v = std::isnan(v) ? kNaN : v + 0.0;  // one NaN, and -0.0 == 0.0 as find_rule compares
+      std::memcpy(key.data() + i * sizeof v, &v, sizeof v);
+    };
+    for (std::size_t i = 0; i < state.size(); ++i)
+      put(i, state[i]);
+    put(state.size(), action);
+    return key;
+  }
+
+  void rebuild_index() {
+    rule_index.clear();
+    for (std::size_t k = 0; k < n(); ++k) {
+      rule_index.emplace(rule_key({raw_states.data() + k * m(), m()}, raw_actions[k]), k);
+    }
   }
 
   void check_state(std::span<const double> s) const {
@@ -118,22 +176,23 @@ struct QModel::Impl {
     return key;
   }
 
-  // The state part of every rule distance into `base`, from a key of state_key().
-  void state_part_from_key(const std::string& key) const {
-    base.assign(n(), 0.0);
+  std::vector<double> observed_values(const std::string& key) const {
+    std::vector<double> o(m(), kNaN);
     for (std::size_t i = 0; i < m(); ++i) {
       std::uint32_t j = kDontCare;
       std::memcpy(&j, key.data() + i * sizeof j, sizeof j);
-      if (j == kDontCare) continue;
-      detail::accumulate_squares(isa, base.data(), state_cache[i].data(), state_ves[i].values()[j],
-                                 n());
+      if (j != kDontCare) o[i] = state_ves[i].values()[j];
     }
+    return o;
   }
 
-  std::string state_part(std::span<const double> s) const {
-    std::string key = state_key(s);
-    state_part_from_key(key);
-    return key;
+  // The state part of the distances of rules [from, n()) into base[0 .. n() - from).
+  void state_part(std::span<const double> o, std::size_t from) const {
+    base.assign(n() - from, 0.0);
+    for (std::size_t i = 0; i < m(); ++i) {
+      if (std::isnan(o[i])) continue;
+      detail::accumulate_squares(isa, base.data(), state_cache[i].data() + from, o[i], n() - from);
+    }
   }
 
   static double finish(const detail::ShepardSums& s) {
@@ -147,67 +206,152 @@ struct QModel::Impl {
     cache_bytes = 0;
   }
 
-  Entry& build_entry(const std::string& key) const {
-    const std::size_t na = actions.size();
-    const std::size_t bytes = na * n() * sizeof(double);
-    if (cache_bytes + bytes > options.weight_cache_bytes) invalidate();
-    Entry e;
-    e.w.resize(na * n());
-    e.den.resize(na);
-    e.hit.resize(na);
-    x2.resize(n());
-    for (std::size_t v = 0; v < na; ++v) {
-      double* w = e.w.data() + v * n();
-      detail::add_action_square(isa, base.data(), action_cache.data(), action_ve_values[v],
-                                x2.data(), n());
-      std::size_t hits = 0;
-      for (std::size_t r = 0; r < n(); ++r)
-        hits += x2[r] == 0 ? 1 : 0;
-      if (hits > 0) {
-        for (std::size_t r = 0; r < n(); ++r)
-          w[r] = x2[r] == 0 ? 1.0 : 0.0;
-        e.den[v] = double(hits);
-        e.hit[v] = 1;
-      } else {
-        // The same lane-wise sums as the cold kernel, so cached and cold results agree bit for bit.
-        const auto s = detail::shepard(isa, x2.data(), q.data(), n(), power);
-        detail::inverse_power(isa, x2.data(), w, n(), power);
-        e.den[v] = s.den;
-        e.hit[v] = 0;
+  // Brings `e` up to the current rule count.
+  void extend(Entry& e) const {
+    if (e.epoch != epoch || e.rows > n()) {
+      e.rows = 0;
+      e.epoch = epoch;
+      e.w.clear();
+      e.den.assign(stride, 0.0);
+      e.hits.assign(na(), {});
+      e.q_version = ~std::uint64_t{0};
+    }
+    if (e.rows == n()) return;
+    const std::size_t from = e.rows;
+    const std::size_t added = n() - from;
+    state_part(e.o, from);
+    e.w.resize(n() * stride);
+    chunk_hit.resize(added);
+    detail::action_rows(isa, base.data(), action_cache.data() + from, action_lanes.data(), stride,
+                        added, power, e.w.data() + from * stride, e.den.data(), chunk_hit.data());
+    for (std::size_t r = 0; r < added; ++r) {
+      if (chunk_hit[r] == 0) continue;
+      for (std::size_t v = 0; v < na(); ++v) {
+        const double t = action_cache[from + r] - action_lanes[v];
+        if (base[r] + (t == t ? t * t : 0.0) == 0) {
+          e.hits[v].push_back(static_cast<std::uint32_t>(from + r));
+        }
       }
     }
-    cache_bytes += bytes;
-    return cache.emplace(key, std::move(e)).first->second;
+    e.rows = n();
+    e.q_version = ~std::uint64_t{0};
+  }
+
+  Entry& entry(const std::string& key) const {
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+      Entry e;
+      e.o = observed_values(key);
+      e.epoch = epoch;
+      e.den.assign(stride, 0.0);
+      e.hits.assign(na(), {});
+      it = cache.emplace(key, std::move(e)).first;
+    }
+    const std::size_t before = it->second.w.size();
+    extend(it->second);
+    cache_bytes += (it->second.w.size() - std::min(before, it->second.w.size())) * sizeof(double);
+    if (cache_bytes > options.weight_cache_bytes && cache.size() > 1) {
+      // Over budget: keep only this entry.
+      Entry keep = std::move(it->second);
+      cache.clear();
+      cache_bytes = keep.w.size() * sizeof(double);
+      it = cache.emplace(key, std::move(keep)).first;
+    }
+    return it->second;
+  }
+
+  // The entry for state s: cached, or a fresh scratch one without the cache.
+  const Entry& entry_for(std::span<const double> s) const {
+    const std::string key = state_key(s);
+    if (cache_enabled()) return entry(key);
+    scratch.o = observed_values(key);
+    scratch.epoch = epoch + 1;  // forces a rebuild
+    extend(scratch);
+    return scratch;
+  }
+
+  [[nodiscard]] double value_of(const Entry& e, std::size_t v) const {
+    if (!e.hits[v].empty()) {
+      double sum = 0;
+      for (const auto k : e.hits[v])
+        sum += q[k];
+      return sum / double(e.hits[v].size());
+    }
+    double s = 0;
+    for (std::size_t k = 0; k < e.rows; ++k)
+      s += e.w[k * stride + v] * q[k];
+    const double d = e.den[v];
+    return d != 0 && !std::isnan(d) ? s / d : kNaN;
+  }
+
+  void values_of(const Entry& e, std::span<double> out) const {
+    num.assign(stride, 0.0);
+    detail::accumulate_rows(isa, e.w.data(), q.data(), e.rows, stride, num.data());
+    for (std::size_t v = 0; v < na(); ++v) {
+      if (!e.hits[v].empty()) {
+        double sum = 0;
+        for (const auto k : e.hits[v])
+          sum += q[k];
+        out[v] = sum / double(e.hits[v].size());
+      } else {
+        const double d = e.den[v];
+        out[v] = d != 0 && !std::isnan(d) ? num[v] / d : kNaN;
+      }
+    }
+  }
+
+  // Cold action values: the same rule-order sums as an entry, in cache-sized chunks of rules.
+  void cold_values(const std::string& key, std::span<double> out) const {
+    const auto o = observed_values(key);
+    state_part(o, 0);
+    constexpr std::size_t kChunk = 128;
+    chunk_w.resize(kChunk * stride);
+    chunk_hit.resize(kChunk);
+    num.assign(stride, 0.0);
+    den.assign(stride, 0.0);
+    hit_sum.assign(na(), 0.0);
+    hit_count.assign(na(), 0.0);
+    for (std::size_t from = 0; from < n(); from += kChunk) {
+      const std::size_t rows = std::min(kChunk, n() - from);
+      detail::action_rows(isa, base.data() + from, action_cache.data() + from, action_lanes.data(),
+                          stride, rows, power, chunk_w.data(), den.data(), chunk_hit.data());
+      detail::accumulate_rows(isa, chunk_w.data(), q.data() + from, rows, stride, num.data());
+      for (std::size_t r = 0; r < rows; ++r) {
+        if (chunk_hit[r] == 0) continue;
+        for (std::size_t v = 0; v < na(); ++v) {
+          const double t = action_cache[from + r] - action_lanes[v];
+          if (base[from + r] + (t == t ? t * t : 0.0) == 0) {
+            hit_sum[v] += q[from + r];
+            hit_count[v] += 1.0;
+          }
+        }
+      }
+    }
+    for (std::size_t v = 0; v < na(); ++v) {
+      if (hit_count[v] > 0) {
+        out[v] = hit_sum[v] / hit_count[v];
+      } else {
+        out[v] = den[v] != 0 && !std::isnan(den[v]) ? num[v] / den[v] : kNaN;
+      }
+    }
   }
 
   void action_values(std::span<const double> s, std::span<double> out) const {
-    if (out.size() != actions.size()) {
+    if (out.size() != na()) {
       throw Error(ErrorCategory::kValidation, "action_values: output buffer has the wrong size");
     }
     const std::string key = state_key(s);
-    const bool use_cache =
-        options.weight_cache_bytes >= actions.size() * n() * sizeof(double) && n() > 0;
-    if (use_cache) {
-      auto it = cache.find(key);
-      if (it == cache.end()) state_part_from_key(key);
-      Entry& e = it != cache.end() ? it->second : build_entry(key);
+    if (cache_enabled() && n() > 0) {
+      Entry& e = entry(key);
       if (e.q_version != q_version) {
-        e.q_values.resize(actions.size());
-        for (std::size_t v = 0; v < actions.size(); ++v) {
-          const double num = detail::dot(isa, e.w.data() + v * n(), q.data(), n());
-          const double den = e.den[v];
-          e.q_values[v] = (e.hit[v] || (den != 0 && !std::isnan(den))) ? num / den : kNaN;
-        }
+        e.q_values.resize(na());
+        values_of(e, e.q_values);
         e.q_version = q_version;
       }
       std::copy(e.q_values.begin(), e.q_values.end(), out.begin());
       return;
     }
-    state_part_from_key(key);
-    for (std::size_t v = 0; v < actions.size(); ++v) {
-      out[v] = finish(detail::shepard_action(isa, base.data(), action_cache.data(),
-                                             action_ve_values[v], q.data(), n(), power));
-    }
+    cold_values(key, out);
   }
 };
 
@@ -260,8 +404,8 @@ std::size_t QModel::add_rule(std::span<const double> state, double action, doubl
   d.raw_states.insert(d.raw_states.end(), state.begin(), state.end());
   d.raw_actions.push_back(action);
   d.q.push_back(q);
-  ++d.q_version;
-  d.invalidate();
+  d.rule_index.emplace(Impl::rule_key(state, action), d.n() - 1);
+  ++d.q_version;  // cached weight rows are extended in place on the next use
   return d.n() - 1;
 }
 
@@ -277,7 +421,9 @@ void QModel::remove_rule(std::size_t k) {
   d.raw_actions.erase(d.raw_actions.begin() + kk);
   d.q.erase(d.q.begin() + kk);
   ++d.q_version;
+  ++d.epoch;
   d.invalidate();
+  d.rebuild_index();
 }
 
 double QModel::q(std::size_t k) const noexcept {
@@ -302,25 +448,20 @@ double QModel::action_of(std::size_t k) const noexcept {
 std::optional<std::size_t> QModel::find_rule(std::span<const double> state, double action) const {
   const auto& d = *impl_;
   if (state.size() != d.m()) throw Error(ErrorCategory::kValidation, "find_rule: wrong state size");
-  for (std::size_t k = 0; k < d.n(); ++k) {
-    if (!same(d.raw_actions[k], action)) continue;
-    const double* s = d.raw_states.data() + k * d.m();
-    bool eq = true;
-    for (std::size_t i = 0; i < d.m() && eq; ++i)
-      eq = same(s[i], state[i]);
-    if (eq) return k;
-  }
-  return std::nullopt;
+  const auto it = d.rule_index.find(Impl::rule_key(state, action));
+  if (it == d.rule_index.end()) return std::nullopt;
+  return it->second;
 }
 
 double QModel::evaluate(std::span<const double> state, double action) const {
   const auto& d = *impl_;
-  if (!std::isnan(action) && !d.action_ve.universe().contains(action)) {
-    throw Error(ErrorCategory::kNumeric, fmt::format("action {} is outside its universe", action));
-  }
-  (void)d.state_part(state);
-  return Impl::finish(detail::shepard_action(d.isa, d.base.data(), d.action_cache.data(),
-                                             d.action_value(action), d.q.data(), d.n(), d.power));
+  d.check_action(action);
+  const auto v = d.listed(action);
+  if (v && d.cache_enabled() && d.n() > 0) return d.value_of(d.entry_for(state), *v);
+  const auto o = d.observed_values(d.state_key(state));
+  d.state_part(o, 0);
+  return Impl::finish(detail::shepard_ordered(d.base.data(), d.action_cache.data(),
+                                              d.action_value(action), d.q.data(), d.n(), d.power));
 }
 
 std::vector<double> QModel::weights(std::span<const double> state, double action) const {
@@ -332,10 +473,25 @@ std::vector<double> QModel::weights(std::span<const double> state, double action
 void QModel::weights(std::span<const double> state, double action, std::span<double> out) const {
   const auto& d = *impl_;
   if (out.size() != d.n()) throw Error(ErrorCategory::kValidation, "weights: wrong buffer size");
-  if (!std::isnan(action) && !d.action_ve.universe().contains(action)) {
-    throw Error(ErrorCategory::kNumeric, fmt::format("action {} is outside its universe", action));
+  d.check_action(action);
+  if (const auto v = d.listed(action); v && d.cache_enabled()) {
+    const auto& e = d.entry_for(state);
+    if (!e.hits[*v].empty()) {
+      std::fill(out.begin(), out.end(), 0.0);
+      for (const auto k : e.hits[*v])
+        out[k] = 1.0;
+      return;
+    }
+    const double sum = e.den[*v];
+    if (sum == 0 || std::isnan(sum)) {
+      std::fill(out.begin(), out.end(), kNaN);
+      return;
+    }
+    for (std::size_t k = 0; k < d.n(); ++k)
+      out[k] = e.w[k * d.stride + *v] / sum;
+    return;
   }
-  (void)d.state_part(state);
+  d.state_part(d.observed_values(d.state_key(state)), 0);
   d.x2.resize(d.n());
   detail::add_action_square(d.isa, d.base.data(), d.action_cache.data(), d.action_value(action),
                             d.x2.data(), d.n());
@@ -354,6 +510,42 @@ void QModel::weights(std::span<const double> state, double action, std::span<dou
   }
   for (auto& w : out)
     w /= sum;
+}
+
+void QModel::significant_weights(std::span<const double> state, double action, double threshold,
+                                 std::vector<std::pair<std::size_t, double>>& out) const {
+  const auto& d = *impl_;
+  d.check_action(action);
+  out.clear();
+  const auto v = d.listed(action);
+  if (!v || !d.cache_enabled()) {
+    std::vector<double> all(d.n());
+    weights(state, action, all);
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      if (all[k] > threshold) out.emplace_back(k, all[k]);
+    }
+    return;
+  }
+  const auto& e = d.entry_for(state);
+  if (!e.hits[*v].empty()) {
+    if (1.0 > threshold) {
+      for (const auto k : e.hits[*v])
+        out.emplace_back(k, 1.0);
+    }
+    return;
+  }
+  const double sum = e.den[*v];
+  if (sum == 0 || std::isnan(sum)) return;  // no valid conclusion: all weights NaN
+  // w / sum > threshold is tested exactly only for the rules passing a conservative
+  // multiply-based pre-filter: a division per rule would dominate the learner's update.
+  const double bound = threshold * sum * (1.0 - 1e-9);
+  for (std::size_t k = 0; k < e.rows; ++k) {
+    const double w = e.w[k * d.stride + *v];
+    if (w >= bound) {
+      const double normalised = w / sum;
+      if (normalised > threshold) out.emplace_back(k, normalised);
+    }
+  }
 }
 
 void QModel::action_values(std::span<const double> state, std::span<double> out) const {

@@ -1,6 +1,7 @@
-// FRIQ-learning speed: the full 58-episode cart-pole construction (33,002 steps) with the per-state
-// weight cache, without it, and on core/five's QModel, plus one greedy best-action selection on
-// the 182-rule base and one reduction. Run: build/bin/friq_bench (see docs/perf.md).
+// FRIQ-learning speed: the full 58-episode cart-pole construction (33,002 steps) on core/five's
+// QModel with its per-state weight cache and without it, plus one greedy best-action selection on
+// the 182-rule base (cold and cached) and one reduction. Run: build/bin/friq_bench (see
+// docs/perf.md).
 #include <benchmark/benchmark.h>
 
 #include <limits>
@@ -32,17 +33,10 @@ void construct(benchmark::State& state, QOptions q) {
 }
 
 void BM_Construction58Cached(benchmark::State& state) {
-  construct(state, {QBackend::kFriq, true});
+  construct(state, {.cache = true});
 }
 void BM_Construction58Uncached(benchmark::State& state) {
-  construct(state, {QBackend::kFriq, false});
-}
-void BM_Construction58FiveQModel(benchmark::State& state) {
-  if (!five_backend_available()) {
-    state.SkipWithError("core/five not built");
-    return;
-  }
-  construct(state, {QBackend::kFive, true});
+  construct(state, {.cache = false});
 }
 
 const RuleBase& base182() {
@@ -53,14 +47,20 @@ const RuleBase& base182() {
   return rules;
 }
 
-void BM_BestActionUncached182(benchmark::State& state) {
+void best_action(benchmark::State& state, bool cache) {
   const Problem problem = make_problem("cartpole");
-  const auto model = make_q_model(problem, base182(), {QBackend::kFriq, false});
+  const auto model = make_q_model(problem, base182(), {.cache = cache});
   const std::vector<double> s{1.0, 0.0, -0.0524, -1.0};
   for (auto _ : state) {
     double value = 0;
     benchmark::DoNotOptimize(model->best_action(s, value));
   }
+}
+void BM_BestActionUncached182(benchmark::State& state) {
+  best_action(state, false);
+}
+void BM_BestActionCached182(benchmark::State& state) {
+  best_action(state, true);
 }
 
 void BM_ReductionStrictMinQ(benchmark::State& state) {
@@ -74,8 +74,8 @@ void BM_ReductionStrictMinQ(benchmark::State& state) {
 
 BENCHMARK(BM_Construction58Cached)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Construction58Uncached)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_Construction58FiveQModel)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_BestActionUncached182)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BestActionCached182)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReductionStrictMinQ)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace

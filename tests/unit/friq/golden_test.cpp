@@ -1,5 +1,6 @@
-// Acceptance: the FRIQ cart-pole construction reproduces the reference exactly (design friq.md
-// section 4 trace, golden/cartpole_58ep_rulebase.txt, greedy evaluation 1000 / 5010.5752).
+// Acceptance: the FRIQ cart-pole construction on five::QModel reproduces the reference exactly
+// (design friq.md section 4 trace, golden/cartpole_58ep_rulebase.txt, greedy evaluation 1000 /
+// 5010.5752).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,7 +85,8 @@ TEST(FriqCartPoleGolden, GreedyEvaluationOfTheFinalBase) {
 }
 
 TEST(FriqCartPoleGolden, CacheDoesNotChangeABit) {
-  // The per-state weight cache must give bit-identical results (first 12 episodes: 75 rules).
+  // five::QModel's per-state weight cache must give bit-identical results (first 12 episodes:
+  // 75 rules).
   auto run = [](bool cache) {
     LearnerOptions options;
     options.q.cache = cache;
@@ -115,24 +117,6 @@ TEST(FriqCartPoleGolden, RemovingTheNewestRuleQuirkDiverges) {
               run.episodes[i].rules != golden[i].rules;
   }
   EXPECT_TRUE(differs);
-}
-
-TEST(FriqCartPoleGolden, FiveBackendAgreesWithTheFriqEvaluator) {
-  if (!five_backend_available()) GTEST_SKIP() << "core/five not in this build";
-  // Same first 12 episodes on core/five's QModel.
-  LearnerOptions options;
-  options.max_episodes = 12;
-  options.q.backend = QBackend::kFive;
-  FriqLearner five(make_problem("cartpole"), options);
-  const ConstructionResult run = five.construct();
-  const auto golden = golden_trace();
-  ASSERT_EQ(run.episodes.size(), 12U);
-  for (std::size_t i = 0; i < run.episodes.size(); ++i) {
-    SCOPED_TRACE("episode " + std::to_string(i + 1));
-    EXPECT_EQ(run.episodes[i].steps, golden[i].steps);
-    EXPECT_NEAR(run.episodes[i].reward, golden[i].reward, 0.5e-4);
-    EXPECT_EQ(run.episodes[i].rules, golden[i].rules);
-  }
 }
 
 }  // namespace

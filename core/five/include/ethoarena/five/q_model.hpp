@@ -6,10 +6,12 @@
 ///
 /// Optimised for the FRIQ loop: rule antecedents are aligned once (VE values cached, structure of
 /// arrays); for an observed state the state part of every rule distance is computed once and
-/// reused for every action (dissertation 4.3); the Shepard step runs in an AVX-512 / AVX2 /
-/// baseline kernel picked at run time. Weights depend only on antecedents, so the per-action
-/// weights of recently seen quantised states are cached and reused until a rule is inserted or
-/// removed (changing q keeps them valid).
+/// reused for every action (dissertation 4.3); the weights of all actions of a rule are computed
+/// together (one row of SIMD lanes over the shared action grid) in an AVX-512 / AVX2 / baseline
+/// kernel picked at run time. Weights depend only on antecedents, so the (rule, action) weights
+/// of recently seen quantised states are cached; an appended rule adds one row in place, a
+/// removed one drops the cache, changing q keeps it valid. Every sum runs over the rules in
+/// order (one running sum per action), so cached, cold and single-action results are bit-identical.
 ///
 /// Semantics (same as reference::conclude / reference::weights on the equivalent RuleBase, see
 /// to_rule_base()): exact hit (distance exactly 0) -> Q = mean of the hit rules' q, weights 1 for
@@ -21,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "ethoarena/five/reasoner.hpp"
@@ -66,7 +69,8 @@ class QModel {
   [[nodiscard]] std::span<const double> qs() const noexcept;
   [[nodiscard]] std::span<const double> state_of(std::size_t k) const noexcept;
   [[nodiscard]] double action_of(std::size_t k) const noexcept;
-  /// The rule whose antecedents equal (state, action) exactly (NaN matches NaN), if any.
+  /// The first rule whose antecedents equal (state, action) exactly (NaN matches NaN, -0 matches
+  /// 0), if any; a hash look-up.
   [[nodiscard]] std::optional<std::size_t> find_rule(std::span<const double> state,
                                                      double action) const;
 
@@ -76,6 +80,10 @@ class QModel {
   /// weights; all NaN when there is no valid conclusion.
   [[nodiscard]] std::vector<double> weights(std::span<const double> state, double action) const;
   void weights(std::span<const double> state, double action, std::span<double> out) const;
+  /// The (rule, weight) pairs of weights() with weight > threshold, in rule order (FRIQ's update
+  /// set, threshold 0.05); the same values as filtering weights(), without a division per rule.
+  void significant_weights(std::span<const double> state, double action, double threshold,
+                           std::vector<std::pair<std::size_t, double>>& out) const;
   /// Q~(s, a_v) for every action v, into out (actions().size() values).
   void action_values(std::span<const double> state, std::span<double> out) const;
   /// Index into actions() of the first maximum of Q~(s, a_v); NaN values never win; 0 if all

@@ -1,13 +1,11 @@
 #pragma once
 /// @file
-/// The action-value model Q(s, a) that FRIQ-learning updates, behind one small interface so the
-/// learner can run on either FIVE implementation:
-/// - QBackend::kFriq: the FRIQ-specialised evaluator in this library (constant scaling per
-///   dimension, so the FIVE distance is a weighted Euclidean distance of grid-aligned points). It
-///   caches, per observed state, the Shepard weights of every (rule, action) pair; appending a rule
-///   extends the cached rows in place (sums stay in rule order, so cached and uncached results are
-///   bit-identical), removing one drops the cache.
-/// - QBackend::kFive: core/five's `five::QModel` (when core/five is built).
+/// The action-value model Q(s, a) that FRIQ-learning updates: core/five's `five::QModel` (the one
+/// Q model; constant scaling per dimension, one VE per state dimension and the action), behind a
+/// small interface in the learner's terms (rules as antecedent rows, actions as indices).
+/// QModel caches, per observed quantised state, the Shepard weights of every (rule, action) pair;
+/// an appended rule extends the cached rows in place (sums stay in rule order, so cached and
+/// uncached results are bit-identical), removing one drops the cache.
 /// Semantics (design five.md sections 4-8): exact hit (distance exactly 0) -> mean q of the hit
 /// rules, weight 1 each; otherwise Shepard with lambda = number of antecedents.
 
@@ -22,8 +20,6 @@
 namespace ethoarena::friq {
 
 struct Problem;
-
-enum class QBackend { kFriq, kFive };
 
 class QApproximator {
  public:
@@ -49,24 +45,20 @@ class QApproximator {
   /// The (rule, weight) pairs of weights() with weight > threshold, in rule order.
   virtual void significant_weights(std::span<const double> state, std::size_t action,
                                    double threshold,
-                                   std::vector<std::pair<std::size_t, double>>& out);
+                                   std::vector<std::pair<std::size_t, double>>& out) = 0;
 
   /// The current rule base (antecedents then q, rule order kept).
   [[nodiscard]] virtual RuleBase rules() const = 0;
 };
 
 struct QOptions {
-  QBackend backend = QBackend::kFriq;
-  bool cache = true;  ///< per-state weight cache (results are identical without it)
+  bool cache = true;  ///< QModel's per-state weight cache (results are identical without it)
 };
 
-/// A model of `rules` for `problem`. Throws ethoarena::Error (kValidation) when the rule base has
-/// the wrong number of antecedents or kFive is asked for without core/five.
+/// A five::QModel of `rules` for `problem`. Throws ethoarena::Error (kValidation) when the rule
+/// base has the wrong number of antecedents.
 [[nodiscard]] std::unique_ptr<QApproximator> make_q_model(const Problem& problem,
                                                           const RuleBase& rules,
                                                           QOptions options = {});
-
-/// Whether QBackend::kFive is available in this build.
-[[nodiscard]] bool five_backend_available() noexcept;
 
 }  // namespace ethoarena::friq
