@@ -380,6 +380,21 @@ template <std::size_t Blocks>
   }
 }
 
+[[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] void inverse_power_simd512(const double* x,
+                                                                                 double* w,
+                                                                                 std::size_t n,
+                                                                                 int l) {
+  for (std::size_t r = 0; r < n; r += 8) {
+    const std::size_t left = n - r;
+    const __mmask8 active = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1);
+    const __m512d xs = _mm512_mask_loadu_pd(_mm512_set1_pd(1.0), active, x + r);
+    __m512d p = l % 2 == 1 ? _mm512_sqrt_pd(xs) : xs;
+    for (int i = l % 2 == 0 ? 1 : 0; i < l / 2; ++i)
+      p = _mm512_mul_pd(p, xs);
+    _mm512_mask_storeu_pd(w + r, active, _mm512_div_pd(_mm512_set1_pd(1.0), p));
+  }
+}
+
 }  // namespace
 
 Isa detected_isa() noexcept {
@@ -470,6 +485,8 @@ ShepardSums shepard_action(Isa isa, const double* base, const double* a, double 
 void inverse_power(Isa isa, const double* x, double* w, std::size_t n, Power p) noexcept {
   switch (isa) {
     case Isa::kAvx512:
+      // Explicit SIMD: the integer-power loop keeps the compiler from vectorising the scalar one.
+      if (p.integer != 0) return inverse_power_simd512(x, w, n, p.integer);
       return inverse_power_avx512(x, w, n, p);
     case Isa::kAvx2:
       return inverse_power_avx2(x, w, n, p);

@@ -19,9 +19,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::uint32_t kDontCare = std::numeric_limits<std::uint32_t>::max();
 
-bool same(double a, double b) {
-  return a == b || (std::isnan(a) && std::isnan(b));
-}
 }  // namespace
 
 struct QModel::Impl {

@@ -103,6 +103,81 @@ TEST(FiveQModel, InsertionInvalidatesTheWeightCache) {
   EXPECT_EQ(q.best_action(s), before);
 }
 
+TEST(FiveQModel, AppendedRulesExtendCachedRowsBitIdentically) {
+  // Rules appended one by one (cached rows extended in place) against a cold model: same bits.
+  QModelOptions cold_options;
+  cold_options.weight_cache_bytes = 0;
+  QModel cached = presets::cartpole_q_model();
+  QModel cold = presets::cartpole_q_model(cold_options);
+  const QModel grid = presets::cartpole_full_grid(RandomQ(2268, 7));
+  std::vector<double> vc(cached.actions().size()), vu(vc.size());
+  for (std::size_t k = 0; k < 300; k += 1) {
+    const std::size_t r = (k * 37) % grid.size();
+    cached.add_rule(grid.state_of(r), grid.action_of(r), grid.q(r));
+    cold.add_rule(grid.state_of(r), grid.action_of(r), grid.q(r));
+    for (const auto& s : States()) {
+      cached.action_values(s, vc);
+      cold.action_values(s, vu);
+      for (std::size_t v = 0; v < vc.size(); ++v) {
+        ASSERT_EQ(std::isnan(vc[v]), std::isnan(vu[v]));
+        if (!std::isnan(vc[v])) {
+          ASSERT_EQ(vc[v], vu[v]) << "rule " << k;
+          ASSERT_EQ(vc[v], cached.evaluate(s, cached.actions()[v]));
+          ASSERT_EQ(vc[v], cold.evaluate(s, cold.actions()[v]));
+        }
+      }
+    }
+  }
+  const RuleBase rb = cached.to_rule_base();
+  const auto s = States()[1];
+  for (std::size_t v = 0; v < vc.size(); ++v) {
+    const double x[] = {s[0], s[1], s[2], s[3], cached.actions()[v]};
+    cached.action_values(s, vc);
+    EXPECT_NEAR(vc[v], reference::conclude(rb, x), 1e-12 * 1000);
+  }
+}
+
+TEST(FiveQModel, SignificantWeightsAreTheFilteredWeights) {
+  QModelOptions cold_options;
+  cold_options.weight_cache_bytes = 0;
+  for (const bool cache : {true, false}) {
+    const QModel q =
+        presets::cartpole_full_grid(RandomQ(2268, 3), cache ? QModelOptions{} : cold_options);
+    std::vector<std::pair<std::size_t, double>> got;
+    for (const auto& s : States()) {
+      for (const double a : {q.actions()[0], q.actions()[7], 0.05}) {
+        const auto w = q.weights(s, a);
+        std::vector<std::pair<std::size_t, double>> want;
+        for (std::size_t k = 0; k < w.size(); ++k) {
+          if (w[k] > 0.05) want.emplace_back(k, w[k]);
+        }
+        q.significant_weights(s, a, 0.05, got);
+        EXPECT_EQ(got, want);
+        q.significant_weights(s, a, 1e-4, got);
+        std::size_t many = 0;
+        for (const double x : w)
+          many += x > 1e-4 ? 1 : 0;
+        EXPECT_EQ(got.size(), many);
+      }
+    }
+  }
+}
+
+TEST(FiveQModel, FindRuleIsAnExactAntecedentLookUp) {
+  QModel q = presets::cartpole_q_model();
+  q.add_rule(std::vector<double>{-1, 0, 0, 1}, 0.5, 1);
+  q.add_rule(std::vector<double>{-1, 0, 0, 1}, -0.5, 2);
+  q.add_rule(std::vector<double>{1, NAN, 0, 1}, 0.5, 3);
+  EXPECT_EQ(q.find_rule(std::vector<double>{-1, 0, 0, 1}, -0.5), 1u);
+  EXPECT_EQ(q.find_rule(std::vector<double>{-1, -0.0, 0, 1}, 0.5), 0u);  // -0 matches 0
+  EXPECT_EQ(q.find_rule(std::vector<double>{1, NAN, 0, 1}, 0.5), 2u);
+  EXPECT_FALSE(q.find_rule(std::vector<double>{-1, 0, 0, 1}, 0.4).has_value());
+  q.remove_rule(0);
+  EXPECT_EQ(q.find_rule(std::vector<double>{-1, 0, 0, 1}, -0.5), 0u);
+  EXPECT_FALSE(q.find_rule(std::vector<double>{-1, 0, 0, 1}, 0.5).has_value());
+  EXPECT_EQ(q.find_rule(std::vector<double>{1, NAN, 0, 1}, 0.5), 1u);
+}
+
 TEST(FiveQModel, NaNAntecedentsAreDontCare) {
   QModel q = presets::cartpole_q_model();
   q.add_rule(std::vector<double>{NAN, 0, 0, NAN}, 0.0, 2);
