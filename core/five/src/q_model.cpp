@@ -1,6 +1,7 @@
 #include "ethoarena/five/q_model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -68,6 +69,44 @@ struct QModel::Impl {
   mutable std::vector<double> hit_count;
   mutable std::vector<double> values;
   mutable Entry scratch;
+
+  // The learner asks about s and s' alternately: the two most recent raw states and their entries
+  // skip the alignment and the hash look-up. Pointers into `cache`, so a copy starts empty.
+  struct Recent {
+    std::array<std::vector<double>, 2> state;
+    std::array<Entry*, 2> entry{};
+    std::size_t next = 0;
+    Recent() = default;
+    Recent(const Recent&) {}
+    Recent& operator=(const Recent&) {
+      clear();
+      return *this;
+    }
+    void clear() { entry = {}; }
+  };
+  mutable Recent recent;
+
+  // The cached entry of raw state s when it is one of the two most recent and up to date.
+  Entry* recent_entry(std::span<const double> s) const {
+    for (std::size_t i = 0; i < 2; ++i) {
+      Entry* e = recent.entry[i];
+      if (e != nullptr && e->rows == n() && e->epoch == epoch &&
+          recent.state[i].size() == s.size() &&
+          std::memcmp(recent.state[i].data(), s.data(), s.size() * sizeof(double)) == 0) {
+        return e;
+      }
+    }
+    return nullptr;
+  }
+
+  Entry& cached_entry(std::span<const double> s) const {
+    if (Entry* e = recent_entry(s)) return *e;
+    Entry& e = entry(state_key(s));
+    recent.state[recent.next].assign(s.begin(), s.end());
+    recent.entry[recent.next] = &e;
+    recent.next = 1 - recent.next;
+    return e;
+  }
 
   Impl(std::vector<VagueEnvironment> s, VagueEnvironment a, std::vector<double> acts,
        QModelOptions o)
@@ -199,6 +238,7 @@ struct QModel::Impl {
   }
 
   void invalidate() const {
+    recent.clear();
     cache.clear();
     cache_bytes = 0;
   }
@@ -251,6 +291,7 @@ struct QModel::Impl {
       // Over budget: keep only this entry.
       Entry keep = std::move(it->second);
       cache.clear();
+      recent.clear();
       cache_bytes = keep.w.size() * sizeof(double);
       it = cache.emplace(key, std::move(keep)).first;
     }
@@ -259,8 +300,8 @@ struct QModel::Impl {
 
   // The entry for state s: cached, or a fresh scratch one without the cache.
   const Entry& entry_for(std::span<const double> s) const {
+    if (cache_enabled()) return cached_entry(s);
     const std::string key = state_key(s);
-    if (cache_enabled()) return entry(key);
     scratch.o = observed_values(key);
     scratch.epoch = epoch + 1;  // forces a rebuild
     extend(scratch);
@@ -268,6 +309,7 @@ struct QModel::Impl {
   }
 
   [[nodiscard]] double value_of(const Entry& e, std::size_t v) const {
+    if (e.q_version == q_version) return e.q_values[v];  // the same sums, already done
     if (!e.hits[v].empty()) {
       double sum = 0;
       for (const auto k : e.hits[v])
@@ -337,9 +379,8 @@ struct QModel::Impl {
     if (out.size() != na()) {
       throw Error(ErrorCategory::kValidation, "action_values: output buffer has the wrong size");
     }
-    const std::string key = state_key(s);
     if (cache_enabled() && n() > 0) {
-      Entry& e = entry(key);
+      Entry& e = cached_entry(s);
       if (e.q_version != q_version) {
         e.q_values.resize(na());
         values_of(e, e.q_values);
@@ -348,7 +389,7 @@ struct QModel::Impl {
       std::copy(e.q_values.begin(), e.q_values.end(), out.begin());
       return;
     }
-    cold_values(key, out);
+    cold_values(state_key(s), out);
   }
 };
 
