@@ -11,13 +11,13 @@ if(NOT ETHOARENA_CORE_ONLY AND TARGET ethoarena_idl_sst)
   add_executable(ispace_latency_bench latency_bench.cpp)
   target_include_directories(ispace_latency_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/ispace)
   target_link_libraries(ispace_latency_bench PRIVATE ethoarena_ispace_io ethoarena_idl_sst ethoarena_runtime
-    ethoarena_wire fmt::fmt)
+    ethoarena_wire ethoarena_test_support fmt::fmt)
   target_compile_definitions(ispace_latency_bench PRIVATE ETHOARENA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     ETHOARENA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_executable(ispace_flood_bench flood_bench.cpp)
   target_include_directories(ispace_flood_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/ispace)
   target_link_libraries(ispace_flood_bench PRIVATE ethoarena_ispace_io ethoarena_idl_ispace ethoarena_runtime
-    ethoarena_wire fmt::fmt)
+    ethoarena_wire ethoarena_test_support fmt::fmt)
   target_compile_definitions(ispace_flood_bench PRIVATE ETHOARENA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     ETHOARENA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

@@ -14,7 +14,7 @@
 #include <string>
 #include <thread>
 
-#include "child_process.hpp"
+#include "ethoarena/testing/process.hpp"
 #include "ethoarena/ispace_dds/topics.hpp"
 #include "ethoarena/ispace_io/udp.hpp"
 #include "ethoarena/runtime/participant.hpp"
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
       participant, ispace_dds::topics::kVisionStats, ispace_dds::vision_stats_qos(),
       runtime::TopicType<ispace_dds::VisionStats>::descriptor());
   runtime::Reader<ispace_dds::VisionStats> reader(topic);
-  ispace_io::testing::ChildProcess adapter(
+  ethoarena::testing::Process adapter(
       std::string(ETHOARENA_BIN_DIR) + "/ethoarena-vision-adapter",
       {"--listen", to.str(), "--map", "{tags: {1: owner, 2: stranger, 3: toy, 10: dog}}",
        "--domain", std::to_string(domain), "--dds-config", config, "--rate",

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "child_process.hpp"
+#include "ethoarena/testing/process.hpp"
 #include "ethoarena/ispace_io/robot_link.hpp"
 #include "ethoarena/ispace_io/udp.hpp"
 #include "ethoarena/runtime/participant.hpp"
@@ -90,11 +90,11 @@ int main(int argc, char** argv) {
     args.insert(args.end(), common.begin(), common.end());
     return args;
   };
-  ispace_io::testing::ChildProcess adapter(
+  ethoarena::testing::Process adapter(
       bin + "/ethoarena-vision-adapter",
       with({"--listen", adapter_at.str(), "--map", (dir / "tags.yaml").string()}),
       dir / "adapter.log");
-  ispace_io::testing::ChildProcess bridge(
+  ethoarena::testing::Process bridge(
       bin + "/ethoarena-robot-bridge",
       with({"--serial", (dir / "robot").string(), "--param", "command_timeout=2", "--param",
             "vision_timeout=1"}),

@@ -107,6 +107,9 @@ class Process {
     if (rc != 0) throw std::runtime_error("posix_spawn " + argv[0] + ": " + std::to_string(rc));
     pidfd_ = static_cast<int>(::syscall(SYS_pidfd_open, pid_, 0));
   }
+  /// Starts `program args…` with the test's environment; output goes to `<log>.out` / `<log>.err`.
+  Process(const std::string& program, std::vector<std::string> args, const std::filesystem::path& log)
+      : Process(with_program(program, std::move(args)), {}, log.parent_path(), log.stem().string()) {}
   ~Process() {
     if (!status_) {
       ::kill(pid_, SIGKILL);
@@ -170,6 +173,11 @@ class Process {
   [[nodiscard]] std::string output() const { return out() + err(); }
 
  private:
+  static std::vector<std::string> with_program(const std::string& program, std::vector<std::string> args) {
+    args.insert(args.begin(), program);
+    return args;
+  }
+
   std::filesystem::path out_;
   std::filesystem::path err_;
   pid_t pid_ = -1;
