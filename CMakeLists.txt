@@ -24,6 +24,10 @@ set(ETHOARENA_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs under 
 
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>
                     $<$<COMPILE_LANGUAGE:CXX>:-Wno-missing-field-initializers>)
+if(ETHOARENA_FUZZ)
+  # Coverage counters in the libraries too, so the fuzzers are guided through the parsers they call.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(ETHOARENA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -160,14 +160,18 @@ class Parser {
     throw Error(ErrorCategory::kParse, SourceLocation{std::string(file_), line_no_, column}, what);
   }
 
+  // Every ASCII blank separates tokens: a stray carriage return inside a line must not become part
+  // of a name, or writing the name back at a line end would lose it (found by the fuzzer).
+  static bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
   static std::vector<Token> split(std::string_view s, int base_column) {
     std::vector<Token> out;
     std::size_t i = 0;
     while (i < s.size()) {
-      while (i < s.size() && (s[i] == ' ' || s[i] == '\t'))
+      while (i < s.size() && blank(s[i]))
         ++i;
       const std::size_t b = i;
-      while (i < s.size() && s[i] != ' ' && s[i] != '\t')
+      while (i < s.size() && !blank(s[i]))
         ++i;
       if (i > b) out.push_back({s.substr(b, i - b), base_column + int(b)});
     }
