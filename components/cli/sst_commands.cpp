@@ -138,7 +138,9 @@ void add_sst_commands(CLI::App& app, Context& context) {
       write_file_atomically(out.path("sweep.csv"), table);
       out.commit();
     }
-    if (!context.quiet()) {
+    if (context.quiet()) {
+      std::fputs(table.c_str(), stdout);  // -q: only the result, as CSV
+    } else {
       std::printf("%-7s %-7s %-7s", "anx", "acc", "att");
       for (const auto& c : columns)
         std::printf(" %11.11s", c.c_str());

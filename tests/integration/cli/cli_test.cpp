@@ -159,6 +159,17 @@ TEST_F(CliTest, SstRunInProcessWritesTheDocumentedReport) {
   EXPECT_NEAR(total, 7 * 120.0, 1.0);
 }
 
+TEST_F(CliTest, QuietSstSweepPrintsOnlyTheCsvTable) {
+  const Result r = Run({"-q", "sst", "sweep", "--param", "attachment=0:1:0.5", "--jobs", "2"}, "sweep");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u) << r.out;  // header + attachment 0, 0.5, 1
+  EXPECT_EQ(lines[0].rfind("anxiety,acceptance,attachment,", 0), 0u) << lines[0];
+  EXPECT_NE(lines[3].find(",1.000,"), std::string::npos) << lines[3];
+}
+
 TEST_F(CliTest, SstRunRejectsAProfileOutsideTheUnitInterval) {
   const Result r = Run({"sst", "run", "--inprocess", "--profile", Data("sst/bad/out_of_range.profile"), "--out",
                         Out("bad").string()});
