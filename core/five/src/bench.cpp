@@ -117,6 +117,9 @@ std::vector<Row> run(const Options& o) {
     QModelOptions cold_opt;
     cold_opt.weight_cache_bytes = 0;
     const QModel cold = presets::cartpole_full_grid(q, cold_opt);
+    QModelOptions per_rule_opt = cold_opt;
+    per_rule_opt.group_weights = false;
+    const QModel per_rule = presets::cartpole_full_grid(q, per_rule_opt);
     const QModel cached = presets::cartpole_full_grid(q);
     const std::vector<double> s = {0, -1, -0.1571, -1};
     const auto& acts = cold.actions();
@@ -136,6 +139,7 @@ std::vector<Row> run(const Options& o) {
         },
         o.min_seconds, sink);
     const double c = time_ns([&] { return double(cold.best_action(s)); }, o.min_seconds, sink);
+    const double pr = time_ns([&] { return double(per_rule.best_action(s)); }, o.min_seconds, sink);
     const double w = time_ns([&] { return double(cached.best_action(s)); }, o.min_seconds, sink);
     QModel learning = presets::cartpole_full_grid(q);
     double dq = 0;
@@ -145,8 +149,10 @@ std::vector<Row> run(const Options& o) {
           return double(learning.best_action(s));
         },
         o.min_seconds, sink);
-    rows.push_back(
-        {"best action, 21 actions, 2268 rules (cold)", ref, c, "QModel, no weight cache"});
+    rows.push_back({"best action, 21 actions, 2268 rules (cold)", ref, c,
+                    fmt::format("QModel, no weight cache, weights shared per state group ({:.1f}x "
+                                "the per-rule rows, {:.1f} us)",
+                                pr / c, pr / 1000)});
     rows.push_back({"best action, 21 actions, 2268 rules (repeated state, q changed)", ref, wq,
                     "QModel, cached weights, 21 weighted sums"});
     rows.push_back({"best action, 21 actions, 2268 rules (repeated state, q unchanged)", ref, w,

@@ -7,6 +7,7 @@
 #include <immintrin.h>
 
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 
 namespace ethoarena::five::detail {
@@ -380,6 +381,114 @@ template <std::size_t Blocks>
   }
 }
 
+// Rows shared by many rules (QModel's grouped cold path): rule r's weight in lane v is
+// w[group[r] * terms + index[slot[r] * stride + v]], one of the few distinct weights of its state
+// group. The sums are the rule-order sums of action_rows + accumulate_rows: bit-identical results.
+[[gnu::always_inline]] inline void gathered_rows_body(const double* w, std::size_t terms,
+                                                      const std::uint32_t* group,
+                                                      const std::int32_t* slot,
+                                                      const std::int64_t* index, const double* q,
+                                                      std::size_t n, std::size_t stride,
+                                                      double* num, double* den) {
+  for (std::size_t r = 0; r < n; ++r) {
+    const double qr = q[r];
+    const double* wg = w + std::size_t{group[r]} * terms;
+    const std::int64_t* ix = index + std::size_t(slot[r]) * stride;
+    for (std::size_t v = 0; v < stride; ++v) {
+      const double wv = wg[ix[v]];
+      num[v] += wv * qr;
+      den[v] += wv;
+    }
+  }
+}
+
+// AVX-512: a group's distinct weights (at most 48) sit in up to six registers and every lane picks
+// its weight with two-source permutes; gathers from memory are several times slower on the CPUs
+// we measured.
+template <std::size_t Blocks, std::size_t Regs>
+[[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] void gathered_rows_fixed512(
+    const double* w, std::size_t terms, const std::uint32_t* group, const std::int32_t* slot,
+    const std::int64_t* index, const double* q, std::size_t n, double* num, double* den) {
+  constexpr std::size_t kStride = 8 * Blocks;
+  __m512d sn[Blocks];
+  __m512d sd[Blocks];
+  for (std::size_t b = 0; b < Blocks; ++b) {
+    sn[b] = _mm512_loadu_pd(num + 8 * b);
+    sd[b] = _mm512_loadu_pd(den + 8 * b);
+  }
+  const __m512i sixteen = _mm512_set1_epi64(16);
+  const __m512i thirty_two = _mm512_set1_epi64(32);
+  for (std::size_t r = 0; r < n; ++r) {
+    const __m512d qr = _mm512_set1_pd(q[r]);
+    const double* wg = w + std::size_t{group[r]} * terms;
+    __m512d f[Regs];
+    for (std::size_t i = 0; i < Regs; ++i)
+      f[i] = _mm512_loadu_pd(wg + 8 * i);
+    const std::int64_t* ix = index + std::size_t(slot[r]) * kStride;
+    for (std::size_t b = 0; b < Blocks; ++b) {
+      const __m512i i = _mm512_loadu_si512(ix + 8 * b);
+      __m512d wv;
+      if constexpr (Regs == 1) {
+        wv = _mm512_permutexvar_pd(i, f[0]);
+      } else {
+        wv = _mm512_permutex2var_pd(f[0], i, f[1]);
+      }
+      if constexpr (Regs >= 3) {
+        __m512d hi;
+        if constexpr (Regs == 3) {
+          hi = _mm512_permutexvar_pd(i, f[2]);
+        } else {
+          hi = _mm512_permutex2var_pd(f[2], i, f[3]);
+        }
+        wv = _mm512_mask_blend_pd(_mm512_cmpge_epi64_mask(i, sixteen), wv, hi);
+      }
+      if constexpr (Regs >= 5) {
+        __m512d top;
+        if constexpr (Regs == 5) {
+          top = _mm512_permutexvar_pd(i, f[4]);
+        } else {
+          top = _mm512_permutex2var_pd(f[4], i, f[5]);
+        }
+        wv = _mm512_mask_blend_pd(_mm512_cmpge_epi64_mask(i, thirty_two), wv, top);
+      }
+      sn[b] = _mm512_add_pd(sn[b], _mm512_mul_pd(wv, qr));
+      sd[b] = _mm512_add_pd(sd[b], wv);
+    }
+  }
+  for (std::size_t b = 0; b < Blocks; ++b) {
+    _mm512_storeu_pd(num + 8 * b, sn[b]);
+    _mm512_storeu_pd(den + 8 * b, sd[b]);
+  }
+}
+
+template <std::size_t Blocks>
+bool gathered_rows_regs512(const double* w, std::size_t terms, const std::uint32_t* group,
+                           const std::int32_t* slot, const std::int64_t* index, const double* q,
+                           std::size_t n, double* num, double* den) {
+  switch (terms / 8) {
+    case 1:
+      gathered_rows_fixed512<Blocks, 1>(w, terms, group, slot, index, q, n, num, den);
+      return true;
+    case 2:
+      gathered_rows_fixed512<Blocks, 2>(w, terms, group, slot, index, q, n, num, den);
+      return true;
+    case 3:
+      gathered_rows_fixed512<Blocks, 3>(w, terms, group, slot, index, q, n, num, den);
+      return true;
+    case 4:
+      gathered_rows_fixed512<Blocks, 4>(w, terms, group, slot, index, q, n, num, den);
+      return true;
+    case 5:
+      gathered_rows_fixed512<Blocks, 5>(w, terms, group, slot, index, q, n, num, den);
+      return true;
+    case 6:
+      gathered_rows_fixed512<Blocks, 6>(w, terms, group, slot, index, q, n, num, den);
+      return true;
+    default:
+      return false;
+  }
+}
+
 [[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] void inverse_power_simd512(const double* x,
                                                                                  double* w,
                                                                                  std::size_t n,
@@ -528,6 +637,32 @@ void accumulate_rows(Isa isa, const double* w, const double* q, std::size_t n, s
                      double* acc) noexcept {
   if (isa != Isa::kBaseline) return accumulate_rows_simd256(w, q, n, stride, acc);
   accumulate_rows_body(w, q, n, stride, acc);
+}
+
+void gathered_rows(Isa isa, const double* w, std::size_t terms, const std::uint32_t* group,
+                   const std::int32_t* slot, const std::int64_t* index, const double* q,
+                   std::size_t n, std::size_t stride, double* num, double* den) noexcept {
+  if (isa == Isa::kAvx512 && terms % 8 == 0) {
+    bool done = false;
+    switch (stride) {
+      case 8:
+        done = gathered_rows_regs512<1>(w, terms, group, slot, index, q, n, num, den);
+        break;
+      case 16:
+        done = gathered_rows_regs512<2>(w, terms, group, slot, index, q, n, num, den);
+        break;
+      case 24:
+        done = gathered_rows_regs512<3>(w, terms, group, slot, index, q, n, num, den);
+        break;
+      case 32:
+        done = gathered_rows_regs512<4>(w, terms, group, slot, index, q, n, num, den);
+        break;
+      default:
+        break;
+    }
+    if (done) return;
+  }
+  gathered_rows_body(w, terms, group, slot, index, q, n, stride, num, den);
 }
 
 double inverse_power_of(double x, Power p) noexcept {

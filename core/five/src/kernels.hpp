@@ -4,6 +4,7 @@
 // library, so the squared distances are bit-identical across versions and to the reference path.
 
 #include <cstddef>
+#include <cstdint>
 
 namespace ethoarena::five::detail {
 
@@ -57,6 +58,12 @@ void action_rows(Isa isa, const double* base, const double* a, const double* av,
 /// acc[v] += w[r*stride+v] * q[r] for r in [0, n), in rule order.
 void accumulate_rows(Isa isa, const double* w, const double* q, std::size_t n, std::size_t stride,
                      double* acc) noexcept;
+/// Rule-order sums over weights shared within state groups: rule r's weight in lane v is
+/// w[group[r] * terms + index[slot[r] * stride + v]] (no exact hits among them); num[v] += w * q[r]
+/// and den[v] += w in rule order, the same sums as action_rows followed by accumulate_rows.
+void gathered_rows(Isa isa, const double* w, std::size_t terms, const std::uint32_t* group,
+                   const std::int32_t* slot, const std::int64_t* index, const double* q,
+                   std::size_t n, std::size_t stride, double* num, double* den) noexcept;
 /// x^(-lambda/2) exactly as the kernels compute it.
 [[nodiscard]] double inverse_power_of(double x, Power p) noexcept;
 /// Shepard sums in rule order (scalar), the single-action counterpart of action_rows.

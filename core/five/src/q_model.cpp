@@ -38,6 +38,22 @@ struct QModel::Impl {
   std::vector<std::vector<double>> state_cache;  // [dim][rule] VE values, NaN = don't care
   std::vector<double> action_cache;              // [rule] VE value, NaN = don't care
   std::vector<double> q;
+
+  // Rules that share their state antecedents (a state group) share the state part b of their
+  // distance, and x = b + (a_j - a_v)^2 takes only as many values per group as there are distinct
+  // squared action differences (the cart-pole actions: 40, against 21 x 21 pairs). The grouped
+  // cold path takes one inverse power per (group, distinct difference) instead of one per (rule,
+  // action) and sums them in rule order: the same doubles, the same sums, bit-identical results.
+  std::vector<double> action_terms;               // distinct (a_j - a_v)^2, padded to 8 with 1.0
+  std::vector<std::int64_t> term_index;           // [slot j][lane v] index into action_terms
+  std::vector<std::uint32_t> group_of;            // [rule]
+  std::vector<std::int32_t> action_slot;          // [rule] index into actions, -1 = not listed
+  std::size_t unlisted = 0;                       // rules with action_slot -1
+  std::vector<std::vector<double>> group_states;  // [dim][group] VE values
+  std::unordered_map<std::string, std::uint32_t> group_index;
+  mutable std::vector<double> group_x;
+  mutable std::vector<double> group_w;
+
   // Exact-antecedent index for find_rule (first rule with that key).
   std::unordered_map<std::string, std::size_t> rule_index;
 
@@ -136,6 +152,97 @@ struct QModel::Impl {
     action_lanes = action_ve_values;
     action_lanes.resize(stride, kNaN);
     state_cache.resize(state_ves.size());
+    group_states.resize(state_ves.size());
+    build_action_terms();
+  }
+
+  void build_action_terms() {
+    std::unordered_map<std::uint64_t, std::int32_t> seen;
+    term_index.assign(na() * stride, 0);
+    for (std::size_t j = 0; j < na(); ++j) {
+      for (std::size_t v = 0; v < na(); ++v) {
+        const double t = action_ve_values[j] - action_ve_values[v];
+        const double sq = t * t;
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &sq, sizeof sq);
+        const auto [it, added] = seen.try_emplace(bits, std::int32_t(action_terms.size()));
+        if (added) action_terms.push_back(sq);
+        term_index[j * stride + v] = it->second;
+      }
+    }
+    // Padded lanes read term 0; their sums are never used.
+    action_terms.resize((action_terms.size() + 7) / 8 * 8, 1.0);
+  }
+
+  static std::string values_key(const std::vector<std::vector<double>>& cols, std::size_t k) {
+    std::string key(cols.size() * sizeof(double), '\0');
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      const double v = std::isnan(cols[i][k]) ? kNaN : cols[i][k] + 0.0;
+      std::memcpy(key.data() + i * sizeof v, &v, sizeof v);
+    }
+    return key;
+  }
+
+  // Files rule k (already in the caches) under its state group and its action slot.
+  void classify(std::size_t k) {
+    const auto [it, added] =
+        group_index.try_emplace(values_key(state_cache, k), std::uint32_t(group_index.size()));
+    if (added) {
+      for (std::size_t i = 0; i < m(); ++i)
+        group_states[i].push_back(state_cache[i][k]);
+    }
+    group_of.push_back(it->second);
+    std::int32_t slot = -1;
+    for (std::size_t v = 0; v < na() && slot < 0; ++v) {
+      if (action_cache[k] == action_ve_values[v]) slot = std::int32_t(v);
+    }
+    action_slot.push_back(slot);
+    if (slot < 0) ++unlisted;
+  }
+
+  void reclassify() {
+    group_of.clear();
+    action_slot.clear();
+    unlisted = 0;
+    group_index.clear();
+    for (auto& g : group_states)
+      g.clear();
+    for (std::size_t k = 0; k < n(); ++k)
+      classify(k);
+  }
+
+  // The grouped cold path pays off when it needs clearly fewer inverse powers.
+  [[nodiscard]] bool grouped_usable() const noexcept {
+    return options.group_weights && unlisted == 0 && n() > 0 &&
+           2 * group_index.size() * action_terms.size() <= n() * stride;
+  }
+
+  // Cold action values through the group weights; false (nothing written) when some rule is an
+  // exact hit, which the per-rule path handles.
+  bool grouped_values(std::span<const double> o, std::span<double> out) const {
+    const std::size_t groups = group_index.size();
+    const std::size_t terms = action_terms.size();
+    base.assign(groups, 0.0);
+    for (std::size_t i = 0; i < m(); ++i) {
+      if (std::isnan(o[i])) continue;
+      detail::accumulate_squares(isa, base.data(), group_states[i].data(), o[i], groups);
+    }
+    if (std::any_of(base.begin(), base.end(), [](double b) { return b == 0; })) return false;
+    group_x.resize(groups * terms);
+    for (std::size_t g = 0; g < groups; ++g) {
+      double* x = group_x.data() + g * terms;
+      for (std::size_t i = 0; i < terms; ++i)
+        x[i] = base[g] + action_terms[i];
+    }
+    group_w.resize(group_x.size());
+    detail::inverse_power(isa, group_x.data(), group_w.data(), group_x.size(), power);
+    num.assign(stride, 0.0);
+    den.assign(stride, 0.0);
+    detail::gathered_rows(isa, group_w.data(), terms, group_of.data(), action_slot.data(),
+                          term_index.data(), q.data(), n(), stride, num.data(), den.data());
+    for (std::size_t v = 0; v < na(); ++v)
+      out[v] = den[v] != 0 && !std::isnan(den[v]) ? num[v] / den[v] : kNaN;
+    return true;
   }
 
   [[nodiscard]] std::size_t m() const noexcept { return state_ves.size(); }
@@ -342,6 +449,7 @@ struct QModel::Impl {
   // Cold action values: the same rule-order sums as an entry, in cache-sized chunks of rules.
   void cold_values(const std::string& key, std::span<double> out) const {
     const auto o = observed_values(key);
+    if (grouped_usable() && grouped_values(o, out)) return;
     state_part(o, 0);
     constexpr std::size_t kChunk = 128;
     chunk_w.resize(kChunk * stride);
@@ -442,6 +550,7 @@ std::size_t QModel::add_rule(std::span<const double> state, double action, doubl
   d.raw_states.insert(d.raw_states.end(), state.begin(), state.end());
   d.raw_actions.push_back(action);
   d.q.push_back(q);
+  d.classify(d.n() - 1);
   d.rule_index.emplace(Impl::rule_key(state, action), d.n() - 1);
   ++d.q_version;  // cached weight rows are extended in place on the next use
   return d.n() - 1;
@@ -462,6 +571,7 @@ void QModel::remove_rule(std::size_t k) {
   ++d.epoch;
   d.invalidate();
   d.rebuild_index();
+  d.reclassify();
 }
 
 double QModel::q(std::size_t k) const noexcept {

@@ -61,6 +61,16 @@ void BestActionQModelCold(benchmark::State& st) {
 }
 BENCHMARK(BestActionQModelCold)->Unit(benchmark::kMicrosecond);
 
+void BestActionQModelColdPerRuleRows(benchmark::State& st) {
+  five::QModelOptions o;
+  o.weight_cache_bytes = 0;
+  o.group_weights = false;
+  const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1), o);
+  for (auto _ : st)
+    benchmark::DoNotOptimize(q.best_action(kState));
+}
+BENCHMARK(BestActionQModelColdPerRuleRows)->Unit(benchmark::kMicrosecond);
+
 void BestActionQModelColdBaselineKernel(benchmark::State& st) {
   five::QModelOptions o;
   o.weight_cache_bytes = 0;

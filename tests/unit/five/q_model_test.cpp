@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "ethoarena/common/error.hpp"
@@ -134,6 +135,64 @@ TEST(FiveQModel, AppendedRulesExtendCachedRowsBitIdentically) {
     const double x[] = {s[0], s[1], s[2], s[3], cached.actions()[v]};
     cached.action_values(s, vc);
     EXPECT_NEAR(vc[v], reference::conclude(rb, x), 1e-12 * 1000);
+  }
+}
+
+// The cold path shares the weights of a state group when rules share their state antecedents
+// (here: random states of the cart-pole grid, each with a random subset of the actions, some state
+// antecedents don't-care): it must give the bits of the per-rule rows (cold and cached).
+TEST(FiveQModel, GroupedColdPathIsBitIdenticalToPerRuleRows) {
+  const QModel grid = presets::cartpole_full_grid(RandomQ(2268, 11));
+  std::mt19937_64 rng(5);
+  std::bernoulli_distribution keep(0.6);
+  std::bernoulli_distribution dont_care(0.1);
+  for (const Kernel kernel : {Kernel::kAuto, Kernel::kAvx2, Kernel::kBaseline}) {
+    QModelOptions cold_options;
+    cold_options.weight_cache_bytes = 0;
+    cold_options.kernel = kernel;
+    QModelOptions cached_options;
+    cached_options.kernel = kernel;
+    QModelOptions per_rule_options = cold_options;
+    per_rule_options.group_weights = false;
+    QModel cold = presets::cartpole_q_model(cold_options);
+    QModel cached = presets::cartpole_q_model(cached_options);
+    QModel per_rule = presets::cartpole_q_model(per_rule_options);
+    for (std::size_t r = 0; r < grid.size(); r += 21) {
+      std::vector<double> s(grid.state_of(r).begin(), grid.state_of(r).end());
+      if (dont_care(rng)) s[1] = std::numeric_limits<double>::quiet_NaN();
+      for (std::size_t v = 0; v < 21; ++v) {
+        if (!keep(rng)) continue;
+        cold.add_rule(s, grid.action_of(r + v), grid.q(r + v));
+        cached.add_rule(s, grid.action_of(r + v), grid.q(r + v));
+        per_rule.add_rule(s, grid.action_of(r + v), grid.q(r + v));
+      }
+    }
+    std::vector<double> vc(21), vu(21), vp(21);
+    std::uniform_real_distribution<double> u(-1, 1);
+    auto states = States();
+    for (int i = 0; i < 20; ++i) {
+      states.push_back({u(rng) * 2, u(rng) * 2, u(rng) * 0.2, u(rng) * 2});
+    }
+    states.push_back({std::numeric_limits<double>::quiet_NaN(), 0.3, 0.01, -0.2});
+    for (const auto& s : states) {
+      cold.action_values(s, vu);
+      cached.action_values(s, vc);
+      per_rule.action_values(s, vp);
+      for (std::size_t v = 0; v < 21; ++v) {
+        ASSERT_EQ(std::isnan(vc[v]), std::isnan(vu[v]));
+        if (!std::isnan(vc[v])) {
+          ASSERT_EQ(vc[v], vu[v]) << "action " << v;
+          ASSERT_EQ(vp[v], vu[v]) << "action " << v;
+        }
+      }
+    }
+    // After a removal the groups are rebuilt.
+    cold.remove_rule(3);
+    cached.remove_rule(3);
+    cold.action_values(states.back(), vu);
+    cached.action_values(states.back(), vc);
+    for (std::size_t v = 0; v < 21; ++v)
+      EXPECT_EQ(vc[v], vu[v]);
   }
 }
 

@@ -8,8 +8,10 @@
 /// arrays); for an observed state the state part of every rule distance is computed once and
 /// reused for every action (dissertation 4.3); the weights of all actions of a rule are computed
 /// together (one row of SIMD lanes over the shared action grid) in an AVX-512 / AVX2 / baseline
-/// kernel picked at run time. Weights depend only on antecedents, so the (rule, action) weights
-/// of recently seen quantised states are cached; an appended rule adds one row in place, a
+/// kernel picked at run time. Without cached weights, rules sharing their state antecedents share
+/// their few distinct weights (QModelOptions::group_weights): the full cart-pole grid needs 4 320
+/// inverse powers instead of 47 628. Weights depend only on antecedents, so the (rule, action)
+/// weights of recently seen quantised states are cached; an appended rule adds one row in place, a
 /// removed one drops the cache, changing q keeps it valid. Every sum runs over the rules in
 /// order (one running sum per action), so cached, cold and single-action results are bit-identical.
 ///
@@ -39,6 +41,10 @@ struct QModelOptions {
   Alignment alignment = Alignment::kAuto;
   /// Kernel version (see Kernel).
   Kernel kernel = Kernel::kAuto;
+  /// Uncached action values of rules that share their state antecedents use one weight per
+  /// (state group, distinct squared action difference) instead of one per (rule, action); the
+  /// results are bit-identical either way (off: for comparisons).
+  bool group_weights = true;
 };
 
 class QModel {
