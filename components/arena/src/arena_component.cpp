@@ -9,6 +9,7 @@
 
 #include "ethoarena/arena/scene_view.hpp"
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/ispace_dds/topics.hpp"
 #include "ethoarena/render/png.hpp"
 #include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
@@ -96,6 +97,22 @@ struct ArenaComponent::Topics {
   Reader<sst_dds::DeviceIntent> intent_reader;
   Reader<sst_dds::DogState> dog_state_reader;
   Reader<sst_dds::DogInfo> dog_info_reader;
+
+  // Intelligent Space mode only: observed poses in, the tracked bodies' state out.
+  struct Tracking {
+    Tracking(const runtime::Participant& p, const std::string& observed_topic)
+        : observed(p, observed_topic, sst_dds::pose_qos(),
+                   runtime::TopicType<sst_dds::DevicePose>::descriptor()),
+          status(p, ispace_dds::topics::kTracking, ispace_dds::tracking_qos(),
+                 runtime::TopicType<ispace_dds::TrackedBody>::descriptor()),
+          observed_reader(observed),
+          status_writer(status) {}
+    Topic<sst_dds::DevicePose> observed;
+    Topic<ispace_dds::TrackedBody> status;
+    Reader<sst_dds::DevicePose> observed_reader;
+    Writer<ispace_dds::TrackedBody> status_writer;
+  };
+  std::optional<Tracking> tracking;
 };
 
 ArenaComponent::ArenaComponent() = default;
@@ -124,6 +141,17 @@ void ArenaComponent::declare(runtime::Parameters& p) {
   p.declare("stranger_id", "stranger", "device id of the stranger");
   p.declare("toy_id", "toy", "device id of the toy");
   p.declare("anxiety_state", "DogAnxietyLevel", "dog state shown as the dog's colour");
+  p.declare("tracked", "",
+            "Intelligent Space: device ids whose bodies follow observed poses instead of being "
+            "simulated, e.g. dog or dog,owner,stranger,toy (needs sync realtime; empty: none)");
+  p.declare("observed_pose_topic", ispace_dds::topics::kObservedPose,
+            "DevicePose topic of the observed poses (the vision adapter's pose_topic)");
+  p.declare("track_timeout_s", 0.5,
+            "a tracked body with no observed pose for this long is held at its last pose");
+  p.declare("track_window_s", 0.3, "observed poses of this many seconds smooth a tracked body");
+  p.declare("track_start_timeout_s", 10.0,
+            "longest wait for the first observed pose of every tracked body before the test "
+            "starts (then it starts with the unseen ones held at their start poses)");
 }
 
 void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
@@ -154,11 +182,41 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
   stranger_id_ = p.get_string("stranger_id");
   toy_id_ = p.get_string("toy_id");
   anxiety_state_ = p.get_string("anxiety_state");
+  auto tracked =
+      parse_tracked(p.get_string("tracked"), {dog_id_, owner_id_, stranger_id_, toy_id_});
+  observed_topic_ = ctx.resolve(p.get_string("observed_pose_topic"));
+  track_start_timeout_ = seconds(p.get_double("track_start_timeout_s"));
+  if (!tracked.empty()) {
+    if (lockstep_) {
+      throw Error(ErrorCategory::kValidation,
+                  "tracked bodies need sync realtime: a robot or a person does not wait for "
+                  "lock-step ticks");
+    }
+    if (observed_topic_ == ctx.resolve(sst_dds::topics::kPose)) {
+      throw Error(ErrorCategory::kValidation,
+                  fmt::format("observed_pose_topic {} is the arena's own pose topic: a tracked "
+                              "body would follow itself (give the vision adapter a pose_topic of "
+                              "its own)",
+                              observed_topic_));
+    }
+    tracking_.emplace(std::move(tracked),
+                      TrackerConfig{.window_s = p.get_double("track_window_s"),
+                                    .timeout_s = p.get_double("track_timeout_s")});
+  }
 
   const sst::Scenario scenario = sst::Scenario::load(scenario_path_);
   sim_ = std::make_unique<ArenaSim>(seed_, dt_, scenario.duration());
   room_ = sim_->world().settings().room;
   topics_ = std::make_unique<Topics>(ctx.participant());
+  if (tracking_) {
+    tracking_->attach(sim_->world());
+    topics_->tracking.emplace(ctx.participant(), observed_topic_);
+    std::vector<std::string> ids;
+    for (const auto& d : tracking_->devices())
+      ids.push_back(d.id);
+    ctx.log(fmt::format("Intelligent Space: {} follow the observed poses on {}",
+                        fmt::join(ids, ", "), observed_topic_));
+  }
   if (lockstep_) master_.emplace(ctx.participant(), seconds(dt_));
   if (frame_rate_ > 0 || !frames_out_.empty()) {
     gl_ = render::make_osmesa_context(frame_width_, frame_height_);
@@ -173,6 +231,9 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
 void ArenaComponent::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& /*tick*/) {
   if (done_) return;
   if (!lockstep_) {
+    // Observations are taken at the runtime's rate, not the World's, so their arrival times (which
+    // decide staleness) are accurate to the millisecond.
+    if (tracking_) take_observations(ctx);
     realtime_step(ctx);
     return;
   }
@@ -366,8 +427,71 @@ void ArenaComponent::lockstep_step(runtime::ComponentContext& ctx) {
   maybe_render(*last_after_, false);
 }
 
+double ArenaComponent::since_start_s() const {
+  return std::chrono::duration<double>(Clock::now() - created_at_).count();
+}
+
+void ArenaComponent::take_observations(runtime::ComponentContext& ctx) {
+  for (const auto& s : topics_->tracking->observed_reader.take(64)) {
+    if (!s.valid()) continue;
+    (void)tracking_->observe(sst_dds::view(s->id), s->time, {s->x, s->y}, s->heading,
+                             since_start_s());
+  }
+  const auto lines = tracking_->update(since_start_s());
+  for (const auto& line : lines)
+    ctx.log(line);
+  if (!lines.empty() || Clock::now() >= next_tracking_status_) publish_tracking();
+}
+
+void ArenaComponent::publish_tracking() {
+  next_tracking_status_ = Clock::now() + 500ms;
+  const double time = sim_->world().time();
+  for (const auto& st : tracking_->status(since_start_s())) {
+    ispace_dds::TrackedBody out{};
+    runtime::copy_bounded(out.id, st.id);
+    runtime::copy_bounded(out.component, "arena");
+    out.state = static_cast<std::uint8_t>(st.state);
+    out.age_s = st.age_s.value_or(-1.0);
+    if (st.estimate) {
+      out.x = st.estimate->position.x();
+      out.y = st.estimate->position.y();
+      out.heading = st.estimate->heading;
+      out.vx = st.estimate->velocity.x();
+      out.vy = st.estimate->velocity.y();
+    }
+    out.received = st.counters.received;
+    out.rejected = st.counters.rejected;
+    out.out_of_order = st.counters.out_of_order;
+    out.stale_events = st.counters.stale_events;
+    out.time = time;
+    topics_->tracking->status_writer.write(out);
+  }
+}
+
+bool ArenaComponent::tracked_bodies_ready(runtime::ComponentContext& ctx) {
+  if (tracking_->all_observed()) return true;
+  const auto now = Clock::now();
+  if (!waiting_reported_) {
+    track_deadline_ = now + track_start_timeout_;
+    ctx.log(fmt::format("waiting up to {:.0f} s for the first observed pose of {}",
+                        std::chrono::duration<double>(track_start_timeout_).count(),
+                        fmt::join(tracking_->unobserved(), ", ")));
+    waiting_reported_ = true;
+  }
+  if (now < track_deadline_) return false;
+  ctx.log(
+      fmt::format("no observed pose of {} yet: the test starts with them held at their start "
+                  "poses",
+                  fmt::join(tracking_->unobserved(), ", ")));
+  return true;
+}
+
 void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
   // The runtime calls this at its (high) rate; the World advances by dt per dt of wall time.
+  if (tracking_ && !started_) {
+    if (!tracked_bodies_ready(ctx)) return;
+    started_ = true;
+  }
   const auto now = Clock::now();
   if (next_realtime_step_ == Clock::time_point{}) next_realtime_step_ = now;
   if (now < next_realtime_step_) return;
@@ -394,7 +518,9 @@ void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
     (void)latest_command(ctx);
   }
   fresh_command_ = false;
-  last_after_ = sim_->end_step(latest_command(ctx));
+  const sst::DogCommand command = latest_command(ctx);
+  if (tracking_) tracking_->apply(sim_->world());
+  last_after_ = sim_->end_step(command);
   publish_poses(*last_after_);
   maybe_render(*last_after_, false);
 }

@@ -68,6 +68,20 @@ const char* to_string(HumanActivity a) noexcept {
   return "?";
 }
 
+const char* to_string(Body b) noexcept {
+  switch (b) {
+    case Body::kDog:
+      return "dog";
+    case Body::kOwner:
+      return "owner";
+    case Body::kStranger:
+      return "stranger";
+    case Body::kToy:
+      return "toy";
+  }
+  return "?";
+}
+
 const char* to_string(ToyHolder h) noexcept {
   switch (h) {
     case ToyHolder::kNone:
@@ -110,6 +124,18 @@ struct World::Impl {
   double time = 0.0;
   std::uint64_t steps = 0;
 
+  // Tracked bodies (Intelligent Space): where each one goes during the current step.
+  struct Track {
+    bool on = false;
+    Vec2 from = Vec2::Zero();
+    double from_heading = 0.0;
+    Vec2 to = Vec2::Zero();
+    double to_heading = 0.0;
+    Vec2 velocity = Vec2::Zero();
+  };
+  std::array<Track, kBodyCount> tracks{};
+  std::array<double, kBodyCount> masses{};
+
   explicit Impl(WorldSettings s, std::uint64_t seed) : settings(std::move(s)) {
     world.setGravity(btVector3(0, 0, 0));
     const Room& r = settings.room;
@@ -130,15 +156,17 @@ struct World::Impl {
     Random rng(derive_seed(seed, 1));
     const Vec2 jitter_dog{rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)};
     const Vec2 jitter_toy{rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)};
+    masses = {20.0, 70.0, 70.0, 0.2};
     dog = add_body(std::make_unique<btCylinderShape>(
                        btVector3(btScalar(r.dog_radius), 0.3f, btScalar(r.dog_radius))),
-                   20.0, r.dog_start + jitter_dog, kDog, kDogMask, 0.0);
+                   masses[0], r.dog_start + jitter_dog, kDog, kDogMask, 0.0);
     for (int h = 0; h < kHumanCount; ++h) {
-      humans[h] = add_body(std::make_unique<btCylinderShape>(
-                               btVector3(btScalar(r.human_radius), 0.9f, btScalar(r.human_radius))),
-                           70.0, r.outside_rest(static_cast<Role>(h)), kHuman, kHumanMask, 0.0);
+      humans[h] =
+          add_body(std::make_unique<btCylinderShape>(
+                       btVector3(btScalar(r.human_radius), 0.9f, btScalar(r.human_radius))),
+                   masses[1 + h], r.outside_rest(static_cast<Role>(h)), kHuman, kHumanMask, 0.0);
     }
-    toy = add_body(std::make_unique<btSphereShape>(btScalar(r.toy_radius)), 0.2,
+    toy = add_body(std::make_unique<btSphereShape>(btScalar(r.toy_radius)), masses[3],
                    r.toy_start + jitter_toy, kToy, kToyMask, settings.toy_damping);
     toy->setRestitution(0.5);
     human_heading = {-std::numbers::pi / 2, -std::numbers::pi / 2};
@@ -192,6 +220,93 @@ struct World::Impl {
     b->clearForces();
   }
 
+  [[nodiscard]] btRigidBody* body(Body b) const {
+    switch (b) {
+      case Body::kDog:
+        return dog;
+      case Body::kOwner:
+        return humans[0];
+      case Body::kStranger:
+        return humans[1];
+      case Body::kToy:
+        return toy;
+    }
+    return nullptr;
+  }
+  [[nodiscard]] double heading(Body b) const {
+    if (b == Body::kDog) return dog_heading;
+    if (b == Body::kOwner) return human_heading[0];
+    if (b == Body::kStranger) return human_heading[1];
+    return 0.0;
+  }
+  [[nodiscard]] bool is_tracked(Body b) const { return tracks[static_cast<int>(b)].on; }
+  /// A held toy is in its holder's mouth or hand, not in the physics world.
+  [[nodiscard]] bool in_physics(Body b) const { return b != Body::kToy || toy_in_world; }
+
+  void set_tracked(Body b, bool on) {
+    Track& t = tracks[static_cast<int>(b)];
+    if (t.on == on) return;
+    btRigidBody* r = body(b);
+    // Bullet caches a body's kind when it is added: take it out, change it, put it back.
+    const bool in_world = in_physics(b);
+    int group = 0;
+    int mask = 0;
+    if (in_world) {
+      group = r->getBroadphaseHandle()->m_collisionFilterGroup;
+      mask = r->getBroadphaseHandle()->m_collisionFilterMask;
+      world.removeRigidBody(r);
+    }
+    if (on) {
+      r->setCollisionFlags(r->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+      r->setMassProps(0, btVector3(0, 0, 0));
+    } else {
+      r->setCollisionFlags(r->getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
+      const btScalar mass = btScalar(masses[static_cast<int>(b)]);
+      btVector3 inertia(0, 0, 0);
+      r->getCollisionShape()->calculateLocalInertia(mass, inertia);
+      r->setMassProps(mass, inertia);
+      r->updateInertiaTensor();
+    }
+    r->setLinearVelocity(btVector3(0, 0, 0));
+    if (in_world) world.addRigidBody(r, group, mask);
+    t = Track{.on = on, .to = position(r), .to_heading = heading(b)};
+  }
+
+  // Each physics step of a World step moves every tracked body a further share of the way.
+  void begin_tracked_step() {
+    for (int i = 0; i < kBodyCount; ++i) {
+      Track& t = tracks[i];
+      if (!t.on) continue;
+      t.from = position(body(static_cast<Body>(i)));
+      t.from_heading = heading(static_cast<Body>(i));
+    }
+  }
+  void place_tracked(double share) {
+    for (int i = 0; i < kBodyCount; ++i) {
+      const Track& t = tracks[i];
+      const auto b = static_cast<Body>(i);
+      if (!t.on || !in_physics(b)) continue;
+      const Vec2 p = t.from + share * (t.to - t.from);
+      // Kinematic bodies are read from their motion state at each Bullet step.
+      body(b)->getMotionState()->setWorldTransform(
+          btTransform(btQuaternion::getIdentity(), to_bt(p)));
+      const double h =
+          wrap_angle(t.from_heading + share * wrap_angle(t.to_heading - t.from_heading));
+      if (b == Body::kDog) dog_heading = h;
+      if (b == Body::kOwner) human_heading[0] = h;
+      if (b == Body::kStranger) human_heading[1] = h;
+    }
+  }
+  void end_tracked_step() {
+    for (int i = 0; i < kBodyCount; ++i) {
+      const Track& t = tracks[i];
+      const auto b = static_cast<Body>(i);
+      // Bullet derived the velocity from the last physics step's displacement; report the
+      // observer's (smoothed) one instead.
+      if (t.on && in_physics(b)) body(b)->setLinearVelocity(to_bt(t.velocity, 0));
+    }
+  }
+
   [[nodiscard]] btRigidBody* holder_body() const {
     switch (holder) {
       case ToyHolder::kDog:
@@ -241,14 +356,16 @@ struct World::Impl {
     const WorldSettings& s = settings;
     // Dog: acceleration-limited velocity tracking, body turns towards its motion, head towards
     // gaze.
-    const Vec2 target = clamp_norm(dog_command.velocity, s.dog_max_speed);
-    const Vec2 v = limit_change(velocity(dog), target, s.dog_accel * h);
-    dog->setLinearVelocity(to_bt(v, 0));
-    if (v.norm() > 0.05) {
-      dog_heading = turn_towards(dog_heading, std::atan2(v.y(), v.x()), s.dog_turn_rate * h);
-    } else if (std::abs(wrap_angle(dog_command.gaze - dog_heading)) > 0.8 * s.head_range) {
-      // Standing still and wanting to look behind: the dog turns on the spot.
-      dog_heading = turn_towards(dog_heading, dog_command.gaze, s.dog_turn_rate * h);
+    if (!is_tracked(Body::kDog)) {
+      const Vec2 target = clamp_norm(dog_command.velocity, s.dog_max_speed);
+      const Vec2 v = limit_change(velocity(dog), target, s.dog_accel * h);
+      dog->setLinearVelocity(to_bt(v, 0));
+      if (v.norm() > 0.05) {
+        dog_heading = turn_towards(dog_heading, std::atan2(v.y(), v.x()), s.dog_turn_rate * h);
+      } else if (std::abs(wrap_angle(dog_command.gaze - dog_heading)) > 0.8 * s.head_range) {
+        // Standing still and wanting to look behind: the dog turns on the spot.
+        dog_heading = turn_towards(dog_heading, dog_command.gaze, s.dog_turn_rate * h);
+      }
     }
     const double rel =
         std::clamp(wrap_angle(dog_command.gaze - dog_heading), -s.head_range, s.head_range);
@@ -256,6 +373,7 @@ struct World::Impl {
     dog_gaze = wrap_angle(
         dog_heading + std::clamp(wrap_angle(dog_gaze - dog_heading), -s.head_range, s.head_range));
     for (int i = 0; i < kHumanCount; ++i) {
+      if (tracks[1 + i].on) continue;  // moved by place_tracked
       const HumanCommand& c = human_commands[i];
       btRigidBody* b = humans[i];
       if (sitting[i]) {
@@ -299,22 +417,23 @@ void World::apply_human(Role role, const HumanCommand& command) {
             ? r.owner_chair
             : r.stranger_chair;
     if ((Impl::position(b) - chair).norm() < 0.8) {
-      Impl::teleport(b, chair);
+      if (!impl_->tracks[1 + i].on) Impl::teleport(b, chair);
       impl_->sitting[i] = true;
     }
   } else if (!command.sit && impl_->sitting[i]) {
     impl_->sitting[i] = false;
     // Stand up in front of the chair (towards the room centre).
     const Vec2 p = Impl::position(b);
-    Impl::teleport(b, p + 0.45 * (r.centre() - p).normalized());
+    if (!impl_->tracks[1 + i].on) Impl::teleport(b, p + 0.45 * (r.centre() - p).normalized());
   }
 }
 
 void World::place_human(Role role, const Vec2& position, double heading) {
   const int i = static_cast<int>(role);
+  impl_->sitting[i] = false;
+  if (impl_->tracks[1 + i].on) return;  // the observed pose is where the person is
   Impl::teleport(impl_->humans[i], position);
   impl_->human_heading[i] = heading;
-  impl_->sitting[i] = false;
 }
 
 bool World::human_pick_toy(Role role) {
@@ -347,9 +466,29 @@ bool World::human_drop_toy(Role role) {
 void World::step(double dt) {
   const double h = impl_->settings.physics_step;
   const long n = std::max(1L, std::lround(dt / h));
-  for (long k = 0; k < n; ++k)
+  impl_->begin_tracked_step();
+  for (long k = 0; k < n; ++k) {
+    impl_->place_tracked(static_cast<double>(k + 1) / static_cast<double>(n));
     impl_->physics_step(h);
+  }
+  impl_->end_tracked_step();
   ++impl_->steps;
+}
+
+void World::set_tracked(Body body, bool tracked) {
+  impl_->set_tracked(body, tracked);
+}
+
+bool World::tracked(Body body) const noexcept {
+  return impl_->is_tracked(body);
+}
+
+void World::move_tracked(Body body, const Vec2& position, double heading, const Vec2& velocity) {
+  Impl::Track& t = impl_->tracks[static_cast<int>(body)];
+  if (!t.on) return;
+  t.to = position;
+  t.to_heading = wrap_angle(heading);
+  t.velocity = velocity;
 }
 
 Snapshot World::snapshot() const {

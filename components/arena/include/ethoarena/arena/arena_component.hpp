@@ -13,6 +13,12 @@
 ///   last:   phase final with the state after the last step; the observer writes the report.
 /// A dog brain that is not (or no longer) registered gets the dog stopped, and so does one whose
 /// command does not arrive within `command_timeout_s` (real-time mode: no fresh command).
+///
+/// Intelligent Space mode (`tracked: dog[,owner,…]`, real time only): the tracked bodies follow the
+/// observed poses on `observed_pose_topic` (the vision adapter's `pose_topic`) instead of being
+/// simulated (TrackedBodies); the test starts once each was seen (or after
+/// `track_start_timeout_s`); a body whose poses stop is held and reported — in the log and on
+/// ethoarena/ispace/arena/tracking (TrackedBody) — and picked up again when they return.
 
 #include <chrono>
 #include <memory>
@@ -22,6 +28,7 @@
 #include <vector>
 
 #include "ethoarena/arena/arena_sim.hpp"
+#include "ethoarena/arena/tracked_bodies.hpp"
 #include "ethoarena/render/gl_context.hpp"
 #include "ethoarena/render/jpeg.hpp"
 #include "ethoarena/render/scene_renderer.hpp"
@@ -61,6 +68,10 @@ class ArenaComponent final : public runtime::Component {
   [[nodiscard]] sst::DogCommand latest_command(runtime::ComponentContext& ctx);
   void take_dog_state();
   void maybe_render(const sst::Snapshot& view, bool force);
+  [[nodiscard]] double since_start_s() const;
+  void take_observations(runtime::ComponentContext& ctx);
+  [[nodiscard]] bool tracked_bodies_ready(runtime::ComponentContext& ctx);
+  void publish_tracking();
 
   // parameters
   std::string scenario_path_;
@@ -79,6 +90,8 @@ class ArenaComponent final : public runtime::Component {
   std::string frames_out_;
   std::string dog_id_, owner_id_, stranger_id_, toy_id_;
   std::string anxiety_state_;
+  std::string observed_topic_;
+  std::chrono::nanoseconds track_start_timeout_{};
 
   std::unique_ptr<Topics> topics_;
   std::optional<runtime::LockstepMaster> master_;
@@ -89,6 +102,13 @@ class ArenaComponent final : public runtime::Component {
   bool done_ = false;
   bool dog_stopped_reported_ = false;
   std::set<std::string> lost_devices_;
+
+  // Intelligent Space: bodies that follow observed poses
+  std::optional<TrackedBodies> tracking_;
+  std::chrono::steady_clock::time_point created_at_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point track_deadline_{};
+  std::chrono::steady_clock::time_point next_tracking_status_{};
+  bool waiting_reported_ = false;
 
   // real-time: the newest command and when it arrived
   std::optional<sst::DogCommand> latest_;

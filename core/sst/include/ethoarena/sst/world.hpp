@@ -8,6 +8,9 @@
 ///
 /// Used unchanged by the in-process run and by the distributed arena process: commands in
 /// (`apply_dog`, `apply_human`, toy actions), `step`, and an outside-view `snapshot()` out.
+///
+/// Intelligent Space: a body can be *tracked* — it follows poses observed outside (a real robot, a
+/// real person) instead of its commands, and everything else keeps its physics around it.
 
 #include <array>
 #include <cstdint>
@@ -26,6 +29,11 @@ enum class ToyHolder { kNone = 0, kDog, kOwner, kStranger };
 [[nodiscard]] const char* to_string(ToyHolder h) noexcept;
 
 enum class ToyAction { kNone = 0, kPick, kDrop };
+
+/// The movable bodies of the room (for tracking one of them from outside).
+enum class Body { kDog = 0, kOwner, kStranger, kToy };
+inline constexpr int kBodyCount = 4;
+[[nodiscard]] const char* to_string(Body b) noexcept;
 
 /// The dog model's output for one step.
 struct DogCommand {
@@ -114,6 +122,19 @@ class World {
 
   /// Advances by dt (a multiple of physics_step; rounded to the nearest count, at least one).
   void step(double dt);
+
+  /// Puts `body` under outside control (or gives it back to its commands). A tracked body is a
+  /// Bullet kinematic body: the others still collide with it, but nothing pushes it and walls do
+  /// not stop it — the observation is the truth. Its commands' motion is ignored (the dog's gaze,
+  /// tail and toy actions, a human's gestures and toy actions still apply); teleports (a scenario's
+  /// `appear`, snapping onto a chair) leave it where it is. A held toy stays in its holder's mouth
+  /// or hand whether tracked or not. Until `move_tracked` is called the body holds its pose.
+  void set_tracked(Body body, bool tracked);
+  [[nodiscard]] bool tracked(Body body) const noexcept;
+  /// Where a tracked body is at the end of the next `step` (it moves there in a straight line over
+  /// the step's physics steps, so others collide with it on the way), and the velocity snapshots
+  /// report for it. Ignored for a body that is not tracked.
+  void move_tracked(Body body, const Vec2& position, double heading, const Vec2& velocity);
 
   [[nodiscard]] Snapshot snapshot() const;
   [[nodiscard]] double time() const noexcept;
