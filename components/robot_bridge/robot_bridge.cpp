@@ -65,15 +65,13 @@ void RobotBridge::on_configure(runtime::ComponentContext& ctx) {
   config.grip.grasp_distance = p.get_double("grasp_distance");
   controller_.emplace(config);
   command_topic_.emplace(ctx.participant(), ctx.resolve(sst_dds::topics::kDogCommand),
-                         sst_dds::dog_command_qos(),
-                         runtime::TopicType<sst_dds::DogCommand>::descriptor());
+                         sst_dds::dog_command_qos());
   command_reader_.emplace(*command_topic_);
   pose_topic_.emplace(ctx.participant(), ctx.resolve(p.get_string("pose_topic")),
-                      sst_dds::pose_qos(), runtime::TopicType<sst_dds::DevicePose>::descriptor());
+                      sst_dds::pose_qos());
   pose_reader_.emplace(*pose_topic_);
   state_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::kRobotStatus),
-                       ispace_dds::robot_status_qos(),
-                       runtime::TopicType<ispace_dds::RobotState>::descriptor());
+                       ispace_dds::robot_status_qos());
   state_writer_.emplace(*state_topic_);
   ctx.log(std::string("robot link ") + (udp.empty() ? "serial " + serial : "udp " + udp) +
           (link_->connected() ? " (open)" : " (not yet open, retrying)"));

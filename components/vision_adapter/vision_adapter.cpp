@@ -41,11 +41,10 @@ void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
                                                          p.get_double("max_age_ms") * 1000.0)});
   socket_.emplace(ispace_io::parse_endpoint(p.get_string("listen")));
   pose_topic_.emplace(ctx.participant(), ctx.resolve(p.get_string("pose_topic")),
-                      sst_dds::pose_qos(), runtime::TopicType<sst_dds::DevicePose>::descriptor());
+                      sst_dds::pose_qos());
   pose_writer_.emplace(*pose_topic_);
   stats_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::kVisionStats),
-                       ispace_dds::vision_stats_qos(),
-                       runtime::TopicType<ispace_dds::VisionStats>::descriptor());
+                       ispace_dds::vision_stats_qos());
   stats_writer_.emplace(*stats_topic_);
   stats_period_ =
       std::chrono::milliseconds(static_cast<std::int64_t>(p.get_double("stats_period") * 1000.0));

@@ -45,8 +45,7 @@ void VisionSim::on_configure(runtime::ComponentContext& ctx) {
   topics_.reserve(names.size());
   readers_.reserve(names.size());
   for (const std::string& name : names) {
-    topics_.emplace_back(ctx.participant(), ctx.resolve(name), sst_dds::pose_qos(),
-                         runtime::TopicType<sst_dds::DevicePose>::descriptor());
+    topics_.emplace_back(ctx.participant(), ctx.resolve(name), sst_dds::pose_qos());
     readers_.emplace_back(topics_.back());
   }
 }

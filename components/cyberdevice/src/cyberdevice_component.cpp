@@ -49,14 +49,10 @@ sst::Action parse_operator_command(const std::string& command, sst::Role who, do
 
 struct CyberdeviceComponent::Topics {
   explicit Topics(const runtime::Participant& p)
-      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos(),
-              runtime::TopicType<sst_dds::WorldUpdate>::descriptor()),
-        intent(p, sst_dds::topics::kDeviceIntent, sst_dds::device_intent_qos(),
-               runtime::TopicType<sst_dds::DeviceIntent>::descriptor()),
-        state(p, sst_dds::topics::kDeviceState, sst_dds::device_state_qos(),
-              runtime::TopicType<sst_dds::DeviceState>::descriptor()),
-        op(p, sst_dds::topics::kOperator, sst_dds::operator_qos(),
-           runtime::TopicType<sst_dds::OperatorCommand>::descriptor()),
+      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos()),
+        intent(p, sst_dds::topics::kDeviceIntent, sst_dds::device_intent_qos()),
+        state(p, sst_dds::topics::kDeviceState, sst_dds::device_state_qos()),
+        op(p, sst_dds::topics::kOperator, sst_dds::operator_qos()),
         world_reader(world),
         operator_reader(op),
         intent_writer(intent),

@@ -23,16 +23,11 @@ constexpr std::uint8_t kPhaseFinal = 2;
 
 struct DogBrainComponent::Topics {
   explicit Topics(const runtime::Participant& p)
-      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos(),
-              runtime::TopicType<sst_dds::WorldUpdate>::descriptor()),
-        command(p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos(),
-                runtime::TopicType<sst_dds::DogCommand>::descriptor()),
-        state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos(),
-              runtime::TopicType<sst_dds::DogState>::descriptor()),
-        info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos(),
-             runtime::TopicType<sst_dds::DogInfo>::descriptor()),
-        profile(p, sst_dds::topics::kDogProfile, sst_dds::dog_profile_qos(),
-                runtime::TopicType<sst_dds::DogProfile>::descriptor()),
+      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos()),
+        command(p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos()),
+        state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos()),
+        info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos()),
+        profile(p, sst_dds::topics::kDogProfile, sst_dds::dog_profile_qos()),
         world_reader(world),
         profile_reader(profile),
         command_writer(command),
@@ -178,7 +173,8 @@ void DogBrainComponent::on_execute(runtime::ComponentContext& ctx, const runtime
   for (;;) {
     bool seen = false;
     for (const auto& s : topics_->world_reader.take(16)) {
-      // Only this tick's update: a restarted brain also gets the latched older ones, which are stale.
+      // Only this tick's update: a restarted brain also gets the latched older ones, which are
+      // stale.
       if (!s.valid() || s->tick != tick.seq) continue;
       seen = true;
       handle_update(s.data());

@@ -23,16 +23,11 @@ constexpr std::uint8_t kPhaseFinal = 2;
 
 struct ObserverComponent::Topics {
   explicit Topics(const runtime::Participant& p)
-      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos(),
-              runtime::TopicType<sst_dds::WorldUpdate>::descriptor()),
-        state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos(),
-              runtime::TopicType<sst_dds::DogState>::descriptor()),
-        info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos(),
-             runtime::TopicType<sst_dds::DogInfo>::descriptor()),
-        event(p, sst_dds::topics::kObserverEvent, sst_dds::observer_event_qos(),
-              runtime::TopicType<sst_dds::ObserverEvent>::descriptor()),
-        summary(p, sst_dds::topics::kObserverSummary, sst_dds::observer_summary_qos(),
-                runtime::TopicType<sst_dds::ObserverSummary>::descriptor()),
+      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos()),
+        state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos()),
+        info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos()),
+        event(p, sst_dds::topics::kObserverEvent, sst_dds::observer_event_qos()),
+        summary(p, sst_dds::topics::kObserverSummary, sst_dds::observer_summary_qos()),
         world_reader(world),
         // Deeper than the writer's keep-last 1: every step's state goes into the timeline.
         state_reader(state, {},

@@ -27,6 +27,8 @@ class Topic {
   Topic(const Participant& participant, std::string name, TopicKind kind,
         const dds_topic_descriptor_t& descriptor)
       : Topic(participant, std::move(name), preset(kind), descriptor) {}
+  Topic(const Participant& participant, std::string name, const QosSpec& qos)
+      : Topic(participant, std::move(name), qos, TopicType<T>::descriptor()) {}
   Topic(const Participant& participant, std::string name, const QosSpec& qos,
         const dds_topic_descriptor_t& descriptor)
       : participant_(participant.handle()),
