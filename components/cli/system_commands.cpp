@@ -1,5 +1,6 @@
-// Registration of the `ethoarena` verbs of the distributed system area (see cli_context.hpp), and
-// the distributed path of `ethoarena sst run` (components/recorder: ethoarena_system).
+// Registration of `ethoarena record|replay` (see cli_context.hpp), and the distributed path of
+// `ethoarena sst run`: a launch of deploy/launch/sst.yaml (components/recorder: ethoarena_system,
+// on components/launch).
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/runtime/participant.hpp"
+#include "ethoarena/runtime/signals.hpp"
 #include "ethoarena/system/recorder.hpp"
 #include "ethoarena/system/sst_distributed.hpp"
 
@@ -30,23 +32,27 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
   o.frame_rate = request.frame_rate;
   // A private domain per run (200–231), so concurrent runs and other demos never mix.
   o.domain = request.domain >= 0 ? request.domain : 200 + static_cast<int>(::getpid() % 32);
-  o.quiet = false;
+  o.quiet = context.quiet();
+  o.verbose = context.verbose();
   if (!context.quiet()) {
     std::fprintf(stderr, "sst: distributed %s run on DDS domain %d (launch file %s)\n",
                  o.realtime ? "real-time" : "lock-step", o.domain,
                  system::default_launch_file().c_str());
   }
+  // Failures are printed as they happen (unless -q); every launcher event is in DIR/logs/.
   const auto result = system::run_distributed_sst(o);
   const std::filesystem::path out = std::filesystem::absolute(o.out);
-  if (std::filesystem::exists(out / "report.txt") && !context.quiet()) {
+  if (result.report && !context.quiet()) {
     std::fputs(read_file(out / "report.txt").c_str(), stdout);
     std::printf("\nwrote %s/{report.json,report.txt,timeline.csv,plan_view.svg,states.svg}\n",
                 out.c_str());
     std::printf("frames %s/frames/ (PNG), component logs %s/logs/\n", out.c_str(), out.c_str());
     std::printf("distributed run took %.1f s wall-clock\n", result.wall_s);
   }
-  for (const auto& f : result.failures)
-    std::fprintf(stderr, "sst: %s\n", f.c_str());
+  if (result.exit_code == exit_code::kFailure && !context.quiet()) {
+    std::fprintf(stderr, "sst: the run completed with %zu component failure(s) (exit code 1)\n",
+                 result.failures.size());
+  }
   return result.exit_code;
 }
 
@@ -64,18 +70,24 @@ void add_system_commands(CLI::App& app, Context& context) {
   record->add_option("--out,-o", rec->out, "Recording file")->required();
   record->add_option("--duration", rec->duration, "Seconds to record (0: until SIGINT/SIGTERM)");
   record->add_option("--domain", rec->domain, "DDS domain (default: $ETHOARENA_DOMAIN)");
+  record->footer(
+      "The file is written when recording ends (after --duration, or on SIGINT/SIGTERM).");
   record->callback([rec, &context] {
+    // First, before DDS starts its threads: they inherit the blocked SIGINT/SIGTERM.
+    runtime::SignalWatcher signals{nullptr};
     runtime::DomainOptions d;
     if (rec->domain >= 0) d.domain_id = rec->domain;
     const runtime::Participant participant(d);
     system::Recorder recorder(participant, rec->topics);
-    const std::atomic<bool> stop{false};
+    signals.set_callback([&recorder](int) { recorder.request_stop(); });
+    if (signals.received() != 0) recorder.request_stop();
     const auto deadline = rec->duration > 0
                               ? std::chrono::steady_clock::now() +
                                     std::chrono::duration_cast<std::chrono::nanoseconds>(
                                         std::chrono::duration<double>(rec->duration))
                               : std::chrono::steady_clock::time_point::max();
-    const auto n = recorder.record(rec->out, deadline, stop);
+    const auto n = recorder.record(rec->out, deadline);
+    signals.set_callback(nullptr);
     if (!context.quiet())
       std::printf("recorded %llu samples to %s\n", static_cast<unsigned long long>(n),
                   rec->out.c_str());
@@ -84,15 +96,27 @@ void add_system_commands(CLI::App& app, Context& context) {
 
   struct ReplayArgs {
     std::string file;
-    double rate = 1.0;
+    system::ReplayOptions options;
+    double step_timeout = 10;
     int domain = -1;
   };
   auto rep = std::make_shared<ReplayArgs>();
-  auto* replay =
-      app.add_subcommand("replay", "Replay a recording at its original pace (or --rate times it)");
+  auto* replay = app.add_subcommand(
+      "replay", "Replay a recording at its original pace (or --rate times it), or in lock-step");
   replay->add_option("file", rep->file, "Recording file")->required();
-  replay->add_option("--rate", rep->rate,
+  replay->add_option("--rate", rep->options.rate,
                      "Pace factor (2 = twice as fast, 0 = as fast as possible)");
+  replay->add_flag("--lockstep", rep->options.lockstep,
+                   "Be the lock-step clock: re-issue the recorded ticks, each after the replay's "
+                   "clients acknowledged the previous one (needs ethoarena/clock/tick and "
+                   "ethoarena/clock/ack in the recording)");
+  replay->add_option("--wait-for", rep->options.wait_for,
+                     "With --lockstep: a client (component name) to wait for before the first "
+                     "tick (repeatable)");
+  replay
+      ->add_option("--step-timeout", rep->step_timeout,
+                   "With --lockstep: seconds to wait for the acks of one tick")
+      ->capture_default_str();
   replay->add_option("--domain", rep->domain, "DDS domain (default: $ETHOARENA_DOMAIN)");
   replay->callback([rep, &context] {
     const system::Recording recording =
@@ -101,10 +125,21 @@ void add_system_commands(CLI::App& app, Context& context) {
     if (rep->domain >= 0) d.domain_id = rep->domain;
     const runtime::Participant participant(d);
     system::Replayer replayer(participant, recording);
-    const auto n = replayer.run(rep->rate);
-    if (!context.quiet())
-      std::printf("replayed %llu samples from %s\n", static_cast<unsigned long long>(n),
-                  rep->file.c_str());
+    auto options = rep->options;
+    options.step_timeout = std::chrono::milliseconds(static_cast<long>(rep->step_timeout * 1000));
+    const auto stats = replayer.run(options);
+    if (!context.quiet()) {
+      std::printf("replayed %llu samples, %llu disposes, %llu unregisters",
+                  static_cast<unsigned long long>(stats.written),
+                  static_cast<unsigned long long>(stats.disposed),
+                  static_cast<unsigned long long>(stats.unregistered));
+      if (options.lockstep)
+        std::printf(", %llu lock-step ticks", static_cast<unsigned long long>(stats.ticks));
+      std::printf(" from %s\n", rep->file.c_str());
+      if (stats.skipped > 0)
+        std::printf("skipped %llu state changes of instances not in the recording\n",
+                    static_cast<unsigned long long>(stats.skipped));
+    }
     context.exit_code = exit_code::kOk;
   });
 }

@@ -1,36 +1,50 @@
 # The standard Strange Situation Test, distributed: `ethoarena sst run` (without --inprocess) and
-# deploy/run.sh start these components on a private DDS domain. ${…} are filled in by the launcher:
-# seed, scenario, profile, model, out, frames_out, frame_rate, clock (lockstep|realtime), sync.
+# deploy/run.sh start these components with the launcher of `ethoarena launch` (docs/launch.md) on a
+# private DDS domain. ${…} are filled in by `ethoarena sst run`: seed, scenario, profile, model, out,
+# frames_out, frame_rate, clock (lockstep|realtime), sync (the same, for the arena). By hand:
+#   ethoarena launch deploy/launch/sst.yaml --domain 42 --set seed=1 --set clock=lockstep …
 # In lock-step mode the arena is the clock master; the others answer every tick.
+# deploy/docker-compose.yml runs the same components as containers (a test keeps the two in step).
 launch: sst
 dds_config: ../cyclonedds/loopback.xml
-main: arena
+startup_timeout: 20            # first heartbeat; generous for a loaded machine
 components:
+  # A dead dog brain or cyberdevice is reported and the run goes on without it (the arena stops the
+  # dog, a person carries on with their last action); the exit code is then 1.
   - name: dog_brain
     executable: ethoarena-dog-brain
     clock: ${clock}
+    required: false
     params: {seed: "${seed}", profile: "${profile}", model: "${model}"}
   - name: owner
     executable: ethoarena-cyberdevice
     args: [--role, owner, --id, owner]
     clock: ${clock}
+    required: false
     params: {scenario: "${scenario}"}
   - name: stranger
     executable: ethoarena-cyberdevice
     args: [--role, stranger, --id, stranger]
     clock: ${clock}
+    required: false
     params: {scenario: "${scenario}"}
   - name: toy
     executable: ethoarena-cyberdevice
     args: [--role, toy, --id, toy]
+    required: false
+  # The run is done when the arena (last tick) and the observer (report written) have exited; the
+  # others are then stopped. Both block for up to a DDS lease (2 s) when a peer dies, so their
+  # heartbeat period is 1 s: the launcher calls a component hung after five silent periods.
   - name: observer
     executable: ethoarena-observer
+    args: [--heartbeat-period, "1"]
     clock: ${clock}
-    required: true
+    wait: true
     params: {seed: "${seed}", scenario: "${scenario}", out: "${out}"}
   - name: arena
     executable: ethoarena-arena
-    required: true
+    args: [--heartbeat-period, "1"]
+    wait: true
     params:
       seed: "${seed}"
       scenario: "${scenario}"

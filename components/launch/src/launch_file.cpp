@@ -108,6 +108,19 @@ std::optional<fs::path> find_binary(const std::string& binary, const fs::path& b
   return std::nullopt;
 }
 
+// What a user who misspelt a binary wants to see: the components that are there.
+std::string components_in(const std::vector<fs::path>& dirs) {
+  std::set<std::string> names;
+  for (const auto& dir : dirs) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("ethoarena-", 0) == 0 && executable(e.path())) names.insert(n);
+    }
+  }
+  return names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "));
+}
+
 // Runs `binary --describe` and returns its stdout (empty on failure).
 std::optional<std::string> describe(const fs::path& binary) {
   int fds[2];
@@ -152,7 +165,25 @@ RestartPolicy restart_policy(const fs::path& file, const YAML::Node& node) {
   fail(file, node, fmt::format("restart must be never, on-failure or always, got '{}'", s));
 }
 
-ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, const ParseOptions& o) {
+// `--describe` output per binary: sst.yaml starts the same binary three times.
+using DescribeCache = std::map<fs::path, std::optional<nlohmann::json>>;
+
+std::optional<nlohmann::json> declared_json(const fs::path& binary, DescribeCache& cache) {
+  if (const auto it = cache.find(binary); it != cache.end()) return it->second;
+  std::optional<nlohmann::json> declared;
+  if (const auto text = describe(binary)) {
+    try {
+      declared = nlohmann::json::parse(*text).at("parameters");
+    } catch (const std::exception&) {
+      declared.reset();
+    }
+  }
+  cache[binary] = declared;
+  return declared;
+}
+
+ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, const ParseOptions& o,
+                              DescribeCache& cache) {
   if (!node.IsMap())
     fail(file, node, "a component must be a mapping (name, binary, args, params, restart, …)");
   check_keys(file, node,
@@ -177,8 +208,9 @@ ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, cons
     for (const auto& d : o.search_path)
       dirs += d.string() + ", ";
     fail(file, binary_node,
-         fmt::format("component '{}': binary '{}' not found (looked in {}and $PATH)", c.name,
-                     c.binary, dirs));
+         fmt::format("component '{}': binary '{}' not found (looked in {}and $PATH; components "
+                     "there: {})",
+                     c.name, c.binary, dirs, components_in(o.search_path)));
   }
   c.binary_path = *path;
   if (const auto args = node["args"]) {
@@ -220,23 +252,17 @@ ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, cons
   flag("wait", c.wait);
   flag("required", c.required);
   if (o.check_parameters) {
-    const auto text = describe(c.binary_path);
-    if (!text) {
+    const auto declared = declared_json(c.binary_path, cache);
+    if (!declared) {
       fail(file, binary_node,
            fmt::format("component '{}': '{}' did not describe its parameters (is it an "
                        "ethoarena component? `{} --describe` failed)",
                        c.name, c.binary_path.string(), c.binary_path.filename().string()));
     }
-    nlohmann::json declared;
-    try {
-      declared = nlohmann::json::parse(*text).at("parameters");
-    } catch (const std::exception&) {
-      fail(file, binary_node, fmt::format("component '{}': unreadable --describe output", c.name));
-    }
     for (const auto& p : c.params) {
-      if (!declared.contains(p.key)) {
+      if (!declared->contains(p.key)) {
         std::vector<std::string> known;
-        for (const auto& [k, v] : declared.items())
+        for (const auto& [k, v] : declared->items())
           known.push_back(k);
         throw Error(ErrorCategory::kValidation, p.where,
                     fmt::format("component '{}' has no parameter '{}' (known: {})", c.name, p.key,
@@ -293,8 +319,9 @@ LaunchSpec parse_launch_text(const std::string& text, const fs::path& file,
     fail(file, components ? components : root, "'components' must be a non-empty list");
   }
   std::set<std::string> names;
+  DescribeCache cache;
   for (const auto& node : components) {
-    auto c = parse_component(file, node, options);
+    auto c = parse_component(file, node, options, cache);
     if (!names.insert(c.qualified_name()).second) {
       fail(file, node["name"],
            fmt::format("component name '{}' is used twice", c.qualified_name()));
@@ -312,6 +339,20 @@ LaunchSpec parse_launch_text(const std::string& text, const fs::path& file,
     it->wait = true;
   }
   return spec;
+}
+
+std::vector<std::string> declared_parameters(const fs::path& binary) {
+  DescribeCache cache;
+  const auto declared = declared_json(binary, cache);
+  if (!declared) {
+    throw Error(
+        ErrorCategory::kValidation,
+        fmt::format("'{}' did not describe its parameters (`--describe` failed)", binary.string()));
+  }
+  std::vector<std::string> names;
+  for (const auto& [k, v] : declared->items())
+    names.push_back(k);
+  return names;
 }
 
 LaunchSpec parse_launch_file(const fs::path& file, const ParseOptions& options) {

@@ -1,5 +1,6 @@
 #include "ethoarena/launch/launcher.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
@@ -9,12 +10,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <map>
-#include <optional>
 
+#include "ethoarena/common/error.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/signals.hpp"
 
@@ -24,14 +26,16 @@ namespace ethoarena::launch {
 namespace {
 using SteadyClock = std::chrono::steady_clock;
 namespace rt = ethoarena::runtime;
+using std::chrono::milliseconds;
 
 struct Child {
   const ComponentSpec* spec = nullptr;
   pid_t pid = -1;
   int pidfd = -1;
-  int restarts = 0;
+  int starts = 0;    ///< how often it was started (the log file is appended to after the first)
+  int restarts = 0;  ///< restarts by policy
   bool running = false;
-  bool done = false;  ///< exited successfully and not restarted
+  bool done = false;  ///< ended and will not come back (exited 0, or failed and not required)
   bool seen_alive = false;
   SteadyClock::time_point started{};
   std::string kill_reason;  ///< set when the launcher killed it (hung, never started)
@@ -51,7 +55,7 @@ class Fd {
   int fd_;
 };
 
-std::vector<std::string> child_environment(const LaunchSpec& spec) {
+std::map<std::string, std::string> launch_environment(const LaunchSpec& spec) {
   std::map<std::string, std::string> env;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string kv = *e;
@@ -60,64 +64,7 @@ std::vector<std::string> child_environment(const LaunchSpec& spec) {
   }
   if (spec.dds_config) env["CYCLONEDDS_URI"] = *spec.dds_config;
   if (spec.domain) env["ETHOARENA_DOMAIN"] = std::to_string(*spec.domain);
-  std::vector<std::string> out;
-  for (const auto& [k, v] : env)
-    out.push_back(k + "=" + v);
-  return out;
-}
-
-void spawn(Child& c, const std::vector<std::string>& env_strings) {
-  std::vector<std::string> argv{c.spec->binary_path.string(), "--name", c.spec->name};
-  if (!c.spec->ns.empty()) argv.insert(argv.end(), {"--namespace", c.spec->ns});
-  argv.insert(argv.end(), c.spec->args.begin(), c.spec->args.end());
-  for (const auto& p : c.spec->params)
-    argv.insert(argv.end(), {"--param", p.key + "=" + p.value});
-  std::vector<char*> args;
-  for (auto& a : argv)
-    args.push_back(a.data());
-  args.push_back(nullptr);
-  std::vector<std::string> env_copy = env_strings;
-  std::vector<char*> envp;
-  for (auto& e : env_copy)
-    envp.push_back(e.data());
-  envp.push_back(nullptr);
-
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setpgroup(&attr, 0);  // own process group: the launcher decides when it stops
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attr, &none);
-  sigset_t defaults;
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
-  posix_spawnattr_setsigdefault(&attr, &defaults);
-  posix_spawnattr_setflags(&attr,
-                           POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-  const int rc = posix_spawn(&c.pid, args[0], nullptr, &attr, args.data(), envp.data());
-  posix_spawnattr_destroy(&attr);
-  if (rc != 0) {
-    throw Error(ErrorCategory::kRuntime, fmt::format("component '{}': cannot start {}: {}",
-                                                     c.spec->name, argv[0], std::strerror(rc)));
-  }
-  c.pidfd = static_cast<int>(::syscall(SYS_pidfd_open, c.pid, 0));
-  c.running = true;
-  c.done = false;
-  c.seen_alive = false;
-  c.kill_reason.clear();
-  c.started = SteadyClock::now();
-}
-
-// Reaps `c` if it ended; returns its wait status.
-std::optional<int> reap(Child& c, bool block) {
-  int status = 0;
-  const pid_t r = ::waitpid(c.pid, &status, block ? 0 : WNOHANG);
-  if (r != c.pid) return std::nullopt;
-  c.running = false;
-  if (c.pidfd >= 0) ::close(c.pidfd);
-  c.pidfd = -1;
-  return status;
+  return env;
 }
 
 std::string describe_status(int status) {
@@ -127,123 +74,166 @@ std::string describe_status(int status) {
   return "ended";
 }
 
-void stop_all(std::vector<Child>& children, double grace_s,
-              const std::function<void(const std::string&)>& log) {
-  for (auto& c : children) {
-    if (c.running) ::kill(-c.pid, SIGTERM);
-  }
-  const auto deadline = SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
-                                                 std::chrono::duration<double>(grace_s));
-  for (auto& c : children) {
-    while (c.running) {
-      const auto left =
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - SteadyClock::now())
-              .count();
-      if (left <= 0) break;
-      pollfd p{c.pidfd, POLLIN, 0};
-      if (c.pidfd >= 0) (void)::poll(&p, 1, static_cast<int>(std::min<long>(left, 100)));
-      if (const auto st = reap(c, false))
-        log(fmt::format("launch: '{}' stopped ({})", c.spec->qualified_name(),
-                        describe_status(*st)));
-    }
-  }
-  for (auto& c : children) {
-    if (!c.running) continue;
-    log(fmt::format("launch: '{}' did not stop within {:.1f} s: SIGKILL", c.spec->qualified_name(),
-                    grace_s));
-    ::kill(-c.pid, SIGKILL);
-    (void)reap(c, true);
-  }
-}
-
 }  // namespace
 
-LaunchResult run_launch(const LaunchSpec& spec,
-                        const std::function<void(const std::string&)>& log_fn) {
-  const auto log =
-      log_fn ? log_fn : [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-  const Fd wake(::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK));
-  std::atomic<int> signalled{0};
-  rt::SignalWatcher signals([&](int signo) {
-    signalled = signo;
-    const std::uint64_t one = 1;
-    (void)!::write(wake.get(), &one, sizeof one);
-  });
-  const rt::Participant participant(
-      rt::DomainOptions{.domain_id = spec.domain, .config = spec.dds_config});
-  rt::HeartbeatMonitor monitor(participant);
-  const auto env = child_environment(spec);
-
-  std::vector<Child> children(spec.components.size());
-  LaunchResult result;
-  bool any_wait = false;
-  for (std::size_t i = 0; i < children.size(); ++i) {
-    children[i].spec = &spec.components[i];
-    any_wait = any_wait || spec.components[i].wait;
+struct Launcher::State {
+  State(LaunchSpec s, LaunchOptions o)
+      : spec(std::move(s)),
+        options(std::move(o)),
+        wake(::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK)),
+        // Before the participant: DDS threads inherit the blocked SIGINT/SIGTERM.
+        signals([this](int signo) {
+          signalled = signo;
+          const std::uint64_t one = 1;
+          (void)!::write(wake.get(), &one, sizeof one);
+        }),
+        env(launch_environment(spec)) {
+    if (!options.log)
+      options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+    if (options.watch_heartbeats) {
+      participant.emplace(rt::DomainOptions{.domain_id = spec.domain, .config = spec.dds_config});
+      monitor.emplace(*participant);
+    }
+    children.resize(spec.components.size());
+    for (std::size_t i = 0; i < children.size(); ++i) {
+      children[i].spec = &spec.components[i];
+      any_wait = any_wait || spec.components[i].wait;
+    }
+    if (!options.log_dir.empty()) std::filesystem::create_directories(options.log_dir);
   }
-  try {
+
+  void log(const std::string& line) const { options.log(line); }
+
+  Child& child(const std::string& name) {
     for (auto& c : children) {
-      spawn(c, env);
-      log(fmt::format("launch: started '{}' (pid {}): {}", c.spec->qualified_name(), c.pid,
-                      c.spec->binary_path.string()));
+      if (c.spec->qualified_name() == name) return c;
     }
-  } catch (const Error& e) {
-    stop_all(children, spec.grace_period_s, log);
-    throw;
+    throw Error(ErrorCategory::kUsage, fmt::format("launch: no component '{}'", name));
   }
-  const auto startup = std::chrono::duration_cast<SteadyClock::duration>(
-      std::chrono::duration<double>(spec.startup_timeout_s));
 
-  for (;;) {
-    std::vector<pollfd> fds{{wake.get(), POLLIN, 0}};
-    for (const auto& c : children) {
-      if (c.running && c.pidfd >= 0) fds.push_back({c.pidfd, POLLIN, 0});
-    }
-    // Exits and signals wake us at once; heartbeats are re-checked every 100 ms.
-    (void)::poll(fds.data(), fds.size(), 100);
-    if (signalled != 0) {
-      log(fmt::format("launch: {} received: stopping all components", strsignal(signalled)));
-      result = LaunchResult{0, "", "stopped by signal"};
-      break;
-    }
-    bool failed = false;
-    for (auto& c : children) {
-      if (!c.running) continue;
-      const auto st = reap(c, false);
-      if (!st) continue;
-      const bool ok = WIFEXITED(*st) && WEXITSTATUS(*st) == 0 && c.kill_reason.empty();
-      const std::string why = c.kill_reason.empty() ? describe_status(*st) : c.kill_reason;
-      log(fmt::format("launch: '{}' {}", c.spec->qualified_name(), why));
-      const bool restart = c.spec->restart == RestartPolicy::kAlways ||
-                           (c.spec->restart == RestartPolicy::kOnFailure && !ok);
-      if (restart && c.restarts < c.spec->max_restarts) {
-        ++c.restarts;
-        spawn(c, env);
-        log(fmt::format("launch: restarted '{}' ({}/{}) as pid {}", c.spec->qualified_name(),
-                        c.restarts, c.spec->max_restarts, c.pid));
-        continue;
-      }
-      if (!ok && !c.spec->required) {
-        log(fmt::format("launch: '{}' failed but is not required: continuing",
-                        c.spec->qualified_name()));
-        c.done = true;
-        continue;
-      }
-      if (!ok) {
-        result = LaunchResult{
-            1, c.spec->qualified_name(),
-            restart ? fmt::format("{} (gave up after {} restarts)", why, c.restarts) : why};
-        failed = true;
-        break;
-      }
-      c.done = true;
-    }
-    if (failed) break;
+  void spawn(Child& c) {
+    const ComponentSpec& s = *c.spec;
+    std::vector<std::string> argv = s.wrapper;
+    argv.insert(argv.end(), {s.binary_path.string(), "--name", s.name});
+    if (!s.ns.empty()) argv.insert(argv.end(), {"--namespace", s.ns});
+    argv.insert(argv.end(), s.args.begin(), s.args.end());
+    for (const auto& p : s.params)
+      argv.insert(argv.end(), {"--param", p.key + "=" + p.value});
+    std::vector<char*> args;
+    for (auto& a : argv)
+      args.push_back(a.data());
+    args.push_back(nullptr);
+    auto merged = env;
+    for (const auto& [k, v] : s.env)
+      merged[k] = v;
+    std::vector<std::string> env_strings;
+    for (const auto& [k, v] : merged)
+      env_strings.push_back(k + "=" + v);
+    std::vector<char*> envp;
+    for (auto& e : env_strings)
+      envp.push_back(e.data());
+    envp.push_back(nullptr);
 
-    // Heartbeats: a running process whose heartbeat went dead is hung; one that never sent one
-    // within the startup timeout did not start properly. Either is killed and handled as an exit.
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    const std::string log_file =
+        options.log_dir.empty() ? std::string() : (options.log_dir / (s.name + ".log")).string();
+    if (!log_file.empty()) {
+      const int flags = O_WRONLY | O_CREAT | (c.starts == 0 ? O_TRUNC : O_APPEND);
+      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(), flags, 0644);
+      posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    }
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    posix_spawnattr_setpgroup(&attr, 0);  // own process group: the launcher decides when it stops
+    sigset_t none;
+    sigemptyset(&none);
+    posix_spawnattr_setsigmask(&attr, &none);
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGINT);
+    sigaddset(&defaults, SIGTERM);
+    posix_spawnattr_setsigdefault(&attr, &defaults);
+    posix_spawnattr_setflags(
+        &attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    // A wrapper (`ip netns exec …`) is looked up in $PATH; a component binary is a resolved path.
+    const int rc = s.wrapper.empty()
+                       ? posix_spawn(&c.pid, args[0], &actions, &attr, args.data(), envp.data())
+                       : posix_spawnp(&c.pid, args[0], &actions, &attr, args.data(), envp.data());
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
+    if (rc != 0) {
+      throw Error(ErrorCategory::kRuntime, fmt::format("component '{}': cannot start {}: {}",
+                                                       s.name, argv[0], std::strerror(rc)));
+    }
+    c.pidfd = static_cast<int>(::syscall(SYS_pidfd_open, c.pid, 0));
+    ++c.starts;
+    c.running = true;
+    c.done = false;
+    c.seen_alive = false;
+    c.kill_reason.clear();
+    c.started = SteadyClock::now();
+    log(fmt::format("launch: started '{}' (pid {}): {}", s.qualified_name(), c.pid,
+                    s.binary_path.string()));
+  }
+
+  // Reaps `c` if it ended; returns its wait status.
+  static std::optional<int> reap(Child& c, bool block) {
+    int status = 0;
+    const pid_t r = ::waitpid(c.pid, &status, block ? 0 : WNOHANG);
+    if (r != c.pid) return std::nullopt;
+    c.running = false;
+    if (c.pidfd >= 0) ::close(c.pidfd);
+    c.pidfd = -1;
+    return status;
+  }
+
+  void fail(const Child& c, const std::string& why) {
+    const std::string failure = fmt::format("component '{}' {}", c.spec->qualified_name(), why);
+    failures.push_back(failure);
+    if (failed.empty()) {
+      failed = c.spec->qualified_name();
+      failed_reason = why;
+    }
+    if (options.on_failure) options.on_failure(failure);
+  }
+
+  void handle_exit(Child& c, int status, std::vector<ComponentExit>& exits) {
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && c.kill_reason.empty();
+    const std::string why = c.kill_reason.empty() ? describe_status(status) : c.kill_reason;
+    const std::string name = c.spec->qualified_name();
+    log(fmt::format("launch: '{}' {}", name, why));
+    exits.push_back(ComponentExit{name, ok, why});
+    const bool restart = c.spec->restart == RestartPolicy::kAlways ||
+                         (c.spec->restart == RestartPolicy::kOnFailure && !ok);
+    if (restart && c.restarts < c.spec->max_restarts) {
+      ++c.restarts;
+      spawn(c);
+      log(fmt::format("launch: restarted '{}' ({}/{}) as pid {}", name, c.restarts,
+                      c.spec->max_restarts, c.pid));
+      return;
+    }
+    c.done = true;
+    if (ok) return;
+    fail(c, restart ? fmt::format("{} (gave up after {} restarts)", why, c.restarts) : why);
+    if (!c.spec->required) {
+      log(fmt::format("launch: '{}' failed but is not required: continuing", name));
+      return;
+    }
+    end(exit_code::kFailure, failed_reason);
+  }
+
+  void end(int code, const std::string& reason) {
+    if (outcome) return;
+    outcome = LaunchResult{code, failed, reason, failures};
+  }
+
+  // Heartbeats: a running process whose heartbeat went dead is hung; one that never sent one
+  // within the startup timeout did not start properly. Either is killed and handled as an exit.
+  void check_heartbeats() {
+    if (!monitor) return;
     const auto now = SteadyClock::now();
-    for (const auto& peer : monitor.snapshot()) {
+    for (const auto& peer : monitor->snapshot()) {
       for (auto& c : children) {
         if (!c.running || peer.name != c.spec->qualified_name() ||
             peer.pid != static_cast<std::uint32_t>(c.pid))
@@ -260,6 +250,8 @@ LaunchResult run_launch(const LaunchSpec& spec,
         }
       }
     }
+    const auto startup = std::chrono::duration_cast<SteadyClock::duration>(
+        std::chrono::duration<double>(spec.startup_timeout_s));
     for (auto& c : children) {
       if (c.running && !c.seen_alive && c.kill_reason.empty() && now - c.started > startup) {
         c.kill_reason =
@@ -267,7 +259,10 @@ LaunchResult run_launch(const LaunchSpec& spec,
         ::kill(-c.pid, SIGKILL);
       }
     }
+  }
 
+  void check_done() {
+    if (outcome) return;
     const bool waits_done =
         any_wait && std::all_of(children.begin(), children.end(),
                                 [](const Child& c) { return !c.spec->wait || c.done; });
@@ -275,14 +270,179 @@ LaunchResult run_launch(const LaunchSpec& spec,
         std::all_of(children.begin(), children.end(), [](const Child& c) { return c.done; });
     if (waits_done || all_done) {
       log("launch: done");
-      result = LaunchResult{0, "", "done"};
-      break;
+      end(failures.empty() ? exit_code::kOk : exit_code::kFailure, "done");
     }
   }
-  stop_all(children, spec.grace_period_s, log);
-  if (result.exit_code != 0)
-    log(fmt::format("launch: FAILED: component '{}' {}", result.failed, result.reason));
-  return result;
+
+  void stop_all() {
+    for (auto& c : children) {
+      if (c.running) ::kill(-c.pid, SIGTERM);
+    }
+    const auto deadline =
+        SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
+                                 std::chrono::duration<double>(spec.grace_period_s));
+    for (auto& c : children) {
+      while (c.running) {
+        const auto left =
+            std::chrono::duration_cast<milliseconds>(deadline - SteadyClock::now()).count();
+        if (left <= 0) break;
+        pollfd p{c.pidfd, POLLIN, 0};
+        if (c.pidfd >= 0) (void)::poll(&p, 1, static_cast<int>(std::min<long>(left, 100)));
+        if (const auto st = reap(c, false))
+          log(fmt::format("launch: '{}' stopped ({})", c.spec->qualified_name(),
+                          describe_status(*st)));
+      }
+    }
+    for (auto& c : children) {
+      if (!c.running) continue;
+      log(fmt::format("launch: '{}' did not stop within {:.1f} s: SIGKILL",
+                      c.spec->qualified_name(), spec.grace_period_s));
+      ::kill(-c.pid, SIGKILL);
+      (void)reap(c, true);
+    }
+  }
+
+  LaunchSpec spec;
+  LaunchOptions options;
+  Fd wake;
+  std::atomic<int> signalled{0};
+  rt::SignalWatcher signals;
+  std::map<std::string, std::string> env;
+  std::optional<rt::Participant> participant;
+  std::optional<rt::HeartbeatMonitor> monitor;
+  std::vector<Child> children;
+  bool any_wait = false;
+  std::vector<std::string> failures;
+  std::string failed;
+  std::string failed_reason;
+  std::optional<LaunchResult> outcome;
+};
+
+Launcher::Launcher(LaunchSpec spec, LaunchOptions options)
+    : state_(std::make_unique<State>(std::move(spec), std::move(options))) {}
+
+Launcher::~Launcher() {
+  try {
+    stop();
+  } catch (...) {
+    // Destructors do not throw; stop() only logs.
+  }
+}
+
+void Launcher::start() {
+  try {
+    for (auto& c : state_->children) {
+      if (!c.running) state_->spawn(c);
+    }
+  } catch (const Error&) {
+    state_->stop_all();
+    throw;
+  }
+}
+
+void Launcher::start_component(const std::string& name) {
+  Child& c = state_->child(name);
+  if (c.running)
+    throw Error(ErrorCategory::kUsage, fmt::format("launch: '{}' is already running", name));
+  state_->spawn(c);
+}
+
+bool Launcher::kill(const std::string& name, int signal) {
+  const Child& c = state_->child(name);
+  return c.running && ::kill(c.pid, signal) == 0;
+}
+
+bool Launcher::running(const std::string& name) const {
+  return state_->child(name).running;
+}
+
+std::vector<std::string> Launcher::running() const {
+  std::vector<std::string> out;
+  for (const auto& c : state_->children) {
+    if (c.running) out.push_back(c.spec->qualified_name());
+  }
+  return out;
+}
+
+std::vector<ComponentExit> Launcher::supervise(milliseconds timeout) {
+  State& s = *state_;
+  std::vector<ComponentExit> exits;
+  const auto deadline = SteadyClock::now() + timeout;
+  while (!s.outcome) {
+    std::vector<pollfd> fds{{s.wake.get(), POLLIN, 0}};
+    for (const auto& c : s.children) {
+      if (c.running && c.pidfd >= 0) fds.push_back({c.pidfd, POLLIN, 0});
+    }
+    // Exits and signals wake us at once; heartbeats are re-checked at least every 100 ms.
+    const auto left = std::chrono::duration_cast<milliseconds>(deadline - SteadyClock::now());
+    (void)::poll(fds.data(), fds.size(),
+                 static_cast<int>(std::clamp<milliseconds::rep>(left.count(), 0, 100)));
+    if (s.signalled != 0) {
+      s.log(fmt::format("launch: {} received: stopping all components", strsignal(s.signalled)));
+      s.end(s.failures.empty() ? exit_code::kOk : exit_code::kFailure, "stopped by signal");
+      break;
+    }
+    for (auto& c : s.children) {
+      if (!c.running) continue;
+      if (const auto st = State::reap(c, false)) s.handle_exit(c, *st, exits);
+      if (s.outcome) break;
+    }
+    if (!s.outcome) s.check_heartbeats();
+    s.check_done();
+    if (!exits.empty() || SteadyClock::now() >= deadline) break;
+  }
+  return exits;
+}
+
+const std::optional<LaunchResult>& Launcher::outcome() const noexcept {
+  return state_->outcome;
+}
+
+LaunchResult Launcher::run(std::optional<milliseconds> time_limit) {
+  State& s = *state_;
+  start();
+  const auto deadline =
+      time_limit ? SteadyClock::now() + *time_limit : SteadyClock::time_point::max();
+  while (!s.outcome) {
+    const auto now = SteadyClock::now();
+    if (now >= deadline) {
+      std::vector<std::string> still;
+      for (const auto& c : s.children) {
+        if (c.running) still.push_back(c.spec->qualified_name());
+      }
+      const std::string reason =
+          fmt::format("time limit of {:.0f} s reached (still running: {})",
+                      std::chrono::duration<double>(*time_limit).count(), fmt::join(still, ", "));
+      s.failures.push_back(reason);
+      if (s.options.on_failure) s.options.on_failure(reason);
+      s.end(exit_code::kSoftware, reason);
+      break;
+    }
+    (void)supervise(
+        std::min(std::chrono::duration_cast<milliseconds>(deadline - now), milliseconds(1000)));
+  }
+  s.outcome->failures = s.failures;
+  stop();
+  for (const auto& f : s.outcome->failures)
+    s.log(fmt::format("launch: FAILED: {}", f));
+  return *s.outcome;
+}
+
+void Launcher::stop() {
+  state_->stop_all();
+}
+
+const std::vector<std::string>& Launcher::failures() const noexcept {
+  return state_->failures;
+}
+
+const LaunchSpec& Launcher::spec() const noexcept {
+  return state_->spec;
+}
+
+LaunchResult run_launch(const LaunchSpec& spec, const LaunchOptions& options) {
+  Launcher launcher(spec, options);
+  return launcher.run();
 }
 
 }  // namespace ethoarena::launch

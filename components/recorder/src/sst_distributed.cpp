@@ -3,19 +3,15 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/system/launch_file.hpp"
+#include "ethoarena/launch/launch_file.hpp"
 
 namespace ethoarena::system {
 namespace fs = std::filesystem;
-using namespace std::chrono_literals;
-
-struct SstLaunch::Loaded {
-  LaunchFile file;
-};
 
 fs::path default_launch_file() {
   if (const char* dir = std::getenv("ETHOARENA_LAUNCH_DIR"); dir != nullptr && *dir != '\0') {
@@ -40,126 +36,99 @@ fs::path executable_dir() {
   return exe.parent_path();
 }
 
+std::map<std::string, std::string> sst_launch_variables(const DistributedSstOptions& options,
+                                                        const fs::path& frames_dir) {
+  const char* clock = options.realtime ? "realtime" : "lockstep";
+  return {{"seed", std::to_string(options.seed)},
+          {"scenario", options.scenario},
+          {"profile", options.profile},
+          {"model", options.model},
+          {"out", fs::absolute(options.out).string()},
+          {"frames_out", options.frames ? frames_dir.string() : std::string()},
+          {"frame_rate", fmt::format("{}", options.frame_rate)},
+          {"clock", clock},
+          {"sync", clock}};
+}
+
 SstLaunch::SstLaunch(const DistributedSstOptions& options) : options_(options) {
   if (options_.out.empty())
     throw Error(ErrorCategory::kUsage, "distributed SST: an output directory is required");
   const fs::path out = fs::absolute(options_.out);
   const fs::path parent = out.parent_path();
-  fs::create_directories(parent);
+  // Frames and logs are written next to the report directory and join it at the end: the
+  // observer commits the report directory as a whole.
   frames_dir_ = parent / fmt::format(".{}.frames-{}", out.filename().string(), ::getpid());
   log_dir_ = parent / fmt::format(".{}.logs-{}", out.filename().string(), ::getpid());
-  fs::remove_all(frames_dir_);
-  fs::create_directories(log_dir_);
-  bin_dir_ = options_.bin_dir.empty() ? executable_dir() : options_.bin_dir;
-  const bool rt = options_.realtime;
-  variables_ = {{"seed", std::to_string(options_.seed)},
-                {"scenario", options_.scenario},
-                {"profile", options_.profile},
-                {"model", options_.model},
-                {"out", out.string()},
-                {"frames_out", options_.frames ? frames_dir_.string() : std::string()},
-                {"frame_rate", fmt::format("{}", options_.frame_rate)},
-                {"clock", rt ? "realtime" : "lockstep"},
-                {"sync", rt ? "realtime" : "lockstep"}};
+
+  launch::ParseOptions parse;
+  parse.search_path = {options_.bin_dir.empty() ? executable_dir() : options_.bin_dir};
+  parse.variables = sst_launch_variables(options_, frames_dir_);
   const fs::path file = options_.launch_file.empty() ? default_launch_file() : options_.launch_file;
-  loaded_ = std::make_shared<Loaded>(Loaded{LaunchFile::load(file, variables_)});
-  launch_name_ = loaded_->file.name;
+  launch::LaunchSpec spec = launch::parse_launch_file(file, parse);
+  spec.domain = options_.domain;  // private to this run
+  for (auto& c : spec.components) {
+    if (const auto ns = options_.netns.find(c.name); ns != options_.netns.end())
+      c.wrapper = {"ip", "netns", "exec", ns->second};
+    if (const auto cfg = options_.dds_config.find(c.name); cfg != options_.dds_config.end())
+      c.env["CYCLONEDDS_URI"] = "file://" + fs::absolute(cfg->second).string();
+  }
+
+  // Only a valid launch file leaves anything on disk.
+  fs::create_directories(parent);
+  fs::remove_all(frames_dir_);
+  fs::remove_all(log_dir_);
+  fs::create_directories(log_dir_);
+  launch::LaunchOptions run;
+  run.log_dir = log_dir_;
+  run.log = [log = log_dir_ / "launch.log", verbose = options_.verbose](const std::string& line) {
+    std::ofstream(log, std::ios::app) << line << '\n';
+    if (verbose) std::fprintf(stderr, "%s\n", line.c_str());
+  };
+  run.on_failure = [quiet = options_.quiet](const std::string& failure) {
+    if (!quiet) std::fprintf(stderr, "sst: %s\n", failure.c_str());
+  };
+  // In other network namespaces the components cannot reach this process's participant.
+  run.watch_heartbeats = options_.netns.empty();
+  launcher_ = std::make_unique<launch::Launcher>(std::move(spec), std::move(run));
 }
 
-ProcessSpec SstLaunch::spec_for(const std::string& name) const {
-  const LaunchFile& lf = loaded_->file;
-  const auto it = std::find_if(lf.components.begin(), lf.components.end(),
-                               [&](const LaunchComponent& c) { return c.name == name; });
-  if (it == lf.components.end())
-    throw Error(ErrorCategory::kUsage, fmt::format("no component '{}'", name));
-  ProcessSpec spec;
-  spec.name = it->name;
-  spec.executable = bin_dir_ / it->executable;
-  spec.args = it->args;
-  spec.args.insert(spec.args.end(), {std::string("--name"), it->name});
-  if (!it->clock.empty()) spec.args.insert(spec.args.end(), {std::string("--clock"), it->clock});
-  for (const auto& [k, v] : it->params)
-    spec.args.insert(spec.args.end(), {std::string("--param"), k + "=" + v});
-  spec.env["ETHOARENA_DOMAIN"] = std::to_string(options_.domain);
-  fs::path config = lf.dds_config;
-  if (const auto c = options_.dds_config.find(name); c != options_.dds_config.end())
-    config = c->second;
-  if (!config.empty()) spec.env["CYCLONEDDS_URI"] = "file://" + config.string();
-  spec.log = log_dir_ / (name + ".log");
-  if (const auto ns = options_.netns.find(name); ns != options_.netns.end())
-    spec.netns = ns->second;
-  return spec;
-}
+SstLaunch::~SstLaunch() = default;
 
 void SstLaunch::start() {
-  loaded_->file.validate(bin_dir_);
   started_ = std::chrono::steady_clock::now();
-  for (const auto& c : loaded_->file.components)
-    group_.start(spec_for(c.name));
+  launcher_->start();
 }
 
-void SstLaunch::start_component(const std::string& name) {
-  group_.start(spec_for(name));
-}
-
-void SstLaunch::report(const std::string& line) {
-  result_.failures.push_back(line);
-  if (!options_.quiet) std::fprintf(stderr, "launch %s: %s\n", launch_name_.c_str(), line.c_str());
-}
-
-std::optional<ProcessExit> SstLaunch::supervise(std::chrono::milliseconds timeout) {
-  auto exit = group_.wait_any(timeout);
-  if (!exit) return exit;
-  result_.exits.push_back(*exit);
-  if (exit->name == loaded_->file.main) {
-    main_done_ = true;
-    main_code_ = exit->code;
-  }
-  if (exit->code != 0) report(exit->describe());
-  return exit;
-}
-
-DistributedSstResult SstLaunch::wait(std::chrono::seconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::optional<std::chrono::steady_clock::time_point> drain_deadline;
-  if (loaded_->file.main.empty()) main_done_ = true;
-  while (!group_.running().empty()) {
-    if (main_done_ && !drain_deadline) {
-      // The others end by themselves after the final tick; give them a moment.
-      drain_deadline = std::chrono::steady_clock::now() + 15s;
-    }
-    auto until = drain_deadline.value_or(deadline);
-    if (until > deadline) until = deadline;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        until - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      report(fmt::format("stopping {} still running after {}", fmt::join(group_.running(), ", "),
-                         main_done_ ? "the end of the run" : "the time limit"));
-      for (const auto& e : group_.stop_all())
-        result_.exits.push_back(e);
-      if (!main_done_) main_code_ = exit_code::kSoftware;
-      break;
-    }
-    (void)supervise(left);
-  }
-  DistributedSstResult result = result_;
+DistributedSstResult SstLaunch::wait(std::chrono::seconds time_limit) {
+  if (started_ == std::chrono::steady_clock::time_point{}) start();
+  // A report left by an earlier run into the same directory must not pass for this run's.
+  const fs::path out = fs::absolute(options_.out);
+  std::error_code ec;
+  const auto before = fs::last_write_time(out / "report.json", ec);
+  const bool had_report = !ec;
+  const launch::LaunchResult r = launcher_->run(time_limit);
+  DistributedSstResult result;
+  result.exit_code = r.exit_code;
+  result.failures = r.failures;
   result.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-  result.exit_code =
-      main_code_ != 0 ? main_code_ : (result.failures.empty() ? 0 : exit_code::kFailure);
   // Frames and logs join the report directory the observer committed.
-  const fs::path out = fs::absolute(options_.out);
-  if (fs::exists(out)) {
+  const auto after = fs::last_write_time(out / "report.json", ec);
+  result.report = !ec && !(had_report && after == before);
+  if (result.report) {
     if (fs::exists(frames_dir_)) {
       fs::remove_all(out / "frames");
       fs::rename(frames_dir_, out / "frames");
     }
     fs::remove_all(out / "logs");
     fs::rename(log_dir_, out / "logs");
-  } else if (result.exit_code == 0) {
-    result.exit_code = exit_code::kSoftware;
+    log_dir_ = out / "logs";
+  } else {
+    fs::remove_all(frames_dir_);
+    if (result.exit_code == exit_code::kOk) result.exit_code = exit_code::kSoftware;
     result.failures.push_back(
         fmt::format("no report was written to {} (logs in {})", out.string(), log_dir_.string()));
+    if (!options_.quiet) std::fprintf(stderr, "sst: %s\n", result.failures.back().c_str());
   }
   return result;
 }

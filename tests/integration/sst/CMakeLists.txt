@@ -1,10 +1,13 @@
-# Real processes on real DDS (loopback config, domain ids 50–99): the distributed SST.
+# Real processes on real DDS (loopback config, domain ids 50–99): the distributed SST, its launch
+# file, the recorder and the lock-step replay.
 if(ETHOARENA_CORE_ONLY OR NOT TARGET ethoarena_arena)
   return()
 endif()
+find_package(ZLIB REQUIRED)
 ethoarena_gtest(sst_distributed_tests
-  SOURCES distributed_test.cpp launch_file_test.cpp recorder_test.cpp
-  LIBS ethoarena_system ethoarena_sst ethoarena_idl_sst ethoarena_render ethoarena_runtime
+  SOURCES distributed_test.cpp launch_file_test.cpp recorder_test.cpp replay_test.cpp
+  LIBS ethoarena_system ethoarena_launch ethoarena_sst ethoarena_idl_sst ethoarena_idl_recorder
+    ethoarena_render ethoarena_runtime ethoarena_test_support fmt::fmt ZLIB::ZLIB
   LABELS integration
   PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
-add_dependencies(sst_distributed_tests ethoarena-arena ethoarena-dog-brain ethoarena-cyberdevice ethoarena-observer)
+add_dependencies(sst_distributed_tests ethoarena ethoarena-arena ethoarena-dog-brain ethoarena-cyberdevice ethoarena-observer)

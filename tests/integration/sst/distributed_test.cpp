@@ -5,10 +5,12 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 
 #include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/launch/launcher.hpp"
 #include "ethoarena/render/jpeg.hpp"
 #include "ethoarena/render/png.hpp"
 #include "ethoarena/runtime/reader.hpp"
@@ -56,6 +58,7 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
   const auto result = system::run_distributed_sst(options);
   ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front())
                                  << "; logs in " << (dir / "distributed" / "logs");
+  EXPECT_TRUE(result.failures.empty());
   EXPECT_EQ(read_file(dir / "distributed" / "report.json"), expected);
   for (const char* f : {"report.txt", "timeline.csv", "plan_view.svg", "states.svg"}) {
     EXPECT_EQ(read_file(dir / "distributed" / f), read_file(dir / "inprocess" / f)) << f;
@@ -64,7 +67,9 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
   std::size_t frames = 0;
   for (const auto& e : fs::directory_iterator(dir / "distributed" / "frames")) {
     ++frames;
-    if (frames == 1) EXPECT_TRUE(has_colour_variety(render::read_png(e.path())));
+    if (frames == 1) {
+      EXPECT_TRUE(has_colour_variety(render::read_png(e.path())));
+    }
   }
   EXPECT_GE(frames, 40U);
   EXPECT_TRUE(fs::exists(dir / "distributed" / "logs" / "arena.log"));
@@ -81,6 +86,19 @@ bool wait_for(const runtime::Reader<T>& reader, Pred pred, std::chrono::seconds 
     (void)reader.wait_for_data(deadline - Clock::now());
   }
   return false;
+}
+
+// Supervises until `name` has exited (the launcher records the failure on the way).
+std::optional<launch::ComponentExit> wait_exit(launch::Launcher& launcher, const std::string& name,
+                                               std::chrono::seconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    for (const auto& e : launcher.supervise(
+             std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()))) {
+      if (e.name == name) return e;
+    }
+  }
+  return std::nullopt;
 }
 
 runtime::Topic<sst_dds::DevicePose> pose_topic(const runtime::Participant& p) {
@@ -105,13 +123,17 @@ TEST(DistributedSst, KilledDogBrainStopsTheDogAndARestartResumes) {
   // The dog moves under the brain's commands.
   ASSERT_TRUE(wait_for(
       poses, [](const auto& p) { return is_dog(p) && std::hypot(p.vx, p.vy) > 0.05; }, 20s));
-  ASSERT_TRUE(launch.processes().kill("dog_brain", SIGKILL));
-  // The launcher reports the failure.
-  const auto exit = launch.supervise(5000ms);
+  launch::Launcher& launcher = launch.launcher();
+  ASSERT_TRUE(launcher.kill("dog_brain", SIGKILL));
+  // The launcher reports the failure and, the brain not being required, carries on.
+  const auto exit = wait_exit(launcher, "dog_brain", 5s);
   ASSERT_TRUE(exit.has_value());
-  EXPECT_EQ(exit->name, "dog_brain");
-  ASSERT_EQ(launch.failures().size(), 1U);
-  EXPECT_NE(launch.failures().front().find("dog_brain killed by signal 9"), std::string::npos);
+  EXPECT_FALSE(exit->ok);
+  ASSERT_EQ(launcher.failures().size(), 1U);
+  EXPECT_NE(launcher.failures().front().find("component 'dog_brain' killed by signal 9"),
+            std::string::npos)
+      << launcher.failures().front();
+  EXPECT_FALSE(launcher.outcome().has_value());
   // No stale commands: within the command timeout (+ a step) the dog is still …
   ASSERT_TRUE(wait_for(
       poses, [](const auto& p) { return is_dog(p) && std::hypot(p.vx, p.vy) < 1e-3; }, 5s));
@@ -126,14 +148,17 @@ TEST(DistributedSst, KilledDogBrainStopsTheDogAndARestartResumes) {
   }
   EXPECT_FALSE(moved);
   // Restarting the brain resumes the dog.
-  launch.start_component("dog_brain");
+  launcher.start_component("dog_brain");
   EXPECT_TRUE(wait_for(
       poses, [](const auto& p) { return is_dog(p) && std::hypot(p.vx, p.vy) > 0.05; }, 20s));
-  EXPECT_TRUE(launch.processes().running("arena"));
+  EXPECT_TRUE(launcher.running("arena"));
+  EXPECT_TRUE(launcher.running("dog_brain"));
+  EXPECT_FALSE(launcher.outcome().has_value());
   const std::string arena_log = read_file(launch.log_dir() / "arena.log");
   EXPECT_NE(arena_log.find("the dog is stopped"), std::string::npos);
   EXPECT_NE(arena_log.find("dog brain is back"), std::string::npos);
-  (void)launch.processes().stop_all();
+  launcher.stop();
+  EXPECT_TRUE(launcher.running().empty());
 }
 
 TEST(DistributedSst, KilledCyberdeviceIsReportedAndTheRunCarriesOn) {
@@ -147,13 +172,19 @@ TEST(DistributedSst, KilledCyberdeviceIsReportedAndTheRunCarriesOn) {
   launch.start();
   ASSERT_TRUE(wait_for(
       poses, [](const auto& p) { return is_dog(p) && p.time > 60.0; }, 60s));
-  ASSERT_TRUE(launch.processes().kill("stranger", SIGKILL));
+  ASSERT_TRUE(launch.launcher().kill("stranger", SIGKILL));
   const auto result = launch.wait(std::chrono::seconds(120));
   // Reported, and the rest finished the test: the observer wrote its report.
-  ASSERT_FALSE(result.failures.empty());
-  EXPECT_NE(result.failures.front().find("stranger killed by signal 9"), std::string::npos);
+  ASSERT_EQ(result.failures.size(), 1U);
+  EXPECT_NE(result.failures.front().find("component 'stranger' killed by signal 9"),
+            std::string::npos)
+      << result.failures.front();
   EXPECT_EQ(result.exit_code, exit_code::kFailure);
+  EXPECT_TRUE(result.report);
   EXPECT_TRUE(fs::exists(dir / "out" / "report.json"));
+  EXPECT_NE(read_file(dir / "out" / "logs" / "launch.log")
+                .find("'stranger' failed but is not required: continuing"),
+            std::string::npos);
   EXPECT_NE(read_file(dir / "out" / "logs" / "arena.log").find("device 'stranger' is not running"),
             std::string::npos);
 }
@@ -201,7 +232,7 @@ TEST(DistributedSst, LateJoinerGetsEveryDeviceAtOnce) {
     if (devices.size() < 3) (void)states.wait_for_data(until - Clock::now());
   }
   EXPECT_EQ(devices, (std::set<std::string>{"owner", "stranger", "toy"}));
-  (void)launch.processes().stop_all();
+  launch.launcher().stop();
 }
 
 TEST(DistributedSst, FramesArriveOnTheFrameTopicAsJpeg) {
@@ -246,7 +277,7 @@ TEST(DistributedSst, FramesArriveOnTheFrameTopicAsJpeg) {
         "ms\n",
         latency_ms.size(), latency_ms[latency_ms.size() / 2], latency_ms.back());
   }
-  (void)launch.processes().stop_all();
+  launch.launcher().stop();
 }
 
 }  // namespace

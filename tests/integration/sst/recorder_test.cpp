@@ -1,10 +1,17 @@
+// The recorder on real DDS (domains 56–58, 81–82): samples, latched topics, dispose/unregister,
+// damaged files and payloads that do not decode.
 #include "ethoarena/system/recorder.hpp"
 
+#include <fmt/format.h>
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <gtest/gtest.h>
+#include <zlib.h>
 
-#include <atomic>
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <thread>
 
 #include "ethoarena/common/error.hpp"
@@ -13,6 +20,7 @@
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
+#include "recording.pb.h"
 #include "sst_test_support.hpp"
 
 namespace ethoarena::testing {
@@ -30,11 +38,38 @@ runtime::Topic<sst_dds::DogProfile> profile_topic(const runtime::Participant& p)
   return {p, sst_dds::topics::kDogProfile, sst_dds::dog_profile_qos(),
           runtime::TopicType<sst_dds::DogProfile>::descriptor()};
 }
+runtime::Topic<sst_dds::DevicePose> pose_topic(const runtime::Participant& p) {
+  return {p, sst_dds::topics::kPose, sst_dds::pose_qos(),
+          runtime::TopicType<sst_dds::DevicePose>::descriptor()};
+}
 
-// Records 5 commands and a latched profile on domain 56, replays them on domain 57.
+// Records on a thread until stop(); the file is written when it stops.
+class RecordingThread {
+ public:
+  RecordingThread(const runtime::Participant& p, const std::vector<std::string>& topics,
+                  fs::path file)
+      : recorder_(p, topics),
+        file_(std::move(file)),
+        worker_([this] { (void)recorder_.record(file_, Clock::now() + 60s); }) {}
+  ~RecordingThread() { stop(); }
+  RecordingThread(const RecordingThread&) = delete;
+  RecordingThread& operator=(const RecordingThread&) = delete;
+  system::Recorder& recorder() { return recorder_; }
+  const fs::path& stop() {
+    recorder_.request_stop();
+    if (worker_.joinable()) worker_.join();
+    return file_;
+  }
+
+ private:
+  system::Recorder recorder_;
+  fs::path file_;
+  std::thread worker_;
+};
+
+// Records 5 commands and a latched profile on domain 56.
 fs::path make_recording(const fs::path& dir) {
   fs::create_directories(dir);
-  const fs::path file = dir / "run.rec";
   const auto p = test_participant(56);
   const auto profile = profile_topic(p);
   const runtime::Writer<sst_dds::DogProfile> profile_writer(profile);
@@ -42,14 +77,12 @@ fs::path make_recording(const fs::path& dir) {
   runtime::copy_bounded(latched.id, "dog");
   latched.anxiety = 0.9;
   profile_writer.write(latched);  // before the recorder exists: it must get it as history
-  system::Recorder recorder(p, {sst_dds::topics::kDogCommand, sst_dds::topics::kDogProfile});
-  std::atomic<bool> stop{false};
-  std::thread worker([&] { (void)recorder.record(file, Clock::now() + 30s, stop); });
+  RecordingThread recording(p, {sst_dds::topics::kDogCommand, sst_dds::topics::kDogProfile},
+                            dir / "run.rec");
   const auto topic = command_topic(p);
   const runtime::Writer<sst_dds::DogCommand> writer(topic);
-  const auto deadline = Clock::now() + 10s;
-  while (writer.matched() < 1 && Clock::now() < deadline)
-    (void)writer.wait_for_acks(10ms);
+  // Writer and recorder share the participant: they match as the writer is created.
+  EXPECT_EQ(writer.matched(), 1);
   for (int i = 0; i < 5; ++i) {
     sst_dds::DogCommand c{};
     runtime::copy_bounded(c.id, "dog");
@@ -57,12 +90,8 @@ fs::path make_recording(const fs::path& dir) {
     c.vx = 0.25 * i;
     writer.write(c, DDS_SECS(1000) + i * DDS_MSECS(100));  // source timestamps to preserve
   }
-  (void)writer.wait_for_acks(5s);
-  while (recorder.samples() < 6 && Clock::now() < deadline)
-    (void)writer.wait_for_acks(10ms);
-  stop = true;
-  worker.join();
-  return file;
+  EXPECT_TRUE(recording.recorder().wait_for_samples(6, 10s));
+  return recording.stop();
 }
 
 TEST(Recorder, RecordsAndReplaysSamplesWithSourceTimestampsAndRestoresLatchedTopics) {
@@ -76,14 +105,13 @@ TEST(Recorder, RecordsAndReplaysSamplesWithSourceTimestampsAndRestoresLatchedTop
   const auto topic = command_topic(p);
   const runtime::Reader<sst_dds::DogCommand> reader(topic);
   system::Replayer replay(p, rec);
-  std::thread replayer([&] { (void)replay.run(4.0); });
+  std::thread replayer([&] { (void)replay.run({.rate = 4.0}); });
   std::vector<std::pair<double, dds_time_t>> got;
   const auto deadline = Clock::now() + 20s;
-  while (got.size() < 5 && Clock::now() < deadline) {
+  while (got.size() < 5 && reader.wait_for_data(deadline - Clock::now())) {
     for (const auto& s : reader.take(16)) {
       if (s.valid()) got.emplace_back(s->vx, s.info().source_timestamp);
     }
-    (void)reader.wait_for_data(deadline - Clock::now());
   }
   replayer.join();
   ASSERT_EQ(got.size(), 5U);
@@ -113,28 +141,154 @@ TEST(Recorder, UnknownTopicIsRejectedNamingTheKnownOnes) {
   }
 }
 
+void expect_offset_error(const fs::path& bad, const std::string& content, const std::string& what,
+                         const std::string& expected) {
+  write_file_atomically(bad, content);
+  try {
+    (void)system::read_recording(bad);
+    ADD_FAILURE() << "no error for " << what;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kParse) << what;
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
 TEST(Recorder, DamagedRecordingsAreRejectedWithTheOffset) {
   const fs::path dir = fresh_dir("recorder_bad");
   const fs::path good = make_recording(dir);
   const std::string bytes = read_file(good);
-  const auto expect_offset_error = [&](const std::string& content, const std::string& what) {
-    const fs::path bad = dir / "bad.rec";
-    write_file_atomically(bad, content);
-    try {
-      (void)system::read_recording(bad);
-      ADD_FAILURE() << "no error for " << what;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.category(), ErrorCategory::kParse) << what;
-      EXPECT_NE(std::string(e.what()).find("offset"), std::string::npos) << e.what();
-    }
-  };
-  expect_offset_error(bytes.substr(0, bytes.size() - 7), "truncated");
+  const fs::path bad = dir / "bad.rec";
+  expect_offset_error(bad, bytes.substr(0, bytes.size() - 7), "truncated", "offset");
   std::string flipped = bytes;
   for (std::size_t i = bytes.size() / 2; i < bytes.size() / 2 + 8; ++i)
     flipped[i] = static_cast<char>(0xFF);
-  expect_offset_error(flipped, "overwritten bytes");
-  expect_offset_error("garbage that is not a recording", "garbage");
-  expect_offset_error(bytes + bytes, "data after the footer");
+  expect_offset_error(bad, flipped, "overwritten bytes", "offset");
+  expect_offset_error(bad, "garbage that is not a recording", "garbage", "offset 0:");
+  expect_offset_error(bad, bytes + bytes, "data after the footer", "data after the footer");
+}
+
+// The records of a recording file with their byte offsets (the file format, read directly).
+std::vector<std::pair<std::size_t, recorder::Record>> records_of(const std::string& bytes) {
+  std::vector<std::pair<std::size_t, recorder::Record>> out;
+  google::protobuf::io::CodedInputStream in(reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                                            static_cast<int>(bytes.size()));
+  while (static_cast<std::size_t>(in.CurrentPosition()) < bytes.size()) {
+    const auto offset = static_cast<std::size_t>(in.CurrentPosition());
+    std::uint32_t size = 0;
+    EXPECT_TRUE(in.ReadVarint32(&size));
+    const auto limit = in.PushLimit(static_cast<int>(size));
+    recorder::Record r;
+    EXPECT_TRUE(r.ParseFromCodedStream(&in));
+    in.PopLimit(limit);
+    out.emplace_back(offset, r);
+  }
+  return out;
+}
+
+std::string file_of(const std::vector<std::pair<std::size_t, recorder::Record>>& records) {
+  std::string out;
+  google::protobuf::io::StringOutputStream stream(&out);
+  google::protobuf::io::CodedOutputStream coded(&stream);
+  for (const auto& [offset, r] : records) {
+    coded.WriteVarint32(static_cast<std::uint32_t>(r.ByteSizeLong()));
+    r.SerializeToCodedStream(&coded);
+  }
+  coded.Trim();
+  return out;
+}
+
+// A payload with an intact checksum that is no sample of its type (a writer's bug, an edited
+// file): found when the file is read, at its record's offset, before anything is decoded.
+TEST(Recorder, PayloadThatDoesNotDecodeIsRejectedAtItsOffsetBeforeReplay) {
+  const fs::path dir = fresh_dir("recorder_payload");
+  const std::string bytes = read_file(make_recording(dir));
+  auto records = records_of(bytes);
+  ASSERT_EQ(file_of(records), bytes);  // the re-encoding is faithful
+  const auto victim = std::find_if(records.begin(), records.end(), [](const auto& r) {
+    return r.second.has_sample() && r.second.sample().topic_id() == 0;
+  });
+  ASSERT_NE(victim, records.end());
+  const std::size_t offset = victim->first;
+  auto* sample = victim->second.mutable_sample();
+  // Keep the header, cut the body short: CDR that ends inside the struct.
+  sample->set_cdr(sample->cdr().substr(0, 10));
+  sample->set_crc32(static_cast<std::uint32_t>(
+      ::crc32(0L, reinterpret_cast<const Bytef*>(sample->cdr().data()), sample->cdr().size())));
+  const fs::path bad = dir / "bad_payload.rec";
+  expect_offset_error(bad, file_of(records), "short payload",
+                      fmt::format("{}: offset {}: sample of 'ethoarena/sst/dog/command': payload "
+                                  "is not a valid ethoarena::sst::DogCommand",
+                                  bad.string(), offset));
+
+  // A Recording built in memory is checked by the Replayer before it writes anything.
+  system::Recording rec = system::read_recording(make_recording(dir / "again"));
+  rec.samples.back().cdr.resize(6);
+  const auto p = test_participant(57);
+  const auto topic = command_topic(p);
+  const runtime::Reader<sst_dds::DogCommand> reader(topic);
+  EXPECT_THROW({ const system::Replayer replayer(p, rec); }, Error);
+  EXPECT_TRUE(reader.take(16).empty());
+}
+
+TEST(Recorder, DisposeAndUnregisterAreRecordedAndReplayed) {
+  const fs::path dir = fresh_dir("recorder_dispose");
+  fs::create_directories(dir);
+  fs::path file;
+  {
+    const auto p = test_participant(81);
+    const auto topic = pose_topic(p);
+    RecordingThread recording(p, {sst_dds::topics::kPose}, dir / "poses.rec");
+    // Unregister without dispose: the writer leaves the instance alive for other writers.
+    const runtime::Qos base(sst_dds::pose_qos());
+    dds_qos_t* q = dds_create_qos();
+    dds_copy_qos(q, base.get());
+    dds_qset_writer_data_lifecycle(q, false);
+    const dds_entity_t writer = dds_create_writer(p.handle(), topic.handle(), q, nullptr);
+    dds_delete_qos(q);
+    ASSERT_GT(writer, 0);
+    std::map<std::string, sst_dds::DevicePose> poses;
+    for (const char* id : {"owner", "stranger", "toy"}) {
+      sst_dds::DevicePose pose{};
+      runtime::copy_bounded(pose.id, id);
+      pose.x = 1.0;
+      poses[id] = pose;
+      ASSERT_EQ(dds_write(writer, &pose), DDS_RETCODE_OK);
+    }
+    ASSERT_EQ(dds_dispose(writer, &poses["owner"]), DDS_RETCODE_OK);
+    ASSERT_EQ(dds_unregister_instance(writer, &poses["stranger"]), DDS_RETCODE_OK);
+    ASSERT_TRUE(recording.recorder().wait_for_samples(5, 10s));
+    file = recording.stop();
+    (void)dds_delete(writer);
+  }
+  const system::Recording rec = system::read_recording(file);
+  std::map<std::uint32_t, int> changes;
+  for (const auto& s : rec.samples) {
+    if (!s.valid_data) ++changes[s.instance_state];
+  }
+  EXPECT_EQ(changes[static_cast<std::uint32_t>(system::InstanceState::kDisposed)], 1);
+  EXPECT_EQ(changes[static_cast<std::uint32_t>(system::InstanceState::kNoWriters)], 1);
+
+  const auto p = test_participant(82);
+  const auto topic = pose_topic(p);
+  const runtime::Reader<sst_dds::DevicePose> reader(topic);
+  system::Replayer replay(p, rec);
+  const auto stats = replay.run({.rate = 0});
+  EXPECT_EQ(stats.written, 3U);
+  EXPECT_EQ(stats.disposed, 1U);
+  EXPECT_EQ(stats.unregistered, 1U);
+  std::map<std::string, std::uint32_t> state;
+  const auto deadline = Clock::now() + 10s;
+  const auto seen_all = [&] {
+    return state["owner"] == DDS_IST_NOT_ALIVE_DISPOSED &&
+           state["stranger"] == DDS_IST_NOT_ALIVE_NO_WRITERS && state["toy"] == DDS_IST_ALIVE;
+  };
+  while (!seen_all() && reader.wait_for_data(deadline - Clock::now())) {
+    for (const auto& s : reader.take(16))
+      state[std::string(sst_dds::view(s->id))] = s.info().instance_state;
+  }
+  EXPECT_EQ(state["owner"], DDS_IST_NOT_ALIVE_DISPOSED);
+  EXPECT_EQ(state["stranger"], DDS_IST_NOT_ALIVE_NO_WRITERS);
+  EXPECT_EQ(state["toy"], DDS_IST_ALIVE);
 }
 
 }  // namespace

@@ -35,6 +35,11 @@ struct ComponentSpec {
   bool wait = false;     ///< the launch is done when every `wait: true` component exited with 0
   bool required = true;  ///< false: its failure is logged, the others keep running
   SourceLocation where;
+  /// Set by programs that launch a spec, not by the file: a command the component runs under
+  /// (e.g. `ip netns exec NS`, looked up in $PATH) and variables added to its environment (e.g. its
+  /// own CYCLONEDDS_URI).
+  std::vector<std::string> wrapper;
+  std::map<std::string, std::string> env;
 
   /// The heartbeat key ("<ns>/<name>" or "<name>").
   [[nodiscard]] std::string qualified_name() const { return ns.empty() ? name : ns + "/" + name; }
@@ -59,6 +64,10 @@ struct ParseOptions {
   /// error.
   std::map<std::string, std::string> variables;
 };
+
+/// The parameters `binary` declares (`binary --describe`). Throws Error (kValidation) if it does
+/// not describe itself (not an ethoarena component).
+[[nodiscard]] std::vector<std::string> declared_parameters(const std::filesystem::path& binary);
 
 /// Throws Error (kParse for malformed YAML, kValidation for wrong content, kIo for a missing file).
 [[nodiscard]] LaunchSpec parse_launch_file(const std::filesystem::path& file,

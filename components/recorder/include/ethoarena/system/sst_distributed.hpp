@@ -1,18 +1,20 @@
 #pragma once
 /// @file
-/// The Strange Situation Test as separate processes: starts the components of a launch file
-/// (deploy/launch/sst.yaml by default) on a private DDS domain, watches them, reports every
-/// component that dies, and stops them all at the end. Produces the same report directory as
-/// `ethoarena sst run --inprocess` plus `frames/` (PNG) and `logs/` (one log per component).
+/// The Strange Situation Test as separate processes: fills in the variables of a launch file
+/// (deploy/launch/sst.yaml by default) and runs it with the launcher of components/launch on a
+/// private DDS domain — heartbeats watched, every failure reported, all stopped at the end.
+/// Produces the same report directory as `ethoarena sst run --inprocess` plus `frames/` (PNG) and
+/// `logs/` (one log per component and the launcher's own, launch.log).
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <map>
-#include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "ethoarena/system/process_group.hpp"
+#include "ethoarena/launch/launcher.hpp"
 
 namespace ethoarena::system {
 
@@ -28,17 +30,19 @@ struct DistributedSstOptions {
   int domain = 0;                     ///< DDS domain id of the run
   std::filesystem::path launch_file;  ///< empty: default_launch_file()
   std::filesystem::path bin_dir;      ///< empty: the directory of the running executable
-  /// Per component: a network namespace to run it in (tests with namespaces as hosts).
+  /// Per component: a network namespace to run it in (tests with namespaces as hosts). The
+  /// launcher then cannot see heartbeats and watches exits only.
   std::map<std::string, std::string> netns;
   /// Per component: replaces the launch file's DDS config (e.g. pinned to a namespace's interface).
   std::map<std::string, std::filesystem::path> dds_config;
-  bool quiet = false;
+  bool quiet = false;    ///< no failure lines on stderr
+  bool verbose = false;  ///< every launcher event on stderr (always in logs/launch.log)
 };
 
 struct DistributedSstResult {
-  int exit_code = 0;
-  std::vector<ProcessExit> exits;
-  std::vector<std::string> failures;  ///< "dog_brain killed by signal 9 (Killed)", …
+  int exit_code = 0;                  ///< 0 ok, 1 a component failed, 70 no report / time limit
+  std::vector<std::string> failures;  ///< "component 'dog_brain' killed by signal 9 (Killed)", …
+  bool report = false;                ///< the observer wrote this run's report to `out`
   double wall_s = 0.0;
 };
 
@@ -46,44 +50,35 @@ struct DistributedSstResult {
 [[nodiscard]] std::filesystem::path default_launch_file();
 /// The directory of the running executable (where the component binaries are).
 [[nodiscard]] std::filesystem::path executable_dir();
+/// The `${…}` values an SST launch file may use, for `options` (seed, scenario, profile, model,
+/// out, frames_out, frame_rate, clock, sync).
+[[nodiscard]] std::map<std::string, std::string> sst_launch_variables(
+    const DistributedSstOptions& options, const std::filesystem::path& frames_dir);
 
-/// A group of components started from a launch file; the caller supervises (tests kill and
-/// restart components through it).
+/// One distributed run. The constructor parses and validates the launch file (binaries,
+/// parameters: Error naming file:line:col) before anything starts; tests act on the running
+/// components through launcher().
 class SstLaunch {
  public:
   explicit SstLaunch(const DistributedSstOptions& options);
-  /// Starts every component (validates the launch file first; throws ethoarena::Error).
+  ~SstLaunch();
+  SstLaunch(const SstLaunch&) = delete;
+  SstLaunch& operator=(const SstLaunch&) = delete;
+
+  /// Starts every component.
   void start();
-  /// (Re)starts one component as the launch file describes it.
-  void start_component(const std::string& name);
-  /// One supervision step: waits up to `timeout` for a component to exit and reports it (stderr,
-  /// failures()) if it failed.
-  std::optional<ProcessExit> supervise(std::chrono::milliseconds timeout);
-  /// Supervises until the main component and everything else ended (or `timeout`); then moves the
-  /// frames and logs into `out` and returns.
-  DistributedSstResult wait(std::chrono::seconds timeout);
-  [[nodiscard]] const std::vector<std::string>& failures() const noexcept {
-    return result_.failures;
-  }
-  [[nodiscard]] ProcessGroup& processes() noexcept { return group_; }
+  [[nodiscard]] launch::Launcher& launcher() noexcept { return *launcher_; }
+  /// Runs to the end (or `time_limit`), stops everything, moves frames and logs into `out`.
+  DistributedSstResult wait(std::chrono::seconds time_limit);
+  /// Where the component logs are while the run lasts (they move to out/logs at the end).
   [[nodiscard]] const std::filesystem::path& log_dir() const noexcept { return log_dir_; }
 
  private:
-  [[nodiscard]] ProcessSpec spec_for(const std::string& name) const;
   DistributedSstOptions options_;
-  std::map<std::string, std::string> variables_;
   std::filesystem::path frames_dir_;
   std::filesystem::path log_dir_;
-  std::filesystem::path bin_dir_;
-  std::string launch_name_;
-  struct Loaded;
-  std::shared_ptr<Loaded> loaded_;
-  ProcessGroup group_;
+  std::unique_ptr<launch::Launcher> launcher_;
   std::chrono::steady_clock::time_point started_{};
-  DistributedSstResult result_;
-  bool main_done_ = false;
-  int main_code_ = 0;
-  void report(const std::string& line);
 };
 
 /// Runs the whole test and waits for it (the `ethoarena sst run` distributed path).
