@@ -81,6 +81,13 @@ void add_system_commands(CLI::App& app, Context& context) {
     system::Recorder recorder(participant, rec->topics);
     signals.set_callback([&recorder](int) { recorder.request_stop(); });
     if (signals.received() != 0) recorder.request_stop();
+    if (!context.quiet()) {
+      // On stderr, and only now: from here on SIGINT/SIGTERM end the recording cleanly.
+      std::fprintf(stderr, "record: %zu topic(s) on domain %u to %s (%s)\n", rec->topics.size(),
+                   participant.domain_id(), rec->out.c_str(),
+                   rec->duration > 0 ? fmt::format("for {} s", rec->duration).c_str()
+                                     : "until SIGINT/SIGTERM");
+    }
     const auto deadline = rec->duration > 0
                               ? std::chrono::steady_clock::now() +
                                     std::chrono::duration_cast<std::chrono::nanoseconds>(

@@ -7,3 +7,20 @@ ethoarena_gtest(launch_integration_tests
   LABELS integration
   PROPERTIES TIMEOUT 120)
 add_dependencies(launch_integration_tests ethoarena-ping ethoarena-pong ethoarena)
+
+# deploy/: docker-compose.yml against deploy/launch/sst.yaml, both launch files through the launcher.
+if(TARGET ethoarena_system)
+  ethoarena_gtest(deploy_files_tests
+    SOURCES deploy_files_test.cpp
+    LIBS ethoarena_system ethoarena_launch ethoarena_test_support yaml-cpp
+    LABELS integration
+    PROPERTIES TIMEOUT 120)
+  add_dependencies(deploy_files_tests ethoarena ethoarena-arena ethoarena-dog-brain
+    ethoarena-cyberdevice ethoarena-observer)
+  foreach(ispace_binary ethoarena-robot-sim ethoarena-vision-sim ethoarena-vision-adapter
+          ethoarena-robot-bridge)
+    if(TARGET ${ispace_binary})
+      add_dependencies(deploy_files_tests ${ispace_binary})
+    endif()
+  endforeach()
+endif()

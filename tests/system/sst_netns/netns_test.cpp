@@ -32,7 +32,8 @@ class Hosts {
           sh("ip -n ea-sst-br link set br0 up");
     for (int i = 0; ok_ && i < 3; ++i) {
       const std::string ns = kNames[i];
-      const std::string peer = "p" + std::to_string(i);
+      // (std::string("p") += …: GCC 12 warns falsely about "p" + std::to_string(i), -Wrestrict)
+      const std::string peer = std::string("p") += std::to_string(i);
       ok_ = sh("ip netns add " + ns) && sh("ip -n " + ns + " link set lo up") &&
             sh("ip -n " + ns + " link add eth1 type veth peer name " + peer + " netns ea-sst-br") &&
             sh("ip -n ea-sst-br link set " + peer + " master br0") &&
