@@ -1,19 +1,26 @@
-# The Strange Situation Test in the Intelligent Space (dissertation 5.6), with the simulated positioning
-# system and the simulated MOGI robot speaking the real protocols:
+# The Strange Situation Test in the Intelligent Space (dissertation 5.6): the dog's body is a robot,
+# seen by cameras in the room. Here both devices are simulators speaking the real protocols:
 #
-#   robot_sim --pty--> robot_bridge <--DDS-- dog_brain          (dog commands)
-#   robot_sim --DDS truth--> vision_sim --UDP--> vision_adapter --DDS observed poses--> robot_bridge
+#   dog_brain --DDS dog command--> robot_bridge --serial (pty)--> robot_sim       the robot drives
+#   robot_sim --DDS truth--> vision_sim --UDP--> vision_adapter --DDS observed poses--> arena, bridge
+#   arena --DDS ethoarena/sst/world, ethoarena/sst/pose--> dog_brain, observer    one world for all
 #
-# Same launch schema as sst.yaml; ${…} are filled in by the launcher (seed, scenario, profile, model, out,
-# clock, sync); the robot's pty is linked as ${out}/robot.pty while the run lasts. The SST runs in
-# real time (a robot cannot run in lock-step). The vision adapter publishes on its own observed-pose
-# topic, not on ethoarena/sst/pose, until the arena has an Intelligent Space mode that follows observed
-# poses for tracked bodies (docs/ispace.md, "What is missing"); the robot therefore mirrors the simulated
-# dog's commands while the arena still simulates the dog's body, and the observer's findings are those of
-# the distributed SST.
+# The arena runs in its Intelligent Space mode (`tracked: dog`): the dog's body follows the robot as
+# the cameras see it, so the dog brain drives a real body and perceives where it really went. The
+# owner, the stranger and the toy are simulated by the arena as usual; the vision simulator films
+# them too (from ethoarena/sst/pose), which gives the bridge the toy to fetch, but the arena does not
+# follow its own bodies back. With real people, list them in `tracked` (and the toy once it wears a
+# tag) and replace the simulators by the real positioning system and robot.
+#
+# Run it with `ethoarena launch` (every variable must be set; `out` is the report directory, the
+# robot's pty is linked next to it as ${out}.robot.pty while the run lasts):
+#   ethoarena launch deploy/launch/ispace.yaml --set seed=1 --set scenario=scenes/sst/short.scenario \
+#     --set profile=scenes/sst/profiles/typical.profile --set model=scenes/sst/dog.model --set out=DIR
+# Everything runs in real time (a robot cannot wait for lock-step ticks); the standard scenario takes
+# 14 minutes, scenes/sst/short.scenario 70 s. The launch is done when the observer wrote its report.
 launch: ispace
 dds_config: ../cyclonedds/loopback.xml
-main: arena
+main: observer
 components:
   - name: dog_brain
     executable: ethoarena-dog-brain
@@ -37,10 +44,13 @@ components:
     clock: realtime
     required: true
     params: {seed: "${seed}", scenario: "${scenario}", out: "${out}"}
+  # The robot starts where the simulated dog would (sst::Room::dog_start, facing -y), with its own toy
+  # where the arena's lies; as fast as the simulated dog (1.8 m/s), as the robot's own limits allow.
   - name: robot_sim
     executable: ethoarena-robot-sim
-    args: [--pty, "${out}/robot.pty"]
-    params: {dog_id: dog, toy_id: robot_toy, start_x: 3.0, start_y: 2.0, failsafe_timeout: 2.0}
+    args: [--pty, "${out}.robot.pty"]
+    params: {dog_id: dog, toy_id: robot_toy, start_x: 2.4, start_y: 2.6, start_heading: -1.5708,
+             toy_x: 3.0, toy_y: 2.2, max_speed: 1.8, failsafe_timeout: 2.0}
   - name: vision_sim
     executable: ethoarena-vision-sim
     args: [--send-to, "127.0.0.1:7600", --map, "{tags: {1: owner, 2: stranger, 3: toy, 4: robot_toy, 10: dog}, min_confidence: 0.5}"]
@@ -50,11 +60,13 @@ components:
     executable: ethoarena-vision-adapter
     args: [--listen, "127.0.0.1:7600", --map, "{tags: {1: owner, 2: stranger, 3: toy, 4: robot_toy, 10: dog}, min_confidence: 0.5}"]
     params: {pose_topic: ethoarena/ispace/observed_pose}
+  # The bridge fetches the arena's toy as the cameras see it: that is the toy the dog brain means.
   - name: robot_bridge
     executable: ethoarena-robot-bridge
-    args: [--serial, "${out}/robot.pty", --baud, "115200"]
+    args: [--serial, "${out}.robot.pty", --baud, "115200"]
     required: true
-    params: {pose_topic: ethoarena/ispace/observed_pose, toy_id: robot_toy, command_timeout: 0.5}
+    params: {pose_topic: ethoarena/ispace/observed_pose, toy_id: toy, command_timeout: 0.5,
+             max_speed: 1.8, max_accel: 2.0, max_omega: 2.5}
   - name: arena
     executable: ethoarena-arena
     required: true
@@ -63,3 +75,5 @@ components:
       scenario: "${scenario}"
       sync: realtime
       frame_rate: 0
+      tracked: dog
+      observed_pose_topic: ethoarena/ispace/observed_pose

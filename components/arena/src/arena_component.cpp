@@ -129,7 +129,9 @@ void ArenaComponent::declare(runtime::Parameters& p) {
             "lock-step names of the scripted devices (one intent per tick)");
   p.declare("dog_brain", "dog_brain", "lock-step name of the dog brain");
   p.declare("step_timeout_s", 10.0, "lock-step: longest wait for the acks of one tick");
-  p.declare("start_timeout_s", 30.0, "lock-step: longest wait for every participant at the start");
+  p.declare("start_timeout_s", 30.0,
+            "longest wait at the start: lock-step for every participant, real time for the "
+            "devices' announcements of the actions due at the start");
   p.declare("command_timeout_s", 0.5, "the dog stops when no command came for this long");
   p.declare("frame_rate", 2.0, "frames per simulated second (0: no frames)");
   p.declare("frame_width", 640, "frame width [px]");
@@ -205,6 +207,9 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
   }
 
   const sst::Scenario scenario = sst::Scenario::load(scenario_path_);
+  for (std::size_t i = 0; i < scenario.actions().size(); ++i) {
+    if (scenario.actions()[i].time <= 1e-9) first_actions_.push_back(static_cast<std::uint32_t>(i));
+  }
   sim_ = std::make_unique<ArenaSim>(seed_, dt_, scenario.duration());
   room_ = sim_->world().settings().room;
   topics_ = std::make_unique<Topics>(ctx.participant());
@@ -468,28 +473,71 @@ void ArenaComponent::publish_tracking() {
   }
 }
 
-bool ArenaComponent::tracked_bodies_ready(runtime::ComponentContext& ctx) {
-  if (tracking_->all_observed()) return true;
+bool ArenaComponent::realtime_ready(runtime::ComponentContext& ctx) {
   const auto now = Clock::now();
-  if (!waiting_reported_) {
+  if (!initial_sent_) {
+    // As lock-step's first tick: the devices see the initial view and announce what is due at the
+    // start before the World's first step. Without it those actions fire a step late, and a person
+    // who is there from the start walks in and is greeted.
+    const sst::Snapshot initial = sim_->world().snapshot();
+    publish_poses(initial);
+    publish_update(0, kPhaseInitial, initial);
+    initial_sent_ = true;
+    actions_deadline_ = now + start_timeout_;
     track_deadline_ = now + track_start_timeout_;
-    ctx.log(fmt::format("waiting up to {:.0f} s for the first observed pose of {}",
-                        std::chrono::duration<double>(track_start_timeout_).count(),
-                        fmt::join(tracking_->unobserved(), ", ")));
-    waiting_reported_ = true;
   }
-  if (now < track_deadline_) return false;
-  ctx.log(
-      fmt::format("no observed pose of {} yet: the test starts with them held at their start "
-                  "poses",
-                  fmt::join(tracking_->unobserved(), ", ")));
-  return true;
+  take_intents(0, nullptr);
+  const auto missing_actions = [&] {
+    return static_cast<std::size_t>(
+        std::count_if(first_actions_.begin(), first_actions_.end(),
+                      [&](std::uint32_t index) { return !sim_->announced(index); }));
+  };
+  bool ready = true;
+  if (!actions_wait_done_) {
+    if (missing_actions() == 0) {
+      actions_wait_done_ = true;
+    } else if (now >= actions_deadline_) {
+      ctx.log(
+          fmt::format("{} of the scenario's first actions were not announced by the devices "
+                      "within {:.0f} s: the test starts without them",
+                      missing_actions(), std::chrono::duration<double>(start_timeout_).count()));
+      actions_wait_done_ = true;
+    } else {
+      if (!actions_wait_reported_) {
+        ctx.log(fmt::format(
+            "waiting up to {:.0f} s for the devices to announce the scenario's "
+            "{} first actions",
+            std::chrono::duration<double>(start_timeout_).count(), first_actions_.size()));
+        actions_wait_reported_ = true;
+      }
+      ready = false;
+    }
+  }
+  if (tracking_ && !tracking_wait_done_) {
+    if (tracking_->all_observed()) {
+      tracking_wait_done_ = true;
+    } else if (now >= track_deadline_) {
+      ctx.log(fmt::format(
+          "no observed pose of {} yet: the test starts with them held at their start poses",
+          fmt::join(tracking_->unobserved(), ", ")));
+      tracking_wait_done_ = true;
+    } else {
+      if (!tracking_wait_reported_) {
+        ctx.log(fmt::format("waiting up to {:.0f} s for the first observed pose of {}",
+                            std::chrono::duration<double>(track_start_timeout_).count(),
+                            fmt::join(tracking_->unobserved(), ", ")));
+        tracking_wait_reported_ = true;
+      }
+      ready = false;
+    }
+  }
+  return ready;
 }
 
 void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
   // The runtime calls this at its (high) rate; the World advances by dt per dt of wall time.
-  if (tracking_ && !started_) {
-    if (!tracked_bodies_ready(ctx)) return;
+  if (!started_) {
+    if (!realtime_ready(ctx)) return;
     started_ = true;
   }
   const auto now = Clock::now();

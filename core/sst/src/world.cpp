@@ -127,6 +127,7 @@ struct World::Impl {
   // Tracked bodies (Intelligent Space): where each one goes during the current step.
   struct Track {
     bool on = false;
+    int mask = 0;  ///< collision mask while simulated
     Vec2 from = Vec2::Zero();
     double from_heading = 0.0;
     Vec2 to = Vec2::Zero();
@@ -255,7 +256,11 @@ struct World::Impl {
       group = r->getBroadphaseHandle()->m_collisionFilterGroup;
       mask = r->getBroadphaseHandle()->m_collisionFilterMask;
       world.removeRigidBody(r);
+    } else {
+      group = kToy;
+      mask = kToyMask;
     }
+    const int simulated_mask = on ? mask : t.mask;
     if (on) {
       r->setCollisionFlags(r->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
       r->setMassProps(0, btVector3(0, 0, 0));
@@ -268,8 +273,12 @@ struct World::Impl {
       r->updateInertiaTensor();
     }
     r->setLinearVelocity(btVector3(0, 0, 0));
-    if (in_world) world.addRigidBody(r, group, mask);
-    t = Track{.on = on, .to = position(r), .to_heading = heading(b)};
+    // The scripted people cannot walk around what they cannot push (a real person would): they
+    // pass through tracked bodies instead of getting stuck on them. A tracked person still pushes
+    // the simulated dog.
+    const int tracked_mask = simulated_mask & ~kHuman;
+    if (in_world) world.addRigidBody(r, group, on ? tracked_mask : simulated_mask);
+    t = Track{.on = on, .mask = simulated_mask, .to = position(r), .to_heading = heading(b)};
   }
 
   // Each physics step of a World step moves every tracked body a further share of the way.

@@ -19,8 +19,18 @@ if(TARGET ethoarena_idl_sst)
   # deploy/launch/ispace.yaml: launcher variables only, binaries exist, components wired consistently.
   ethoarena_gtest(ispace_launch_tests
     SOURCES launch_file_test.cpp
-    LIBS ethoarena_wire yaml-cpp
+    LIBS ethoarena_wire ethoarena_sst yaml-cpp
     LABELS integration)
   add_dependencies(ispace_launch_tests ethoarena-vision-adapter ethoarena-robot-bridge ethoarena-robot-sim
     ethoarena-vision-sim)
+endif()
+
+# The arena's Intelligent Space mode as a process: the test publishes observed poses (domains 130-132).
+if(TARGET ethoarena_arena)
+  ethoarena_gtest(ispace_arena_tests
+    SOURCES arena_tracking_test.cpp
+    LIBS ethoarena_idl_ispace ethoarena_idl_sst ethoarena_runtime ethoarena_test_support
+    LABELS integration
+    PROPERTIES TIMEOUT 120)
+  add_dependencies(ispace_arena_tests ethoarena-arena)
 endif()

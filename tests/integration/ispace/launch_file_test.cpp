@@ -1,6 +1,6 @@
 // deploy/launch/ispace.yaml is consistent: the launcher's variables only, the Intelligent Space
 // binaries exist, and the components agree on the pty link, the UDP port, the tag map and the pose
-// topic.
+// topic; the arena follows the robot as the dog.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -10,6 +10,7 @@
 #include <regex>
 #include <set>
 
+#include "ethoarena/sst/room.hpp"
 #include "ethoarena/wire/vision_intake.hpp"
 
 namespace {
@@ -80,10 +81,23 @@ TEST_F(IspaceLaunchFile, TheLoopIsWiredConsistently) {
   EXPECT_EQ(components_["vision_sim"].arg("--send-to"),
             components_["vision_adapter"].arg("--listen"));
   EXPECT_EQ(components_["vision_sim"].arg("--map"), components_["vision_adapter"].arg("--map"));
-  EXPECT_EQ(components_["vision_adapter"].params["pose_topic"],
-            components_["robot_bridge"].params["pose_topic"]);
-  EXPECT_EQ(components_["robot_sim"].params["toy_id"],
-            components_["robot_bridge"].params["toy_id"]);
+  // Observed poses: one topic, of the adapter's own (the arena writes ethoarena/sst/pose).
+  const std::string observed = components_["vision_adapter"].params["pose_topic"];
+  EXPECT_EQ(observed, components_["robot_bridge"].params["pose_topic"]);
+  EXPECT_EQ(observed, components_["arena"].params["observed_pose_topic"]);
+  EXPECT_NE(observed, "ethoarena/sst/pose");
+  // The arena's dog is the robot: tracked, in real time, starting where the robot starts.
+  EXPECT_EQ(components_["arena"].params["tracked"], "dog");
+  EXPECT_EQ(components_["arena"].params["sync"], "realtime");
+  EXPECT_EQ(components_["robot_sim"].params["dog_id"], "dog");
+  const ethoarena::sst::Room room;
+  EXPECT_DOUBLE_EQ(std::stod(components_["robot_sim"].params["start_x"]), room.dog_start.x());
+  EXPECT_DOUBLE_EQ(std::stod(components_["robot_sim"].params["start_y"]), room.dog_start.y());
+  // The bridge fetches the arena's toy (the one the dog brain means), not the simulator's own.
+  EXPECT_EQ(components_["robot_bridge"].params["toy_id"], "toy");
+  EXPECT_NE(components_["robot_sim"].params["toy_id"], "toy");
+  // The run is over when the report is written.
+  EXPECT_EQ(root_["main"].as<std::string>(), "observer");
   const auto map =
       ethoarena::wire::TagMap::from_argument(components_["vision_adapter"].arg("--map"));
   std::set<std::string> devices;

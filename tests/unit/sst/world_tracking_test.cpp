@@ -1,5 +1,6 @@
 // World::set_tracked / move_tracked (the arena's Intelligent Space mode): a tracked body goes where
-// it is told, whatever its commands and the walls say, and the others still collide with it. (That
+// it is told, whatever its commands and the walls say; it pushes the simulated dog, and simulated
+// people pass through it. (That
 // a World tracking nothing is unchanged is what the byte-for-byte comparisons of the in-process and
 // distributed reports check.)
 #include <gtest/gtest.h>
@@ -45,20 +46,39 @@ TEST(WorldTracking, WallsDoNotStopATrackedBody) {
   EXPECT_LT((w.snapshot().dog.position - outside).norm(), 1e-6);
 }
 
-TEST(WorldTracking, ATrackedBodyPushesSimulatedOnes) {
+TEST(WorldTracking, ATrackedPersonPushesTheSimulatedDog) {
   World w;
   w.set_tracked(Body::kOwner, true);
-  w.place_human(Role::kStranger, {3.0, 2.0}, 0.0);  // the stranger is simulated
-  // The owner walks through where the stranger stands.
+  const Vec2 dog = w.snapshot().dog.position;
+  // The owner walks through where the (simulated, standing) dog is.
   for (int i = 0; i <= 20; ++i) {
-    w.move_tracked(Body::kOwner, {1.5 + 0.15 * i, 2.0}, 0.0, {1.5, 0.0});
-    w.apply_human(Role::kStranger, HumanCommand{});
+    w.move_tracked(Body::kOwner, {dog.x() - 1.5 + 0.15 * i, dog.y()}, 0.0, {1.5, 0.0});
+    w.apply_dog(DogCommand{});
     w.step(0.1);
   }
   const Snapshot s = w.snapshot();
-  EXPECT_NEAR(s.human(Role::kOwner).position.x(), 4.5, 1e-6);
+  EXPECT_NEAR(s.human(Role::kOwner).position.x(), dog.x() + 1.5, 1e-6);
   EXPECT_TRUE(s.human(Role::kOwner).in_room);
-  EXPECT_GT((s.human(Role::kStranger).position - Vec2(3.0, 2.0)).norm(), 0.2);
+  EXPECT_GT((s.dog.position - dog).norm(), 0.2);
+}
+
+TEST(WorldTracking, SimulatedPeoplePassThroughATrackedBody) {
+  // A scripted person cannot walk around a robot it cannot push; it must not get stuck on it.
+  World w;
+  w.set_tracked(Body::kDog, true);
+  w.move_tracked(Body::kDog, {3.0, 2.0}, 0.0, Vec2::Zero());
+  w.step(0.1);
+  w.place_human(Role::kOwner, {1.5, 2.0}, 0.0);
+  HumanCommand walk;
+  walk.velocity = {1.0, 0.0};
+  for (int i = 0; i < 30; ++i) {
+    w.apply_human(Role::kOwner, walk);
+    w.step(0.1);
+  }
+  const Snapshot s = w.snapshot();
+  EXPECT_GT(s.human(Role::kOwner).position.x(), 4.0);
+  EXPECT_NEAR(s.human(Role::kOwner).position.y(), 2.0, 0.01);
+  EXPECT_LT((s.dog.position - Vec2(3.0, 2.0)).norm(), 1e-6);
 }
 
 TEST(WorldTracking, TeleportsLeaveATrackedPersonWhereObserved) {

@@ -13,6 +13,9 @@
 ///   last:   phase final with the state after the last step; the observer writes the report.
 /// A dog brain that is not (or no longer) registered gets the dog stopped, and so does one whose
 /// command does not arrive within `command_timeout_s` (real-time mode: no fresh command).
+/// Real time: the World advances by dt per dt of wall clock; before its first step the arena
+/// publishes the initial view (phase initial) and waits up to `start_timeout_s` until the devices
+/// announced the scenario's actions due at t = 0, so they fire at t = 0 as in the in-process run.
 ///
 /// Intelligent Space mode (`tracked: dog[,owner,…]`, real time only): the tracked bodies follow the
 /// observed poses on `observed_pose_topic` (the vision adapter's `pose_topic`) instead of being
@@ -70,7 +73,7 @@ class ArenaComponent final : public runtime::Component {
   void maybe_render(const sst::Snapshot& view, bool force);
   [[nodiscard]] double since_start_s() const;
   void take_observations(runtime::ComponentContext& ctx);
-  [[nodiscard]] bool tracked_bodies_ready(runtime::ComponentContext& ctx);
+  [[nodiscard]] bool realtime_ready(runtime::ComponentContext& ctx);
   void publish_tracking();
 
   // parameters
@@ -106,9 +109,17 @@ class ArenaComponent final : public runtime::Component {
   // Intelligent Space: bodies that follow observed poses
   std::optional<TrackedBodies> tracking_;
   std::chrono::steady_clock::time_point created_at_ = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point track_deadline_{};
   std::chrono::steady_clock::time_point next_tracking_status_{};
-  bool waiting_reported_ = false;
+
+  // real-time start: the initial view out, then the first actions and tracked bodies awaited
+  std::vector<std::uint32_t> first_actions_;  ///< scenario indices of the actions due at t = 0
+  bool initial_sent_ = false;
+  bool actions_wait_done_ = false;
+  bool actions_wait_reported_ = false;
+  bool tracking_wait_done_ = false;
+  bool tracking_wait_reported_ = false;
+  std::chrono::steady_clock::time_point actions_deadline_{};
+  std::chrono::steady_clock::time_point track_deadline_{};
 
   // real-time: the newest command and when it arrived
   std::optional<sst::DogCommand> latest_;

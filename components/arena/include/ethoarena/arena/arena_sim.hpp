@@ -32,6 +32,10 @@ class ArenaSim {
   void announce(const sst::Action& action, std::uint32_t index);
   /// Queued actions not yet fired.
   [[nodiscard]] std::size_t pending() const noexcept { return pending_.size(); }
+  /// Whether the action with this index was announced (queued or already fired).
+  [[nodiscard]] bool announced(std::uint32_t index) const noexcept {
+    return pending_.count(index) != 0 || (fired_any_ && index < fired_up_to_);
+  }
 
   [[nodiscard]] bool finished() const noexcept;
   /// Humans act; returns the view the dog decides on.

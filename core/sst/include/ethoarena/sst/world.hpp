@@ -124,11 +124,13 @@ class World {
   void step(double dt);
 
   /// Puts `body` under outside control (or gives it back to its commands). A tracked body is a
-  /// Bullet kinematic body: the others still collide with it, but nothing pushes it and walls do
-  /// not stop it — the observation is the truth. Its commands' motion is ignored (the dog's gaze,
-  /// tail and toy actions, a human's gestures and toy actions still apply); teleports (a scenario's
-  /// `appear`, snapping onto a chair) leave it where it is. A held toy stays in its holder's mouth
-  /// or hand whether tracked or not. Until `move_tracked` is called the body holds its pose.
+  /// Bullet kinematic body: nothing pushes it and walls do not stop it — the observation is the
+  /// truth. It pushes the simulated dog and toy; simulated people pass through it, because the
+  /// scripted people cannot walk around what they cannot push (a real person would). Its commands'
+  /// motion is ignored (the dog's gaze, tail and toy actions, a human's gestures and toy actions
+  /// still apply); teleports (a scenario's `appear`, snapping onto a chair) leave it where it is. A
+  /// held toy stays in its holder's mouth or hand whether tracked or not. Until `move_tracked` is
+  /// called the body holds its pose.
   void set_tracked(Body body, bool tracked);
   [[nodiscard]] bool tracked(Body body) const noexcept;
   /// Where a tracked body is at the end of the next `step` (it moves there in a straight line over
