@@ -5,7 +5,9 @@
 # observer's report and where the frames and files are.
 #   deploy/run.sh              lock-step: as fast as the slowest component (≈ 10 s), deterministic
 #   deploy/run.sh --realtime   wall-clock speed (14 minutes), for people watching the frames
-# Extra arguments go to `ethoarena sst run` (e.g. --seed 7 --profile scenes/sst/profiles/anxious.profile).
+# Extra arguments go to `ethoarena sst run` (e.g. --seed 7 --profile scenes/sst/profiles/anxious.profile,
+# -v for every launcher event). The components are those of deploy/launch/sst.yaml, started by the
+# launcher of `ethoarena launch`; exit code 0 ok, 1 a component failed, 70 no report (logs in out/…/logs).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ETHOARENA_BUILD_DIR:-$root/build}"
