@@ -6,6 +6,8 @@ target_include_directories(ethoarena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ethoarena PRIVATE
   ethoarena_common CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
   $<TARGET_NAME_IF_EXISTS:ethoarena_runtime>
+  $<TARGET_NAME_IF_EXISTS:ethoarena_idl_sst>
+  $<TARGET_NAME_IF_EXISTS:ethoarena_idl_ispace>
   $<TARGET_NAME_IF_EXISTS:ethoarena_launch>
   $<TARGET_NAME_IF_EXISTS:ethoarena_five>
   $<TARGET_NAME_IF_EXISTS:ethoarena_friq>

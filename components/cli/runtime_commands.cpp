@@ -13,10 +13,12 @@
 
 #include "cli_context.hpp"
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/ispace_dds/topics.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/introspection.hpp"
 #include "ethoarena/runtime/signals.hpp"
 #include "ethoarena/runtime/type_registry.hpp"
+#include "ethoarena/sst_dds/topics.hpp"
 
 namespace ethoarena::cli {
 namespace {
@@ -41,6 +43,15 @@ void add_dds_options(CLI::App& cmd, DdsOptions& o, double default_timeout,
 
 nanoseconds to_ns(double s) {
   return duration_cast<nanoseconds>(duration<double>(s));
+}
+
+/// Every type echo can print as JSON: the runtime's, the SST's (world, poses, dog, devices,
+/// observer) and the Intelligent Space's (vision stats, robot status, tracked bodies).
+rt::TypeRegistry known_types() {
+  rt::TypeRegistry registry = rt::with_runtime_types();
+  sst_dds::add_sst_types(registry);
+  ispace_dds::add_ispace_types(registry);
+  return registry;
 }
 
 rt::Participant make_participant(const DdsOptions& o) {
@@ -90,7 +101,7 @@ int topic_echo(const std::string& topic, const DdsOptions& o, long count, double
   std::atomic<bool> stop{false};
   rt::SignalWatcher signals{[&stop](int) { stop = true; }};
   const rt::Participant participant = make_participant(o);
-  const rt::TypeRegistry registry = raw ? rt::TypeRegistry{} : rt::with_runtime_types();
+  const rt::TypeRegistry registry = raw ? rt::TypeRegistry{} : known_types();
   rt::GenericReader reader(participant, topic, registry, to_ns(o.timeout_s));
   if (!o.json) {
     std::fprintf(stderr, "echo: %s [%s]%s, %s\n", topic.c_str(), reader.type_name().c_str(),
@@ -141,7 +152,7 @@ int topic_hz(const std::string& topic, const DdsOptions& o, double window_s, dou
   std::atomic<bool> stop{false};
   rt::SignalWatcher signals{[&stop](int) { stop = true; }};
   const rt::Participant participant = make_participant(o);
-  const rt::TypeRegistry registry = rt::with_runtime_types();
+  const rt::TypeRegistry registry = known_types();
   rt::GenericReader reader(participant, topic, registry, to_ns(o.timeout_s));
   const auto end =
       duration_s > 0 ? steady_clock::now() + to_ns(duration_s) : steady_clock::time_point::max();

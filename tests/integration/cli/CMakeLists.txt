@@ -9,6 +9,11 @@ ethoarena_gtest(cli_tests
   LIBS ethoarena_common ethoarena_test_support nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(cli_tests ethoarena)
+if(TARGET ethoarena-robot-bridge)
+  # topic echo of the Intelligent Space topics, published by its simulators and adapters
+  add_dependencies(cli_tests ethoarena-robot-sim ethoarena-vision-sim ethoarena-vision-adapter
+    ethoarena-robot-bridge)
+endif()
 if(TARGET ethoarena-pong)
   add_dependencies(cli_tests ethoarena-pong)
 endif()

@@ -1,9 +1,17 @@
 // The `ethoarena` verbs as a user runs them: exit codes, files written, and values that come from
 // the design references (friq.md golden trace, dissertation Tables 4-5) or from the FIVE formula.
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -176,6 +184,104 @@ TEST_F(CliTest, SstRunRejectsAProfileOutsideTheUnitInterval) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("out_of_range.profile:"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(Out("bad")));
+}
+
+// A free loopback UDP port (bound and released: the components bind it right after).
+std::uint16_t FreeUdpPort() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  (void)::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  (void)::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+std::vector<nlohmann::json> JsonLines(const std::string& text) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+  }
+  return out;
+}
+
+// `topic echo` knows the Intelligent Space's types: the observed poses of the vision adapter, its
+// counters, and the robot bridge's status, printed as JSON fields (not CDR hex). The devices are the
+// simulators: robot-sim's truth is filmed by vision-sim and sent over UDP to the adapter (domain 134).
+TEST_F(CliTest, TopicEchoPrintsTheIntelligentSpaceTopics) {
+  const std::string domain = "134";
+  const std::string robot = "127.0.0.1:" + std::to_string(FreeUdpPort());
+  const std::string vision = "127.0.0.1:" + std::to_string(FreeUdpPort());
+  const std::string map = "{tags: {10: dog}}";
+  const std::string observed = "ethoarena/ispace/observed_pose";
+  const auto component = [&](const std::string& binary, std::vector<std::string> args) {
+    args.insert(args.begin(), Bin(binary));
+    args.insert(args.end(), {"--domain", domain, "--dds-config", LoopbackUri()});
+    return std::make_unique<Process>(args, std::map<std::string, std::string>{}, dir_.path(),
+                                     binary);
+  };
+  const auto sim = component("ethoarena-robot-sim",
+                             {"--udp", robot, "--param", "start_x=1.5", "--param", "start_y=2.0"});
+  const auto camera = component("ethoarena-vision-sim",
+                                {"--send-to", vision, "--map", map, "--param", "noise_m=0"});
+  const auto adapter = component("ethoarena-vision-adapter", {"--listen", vision, "--map", map,
+                                                              "--param", "pose_topic=" + observed});
+  const auto bridge =
+      component("ethoarena-robot-bridge", {"--udp", robot, "--param", "pose_topic=" + observed});
+  // The CLI on the components' loopback configuration (CYCLONEDDS_URI, as a user would set it).
+  const auto cli = [&](std::vector<std::string> args, const std::string& label) {
+    args.insert(args.begin(), Bin("ethoarena"));
+    Process p(args, {{"ETHOARENA_DOMAIN", domain}, {"CYCLONEDDS_URI", LoopbackUri()}}, dir_.path(),
+              label);
+    Result r;
+    if (const auto st = p.wait(std::chrono::seconds(60)); st && st->exited) r.code = st->code;
+    r.out = p.out();
+    r.err = p.err();
+    return r;
+  };
+  const auto echo = [&](const std::string& topic, const std::string& count) {
+    return cli({"topic", "echo", topic, "--json", "-n", count, "--duration", "30", "--timeout",
+                "20"},
+               "echo");
+  };
+
+  const Result pose = echo(observed, "1");
+  ASSERT_EQ(pose.code, 0) << pose.err << adapter->output();
+  const auto poses = JsonLines(pose.out);
+  ASSERT_EQ(poses.size(), 1u) << pose.out;
+  EXPECT_EQ(poses[0].at("id"), "dog");
+  EXPECT_NEAR(poses[0].at("x").get<double>(), 1.5, 1e-6);
+  EXPECT_NEAR(poses[0].at("y").get<double>(), 2.0, 1e-6);
+
+  const Result stats = echo("ethoarena/ispace/vision/stats", "1");
+  ASSERT_EQ(stats.code, 0) << stats.err;
+  const auto counters = JsonLines(stats.out);
+  ASSERT_EQ(counters.size(), 1u) << stats.out;
+  EXPECT_EQ(counters[0].at("component"), "vision_adapter");
+  EXPECT_GT(counters[0].at("received").get<std::uint64_t>(), 0u);
+  EXPECT_EQ(counters[0].at("malformed").get<std::uint64_t>(), 0u);
+
+  // The bridge publishes every cycle; within a few it has the robot on its link and the vision pose.
+  const Result status = echo("ethoarena/ispace/robot/status", "40");
+  ASSERT_EQ(status.code, 0) << status.err << bridge->output();
+  const auto states = JsonLines(status.out);
+  ASSERT_EQ(states.size(), 40u);
+  EXPECT_EQ(states.back().at("id"), "dog");
+  EXPECT_TRUE(std::any_of(states.begin(), states.end(), [](const nlohmann::json& s) {
+    return s.at("link_up").get<bool>() && s.at("pose_source") == 1 &&
+           std::abs(s.at("x").get<double>() - 1.5) < 1e-6;
+  })) << status.out;
+  // Without --json the header names the type and no sample is shown as CDR.
+  const Result plain = cli({"topic", "echo", "ethoarena/ispace/robot/status", "-n", "1",
+                            "--duration", "30", "--timeout", "20"},
+                           "echo_plain");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_NE(plain.err.find("ethoarena::ispace::RobotState"), std::string::npos) << plain.err;
+  EXPECT_EQ(plain.err.find("type not known here"), std::string::npos) << plain.err;
+  EXPECT_NE(plain.out.find("\"pose_source\""), std::string::npos) << plain.out;
 }
 
 }  // namespace
