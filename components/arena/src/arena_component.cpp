@@ -214,6 +214,7 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
   room_ = sim_->world().settings().room;
   topics_ = std::make_unique<Topics>(ctx.participant());
   if (tracking_) {
+    component_name_ = ctx.qualified_name();
     tracking_->attach(sim_->world());
     topics_->tracking.emplace(ctx.participant(), observed_topic_);
     std::vector<std::string> ids;
@@ -454,7 +455,7 @@ void ArenaComponent::publish_tracking() {
   for (const auto& st : tracking_->status(since_start_s())) {
     ispace_dds::TrackedBody out{};
     runtime::copy_bounded(out.id, st.id);
-    runtime::copy_bounded(out.component, "arena");
+    runtime::copy_bounded(out.component, component_name_);
     out.state = static_cast<std::uint8_t>(st.state);
     out.age_s = st.age_s.value_or(-1.0);
     if (st.estimate) {

@@ -169,6 +169,7 @@ TEST_F(ArenaTracking, TheDogFollowsItsObservedPosesIsHeldWhenTheyStopAndFollowsA
       [](const ispace_dds::TrackedBody& t) { return t.state == 1 && t.received > 10; }, 5s);
   ASSERT_TRUE(fresh.has_value());
   EXPECT_EQ(std::string(fresh->id), "dog");
+  EXPECT_EQ(std::string(fresh->component), "arena");
   EXPECT_EQ(fresh->rejected, 0U);
 
   // The tag is lost: reported once, the body held where it was last seen, standing.

@@ -108,6 +108,7 @@ class ArenaComponent final : public runtime::Component {
 
   // Intelligent Space: bodies that follow observed poses
   std::optional<TrackedBodies> tracking_;
+  std::string component_name_;  ///< in TrackedBody samples
   std::chrono::steady_clock::time_point created_at_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point next_tracking_status_{};
 
