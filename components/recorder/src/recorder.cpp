@@ -193,6 +193,8 @@ struct Recorder::Impl {
     // The reader's type, from its first valid sample: dispose/unregister samples arrive as bare
     // keys without one. It lives as long as the reader.
     const ddsi_sertype* type = nullptr;
+    // Per instance, the source timestamp of its newest sample (see drain()).
+    std::map<dds_instance_handle_t, std::int64_t> last_source;
   };
   std::vector<Sub> subs;
   Handle waitset{0};
@@ -204,13 +206,13 @@ struct Recorder::Impl {
   mutable std::condition_variable taken;
   std::uint64_t count = 0;
 
-  void append(std::uint32_t id, const dds_sample_info_t& info, const std::string& cdr, bool valid,
-              bool key_only) {
+  void append(std::uint32_t id, const dds_sample_info_t& info, std::int64_t source_ns,
+              std::int64_t received_ns, const std::string& cdr, bool valid, bool key_only) {
     pb::Record r;
     auto* s = r.mutable_sample();
     s->set_topic_id(id);
-    s->set_source_ns(info.source_timestamp);
-    s->set_received_ns(now_ns());
+    s->set_source_ns(source_ns);
+    s->set_received_ns(received_ns);
     s->set_crc32(crc_of(cdr));
     s->set_cdr(cdr);
     s->set_valid_data(valid);
@@ -273,10 +275,22 @@ struct Recorder::Impl {
       last[batch[k].info.instance_handle] = k;
     for (std::size_t k = 0; k < batch.size(); ++k) {
       const Taken& t = batch[k];
-      append(id, t.info, t.cdr, t.info.valid_data, t.key_only);
+      const std::int64_t received = now_ns();
+      auto& newest = sub.last_source[t.info.instance_handle];
+      if (t.info.valid_data) {
+        newest = std::max(newest, t.info.source_timestamp);
+        append(id, t.info, t.info.source_timestamp, received, t.cdr, true, t.key_only);
+      } else {
+        // DDS stamps a state change it got no timestamp for (writer deleted, lease expired) with
+        // the instance's newest sample's: then the reception time says when it happened, and
+        // the lock-step replay orders by it.
+        const std::int64_t at =
+            t.info.source_timestamp > newest ? t.info.source_timestamp : received;
+        append(id, t.info, at, received, t.cdr, false, t.key_only);
+      }
       if (t.info.valid_data && t.info.instance_state != DDS_IST_ALIVE &&
           last[t.info.instance_handle] == k)
-        append(id, t.info, t.cdr, false, false);
+        append(id, t.info, received, received, t.cdr, false, false);
     }
   }
 };
@@ -337,6 +351,40 @@ std::uint64_t Recorder::samples() const noexcept {
 bool Recorder::wait_for_samples(std::uint64_t count, std::chrono::nanoseconds timeout) const {
   std::unique_lock lock(impl_->mutex);
   return impl_->taken.wait_for(lock, timeout, [&] { return impl_->count >= count; });
+}
+
+bool Recorder::wait_for_writers(const std::map<std::string, int>& writers,
+                                std::chrono::nanoseconds timeout) const {
+  std::vector<std::pair<dds_entity_t, int>> wanted;
+  for (const auto& [name, count] : writers) {
+    const auto it = std::find_if(impl_->subs.begin(), impl_->subs.end(),
+                                 [&](const Impl::Sub& s) { return s.name == name; });
+    if (it == impl_->subs.end())
+      throw Error(ErrorCategory::kUsage, fmt::format("record: not recording '{}'", name));
+    wanted.emplace_back(it->reader.h, count);
+  }
+  const auto matched_enough = [&] {
+    return std::all_of(wanted.begin(), wanted.end(), [](const auto& w) {
+      dds_subscription_matched_status_t st{};
+      return dds_get_subscription_matched_status(w.first, &st) == DDS_RETCODE_OK &&
+             static_cast<int>(st.current_count) >= w.second;
+    });
+  };
+  // A waitset of its own on the readers' matched status: record() may be waiting on the other.
+  const Handle waitset(dds_create_waitset(dds_get_participant(impl_->waitset.h)));
+  for (const auto& [reader, count] : wanted) {
+    (void)dds_set_status_mask(reader, DDS_SUBSCRIPTION_MATCHED_STATUS);
+    (void)dds_waitset_attach(waitset.h, reader, reader);
+  }
+  const auto deadline = SteadyClock::now() + timeout;
+  for (;;) {
+    if (matched_enough()) return true;
+    const auto now = SteadyClock::now();
+    if (now >= deadline) return false;
+    (void)dds_waitset_wait(
+        waitset.h, nullptr, 0,
+        std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now).count());
+  }
 }
 
 std::uint64_t Recorder::record(const std::filesystem::path& file,
@@ -630,6 +678,11 @@ class AckWaiter {
   std::map<std::string, std::uint64_t> acked_;
 };
 
+bool matched(dds_entity_t writer) {
+  dds_publication_matched_status_t st{};
+  return dds_get_publication_matched_status(writer, &st) == DDS_RETCODE_OK && st.current_count > 0;
+}
+
 // Waits (bounded) until every writer is matched, so the first samples are not only latched.
 void wait_matched(const std::vector<dds_entity_t>& writers, dds_entity_t participant,
                   std::chrono::milliseconds timeout) {
@@ -640,10 +693,7 @@ void wait_matched(const std::vector<dds_entity_t>& writers, dds_entity_t partici
   }
   const auto deadline = SteadyClock::now() + timeout;
   for (;;) {
-    const bool all = std::all_of(writers.begin(), writers.end(), [](dds_entity_t w) {
-      dds_publication_matched_status_t st{};
-      return dds_get_publication_matched_status(w, &st) == DDS_RETCODE_OK && st.current_count > 0;
-    });
+    const bool all = std::all_of(writers.begin(), writers.end(), matched);
     const auto now = SteadyClock::now();
     if (all || now >= deadline) return;
     (void)dds_waitset_wait(
@@ -705,7 +755,13 @@ ReplayStats Replayer::run(const ReplayOptions& options) {
     for (std::uint32_t t = 0; t < m.pubs.size(); ++t) {
       if (t != *ack_topic) writers.push_back(m.pubs[t].writer.h);
     }
-    wait_matched(writers, m.participant->handle(), std::chrono::seconds(2));
+    wait_matched(
+        writers, m.participant->handle(),
+        std::min<std::chrono::milliseconds>(options.start_timeout, std::chrono::seconds(5)));
+    for (std::uint32_t t = 0; t < m.pubs.size(); ++t) {
+      if (t != *ack_topic && !matched(m.pubs[t].writer.h))
+        stats.unmatched.push_back(m.pubs[t].name);
+    }
 
     std::optional<std::uint64_t> pending;  // the tick whose acks are still to come
     std::set<std::string> expected;

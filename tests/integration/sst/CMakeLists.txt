@@ -7,7 +7,7 @@ find_package(ZLIB REQUIRED)
 ethoarena_gtest(sst_distributed_tests
   SOURCES distributed_test.cpp launch_file_test.cpp recorder_test.cpp replay_test.cpp
   LIBS ethoarena_system ethoarena_launch ethoarena_sst ethoarena_idl_sst ethoarena_idl_recorder
-    ethoarena_render ethoarena_runtime ethoarena_test_support fmt::fmt ZLIB::ZLIB
+    ethoarena_render ethoarena_runtime ethoarena_test_support fmt::fmt ZLIB::ZLIB yaml-cpp
   LABELS integration
   PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
 add_dependencies(sst_distributed_tests ethoarena ethoarena-arena ethoarena-dog-brain ethoarena-cyberdevice ethoarena-observer)

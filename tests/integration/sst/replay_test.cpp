@@ -2,13 +2,17 @@
 // recording in lock-step on domain 84 into a fresh observer process: it writes the same report,
 // byte for byte, because the replay re-issues the recorded ticks and releases each sample where
 // the recorded run published it.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <thread>
 
 #include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/runtime/clock.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
 #include "ethoarena/system/recorder.hpp"
@@ -25,16 +29,34 @@ using Clock = std::chrono::steady_clock;
 constexpr int kRunDomain = 83;
 constexpr int kReplayDomain = 84;
 
+// deploy/launch/sst.yaml with the recorder as one more lock-step participant of the arena: the
+// run does not start before the recorder is in it, so the recording holds it from the first tick.
+fs::path launch_file_with_recorder(const fs::path& dir) {
+  const fs::path original = fs::path(ETHOARENA_SOURCE_DIR) / "deploy" / "launch" / "sst.yaml";
+  YAML::Node root = YAML::LoadFile(original.string());
+  root["dds_config"] = (original.parent_path() / root["dds_config"].as<std::string>()).string();
+  for (auto c : root["components"]) {
+    if (c["name"].as<std::string>() == "arena")
+      c["params"]["participants"] = "dog_brain,owner,stranger,observer,recorder";
+  }
+  YAML::Emitter out;
+  out << root;
+  const fs::path file = dir / "sst_recorded.yaml";
+  write_file_atomically(file, out.c_str());
+  return file;
+}
+
 TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
   const fs::path dir = fresh_dir("replay_lockstep");
+  fs::create_directories(dir);
   auto options = standard_options(kRunDomain, dir / "recorded");
   options.seed = 5;
   options.frames = false;
   options.frame_rate = 0;
+  options.launch_file = launch_file_with_recorder(dir);
   const fs::path file = dir / "run.rec";
   std::uint64_t recorded = 0;
   {
-    // The recorder joins before the components start, so it sees every sample of the run.
     const auto p = test_participant(kRunDomain);
     system::Recorder recorder(
         p, {sst_dds::topics::kWorld, sst_dds::topics::kDogState, sst_dds::topics::kDogInfo,
@@ -42,18 +64,44 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
     std::thread worker([&] { recorded = recorder.record(file, Clock::now() + 300s); });
     system::SstLaunch launch(options);
     launch.start();
+    // Joins the lock-step once it hears every writer it records (the arena's world and ticks,
+    // the brain's state and info, the acks of brain, owner, stranger and observer), and answers
+    // each tick at once.
+    std::thread client([&] {
+      if (!recorder.wait_for_writers({{sst_dds::topics::kWorld, 1},
+                                      {sst_dds::topics::kDogState, 1},
+                                      {sst_dds::topics::kDogInfo, 1},
+                                      {runtime::topics::kClockTick, 1},
+                                      {runtime::topics::kClockAck, 4}},
+                                     60s)) {
+        ADD_FAILURE() << "the recorder did not hear every writer";
+        return;
+      }
+      runtime::LockstepClient lockstep(p, "recorder");
+      while (const auto tick = lockstep.wait_tick(30s)) {
+        lockstep.ack(*tick);
+        if (tick->last) break;
+      }
+    });
     const auto result = launch.wait(300s);
+    client.join();
     recorder.request_stop();
     worker.join();
     ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front());
   }
   const system::Recording rec = system::read_recording(file);
   ASSERT_EQ(rec.samples.size(), recorded);
-  std::uint64_t ticks = 0;
+  std::map<std::string, std::uint64_t> valid;
   for (const auto& s : rec.samples) {
-    if (rec.topics[s.topic].name == runtime::topics::kClockTick && s.valid_data) ++ticks;
+    if (s.valid_data) ++valid[rec.topics[s.topic].name];
   }
-  EXPECT_GT(ticks, 8000U);  // 840 s at 0.1 s, plus the initial and final ticks
+  // Everything the observer codes: an update per tick (840 s at 0.1 s, plus the initial and final
+  // ticks), the dog's state per step, its info.
+  const std::uint64_t ticks = valid[runtime::topics::kClockTick];
+  EXPECT_GE(ticks, 8402U);
+  EXPECT_GE(valid[sst_dds::topics::kWorld], 8402U);
+  EXPECT_GE(valid[sst_dds::topics::kDogState], 8400U);
+  EXPECT_GE(valid[sst_dds::topics::kDogInfo], 1U);
 
   // A fresh observer, as sst.yaml starts it, on a domain where nothing but the replay runs.
   const TempDir logs;
@@ -67,6 +115,7 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
   system::Replayer replayer(p, rec);
   const auto stats = replayer.run({.lockstep = true, .wait_for = {"observer"}});
   EXPECT_EQ(stats.ticks, ticks);
+  EXPECT_TRUE(stats.unmatched.empty()) << fmt::format("{}", fmt::join(stats.unmatched, ", "));
   const auto st = observer.wait(60s);
   ASSERT_TRUE(st) << observer.err();
   EXPECT_EQ(st->code, 0) << observer.err();

@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +50,11 @@ class Recorder {
   [[nodiscard]] std::uint64_t samples() const noexcept;
   /// Waits until at least `count` records were taken; false on timeout (thread-safe).
   bool wait_for_samples(std::uint64_t count, std::chrono::nanoseconds timeout) const;
+  /// Waits until each named topic's reader has matched at least that many writers (thread-safe):
+  /// what a recording that must hold a run from its first sample waits for before the run
+  /// starts. False on timeout.
+  bool wait_for_writers(const std::map<std::string, int>& writers,
+                        std::chrono::nanoseconds timeout) const;
 
  private:
   struct Impl;
@@ -102,6 +108,9 @@ struct ReplayStats {
   std::uint64_t unregistered = 0;  ///< unregister records replayed
   std::uint64_t ticks = 0;         ///< lock-step ticks issued and acknowledged
   std::uint64_t skipped = 0;       ///< key-only state changes that could not be replayed
+  /// Lock-step: topics no reader had matched when the first tick went out (their samples only
+  /// reach readers that match later, and only as far as the topic's history keeps them).
+  std::vector<std::string> unmatched;
 };
 
 /// Replays a recording on writers with the recorded QoS. The writers live as long as the Replayer,
