@@ -127,12 +127,20 @@ SstLatencies measure_sst(const Options& o, const testing::TempDir& dir) {
 
   std::map<std::uint64_t, dds_time_t> view_written;  // decision step -> arena's write time
   SstLatencies latencies;
-  const auto end = Clock::now() + std::chrono::duration<double>(o.seconds);
+  // The window opens with the first decision view: the arena first waits for every component.
+  const auto startup_deadline = Clock::now() + std::chrono::seconds(60);
+  auto end = startup_deadline;
+  bool started = false;
   auto next_progress = Clock::now() + std::chrono::seconds(5);
   while (Clock::now() < end) {
     (void)waitset.wait(std::chrono::milliseconds(200));
     for (const auto& s : world_reader.take(16)) {
       if (!s.valid() || !s->has_decision) continue;
+      if (!started) {
+        started = true;
+        end = Clock::now() +
+              std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.seconds));
+      }
       view_written[s->decision.step] = s.info().source_timestamp;
       latencies.view_hop.push_back(double(dds_time() - s.info().source_timestamp) / 1000.0);
     }
@@ -157,6 +165,7 @@ SstLatencies measure_sst(const Options& o, const testing::TempDir& dir) {
   }
   for (auto& p : procs)
     (void)p->stop();
+  if (!started) throw std::runtime_error("the arena sent no decision view in 60 s:\n" + tails(dir));
   return latencies;
 }
 
