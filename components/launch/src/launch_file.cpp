@@ -129,6 +129,7 @@ std::optional<std::string> describe(const fs::path& binary) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);  // e.g. DDS sockets
   std::string b = binary.string();
   std::string flag = "--describe";
   char* argv[] = {b.data(), flag.data(), nullptr};

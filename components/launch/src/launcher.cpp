@@ -143,6 +143,9 @@ struct Launcher::State {
       posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(), flags, 0644);
       posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     }
+    // Nothing else of the launcher's: Cyclone's sockets are not close-on-exec, and a component
+    // holding the launcher's DDS ports would keep them bound after the launcher is gone.
+    posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
     posix_spawnattr_setpgroup(&attr, 0);  // own process group: the launcher decides when it stops
