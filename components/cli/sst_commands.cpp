@@ -56,6 +56,8 @@ void add_sst_commands(CLI::App& app, Context& context) {
     SstInputs in;
     bool inprocess = false;
     bool realtime = false;
+    int domain = -1;
+    double frame_rate = 1.0;
     std::string out;
   };
   auto run_args = std::make_shared<RunArgs>();
@@ -65,19 +67,27 @@ void add_sst_commands(CLI::App& app, Context& context) {
                 "Run world, humans, dog and observer in this process");
   run->add_flag("--realtime", run_args->realtime,
                 "Distributed run at wall-clock speed (default: lock-step, as fast as possible)");
+  run->add_option("--domain", run_args->domain,
+                  "Distributed: DDS domain id of the run (default: a private one, 200-231)");
+  run->add_option("--frame-rate", run_args->frame_rate,
+                  "Distributed: PNG frames per simulated second in DIR/frames (0: none)")
+      ->capture_default_str();
   run->add_option("--out", run_args->out,
                   "Output directory (report.json, report.txt, timeline.csv, *.svg)")
       ->required();
   run->callback([run_args, &context] {
     if (!run_args->inprocess) {
-      // Distributed: the same inputs, resolved here, run as separate processes (system_commands.cpp).
+      // Distributed: the same inputs, resolved here, run as separate processes
+      // (system_commands.cpp).
       const sst::RunOptions o = resolve(run_args->in);
       context.exit_code = run_sst_distributed({.scenario = o.scenario.string(),
                                                .profile = o.profile.file,
                                                .model = o.model.string(),
                                                .out = run_args->out,
                                                .seed = o.seed,
-                                               .realtime = run_args->realtime},
+                                               .realtime = run_args->realtime,
+                                               .frame_rate = run_args->frame_rate,
+                                               .domain = run_args->domain},
                                               context);
       return;
     }

@@ -30,6 +30,7 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
   o.out = request.out;
   o.realtime = request.realtime;
   o.frame_rate = request.frame_rate;
+  o.frames = request.frame_rate > 0;
   // A private domain per run (200–231), so concurrent runs and other demos never mix.
   o.domain = request.domain >= 0 ? request.domain : 200 + static_cast<int>(::getpid() % 32);
   o.quiet = context.quiet();
@@ -46,7 +47,9 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
     std::fputs(read_file(out / "report.txt").c_str(), stdout);
     std::printf("\nwrote %s/{report.json,report.txt,timeline.csv,plan_view.svg,states.svg}\n",
                 out.c_str());
-    std::printf("frames %s/frames/ (PNG), component logs %s/logs/\n", out.c_str(), out.c_str());
+    if (std::filesystem::exists(out / "frames"))
+      std::printf("frames %s/frames/ (PNG), ", out.c_str());
+    std::printf("component logs %s/logs/\n", out.c_str());
     std::printf("distributed run took %.1f s wall-clock\n", result.wall_s);
   }
   if (result.exit_code == exit_code::kFailure && !context.quiet()) {

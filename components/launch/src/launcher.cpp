@@ -383,6 +383,7 @@ std::vector<ComponentExit> Launcher::supervise(milliseconds timeout) {
     if (s.signalled != 0) {
       s.log(fmt::format("launch: {} received: stopping all components", strsignal(s.signalled)));
       s.end(s.failures.empty() ? exit_code::kOk : exit_code::kFailure, "stopped by signal");
+      s.outcome->signal = s.signalled;
       break;
     }
     for (auto& c : s.children) {

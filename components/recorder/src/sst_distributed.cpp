@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 
 #include "ethoarena/common/error.hpp"
@@ -125,9 +126,16 @@ DistributedSstResult SstLaunch::wait(std::chrono::seconds time_limit) {
     log_dir_ = out / "logs";
   } else {
     fs::remove_all(frames_dir_);
-    if (result.exit_code == exit_code::kOk) result.exit_code = exit_code::kSoftware;
-    result.failures.push_back(
-        fmt::format("no report was written to {} (logs in {})", out.string(), log_dir_.string()));
+    if (r.signal != 0) {
+      // Interrupted (Ctrl-C): the shell's convention, 128 + the signal.
+      result.exit_code = 128 + r.signal;
+      result.failures.push_back(fmt::format("stopped by {} before the end: no report (logs in {})",
+                                            ::strsignal(r.signal), log_dir_.string()));
+    } else {
+      if (result.exit_code == exit_code::kOk) result.exit_code = exit_code::kSoftware;
+      result.failures.push_back(
+          fmt::format("no report was written to {} (logs in {})", out.string(), log_dir_.string()));
+    }
     if (!options_.quiet) std::fprintf(stderr, "sst: %s\n", result.failures.back().c_str());
   }
   return result;

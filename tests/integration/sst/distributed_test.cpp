@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <regex>
 #include <set>
 #include <string>
+#include <thread>
 
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/launch/launcher.hpp"
@@ -17,6 +19,7 @@
 #include "ethoarena/sst/in_process_run.hpp"
 #include "ethoarena/sst/report.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
+#include "ethoarena/testing/process.hpp"
 #include "sst_test_support.hpp"
 
 namespace ethoarena::testing {
@@ -187,6 +190,43 @@ TEST(DistributedSst, KilledCyberdeviceIsReportedAndTheRunCarriesOn) {
             std::string::npos);
   EXPECT_NE(read_file(dir / "out" / "logs" / "arena.log").find("device 'stranger' is not running"),
             std::string::npos);
+}
+
+// Ctrl-C on `ethoarena sst run --realtime`: every component is stopped, none outlives the CLI, and
+// the exit code says it was interrupted (128 + SIGINT).
+TEST(DistributedSst, InterruptedRunStopsEveryComponent) {
+  const TempDir dir;
+  Process run({Bin("ethoarena"), "-v", "sst", "run", "--realtime", "--domain", "85", "--frame-rate",
+               "0", "--out", (dir.path() / "out").string()},
+              {}, dir.path(), "sst_run");
+  const auto deadline = Clock::now() + 60s;
+  while (run.err().find("'arena' is alive") == std::string::npos && Clock::now() < deadline &&
+         run.running()) {
+    std::this_thread::sleep_for(20ms);  // polling the CLI's log file: there is no event to wait on
+  }
+  ASSERT_NE(run.err().find("'arena' is alive"), std::string::npos) << run.err();
+  run.signal(SIGINT);
+  const auto st = run.wait(30s);
+  ASSERT_TRUE(st) << run.err();
+  EXPECT_TRUE(st->exited);
+  EXPECT_EQ(st->code, 128 + SIGINT) << run.err();
+  const std::string err = run.err();
+  EXPECT_NE(err.find("launch: Interrupt received: stopping all components"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("stopped by Interrupt before the end: no report"), std::string::npos) << err;
+  // Every started component is gone (its pid no longer exists), and none was SIGKILLed.
+  const std::regex started(R"(launch: started '([a-z_]+)' \(pid ([0-9]+)\))");
+  std::set<std::string> names;
+  for (std::sregex_iterator it(err.begin(), err.end(), started), end; it != end; ++it) {
+    names.insert((*it)[1]);
+    EXPECT_NE(::kill(static_cast<pid_t>(std::stoi((*it)[2])), 0), 0) << (*it)[1] << " still runs";
+    EXPECT_NE(err.find("launch: '" + std::string((*it)[1]) + "' stopped (exited with code 0)"),
+              std::string::npos)
+        << (*it)[1];
+  }
+  EXPECT_EQ(names.size(), 6U) << err;
+  EXPECT_EQ(err.find("SIGKILL"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
 TEST(DistributedSst, LateJoinerGetsEveryDeviceAtOnce) {

@@ -33,6 +33,7 @@ struct LaunchResult {
   std::string failed;  ///< the first component that failed, if any
   std::string reason;  ///< why it ended ("done", "exited with code 3", "heartbeat lost", …)
   std::vector<std::string> failures;  ///< every failure: "component 'x' killed by signal 9 (…)"
+  int signal = 0;  ///< the signal (SIGINT, SIGTERM) that stopped the launch, if one did
 };
 
 struct LaunchOptions {

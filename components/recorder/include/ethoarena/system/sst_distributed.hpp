@@ -40,7 +40,7 @@ struct DistributedSstOptions {
 };
 
 struct DistributedSstResult {
-  int exit_code = 0;                  ///< 0 ok, 1 a component failed, 70 no report / time limit
+  int exit_code = 0;  ///< 0 ok, 1 a component failed, 70 no report / time limit, 128+N signal N
   std::vector<std::string> failures;  ///< "component 'dog_brain' killed by signal 9 (Killed)", …
   bool report = false;                ///< the observer wrote this run's report to `out`
   double wall_s = 0.0;
