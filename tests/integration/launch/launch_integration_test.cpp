@@ -110,6 +110,36 @@ TEST_F(Launch, KilledComponentFailsTheLaunchAndTheOthersAreStopped) {
   EXPECT_NE(err.find("launch: 'ping' stopped"), std::string::npos) << err;
 }
 
+TEST_F(Launch, NotRequiredComponentFailsAloneAndTheLaunchStillExitsOne) {
+  // `lonely` fails at once (a negative rate is a usage error); the others are not stopped: ping
+  // runs its two seconds against pong and ends the launch.
+  const auto file = Write("optional.yaml", Header(154) + R"(components:
+  - name: lonely
+    binary: ethoarena-ping
+    args: [--rate, "-1"]
+    required: false
+  - name: pong
+    binary: ethoarena-pong
+  - name: ping
+    binary: ethoarena-ping
+    args: [--run-for, "2"]
+    params: {count: 0}
+    wait: true
+)");
+  auto launch = Run(file, "launch");
+  const auto st = launch->wait(60s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 1) << launch->err();
+  const auto err = launch->err();
+  EXPECT_NE(err.find("launch: 'lonely' failed but is not required: continuing"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("launch: 'ping' exited with code 0"), std::string::npos) << err;
+  EXPECT_NE(err.find("launch: done"), std::string::npos) << err;
+  EXPECT_NE(err.find("launch: FAILED: component 'lonely' exited with code 2"), std::string::npos)
+      << err;
+  EXPECT_LT(err.find("continuing"), err.find("'ping' exited"));
+}
+
 TEST_F(Launch, RestartPolicyRestartsAndSigtermStopsAllCleanly) {
   constexpr int kDomain = 153;
   const auto file = Write("restart.yaml", Header(kDomain) + R"(components:
@@ -157,6 +187,9 @@ TEST_F(Launch, UnknownBinaryIsAnErrorWithFileAndLine) {
           ":3:13: validation error: component 'x': binary 'ethoarena-does-not-exist' not found"),
       std::string::npos)
       << launch->err();
+  // … and what was expected: the components that are there.
+  EXPECT_NE(launch->err().find("components there: "), std::string::npos) << launch->err();
+  EXPECT_NE(launch->err().find("ethoarena-pong"), std::string::npos) << launch->err();
 }
 
 TEST_F(Launch, UnknownParameterIsAnErrorWithFileAndLine) {
@@ -170,6 +203,21 @@ TEST_F(Launch, UnknownParameterIsAnErrorWithFileAndLine) {
   EXPECT_NE(
       launch->err().find(file + ":6:7: validation error: component 'p' has no parameter 'speed'"),
       std::string::npos)
+      << launch->err();
+  EXPECT_NE(launch->err().find("(known: "), std::string::npos) << launch->err();
+  EXPECT_NE(launch->err().find("count"), std::string::npos) << launch->err();  // ping declares it
+}
+
+TEST_F(Launch, UnknownKeyIsAnErrorNamingTheAllowedOnes) {
+  const auto file =
+      Write("key.yaml", "components:\n  - name: p\n    binary: ethoarena-ping\n    colour: red\n");
+  auto launch = Run(file, "launch");
+  const auto st = launch->wait(20s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 65);
+  EXPECT_NE(launch->err().find(file + ":4:5: validation error: unknown key 'colour' in a component "
+                                      "(allowed: args, "),
+            std::string::npos)
       << launch->err();
 }
 
