@@ -315,6 +315,7 @@ struct Launcher::State {
   std::optional<rt::HeartbeatMonitor> monitor;
   std::vector<Child> children;
   bool any_wait = false;
+  bool started = false;
   std::vector<std::string> failures;
   std::string failed;
   std::string failed_reason;
@@ -333,6 +334,7 @@ Launcher::~Launcher() {
 }
 
 void Launcher::start() {
+  state_->started = true;
   try {
     for (auto& c : state_->children) {
       if (!c.running) state_->spawn(c);
@@ -404,7 +406,8 @@ const std::optional<LaunchResult>& Launcher::outcome() const noexcept {
 
 LaunchResult Launcher::run(std::optional<milliseconds> time_limit) {
   State& s = *state_;
-  start();
+  // Once started, a component that ended stays ended: run() only supervises.
+  if (!s.started) start();
   const auto deadline =
       time_limit ? SteadyClock::now() + *time_limit : SteadyClock::time_point::max();
   while (!s.outcome) {

@@ -81,7 +81,9 @@ class Launcher {
   std::vector<ComponentExit> supervise(std::chrono::milliseconds timeout);
   /// Set once the launch has ended (done, failed, signalled); `run` then only stops.
   [[nodiscard]] const std::optional<LaunchResult>& outcome() const noexcept;
-  /// Supervises until the launch ends or `time_limit` passes, stops everything, returns why.
+  /// Starts everything unless start() was called (a component that ended since is not started
+  /// again), supervises until the launch ends or `time_limit` passes, stops everything, returns
+  /// why.
   LaunchResult run(std::optional<std::chrono::milliseconds> time_limit = std::nullopt);
   /// SIGTERM to every running component's process group, SIGKILL after the grace period.
   void stop();
