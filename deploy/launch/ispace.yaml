@@ -24,20 +24,24 @@ main: observer
 components:
   - name: dog_brain
     executable: ethoarena-dog-brain
+    required: false
     clock: realtime
     params: {seed: "${seed}", profile: "${profile}", model: "${model}"}
   - name: owner
     executable: ethoarena-cyberdevice
+    required: false
     args: [--role, owner, --id, owner]
     clock: realtime
     params: {scenario: "${scenario}"}
   - name: stranger
     executable: ethoarena-cyberdevice
+    required: false
     args: [--role, stranger, --id, stranger]
     clock: realtime
     params: {scenario: "${scenario}"}
   - name: toy
     executable: ethoarena-cyberdevice
+    required: false
     args: [--role, toy, --id, toy]
   - name: observer
     executable: ethoarena-observer

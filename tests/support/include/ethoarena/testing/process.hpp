@@ -89,6 +89,8 @@ class Process {
                                      O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_.c_str(),
                                      O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // Cyclone's sockets are not close-on-exec: without this every child held the test's DDS ports.
+    posix_spawn_file_actions_addclosefrom_np(&actions, 3);
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
     // The test runner may have SIGINT/SIGTERM blocked or ignored: give children the defaults.
