@@ -61,20 +61,13 @@ sst::DogCommand stop_command(const std::optional<sst::Snapshot>& view) {
 
 struct ArenaComponent::Topics {
   Topics(const runtime::Participant& p)
-      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos(),
-              runtime::TopicType<sst_dds::WorldUpdate>::descriptor()),
-        pose(p, sst_dds::topics::kPose, sst_dds::pose_qos(),
-             runtime::TopicType<sst_dds::DevicePose>::descriptor()),
-        command(p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos(),
-                runtime::TopicType<sst_dds::DogCommand>::descriptor()),
-        intent(p, sst_dds::topics::kDeviceIntent, sst_dds::device_intent_qos(),
-               runtime::TopicType<sst_dds::DeviceIntent>::descriptor()),
-        dog_state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos(),
-                  runtime::TopicType<sst_dds::DogState>::descriptor()),
-        dog_info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos(),
-                 runtime::TopicType<sst_dds::DogInfo>::descriptor()),
-        frame(p, sst_dds::topics::kFrame, sst_dds::frame_qos(),
-              runtime::TopicType<sst_dds::Frame>::descriptor()),
+      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos()),
+        pose(p, sst_dds::topics::kPose, sst_dds::pose_qos()),
+        command(p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos()),
+        intent(p, sst_dds::topics::kDeviceIntent, sst_dds::device_intent_qos()),
+        dog_state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos()),
+        dog_info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos()),
+        frame(p, sst_dds::topics::kFrame, sst_dds::frame_qos()),
         world_writer(world),
         pose_writer(pose),
         frame_writer(frame),
@@ -101,10 +94,8 @@ struct ArenaComponent::Topics {
   // Intelligent Space mode only: observed poses in, the tracked bodies' state out.
   struct Tracking {
     Tracking(const runtime::Participant& p, const std::string& observed_topic)
-        : observed(p, observed_topic, sst_dds::pose_qos(),
-                   runtime::TopicType<sst_dds::DevicePose>::descriptor()),
-          status(p, ispace_dds::topics::kTracking, ispace_dds::tracking_qos(),
-                 runtime::TopicType<ispace_dds::TrackedBody>::descriptor()),
+        : observed(p, observed_topic, sst_dds::pose_qos()),
+          status(p, ispace_dds::topics::kTracking, ispace_dds::tracking_qos()),
           observed_reader(observed),
           status_writer(status) {}
     Topic<sst_dds::DevicePose> observed;

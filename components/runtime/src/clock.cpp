@@ -36,8 +36,8 @@ ClockMode clock_mode_from_string(std::string_view text) {
 
 LockstepMaster::LockstepMaster(const Participant& participant, std::chrono::nanoseconds dt,
                                std::chrono::nanoseconds start_time)
-    : tick_topic_(participant, topics::kClockTick, clock_qos(), TopicType<ClockTick>::descriptor()),
-      ack_topic_(participant, topics::kClockAck, clock_qos(), TopicType<ClockAck>::descriptor()),
+    : tick_topic_(participant, topics::kClockTick, clock_qos()),
+      ack_topic_(participant, topics::kClockAck, clock_qos()),
       tick_writer_(tick_topic_),
       ack_reader_(ack_topic_),
       dt_(dt),
@@ -139,8 +139,8 @@ Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last) {
 
 LockstepClient::LockstepClient(const Participant& participant, std::string name)
     : name_(std::move(name)),
-      tick_topic_(participant, topics::kClockTick, clock_qos(), TopicType<ClockTick>::descriptor()),
-      ack_topic_(participant, topics::kClockAck, clock_qos(), TopicType<ClockAck>::descriptor()),
+      tick_topic_(participant, topics::kClockTick, clock_qos()),
+      ack_topic_(participant, topics::kClockAck, clock_qos()),
       tick_reader_(tick_topic_),
       ack_writer_(ack_topic_) {
   ack(Tick{});  // seq 0: registration
