@@ -20,6 +20,12 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::uint32_t kDontCare = std::numeric_limits<std::uint32_t>::max();
 
+// Writes v as key slot i: one NaN, and -0.0 as 0.0, so keys compare as find_rule compares values.
+void put_key_value(std::string& key, std::size_t i, double v) {
+  v = std::isnan(v) ? kNaN : v + 0.0;
+  std::memcpy(key.data() + i * sizeof v, &v, sizeof v);
+}
+
 }  // namespace
 
 struct QModel::Impl {
@@ -176,10 +182,8 @@ struct QModel::Impl {
 
   static std::string values_key(const std::vector<std::vector<double>>& cols, std::size_t k) {
     std::string key(cols.size() * sizeof(double), '\0');
-    for (std::size_t i = 0; i < cols.size(); ++i) {
-      const double v = std::isnan(cols[i][k]) ? kNaN : cols[i][k] + 0.0;
-      std::memcpy(key.data() + i * sizeof v, &v, sizeof v);
-    }
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      put_key_value(key, i, cols[i][k]);
     return key;
   }
 
@@ -222,11 +226,7 @@ struct QModel::Impl {
   bool grouped_values(std::span<const double> o, std::span<double> out) const {
     const std::size_t groups = group_index.size();
     const std::size_t terms = action_terms.size();
-    base.assign(groups, 0.0);
-    for (std::size_t i = 0; i < m(); ++i) {
-      if (std::isnan(o[i])) continue;
-      detail::accumulate_squares(isa, base.data(), group_states[i].data(), o[i], groups);
-    }
+    state_part_of(group_states, o, 0, groups);
     if (std::any_of(base.begin(), base.end(), [](double b) { return b == 0; })) return false;
     group_x.resize(groups * terms);
     for (std::size_t g = 0; g < groups; ++g) {
@@ -273,13 +273,9 @@ struct QModel::Impl {
 
   static std::string rule_key(std::span<const double> state, double action) {
     std::string key((state.size() + 1) * sizeof(double), '\0');
-    auto put = [&](std::size_t i, double v) {
-      v = std::isnan(v) ? kNaN : v + 0.0;  // one NaN, and -0.0 == 0.0 as find_rule compares
-      std::memcpy(key.data() + i * sizeof v, &v, sizeof v);
-    };
     for (std::size_t i = 0; i < state.size(); ++i)
-      put(i, state[i]);
-    put(state.size(), action);
+      put_key_value(key, i, state[i]);
+    put_key_value(key, state.size(), action);
     return key;
   }
 
@@ -331,10 +327,17 @@ struct QModel::Impl {
 
   // The state part of the distances of rules [from, n()) into base[0 .. n() - from).
   void state_part(std::span<const double> o, std::size_t from) const {
-    base.assign(n() - from, 0.0);
+    state_part_of(state_cache, o, from, n() - from);
+  }
+
+  // base[r] = sum over the observed dims of (cols[dim][from + r] - o[dim])^2, r < count; the one
+  // loop behind the per-rule and the per-group distances, so both get the same doubles.
+  void state_part_of(const std::vector<std::vector<double>>& cols, std::span<const double> o,
+                     std::size_t from, std::size_t count) const {
+    base.assign(count, 0.0);
     for (std::size_t i = 0; i < m(); ++i) {
       if (std::isnan(o[i])) continue;
-      detail::accumulate_squares(isa, base.data(), state_cache[i].data() + from, o[i], n() - from);
+      detail::accumulate_squares(isa, base.data(), cols[i].data() + from, o[i], count);
     }
   }
 

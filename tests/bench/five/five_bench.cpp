@@ -52,32 +52,30 @@ void BestActionReference(benchmark::State& st) {
 }
 BENCHMARK(BestActionReference)->Unit(benchmark::kMicrosecond)->Iterations(3);
 
-void BestActionQModelCold(benchmark::State& st) {
-  five::QModelOptions o;
+// Best action on the full grid without the weight cache; `o` picks the path measured.
+void RunBestActionCold(benchmark::State& st, five::QModelOptions o) {
   o.weight_cache_bytes = 0;
   const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1), o);
   for (auto _ : st)
     benchmark::DoNotOptimize(q.best_action(kState));
+}
+
+void BestActionQModelCold(benchmark::State& st) {
+  RunBestActionCold(st, {});
 }
 BENCHMARK(BestActionQModelCold)->Unit(benchmark::kMicrosecond);
 
 void BestActionQModelColdPerRuleRows(benchmark::State& st) {
   five::QModelOptions o;
-  o.weight_cache_bytes = 0;
   o.group_weights = false;
-  const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1), o);
-  for (auto _ : st)
-    benchmark::DoNotOptimize(q.best_action(kState));
+  RunBestActionCold(st, o);
 }
 BENCHMARK(BestActionQModelColdPerRuleRows)->Unit(benchmark::kMicrosecond);
 
 void BestActionQModelColdBaselineKernel(benchmark::State& st) {
   five::QModelOptions o;
-  o.weight_cache_bytes = 0;
   o.kernel = five::Kernel::kBaseline;
-  const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1), o);
-  for (auto _ : st)
-    benchmark::DoNotOptimize(q.best_action(kState));
+  RunBestActionCold(st, o);
 }
 BENCHMARK(BestActionQModelColdBaselineKernel)->Unit(benchmark::kMicrosecond);
 
