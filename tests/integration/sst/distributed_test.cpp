@@ -16,8 +16,6 @@
 #include "ethoarena/render/jpeg.hpp"
 #include "ethoarena/render/png.hpp"
 #include "ethoarena/runtime/reader.hpp"
-#include "ethoarena/sst/in_process_run.hpp"
-#include "ethoarena/sst/report.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
 #include "ethoarena/testing/process.hpp"
 #include "sst_test_support.hpp"
@@ -28,17 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
-
-std::string in_process_report(const system::DistributedSstOptions& o, const fs::path& dir) {
-  sst::RunOptions r;
-  r.scenario = o.scenario;
-  r.model = o.model;
-  r.profile = sst::Profile::load(o.profile);
-  r.seed = o.seed;
-  sst::InProcessRun run(r);
-  sst::write_report(run.run(), dir);
-  return read_file(dir / "report.json");
-}
 
 bool has_colour_variety(const render::Image& image) {
   std::set<int> colours;

@@ -1,9 +1,13 @@
 #pragma once
-// Shared by the distributed SST tests: the standard inputs, and a DDS participant on a test domain.
+// Shared by the distributed SST tests (tests/integration/sst, tests/system/sst_netns): the standard
+// inputs, the in-process report they must reproduce, and a DDS participant on a test domain.
 #include <filesystem>
 #include <string>
 
+#include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/runtime/participant.hpp"
+#include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst/report.hpp"
 #include "ethoarena/system/sst_distributed.hpp"
 
 namespace ethoarena::testing {
@@ -28,6 +32,20 @@ inline system::DistributedSstOptions standard_options(int domain,
   o.launch_file = std::filesystem::path(ETHOARENA_SOURCE_DIR) / "deploy" / "launch" / "sst.yaml";
   o.quiet = true;
   return o;
+}
+
+/// report.json of the in-process run with the same scenario, model, profile and seed as `o`,
+/// written to `dir`.
+inline std::string in_process_report(const system::DistributedSstOptions& o,
+                                     const std::filesystem::path& dir) {
+  sst::RunOptions r;
+  r.scenario = o.scenario;
+  r.model = o.model;
+  r.profile = sst::Profile::load(o.profile);
+  r.seed = o.seed;
+  sst::InProcessRun run(r);
+  sst::write_report(run.run(), dir);
+  return read_file(dir / "report.json");
 }
 
 inline runtime::Participant test_participant(int domain) {

@@ -6,10 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ethoarena/common/staged_output.hpp"
-#include "ethoarena/sst/in_process_run.hpp"
-#include "ethoarena/sst/report.hpp"
-#include "ethoarena/system/sst_distributed.hpp"
+#include "sst_test_support.hpp"
 
 namespace ethoarena::testing {
 namespace {
@@ -60,21 +57,11 @@ TEST(SstNetns, ThreeHostsGiveTheLoopbackReport) {
   if (::geteuid() != 0) GTEST_SKIP() << "needs root (CAP_NET_ADMIN) to create network namespaces";
   const Hosts hosts;
   if (!hosts.ok()) GTEST_SKIP() << "cannot create network namespaces/veth/bridge here";
-  const fs::path scenes = fs::path(ETHOARENA_SOURCE_DIR) / "scenes" / "sst";
-  const fs::path dir = fs::path(::testing::TempDir()) / "ethoarena_sst_netns";
-  fs::remove_all(dir);
-  system::DistributedSstOptions o;
-  o.scenario = (scenes / "standard.scenario").string();
-  o.profile = (scenes / "profiles" / "typical.profile").string();
-  o.model = (scenes / "dog.model").string();
+  const fs::path dir = fresh_dir("netns");
+  system::DistributedSstOptions o = standard_options(70, dir / "netns");
   o.seed = 2;
-  o.out = dir / "netns";
   o.frames = false;
   o.frame_rate = 0;
-  o.domain = 70;
-  o.bin_dir = ETHOARENA_BIN_DIR;
-  o.launch_file = fs::path(ETHOARENA_SOURCE_DIR) / "deploy" / "launch" / "sst.yaml";
-  o.quiet = true;
   o.netns = {{"dog_brain", "ea-sst-brain"}, {"arena", "ea-sst-arena"},
              {"observer", "ea-sst-arena"},  {"owner", "ea-sst-dev"},
              {"stranger", "ea-sst-dev"},    {"toy", "ea-sst-dev"}};
@@ -85,14 +72,7 @@ TEST(SstNetns, ThreeHostsGiveTheLoopbackReport) {
   const auto result = system::run_distributed_sst(o);
   ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front());
 
-  sst::RunOptions r;
-  r.scenario = o.scenario;
-  r.model = o.model;
-  r.profile = sst::Profile::load(o.profile);
-  r.seed = o.seed;
-  sst::InProcessRun run(r);
-  sst::write_report(run.run(), dir / "inprocess");
-  EXPECT_EQ(read_file(dir / "netns" / "report.json"), read_file(dir / "inprocess" / "report.json"));
+  EXPECT_EQ(read_file(dir / "netns" / "report.json"), in_process_report(o, dir / "inprocess"));
 }
 
 }  // namespace
