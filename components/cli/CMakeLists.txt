@@ -1,16 +1,15 @@
-# The `ethoarena` CLI. Each area owns its <area>_commands.cpp and the library it links below;
-# libraries that do not exist yet are skipped, so areas can land one at a time.
+# The `ethoarena` CLI process: main.cpp and one <area>_commands.cpp per area registering its verbs.
+# ethoarena_cli_sst is the distributed SST run (`sst run`): a launch of deploy/launch/sst.yaml with
+# the SST's variables filled in; tests drive it directly.
+add_library(ethoarena_cli_sst STATIC src/sst_distributed.cpp)
+target_include_directories(ethoarena_cli_sst PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ethoarena_cli_sst PUBLIC ethoarena_common ethoarena_runtime ethoarena_launch
+  PRIVATE ethoarena_interfaces yaml-cpp fmt::fmt)
+target_compile_definitions(ethoarena_cli_sst PRIVATE ETHOARENA_LAUNCH_DIR="${CMAKE_SOURCE_DIR}/deploy/launch")
+
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_commands.cpp)
 add_executable(ethoarena main.cpp ${command_sources})
 target_include_directories(ethoarena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ethoarena PRIVATE
-  ethoarena_common CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
-  $<TARGET_NAME_IF_EXISTS:ethoarena_runtime>
-  $<TARGET_NAME_IF_EXISTS:ethoarena_idl_sst>
-  $<TARGET_NAME_IF_EXISTS:ethoarena_idl_ispace>
-  $<TARGET_NAME_IF_EXISTS:ethoarena_launch>
-  $<TARGET_NAME_IF_EXISTS:ethoarena_five>
-  $<TARGET_NAME_IF_EXISTS:ethoarena_friq>
-  $<TARGET_NAME_IF_EXISTS:ethoarena_automaton>
-  $<TARGET_NAME_IF_EXISTS:ethoarena_sst>
-  $<TARGET_NAME_IF_EXISTS:ethoarena_system>)
+target_link_libraries(ethoarena PRIVATE ethoarena_cli_sst ethoarena_recording ethoarena_interfaces
+  ethoarena_launch ethoarena_runtime ethoarena_five ethoarena_friq ethoarena_automaton ethoarena_sst
+  ethoarena_common CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

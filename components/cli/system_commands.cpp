@@ -16,13 +16,13 @@
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/runtime/participant.hpp"
 #include "ethoarena/runtime/signals.hpp"
-#include "ethoarena/system/recorder.hpp"
-#include "ethoarena/system/sst_distributed.hpp"
+#include "ethoarena/recording/recorder.hpp"
+#include "ethoarena/cli/sst_distributed.hpp"
 
 namespace ethoarena::cli {
 
 int run_sst_distributed(const DistributedSstRequest& request, Context& context) {
-  system::DistributedSstOptions o;
+  cli::DistributedSstOptions o;
   o.scenario = request.scenario;
   o.profile = request.profile;
   o.model = request.model;
@@ -38,10 +38,10 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
   if (!context.quiet()) {
     std::fprintf(stderr, "sst: distributed %s run on DDS domain %d (launch file %s)\n",
                  o.realtime ? "real-time" : "lock-step", o.domain,
-                 system::default_launch_file().c_str());
+                 cli::default_launch_file().c_str());
   }
   // Failures are printed as they happen (unless -q); every launcher event is in DIR/logs/.
-  const auto result = system::run_distributed_sst(o);
+  const auto result = cli::run_distributed_sst(o);
   const std::filesystem::path out = std::filesystem::absolute(o.out);
   if (result.report && !context.quiet()) {
     std::fputs(read_file(out / "report.txt").c_str(), stdout);
@@ -81,7 +81,7 @@ void add_system_commands(CLI::App& app, Context& context) {
     runtime::DomainOptions d;
     if (rec->domain >= 0) d.domain_id = rec->domain;
     const runtime::Participant participant(d);
-    system::Recorder recorder(participant, rec->topics);
+    recording::Recorder recorder(participant, rec->topics);
     signals.set_callback([&recorder](int) { recorder.request_stop(); });
     if (signals.received() != 0) recorder.request_stop();
     if (!context.quiet()) {
@@ -106,7 +106,7 @@ void add_system_commands(CLI::App& app, Context& context) {
 
   struct ReplayArgs {
     std::string file;
-    system::ReplayOptions options;
+    recording::ReplayOptions options;
     double step_timeout = 10;
     int domain = -1;
   };
@@ -129,12 +129,12 @@ void add_system_commands(CLI::App& app, Context& context) {
       ->capture_default_str();
   replay->add_option("--domain", rep->domain, "DDS domain (default: $ETHOARENA_DOMAIN)");
   replay->callback([rep, &context] {
-    const system::Recording recording =
-        system::read_recording(rep->file);  // checked before anything is sent
+    const recording::Recording recording =
+        recording::read_recording(rep->file);  // checked before anything is sent
     runtime::DomainOptions d;
     if (rep->domain >= 0) d.domain_id = rep->domain;
     const runtime::Participant participant(d);
-    system::Replayer replayer(participant, recording);
+    recording::Replayer replayer(participant, recording);
     auto options = rep->options;
     options.step_timeout = std::chrono::milliseconds(static_cast<long>(rep->step_timeout * 1000));
     const auto stats = replayer.run(options);

@@ -1,9 +1,6 @@
 # ethoarena-cyberdevice: a scripted or operator-driven participant (owner, stranger, toy).
-if(ETHOARENA_CORE_ONLY OR NOT TARGET ethoarena_sst)
-  return()
-endif()
 add_library(ethoarena_cyberdevice STATIC src/cyberdevice_component.cpp)
 target_include_directories(ethoarena_cyberdevice PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ethoarena_cyberdevice PUBLIC ethoarena_sst ethoarena_sst_bridge ethoarena_runtime)
+target_link_libraries(ethoarena_cyberdevice PUBLIC ethoarena_sst ethoarena_interfaces ethoarena_runtime)
 add_executable(ethoarena-cyberdevice main.cpp)
 target_link_libraries(ethoarena-cyberdevice PRIVATE ethoarena_cyberdevice)

@@ -1,6 +1,3 @@
-if(ETHOARENA_CORE_ONLY OR NOT TARGET ethoarena_idl_sst)
-  return()
-endif()
 add_executable(ethoarena-vision-sim main.cpp vision_sim.cpp)
-target_link_libraries(ethoarena-vision-sim PRIVATE ethoarena_ispace_io ethoarena_idl_ispace ethoarena_idl_sst
+target_link_libraries(ethoarena-vision-sim PRIVATE ethoarena_ispace_io ethoarena_interfaces
   ethoarena_runtime ethoarena_wire)

@@ -1,1 +1,10 @@
-ethoarena_add_subdirectories()
+# Benchmarks (not tests): Google Benchmark binaries and bench CLIs; numbers in docs/perf.md.
+if(NOT ETHOARENA_BENCH)
+  return()
+endif()
+foreach(area five friq sst ispace)
+  add_subdirectory(${area})
+endforeach()
+if(NOT ETHOARENA_CORE_ONLY)
+  add_subdirectory(render)
+endif()

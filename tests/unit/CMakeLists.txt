@@ -1,1 +1,9 @@
-ethoarena_add_subdirectories()
+# Unit tests of core/ (also in the core-only sanitizer build) and of the framework libraries.
+foreach(area common five friq automaton sst wire)
+  add_subdirectory(${area})
+endforeach()
+if(NOT ETHOARENA_CORE_ONLY)
+  foreach(area runtime render arena)
+    add_subdirectory(${area})
+  endforeach()
+endif()

@@ -1,5 +1,2 @@
-if(ETHOARENA_CORE_ONLY)
-  return()
-endif()
 add_executable(ethoarena-ping main.cpp)
 target_link_libraries(ethoarena-ping PRIVATE ethoarena_runtime)

@@ -1,5 +1,2 @@
-if(ETHOARENA_CORE_ONLY)
-  return()
-endif()
 add_executable(ethoarena-pong main.cpp)
 target_link_libraries(ethoarena-pong PRIVATE ethoarena_runtime)

@@ -5,32 +5,28 @@ ethoarena_gtest(ispace_io_tests
   LABELS integration)
 
 # The components as processes on DDS (domains 100-149); needs the distributed SST's topics.
-if(TARGET ethoarena_idl_sst)
-  add_executable(ispace_fake_dog fake_dog.cpp)
-  target_link_libraries(ispace_fake_dog PRIVATE ethoarena_idl_sst ethoarena_runtime)
-  ethoarena_gtest(ispace_component_tests
-    SOURCES components_test.cpp
-    LIBS ethoarena_ispace_io ethoarena_idl_ispace ethoarena_idl_sst ethoarena_runtime ethoarena_wire
-      ethoarena_test_support
-    LABELS integration
-    PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
-  add_dependencies(ispace_component_tests ispace_fake_dog ethoarena-vision-adapter ethoarena-robot-bridge
-    ethoarena-robot-sim ethoarena-vision-sim)
-  # deploy/launch/ispace.yaml: launcher variables only, binaries exist, components wired consistently.
-  ethoarena_gtest(ispace_launch_tests
-    SOURCES launch_file_test.cpp
-    LIBS ethoarena_wire ethoarena_sst yaml-cpp
-    LABELS integration)
-  add_dependencies(ispace_launch_tests ethoarena-vision-adapter ethoarena-robot-bridge ethoarena-robot-sim
-    ethoarena-vision-sim)
-endif()
+add_executable(ispace_fake_dog fake_dog.cpp)
+target_link_libraries(ispace_fake_dog PRIVATE ethoarena_interfaces ethoarena_runtime)
+ethoarena_gtest(ispace_component_tests
+  SOURCES components_test.cpp
+  LIBS ethoarena_ispace_io ethoarena_interfaces ethoarena_runtime ethoarena_wire
+    ethoarena_test_support
+  LABELS integration
+  PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+add_dependencies(ispace_component_tests ispace_fake_dog ethoarena-vision-adapter ethoarena-robot-bridge
+  ethoarena-robot-sim ethoarena-vision-sim)
+# deploy/launch/ispace.yaml: launcher variables only, binaries exist, components wired consistently.
+ethoarena_gtest(ispace_launch_tests
+  SOURCES launch_file_test.cpp
+  LIBS ethoarena_wire ethoarena_sst yaml-cpp
+  LABELS integration)
+add_dependencies(ispace_launch_tests ethoarena-vision-adapter ethoarena-robot-bridge ethoarena-robot-sim
+  ethoarena-vision-sim)
 
 # The arena's Intelligent Space mode as a process: the test publishes observed poses (domains 130-132).
-if(TARGET ethoarena_arena)
-  ethoarena_gtest(ispace_arena_tests
-    SOURCES arena_tracking_test.cpp
-    LIBS ethoarena_idl_ispace ethoarena_idl_sst ethoarena_runtime ethoarena_test_support
-    LABELS integration
-    PROPERTIES TIMEOUT 120)
-  add_dependencies(ispace_arena_tests ethoarena-arena)
-endif()
+ethoarena_gtest(ispace_arena_tests
+  SOURCES arena_tracking_test.cpp
+  LIBS ethoarena_interfaces ethoarena_runtime ethoarena_test_support
+  LABELS integration
+  PROPERTIES TIMEOUT 120)
+add_dependencies(ispace_arena_tests ethoarena-arena)

@@ -1,6 +1,3 @@
-if(ETHOARENA_CORE_ONLY)
-  return()
-endif()
 ethoarena_gtest(launch_integration_tests
   SOURCES launch_integration_test.cpp
   LIBS ethoarena_launch ethoarena_test_support
@@ -9,18 +6,12 @@ ethoarena_gtest(launch_integration_tests
 add_dependencies(launch_integration_tests ethoarena-ping ethoarena-pong ethoarena)
 
 # deploy/: docker-compose.yml against deploy/launch/sst.yaml, both launch files through the launcher.
-if(TARGET ethoarena_system)
-  ethoarena_gtest(deploy_files_tests
+ethoarena_gtest(deploy_files_tests
     SOURCES deploy_files_test.cpp
-    LIBS ethoarena_system ethoarena_launch ethoarena_test_support yaml-cpp
+    LIBS ethoarena_cli_sst ethoarena_recording ethoarena_launch ethoarena_test_support yaml-cpp
     LABELS integration
     PROPERTIES TIMEOUT 120)
   add_dependencies(deploy_files_tests ethoarena ethoarena-arena ethoarena-dog-brain
     ethoarena-cyberdevice ethoarena-observer)
-  foreach(ispace_binary ethoarena-robot-sim ethoarena-vision-sim ethoarena-vision-adapter
-          ethoarena-robot-bridge)
-    if(TARGET ${ispace_binary})
-      add_dependencies(deploy_files_tests ${ispace_binary})
-    endif()
-  endforeach()
-endif()
+  add_dependencies(deploy_files_tests ethoarena-robot-sim ethoarena-vision-sim ethoarena-vision-adapter
+    ethoarena-robot-bridge)

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "ethoarena/launch/launch_file.hpp"
-#include "ethoarena/system/sst_distributed.hpp"
+#include "ethoarena/cli/sst_distributed.hpp"
 #include "ethoarena/testing/process.hpp"
 
 namespace ethoarena::testing {
@@ -76,11 +76,11 @@ Command parse_command(const YAML::Node& command) {
 }
 
 launch::LaunchSpec sst_spec() {
-  system::DistributedSstOptions o;
+  cli::DistributedSstOptions o;
   o.out = "/tmp/unused";
   launch::ParseOptions parse;
   parse.search_path = {ETHOARENA_BIN_DIR};
-  parse.variables = system::sst_launch_variables(o, "/tmp/unused-frames");
+  parse.variables = cli::sst_launch_variables(o, "/tmp/unused-frames");
   return launch::parse_launch_file(kDeploy / "launch" / "sst.yaml", parse);
 }
 

@@ -1,6 +1,3 @@
-if(ETHOARENA_CORE_ONLY)
-  return()
-endif()
 ethoarena_gtest(runtime_integration_tests
   SOURCES runtime_integration_test.cpp
   LIBS ethoarena_runtime ethoarena_test_support

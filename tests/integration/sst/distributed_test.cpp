@@ -45,7 +45,7 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
   options.seed = 3;
   options.frame_rate = 0.05;  // a frame every 20 simulated seconds
   const std::string expected = in_process_report(options, dir / "inprocess");
-  const auto result = system::run_distributed_sst(options);
+  const auto result = cli::run_distributed_sst(options);
   ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front())
                                  << "; logs in " << (dir / "distributed" / "logs");
   EXPECT_TRUE(result.failures.empty());
@@ -108,7 +108,7 @@ TEST(DistributedSst, KilledDogBrainStopsTheDogAndARestartResumes) {
   const auto participant = test_participant(51);
   const auto topic = pose_topic(participant);
   const runtime::Reader<sst_dds::DevicePose> poses(topic);
-  system::SstLaunch launch(options);
+  cli::SstLaunch launch(options);
   launch.start();
   // The dog moves under the brain's commands.
   ASSERT_TRUE(wait_for(
@@ -158,7 +158,7 @@ TEST(DistributedSst, KilledCyberdeviceIsReportedAndTheRunCarriesOn) {
   const auto participant = test_participant(52);
   const auto topic = pose_topic(participant);
   const runtime::Reader<sst_dds::DevicePose> poses(topic);
-  system::SstLaunch launch(options);
+  cli::SstLaunch launch(options);
   launch.start();
   ASSERT_TRUE(wait_for(
       poses, [](const auto& p) { return is_dog(p) && p.time > 60.0; }, 60s));
@@ -221,7 +221,7 @@ TEST(DistributedSst, LateJoinerGetsEveryDeviceAtOnce) {
   auto options = standard_options(53, dir / "out");
   options.frames = false;
   options.realtime = true;
-  system::SstLaunch launch(options);
+  cli::SstLaunch launch(options);
   launch.start();
   {
     const auto early = test_participant(53);
@@ -273,7 +273,7 @@ TEST(DistributedSst, FramesArriveOnTheFrameTopicAsJpeg) {
                                              sst_dds::frame_qos(),
                                              runtime::TopicType<sst_dds::Frame>::descriptor());
   const runtime::Reader<sst_dds::Frame> frames(topic);
-  system::SstLaunch launch(options);
+  cli::SstLaunch launch(options);
   launch.start();
   ASSERT_TRUE(frames.wait_for_data(30s));
   const auto deadline = Clock::now() + 10s;

@@ -21,7 +21,7 @@ using namespace std::chrono_literals;
 launch::ParseOptions sst_parse_options() {
   launch::ParseOptions o;
   o.search_path = {ETHOARENA_BIN_DIR};
-  o.variables = system::sst_launch_variables(standard_options(0, "/tmp/ethoarena_sst_unused"), "");
+  o.variables = cli::sst_launch_variables(standard_options(0, "/tmp/ethoarena_sst_unused"), "");
   return o;
 }
 

@@ -1,6 +1,6 @@
 // The recorder on real DDS (domains 56–58, 81–82): samples, latched topics, dispose/unregister,
 // damaged files and payloads that do not decode.
-#include "ethoarena/system/recorder.hpp"
+#include "ethoarena/recording/recorder.hpp"
 
 #include <fmt/format.h>
 #include <google/protobuf/io/coded_stream.h>
@@ -54,7 +54,7 @@ class RecordingThread {
   ~RecordingThread() { stop(); }
   RecordingThread(const RecordingThread&) = delete;
   RecordingThread& operator=(const RecordingThread&) = delete;
-  system::Recorder& recorder() { return recorder_; }
+  recording::Recorder& recorder() { return recorder_; }
   const fs::path& stop() {
     recorder_.request_stop();
     if (worker_.joinable()) worker_.join();
@@ -62,7 +62,7 @@ class RecordingThread {
   }
 
  private:
-  system::Recorder recorder_;
+  recording::Recorder recorder_;
   fs::path file_;
   std::thread worker_;
 };
@@ -96,7 +96,7 @@ fs::path make_recording(const fs::path& dir) {
 
 TEST(Recorder, RecordsAndReplaysSamplesWithSourceTimestampsAndRestoresLatchedTopics) {
   const fs::path file = make_recording(fresh_dir("recorder"));
-  const system::Recording rec = system::read_recording(file);
+  const recording::Recording rec = recording::read_recording(file);
   ASSERT_EQ(rec.topics.size(), 2U);
   EXPECT_EQ(rec.topics[0].type_name, "ethoarena::sst::DogCommand");
   ASSERT_EQ(rec.samples.size(), 6U);
@@ -104,7 +104,7 @@ TEST(Recorder, RecordsAndReplaysSamplesWithSourceTimestampsAndRestoresLatchedTop
   const auto p = test_participant(57);
   const auto topic = command_topic(p);
   const runtime::Reader<sst_dds::DogCommand> reader(topic);
-  system::Replayer replay(p, rec);
+  recording::Replayer replay(p, rec);
   std::thread replayer([&] { (void)replay.run({.rate = 4.0}); });
   std::vector<std::pair<double, dds_time_t>> got;
   const auto deadline = Clock::now() + 20s;
@@ -131,7 +131,7 @@ TEST(Recorder, RecordsAndReplaysSamplesWithSourceTimestampsAndRestoresLatchedTop
 TEST(Recorder, UnknownTopicIsRejectedNamingTheKnownOnes) {
   const auto p = test_participant(58);
   try {
-    system::Recorder recorder(p, {"ethoarena/sst/nonesuch"});
+    recording::Recorder recorder(p, {"ethoarena/sst/nonesuch"});
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.category(), ErrorCategory::kValidation);
@@ -145,7 +145,7 @@ void expect_offset_error(const fs::path& bad, const std::string& content, const 
                          const std::string& expected) {
   write_file_atomically(bad, content);
   try {
-    (void)system::read_recording(bad);
+    (void)recording::read_recording(bad);
     ADD_FAILURE() << "no error for " << what;
   } catch (const Error& e) {
     EXPECT_EQ(e.category(), ErrorCategory::kParse) << what;
@@ -221,12 +221,12 @@ TEST(Recorder, PayloadThatDoesNotDecodeIsRejectedAtItsOffsetBeforeReplay) {
                                   bad.string(), offset));
 
   // A Recording built in memory is checked by the Replayer before it writes anything.
-  system::Recording rec = system::read_recording(make_recording(dir / "again"));
+  recording::Recording rec = recording::read_recording(make_recording(dir / "again"));
   rec.samples.back().cdr.resize(6);
   const auto p = test_participant(57);
   const auto topic = command_topic(p);
   const runtime::Reader<sst_dds::DogCommand> reader(topic);
-  EXPECT_THROW({ const system::Replayer replayer(p, rec); }, Error);
+  EXPECT_THROW({ const recording::Replayer replayer(p, rec); }, Error);
   EXPECT_TRUE(reader.take(16).empty());
 }
 
@@ -260,18 +260,18 @@ TEST(Recorder, DisposeAndUnregisterAreRecordedAndReplayed) {
     file = recording.stop();
     (void)dds_delete(writer);
   }
-  const system::Recording rec = system::read_recording(file);
+  const recording::Recording rec = recording::read_recording(file);
   std::map<std::uint32_t, int> changes;
   for (const auto& s : rec.samples) {
     if (!s.valid_data) ++changes[s.instance_state];
   }
-  EXPECT_EQ(changes[static_cast<std::uint32_t>(system::InstanceState::kDisposed)], 1);
-  EXPECT_EQ(changes[static_cast<std::uint32_t>(system::InstanceState::kNoWriters)], 1);
+  EXPECT_EQ(changes[static_cast<std::uint32_t>(recording::InstanceState::kDisposed)], 1);
+  EXPECT_EQ(changes[static_cast<std::uint32_t>(recording::InstanceState::kNoWriters)], 1);
 
   const auto p = test_participant(82);
   const auto topic = pose_topic(p);
   const runtime::Reader<sst_dds::DevicePose> reader(topic);
-  system::Replayer replay(p, rec);
+  recording::Replayer replay(p, rec);
   const auto stats = replay.run({.rate = 0});
   EXPECT_EQ(stats.written, 3U);
   EXPECT_EQ(stats.disposed, 1U);

@@ -15,7 +15,7 @@
 #include "ethoarena/runtime/clock.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
-#include "ethoarena/system/recorder.hpp"
+#include "ethoarena/recording/recorder.hpp"
 #include "ethoarena/testing/process.hpp"
 #include "sst_test_support.hpp"
 
@@ -58,11 +58,11 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
   std::uint64_t recorded = 0;
   {
     const auto p = test_participant(kRunDomain);
-    system::Recorder recorder(
+    recording::Recorder recorder(
         p, {sst_dds::topics::kWorld, sst_dds::topics::kDogState, sst_dds::topics::kDogInfo,
             runtime::topics::kClockTick, runtime::topics::kClockAck});
     std::thread worker([&] { recorded = recorder.record(file, Clock::now() + 300s); });
-    system::SstLaunch launch(options);
+    cli::SstLaunch launch(options);
     launch.start();
     // Joins the lock-step once it hears every writer it records (the arena's world and ticks,
     // the brain's state and info, the acks of brain, owner, stranger and observer), and answers
@@ -89,7 +89,7 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
     worker.join();
     ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front());
   }
-  const system::Recording rec = system::read_recording(file);
+  const recording::Recording rec = recording::read_recording(file);
   ASSERT_EQ(rec.samples.size(), recorded);
   std::map<std::string, std::uint64_t> valid;
   for (const auto& s : rec.samples) {
@@ -112,7 +112,7 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
       {{"ETHOARENA_DOMAIN", std::to_string(kReplayDomain)}, {"CYCLONEDDS_URI", LoopbackUri()}},
       logs.path(), "observer");
   const auto p = test_participant(kReplayDomain);
-  system::Replayer replayer(p, rec);
+  recording::Replayer replayer(p, rec);
   const auto stats = replayer.run({.lockstep = true, .wait_for = {"observer"}});
   EXPECT_EQ(stats.ticks, ticks);
   EXPECT_TRUE(stats.unmatched.empty()) << fmt::format("{}", fmt::join(stats.unmatched, ", "));

@@ -8,7 +8,7 @@
 #include "ethoarena/runtime/participant.hpp"
 #include "ethoarena/sst/in_process_run.hpp"
 #include "ethoarena/sst/report.hpp"
-#include "ethoarena/system/sst_distributed.hpp"
+#include "ethoarena/cli/sst_distributed.hpp"
 
 namespace ethoarena::testing {
 
@@ -19,9 +19,9 @@ inline std::filesystem::path loopback_config() {
   return std::filesystem::path(ETHOARENA_SOURCE_DIR) / "deploy" / "cyclonedds" / "loopback.xml";
 }
 
-inline system::DistributedSstOptions standard_options(int domain,
+inline cli::DistributedSstOptions standard_options(int domain,
                                                       const std::filesystem::path& out) {
-  system::DistributedSstOptions o;
+  cli::DistributedSstOptions o;
   o.scenario = (scenes() / "standard.scenario").string();
   o.profile = (scenes() / "profiles" / "typical.profile").string();
   o.model = (scenes() / "dog.model").string();
@@ -36,7 +36,7 @@ inline system::DistributedSstOptions standard_options(int domain,
 
 /// report.json of the in-process run with the same scenario, model, profile and seed as `o`,
 /// written to `dir`.
-inline std::string in_process_report(const system::DistributedSstOptions& o,
+inline std::string in_process_report(const cli::DistributedSstOptions& o,
                                      const std::filesystem::path& dir) {
   sst::RunOptions r;
   r.scenario = o.scenario;

@@ -1,12 +1,9 @@
 # The Strange Situation Test in the Intelligent Space, end to end: `ethoarena launch
 # deploy/launch/ispace.yaml` with the robot and vision simulators, in real time (domain 133, UDP port
 # 7600 of the launch file).
-if(ETHOARENA_CORE_ONLY OR NOT TARGET ethoarena_arena OR NOT TARGET ethoarena_idl_ispace)
-  return()
-endif()
 ethoarena_gtest(ispace_system_tests
   SOURCES ispace_sst_test.cpp
-  LIBS ethoarena_idl_ispace ethoarena_idl_sst ethoarena_runtime ethoarena_test_support
+  LIBS ethoarena_interfaces ethoarena_runtime ethoarena_test_support
     nlohmann_json::nlohmann_json
   LABELS system
   PROPERTIES TIMEOUT 180)

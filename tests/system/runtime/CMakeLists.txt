@@ -1,6 +1,3 @@
-if(ETHOARENA_CORE_ONLY)
-  return()
-endif()
 ethoarena_gtest(runtime_system_tests
   SOURCES netns_test.cpp
   LIBS ethoarena_runtime ethoarena_test_support

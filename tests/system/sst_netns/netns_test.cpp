@@ -58,7 +58,7 @@ TEST(SstNetns, ThreeHostsGiveTheLoopbackReport) {
   const Hosts hosts;
   if (!hosts.ok()) GTEST_SKIP() << "cannot create network namespaces/veth/bridge here";
   const fs::path dir = fresh_dir("netns");
-  system::DistributedSstOptions o = standard_options(70, dir / "netns");
+  cli::DistributedSstOptions o = standard_options(70, dir / "netns");
   o.seed = 2;
   o.frames = false;
   o.frame_rate = 0;
@@ -69,7 +69,7 @@ TEST(SstNetns, ThreeHostsGiveTheLoopbackReport) {
       fs::path(ETHOARENA_SOURCE_DIR) / "tests" / "system" / "sst_netns" / "netns.xml";
   for (const auto& [name, ns] : o.netns)
     o.dds_config[name] = config;
-  const auto result = system::run_distributed_sst(o);
+  const auto result = cli::run_distributed_sst(o);
   ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front());
 
   EXPECT_EQ(read_file(dir / "netns" / "report.json"), in_process_report(o, dir / "inprocess"));

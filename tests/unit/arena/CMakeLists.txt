@@ -1,7 +1,4 @@
 # The arena's logic without DDS: the Intelligent Space mode's trackers and tracked bodies.
-if(ETHOARENA_CORE_ONLY OR NOT TARGET ethoarena_arena)
-  return()
-endif()
 ethoarena_gtest(arena_tests
   SOURCES body_tracker_test.cpp tracked_bodies_test.cpp
   LIBS ethoarena_arena)

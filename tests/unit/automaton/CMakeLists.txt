@@ -1,6 +1,3 @@
-if(NOT TARGET ethoarena_five)
-  return()
-endif()
 ethoarena_gtest(automaton_tests
   SOURCES automaton_test.cpp fusion_test.cpp five_transition_test.cpp
   LIBS ethoarena_automaton)

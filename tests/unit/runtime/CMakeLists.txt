@@ -1,6 +1,3 @@
-if(ETHOARENA_CORE_ONLY)
-  return()
-endif()
 ethoarena_gtest(runtime_tests
   SOURCES parameters_test.cpp qos_test.cpp lifecycle_test.cpp liveness_test.cpp dds_test.cpp
   LIBS ethoarena_runtime)

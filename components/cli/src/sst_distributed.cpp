@@ -1,4 +1,4 @@
-#include "ethoarena/system/sst_distributed.hpp"
+#include "ethoarena/cli/sst_distributed.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/launch/launch_file.hpp"
 
-namespace ethoarena::system {
+namespace ethoarena::cli {
 namespace fs = std::filesystem;
 
 fs::path default_launch_file() {
@@ -147,4 +147,4 @@ DistributedSstResult run_distributed_sst(const DistributedSstOptions& options) {
   return launch.wait(options.realtime ? std::chrono::seconds(3600) : std::chrono::seconds(600));
 }
 
-}  // namespace ethoarena::system
+}  // namespace ethoarena::cli

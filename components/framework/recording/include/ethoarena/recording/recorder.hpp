@@ -27,7 +27,7 @@
 
 #include "ethoarena/runtime/participant.hpp"
 
-namespace ethoarena::system {
+namespace ethoarena::recording {
 
 /// Names of the topics the recorder knows (the SST's and the runtime's).
 [[nodiscard]] std::vector<std::string> recordable_topics();
@@ -132,4 +132,4 @@ class Replayer {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace ethoarena::system
+}  // namespace ethoarena::recording

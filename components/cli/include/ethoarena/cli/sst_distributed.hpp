@@ -16,7 +16,7 @@
 
 #include "ethoarena/launch/launcher.hpp"
 
-namespace ethoarena::system {
+namespace ethoarena::cli {
 
 struct DistributedSstOptions {
   std::string scenario;  ///< as given to the in-process run (the report names it verbatim)
@@ -84,4 +84,4 @@ class SstLaunch {
 /// Runs the whole test and waits for it (the `ethoarena sst run` distributed path).
 [[nodiscard]] DistributedSstResult run_distributed_sst(const DistributedSstOptions& options);
 
-}  // namespace ethoarena::system
+}  // namespace ethoarena::cli

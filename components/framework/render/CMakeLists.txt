@@ -1,8 +1,5 @@
 # ethoarena_render: headless 3D frames of the arena (OSMesa behind GlContext), JPEG and PNG codecs.
 # Independent of core/sst: it draws a plain Scene description that the arena fills in.
-if(ETHOARENA_CORE_ONLY)
-  return()
-endif()
 add_library(ethoarena_render
   src/camera.cpp
   src/image.cpp

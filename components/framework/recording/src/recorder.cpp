@@ -1,4 +1,4 @@
-#include "ethoarena/system/recorder.hpp"
+#include "ethoarena/recording/recorder.hpp"
 
 #include <dds/dds.h>
 #include <dds/ddsi/ddsi_cdrstream.h>
@@ -28,7 +28,7 @@
 #include "ethoarena/sst_dds/topics.hpp"
 #include "recording.pb.h"
 
-namespace ethoarena::system {
+namespace ethoarena::recording {
 namespace {
 
 namespace pb = ethoarena::recorder;
@@ -796,4 +796,4 @@ ReplayStats Replayer::run(const ReplayOptions& options) {
   return stats;
 }
 
-}  // namespace ethoarena::system
+}  // namespace ethoarena::recording

@@ -1,8 +1,5 @@
 # ethoarena_runtime: RAII over the Cyclone DDS C API, QoS presets, lifecycle, parameters, heartbeat,
 # clock. Every component process links it.
-if(ETHOARENA_CORE_ONLY)
-  return()
-endif()
 add_library(ethoarena_runtime STATIC
   src/clock.cpp
   src/component.cpp
@@ -19,8 +16,6 @@ add_library(ethoarena_runtime STATIC
   src/type_registry.cpp
   src/waitset.cpp)
 add_library(ethoarena::runtime ALIAS ethoarena_runtime)
-target_include_directories(ethoarena_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  $<TARGET_PROPERTY:ethoarena_idl_runtime,INTERFACE_INCLUDE_DIRECTORIES>)
-# The idlc output is compiled (as C) into this library only, not again into every consumer.
-target_link_libraries(ethoarena_runtime PRIVATE ethoarena_idl_runtime yaml-cpp CLI11::CLI11
-  PUBLIC ethoarena_common CycloneDDS::ddsc fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(ethoarena_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ethoarena_runtime PRIVATE yaml-cpp CLI11::CLI11
+  PUBLIC ethoarena_idl_runtime ethoarena_common CycloneDDS::ddsc fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)

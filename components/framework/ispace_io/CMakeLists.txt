@@ -1,8 +1,5 @@
 # Transports of the Intelligent Space devices: UDP sockets, serial lines and pseudo-terminals (RAII over
 # POSIX), and the robot links the bridge and the robot simulator speak over them. No DDS here.
-if(ETHOARENA_CORE_ONLY)
-  return()
-endif()
 add_library(ethoarena_ispace_io
   src/fd.cpp
   src/udp.cpp
