@@ -26,9 +26,6 @@ using runtime::Topic;
 using runtime::Writer;
 using Clock = std::chrono::steady_clock;
 
-constexpr std::uint8_t kPhaseInitial = 0;
-constexpr std::uint8_t kPhaseDecision = 1;
-constexpr std::uint8_t kPhaseFinal = 2;
 
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
@@ -61,13 +58,13 @@ sst::DogCommand stop_command(const std::optional<sst::Snapshot>& view) {
 
 struct ArenaComponent::Topics {
   Topics(const runtime::Participant& p)
-      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos()),
-        pose(p, sst_dds::topics::kPose, sst_dds::pose_qos()),
-        command(p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos()),
-        intent(p, sst_dds::topics::kDeviceIntent, sst_dds::device_intent_qos()),
-        dog_state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos()),
-        dog_info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos()),
-        frame(p, sst_dds::topics::kFrame, sst_dds::frame_qos()),
+      : world(p, sst_dds::topics::world),
+        pose(p, sst_dds::topics::pose),
+        command(p, sst_dds::topics::dog_command),
+        intent(p, sst_dds::topics::device_intent),
+        dog_state(p, sst_dds::topics::dog_state),
+        dog_info(p, sst_dds::topics::dog_info),
+        frame(p, sst_dds::topics::frame),
         world_writer(world),
         pose_writer(pose),
         frame_writer(frame),
@@ -94,8 +91,8 @@ struct ArenaComponent::Topics {
   // Intelligent Space mode only: observed poses in, the tracked bodies' state out.
   struct Tracking {
     Tracking(const runtime::Participant& p, const std::string& observed_topic)
-        : observed(p, observed_topic, sst_dds::pose_qos()),
-          status(p, ispace_dds::topics::kTracking, ispace_dds::tracking_qos()),
+        : observed(p, observed_topic, sst_dds::topics::pose.qos),
+          status(p, ispace_dds::topics::tracking),
           observed_reader(observed),
           status_writer(status) {}
     Topic<sst_dds::DevicePose> observed;
@@ -185,7 +182,7 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
                   "tracked bodies need sync realtime: a robot or a person does not wait for "
                   "lock-step ticks");
     }
-    if (observed_topic_ == ctx.resolve(sst_dds::topics::kPose)) {
+    if (observed_topic_ == ctx.resolve(sst_dds::topics::pose.name)) {
       throw Error(ErrorCategory::kValidation,
                   fmt::format("observed_pose_topic {} is the arena's own pose topic: a tracked "
                               "body would follow itself (give the vision adapter a pose_topic of "
@@ -240,7 +237,7 @@ void ArenaComponent::on_execute(runtime::ComponentContext& ctx, const runtime::T
     lockstep_step(ctx);
 }
 
-void ArenaComponent::publish_update(std::uint64_t tick, std::uint8_t phase,
+void ArenaComponent::publish_update(std::uint64_t tick, sst_dds::Phase phase,
                                     const std::optional<sst::Snapshot>& decision) {
   sst_dds::WorldUpdate u{};
   u.tick = tick;
@@ -392,7 +389,7 @@ void ArenaComponent::lockstep_step(runtime::ComponentContext& ctx) {
     const sst::Snapshot initial = sim_->world().snapshot();
     publish_poses(initial);
     const std::uint64_t tick = master_->ticks_done() + 1;
-    publish_update(tick, kPhaseInitial, initial);
+    publish_update(tick, ethoarena_sst_PHASE_INITIAL, initial);
     (void)master_->step(step_timeout_);
     wait_for_intents(ctx, tick);
     started_ = true;
@@ -402,7 +399,7 @@ void ArenaComponent::lockstep_step(runtime::ComponentContext& ctx) {
   }
   const std::uint64_t tick = master_->ticks_done() + 1;
   if (sim_->finished()) {
-    publish_update(tick, kPhaseFinal, std::nullopt);
+    publish_update(tick, ethoarena_sst_PHASE_FINAL, std::nullopt);
     (void)master_->step(step_timeout_, true);
     if (last_after_) maybe_render(*last_after_, true);
     const double wall = std::chrono::duration<double>(Clock::now() - started_at_).count();
@@ -414,7 +411,7 @@ void ArenaComponent::lockstep_step(runtime::ComponentContext& ctx) {
     return;
   }
   const sst::Snapshot decision = sim_->begin_step();
-  publish_update(tick, kPhaseDecision, decision);
+  publish_update(tick, ethoarena_sst_PHASE_DECISION, decision);
   (void)master_->step(step_timeout_);
   const sst::DogCommand command = wait_for_command(ctx, tick);
   wait_for_intents(ctx, tick);
@@ -473,7 +470,7 @@ bool ArenaComponent::realtime_ready(runtime::ComponentContext& ctx) {
     // who is there from the start walks in and is greeted.
     const sst::Snapshot initial = sim_->world().snapshot();
     publish_poses(initial);
-    publish_update(0, kPhaseInitial, initial);
+    publish_update(0, ethoarena_sst_PHASE_INITIAL, initial);
     initial_sent_ = true;
     actions_deadline_ = now + start_timeout_;
     track_deadline_ = now + track_start_timeout_;
@@ -540,14 +537,14 @@ void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
   take_intents(0, nullptr);
   take_dog_state();
   if (sim_->finished()) {
-    publish_update(0, kPhaseFinal, std::nullopt);
+    publish_update(0, ethoarena_sst_PHASE_FINAL, std::nullopt);
     done_ = true;
     ctx.log(fmt::format("done: {} steps, {} frames", sim_->steps(), frame_seq_));
     ctx.request_stop(0);
     return;
   }
   const sst::Snapshot decision = sim_->begin_step();
-  publish_update(0, kPhaseDecision, decision);
+  publish_update(0, ethoarena_sst_PHASE_DECISION, decision);
   last_decision_step_ = decision.step;
   last_decision_at_ = Clock::now();
   // Act on the answer to this very view if the brain gives it within half a step (it normally does

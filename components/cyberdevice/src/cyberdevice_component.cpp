@@ -17,7 +17,6 @@ using runtime::Reader;
 using runtime::Topic;
 using runtime::Writer;
 using Clock = std::chrono::steady_clock;
-constexpr std::uint8_t kPhaseFinal = 2;
 
 std::string describe(const sst::Action& a) {
   std::string out = sst::to_string(a.kind);
@@ -49,10 +48,10 @@ sst::Action parse_operator_command(const std::string& command, sst::Role who, do
 
 struct CyberdeviceComponent::Topics {
   explicit Topics(const runtime::Participant& p)
-      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos()),
-        intent(p, sst_dds::topics::kDeviceIntent, sst_dds::device_intent_qos()),
-        state(p, sst_dds::topics::kDeviceState, sst_dds::device_state_qos()),
-        op(p, sst_dds::topics::kOperator, sst_dds::operator_qos()),
+      : world(p, sst_dds::topics::world),
+        intent(p, sst_dds::topics::device_intent),
+        state(p, sst_dds::topics::device_state),
+        op(p, sst_dds::topics::operator_command),
         world_reader(world),
         operator_reader(op),
         intent_writer(intent),
@@ -146,7 +145,7 @@ void CyberdeviceComponent::take_operator_commands(runtime::ComponentContext& ctx
 
 void CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
                                          const sst_dds::WorldUpdate& u, bool always_send) {
-  if (u.phase == kPhaseFinal) {
+  if (u.phase == ethoarena_sst_PHASE_FINAL) {
     finished_ = true;
     if (ctx.clock_mode() == runtime::ClockMode::kRealtime) ctx.request_stop(0);
     if (!always_send) return;

@@ -17,17 +17,15 @@ using runtime::Reader;
 using runtime::Topic;
 using runtime::Writer;
 using Clock = std::chrono::steady_clock;
-constexpr std::uint8_t kPhaseDecision = 1;
-constexpr std::uint8_t kPhaseFinal = 2;
 }  // namespace
 
 struct DogBrainComponent::Topics {
   explicit Topics(const runtime::Participant& p)
-      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos()),
-        command(p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos()),
-        state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos()),
-        info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos()),
-        profile(p, sst_dds::topics::kDogProfile, sst_dds::dog_profile_qos()),
+      : world(p, sst_dds::topics::world),
+        command(p, sst_dds::topics::dog_command),
+        state(p, sst_dds::topics::dog_state),
+        info(p, sst_dds::topics::dog_info),
+        profile(p, sst_dds::topics::dog_profile),
         world_reader(world),
         profile_reader(profile),
         command_writer(command),
@@ -140,11 +138,11 @@ void DogBrainComponent::take_profile_changes(runtime::ComponentContext& ctx) {
 }
 
 void DogBrainComponent::handle_update(const sst_dds::WorldUpdate& update) {
-  if (update.phase == kPhaseFinal) {
+  if (update.phase == ethoarena_sst_PHASE_FINAL) {
     finished_ = true;
     return;
   }
-  if (update.phase != kPhaseDecision || !update.has_decision) return;
+  if (update.phase != ethoarena_sst_PHASE_DECISION || !update.has_decision) return;
   const sst::Snapshot view = sst_dds::from_idl(update.decision);
   const sst::DogCommand command = model_->step(view, dt_);
   ++decisions_;

@@ -18,21 +18,20 @@ using runtime::Reader;
 using runtime::Topic;
 using runtime::Writer;
 using Clock = std::chrono::steady_clock;
-constexpr std::uint8_t kPhaseFinal = 2;
 }  // namespace
 
 struct ObserverComponent::Topics {
   explicit Topics(const runtime::Participant& p)
-      : world(p, sst_dds::topics::kWorld, sst_dds::world_qos()),
-        state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos()),
-        info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos()),
-        event(p, sst_dds::topics::kObserverEvent, sst_dds::observer_event_qos()),
-        summary(p, sst_dds::topics::kObserverSummary, sst_dds::observer_summary_qos()),
+      : world(p, sst_dds::topics::world),
+        state(p, sst_dds::topics::dog_state),
+        info(p, sst_dds::topics::dog_info),
+        event(p, sst_dds::topics::observer_event),
+        summary(p, sst_dds::topics::observer_summary),
         world_reader(world),
         // Deeper than the writer's keep-last 1: every step's state goes into the timeline.
         state_reader(state, {},
                      [] {
-                       auto q = sst_dds::dog_state_qos();
+                       auto q = sst_dds::topics::dog_state.qos;
                        q.depth = 0;
                        return q;
                      }()),
@@ -108,7 +107,7 @@ bool ObserverComponent::take_updates(runtime::ComponentContext& ctx, std::uint64
     // skipped.
     if (s->has_after && (steps_ == 0 || s->after.step > last_step_))
       observe(sst_dds::from_idl(s->after));
-    if (s->phase == kPhaseFinal) finish(ctx);
+    if (s->phase == ethoarena_sst_PHASE_FINAL) finish(ctx);
   }
   return seen;
 }

@@ -107,10 +107,8 @@ SstLatencies measure_sst(const Options& o, const testing::TempDir& dir) {
   domain.domain_id = o.domain;
   domain.config = testing::LoopbackUri();
   const runtime::Participant participant(domain);
-  const runtime::Topic<sst_dds::WorldUpdate> world(participant, sst_dds::topics::kWorld,
-                                                   sst_dds::world_qos());
-  const runtime::Topic<sst_dds::DogCommand> command(participant, sst_dds::topics::kDogCommand,
-                                                    sst_dds::dog_command_qos());
+  const runtime::Topic<sst_dds::WorldUpdate> world(participant, sst_dds::topics::world);
+  const runtime::Topic<sst_dds::DogCommand> command(participant, sst_dds::topics::dog_command);
   const runtime::Reader<sst_dds::WorldUpdate> world_reader(world);
   const runtime::Reader<sst_dds::DogCommand> command_reader(command);
   runtime::WaitSet waitset(participant);

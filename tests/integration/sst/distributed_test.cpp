@@ -92,8 +92,7 @@ std::optional<launch::ComponentExit> wait_exit(launch::Launcher& launcher, const
 }
 
 runtime::Topic<sst_dds::DevicePose> pose_topic(const runtime::Participant& p) {
-  return {p, sst_dds::topics::kPose, sst_dds::pose_qos(),
-          runtime::TopicType<sst_dds::DevicePose>::descriptor()};
+  return {p, sst_dds::topics::pose};
 }
 
 bool is_dog(const sst_dds::DevicePose& p) {
@@ -247,8 +246,7 @@ TEST(DistributedSst, LateJoinerGetsEveryDeviceAtOnce) {
   // would have filled all four.
   EXPECT_LT(Clock::now() - joined, 3s);
   const runtime::Topic<sst_dds::DeviceState> state_topic(
-      late, sst_dds::topics::kDeviceState, sst_dds::device_state_qos(),
-      runtime::TopicType<sst_dds::DeviceState>::descriptor());
+      late, sst_dds::topics::device_state);
   const runtime::Reader<sst_dds::DeviceState> states(state_topic);
   std::set<std::string> devices;
   const auto until = Clock::now() + 5s;
@@ -269,9 +267,7 @@ TEST(DistributedSst, FramesArriveOnTheFrameTopicAsJpeg) {
   options.realtime = true;
   options.frame_rate = 5.0;
   const auto participant = test_participant(54);
-  const runtime::Topic<sst_dds::Frame> topic(participant, sst_dds::topics::kFrame,
-                                             sst_dds::frame_qos(),
-                                             runtime::TopicType<sst_dds::Frame>::descriptor());
+  const runtime::Topic<sst_dds::Frame> topic(participant, sst_dds::topics::frame);
   const runtime::Reader<sst_dds::Frame> frames(topic);
   cli::SstLaunch launch(options);
   launch.start();

@@ -122,17 +122,14 @@ TEST(IspaceSst, TheRobotIsTheDogAndTheInProcessFindingsHold) {
   const runtime::Participant participant(
       runtime::DomainOptions{.domain_id = kDomain, .config = LoopbackUri()});
   const runtime::Topic<sst_dds::DevicePose> truth_topic(
-      participant, ispace_dds::topics::kTruth, sst_dds::pose_qos(),
+      participant, ispace_dds::topics::kTruth, sst_dds::topics::pose.qos,
       runtime::TopicType<sst_dds::DevicePose>::descriptor());
   const runtime::Topic<sst_dds::DevicePose> pose_topic(
-      participant, sst_dds::topics::kPose, sst_dds::pose_qos(),
-      runtime::TopicType<sst_dds::DevicePose>::descriptor());
+      participant, sst_dds::topics::pose);
   const runtime::Topic<ispace_dds::TrackedBody> tracking_topic(
-      participant, ispace_dds::topics::kTracking, ispace_dds::tracking_qos(),
-      runtime::TopicType<ispace_dds::TrackedBody>::descriptor());
+      participant, ispace_dds::topics::tracking);
   const runtime::Topic<ispace_dds::RobotState> bridge_topic(
-      participant, ispace_dds::topics::kRobotStatus, ispace_dds::robot_status_qos(),
-      runtime::TopicType<ispace_dds::RobotState>::descriptor());
+      participant, ispace_dds::topics::robot_status);
   const runtime::Reader<sst_dds::DevicePose> truth(truth_topic);
   const runtime::Reader<sst_dds::DevicePose> poses(pose_topic);
   const runtime::Reader<ispace_dds::TrackedBody> tracking(tracking_topic);

@@ -3,13 +3,13 @@
 namespace ethoarena::ispace_dds {
 
 runtime::QosSpec vision_stats_qos() {
-  return runtime::preset(runtime::TopicKind::kHeartbeat);
+  return topics::vision_stats.qos;
 }
 runtime::QosSpec robot_status_qos() {
-  return runtime::preset(runtime::TopicKind::kState);
+  return topics::robot_status.qos;
 }
 runtime::QosSpec tracking_qos() {
-  return runtime::preset(runtime::TopicKind::kState);
+  return topics::tracking.qos;
 }
 
 void add_ispace_types(runtime::TypeRegistry& registry) {

@@ -6,9 +6,7 @@
 namespace ethoarena::sst_dds {
 namespace {
 
-using runtime::preset;
 using runtime::QosSpec;
-using runtime::TopicKind;
 
 nlohmann::json body_json(const ethoarena_sst_BodyState& b) {
   return {{"x", b.x}, {"y", b.y}, {"vx", b.vx}, {"vy", b.vy}, {"heading", b.heading}};
@@ -49,70 +47,66 @@ nlohmann::json named_values(const Seq& seq) {
   return out;
 }
 
+template <class T>
+TopicEntry entry(const runtime::TopicSpec<T>& spec) {
+  return {spec.name, &spec.descriptor(), spec.qos};
+}
+
 }  // namespace
 
 QosSpec world_qos() {
-  QosSpec q = preset(TopicKind::kState);
-  q.depth = 8;
-  return q;
+  return topics::world.qos;
 }
 QosSpec pose_qos() {
-  return preset(TopicKind::kState);
+  return topics::pose.qos;
 }
 QosSpec dog_command_qos() {
-  QosSpec q = preset(TopicKind::kCommand);
-  q.depth = 8;
-  return q;
+  return topics::dog_command.qos;
 }
 QosSpec dog_state_qos() {
-  return preset(TopicKind::kState);
+  return topics::dog_state.qos;
 }
 QosSpec dog_profile_qos() {
-  return preset(TopicKind::kParameter);
+  return topics::dog_profile.qos;
 }
 QosSpec dog_info_qos() {
-  return preset(TopicKind::kParameter);
+  return topics::dog_info.qos;
 }
 QosSpec device_intent_qos() {
-  QosSpec q = preset(TopicKind::kCommand);
-  q.depth = 0;  // keep-all
-  q.lifespan.reset();
-  return q;
+  return topics::device_intent.qos;
 }
 QosSpec device_state_qos() {
-  return preset(TopicKind::kState);
+  return topics::device_state.qos;
 }
 QosSpec operator_qos() {
-  QosSpec q = preset(TopicKind::kCommand);
-  q.depth = 16;
-  return q;
+  return topics::operator_command.qos;
 }
 QosSpec observer_event_qos() {
-  return preset(TopicKind::kState);
+  return topics::observer_event.qos;
 }
 QosSpec observer_summary_qos() {
-  return preset(TopicKind::kParameter);
+  return topics::observer_summary.qos;
 }
 QosSpec frame_qos() {
-  return preset(TopicKind::kFrame);
+  return topics::frame.qos;
 }
 
 const std::vector<TopicEntry>& all_topics() {
-  static const std::vector<TopicEntry> topics{
-      {topics::kWorld, &ethoarena_sst_WorldUpdate_desc, world_qos()},
-      {topics::kPose, &ethoarena_sst_DevicePose_desc, pose_qos()},
-      {topics::kDogCommand, &ethoarena_sst_DogCommand_desc, dog_command_qos()},
-      {topics::kDogState, &ethoarena_sst_DogState_desc, dog_state_qos()},
-      {topics::kDogProfile, &ethoarena_sst_DogProfile_desc, dog_profile_qos()},
-      {topics::kDogInfo, &ethoarena_sst_DogInfo_desc, dog_info_qos()},
-      {topics::kDeviceIntent, &ethoarena_sst_DeviceIntent_desc, device_intent_qos()},
-      {topics::kDeviceState, &ethoarena_sst_DeviceState_desc, device_state_qos()},
-      {topics::kOperator, &ethoarena_sst_OperatorCommand_desc, operator_qos()},
-      {topics::kObserverEvent, &ethoarena_sst_ObserverEvent_desc, observer_event_qos()},
-      {topics::kObserverSummary, &ethoarena_sst_ObserverSummary_desc, observer_summary_qos()},
-      {topics::kFrame, &ethoarena_sst_Frame_desc, frame_qos()},
+  static const std::vector<TopicEntry> table{
+      entry(topics::world),
+      entry(topics::pose),
+      entry(topics::dog_command),
+      entry(topics::dog_state),
+      entry(topics::dog_profile),
+      entry(topics::dog_info),
+      entry(topics::device_intent),
+      entry(topics::device_state),
+      entry(topics::operator_command),
+      entry(topics::observer_event),
+      entry(topics::observer_summary),
+      entry(topics::frame),
   };
-  return topics;
+  return table;
 }
 
 const TopicEntry* find_topic(std::string_view name) {

@@ -9,10 +9,6 @@ namespace {
 // Ticks and acks: reliable, one outstanding value per writer/participant, transient-local so a
 // participant that matches late still gets the current tick and the master still sees a
 // registration.
-QosSpec clock_qos() {
-  return preset(TopicKind::kParameter);
-}
-
 Tick to_tick(const ClockTick& t) {
   return Tick{t.seq, std::chrono::nanoseconds(t.sim_time_ns), std::chrono::nanoseconds(t.dt_ns),
               t.last};
@@ -36,8 +32,8 @@ ClockMode clock_mode_from_string(std::string_view text) {
 
 LockstepMaster::LockstepMaster(const Participant& participant, std::chrono::nanoseconds dt,
                                std::chrono::nanoseconds start_time)
-    : tick_topic_(participant, topics::kClockTick, clock_qos()),
-      ack_topic_(participant, topics::kClockAck, clock_qos()),
+    : tick_topic_(participant, topics::clock_tick),
+      ack_topic_(participant, topics::clock_ack),
       tick_writer_(tick_topic_),
       ack_reader_(ack_topic_),
       dt_(dt),
@@ -139,8 +135,8 @@ Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last) {
 
 LockstepClient::LockstepClient(const Participant& participant, std::string name)
     : name_(std::move(name)),
-      tick_topic_(participant, topics::kClockTick, clock_qos()),
-      ack_topic_(participant, topics::kClockAck, clock_qos()),
+      tick_topic_(participant, topics::clock_tick),
+      ack_topic_(participant, topics::clock_ack),
       tick_reader_(tick_topic_),
       ack_writer_(ack_topic_) {
   ack(Tick{});  // seq 0: registration

@@ -15,7 +15,7 @@ std::string host_name() {
 
 HeartbeatPublisher::HeartbeatPublisher(const Participant& participant, std::string name,
                                        std::string ns, std::chrono::nanoseconds period)
-    : topic_(participant, topics::kHeartbeat, TopicKind::kHeartbeat),
+    : topic_(participant, topics::heartbeat),
       writer_(topic_),
       name_(std::move(name)),
       ns_(std::move(ns)),
@@ -43,7 +43,7 @@ void HeartbeatPublisher::publish(LifecycleState state, double rate_hz, double me
 
 HeartbeatMonitor::HeartbeatMonitor(const Participant& participant,
                                    LivenessTracker::Thresholds thresholds)
-    : topic_(participant, topics::kHeartbeat, TopicKind::kHeartbeat),
+    : topic_(participant, topics::heartbeat),
       tracker_(std::make_shared<LivenessTracker>(thresholds)),
       reader_(topic_, ReaderListeners{
                           .on_liveliness_changed =

@@ -48,33 +48,6 @@ TopicKind topic_kind_from_string(std::string_view name) {
           name));
 }
 
-QosSpec preset(TopicKind kind) noexcept {
-  QosSpec q;
-  switch (kind) {
-    case TopicKind::kState:
-      q.transient_local = true;
-      q.liveliness_lease = milliseconds(2000);
-      break;
-    case TopicKind::kSensorStream:
-      q.reliable = false;
-      break;
-    case TopicKind::kCommand:
-      // Never replay stale commands; the device stops when they stop coming.
-      q.lifespan = milliseconds(300);
-      break;
-    case TopicKind::kFrame:
-      break;
-    case TopicKind::kParameter:
-      q.transient_local = true;
-      break;
-    case TopicKind::kHeartbeat:
-      q.transient_local = true;
-      q.liveliness_lease = milliseconds(1000);
-      break;
-  }
-  return q;
-}
-
 Qos::Qos(const QosSpec& spec) : qos_(dds_create_qos()) {
   if (qos_ == nullptr) throw std::bad_alloc();
   dds_qset_reliability(qos_, spec.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,

@@ -61,7 +61,7 @@ class ArenaComponent final : public runtime::Component {
 
   void lockstep_step(runtime::ComponentContext& ctx);
   void realtime_step(runtime::ComponentContext& ctx);
-  void publish_update(std::uint64_t tick, std::uint8_t phase,
+  void publish_update(std::uint64_t tick, sst_dds::Phase phase,
                       const std::optional<sst::Snapshot>& decision);
   void publish_poses(const sst::Snapshot& view);
   void take_intents(std::uint64_t tick, std::set<std::string>* heard);

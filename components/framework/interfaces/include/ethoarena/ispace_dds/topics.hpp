@@ -14,39 +14,44 @@ using VisionStats = ethoarena_ispace_VisionStats;
 using RobotState = ethoarena_ispace_RobotState;
 using TrackedBody = ethoarena_ispace_TrackedBody;
 
+/// The contract of every Intelligent Space topic (name, type, QoS). DevicePose topics use the SST's
+/// pose type (ethoarena/sst_dds/topics.hpp).
 namespace topics {
-inline constexpr const char* kVisionStats = "ethoarena/ispace/vision/stats";
-inline constexpr const char* kRobotStatus = "ethoarena/ispace/robot/status";
-inline constexpr const char* kSimRobot = "ethoarena/ispace/sim/robot";
-/// Ground-truth poses of the simulators (DevicePose), what the vision simulator "films".
+using runtime::preset;
+using runtime::TopicKind;
+using runtime::TopicSpec;
+/// The vision adapter's statistics, keyed by adapter: heartbeat-like.
+inline constexpr TopicSpec<VisionStats> vision_stats{"ethoarena/ispace/vision/stats",
+                                                     preset(TopicKind::kHeartbeat)};
+inline constexpr TopicSpec<RobotState> robot_status{"ethoarena/ispace/robot/status",
+                                                    preset(TopicKind::kState)};
+/// The robot simulator's own state (RobotState).
+inline constexpr TopicSpec<RobotState> sim_robot{"ethoarena/ispace/sim/robot",
+                                                 preset(TopicKind::kState)};
+/// The arena's tracked bodies.
+inline constexpr TopicSpec<TrackedBody> tracking{"ethoarena/ispace/arena/tracking",
+                                                 preset(TopicKind::kState)};
+/// Names of DevicePose topics: ground-truth poses of the simulators (what the vision simulator
+/// "films"), and where the vision adapter publishes observed poses in deploy/launch/ispace.yaml
+/// (the arena's Intelligent Space mode reads them there by default). Their QoS is the SST pose's.
 inline constexpr const char* kTruth = "ethoarena/ispace/sim/truth";
-/// Where the vision adapter publishes observed poses (DevicePose) in deploy/launch/ispace.yaml, and
-/// where the arena's Intelligent Space mode reads them by default.
 inline constexpr const char* kObservedPose = "ethoarena/ispace/observed_pose";
-/// The arena's tracked bodies (TrackedBody).
-inline constexpr const char* kTracking = "ethoarena/ispace/arena/tracking";
+// Transitional names (removed once every component uses the TopicSpec constants above).
+inline constexpr const char* kVisionStats = vision_stats.name;
+inline constexpr const char* kRobotStatus = robot_status.name;
+inline constexpr const char* kSimRobot = sim_robot.name;
+inline constexpr const char* kTracking = tracking.name;
 }  // namespace topics
 
-[[nodiscard]] runtime::QosSpec vision_stats_qos();  ///< kHeartbeat
-[[nodiscard]] runtime::QosSpec robot_status_qos();  ///< kState
-[[nodiscard]] runtime::QosSpec tracking_qos();      ///< kState
+[[nodiscard]] runtime::QosSpec vision_stats_qos();  ///< transitional: topics::vision_stats.qos
+[[nodiscard]] runtime::QosSpec robot_status_qos();  ///< transitional: topics::robot_status.qos
+[[nodiscard]] runtime::QosSpec tracking_qos();      ///< transitional: topics::tracking.qos
 
 /// Adds VisionStats, RobotState and TrackedBody to a registry (`ethoarena topic echo`).
 void add_ispace_types(runtime::TypeRegistry& registry);
 
 }  // namespace ethoarena::ispace_dds
 
-namespace ethoarena::runtime {
-template <>
-struct TopicType<ethoarena_ispace_VisionStats> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_ispace_VisionStats_desc; }
-};
-template <>
-struct TopicType<ethoarena_ispace_RobotState> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_ispace_RobotState_desc; }
-};
-template <>
-struct TopicType<ethoarena_ispace_TrackedBody> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_ispace_TrackedBody_desc; }
-};
-}  // namespace ethoarena::runtime
+ETHOARENA_TOPIC_TYPE(ethoarena_ispace_VisionStats);
+ETHOARENA_TOPIC_TYPE(ethoarena_ispace_RobotState);
+ETHOARENA_TOPIC_TYPE(ethoarena_ispace_TrackedBody);

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// The DDS topics of the distributed Strange Situation Test: C types generated from
-/// idl/sst/sst.idl, their topic names and the QoS preset each uses. Every SST component and tool
-/// goes through this table, so writers and readers of a topic always agree on name, type and QoS.
+/// idl/sst/sst.idl and one TopicSpec (name + QoS) per topic. Every SST component and tool goes
+/// through these constants, so writers and readers of a topic always agree on name, type and QoS.
 
 #include <string_view>
 #include <vector>
@@ -15,6 +15,7 @@
 namespace ethoarena::sst_dds {
 
 using WorldUpdate = ethoarena_sst_WorldUpdate;
+using Phase = ethoarena_sst_Phase;  ///< ethoarena_sst_PHASE_INITIAL, _DECISION, _FINAL
 using View = ethoarena_sst_View;
 using DevicePose = ethoarena_sst_DevicePose;
 using DogCommand = ethoarena_sst_DogCommand;
@@ -30,36 +31,65 @@ using ObserverEvent = ethoarena_sst_ObserverEvent;
 using ObserverSummary = ethoarena_sst_ObserverSummary;
 using Frame = ethoarena_sst_Frame;
 
+/// The contract of every SST topic: name, type and QoS (docs/distributed.md, "Topics"). Components
+/// use them as `runtime::Writer<DevicePose> w{participant, topics::pose};`.
 namespace topics {
-inline constexpr const char* kWorld = "ethoarena/sst/world";
-inline constexpr const char* kPose = "ethoarena/sst/pose";
-inline constexpr const char* kDogCommand = "ethoarena/sst/dog/command";
-inline constexpr const char* kDogState = "ethoarena/sst/dog/state";
-inline constexpr const char* kDogProfile = "ethoarena/sst/dog/profile";
-inline constexpr const char* kDogInfo = "ethoarena/sst/dog/info";
-inline constexpr const char* kDeviceIntent = "ethoarena/sst/device/intent";
-inline constexpr const char* kDeviceState = "ethoarena/sst/device/state";
-inline constexpr const char* kOperator = "ethoarena/sst/device/operator";
-inline constexpr const char* kObserverEvent = "ethoarena/sst/observer/event";
-inline constexpr const char* kObserverSummary = "ethoarena/sst/observer/summary";
-inline constexpr const char* kFrame = "ethoarena/sst/frame";
+using runtime::preset;
+using runtime::TopicKind;
+using runtime::TopicSpec;
+using runtime::with_depth;
+
+/// The arena's world updates: reliable keep-last 8 transient-local, lock-step readers never lose one.
+inline constexpr TopicSpec<WorldUpdate> world{"ethoarena/sst/world",
+                                              with_depth(preset(TopicKind::kState), 8)};
+inline constexpr TopicSpec<DevicePose> pose{"ethoarena/sst/pose", preset(TopicKind::kState)};
+/// One command per step: keep-last 8.
+inline constexpr TopicSpec<DogCommand> dog_command{"ethoarena/sst/dog/command",
+                                                   with_depth(preset(TopicKind::kCommand), 8)};
+inline constexpr TopicSpec<DogState> dog_state{"ethoarena/sst/dog/state", preset(TopicKind::kState)};
+inline constexpr TopicSpec<DogProfile> dog_profile{"ethoarena/sst/dog/profile",
+                                                   preset(TopicKind::kParameter)};
+inline constexpr TopicSpec<DogInfo> dog_info{"ethoarena/sst/dog/info", preset(TopicKind::kParameter)};
+/// Reliable keep-all volatile without lifespan: intents are never dropped.
+inline constexpr TopicSpec<DeviceIntent> device_intent{
+    "ethoarena/sst/device/intent", runtime::without_lifespan(with_depth(preset(TopicKind::kCommand), 0))};
+inline constexpr TopicSpec<DeviceState> device_state{"ethoarena/sst/device/state",
+                                                     preset(TopicKind::kState)};
+inline constexpr TopicSpec<OperatorCommand> operator_command{
+    "ethoarena/sst/device/operator", with_depth(preset(TopicKind::kCommand), 16)};
+inline constexpr TopicSpec<ObserverEvent> observer_event{"ethoarena/sst/observer/event",
+                                                         preset(TopicKind::kState)};
+inline constexpr TopicSpec<ObserverSummary> observer_summary{"ethoarena/sst/observer/summary",
+                                                             preset(TopicKind::kParameter)};
+inline constexpr TopicSpec<Frame> frame{"ethoarena/sst/frame", preset(TopicKind::kFrame)};
+// Transitional names (removed once every component uses the TopicSpec constants above).
+inline constexpr const char* kWorld = world.name;
+inline constexpr const char* kPose = pose.name;
+inline constexpr const char* kDogCommand = dog_command.name;
+inline constexpr const char* kDogState = dog_state.name;
+inline constexpr const char* kDogProfile = dog_profile.name;
+inline constexpr const char* kDogInfo = dog_info.name;
+inline constexpr const char* kDeviceIntent = device_intent.name;
+inline constexpr const char* kDeviceState = device_state.name;
+inline constexpr const char* kOperator = operator_command.name;
+inline constexpr const char* kObserverEvent = observer_event.name;
+inline constexpr const char* kObserverSummary = observer_summary.name;
+inline constexpr const char* kFrame = frame.name;
 }  // namespace topics
 
-/// QoS of each topic (see docs/distributed.md for why).
-[[nodiscard]] runtime::QosSpec
-world_qos();  ///< reliable keep-last 8 transient-local: lock-step readers never lose one
-[[nodiscard]] runtime::QosSpec pose_qos();         ///< kState
-[[nodiscard]] runtime::QosSpec dog_command_qos();  ///< kCommand, keep-last 8 (one per step)
-[[nodiscard]] runtime::QosSpec dog_state_qos();    ///< kState
-[[nodiscard]] runtime::QosSpec dog_profile_qos();  ///< kParameter
-[[nodiscard]] runtime::QosSpec dog_info_qos();     ///< kParameter
-[[nodiscard]] runtime::QosSpec
-device_intent_qos();  ///< reliable keep-all volatile: intents are never dropped
-[[nodiscard]] runtime::QosSpec device_state_qos();      ///< kState
-[[nodiscard]] runtime::QosSpec operator_qos();          ///< kCommand, keep-last 16
-[[nodiscard]] runtime::QosSpec observer_event_qos();    ///< kState
-[[nodiscard]] runtime::QosSpec observer_summary_qos();  ///< kParameter
-[[nodiscard]] runtime::QosSpec frame_qos();             ///< kFrame
+// Transitional (removed once every component uses the TopicSpec constants): topics::X.qos.
+[[nodiscard]] runtime::QosSpec world_qos();
+[[nodiscard]] runtime::QosSpec pose_qos();
+[[nodiscard]] runtime::QosSpec dog_command_qos();
+[[nodiscard]] runtime::QosSpec dog_state_qos();
+[[nodiscard]] runtime::QosSpec dog_profile_qos();
+[[nodiscard]] runtime::QosSpec dog_info_qos();
+[[nodiscard]] runtime::QosSpec device_intent_qos();
+[[nodiscard]] runtime::QosSpec device_state_qos();
+[[nodiscard]] runtime::QosSpec operator_qos();
+[[nodiscard]] runtime::QosSpec observer_event_qos();
+[[nodiscard]] runtime::QosSpec observer_summary_qos();
+[[nodiscard]] runtime::QosSpec frame_qos();
 
 /// Every SST topic: name, DDS type descriptor and QoS (for the recorder and `topic echo`).
 struct TopicEntry {
@@ -85,53 +115,15 @@ template <std::size_t N>
 
 }  // namespace ethoarena::sst_dds
 
-namespace ethoarena::runtime {
-template <>
-struct TopicType<ethoarena_sst_WorldUpdate> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_WorldUpdate_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_DevicePose> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_DevicePose_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_DogCommand> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_DogCommand_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_DogInfo> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_DogInfo_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_DogState> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_DogState_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_DogProfile> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_DogProfile_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_DeviceIntent> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_DeviceIntent_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_DeviceState> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_DeviceState_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_OperatorCommand> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_OperatorCommand_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_ObserverEvent> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_ObserverEvent_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_ObserverSummary> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_ObserverSummary_desc; }
-};
-template <>
-struct TopicType<ethoarena_sst_Frame> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_sst_Frame_desc; }
-};
-}  // namespace ethoarena::runtime
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_WorldUpdate);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_DevicePose);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_DogCommand);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_DogInfo);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_DogState);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_DogProfile);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_DeviceIntent);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_DeviceState);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_OperatorCommand);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_ObserverEvent);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_ObserverSummary);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_Frame);

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// QoS presets per kind of topic (docs: ../shared/design/middleware.md, "QoS per kind of topic").
+/// QoS presets per kind of topic (docs/runtime.md, "QoS presets").
 /// Readers and writers of one topic use the same preset, so they always match; `QosSpec` is a plain
 /// value so a preset can be adjusted (`auto q = preset(TopicKind::kState); q.depth = 10;`).
 
@@ -42,8 +42,46 @@ struct QosSpec {
   friend bool operator==(const QosSpec&, const QosSpec&) = default;
 };
 
-/// The recommended QoS for a kind of topic.
-[[nodiscard]] QosSpec preset(TopicKind kind) noexcept;
+/// The recommended QoS for a kind of topic (constexpr, so topic contracts can be constants).
+[[nodiscard]] constexpr QosSpec preset(TopicKind kind) noexcept {
+  using std::chrono::milliseconds;
+  QosSpec q;
+  switch (kind) {
+    case TopicKind::kState:
+      q.transient_local = true;
+      q.liveliness_lease = milliseconds(2000);
+      break;
+    case TopicKind::kSensorStream:
+      q.reliable = false;
+      break;
+    case TopicKind::kCommand:
+      // Never replay stale commands; the device stops when they stop coming.
+      q.lifespan = milliseconds(300);
+      break;
+    case TopicKind::kFrame:
+      break;
+    case TopicKind::kParameter:
+      q.transient_local = true;
+      break;
+    case TopicKind::kHeartbeat:
+      q.transient_local = true;
+      q.liveliness_lease = milliseconds(1000);
+      break;
+  }
+  return q;
+}
+
+/// `q` without a lifespan (samples never expire).
+[[nodiscard]] constexpr QosSpec without_lifespan(QosSpec q) noexcept {
+  q.lifespan.reset();
+  return q;
+}
+
+/// `q` with another keep-last depth (0 = keep-all).
+[[nodiscard]] constexpr QosSpec with_depth(QosSpec q, int depth) noexcept {
+  q.depth = depth;
+  return q;
+}
 
 /// Owns a dds_qos_t.
 class Qos {

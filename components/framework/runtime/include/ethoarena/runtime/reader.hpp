@@ -50,13 +50,15 @@ class Reader {
   explicit Reader(const Topic<T>& topic, ReaderListeners listeners = {},
                   const std::optional<QosSpec>& qos = std::nullopt)
       : descriptor_(&topic.descriptor()), topic_name_(topic.name()) {
-    const Qos q(qos.value_or(topic.qos()));
-    const bool any = listeners.on_data_available || listeners.on_liveliness_changed ||
-                     listeners.on_deadline_missed || listeners.on_subscription_matched;
-    if (any) binding_ = std::make_unique<detail::ListenerBinding>(std::move(listeners));
-    reader_ = Entity(dds_check(dds_create_reader(topic.participant(), topic.handle(), q.get(),
-                                                 binding_ ? binding_->get() : nullptr),
-                               "dds_create_reader(" + topic_name_ + ")"));
+    create(topic, std::move(listeners), qos);
+  }
+  /// Creates (and owns) the topic of `spec`: `Reader<Pose> r{participant, topics::pose};`.
+  Reader(const Participant& participant, const TopicSpec<T>& spec, ReaderListeners listeners = {},
+         const std::optional<QosSpec>& qos = std::nullopt)
+      : descriptor_(&spec.descriptor()),
+        topic_name_(spec.name),
+        own_topic_(std::in_place, participant, spec) {
+    create(*own_topic_, std::move(listeners), qos);
   }
   ~Reader() {
     reader_.reset();  // before the listener binding it points to
@@ -109,6 +111,16 @@ class Reader {
   [[nodiscard]] const dds_topic_descriptor_t& descriptor() const noexcept { return *descriptor_; }
 
  private:
+  void create(const Topic<T>& topic, ReaderListeners listeners, const std::optional<QosSpec>& qos) {
+    const Qos q(qos.value_or(topic.qos()));
+    const bool any = listeners.on_data_available || listeners.on_liveliness_changed ||
+                     listeners.on_deadline_missed || listeners.on_subscription_matched;
+    if (any) binding_ = std::make_unique<detail::ListenerBinding>(std::move(listeners));
+    reader_ = Entity(dds_check(dds_create_reader(topic.participant(), topic.handle(), q.get(),
+                                                 binding_ ? binding_->get() : nullptr),
+                               "dds_create_reader(" + topic_name_ + ")"));
+  }
+
   std::vector<Sample<T>> fetch(std::size_t max, bool take) const {
     std::vector<Sample<T>> samples;
     samples.reserve(max);
@@ -132,6 +144,7 @@ class Reader {
 
   const dds_topic_descriptor_t* descriptor_;
   std::string topic_name_;
+  std::optional<Topic<T>> own_topic_;  // declared before reader_: deleted after it
   std::unique_ptr<detail::ListenerBinding> binding_;
   Entity reader_;
 };

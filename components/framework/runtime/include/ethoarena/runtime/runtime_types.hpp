@@ -9,18 +9,25 @@
 
 namespace ethoarena::runtime {
 
+using Heartbeat = ethoarena_runtime_Heartbeat;
+using ClockTick = ethoarena_runtime_ClockTick;
+using ClockAck = ethoarena_runtime_ClockAck;
+
+/// The runtime's topic contracts.
 namespace topics {
-inline constexpr const char* kHeartbeat = "ethoarena/heartbeat";
-inline constexpr const char* kClockTick = "ethoarena/clock/tick";
-inline constexpr const char* kClockAck = "ethoarena/clock/ack";
+/// Every component's health, keyed by qualified name.
+inline constexpr TopicSpec<Heartbeat> heartbeat{"ethoarena/heartbeat", preset(TopicKind::kHeartbeat)};
+/// Lock-step clock: reliable transient-local, so a participant that joins late sees the last tick.
+inline constexpr TopicSpec<ClockTick> clock_tick{"ethoarena/clock/tick", preset(TopicKind::kParameter)};
+inline constexpr TopicSpec<ClockAck> clock_ack{"ethoarena/clock/ack", preset(TopicKind::kParameter)};
+inline constexpr const char* kHeartbeat = heartbeat.name;
+inline constexpr const char* kClockTick = clock_tick.name;
+inline constexpr const char* kClockAck = clock_ack.name;
 inline constexpr const char* kDemoPing = "ethoarena/demo/ping";
 inline constexpr const char* kDemoPong = "ethoarena/demo/pong";
 inline constexpr const char* kDemoState = "ethoarena/demo/state";
 }  // namespace topics
 
-using Heartbeat = ethoarena_runtime_Heartbeat;
-using ClockTick = ethoarena_runtime_ClockTick;
-using ClockAck = ethoarena_runtime_ClockAck;
 using Ping = ethoarena_runtime_Ping;
 using DemoState = ethoarena_runtime_DemoState;
 

@@ -1,7 +1,11 @@
 #pragma once
 /// @file
-/// A typed DDS topic over an idlc-generated C type. The type's descriptor comes from
-/// `TopicType<T>` (specialise it next to your IDL, see runtime_types.hpp) or is passed explicitly.
+/// A typed DDS topic over an idlc-generated C type, and `TopicSpec<T>`, the contract of one topic
+/// (name, type, QoS) as a constant. The type's descriptor comes from `TopicType<T>` (declare it
+/// next to the topic contracts with ETHOARENA_TOPIC_TYPE) or is passed explicitly.
+///
+///   inline constexpr TopicSpec<Pose> pose{"ethoarena/sst/pose", preset(TopicKind::kState)};
+///   Writer<Pose> w{participant, pose};   // every writer and reader of the topic agrees
 
 #include <dds/dds.h>
 
@@ -19,9 +23,25 @@ namespace ethoarena::runtime {
 template <class T>
 struct TopicType;
 
+/// The contract of one topic: its name and QoS, typed by the sample type. Components and tools
+/// take these constants from one table (components/framework/interfaces) instead of pairing a
+/// name, a type and a QoS by hand at every use.
+template <class T>
+struct TopicSpec {
+  using Type = T;
+  const char* name;
+  QosSpec qos;
+
+  [[nodiscard]] static const dds_topic_descriptor_t& descriptor() {
+    return TopicType<T>::descriptor();
+  }
+};
+
 template <class T>
 class Topic {
  public:
+  Topic(const Participant& participant, const TopicSpec<T>& spec)
+      : Topic(participant, spec.name, spec.qos, TopicType<T>::descriptor()) {}
   Topic(const Participant& participant, std::string name, TopicKind kind)
       : Topic(participant, std::move(name), kind, TopicType<T>::descriptor()) {}
   Topic(const Participant& participant, std::string name, TopicKind kind,
@@ -56,3 +76,11 @@ class Topic {
 };
 
 }  // namespace ethoarena::runtime
+
+/// Declares the TopicType of an idlc-generated C type `c_type` (its descriptor is `c_type##_desc`).
+/// Use at global scope, next to the topic contracts of the type.
+#define ETHOARENA_TOPIC_TYPE(c_type)                                            \
+  template <>                                                                   \
+  struct ethoarena::runtime::TopicType<c_type> {                                \
+    static const dds_topic_descriptor_t& descriptor() { return c_type##_desc; } \
+  }

@@ -19,10 +19,13 @@ class Writer {
   /// Uses the topic's QoS unless `qos` is given.
   explicit Writer(const Topic<T>& topic, const std::optional<QosSpec>& qos = std::nullopt)
       : topic_name_(topic.name()) {
-    const Qos q(qos.value_or(topic.qos()));
-    writer_ =
-        Entity(dds_check(dds_create_writer(topic.participant(), topic.handle(), q.get(), nullptr),
-                         "dds_create_writer(" + topic_name_ + ")"));
+    create(topic, qos);
+  }
+  /// Creates (and owns) the topic of `spec`: `Writer<Pose> w{participant, topics::pose};`.
+  Writer(const Participant& participant, const TopicSpec<T>& spec,
+         const std::optional<QosSpec>& qos = std::nullopt)
+      : topic_name_(spec.name), own_topic_(std::in_place, participant, spec) {
+    create(*own_topic_, qos);
   }
 
   void write(const T& sample) const {
@@ -60,7 +63,15 @@ class Writer {
   [[nodiscard]] const std::string& topic_name() const noexcept { return topic_name_; }
 
  private:
+  void create(const Topic<T>& topic, const std::optional<QosSpec>& qos) {
+    const Qos q(qos.value_or(topic.qos()));
+    writer_ =
+        Entity(dds_check(dds_create_writer(topic.participant(), topic.handle(), q.get(), nullptr),
+                         "dds_create_writer(" + topic_name_ + ")"));
+  }
+
   std::string topic_name_;
+  std::optional<Topic<T>> own_topic_;  // declared before writer_: deleted after it
   Entity writer_;
 };
 
