@@ -91,7 +91,7 @@ struct ReduceArgs {
 
 void run_reduce(const ReduceArgs& args, Context& context) {
   const Problem problem = make_problem(args.env);
-  const RuleBase rules = load_rule_base(args.rulebase, problem.antecedent_count());
+  const RuleBase rules = load_rule_base(args.rulebase, problem);
   auto strategy = make_reduction_strategy(args.strategy);
   ReductionOptions options;
   options.tolerance = parse_tolerance(args.tolerance);
@@ -156,7 +156,7 @@ void add_friq_commands(CLI::App& app, Context& context) {
   eval->add_option("--env", eval_args->env, "Environment: " + known);
   eval->callback([eval_args, &context] {
     const Problem problem = make_problem(eval_args->env);
-    const RuleBase rules = load_rule_base(eval_args->rulebase, problem.antecedent_count());
+    const RuleBase rules = load_rule_base(eval_args->rulebase, problem);
     const EvaluationResult r = evaluate_greedy(problem, rules);
     if (context.verbose()) fmt::print("{}", format_rule_base_human(rules, problem));
     fmt::print("{}: {} rules, {} steps, reward {:.4f}, {}\n", problem.name, rules.size(), r.steps,
@@ -171,7 +171,7 @@ void add_friq_commands(CLI::App& app, Context& context) {
   show->callback([show_args] {
     const Problem problem = make_problem(show_args->env);
     fmt::print("{}", format_rule_base_human(
-                         load_rule_base(show_args->rulebase, problem.antecedent_count()), problem));
+                         load_rule_base(show_args->rulebase, problem), problem));
   });
 
   CLI::App* baseline = friq->add_subcommand("baseline", "Baselines on the same environments");

@@ -1,5 +1,6 @@
 # FIVE fuzzy rule interpolation engine (see README.md).
 add_library(ethoarena_five
+  src/colon.cpp
   src/universe.cpp
   src/scaling.cpp
   src/vague_environment.cpp

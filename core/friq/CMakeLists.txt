@@ -1,7 +1,6 @@
 # core/friq: FRIQ-learning (FIVE-based fuzzy Q-learning) with incremental rule-base construction,
 # decremental reduction, Gymnasium-style environments and the discrete SARSA baseline.
 add_library(ethoarena_friq
-  src/universe.cpp
   src/environments.cpp
   src/problem.cpp
   src/rule_base.cpp

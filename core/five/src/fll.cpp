@@ -7,6 +7,8 @@
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/five/linguistic.hpp"
+
+#include "read_input.hpp"
 #include "fmt/format.h"
 
 namespace ethoarena::five {
@@ -481,7 +483,7 @@ LinguisticRuleBase parse_fll(std::string_view text, std::string_view file) {
 }
 
 LinguisticRuleBase load_fll(const std::filesystem::path& file) {
-  const std::string text = read_file(file);
+  const std::string text = detail::read_input(file);
   return parse_fll(text, file.string());
 }
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 
+#include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
+#include "fmt/format.h"
 
 namespace ethoarena::five {
 
@@ -69,6 +71,12 @@ svg::Chart partition_chart(const Variable& v) {
 
 std::vector<std::filesystem::path> write_partition_plots(const LinguisticRuleBase& rb,
                                                          const std::filesystem::path& dir) {
+  if (rb.inputs.empty() && rb.outputs.empty()) {
+    throw Error(ErrorCategory::kValidation,
+                fmt::format("nothing to plot: rule base '{}' has no InputVariable or "
+                            "OutputVariable",
+                            rb.name));
+  }
   StagedOutputDir out(dir);
   std::vector<std::filesystem::path> files;
   auto one = [&](const Variable& v) {

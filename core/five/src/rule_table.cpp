@@ -1,5 +1,7 @@
 #include "ethoarena/five/rule_table.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -7,6 +9,7 @@
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "fmt/format.h"
+#include "read_input.hpp"
 
 namespace ethoarena::five {
 
@@ -47,27 +50,42 @@ std::vector<Field> fields(std::string_view line, bool comma) {
   return out;
 }
 
-bool parse_number(std::string_view s, double& v) {
+enum class Number { kOk, kNotANumber, kOutOfRange };
+
+Number parse_number(std::string_view s, double& v) {
   if (s.empty()) {
     v = std::numeric_limits<double>::quiet_NaN();
-    return true;
+    return Number::kOk;
   }
   if (s.front() == '+') s.remove_prefix(1);
   if (s == "NaN" || s == "nan" || s == "NAN") {
     v = std::numeric_limits<double>::quiet_NaN();
-    return true;
+    return Number::kOk;
   }
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+  if (r.ptr != s.data() + s.size()) return Number::kNotANumber;
+  if (r.ec == std::errc::result_out_of_range) return Number::kOutOfRange;
+  return r.ec == std::errc() ? Number::kOk : Number::kNotANumber;
+}
+
+/// A column name: starts with a letter or '_' and is not a number ("nan", "inf", ...).
+bool is_name(std::string_view s) {
+  if (s.empty()) return false;
+  const unsigned char c = static_cast<unsigned char>(s.front());
+  if (!(std::isalpha(c) || c == '_')) return false;
+  double ignored = 0;
+  return parse_number(s, ignored) == Number::kNotANumber;
 }
 
 }  // namespace
 
-RuleTable parse_rule_table(std::string_view text, std::string_view file) {
+RuleTable parse_rule_table(std::string_view text, std::string_view file,
+                           std::size_t expected_columns) {
   RuleTable t;
+  t.file = std::string(file);
   int line_no = 0;
   std::size_t pos = 0;
-  bool first_data = true;
+  bool first_line = true;
   while (pos <= text.size()) {
     const std::size_t end = std::min(text.find('\n', pos), text.size());
     std::string_view line = text.substr(pos, end - pos);
@@ -82,54 +100,72 @@ RuleTable parse_rule_table(std::string_view text, std::string_view file) {
     }
     const bool comma = line.find(',') != std::string_view::npos;
     const auto f = fields(line, comma);
-    if (first_data) {
-      first_data = false;
-      double probe = 0;
-      if (!parse_number(f[0].text, probe) || f[0].text.empty()) {
-        // A header line of names.
-        bool header = true;
-        for (const auto& x : f)
-          header = header && !x.text.empty();
-        if (header) {
-          for (const auto& x : f)
-            t.names.emplace_back(x.text);
-          t.columns = f.size();
-          if (t.columns < 2) {
-            throw Error(ErrorCategory::kParse, SourceLocation{std::string(file), line_no, 1},
-                        "expected at least two columns (antecedents and a consequent)");
-          }
-          if (end == text.size()) break;
-          continue;
-        }
+    const auto at = [&](int column) { return SourceLocation{t.file, line_no, column}; };
+    const auto check_count = [&](std::size_t count, int column) {
+      if (expected_columns != 0 && count != expected_columns) {
+        throw Error(ErrorCategory::kValidation, at(column),
+                    fmt::format("expected {} columns ({} antecedents and the consequent), found {}",
+                                expected_columns, expected_columns - 1, count));
       }
+      if (count < 2) {
+        throw Error(ErrorCategory::kParse, at(1),
+                    "expected at least two columns (antecedents and a consequent)");
+      }
+    };
+    // A header is the first line when every field of it is a name; a number that does not parse
+    // never makes a header.
+    const bool names = std::all_of(f.begin(), f.end(), [](const Field& x) { return is_name(x.text); });
+    if (first_line && names) {
+      first_line = false;
+      check_count(f.size(), f.back().column);
+      for (const auto& x : f)
+        t.names.emplace_back(x.text);
+      t.columns = f.size();
+      if (end == text.size()) break;
+      continue;
     }
-    if (t.columns == 0) t.columns = f.size();
-    if (t.columns < 2) {
-      throw Error(ErrorCategory::kParse, SourceLocation{std::string(file), line_no, 1},
-                  "expected at least two columns (antecedents and a consequent)");
+    first_line = false;
+    if (t.columns == 0) {
+      check_count(f.size(), f.back().column);
+      t.columns = f.size();
     }
     if (f.size() != t.columns) {
-      throw Error(ErrorCategory::kParse,
-                  SourceLocation{std::string(file), line_no, f.back().column},
+      check_count(f.size(), f.back().column);
+      throw Error(ErrorCategory::kParse, at(f.back().column),
                   fmt::format("expected {} values, found {}", t.columns, f.size()));
     }
     for (std::size_t i = 0; i < f.size(); ++i) {
+      const bool consequent = i + 1 == f.size();
       double v = 0;
-      if (!parse_number(f[i].text, v) || std::isinf(v) || (i + 1 == f.size() && std::isnan(v))) {
-        throw Error(ErrorCategory::kParse, SourceLocation{std::string(file), line_no, f[i].column},
-                    i + 1 == f.size()
-                        ? fmt::format("expected a finite consequent, found '{}'", f[i].text)
-                        : fmt::format("expected a number or NaN, found '{}'", f[i].text));
+      switch (parse_number(f[i].text, v)) {
+        case Number::kOk:
+          break;
+        case Number::kOutOfRange:
+          throw Error(ErrorCategory::kNumeric, at(f[i].column),
+                      fmt::format("number '{}' is outside the range of a double", f[i].text));
+        case Number::kNotANumber:
+          throw Error(ErrorCategory::kParse, at(f[i].column),
+                      names ? fmt::format("expected numbers, found a line of names ('{}'); a "
+                                          "header may only be the first line",
+                                          f[i].text)
+                            : fmt::format("expected a number or NaN, found '{}'", f[i].text));
+      }
+      if (std::isinf(v) || (consequent && std::isnan(v))) {
+        throw Error(ErrorCategory::kNumeric, at(f[i].column),
+                    consequent ? fmt::format("expected a finite consequent, found '{}'", f[i].text)
+                               : fmt::format("expected a finite number or NaN, found '{}'",
+                                             f[i].text));
       }
       t.values.push_back(v);
     }
+    t.lines.push_back(line_no);
     if (end == text.size()) break;
   }
   return t;
 }
 
-RuleTable load_rule_table(const std::filesystem::path& file) {
-  return parse_rule_table(read_file(file), file.string());
+RuleTable load_rule_table(const std::filesystem::path& file, std::size_t expected_columns) {
+  return parse_rule_table(detail::read_input(file), file.string(), expected_columns);
 }
 
 std::string to_csv(const RuleTable& t) {
@@ -159,15 +195,24 @@ RuleTable to_rule_table(const RuleBase& rb, std::vector<std::string> names) {
   return t;
 }
 
+SourceLocation RuleTable::where(std::size_t row) const {
+  return {file, row < lines.size() ? lines[row] : 0, 0};
+}
+
 void add_rules(RuleBase& rb, const RuleTable& t) {
   if (t.rows() > 0 && t.columns != rb.dims() + 1) {
     throw Error(
-        ErrorCategory::kValidation,
+        ErrorCategory::kValidation, SourceLocation{t.file, 0, 0},
         fmt::format("rule table has {} columns, the rule base needs {}", t.columns, rb.dims() + 1));
   }
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    rb.add_rule(std::span<const double>(t.values.data() + r * t.columns, t.columns - 1),
-                t.at(r, t.columns - 1));
+    try {
+      rb.add_rule(std::span<const double>(t.values.data() + r * t.columns, t.columns - 1),
+                  t.at(r, t.columns - 1));
+    } catch (const Error& e) {
+      if (e.where()) throw;
+      throw Error(e.category(), t.where(r), e.detail());
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/five/colon.hpp"
 #include "fmt/format.h"
 
 namespace ethoarena::five {
@@ -45,50 +46,15 @@ Universe Universe::from_points(std::vector<double> points) {
   return Universe(std::move(points));
 }
 
-// MATLAB colon operator (colonop.m): the number of intervals n, the end point c, then the first
-// half from the start and the second half from the end, so the vector is symmetric.
-Universe Universe::colon(double a, double d, double b) {
-  if (!std::isfinite(a) || !std::isfinite(d) || !std::isfinite(b))
-    invalid("colon: non-finite bound");
-  if (!(d > 0)) invalid(fmt::format("colon: step must be > 0 (got {})", d));
-  if (b < a) invalid(fmt::format("colon: empty range {}:{}:{}", a, d, b));
-  if (a == b) return Universe({a});
-  const double eps = std::numeric_limits<double>::epsilon();
-  const double tol = 2.0 * eps * std::max(std::abs(a), std::abs(b));
-  double n_real = 0;
-  if (a == std::floor(a) && d == 1) {
-    n_real = std::floor(b) - a;
-  } else if (a == std::floor(a) && d == std::floor(d)) {
-    const double q = std::floor(a / d);
-    const double r = a - q * d;
-    n_real = std::floor((b - r) / d) - q;
-  } else {
-    n_real = std::round((b - a) / d);
-    if (a + n_real * d - b > tol) n_real -= 1;
-  }
-  if (n_real > 1e8) invalid("colon: too many points");
-  const auto n = static_cast<std::size_t>(n_real);
-  double c = a + n_real * d;
-  if (c - b > -tol) c = b;
-  std::vector<double> v(n + 1);
-  for (std::size_t k = 0; k <= n / 2; ++k) {
-    v[k] = a + double(k) * d;
-    v[n - k] = c - double(k) * d;
-  }
-  if (n % 2 == 0) v[n / 2] = (a + c) / 2;
-  return from_points(std::move(v));
+Universe Universe::colon(double first, double step, double last) {
+  auto points = five::colon(first, step, last);
+  if (points.empty()) invalid(fmt::format("colon: empty range {}:{}:{}", first, step, last));
+  return from_points(std::move(points));
 }
 
 Universe Universe::linspace(double first, double last, std::size_t n) {
   if (n == 0) invalid("linspace: no points");
-  if (n == 1) return from_points({last});
-  std::vector<double> v(n);
-  // MATLAB linspace: first + (0:n-1)*(last-first)/(n-1), with the last point exact.
-  const double step = (last - first) / double(n - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    v[i] = first + double(i) * step;
-  v.back() = last;
-  return from_points(std::move(v));
+  return from_points(five::linspace(first, last, n));
 }
 
 bool Universe::contains(double x) const noexcept {

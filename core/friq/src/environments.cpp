@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/friq/universe.hpp"
+#include "ethoarena/five/colon.hpp"
 
 namespace ethoarena::friq {
 
@@ -48,7 +48,7 @@ StepResult TimeLimit::step(std::size_t action) {
 // ---- FRIQ / Martin cart-pole -----------------------------------------------------------------
 
 CartPoleFriq::CartPoleFriq(std::array<double, 4> start)
-    : start_(start), state_(start), actions_(matlab_colon(-1.0, 0.1, 1.0)) {}
+    : start_(start), state_(start), actions_(five::colon(-1.0, 0.1, 1.0)) {}
 
 Observation CartPoleFriq::reset(std::optional<std::uint64_t> /*seed*/) {
   state_ = start_;

@@ -6,7 +6,7 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/friq/environments.hpp"
-#include "ethoarena/friq/universe.hpp"
+#include "ethoarena/five/colon.hpp"
 
 namespace ethoarena::friq {
 
@@ -50,7 +50,7 @@ Problem cartpole() {
   p.name = "cartpole";
   p.title = "FRIQ cart-pole (Barto-Sutton-Anderson, 21 graded forces, start [1, 0, 0, 0])";
   p.make_environment = [] { return std::make_unique<CartPoleFriq>(); };
-  const auto u8 = matlab_colon(-8.0, 0.016, 8.0);
+  const auto u8 = five::colon(-8.0, 0.016, 8.0);
   p.states = {
       {"s1", "shift of the cart", {-1.0, 1.0}, 2.0, 1.0, u8, {"N", "P"}},
       {"s2",
@@ -58,24 +58,24 @@ Problem cartpole() {
        {-1.0, 0.0, 1.0},
        1.0,
        1.0,
-       matlab_colon(-16.0, 0.032, 16.0),
+       five::colon(-16.0, 0.032, 16.0),
        {"N", "Z", "P"}},
       {"s3",
        "angular offset of the pole",
        {-0.2094, -0.1571, -0.1047, -0.0524, 0.0, 0.0524, 0.1047, 0.1571, 0.2094},
        0.0524,
        21.485917317405871,
-       matlab_colon(-std::numbers::pi / 2, std::numbers::pi / 1000, std::numbers::pi / 2),
+       five::colon(-std::numbers::pi / 2, std::numbers::pi / 1000, std::numbers::pi / 2),
        {"N12", "N9", "N6", "N3", "Z", "P3", "P6", "P9", "P12"}},
       {"s4", "angular velocity of the pole", {-1.0, 1.0}, 2.0, 1.0, u8, {"N", "P"}},
   };
-  const auto actions = matlab_colon(-1.0, 0.1, 1.0);
+  const auto actions = five::colon(-1.0, 0.1, 1.0);
   p.action = {"a",
               "compensation action of the cart",
               actions,
               0.1,
               static_cast<double>(actions.size() - 1) / 2,
-              matlab_colon(-4.0, 0.008, 4.0),
+              five::colon(-4.0, 0.008, 4.0),
               action_labels(actions.size())};
   p.quantise = quantise_cartpole_friq;
   p.parameters = LearningParameters{};
@@ -92,7 +92,7 @@ Problem cartpole_v1() {
               {-1.0, 1.0},
               2.0,
               0.5,
-              matlab_colon(-4.0, 0.008, 4.0),
+              five::colon(-4.0, 0.008, 4.0),
               {"LEFT", "RIGHT"}};
   p.parameters.gamma = 0.99;
   p.parameters.qdiff_pos_boundary = 0.5;
@@ -113,18 +113,18 @@ Problem mountaincar() {
   p.states = {
       {"pos",
        "car position",
-       matlab_colon(-1.5, x1div, 0.5),
+       five::colon(-1.5, x1div, 0.5),
        x1div,
        1.0,
-       matlab_colon(-2.0, 0.1, 2.0),
+       five::colon(-2.0, 0.1, 2.0),
        {"LEFT8", "LEFT7", "LEFT6", "LEFT5", "LEFT4", "LEFT3", "LEFT2", "LEFT1", "RIGHT1",
         "RIGHT2"}},
       {"vel",
        "car velocity",
-       matlab_colon(-0.07, x2div, 0.07),
+       five::colon(-0.07, x2div, 0.07),
        x2div,
        1.0,
-       matlab_colon(-0.1, 0.005, 0.1),
+       five::colon(-0.1, 0.005, 0.1),
        {"LEFT3", "LEFT2", "LEFT1", "RIGHT1", "RIGHT2", "RIGHT3"}},
   };
   p.action = {"a",
@@ -132,7 +132,7 @@ Problem mountaincar() {
               {-1.0, 0.0, 1.0},
               1.0,
               1.0,
-              matlab_colon(-2.0, 0.1, 2.0),
+              five::colon(-2.0, 0.1, 2.0),
               {"LEFT", "STOPPED", "RIGHT"}};
   p.quantise = nearest_grid_quantiser(p.states);
   p.parameters.alpha = 0.5;
@@ -154,16 +154,16 @@ Problem acrobot() {
   p.make_environment = [] { return std::make_unique<Acrobot>(); };
   constexpr double pi = std::numbers::pi;
   const double div = 0.785398163397448;
-  const auto angles = matlab_linspace(-pi / 2, pi / 2, 5);
-  const auto speeds = matlab_linspace(-pi / 4, pi / 4, 3);
+  const auto angles = five::linspace(-pi / 2, pi / 2, 5);
+  const auto speeds = five::linspace(-pi / 4, pi / 4, 3);
   const std::vector<std::string> angle_labels{"N2", "N1", "Z", "P1", "P2"};
   const std::vector<std::string> speed_labels{"N", "Z", "P"};
   p.states = {
-      {"th1", "angle of link 1", angles, div, 1.0, matlab_colon(-2.0, 0.1, 2.0), angle_labels},
-      {"th2", "angle of link 2", angles, div, 1.0, matlab_colon(-2.0, 0.1, 2.0), angle_labels},
-      {"dth1", "angular velocity of link 1", speeds, div, 1.0, matlab_colon(-1.0, 0.05, 1.0),
+      {"th1", "angle of link 1", angles, div, 1.0, five::colon(-2.0, 0.1, 2.0), angle_labels},
+      {"th2", "angle of link 2", angles, div, 1.0, five::colon(-2.0, 0.1, 2.0), angle_labels},
+      {"dth1", "angular velocity of link 1", speeds, div, 1.0, five::colon(-1.0, 0.05, 1.0),
        speed_labels},
-      {"dth2", "angular velocity of link 2", speeds, div, 1.0, matlab_colon(-1.0, 0.05, 1.0),
+      {"dth2", "angular velocity of link 2", speeds, div, 1.0, five::colon(-1.0, 0.05, 1.0),
        speed_labels},
   };
   p.action = {"a",
@@ -171,7 +171,7 @@ Problem acrobot() {
               {-1.0, 0.0, 1.0},
               1.0,
               1.0,
-              matlab_colon(-2.0, 0.1, 2.0),
+              five::colon(-2.0, 0.1, 2.0),
               {"NEG", "ZERO", "POS"}};
   p.quantise = nearest_grid_quantiser(p.states);
   p.parameters.alpha = 0.5;

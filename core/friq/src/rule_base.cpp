@@ -3,11 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/five/rule_table.hpp"
 #include "ethoarena/friq/problem.hpp"
 
 namespace ethoarena::friq {
@@ -42,88 +41,54 @@ std::size_t RuleBase::find(std::span<const double> antecedents) const {
   return n;
 }
 
-RuleBase parse_rule_base(std::string_view text, std::size_t antecedents,
-                         const std::string& file_name) {
-  RuleBase rules(antecedents);
-  bool have_rows = false;
-  bool header_allowed = true;
-  int line_no = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    const std::size_t end = std::min(text.find('\n', pos), text.size());
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos)
-      line = line.substr(0, hash);
-    std::vector<std::string_view> tokens;
-    std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() &&
-             (line[i] == ' ' || line[i] == '\t' || line[i] == ',' || line[i] == '\r'))
-        ++i;
-      std::size_t j = i;
-      while (j < line.size() &&
-             !(line[j] == ' ' || line[j] == '\t' || line[j] == ',' || line[j] == '\r'))
-        ++j;
-      if (j > i) tokens.push_back(line.substr(i, j - i));
-      i = j;
-    }
-    if (tokens.empty()) {
-      if (end == text.size()) break;
-      continue;
-    }
-    const SourceLocation where{file_name, line_no};
-    std::vector<double> values;
-    bool numeric = true;
-    for (const auto token : tokens) {
-      double v = 0;
-      const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
-      if (ec != std::errc{} || ptr != token.data() + token.size()) {
-        numeric = false;
-        break;
-      }
-      values.push_back(v);
-    }
-    if (!numeric) {
-      if (header_allowed && !have_rows) {  // a header line of column names
-        header_allowed = false;
-        if (antecedents != 0 && tokens.size() != antecedents + 1) {
-          throw Error(ErrorCategory::kValidation, where,
-                      fmt::format("header has {} columns, expected {} antecedents and q",
-                                  tokens.size(), antecedents));
-        }
-        continue;
-      }
-      throw Error(ErrorCategory::kParse, where, "expected numbers (antecedents then q)");
-    }
-    if (rules.antecedent_count() == 0) {
-      if (values.size() < 2)
-        throw Error(ErrorCategory::kParse, where, "a rule needs antecedents and q");
-      rules = RuleBase(values.size() - 1);
-    }
-    if (values.size() != rules.antecedent_count() + 1) {
-      throw Error(
-          ErrorCategory::kValidation, where,
-          fmt::format("rule has {} values, expected {} ({} antecedents and q)", values.size(),
-                      rules.antecedent_count() + 1, rules.antecedent_count()));
-    }
-    for (std::size_t d = 0; d < values.size(); ++d) {
-      if (!std::isfinite(values[d]) && !(d + 1 < values.size() && std::isnan(values[d]))) {
-        throw Error(ErrorCategory::kNumeric, where,
-                    "q must be finite and antecedents finite or NaN");
-      }
-    }
-    rules.append(std::span(values).first(values.size() - 1), values.back());
-    have_rows = true;
-    header_allowed = false;
-    if (end == text.size()) break;
+namespace {
+
+RuleBase from_table(const five::RuleTable& table) {
+  RuleBase rules(table.columns == 0 ? 0 : table.columns - 1);
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const std::span<const double> row(table.values.data() + r * table.columns, table.columns);
+    rules.append(row.first(table.columns - 1), row.back());
   }
   return rules;
 }
 
+/// Every antecedent NaN or inside its dimension's universe, reported at the rule's file:line.
+void check_universes(const five::RuleTable& table, const Problem& problem) {
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    for (std::size_t d = 0; d + 1 < table.columns; ++d) {
+      const double v = table.at(r, d);
+      const auto& u = problem.dimension(d).universe;
+      if (!std::isnan(v) && !(v >= u.front() && v <= u.back())) {
+        throw Error(ErrorCategory::kNumeric, table.where(r),
+                    fmt::format("{} = {} is outside the universe [{}, {}] of {}",
+                                problem.dimension(d).name, v, u.front(), u.back(), problem.name));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+RuleBase parse_rule_base(std::string_view text, std::size_t antecedents,
+                         const std::string& file_name) {
+  return from_table(five::parse_rule_table(text, file_name, antecedents == 0 ? 0 : antecedents + 1));
+}
+
 RuleBase load_rule_base(const std::string& path, std::size_t antecedents) {
-  return parse_rule_base(read_file(path), antecedents, path);
+  return from_table(five::load_rule_table(path, antecedents == 0 ? 0 : antecedents + 1));
+}
+
+RuleBase parse_rule_base(std::string_view text, const Problem& problem,
+                         const std::string& file_name) {
+  const auto table = five::parse_rule_table(text, file_name, problem.antecedent_count() + 1);
+  check_universes(table, problem);
+  return from_table(table);
+}
+
+RuleBase load_rule_base(const std::string& path, const Problem& problem) {
+  const auto table = five::load_rule_table(path, problem.antecedent_count() + 1);
+  check_universes(table, problem);
+  return from_table(table);
 }
 
 std::string format_rule_base_csv(const RuleBase& rules, const Problem& problem) {

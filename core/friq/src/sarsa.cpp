@@ -8,7 +8,7 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/friq/environments.hpp"
-#include "ethoarena/friq/universe.hpp"
+#include "ethoarena/five/colon.hpp"
 
 namespace ethoarena::friq {
 
@@ -88,7 +88,7 @@ SarsaResult run_discrete_sarsa(const Problem& problem, const SarsaOptions& optio
     const double x3div = (matlab_deg2rad(12) - matlab_deg2rad(-12)) / 8.0;
     list.grids = {{-1.0, 1.0},
                   {-1.0, 0.0, 1.0},
-                  matlab_colon(matlab_deg2rad(-12), x3div, matlab_deg2rad(12)),
+                  five::colon(matlab_deg2rad(-12), x3div, matlab_deg2rad(12)),
                   {-1.0, 1.0}};
     list.use_sign = {true, true, false, true};
     const std::array<double, 4> start = options.martin_start

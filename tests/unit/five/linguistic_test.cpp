@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +12,7 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/five/plot.hpp"
 #include "ethoarena/five/reference.hpp"
 
 namespace ethoarena::five {
@@ -170,6 +174,30 @@ TEST(FiveFll, SemanticErrorsNameTheRule) {
   EXPECT_THROW((void)lrb.to_rule_base(3), Error);
 }
 
+TEST(FiveFll, DirectoryIsAnIoErrorNotAnEmptyRuleBase) {
+  try {
+    (void)load_fll(std::filesystem::temp_directory_path());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kIo);
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FiveFll, EngineOnlyHasNothingToPlotAndWritesNothing) {
+  const auto rb = parse_fll("Engine: lonely\n", "lonely.fll");
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("five-empty-plot-" + std::to_string(::getpid()));
+  try {
+    (void)write_partition_plots(rb, dir);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kValidation);
+    EXPECT_NE(std::string(e.what()).find("nothing to plot"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 TEST(FiveFll, MissingFileIsAnIoError) {
   try {
     (void)load_fll("/nonexistent/x.fll");
@@ -210,6 +238,33 @@ TEST(FiveCli, EvalPrintsJsonAndPlotWritesOneSvgPerVariable) {
   const std::string bad =
       cli.string() + " five eval --rulebase " + kExample + " --obs 1,2 2>/dev/null";
   EXPECT_NE(std::system(bad.c_str()), 0);
+  std::filesystem::remove_all(dir);
+}
+
+// Exit codes of bad rule bases: a directory is an I/O error (74), an FLL file with only `Engine:`
+// is bad input data (65) and leaves no output directory.
+TEST(FiveCli, DirectoryRuleBaseIsAnIoErrorAndEmptyEngineIsBadData) {
+  const std::filesystem::path cli = std::filesystem::path(ETHOARENA_BIN_DIR) / "ethoarena";
+  if (!std::filesystem::exists(cli)) GTEST_SKIP() << "ethoarena CLI not built";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("five-cli-bad-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "rules.fll");
+  {
+    std::ofstream(dir / "engine.fll") << "Engine: only\n";
+  }
+  const auto exit_of = [&](const std::string& args) {
+    const int status = std::system((cli.string() + " -q " + args + " 2>/dev/null").c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  EXPECT_EQ(exit_of("five plot --rulebase " + (dir / "rules.fll").string() + " --out " +
+                    (dir / "p1").string()),
+            74);
+  EXPECT_EQ(exit_of("five eval --rulebase " + (dir / "rules.fll").string() + " --obs 1"), 74);
+  EXPECT_EQ(exit_of("five plot --rulebase " + (dir / "engine.fll").string() + " --out " +
+                    (dir / "p2").string()),
+            65);
+  EXPECT_FALSE(std::filesystem::exists(dir / "p1"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "p2"));
   std::filesystem::remove_all(dir);
 }
 

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/five/colon.hpp"
 
 namespace ethoarena::five {
 namespace {
@@ -28,6 +29,28 @@ TEST(FiveUniverse, ColonFirstHalfForwardSecondHalfMirrored) {
   EXPECT_EQ(u[10], -pi / 2 + 10 * (pi / 1000));
   EXPECT_EQ(u[990], pi / 2 - 10 * (pi / 1000));
   EXPECT_EQ(u[500], 0.0);
+}
+
+TEST(FiveColon, BuildsSymmetricallyLikeMatlab) {
+  // The FRIQ action list -1:0.1:1 contains these exact doubles in MATLAB (docs/five.md).
+  const auto a = colon(-1.0, 0.1, 1.0);
+  ASSERT_EQ(a.size(), 21U);
+  EXPECT_EQ(a[6], -0.3999999999999999);
+  EXPECT_EQ(a[11], 0.09999999999999998);
+  EXPECT_EQ(a[10], 0.0);
+  EXPECT_EQ(a.front(), -1.0);
+  EXPECT_EQ(a.back(), 1.0);
+  EXPECT_EQ(colon(-8.0, 0.016, 8.0).size(), 1001U);
+  EXPECT_TRUE(colon(1.0, 0.1, 0.0).empty());  // MATLAB: an empty range
+  EXPECT_EQ(linspace(0.0, 1.0, 3), (std::vector<double>{0.0, 0.5, 1.0}));
+}
+
+TEST(FiveUniverse, FixedResolutionEndsAndRange) {
+  const Universe u = Universe::colon(-8.0, 0.016, 8.0);
+  EXPECT_EQ(u.align(8.0, Alignment::kFixedResolution), 1000U);
+  EXPECT_EQ(u.align(-8.0, Alignment::kFixedResolution), 0U);
+  EXPECT_THROW((void)u.align(8.5, Alignment::kFixedResolution), Error);
+  EXPECT_THROW((void)u.align(std::nan(""), Alignment::kFixedResolution), Error);
 }
 
 TEST(FiveUniverse, TiesGoToTheLowerIndex) {

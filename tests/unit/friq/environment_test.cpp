@@ -6,33 +6,9 @@
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/friq/environments.hpp"
 #include "ethoarena/friq/problem.hpp"
-#include "ethoarena/friq/universe.hpp"
 
 namespace ethoarena::friq {
 namespace {
-
-TEST(FriqMatlabColon, BuildsSymmetricallyLikeTheReference) {
-  const auto a = matlab_colon(-1.0, 0.1, 1.0);
-  ASSERT_EQ(a.size(), 21U);
-  // five.md section 9: the action list contains these exact doubles.
-  EXPECT_EQ(a[6], -0.3999999999999999);
-  EXPECT_EQ(a[11], 0.09999999999999998);
-  EXPECT_EQ(a[10], 0.0);
-  EXPECT_EQ(a.front(), -1.0);
-  EXPECT_EQ(a.back(), 1.0);
-  EXPECT_EQ(matlab_colon(-8.0, 0.016, 8.0).size(), 1001U);
-}
-
-TEST(FriqUniverse, FixedResolutionTiesGoToTheLowerIndex) {
-  const Universe u(matlab_colon(-8.0, 0.016, 8.0), 1.0);
-  // five.md section 4: +1 aligns to 0.992 and -1 to -1.008 (both exact ties).
-  EXPECT_DOUBLE_EQ(u.points()[u.align(1.0)], 0.992);
-  EXPECT_DOUBLE_EQ(u.points()[u.align(-1.0)], -1.008);
-  EXPECT_EQ(u.align(8.0), 1000U);
-  EXPECT_EQ(u.align(-8.0), 0U);
-  EXPECT_THROW((void)u.align(8.5), Error);
-  EXPECT_THROW((void)u.align(std::nan("")), Error);
-}
 
 TEST(FriqCartPoleEnv, StartsOffCentreAndRewardsTheNextState) {
   CartPoleFriq env;

@@ -70,6 +70,34 @@ TEST(FriqRuleBaseIo, RuleBaseOfTheWrongProblemIsRejected) {
   EXPECT_THROW((void)load_rule_base("/nonexistent/rules.csv", 5), Error);
 }
 
+TEST(FriqRuleBaseIo, OverflowInTheFirstRowIsAnErrorNotAHeader) {
+  const Error e = parse_error("1e400 0 0 0 0 0\n1 0 0 0 0 0\n", 5);
+  EXPECT_EQ(e.category(), ErrorCategory::kNumeric);
+  ASSERT_TRUE(e.where().has_value());
+  EXPECT_EQ(e.where()->line, 1);
+  EXPECT_NE(std::string(e.what()).find("bad.csv:1"), std::string::npos) << e.what();
+}
+
+TEST(FriqRuleBaseIo, RuleOutsideTheUniverseNamesFileAndLine) {
+  const Problem problem = make_problem("cartpole");
+  try {
+    (void)parse_rule_base("s1,s2,s3,s4,a,q\n1 0 0 1 0 5\n1 0 0 1 9 5\n", problem, "r.csv");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kNumeric);
+    ASSERT_TRUE(e.where().has_value());
+    EXPECT_EQ(e.where()->line, 3);
+    EXPECT_NE(std::string(e.what()).find("r.csv:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a = 9"), std::string::npos) << e.what();
+  }
+  try {
+    (void)load_rule_base(testing::data_path(""), problem);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kIo);
+  }
+}
+
 /// An environment that goes wrong after a few steps.
 class NanRewardEnvironment final : public Environment {
  public:

@@ -21,12 +21,10 @@ enum class Alignment {
 
 class Universe {
  public:
-  /// MATLAB's `first:step:last`, built like the colon operator (first half first + k*step, second
-  /// half mirrored from the end point, midpoint (first+last)/2), so points are bit-compatible with
-  /// the reference toolbox. Throws ethoarena::Error (kValidation) for a step that is not > 0 or
-  /// an empty range.
+  /// The points of MATLAB's `first:step:last` (five::colon, bit-compatible with the reference
+  /// toolbox). Throws ethoarena::Error (kValidation) for a step that is not > 0 or an empty range.
   [[nodiscard]] static Universe colon(double first, double step, double last);
-  /// n points from first to last (MATLAB linspace).
+  /// n points from first to last (five::linspace, MATLAB's linspace).
   [[nodiscard]] static Universe linspace(double first, double last, std::size_t n);
   /// Arbitrary grid. Throws ethoarena::Error (kValidation) unless the points are finite and
   /// strictly increasing (at least one point).

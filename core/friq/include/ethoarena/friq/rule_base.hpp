@@ -2,8 +2,8 @@
 /// @file
 /// A FRIQ rule base: rows of crisp antecedent positions (states, then the action) and a singleton
 /// consequent q. Rule order matters (reference updates and reduction follow it), so it is kept.
-/// Text form: one rule per line, numbers separated by spaces, tabs or commas; '#' starts a comment;
-/// an optional header line of column names. Parse errors name file and line.
+/// Text form: core/five's rule-table format (five/rule_table.hpp, one parser for both), columns =
+/// antecedents then q. Parse errors name file, line and column.
 
 #include <cstddef>
 #include <span>
@@ -48,11 +48,17 @@ class RuleBase {
 };
 
 /// Parses the text form. `antecedents` = expected antecedent count (0: take it from the first
-/// row). Throws ethoarena::Error (kParse with file:line, or kValidation for a dimension mismatch).
+/// row). Throws ethoarena::Error (kParse/kNumeric with file:line:col, kValidation for a column
+/// count other than antecedents + 1).
 [[nodiscard]] RuleBase parse_rule_base(std::string_view text, std::size_t antecedents,
                                        const std::string& file_name = "<rule base>");
-/// Reads and parses a rule-base file.
+/// Reads and parses a rule-base file (kIo when it cannot be read, e.g. a directory).
 [[nodiscard]] RuleBase load_rule_base(const std::string& path, std::size_t antecedents);
+/// The same for `problem`: its antecedent count, and every antecedent NaN or inside its
+/// dimension's universe (kNumeric at the rule's file:line otherwise).
+[[nodiscard]] RuleBase parse_rule_base(std::string_view text, const Problem& problem,
+                                       const std::string& file_name = "<rule base>");
+[[nodiscard]] RuleBase load_rule_base(const std::string& path, const Problem& problem);
 
 /// CSV with a header of column names (`s1,s2,…,q`), full precision (%.17g): parses back exactly.
 [[nodiscard]] std::string format_rule_base_csv(const RuleBase& rules, const Problem& problem);
