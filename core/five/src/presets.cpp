@@ -16,8 +16,17 @@ Universe cartpole_action_universe() {
   return Universe::colon(-4, 0.008, 4);
 }
 
+std::vector<double> cartpole_state_scalings() {
+  // s3: the reference's steepness of the pole-angle dimension (docs/friq.md, "Cart-pole").
+  return {1.0, 1.0, 21.485917317405871, 1.0};
+}
+
+double cartpole_action_scaling() {
+  return double(cartpole_actions().size() - 1) / 2.0;
+}
+
 std::vector<VagueEnvironment> cartpole_state_ves() {
-  const double scaling[] = {1.0, 1.0, 21.485917317405871, 1.0};
+  const auto scaling = cartpole_state_scalings();
   std::vector<VagueEnvironment> ves;
   auto us = cartpole_state_universes();
   for (std::size_t i = 0; i < us.size(); ++i) {
@@ -27,7 +36,7 @@ std::vector<VagueEnvironment> cartpole_state_ves() {
 }
 
 VagueEnvironment cartpole_action_ve() {
-  return VagueEnvironment::constant(cartpole_action_universe(), (21.0 - 1.0) / 2.0);
+  return VagueEnvironment::constant(cartpole_action_universe(), cartpole_action_scaling());
 }
 
 std::vector<double> cartpole_actions() {

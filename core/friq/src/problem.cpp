@@ -1,12 +1,15 @@
 #include "ethoarena/friq/problem.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/friq/environments.hpp"
 #include "ethoarena/five/colon.hpp"
+#include "ethoarena/five/presets.hpp"
 
 namespace ethoarena::friq {
 
@@ -50,41 +53,62 @@ Problem cartpole() {
   p.name = "cartpole";
   p.title = "FRIQ cart-pole (Barto-Sutton-Anderson, 21 graded forces, start [1, 0, 0, 0])";
   p.make_environment = [] { return std::make_unique<CartPoleFriq>(); };
-  const auto u8 = five::colon(-8.0, 0.016, 8.0);
-  p.states = {
-      {"s1", "shift of the cart", {-1.0, 1.0}, 2.0, 1.0, u8, {"N", "P"}},
-      {"s2",
-       "velocity of the cart",
-       {-1.0, 0.0, 1.0},
-       1.0,
-       1.0,
-       five::colon(-16.0, 0.032, 16.0),
-       {"N", "Z", "P"}},
-      {"s3",
-       "angular offset of the pole",
-       {-0.2094, -0.1571, -0.1047, -0.0524, 0.0, 0.0524, 0.1047, 0.1571, 0.2094},
-       0.0524,
-       21.485917317405871,
-       five::colon(-std::numbers::pi / 2, std::numbers::pi / 1000, std::numbers::pi / 2),
-       {"N12", "N9", "N6", "N3", "Z", "P3", "P6", "P9", "P12"}},
-      {"s4", "angular velocity of the pole", {-1.0, 1.0}, 2.0, 1.0, u8, {"N", "P"}},
-  };
-  const auto actions = five::colon(-1.0, 0.1, 1.0);
+  // Grids, universes and steepness come from five::presets, their one home.
+  const auto grids = five::presets::cartpole_state_grids();
+  const auto universes = five::presets::cartpole_state_universes();
+  const auto scalings = five::presets::cartpole_state_scalings();
+  const std::array<std::pair<const char*, const char*>, 4> names{{
+      {"s1", "shift of the cart"},
+      {"s2", "velocity of the cart"},
+      {"s3", "angular offset of the pole"},
+      {"s4", "angular velocity of the pole"},
+  }};
+  const std::array<std::vector<std::string>, 4> labels{{
+      {"N", "P"},
+      {"N", "Z", "P"},
+      {"N12", "N9", "N6", "N3", "Z", "P3", "P6", "P9", "P12"},
+      {"N", "P"},
+  }};
+  // FRIQ's statediv per dimension; each exceeds half its grid gap, so new rules always sit on the
+  // grid (no mid-points are inserted).
+  const std::array<double, 4> insertion_epsilon{2.0, 1.0, 0.0524, 2.0};
+  for (std::size_t i = 0; i < 4; ++i) {
+    p.states.push_back({names[i].first, names[i].second, grids[i], insertion_epsilon[i],
+                        scalings[i], universes[i].points(), labels[i]});
+  }
+  const auto actions = five::presets::cartpole_actions();
   p.action = {"a",
               "compensation action of the cart",
               actions,
               0.1,
-              static_cast<double>(actions.size() - 1) / 2,
-              five::colon(-4.0, 0.008, 4.0),
+              five::presets::cartpole_action_scaling(),
+              five::presets::cartpole_action_universe().points(),
               action_labels(actions.size())};
   p.quantise = quantise_cartpole_friq;
   p.parameters = LearningParameters{};
+  // Martin's discrete demo: 108 states (9 angles from -12 to 12 degrees), sign of x, x_dot and
+  // theta_dot, start [0, 0, 0, 0.01] (or FRIQ's start).
+  // MATLAB's deg2rad is (pi/180)*x, rounded differently from x*pi/180.
+  const auto matlab_deg2rad = [](double deg) { return (std::numbers::pi / 180) * deg; };
+  const double x3div = (matlab_deg2rad(12) - matlab_deg2rad(-12)) / 8.0;
+  p.table_baseline = TableBaseline{
+      {{-1.0, 1.0},
+       {-1.0, 0.0, 1.0},
+       five::colon(matlab_deg2rad(-12), x3div, matlab_deg2rad(12)),
+       {-1.0, 1.0}},
+      {true, true, false, true},
+      [](bool martin_start) -> std::unique_ptr<Environment> {
+        return std::make_unique<CartPoleFriq>(martin_start
+                                                  ? std::array<double, 4>{0.0, 0.0, 0.0, 0.01}
+                                                  : std::array<double, 4>{1.0, 0.0, 0.0, 0.0});
+      }};
   return p;
 }
 
 Problem cartpole_v1() {
   Problem p = cartpole();
   p.name = "cartpole-v1";
+  p.table_baseline.reset();
   p.title = "Gymnasium CartPole-v1 (+-10 N, 2.4 m / 12 deg, +1 per step, 500 steps)";
   p.make_environment = [] { return std::make_unique<CartPoleV1>(); };
   p.action = {"a",
@@ -207,15 +231,31 @@ std::unique_ptr<Environment> Problem::environment() const {
   return std::make_unique<TimeLimit>(make_environment(), parameters.max_steps);
 }
 
+namespace {
+
+/// The registry of built-in problems: name -> factory (Gymnasium's `make` table).
+struct Registered {
+  std::string_view name;
+  Problem (*make)();
+};
+constexpr std::array<Registered, 4> kRegistry{{{"cartpole", cartpole},
+                                               {"cartpole-v1", cartpole_v1},
+                                               {"mountaincar", mountaincar},
+                                               {"acrobot", acrobot}}};
+
+}  // namespace
+
 std::vector<std::string> problem_names() {
-  return {"cartpole", "cartpole-v1", "mountaincar", "acrobot"};
+  std::vector<std::string> names;
+  for (const auto& r : kRegistry)
+    names.emplace_back(r.name);
+  return names;
 }
 
 Problem make_problem(std::string_view name) {
-  if (name == "cartpole") return cartpole();
-  if (name == "cartpole-v1") return cartpole_v1();
-  if (name == "mountaincar") return mountaincar();
-  if (name == "acrobot") return acrobot();
+  for (const auto& r : kRegistry) {
+    if (r.name == name) return r.make();
+  }
   std::string known;
   for (const auto& n : problem_names())
     known += (known.empty() ? "" : ", ") + n;

@@ -7,16 +7,11 @@
 #include <random>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/friq/environments.hpp"
-#include "ethoarena/five/colon.hpp"
 
 namespace ethoarena::friq {
 
 namespace {
 
-double matlab_deg2rad(double deg) {
-  return (std::numbers::pi / 180) * deg;
-}
 double sign(double v) {
   return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
 }
@@ -84,17 +79,10 @@ std::size_t greedy(const std::vector<double>& q, std::size_t s, std::size_t acti
 SarsaResult run_discrete_sarsa(const Problem& problem, const SarsaOptions& options) {
   StateList list;
   std::unique_ptr<Environment> env;
-  if (problem.name == "cartpole") {
-    const double x3div = (matlab_deg2rad(12) - matlab_deg2rad(-12)) / 8.0;
-    list.grids = {{-1.0, 1.0},
-                  {-1.0, 0.0, 1.0},
-                  five::colon(matlab_deg2rad(-12), x3div, matlab_deg2rad(12)),
-                  {-1.0, 1.0}};
-    list.use_sign = {true, true, false, true};
-    const std::array<double, 4> start = options.martin_start
-                                            ? std::array<double, 4>{0.0, 0.0, 0.0, 0.01}
-                                            : std::array<double, 4>{1.0, 0.0, 0.0, 0.0};
-    env = std::make_unique<TimeLimit>(std::make_unique<CartPoleFriq>(start),
+  if (problem.table_baseline) {
+    list.grids = problem.table_baseline->grids;
+    list.use_sign = problem.table_baseline->use_sign;
+    env = std::make_unique<TimeLimit>(problem.table_baseline->make_environment(options.martin_start),
                                       problem.parameters.max_steps);
   } else {
     for (const auto& dim : problem.states)

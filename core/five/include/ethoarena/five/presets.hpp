@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// Ready-made FIVE set-ups from the design references: the FRIQ cart-pole model of friq.md §2 /
-/// five.md §9 (fixed-resolution 1001-point universes, constant scalings), used by the golden
-/// tests, the benchmarks and core/friq.
+/// The FRIQ cart-pole model as FIVE sees it (docs/friq.md, "Cart-pole"): fixed-resolution
+/// 1001-point universes, constant scalings, the rule grid and the action list. The one home of
+/// these numbers: core/friq's "cartpole" problem, the golden tests and the benchmarks read them
+/// from here.
 
 #include <vector>
 
@@ -15,17 +16,21 @@ namespace ethoarena::five::presets {
 [[nodiscard]] std::vector<Universe> cartpole_state_universes();
 /// Action universe -4:0.008:4.
 [[nodiscard]] Universe cartpole_action_universe();
-/// Constant-scaling VEs: 1, 1, 21.485917317405871, 1.
+/// The constant scaling (steepness) of every state dimension: 1, 1, 21.485917317405871, 1.
+[[nodiscard]] std::vector<double> cartpole_state_scalings();
+/// The action dimension's constant scaling (actions - 1) / 2 = 10.
+[[nodiscard]] double cartpole_action_scaling();
+/// Constant-scaling VEs of the state dimensions (cartpole_state_scalings()).
 [[nodiscard]] std::vector<VagueEnvironment> cartpole_state_ves();
-/// Constant scaling (21 - 1) / 2 = 10.
+/// The action VE (cartpole_action_scaling()).
 [[nodiscard]] VagueEnvironment cartpole_action_ve();
 /// The action list -1:0.1:1 (MATLAB colon values).
 [[nodiscard]] std::vector<double> cartpole_actions();
-/// The possible state values per dimension (friq.md §2).
+/// The possible state values per dimension (FRIQ's rule grid).
 [[nodiscard]] std::vector<std::vector<double>> cartpole_state_grids();
 /// An empty cart-pole QModel.
 [[nodiscard]] QModel cartpole_q_model(QModelOptions options = {});
-/// The full 2268-rule grid, in the order of five.md (rule index =
+/// The full 2268-rule grid, last dimension fastest (rule index =
 /// ((((i1*3 + i2)*9 + i3)*2 + i4)*21 + ia)), q[index] as consequents (q must have 2268 values); as
 /// a QModel.
 [[nodiscard]] QModel cartpole_full_grid(const std::vector<double>& q, QModelOptions options = {});

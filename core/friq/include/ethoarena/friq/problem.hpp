@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +42,14 @@ struct LearningParameters {
   std::size_t max_episodes = 2000;
 };
 
+/// A problem's own state table for the discrete SARSA baseline (sarsa.hpp), when it has one.
+struct TableBaseline {
+  std::vector<std::vector<double>> grids;  ///< per state dimension; states = their product
+  std::vector<bool> use_sign;              ///< map the raw value to its sign first
+  /// The environment (without time limit); `martin_start` picks Martin's start state.
+  std::function<std::unique_ptr<Environment>(bool martin_start)> make_environment;
+};
+
 /// Maps a raw observation to the point the rule base sees.
 using Quantiser = std::function<Observation(const Observation&)>;
 
@@ -52,6 +61,8 @@ struct Problem {
   Dimension action;  ///< values = the environment's action values
   Quantiser quantise;
   LearningParameters parameters;
+  /// Empty: the baseline uses the FRIQ grids and make_environment.
+  std::optional<TableBaseline> table_baseline;
 
   [[nodiscard]] std::size_t state_count() const noexcept { return states.size(); }
   [[nodiscard]] std::size_t antecedent_count() const noexcept { return states.size() + 1; }
@@ -63,9 +74,10 @@ struct Problem {
   [[nodiscard]] std::unique_ptr<Environment> environment() const;
 };
 
-/// Names of the built-in problems: cartpole, cartpole-martin, cartpole-v1, mountaincar, acrobot.
+/// Names in the registry of built-in problems: cartpole, cartpole-v1, mountaincar, acrobot.
 [[nodiscard]] std::vector<std::string> problem_names();
-/// A built-in problem; throws ethoarena::Error (kValidation) naming the known ones otherwise.
+/// The registered problem of that name; throws ethoarena::Error (kValidation) naming the known
+/// ones otherwise.
 [[nodiscard]] Problem make_problem(std::string_view name);
 
 /// FRIQ's cart-pole quantiser (friq.md section 1): sign(x), round(x_dot) clipped to [-1, 1],

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// The discrete SARSA baseline: J. A. Martin H.'s table method (design friq.md section 6). For
-/// cart-pole it uses his 108-state list (x in {-1, 1}, x_dot in {-1, 0, 1}, 9 angles from -12 to
+/// The discrete SARSA baseline: J. A. Martin H.'s table method (docs/friq.md). A problem with a
+/// TableBaseline (cart-pole) brings its own state list: for cart-pole Martin's 108 states (x in {-1, 1}, x_dot in {-1, 0, 1}, 9 angles from -12 to
 /// 12 degrees, theta_dot in {-1, 1}), his quantiser (sign of x, x_dot and theta_dot, then the
 /// nearest list entry in Euclidean distance, first on ties) and his start state [0, 0, 0, 0.01];
 /// other problems use their FRIQ grids with the same nearest-entry quantiser. Q starts at 0; the
@@ -23,7 +23,8 @@ struct SarsaOptions {
   std::size_t max_episodes = 2000;
   std::uint64_t seed = 0;
   bool stop_at_first_success = true;  ///< stop after the first episode reaching max_steps
-  /// Cart-pole only: Martin's start [0, 0, 0, 0.01] (true) or FRIQ's [1, 0, 0, 0] (false).
+  /// Problems with a TableBaseline: Martin's start (cart-pole [0, 0, 0, 0.01]) or FRIQ's
+  /// ([1, 0, 0, 0]).
   bool martin_start = true;
 };
 
