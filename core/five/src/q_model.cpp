@@ -58,6 +58,7 @@ struct QModel::Impl {
   std::vector<std::vector<double>> group_states;  // [dim][group] VE values
   std::unordered_map<std::string, std::uint32_t> group_index;
   mutable std::vector<double> group_x;
+  mutable std::vector<double> best_values;  // best_action's action values
   mutable std::vector<double> group_w;
 
   // Exact-antecedent index for find_rule (first rule with that key).
@@ -704,7 +705,8 @@ void QModel::action_values(std::span<const double> state, std::span<double> out)
 }
 
 std::size_t QModel::best_action(std::span<const double> state) const {
-  std::vector<double> qv(impl_->actions.size());
+  std::vector<double>& qv = impl_->best_values;
+  qv.resize(impl_->actions.size());
   impl_->action_values(state, qv);
   std::size_t best = 0;
   double best_q = -std::numeric_limits<double>::infinity();

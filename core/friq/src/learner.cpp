@@ -82,34 +82,34 @@ FriqLearner::FriqLearner(Problem problem, LearnerOptions options, const RuleBase
   for (const auto& dim : problem_.states)
     positions_.push_back(dim.values);
   positions_.push_back(problem_.action.values);
-  active_rules_ = model_->size();
+  active_rules_ = model_.size();
 }
 
 std::size_t FriqLearner::select_action(std::span<const double> state) {
   if (epsilon_ > 0 && uniform01(rng_) < epsilon_) {
     return static_cast<std::size_t>(rng_() % problem_.action.values.size());
   }
-  double value = 0;
-  return model_->best_action(state, value);
+  return model_.best_action(state);
 }
 
 void FriqLearner::weighted_update(std::span<const double> s, std::size_t a, double q_now,
                                   double qdiff) {
-  model_->significant_weights(s, a, options_.weight_threshold, significant_);
-  const std::size_t limit = options_.exclude_newest_rule ? active_rules_ : model_->size();
+  model_.significant_weights(s, problem_.action.values[a], options_.weight_threshold,
+                             significant_);
+  const std::size_t limit = options_.exclude_newest_rule ? active_rules_ : model_.size();
   for (const auto& [k, w] : significant_) {
     if (k >= limit) break;
     const double updated =
-        options_.update == UpdateForm::kReference ? q_now + qdiff * w : model_->q(k) + qdiff * w;
-    model_->set_q(k, updated);
+        options_.update == UpdateForm::kReference ? q_now + qdiff * w : model_.q(k) + qdiff * w;
+    model_.set_q(k, updated);
   }
 }
 
 void FriqLearner::update(std::span<const double> s, std::size_t a, double r,
                          std::span<const double> sp, std::size_t ap) {
   const LearningParameters& p = problem_.parameters;
-  const double q_now = model_->evaluate(s, a);
-  const double q_p = model_->evaluate(sp, ap);
+  const double q_now = model_.evaluate(s, problem_.action.values[a]);
+  const double q_p = model_.evaluate(sp, problem_.action.values[ap]);
   const double qdiff = p.alpha * (r + p.gamma * q_p - q_now);
   if (std::isnan(qdiff)) throw Error(ErrorCategory::kNumeric, "Q update is NaN (empty rule base?)");
   if (qdiff > p.qdiff_pos_boundary || qdiff < p.qdiff_neg_boundary) {
@@ -121,11 +121,12 @@ void FriqLearner::update(std::span<const double> s, std::size_t a, double r,
     }
     point_[states] = snap_to_possible_position(problem_.action.values[a], positions_[states],
                                                problem_.action.insertion_epsilon);
-    const double q_new = model_->evaluate_point(point_) + qdiff;
-    active_rules_ = model_->size();
-    if (model_->find(point_) == model_->size()) {
-      model_->append(point_, q_new);
-      if (!options_.exclude_newest_rule) active_rules_ = model_->size();
+    const std::span<const double> state_part = std::span<const double>(point_).first(states);
+    const double q_new = model_.evaluate(state_part, point_[states]) + qdiff;
+    active_rules_ = model_.size();
+    if (!model_.find_rule(state_part, point_[states])) {
+      model_.add_rule(state_part, point_[states], q_new);
+      if (!options_.exclude_newest_rule) active_rules_ = model_.size();
       return;
     }
   }
@@ -137,10 +138,8 @@ EpisodeRecord FriqLearner::run_episode(bool learn) {
   EpisodeRecord record;
   record.episode = episode_;
   record.epsilon = epsilon_;
-  const std::size_t rules_before = model_->size();
-  std::vector<double> q_before(rules_before);
-  for (std::size_t k = 0; k < rules_before; ++k)
-    q_before[k] = model_->q(k);
+  const std::size_t rules_before = model_.size();
+  const std::vector<double> q_before(model_.qs().begin(), model_.qs().end());
 
   Observation s = env_->reset(options_.seed + episode_);
   std::size_t a = select_action(s);
@@ -157,10 +156,10 @@ EpisodeRecord FriqLearner::run_episode(bool learn) {
     if (step.terminated || step.truncated) break;
   }
   total_steps_ += record.steps;
-  record.rules = model_->size();
+  record.rules = model_.size();
   if (record.rules == rules_before) {
     for (std::size_t k = 0; k < rules_before; ++k) {
-      record.max_q_change = std::max(record.max_q_change, std::abs(model_->q(k) - q_before[k]));
+      record.max_q_change = std::max(record.max_q_change, std::abs(model_.q(k) - q_before[k]));
     }
   } else {
     record.max_q_change = std::nan("");
@@ -190,26 +189,25 @@ ConstructionResult FriqLearner::construct(
       }
     }
   }
-  result.rules = model_->rules();
+  result.rules = rules_of(model_);
   result.total_steps = total_steps_;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
 EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules, QOptions q) {
-  const auto model = make_q_model(problem, rules, q);
+  const five::QModel model = make_q_model(problem, rules, q);
   const auto env = problem.environment();
   EvaluationResult result;
   Observation s = env->reset(0);
-  double value = 0;
-  std::size_t a = model->best_action(s, value);
+  std::size_t a = model.best_action(s);
   for (;;) {
     const StepResult step = env->step(a);
     ++result.steps;
     check_reward(step.reward, result.steps);
     result.reward += step.reward;
     const Observation sp = problem.quantise(step.observation);
-    a = model->best_action(sp, value);
+    a = model.best_action(sp);
     if (step.terminated || step.truncated) {
       result.terminated = step.terminated;
       result.truncated = step.truncated;

@@ -52,8 +52,7 @@ void best_action(benchmark::State& state, bool cache) {
   const auto model = make_q_model(problem, base182(), {.cache = cache});
   const std::vector<double> s{1.0, 0.0, -0.0524, -1.0};
   for (auto _ : state) {
-    double value = 0;
-    benchmark::DoNotOptimize(model->best_action(s, value));
+    benchmark::DoNotOptimize(model.best_action(s));
   }
 }
 void BM_BestActionUncached182(benchmark::State& state) {

@@ -169,12 +169,13 @@ TEST(FriqQModel, BadArgumentsAreValidationErrors) {
   const Problem problem = make_problem("cartpole");
   const auto model = make_q_model(problem, initial_rule_base(problem));
   const std::vector<double> state{1.0, 0.0, 0.0, 1.0};
-  EXPECT_THROW((void)model->evaluate(state, 21), Error);
-  EXPECT_THROW((void)model->evaluate(std::vector<double>{1.0, 0.0}, 0), Error);
+  // Actions are values now (five::QModel): 21 lies outside the action universe [-4, 4].
+  EXPECT_THROW((void)model.evaluate(state, 21), Error);
+  EXPECT_THROW((void)model.evaluate(std::vector<double>{1.0, 0.0}, 0), Error);
   std::vector<double> w;
-  EXPECT_THROW(model->weights(state, 99, w), Error);
-  EXPECT_THROW((void)model->evaluate(std::vector<double>{50.0, 0.0, 0.0, 1.0}, 0), Error);
-  EXPECT_EQ(model->evaluate(state, 0), 0.0);
+  EXPECT_THROW(model.weights(state, 99, w), Error);
+  EXPECT_THROW((void)model.evaluate(std::vector<double>{50.0, 0.0, 0.0, 1.0}, 0), Error);
+  EXPECT_EQ(model.evaluate(state, problem.action.values[0]), 0.0);
 }
 
 }  // namespace

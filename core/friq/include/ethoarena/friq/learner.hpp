@@ -84,7 +84,7 @@ class FriqLearner {
   /// Episodes until the stop criterion (or the cap); `progress` is called after each.
   ConstructionResult construct(const std::function<void(const EpisodeRecord&)>& progress = {});
 
-  [[nodiscard]] RuleBase rules() const { return model_->rules(); }
+  [[nodiscard]] RuleBase rules() const { return rules_of(model_); }
   [[nodiscard]] const Problem& problem() const noexcept { return problem_; }
   [[nodiscard]] std::size_t total_steps() const noexcept { return total_steps_; }
 
@@ -96,7 +96,7 @@ class FriqLearner {
 
   Problem problem_;
   LearnerOptions options_;
-  std::unique_ptr<QApproximator> model_;
+  five::QModel model_;
   std::unique_ptr<Environment> env_;
   std::vector<std::vector<double>> positions_;  ///< possible rule positions, states then action
   std::size_t active_rules_ = 0;                ///< the reference's numofrules
