@@ -170,8 +170,7 @@ void add_friq_commands(CLI::App& app, Context& context) {
   show->add_option("--env", show_args->env, "Environment: " + known);
   show->callback([show_args] {
     const Problem problem = make_problem(show_args->env);
-    fmt::print("{}", format_rule_base_human(
-                         load_rule_base(show_args->rulebase, problem), problem));
+    fmt::print("{}", format_rule_base_human(load_rule_base(show_args->rulebase, problem), problem));
   });
 
   CLI::App* baseline = friq->add_subcommand("baseline", "Baselines on the same environments");

@@ -14,7 +14,8 @@ std::vector<double> colon(double a, double d, double b) {
   if (!std::isfinite(a) || !std::isfinite(d) || !std::isfinite(b)) {
     throw Error(ErrorCategory::kValidation, "colon: non-finite bound or step");
   }
-  if (!(d > 0)) throw Error(ErrorCategory::kValidation, fmt::format("colon: step must be > 0 (got {})", d));
+  if (!(d > 0))
+    throw Error(ErrorCategory::kValidation, fmt::format("colon: step must be > 0 (got {})", d));
   if (b < a) return {};
   if (a == b) return {a};
   const double eps = std::numeric_limits<double>::epsilon();

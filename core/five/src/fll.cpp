@@ -7,9 +7,8 @@
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/five/linguistic.hpp"
-
-#include "read_input.hpp"
 #include "fmt/format.h"
+#include "read_input.hpp"
 
 namespace ethoarena::five {
 

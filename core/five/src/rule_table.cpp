@@ -114,7 +114,8 @@ RuleTable parse_rule_table(std::string_view text, std::string_view file,
     };
     // A header is the first line when every field of it is a name; a number that does not parse
     // never makes a header.
-    const bool names = std::all_of(f.begin(), f.end(), [](const Field& x) { return is_name(x.text); });
+    const bool names =
+        std::all_of(f.begin(), f.end(), [](const Field& x) { return is_name(x.text); });
     if (first_line && names) {
       first_line = false;
       check_count(f.size(), f.back().column);
@@ -152,9 +153,9 @@ RuleTable parse_rule_table(std::string_view text, std::string_view file,
       }
       if (std::isinf(v) || (consequent && std::isnan(v))) {
         throw Error(ErrorCategory::kNumeric, at(f[i].column),
-                    consequent ? fmt::format("expected a finite consequent, found '{}'", f[i].text)
-                               : fmt::format("expected a finite number or NaN, found '{}'",
-                                             f[i].text));
+                    consequent
+                        ? fmt::format("expected a finite consequent, found '{}'", f[i].text)
+                        : fmt::format("expected a finite number or NaN, found '{}'", f[i].text));
       }
       t.values.push_back(v);
     }

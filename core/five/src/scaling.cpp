@@ -21,7 +21,7 @@ double slope(double width) {
   throw Error(ErrorCategory::kValidation, "scaling: " + what);
 }
 
-// Non-linear interpolation between two cores (five.md §2, FIVEGScFunc with NLS).
+// Non-linear interpolation between two cores (FIVEGScFunc with NLS; docs/five.md).
 double nonlinear(double u, double p1, double p2, double s1, double s2, double c) {
   const double d = p2 - p1;
   const double w = std::abs(s1 - s2);

@@ -94,8 +94,7 @@ std::size_t FriqLearner::select_action(std::span<const double> state) {
 
 void FriqLearner::weighted_update(std::span<const double> s, std::size_t a, double q_now,
                                   double qdiff) {
-  model_.significant_weights(s, problem_.action.values[a], options_.weight_threshold,
-                             significant_);
+  model_.significant_weights(s, problem_.action.values[a], options_.weight_threshold, significant_);
   const std::size_t limit = options_.exclude_newest_rule ? active_rules_ : model_.size();
   for (const auto& [k, w] : significant_) {
     if (k >= limit) break;

@@ -7,9 +7,9 @@
 #include <utility>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/friq/environments.hpp"
 #include "ethoarena/five/colon.hpp"
 #include "ethoarena/five/presets.hpp"
+#include "ethoarena/friq/environments.hpp"
 
 namespace ethoarena::friq {
 
@@ -91,17 +91,16 @@ Problem cartpole() {
   // MATLAB's deg2rad is (pi/180)*x, rounded differently from x*pi/180.
   const auto matlab_deg2rad = [](double deg) { return (std::numbers::pi / 180) * deg; };
   const double x3div = (matlab_deg2rad(12) - matlab_deg2rad(-12)) / 8.0;
-  p.table_baseline = TableBaseline{
-      {{-1.0, 1.0},
-       {-1.0, 0.0, 1.0},
-       five::colon(matlab_deg2rad(-12), x3div, matlab_deg2rad(12)),
-       {-1.0, 1.0}},
-      {true, true, false, true},
-      [](bool martin_start) -> std::unique_ptr<Environment> {
-        return std::make_unique<CartPoleFriq>(martin_start
-                                                  ? std::array<double, 4>{0.0, 0.0, 0.0, 0.01}
-                                                  : std::array<double, 4>{1.0, 0.0, 0.0, 0.0});
-      }};
+  p.table_baseline = TableBaseline{{{-1.0, 1.0},
+                                    {-1.0, 0.0, 1.0},
+                                    five::colon(matlab_deg2rad(-12), x3div, matlab_deg2rad(12)),
+                                    {-1.0, 1.0}},
+                                   {true, true, false, true},
+                                   [](bool martin_start) -> std::unique_ptr<Environment> {
+                                     return std::make_unique<CartPoleFriq>(
+                                         martin_start ? std::array<double, 4>{0.0, 0.0, 0.0, 0.01}
+                                                      : std::array<double, 4>{1.0, 0.0, 0.0, 0.0});
+                                   }};
   return p;
 }
 

@@ -28,8 +28,8 @@ five::QModel make_q_model(const Problem& problem, const RuleBase& rules, QOption
     states.push_back(vague_environment_of(dim));
   five::QModelOptions model_options;
   if (!options.cache) model_options.weight_cache_bytes = 0;
-  five::QModel model(std::move(states), vague_environment_of(problem.action),
-                     problem.action.values, model_options);
+  five::QModel model(std::move(states), vague_environment_of(problem.action), problem.action.values,
+                     model_options);
   const std::size_t m = problem.state_count();
   for (std::size_t k = 0; k < rules.size(); ++k) {
     const auto a = rules.antecedents(k);

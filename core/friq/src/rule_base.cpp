@@ -71,7 +71,8 @@ void check_universes(const five::RuleTable& table, const Problem& problem) {
 
 RuleBase parse_rule_base(std::string_view text, std::size_t antecedents,
                          const std::string& file_name) {
-  return from_table(five::parse_rule_table(text, file_name, antecedents == 0 ? 0 : antecedents + 1));
+  return from_table(
+      five::parse_rule_table(text, file_name, antecedents == 0 ? 0 : antecedents + 1));
 }
 
 RuleBase load_rule_base(const std::string& path, std::size_t antecedents) {

@@ -82,8 +82,9 @@ SarsaResult run_discrete_sarsa(const Problem& problem, const SarsaOptions& optio
   if (problem.table_baseline) {
     list.grids = problem.table_baseline->grids;
     list.use_sign = problem.table_baseline->use_sign;
-    env = std::make_unique<TimeLimit>(problem.table_baseline->make_environment(options.martin_start),
-                                      problem.parameters.max_steps);
+    env =
+        std::make_unique<TimeLimit>(problem.table_baseline->make_environment(options.martin_start),
+                                    problem.parameters.max_steps);
   } else {
     for (const auto& dim : problem.states)
       list.grids.push_back(dim.values);

@@ -132,7 +132,7 @@ std::vector<std::vector<double>> Observations(const five::RuleBase& rb, std::siz
   return xs;
 }
 
-// The 182-rule base of the reference FRIQ run (friq.md §4), 5 antecedents.
+// The 182-rule base of the reference FRIQ run (tests/data/five), 5 antecedents.
 five::RuleBase Cartpole182() {
   const auto t = five::load_rule_table(std::string(ETHOARENA_TEST_DATA_DIR) +
                                        "/five/cartpole_58ep_rulebase.txt");

@@ -1,5 +1,5 @@
-// Golden values from the design references (copied into tests/data/five/golden.txt): the
-// dissertation's Table 2 weights and the worked alignment asymmetry of five.md §4.
+// Golden values (tests/data/five/golden.txt): the dissertation's Table 2 weights and the worked
+// alignment asymmetry on -8:0.016:8 (docs/five.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,7 +60,7 @@ TEST(FiveGolden, ColonOperatorIsSymmetric) {
   EXPECT_EQ(u[500], 0.0);
   const auto acts = presets::cartpole_actions();
   ASSERT_EQ(acts.size(), 21u);
-  EXPECT_EQ(acts[6], -0.3999999999999999);  // five.md §9
+  EXPECT_EQ(acts[6], -0.3999999999999999);  // docs/five.md, colon operator
   EXPECT_EQ(acts[11], 0.09999999999999998);
 }
 

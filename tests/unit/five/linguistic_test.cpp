@@ -1,7 +1,6 @@
 #include "ethoarena/five/linguistic.hpp"
 
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -249,9 +248,7 @@ TEST(FiveCli, DirectoryRuleBaseIsAnIoErrorAndEmptyEngineIsBadData) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("five-cli-bad-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir / "rules.fll");
-  {
-    std::ofstream(dir / "engine.fll") << "Engine: only\n";
-  }
+  { std::ofstream(dir / "engine.fll") << "Engine: only\n"; }
   const auto exit_of = [&](const std::string& args) {
     const int status = std::system((cli.string() + " -q " + args + " 2>/dev/null").c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -150,7 +150,7 @@ TEST(FiveRuleTable, DirectoryIsAnIoError) {
 namespace ethoarena::five {
 namespace {
 
-// The reference 182-rule FRIQ base (friq.md §4, copied into tests/data/five): it loads, and the
+// The reference 182-rule FRIQ base (tests/data/five): it loads, and the
 // QModel and the reference path agree on it.
 TEST(FiveRuleTable, LoadsTheReferenceFriqRuleBase) {
   const auto t =

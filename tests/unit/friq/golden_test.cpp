@@ -1,5 +1,5 @@
 // Acceptance: the FRIQ cart-pole construction on five::QModel reproduces the reference exactly
-// (design friq.md section 4 trace, golden/cartpole_58ep_rulebase.txt, greedy evaluation 1000 /
+// (tests/data/friq: the reference trace, cartpole_58ep_rulebase.txt, greedy evaluation 1000 /
 // 5010.5752).
 #include <gtest/gtest.h>
 
@@ -104,7 +104,7 @@ TEST(FriqCartPoleGolden, CacheDoesNotChangeABit) {
 }
 
 TEST(FriqCartPoleGolden, RemovingTheNewestRuleQuirkDiverges) {
-  // friq.md: without the numofrules quirk the run does not reproduce the trace.
+  // docs/friq.md: without the numofrules quirk the run does not reproduce the trace.
   LearnerOptions options;
   options.exclude_newest_rule = false;
   options.max_episodes = 30;

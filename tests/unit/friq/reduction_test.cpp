@@ -1,4 +1,4 @@
-// Acceptance: decremental reduction (friq.md section 5, dissertation Tables 4 and 5).
+// Acceptance: decremental reduction (docs/friq.md, dissertation Tables 4 and 5).
 #include "ethoarena/friq/reduction.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Acceptance: Martin's discrete SARSA (friq.md section 6).
+// Acceptance: Martin's discrete SARSA (docs/friq.md).
 #include "ethoarena/friq/sarsa.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Paths of the FRIQ golden data (copied from the design references into tests/data/friq).
+// Paths of the FRIQ golden data (tests/data/friq).
 #include <string>
 
 namespace ethoarena::friq::testing {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// FIVE as the action-state value model of FRIQ-learning (five.md §8-9, friq.md §2): rules
+/// FIVE as the action-state value model of FRIQ-learning (docs/friq.md, "The Q model"): rules
 /// "If s_1 = S_k1 ... and a = A_k Then Q = q_k" with singleton consequents q_k and
 /// lambda = state dims + 1 by default.
 ///

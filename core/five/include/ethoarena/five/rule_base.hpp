@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// A FIVE rule base (five.md §1 "U, VE, R"): one vague environment per antecedent dimension, an
-/// optional vague environment of the consequent, and rules `[a_1 ... a_m, b]` whose antecedents
-/// are crisp core positions or NaN ("don't care").
+/// A FIVE rule base (universes, vague environments and rules; docs/five.md): one vague environment
+/// per antecedent dimension, an optional vague environment of the consequent, and rules `[a_1 ...
+/// a_m, b]` whose antecedents are crisp core positions or NaN ("don't care").
 
 #include <cstddef>
 #include <optional>
@@ -48,7 +48,7 @@ class RuleBase {
     return consequent_;
   }
 
-  /// Shepard exponent; default = dims() (five.md §6).
+  /// Shepard exponent; default = dims() (docs/five.md).
   [[nodiscard]] double lambda() const noexcept { return lambda_ ? *lambda_ : double(dims()); }
   /// Sets lambda (> 0, finite; else kValidation).
   void set_lambda(double lambda);

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Scaling functions (five.md §2): from fuzzy-set definitions to s(x) sampled on a universe.
+/// Scaling functions (docs/five.md): from fuzzy-set definitions to s(x) sampled on a universe.
 /// A set is described by its core position and the absolute slopes of its flanks ("PSC" rows
 /// `[P, S]` or `[P, Sl, Sr]`); MATLAB trimf/trapmf definitions convert to such rows.
 
@@ -29,7 +29,7 @@ struct ScalingPoint {
 [[nodiscard]] std::array<ScalingPoint, 2> from_trapmf(double a, double b, double c, double d);
 
 /// s(u) for every point of `u` (FIVEGScFunc). Linear between consecutive cores by default; with
-/// `nls` (> 0) the non-linear mode of five.md §2. The points are stably sorted by core first.
+/// `nls` (> 0) the non-linear mode (docs/five.md). The points are stably sorted by core first.
 /// An empty list is an error (ethoarena::Error kValidation); negative or NaN slopes too.
 [[nodiscard]] std::vector<double> scaling_function(const Universe& u,
                                                    std::span<const ScalingPoint> points,

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// A universe of discourse: the increasing list of discrete points on which FIVE aligns every value
-/// (five.md §1 "U", §4 alignment). Two alignment algorithms give identical indices:
+/// (docs/five.md, alignment). Two alignment algorithms give identical indices:
 /// the reference argmin over all points (O(n), dissertation eq. 32) and the fixed-resolution
 /// formula (O(1), eq. 33: floor + neighbour comparison). Ties go to the lower index.
 

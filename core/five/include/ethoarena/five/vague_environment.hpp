@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Vague environment of one dimension (five.md §3, §4, §7): the cumulative trapezoidal integral of
+/// Vague environment of one dimension (docs/five.md): the cumulative trapezoidal integral of
 /// the scaling function over the universe, or, when some s is +Inf, the per-segment areas with
 /// an "infinite" flag. Scaled distances, value-of-vague-position and membership reconstruction.
 
@@ -33,8 +33,8 @@ class VagueEnvironment {
   /// True for the Inf-flag form.
   [[nodiscard]] bool is_infinite() const noexcept { return infinite_; }
 
-  /// Scaled distance between universe indices i and j (five.md §4 steps 4-5). Negative = infinite,
-  /// its magnitude the number of Inf segments in between.
+  /// Scaled distance between universe indices i and j (docs/five.md, scaled distance). Negative =
+  /// infinite, its magnitude the number of Inf segments in between.
   [[nodiscard]] double distance_between(std::size_t i, std::size_t j) const noexcept;
   /// FIVEVagDist in one dimension: 0 if either is NaN; otherwise aligns both points. Throws
   /// ethoarena::Error (kNumeric) for infinite or out-of-universe points.

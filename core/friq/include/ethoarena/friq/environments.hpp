@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The concrete environments (design friq.md sections 1, 6 and 7):
+/// The concrete environments (docs/friq.md):
 /// - CartPoleFriq: the Barto-Sutton-Anderson cart-pole of J. A. Martin H.'s demo and FRIQ-learning,
 ///   21 graded forces, the shaped reward on the next state (signed theta-dot quirk kept), failure
 ///   at |x| > 4 m or |theta| > 45 degrees;

@@ -1,10 +1,10 @@
 #pragma once
 /// @file
-/// FRIQ-learning (dissertation chapter III; reference behaviour in design friq.md section 3 and
-/// five.md sections 8-10): SARSA-order updates of a FIVE-modelled Q, incremental rule-base
-/// construction from the 2^(N+1) corners with per-dimension possible-position vectors, and the
-/// stop criterion. The defaults reproduce the reference exactly (overwrite update, 0.05 weight
-/// threshold, newest-rule exclusion, greedy action selection); each quirk can be switched off.
+/// FRIQ-learning (dissertation chapter III; reference behaviour in docs/friq.md): SARSA-order
+/// updates of a FIVE-modelled Q, incremental rule-base construction from the 2^(N+1) corners with
+/// per-dimension possible-position vectors, and the stop criterion. The defaults reproduce the
+/// reference exactly (overwrite update, 0.05 weight threshold, newest-rule exclusion, greedy action
+/// selection); each quirk can be switched off.
 
 #include <cstdint>
 #include <functional>

@@ -3,8 +3,8 @@
 /// A FRIQ-learning problem: the environment factory plus everything FRIQ needs to model Q(s, a)
 /// with FIVE (state grids, insertion epsilons, steepness, universes), the observation quantiser,
 /// the learning parameters and the linguistic labels used to print rule bases. The built-in
-/// problems follow design friq.md (cart-pole) and the FRIQ framework's examples (mountain car,
-/// acrobot).
+/// problems follow the FRIQ reference (cart-pole, docs/friq.md) and the FRIQ framework's examples
+/// (mountain car, acrobot).
 
 #include <functional>
 #include <memory>
@@ -80,7 +80,7 @@ struct Problem {
 /// ones otherwise.
 [[nodiscard]] Problem make_problem(std::string_view name);
 
-/// FRIQ's cart-pole quantiser (friq.md section 1): sign(x), round(x_dot) clipped to [-1, 1],
+/// FRIQ's cart-pole quantiser (docs/friq.md): sign(x), round(x_dot) clipped to [-1, 1],
 /// floor(theta / 3 deg) * 3 deg clipped to +-12 deg, sign(theta_dot).
 [[nodiscard]] Observation quantise_cartpole_friq(const Observation& raw);
 

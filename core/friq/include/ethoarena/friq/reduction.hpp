@@ -1,9 +1,9 @@
 #pragma once
 /// @file
-/// Decremental rule-base reduction (dissertation 3.5; reference FRIQ_reduction.m, design friq.md
-/// section 5 and five.md section 11). Every evaluation is one greedy episode with learning off. A
-/// strategy proposes rules to remove; the driver keeps the removal iff total reward >
-/// reward_good_above, steps <= the constructed base's steps and |previous accepted reward - reward|
+/// Decremental rule-base reduction (dissertation 3.5; reference FRIQ_reduction.m, docs/friq.md).
+/// Every evaluation is one greedy episode with learning off. A strategy proposes rules to remove;
+/// the driver keeps the removal iff total reward > reward_good_above, steps <= the constructed
+/// base's steps and |previous accepted reward - reward|
 /// <= tolerance (0 = the dissertation's strict "exact reward match", infinity = "positive reward is
 /// enough"); otherwise the rules are restored and, for a single-rule proposal, marked as tested.
 

@@ -1,11 +1,12 @@
 #pragma once
 /// @file
 /// The discrete SARSA baseline: J. A. Martin H.'s table method (docs/friq.md). A problem with a
-/// TableBaseline (cart-pole) brings its own state list: for cart-pole Martin's 108 states (x in {-1, 1}, x_dot in {-1, 0, 1}, 9 angles from -12 to
-/// 12 degrees, theta_dot in {-1, 1}), his quantiser (sign of x, x_dot and theta_dot, then the
-/// nearest list entry in Euclidean distance, first on ties) and his start state [0, 0, 0, 0.01];
-/// other problems use their FRIQ grids with the same nearest-entry quantiser. Q starts at 0; the
-/// update has no terminal special case; greedy ties go to the first action.
+/// TableBaseline (cart-pole) brings its own state list: for cart-pole Martin's 108 states (x in
+/// {-1, 1}, x_dot in {-1, 0, 1}, 9 angles from -12 to 12 degrees, theta_dot in {-1, 1}), his
+/// quantiser (sign of x, x_dot and theta_dot, then the nearest list entry in Euclidean distance,
+/// first on ties) and his start state [0, 0, 0, 0.01]; other problems use their FRIQ grids with the
+/// same nearest-entry quantiser. Q starts at 0; the update has no terminal special case; greedy
+/// ties go to the first action.
 
 #include <cstdint>
 #include <optional>
