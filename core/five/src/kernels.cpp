@@ -1,5 +1,8 @@
 #include "kernels.hpp"
 
+#include <algorithm>
+#include <limits>
+
 // GCC 12 reports a false "may be used uninitialized" inside its own _mm512_sqrt_pd.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -685,6 +688,24 @@ ShepardSums shepard_ordered(const double* base, const double* a, double av, cons
     }
   }
   return s;
+}
+
+void normalised_weights(Isa isa, const double* x, double* w, std::size_t n, Power p) noexcept {
+  if (std::any_of(x, x + n, [](double v) { return v == 0; })) {
+    for (std::size_t k = 0; k < n; ++k)
+      w[k] = x[k] == 0 ? 1.0 : 0.0;
+    return;
+  }
+  inverse_power(isa, x, w, n, p);
+  double sum = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    sum += w[k];
+  if (sum == 0 || std::isnan(sum)) {
+    std::fill(w, w + n, std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    w[k] /= sum;
 }
 
 }  // namespace ethoarena::five::detail

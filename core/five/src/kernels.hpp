@@ -43,6 +43,10 @@ void add_action_square(Isa isa, const double* base, const double* a, double av, 
                                          const double* b, std::size_t n, Power p) noexcept;
 /// w[r] = x[r]^(-lambda/2) (x == 0 -> +Inf).
 void inverse_power(Isa isa, const double* x, double* w, std::size_t n, Power p) noexcept;
+/// dy/dq_r from squared distances x (n values, into w): 1 for each exact hit (x == 0) and 0
+/// elsewhere when there is one, else x^(-lambda/2) normalised to sum 1; all NaN when that sum is 0
+/// or NaN. The one weight step of Reasoner::weights and QModel::weights.
+void normalised_weights(Isa isa, const double* x, double* w, std::size_t n, Power p) noexcept;
 /// sum of w[r]*q[r] (blocked, vectorised).
 [[nodiscard]] double dot(Isa isa, const double* w, const double* q, std::size_t n) noexcept;
 

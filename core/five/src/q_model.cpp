@@ -647,21 +647,7 @@ void QModel::weights(std::span<const double> state, double action, std::span<dou
   d.x2.resize(d.n());
   detail::add_action_square(d.isa, d.base.data(), d.action_cache.data(), d.action_value(action),
                             d.x2.data(), d.n());
-  if (std::any_of(d.x2.begin(), d.x2.end(), [](double v) { return v == 0; })) {
-    for (std::size_t k = 0; k < d.n(); ++k)
-      out[k] = d.x2[k] == 0 ? 1.0 : 0.0;
-    return;
-  }
-  detail::inverse_power(d.isa, d.x2.data(), out.data(), d.n(), d.power);
-  double sum = 0;
-  for (const double w : out)
-    sum += w;
-  if (sum == 0 || std::isnan(sum)) {
-    std::fill(out.begin(), out.end(), kNaN);
-    return;
-  }
-  for (auto& w : out)
-    w /= sum;
+  detail::normalised_weights(d.isa, d.x2.data(), out.data(), d.n(), d.power);
 }
 
 void QModel::significant_weights(std::span<const double> state, double action, double threshold,

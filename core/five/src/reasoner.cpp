@@ -138,22 +138,7 @@ struct Reasoner::Impl {
       return;
     }
     squared(x);
-    const std::size_t n = rb.size();
-    if (std::any_of(acc.begin(), acc.end(), [](double v) { return v == 0; })) {
-      for (std::size_t k = 0; k < n; ++k)
-        out[k] = acc[k] == 0 ? 1.0 : 0.0;
-      return;
-    }
-    detail::inverse_power(isa, acc.data(), out.data(), n, power);
-    double sum = 0;
-    for (const double w : out)
-      sum += w;
-    if (sum == 0 || std::isnan(sum)) {
-      std::fill(out.begin(), out.end(), kNaN);
-      return;
-    }
-    for (auto& w : out)
-      w /= sum;
+    detail::normalised_weights(isa, acc.data(), out.data(), rb.size(), power);
   }
 };
 

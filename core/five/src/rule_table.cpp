@@ -20,6 +20,11 @@ struct Field {
   int column;
 };
 
+/// Blanks around and between fields (a carriage return included).
+bool is_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r';
+}
+
 std::vector<Field> fields(std::string_view line, bool comma) {
   std::vector<Field> out;
   std::size_t i = 0;
@@ -28,10 +33,10 @@ std::vector<Field> fields(std::string_view line, bool comma) {
       const std::size_t e = std::min(line.find(',', i), line.size());
       std::string_view f = line.substr(i, e - i);
       std::size_t lead = 0;
-      while (lead < f.size() && (f[lead] == ' ' || f[lead] == '\t'))
+      while (lead < f.size() && is_blank(f[lead]))
         ++lead;
       f.remove_prefix(lead);
-      while (!f.empty() && (f.back() == ' ' || f.back() == '\t'))
+      while (!f.empty() && is_blank(f.back()))
         f.remove_suffix(1);
       out.push_back({f, int(i + lead) + 1});
       if (e == line.size()) break;
@@ -40,10 +45,10 @@ std::vector<Field> fields(std::string_view line, bool comma) {
     return out;
   }
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t'))
+    while (i < line.size() && is_blank(line[i]))
       ++i;
     const std::size_t b = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t')
+    while (i < line.size() && !is_blank(line[i]))
       ++i;
     if (i > b) out.push_back({line.substr(b, i - b), int(b) + 1});
   }
@@ -94,7 +99,7 @@ RuleTable parse_rule_table(std::string_view text, std::string_view file,
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     const std::size_t hash = line.find('#');
     if (hash != std::string_view::npos) line = line.substr(0, hash);
-    if (line.find_first_not_of(" \t") == std::string_view::npos) {
+    if (line.find_first_not_of(" \t\r") == std::string_view::npos) {
       if (end == text.size()) break;
       continue;
     }
