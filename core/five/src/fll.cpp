@@ -8,6 +8,7 @@
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/five/linguistic.hpp"
 #include "fmt/format.h"
+#include "read_input.hpp"
 
 namespace ethoarena::five {
 
@@ -481,7 +482,7 @@ LinguisticRuleBase parse_fll(std::string_view text, std::string_view file) {
 }
 
 LinguisticRuleBase load_fll(const std::filesystem::path& file) {
-  const std::string text = read_file(file);
+  const std::string text = detail::read_input(file);
   return parse_fll(text, file.string());
 }
 

@@ -58,6 +58,7 @@ struct QModel::Impl {
   std::vector<std::vector<double>> group_states;  // [dim][group] VE values
   std::unordered_map<std::string, std::uint32_t> group_index;
   mutable std::vector<double> group_x;
+  mutable std::vector<double> best_values;  // best_action's action values
   mutable std::vector<double> group_w;
 
   // Exact-antecedent index for find_rule (first rule with that key).
@@ -646,21 +647,7 @@ void QModel::weights(std::span<const double> state, double action, std::span<dou
   d.x2.resize(d.n());
   detail::add_action_square(d.isa, d.base.data(), d.action_cache.data(), d.action_value(action),
                             d.x2.data(), d.n());
-  if (std::any_of(d.x2.begin(), d.x2.end(), [](double v) { return v == 0; })) {
-    for (std::size_t k = 0; k < d.n(); ++k)
-      out[k] = d.x2[k] == 0 ? 1.0 : 0.0;
-    return;
-  }
-  detail::inverse_power(d.isa, d.x2.data(), out.data(), d.n(), d.power);
-  double sum = 0;
-  for (const double w : out)
-    sum += w;
-  if (sum == 0 || std::isnan(sum)) {
-    std::fill(out.begin(), out.end(), kNaN);
-    return;
-  }
-  for (auto& w : out)
-    w /= sum;
+  detail::normalised_weights(d.isa, d.x2.data(), out.data(), d.n(), d.power);
 }
 
 void QModel::significant_weights(std::span<const double> state, double action, double threshold,
@@ -704,7 +691,8 @@ void QModel::action_values(std::span<const double> state, std::span<double> out)
 }
 
 std::size_t QModel::best_action(std::span<const double> state) const {
-  std::vector<double> qv(impl_->actions.size());
+  std::vector<double>& qv = impl_->best_values;
+  qv.resize(impl_->actions.size());
   impl_->action_values(state, qv);
   std::size_t best = 0;
   double best_q = -std::numeric_limits<double>::infinity();

@@ -70,6 +70,34 @@ TEST(FriqRuleBaseIo, RuleBaseOfTheWrongProblemIsRejected) {
   EXPECT_THROW((void)load_rule_base("/nonexistent/rules.csv", 5), Error);
 }
 
+TEST(FriqRuleBaseIo, OverflowInTheFirstRowIsAnErrorNotAHeader) {
+  const Error e = parse_error("1e400 0 0 0 0 0\n1 0 0 0 0 0\n", 5);
+  EXPECT_EQ(e.category(), ErrorCategory::kNumeric);
+  ASSERT_TRUE(e.where().has_value());
+  EXPECT_EQ(e.where()->line, 1);
+  EXPECT_NE(std::string(e.what()).find("bad.csv:1"), std::string::npos) << e.what();
+}
+
+TEST(FriqRuleBaseIo, RuleOutsideTheUniverseNamesFileAndLine) {
+  const Problem problem = make_problem("cartpole");
+  try {
+    (void)parse_rule_base("s1,s2,s3,s4,a,q\n1 0 0 1 0 5\n1 0 0 1 9 5\n", problem, "r.csv");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kNumeric);
+    ASSERT_TRUE(e.where().has_value());
+    EXPECT_EQ(e.where()->line, 3);
+    EXPECT_NE(std::string(e.what()).find("r.csv:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a = 9"), std::string::npos) << e.what();
+  }
+  try {
+    (void)load_rule_base(testing::data_path(""), problem);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kIo);
+  }
+}
+
 /// An environment that goes wrong after a few steps.
 class NanRewardEnvironment final : public Environment {
  public:
@@ -141,12 +169,13 @@ TEST(FriqQModel, BadArgumentsAreValidationErrors) {
   const Problem problem = make_problem("cartpole");
   const auto model = make_q_model(problem, initial_rule_base(problem));
   const std::vector<double> state{1.0, 0.0, 0.0, 1.0};
-  EXPECT_THROW((void)model->evaluate(state, 21), Error);
-  EXPECT_THROW((void)model->evaluate(std::vector<double>{1.0, 0.0}, 0), Error);
+  // Actions are values now (five::QModel): 21 lies outside the action universe [-4, 4].
+  EXPECT_THROW((void)model.evaluate(state, 21), Error);
+  EXPECT_THROW((void)model.evaluate(std::vector<double>{1.0, 0.0}, 0), Error);
   std::vector<double> w;
-  EXPECT_THROW(model->weights(state, 99, w), Error);
-  EXPECT_THROW((void)model->evaluate(std::vector<double>{50.0, 0.0, 0.0, 1.0}, 0), Error);
-  EXPECT_EQ(model->evaluate(state, 0), 0.0);
+  EXPECT_THROW(model.weights(state, 99, w), Error);
+  EXPECT_THROW((void)model.evaluate(std::vector<double>{50.0, 0.0, 0.0, 1.0}, 0), Error);
+  EXPECT_EQ(model.evaluate(state, problem.action.values[0]), 0.0);
 }
 
 }  // namespace

@@ -3,11 +3,12 @@
 /// A FRIQ-learning problem: the environment factory plus everything FRIQ needs to model Q(s, a)
 /// with FIVE (state grids, insertion epsilons, steepness, universes), the observation quantiser,
 /// the learning parameters and the linguistic labels used to print rule bases. The built-in
-/// problems follow design friq.md (cart-pole) and the FRIQ framework's examples (mountain car,
-/// acrobot).
+/// problems follow the FRIQ reference (cart-pole, docs/friq.md) and the FRIQ framework's examples
+/// (mountain car, acrobot).
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +42,14 @@ struct LearningParameters {
   std::size_t max_episodes = 2000;
 };
 
+/// A problem's own state table for the discrete SARSA baseline (sarsa.hpp), when it has one.
+struct TableBaseline {
+  std::vector<std::vector<double>> grids;  ///< per state dimension; states = their product
+  std::vector<bool> use_sign;              ///< map the raw value to its sign first
+  /// The environment (without time limit); `martin_start` picks Martin's start state.
+  std::function<std::unique_ptr<Environment>(bool martin_start)> make_environment;
+};
+
 /// Maps a raw observation to the point the rule base sees.
 using Quantiser = std::function<Observation(const Observation&)>;
 
@@ -52,6 +61,8 @@ struct Problem {
   Dimension action;  ///< values = the environment's action values
   Quantiser quantise;
   LearningParameters parameters;
+  /// Empty: the baseline uses the FRIQ grids and make_environment.
+  std::optional<TableBaseline> table_baseline;
 
   [[nodiscard]] std::size_t state_count() const noexcept { return states.size(); }
   [[nodiscard]] std::size_t antecedent_count() const noexcept { return states.size() + 1; }
@@ -63,12 +74,13 @@ struct Problem {
   [[nodiscard]] std::unique_ptr<Environment> environment() const;
 };
 
-/// Names of the built-in problems: cartpole, cartpole-martin, cartpole-v1, mountaincar, acrobot.
+/// Names in the registry of built-in problems: cartpole, cartpole-v1, mountaincar, acrobot.
 [[nodiscard]] std::vector<std::string> problem_names();
-/// A built-in problem; throws ethoarena::Error (kValidation) naming the known ones otherwise.
+/// The registered problem of that name; throws ethoarena::Error (kValidation) naming the known
+/// ones otherwise.
 [[nodiscard]] Problem make_problem(std::string_view name);
 
-/// FRIQ's cart-pole quantiser (friq.md section 1): sign(x), round(x_dot) clipped to [-1, 1],
+/// FRIQ's cart-pole quantiser (docs/friq.md): sign(x), round(x_dot) clipped to [-1, 1],
 /// floor(theta / 3 deg) * 3 deg clipped to +-12 deg, sign(theta_dot).
 [[nodiscard]] Observation quantise_cartpole_friq(const Observation& raw);
 
