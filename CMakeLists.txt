@@ -45,9 +45,8 @@ endif()
 
 add_subdirectory(idl)
 add_subdirectory(core)
-if(NOT ETHOARENA_CORE_ONLY)
-  add_subdirectory(components)
-endif()
+# In a core-only build components/ contributes only the DDS-free launch-file parser (fuzzed there).
+add_subdirectory(components)
 if(ETHOARENA_TESTS)
   add_subdirectory(tests)
 endif()

@@ -15,3 +15,11 @@ ethoarena_gtest(deploy_files_tests
     ethoarena-cyberdevice ethoarena-observer)
   add_dependencies(deploy_files_tests ethoarena-robot-sim ethoarena-vision-sim ethoarena-vision-adapter
     ethoarena-robot-bridge)
+
+# The launch-file parser under hostile input (no DDS): limits, numeric ranges, CLI exit 65.
+ethoarena_gtest(launch_file_limits_tests
+  SOURCES launch_file_limits_test.cpp
+  LIBS ethoarena_launch_file ethoarena_test_support
+  LABELS integration
+  PROPERTIES TIMEOUT 60)
+add_dependencies(launch_file_limits_tests ethoarena)

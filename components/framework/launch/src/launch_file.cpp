@@ -6,15 +6,20 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <system_error>
 
 extern char** environ;
 
@@ -29,6 +34,138 @@ SourceLocation at(const fs::path& file, const YAML::Node& node) {
 
 [[noreturn]] void fail(const fs::path& file, const YAML::Node& node, const std::string& message) {
   throw Error(ErrorCategory::kValidation, at(file, node), message);
+}
+
+[[noreturn]] void too_big(const fs::path& file, const YAML::Mark& m, const std::string& message) {
+  throw Error(ErrorCategory::kParse, SourceLocation{file.string(), m.line + 1, m.column + 1},
+              message);
+}
+
+// First pass, on the parser's events (before any tree is built): counts the nodes, so the tree
+// built afterwards has at most max_nodes nodes whatever the file's size, and checks that the file
+// holds one document.
+class EventBudget final : public YAML::EventHandler {
+ public:
+  EventBudget(const fs::path& file, const LaunchFileLimits& limits)
+      : file_(file), limits_(limits) {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1)
+      too_big(file_, mark, "a launch file holds one YAML document, not several");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { count(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { count(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    count(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    count(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    count(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void count(const YAML::Mark& mark) {
+    if (++nodes_ > limits_.max_nodes) {
+      too_big(file_, mark,
+              fmt::format("too many YAML nodes (more than {}; a launch file is a few hundred)",
+                          limits_.max_nodes));
+    }
+  }
+  const fs::path& file_;
+  const LaunchFileLimits& limits_;
+  std::size_t documents_ = 0;
+  std::size_t nodes_ = 0;
+};
+
+// Second pass, on the tree: walks every node as the reader below will, aliases expanded, with a
+// budget of visits and a depth limit, so that nothing after it can recurse forever (an anchor
+// inside itself) or explode (aliases of aliases: "billion laughs"). Keys must be unique plain
+// scalars. After this check the rest of the parser may recurse and convert keys freely.
+class StructureCheck {
+ public:
+  StructureCheck(const fs::path& file, const LaunchFileLimits& limits)
+      : file_(file), limits_(limits) {}
+
+  void check(const YAML::Node& node) { visit(node, node.Mark()); }
+
+ private:
+  void visit(const YAML::Node& node, const YAML::Mark& where) {
+    if (++visits_ > limits_.max_nodes) {
+      too_big(file_, where,
+              fmt::format("too many YAML nodes once aliases are expanded (more than {}; every "
+                          "use of an alias counts its nodes again)",
+                          limits_.max_nodes));
+    }
+    if (!node.IsMap() && !node.IsSequence()) return;
+    for (const auto& open : path_) {
+      if (open.is(node)) {
+        too_big(file_, where, "an alias refers to a node that contains it (recursive anchor)");
+      }
+    }
+    if (path_.size() >= limits_.max_depth) {
+      too_big(file_, where,
+              fmt::format("lists and mappings nested deeper than {} levels", limits_.max_depth));
+    }
+    path_.push_back(node);
+    if (node.IsSequence()) {
+      for (const auto& child : node)
+        visit(child, child.Mark().is_null() ? where : child.Mark());
+    } else {
+      std::set<std::string> keys;
+      for (const auto& kv : node) {
+        const YAML::Node& key = kv.first;
+        if (!key.IsScalar()) {
+          too_big(file_, key.Mark().is_null() ? where : key.Mark(),
+                  key.IsNull() ? "a mapping key is empty"
+                               : "a mapping key must be a plain name, not a list or mapping "
+                                 "(complex keys '? …' are not allowed)");
+        }
+        if (!keys.insert(key.Scalar()).second)
+          too_big(file_, key.Mark(), fmt::format("key '{}' is given twice", key.Scalar()));
+        // The key's own position: a value that is an alias carries its anchor's position.
+        visit(kv.second, key.Mark());
+      }
+    }
+    path_.pop_back();
+  }
+
+  const fs::path& file_;
+  const LaunchFileLimits& limits_;
+  std::size_t visits_ = 0;
+  std::vector<YAML::Node> path_;  // the lists and mappings being visited (≤ max_depth)
+};
+
+// Parses `text` into one bounded, acyclic YAML tree with unique scalar keys (see above).
+YAML::Node load_bounded(const std::string& text, const fs::path& file,
+                        const LaunchFileLimits& limits) {
+  if (text.size() > limits.max_bytes) {
+    throw Error(ErrorCategory::kParse, SourceLocation{file.string()},
+                fmt::format("launch file is {} bytes, more than the limit of {} bytes", text.size(),
+                            limits.max_bytes));
+  }
+  YAML::Node root;
+  try {
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      EventBudget budget(file, limits);
+      while (parser.HandleNextDocument(budget)) {
+      }
+    }
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(ErrorCategory::kParse,
+                SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  StructureCheck(file, limits).check(root);
+  return root;
 }
 
 void check_keys(const fs::path& file, const YAML::Node& map, const std::set<std::string>& allowed,
@@ -75,14 +212,41 @@ std::string substitute(const fs::path& file, const YAML::Node& node, const std::
   return out;
 }
 
-template <class T>
-T number(const fs::path& file, const YAML::Node& node, const std::string& what) {
-  try {
-    return node.as<T>();
-  } catch (const YAML::Exception&) {
+// The scalar of a numeric field with ${…} filled in.
+std::string numeric_text(const fs::path& file, const YAML::Node& node, const std::string& what,
+                         const std::map<std::string, std::string>& vars) {
+  return substitute(file, node, scalar(file, node, what), vars);
+}
+
+// A whole number in [lo, hi] (decimal digits, optional '-'); anything else names the range.
+int integer(const fs::path& file, const YAML::Node& node, const std::string& what, int lo, int hi,
+            const std::map<std::string, std::string>& vars) {
+  const std::string text = numeric_text(file, node, what, vars);
+  long long v = 0;
+  const char* const end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || ptr != end || v < lo || v > hi) {
     fail(file, node,
-         fmt::format("{} must be a number, got '{}'", what, node.IsScalar() ? node.Scalar() : "…"));
+         fmt::format("{} must be a whole number in {}..{}, got '{}'", what, lo, hi, text));
   }
+  return static_cast<int>(v);
+}
+
+// Seconds: a finite number in [lo, hi] (lo itself excluded when `lo_open`).
+double seconds(const fs::path& file, const YAML::Node& node, const std::string& what, double lo,
+               bool lo_open, double hi, const std::map<std::string, std::string>& vars) {
+  const std::string text = numeric_text(file, node, what, vars);
+  double v = 0.0;
+  const char* const begin = text.data() + (text.rfind('+', 0) == 0 ? 1 : 0);
+  const char* const end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(begin, end, v);
+  const bool in_range = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  if (ec != std::errc() || ptr != end || begin == end || !in_range) {
+    fail(file, node,
+         fmt::format("{} must be a number of seconds in {}{}..{}, got '{}'", what,
+                     lo_open ? "more than " : "", lo, hi, text));
+  }
+  return v;
 }
 
 bool executable(const fs::path& p) {
@@ -203,7 +367,8 @@ ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, cons
   c.name = value(node["name"], "name");
   if (node["namespace"]) c.ns = value(node["namespace"], "namespace");
   c.binary = value(binary_node, "binary");
-  const auto path = find_binary(c.binary, fs::absolute(file).parent_path(), o);
+  const auto path = o.resolve_binaries ? find_binary(c.binary, fs::absolute(file).parent_path(), o)
+                                       : std::optional<fs::path>(c.binary);
   if (!path) {
     std::string dirs;
     for (const auto& d : o.search_path)
@@ -242,7 +407,8 @@ ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, cons
     flatten(params, "");
   }
   if (const auto r = node["restart"]) c.restart = restart_policy(file, r);
-  if (const auto m = node["max_restarts"]) c.max_restarts = number<int>(file, m, "max_restarts");
+  if (const auto m = node["max_restarts"])
+    c.max_restarts = integer(file, m, "max_restarts", 0, kMaxRestarts, o.variables);
   const auto flag = [&](const char* key, bool& out) {
     if (const auto n = node[key]) {
       const std::string s = value(n, key);
@@ -252,7 +418,7 @@ ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, cons
   };
   flag("wait", c.wait);
   flag("required", c.required);
-  if (o.check_parameters) {
+  if (o.check_parameters && o.resolve_binaries) {
     const auto declared = declared_json(c.binary_path, cache);
     if (!declared) {
       fail(file, binary_node,
@@ -277,15 +443,9 @@ ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, cons
 
 }  // namespace
 
-LaunchSpec parse_launch_text(const std::string& text, const fs::path& file,
-                             const ParseOptions& options) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw Error(ErrorCategory::kParse,
-                SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
-  }
+namespace {
+
+LaunchSpec read_spec(const YAML::Node& root, const fs::path& file, const ParseOptions& options) {
   if (!root.IsMap())
     throw Error(ErrorCategory::kParse, at(file, root),
                 "a launch file is a mapping with 'components'");
@@ -297,8 +457,7 @@ LaunchSpec parse_launch_text(const std::string& text, const fs::path& file,
   spec.file = file;
   if (const auto n = root["launch"]) spec.name = scalar(file, n, "launch");
   if (const auto d = root["domain"]) {
-    spec.domain = number<int>(file, d, "domain");
-    if (*spec.domain < 0 || *spec.domain > 232) fail(file, d, "domain must be 0..232");
+    spec.domain = integer(file, d, "domain", 0, kMaxDomainId, options.variables);
   }
   if (const auto c = root["dds_config"]) {
     const std::string s = substitute(file, c, scalar(file, c, "dds_config"), options.variables);
@@ -312,9 +471,11 @@ LaunchSpec parse_launch_text(const std::string& text, const fs::path& file,
     }
   }
   if (const auto g = root["grace_period"])
-    spec.grace_period_s = number<double>(file, g, "grace_period");
+    spec.grace_period_s =
+        seconds(file, g, "grace_period", 0.0, false, kMaxGracePeriodS, options.variables);
   if (const auto s = root["startup_timeout"])
-    spec.startup_timeout_s = number<double>(file, s, "startup_timeout");
+    spec.startup_timeout_s =
+        seconds(file, s, "startup_timeout", 0.0, true, kMaxStartupTimeoutS, options.variables);
   const auto components = root["components"];
   if (!components || !components.IsSequence() || components.size() == 0) {
     fail(file, components ? components : root, "'components' must be a non-empty list");
@@ -342,6 +503,20 @@ LaunchSpec parse_launch_text(const std::string& text, const fs::path& file,
   return spec;
 }
 
+}  // namespace
+
+LaunchSpec parse_launch_text(const std::string& text, const fs::path& file,
+                             const ParseOptions& options) {
+  const YAML::Node root = load_bounded(text, file, options.limits);
+  try {
+    return read_spec(root, file, options);
+  } catch (const YAML::Exception& e) {
+    // Not expected after load_bounded's checks; still bad input (exit 65), never a crash.
+    throw Error(ErrorCategory::kParse,
+                SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+}
+
 std::vector<std::string> declared_parameters(const fs::path& binary) {
   DescribeCache cache;
   const auto declared = declared_json(binary, cache);
@@ -357,12 +532,20 @@ std::vector<std::string> declared_parameters(const fs::path& binary) {
 }
 
 LaunchSpec parse_launch_file(const fs::path& file, const ParseOptions& options) {
-  std::ifstream in(file);
+  std::error_code ec;
+  if (fs::is_directory(file, ec))
+    throw Error(ErrorCategory::kIo, SourceLocation{file.string()},
+                "is a directory, not a launch file");
+  std::ifstream in(file, std::ios::binary);
   if (!in)
     throw Error(ErrorCategory::kIo, SourceLocation{file.string()}, "cannot read launch file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_launch_text(text.str(), file, options);
+  // Read at most one byte past the limit: a huge file is refused without reading it whole.
+  std::string text(options.limits.max_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad())
+    throw Error(ErrorCategory::kIo, SourceLocation{file.string()}, "cannot read launch file");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return parse_launch_text(text, file, options);
 }
 
 }  // namespace ethoarena::launch

@@ -4,7 +4,14 @@
 /// restart policies, the DDS domain and config. Parsing checks everything that can be checked
 /// before starting anything — unknown keys, binaries that do not exist, parameters a component
 /// does not declare (asked from the binary with `--describe`) — and names file:line:col.
+///
+/// Parsing is bounded whatever the input (LaunchFileLimits): the file's size, the number of YAML
+/// nodes, the nesting depth and the nodes visited through aliases are limited, so a recursive
+/// anchor or a "billion laughs" file is an error at its file:line:col, not a crash or a memory
+/// blow-up. Keys must be plain scalars and unique; numeric fields are checked against their
+/// documented ranges (docs/launch.md).
 
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -55,6 +62,22 @@ struct LaunchSpec {
   std::vector<ComponentSpec> components;
 };
 
+/// Bounds on what a launch file may hold (docs/launch.md, "Limits"). Real launch files are a few
+/// KB with a few hundred nodes.
+struct LaunchFileLimits {
+  std::size_t max_bytes = 256 * 1024;  ///< size of the file (or text)
+  /// YAML nodes (scalars, lists, mappings, aliases) in the document, and nodes visited while
+  /// reading it: a node reached through an alias counts again each time.
+  std::size_t max_nodes = 20000;
+  std::size_t max_depth = 32;  ///< nesting of lists and mappings
+};
+
+/// Accepted ranges of the numeric fields (inclusive). Errors name the field and its range.
+inline constexpr int kMaxDomainId = 232;               ///< `domain`: 0..232 (Cyclone DDS)
+inline constexpr double kMaxGracePeriodS = 3600.0;     ///< `grace_period`: 0..3600 s
+inline constexpr double kMaxStartupTimeoutS = 3600.0;  ///< `startup_timeout`: > 0 .. 3600 s
+inline constexpr int kMaxRestarts = 1000;              ///< `max_restarts`: 0..1000
+
 struct ParseOptions {
   /// Where bare binary names are looked up first (then $PATH); usually the ethoarena bin dir.
   std::vector<std::filesystem::path> search_path;
@@ -63,13 +86,18 @@ struct ParseOptions {
   /// Values for `${name}` in the file (`ethoarena launch --set name=value`); an unset one is an
   /// error.
   std::map<std::string, std::string> variables;
+  /// Look each binary up (search_path, $PATH) and reject one that is not there. False: the
+  /// binary is taken as written (binary_path = binary); used by the fuzz target.
+  bool resolve_binaries = true;
+  LaunchFileLimits limits;
 };
 
 /// The parameters `binary` declares (`binary --describe`). Throws Error (kValidation) if it does
 /// not describe itself (not an ethoarena component).
 [[nodiscard]] std::vector<std::string> declared_parameters(const std::filesystem::path& binary);
 
-/// Throws Error (kParse for malformed YAML, kValidation for wrong content, kIo for a missing file).
+/// Throws Error (kParse for malformed YAML or a file over the limits, kValidation for wrong
+/// content, kIo for a missing file). Never throws anything else for bad input.
 [[nodiscard]] LaunchSpec parse_launch_file(const std::filesystem::path& file,
                                            const ParseOptions& options);
 [[nodiscard]] LaunchSpec parse_launch_text(const std::string& text,
