@@ -68,7 +68,8 @@ void add_sst_commands(CLI::App& app, Context& context) {
   run->add_flag("--realtime", run_args->realtime,
                 "Distributed run at wall-clock speed (default: lock-step, as fast as possible)");
   run->add_option("--domain", run_args->domain,
-                  "Distributed: DDS domain id of the run (default: a private one, 200-231)");
+                  "Distributed: DDS domain id of the run (default: $ETHOARENA_DOMAIN, else a private "
+                  "one, 200-231)");
   run->add_option("--frame-rate", run_args->frame_rate,
                   "Distributed: PNG frames per simulated second in DIR/frames (0: none)")
       ->capture_default_str();

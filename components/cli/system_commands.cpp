@@ -31,8 +31,8 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
   o.realtime = request.realtime;
   o.frame_rate = request.frame_rate;
   o.frames = request.frame_rate > 0;
-  // A private domain per run (200–231), so concurrent runs and other demos never mix.
-  o.domain = request.domain >= 0 ? request.domain : 200 + static_cast<int>(::getpid() % 32);
+  // --domain, else $ETHOARENA_DOMAIN, else a private domain per run (200–231).
+  o.domain = cli::sst_run_domain(request.domain);
   o.quiet = context.quiet();
   o.verbose = context.verbose();
   if (!context.quiet()) {

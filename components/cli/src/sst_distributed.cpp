@@ -10,6 +10,7 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/launch/launch_file.hpp"
+#include "ethoarena/runtime/participant.hpp"
 
 namespace ethoarena::cli {
 namespace fs = std::filesystem;
@@ -28,6 +29,12 @@ fs::path default_launch_file() {
     }
   }
   return fs::path(ETHOARENA_LAUNCH_DIR) / "sst.yaml";
+}
+
+int sst_run_domain(int requested) {
+  if (requested >= 0) return requested;
+  if (const auto env = runtime::domain_from_environment()) return *env;
+  return 200 + static_cast<int>(::getpid() % 32);
 }
 
 fs::path executable_dir() {

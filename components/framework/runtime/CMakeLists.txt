@@ -19,3 +19,7 @@ add_library(ethoarena::runtime ALIAS ethoarena_runtime)
 target_include_directories(ethoarena_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ethoarena_runtime PRIVATE yaml-cpp CLI11::CLI11
   PUBLIC ethoarena_idl_runtime ethoarena_common CycloneDDS::ddsc fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+# The default DDS configuration when $CYCLONEDDS_URI is not set and none is found next to the
+# running executable (runtime::default_dds_config).
+set_source_files_properties(src/participant.cpp PROPERTIES COMPILE_DEFINITIONS
+  ETHOARENA_DEFAULT_DDS_CONFIG="${CMAKE_SOURCE_DIR}/deploy/cyclonedds/loopback.xml")

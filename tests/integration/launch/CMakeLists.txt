@@ -23,3 +23,11 @@ ethoarena_gtest(launch_file_limits_tests
   LABELS integration
   PROPERTIES TIMEOUT 60)
 add_dependencies(launch_file_limits_tests ethoarena)
+
+# The default DDS configuration and `sst run`'s domain, each test in its own network namespace.
+ethoarena_gtest(dds_defaults_tests
+  SOURCES dds_defaults_test.cpp
+  LIBS ethoarena_test_support
+  LABELS integration
+  PROPERTIES TIMEOUT 120)
+add_dependencies(dds_defaults_tests ethoarena ethoarena-pong)

@@ -4,8 +4,11 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <utility>
+#include <vector>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/runtime/dds_error.hpp"
@@ -37,25 +40,59 @@ dds_domainid_t resolve_domain(std::optional<int> explicit_id) {
   return DDS_DOMAIN_DEFAULT;
 }
 
+std::string default_dds_config() {
+  namespace fs = std::filesystem;
+  const fs::path relative = fs::path("deploy") / "cyclonedds" / "loopback.xml";
+  std::vector<std::string> looked;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (fs::path dir = exe.parent_path(); !dir.empty(); dir = dir.parent_path()) {
+      if (fs::is_regular_file(dir / relative, ec)) return "file://" + (dir / relative).string();
+      if (dir == dir.parent_path()) break;
+    }
+    looked.push_back((exe.parent_path() / "…" / relative).string());
+  }
+  const fs::path built_from = fs::path(ETHOARENA_DEFAULT_DDS_CONFIG);
+  if (fs::is_regular_file(built_from, ec)) return "file://" + built_from.string();
+  looked.push_back(built_from.string());
+  throw Error(ErrorCategory::kIo,
+              fmt::format("no default DDS configuration (looked for {}): set CYCLONEDDS_URI",
+                          fmt::join(looked, ", ")));
+}
+
+std::optional<std::string> effective_dds_config(const DomainOptions& options) {
+  if (options.config) return options.config;
+  if (const char* uri = std::getenv("CYCLONEDDS_URI"); uri != nullptr && *uri != '\0')
+    return std::nullopt;
+  return default_dds_config();
+}
+
 Participant::Participant(const DomainOptions& options)
     : domain_id_(resolve_domain(options.domain_id)) {
-  if (options.config) {
+  const std::optional<std::string> config = effective_dds_config(options);
+  dds_entity_t created = 0;
+  if (config) {
     if (domain_id_ == DDS_DOMAIN_DEFAULT) domain_id_ = 0;
-    domain_ = dds_create_domain(domain_id_, options.config->c_str());
+    explicit_domain_ = true;
+    created = dds_create_domain(domain_id_, config->c_str());
     // An existing domain with that id in this process (another Participant) is fine: share it.
-    if (domain_ < 0 && domain_ != DDS_RETCODE_PRECONDITION_NOT_MET) {
-      dds_check(domain_, fmt::format("dds_create_domain({})", domain_id_));
+    if (created < 0 && created != DDS_RETCODE_PRECONDITION_NOT_MET) {
+      dds_check(created, fmt::format("dds_create_domain({}, {})", domain_id_, *config));
     }
-    if (domain_ < 0) domain_ = 0;
   }
   participant_ = dds_create_participant(domain_id_, nullptr, nullptr);
   if (participant_ < 0) {
     const dds_return_t rc = participant_;
     participant_ = 0;
-    if (domain_ > 0) dds_delete(domain_);
+    if (created > 0) dds_delete(created);
     const char* uri = std::getenv("CYCLONEDDS_URI");
     std::string hint;
-    if (!options.config && uri != nullptr) hint = fmt::format(" (check CYCLONEDDS_URI='{}')", uri);
+    if (!options.config && config) {
+      hint = fmt::format(" (default config {}; CYCLONEDDS_URI is not set)", *config);
+    } else if (!options.config && uri != nullptr) {
+      hint = fmt::format(" (check CYCLONEDDS_URI='{}')", uri);
+    }
     throw Error(ErrorCategory::kMiddleware,
                 fmt::format("dds_create_participant(domain {}) failed: {}{}",
                             domain_id_ == DDS_DOMAIN_DEFAULT ? std::string("default")
@@ -69,13 +106,17 @@ Participant::Participant(const DomainOptions& options)
 }
 
 Participant::Participant(Participant&& other) noexcept
-    : domain_(std::exchange(other.domain_, 0)),
+    : explicit_domain_(std::exchange(other.explicit_domain_, false)),
       participant_(std::exchange(other.participant_, 0)),
       domain_id_(other.domain_id_) {}
 
 Participant::~Participant() {
-  if (participant_ > 0) (void)dds_delete(participant_);
-  if (domain_ > 0) (void)dds_delete(domain_);
+  if (participant_ <= 0) return;
+  // A domain made by dds_create_domain lives until it is deleted (Cyclone deletes only the
+  // domains it made itself with their last participant): the last participant in it deletes it.
+  const dds_entity_t domain = explicit_domain_ ? dds_get_parent(participant_) : 0;
+  (void)dds_delete(participant_);
+  if (domain > 0 && dds_get_children(domain, nullptr, 0) == 0) (void)dds_delete(domain);
 }
 
 }  // namespace ethoarena::runtime

@@ -48,6 +48,10 @@ struct DistributedSstResult {
 
 /// deploy/launch/sst.yaml of the source tree (or $ETHOARENA_LAUNCH_DIR/sst.yaml).
 [[nodiscard]] std::filesystem::path default_launch_file();
+/// The DDS domain of a distributed run: `requested` (`--domain`) when it is not negative, else
+/// $ETHOARENA_DOMAIN when set (Error kUsage if it is not 0..232), else a private one
+/// (200 + pid % 32) so that concurrent runs and other demos never mix.
+[[nodiscard]] int sst_run_domain(int requested);
 /// The directory of the running executable (where the component binaries are).
 [[nodiscard]] std::filesystem::path executable_dir();
 /// The `${…}` values an SST launch file may use, for `options` (seed, scenario, profile, model,

@@ -1,0 +1,6 @@
+components:
+  - name: pong
+    binary: ethoarena-pong
+    params:
+      ? [a, b]
+      : 1

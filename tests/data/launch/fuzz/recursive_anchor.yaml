@@ -1,0 +1,4 @@
+components:
+  - name: pong
+    binary: ethoarena-pong
+    params: &p {a: *p}
