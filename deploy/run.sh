@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The main job: builds ethoarena, then runs the full Strange Situation Test distributed on this
 # machine — arena (Bullet world, offscreen camera), dog brain, owner/stranger/toy cyberdevices and
-# observer as separate processes on a private Cyclone DDS domain (loopback) — and prints the
-# observer's report and where the frames and files are.
+# observer as separate processes on one Cyclone DDS domain ($ETHOARENA_DOMAIN when set, else a
+# private one) over loopback (deploy/cyclonedds/loopback.xml, the default of every ethoarena process
+# when CYCLONEDDS_URI is not set) — and prints the observer's report and where the frames and
+# files are.
 #   deploy/run.sh              lock-step: as fast as the slowest component (≈ 10 s), deterministic
 #   deploy/run.sh --realtime   wall-clock speed (14 minutes), for people watching the frames
 # Extra arguments go to `ethoarena sst run` (e.g. --seed 7 --profile scenes/sst/profiles/anxious.profile,
