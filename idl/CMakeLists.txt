@@ -3,6 +3,7 @@
 add_subdirectory(wire)  # protobuf wire formats of external devices: pure C++, also in the core-only build
 if(NOT ETHOARENA_CORE_ONLY)
   add_subdirectory(runtime)
+  add_subdirectory(demo)
   add_subdirectory(sst)
   add_subdirectory(ispace)
   add_subdirectory(recorder)

@@ -13,6 +13,7 @@
 
 #include "cli_context.hpp"
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/demo_dds/topics.hpp"
 #include "ethoarena/ispace_dds/topics.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/introspection.hpp"
@@ -46,11 +47,13 @@ nanoseconds to_ns(double s) {
 }
 
 /// Every type echo can print as JSON: the runtime's, the SST's (world, poses, dog, devices,
-/// observer) and the Intelligent Space's (vision stats, robot status, tracked bodies).
+/// observer), the Intelligent Space's (vision stats, robot status, tracked bodies) and the latency
+/// tool's (ping, demo state).
 rt::TypeRegistry known_types() {
   rt::TypeRegistry registry = rt::with_runtime_types();
   sst_dds::add_sst_types(registry);
   ispace_dds::add_ispace_types(registry);
+  demo_dds::add_demo_types(registry);
   return registry;
 }
 

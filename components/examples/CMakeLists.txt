@@ -1,1 +1,1 @@
-ethoarena_add_subdirectories()
+add_subdirectory(minimal)

@@ -1,6 +1,6 @@
 ethoarena_gtest(runtime_integration_tests
   SOURCES runtime_integration_test.cpp
-  LIBS ethoarena_runtime ethoarena_test_support
+  LIBS ethoarena_runtime ethoarena_interfaces ethoarena_test_support
   LABELS integration
   PROPERTIES TIMEOUT 120)
 # The tests spawn these binaries.

@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include "ethoarena/demo_dds/topics.hpp"
 #include "ethoarena/runtime/clock.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/reader.hpp"
@@ -13,6 +14,7 @@
 
 namespace ethoarena::runtime {
 namespace {
+using demo_dds::DemoState;
 using namespace std::chrono_literals;
 using testing::Bin;
 using testing::Process;
@@ -67,7 +69,7 @@ TEST_F(RuntimeIntegration, LateJoinerGetsLatestStateOfEveryKey) {
         return HasPeer(peers, "ping", Liveness::kAlive, LifecycleState::kActive);
       },
       15s));
-  const Topic<DemoState> topic(p, topics::kDemoState, TopicKind::kState);
+  const Topic<DemoState> topic(p, demo_dds::topics::state);
   const Reader<DemoState> late(topic);
   std::map<std::string, std::uint64_t> latest;
   const auto deadline = std::chrono::steady_clock::now() + 10s;
@@ -246,8 +248,8 @@ class CliIntegration : public RuntimeIntegration {
 TEST_F(CliIntegration, TopicListShowsDemoTopicsWithTypes) {
   const auto [code, out] = Cli({"topic", "list", "--timeout", "2"}, "list");
   EXPECT_EQ(code, 0) << out;
-  EXPECT_NE(out.find("ethoarena/demo/ping   ethoarena::runtime::Ping"), std::string::npos) << out;
-  EXPECT_NE(out.find("ethoarena/demo/state  ethoarena::runtime::DemoState"), std::string::npos)
+  EXPECT_NE(out.find("ethoarena/demo/ping   ethoarena::demo::Ping"), std::string::npos) << out;
+  EXPECT_NE(out.find("ethoarena/demo/state  ethoarena::demo::DemoState"), std::string::npos)
       << out;
   EXPECT_NE(out.find("ethoarena/heartbeat   ethoarena::runtime::Heartbeat"), std::string::npos)
       << out;

@@ -4,6 +4,7 @@
 
 #include <thread>
 
+#include "ethoarena/demo_dds/topics.hpp"
 #include "ethoarena/runtime/clock.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/introspection.hpp"
@@ -14,6 +15,8 @@
 namespace ethoarena::runtime {
 namespace {
 using namespace std::chrono_literals;
+using demo_dds::DemoState;
+using demo_dds::Ping;
 
 // Loopback only, never leaves the machine. Local endpoints in one process match each other.
 std::string LoopbackConfig() {
@@ -221,9 +224,11 @@ TEST(Dds, GenericReaderPrintsKnownTypesAsJson) {
   const Topic<DemoState> topic(other, "test/generic", TopicKind::kState);
   const Writer<DemoState> writer(topic);
   writer.write(State("g", 7));
-  GenericReader reader(p, "test/generic", with_runtime_types(), 5s);
+  TypeRegistry types = with_runtime_types();
+  demo_dds::add_demo_types(types);
+  GenericReader reader(p, "test/generic", types, 5s);
   EXPECT_TRUE(reader.known_type());
-  EXPECT_EQ(reader.type_name(), "ethoarena::runtime::DemoState");
+  EXPECT_EQ(reader.type_name(), "ethoarena::demo::DemoState");
   std::vector<GenericSample> got;
   const auto deadline = std::chrono::steady_clock::now() + 5s;
   while (got.empty() && std::chrono::steady_clock::now() < deadline) {

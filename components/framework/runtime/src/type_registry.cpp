@@ -29,13 +29,6 @@ TypeRegistry with_runtime_types() {
   r.add<ClockAck>([](const ClockAck& a) {
     return nlohmann::json{{"participant", a.participant}, {"seq", a.seq}};
   });
-  r.add<Ping>([](const Ping& p) {
-    return nlohmann::json{
-        {"seq", p.seq}, {"sent_ns", p.sent_ns}, {"payload_bytes", p.payload._length}};
-  });
-  r.add<DemoState>([](const DemoState& s) {
-    return nlohmann::json{{"id", s.id}, {"value", s.value}, {"source", s.source}};
-  });
   return r;
 }
 

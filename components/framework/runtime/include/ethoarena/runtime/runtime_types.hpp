@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The runtime's own DDS types (idl/runtime/runtime.idl) and their topic names.
+/// The runtime's own DDS types (idl/runtime/runtime.idl) and their topic contracts.
 
 #include <string_view>
 
@@ -23,34 +23,8 @@ inline constexpr TopicSpec<ClockAck> clock_ack{"ethoarena/clock/ack", preset(Top
 inline constexpr const char* kHeartbeat = heartbeat.name;
 inline constexpr const char* kClockTick = clock_tick.name;
 inline constexpr const char* kClockAck = clock_ack.name;
-inline constexpr const char* kDemoPing = "ethoarena/demo/ping";
-inline constexpr const char* kDemoPong = "ethoarena/demo/pong";
-inline constexpr const char* kDemoState = "ethoarena/demo/state";
 }  // namespace topics
 
-using Ping = ethoarena_runtime_Ping;
-using DemoState = ethoarena_runtime_DemoState;
-
-template <>
-struct TopicType<Heartbeat> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_runtime_Heartbeat_desc; }
-};
-template <>
-struct TopicType<ClockTick> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_runtime_ClockTick_desc; }
-};
-template <>
-struct TopicType<ClockAck> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_runtime_ClockAck_desc; }
-};
-template <>
-struct TopicType<Ping> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_runtime_Ping_desc; }
-};
-template <>
-struct TopicType<DemoState> {
-  static const dds_topic_descriptor_t& descriptor() { return ethoarena_runtime_DemoState_desc; }
-};
 
 /// Copies `text` into a bounded IDL string field (char[N]), truncating and always terminating.
 template <std::size_t N>
@@ -62,3 +36,7 @@ void copy_bounded(char (&field)[N], std::string_view text) noexcept {
 }
 
 }  // namespace ethoarena::runtime
+
+ETHOARENA_TOPIC_TYPE(ethoarena_runtime_Heartbeat);
+ETHOARENA_TOPIC_TYPE(ethoarena_runtime_ClockTick);
+ETHOARENA_TOPIC_TYPE(ethoarena_runtime_ClockAck);

@@ -46,7 +46,7 @@ class TypeRegistry {
   std::map<std::string, RegisteredType> types_;
 };
 
-/// A registry holding the runtime's types (heartbeat, clock, demo).
+/// A registry holding the runtime's types (heartbeat, clock).
 [[nodiscard]] TypeRegistry with_runtime_types();
 
 /// Lower-case hex of `bytes`, grouped in 4-byte words ("00010000 2a000000 …"), at most `max` bytes.

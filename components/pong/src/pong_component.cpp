@@ -1,14 +1,17 @@
-// ethoarena-pong: answers every Ping on "ethoarena/demo/ping" with the same sample on
-// "ethoarena/demo/pong", from a listener (on Cyclone's receive thread, like `ddsperf pong`).
+#include "ethoarena/pong/pong_component.hpp"
+
 #include <fstream>
 #include <optional>
 
-#include "ethoarena/runtime/component.hpp"
-#include "ethoarena/runtime/runtime_types.hpp"
+#include "ethoarena/demo_dds/topics.hpp"
+#include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/writer.hpp"
 
+namespace ethoarena::pong {
 namespace {
 using namespace ethoarena::runtime;
+using demo_dds::DemoState;
+using demo_dds::Ping;
 
 class Pong final : public Component {
  public:
@@ -17,8 +20,8 @@ class Pong final : public Component {
               "Append 'seq sim_time_ns' per executed tick to this file (lock-step tests)");
   }
   void on_configure(ComponentContext& ctx) override {
-    ping_topic_.emplace(ctx.participant(), ctx.resolve(topics::kDemoPing), TopicKind::kFrame);
-    pong_topic_.emplace(ctx.participant(), ctx.resolve(topics::kDemoPong), TopicKind::kFrame);
+    ping_topic_.emplace(ctx.participant(), ctx.resolve(demo_dds::topics::ping.name), demo_dds::topics::ping.qos);
+    pong_topic_.emplace(ctx.participant(), ctx.resolve(demo_dds::topics::pong.name), demo_dds::topics::pong.qos);
     writer_.emplace(*pong_topic_);
     if (const auto& path = ctx.params().get_string("tick_log"); !path.empty())
       tick_log_.emplace(path, std::ios::app);
@@ -45,10 +48,12 @@ class Pong final : public Component {
 };
 }  // namespace
 
-int main(int argc, char** argv) {
-  Pong pong;
-  return run_component(
-      pong, argc, argv,
-      {.name = "pong",
-       .description = "ethoarena demo: echoes pings (see components/examples/pong)"});
+std::unique_ptr<runtime::Component> make_pong_component() {
+  return std::make_unique<Pong>();
 }
+
+runtime::ComponentInfo pong_info() {
+  return {.name = "pong", .description = "ethoarena demo: echoes pings (see components/pong)"};
+}
+
+}  // namespace ethoarena::pong

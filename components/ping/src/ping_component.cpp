@@ -1,7 +1,5 @@
-// ethoarena-ping: sends Ping samples to ethoarena-pong and measures one-way latency (round trip /
-// 2). At --rate R it sends one ping per execute step; with `--param back_to_back=true` it sends the
-// next ping as soon as the previous pong arrives (like `ddsperf ping` without a rate). After
-// `count` answers it prints median/p99 and exits 0; exit 1 if it stopped earlier.
+#include "ethoarena/ping/ping_component.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -13,12 +11,15 @@
 #include <optional>
 #include <vector>
 
-#include "ethoarena/runtime/component.hpp"
-#include "ethoarena/runtime/runtime_types.hpp"
+#include "ethoarena/demo_dds/topics.hpp"
+#include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/writer.hpp"
 
+namespace ethoarena::ping {
 namespace {
 using namespace ethoarena::runtime;
+using demo_dds::DemoState;
+using demo_dds::Ping;
 using SteadyClock = std::chrono::steady_clock;
 
 std::int64_t steady_ns() {
@@ -58,9 +59,9 @@ class PingComponent final : public Component {
                     0x5a);
     if (const auto& path = p.get_string("tick_log"); !path.empty())
       tick_log_.emplace(path, std::ios::app);
-    ping_topic_.emplace(ctx.participant(), ctx.resolve(topics::kDemoPing), TopicKind::kFrame);
-    pong_topic_.emplace(ctx.participant(), ctx.resolve(topics::kDemoPong), TopicKind::kFrame);
-    state_topic_.emplace(ctx.participant(), ctx.resolve(topics::kDemoState), TopicKind::kState);
+    ping_topic_.emplace(ctx.participant(), ctx.resolve(demo_dds::topics::ping.name), demo_dds::topics::ping.qos);
+    pong_topic_.emplace(ctx.participant(), ctx.resolve(demo_dds::topics::pong.name), demo_dds::topics::pong.qos);
+    state_topic_.emplace(ctx.participant(), ctx.resolve(demo_dds::topics::state.name), demo_dds::topics::state.qos);
     writer_.emplace(*ping_topic_);
     state_writer_.emplace(*state_topic_);
     ctx_ = &ctx;
@@ -185,10 +186,12 @@ class PingComponent final : public Component {
 };
 }  // namespace
 
-int main(int argc, char** argv) {
-  PingComponent ping;
-  return run_component(ping, argc, argv,
-                       {.name = "ping",
-                        .description = "ethoarena demo: measures one-way latency to ethoarena-pong",
-                        .rate_hz = 20});
+std::unique_ptr<runtime::Component> make_ping_component() {
+  return std::make_unique<PingComponent>();
 }
+
+runtime::ComponentInfo ping_info() {
+  return {.name = "ping", .description = "ethoarena demo: measures one-way latency to ethoarena-pong", .rate_hz = 20};
+}
+
+}  // namespace ethoarena::ping
