@@ -1,6 +1,6 @@
 // ethoarena-robot-bridge --udp ADDR:PORT | --serial /dev/ttyX [--baud N] [runtime options]
 #include "ethoarena/ispace_io/args.hpp"
-#include "robot_bridge.hpp"
+#include "ethoarena/robot_bridge/robot_bridge.hpp"
 
 int main(int argc, char** argv) {
   auto args = ethoarena::ispace_io::rewrite_device_flags(

@@ -1,6 +1,6 @@
 // ethoarena-vision-adapter --listen ADDR:PORT --map FILE [runtime options]
 #include "ethoarena/ispace_io/args.hpp"
-#include "vision_adapter.hpp"
+#include "ethoarena/vision_adapter/vision_adapter.hpp"
 
 int main(int argc, char** argv) {
   auto args = ethoarena::ispace_io::rewrite_device_flags(

@@ -1,6 +1,6 @@
 // ethoarena-vision-sim --send-to ADDR:PORT --map FILE [runtime options]
 #include "ethoarena/ispace_io/args.hpp"
-#include "vision_sim.hpp"
+#include "ethoarena/vision_sim/vision_sim.hpp"
 
 int main(int argc, char** argv) {
   auto args = ethoarena::ispace_io::rewrite_device_flags(

@@ -1,4 +1,4 @@
-#include "robot_sim_component.hpp"
+#include "ethoarena/robot_sim/robot_sim.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 namespace ethoarena::robot_sim {
 
-void RobotSimComponent::declare(runtime::Parameters& params) {
+void RobotSim::declare(runtime::Parameters& params) {
   params.declare("pty", "",
                  "make a pseudo-terminal and name its slave with this symlink (--pty LINK)");
   params.declare("udp", "", "listen for commands on UDP ADDR:PORT (--udp)");
@@ -27,7 +27,7 @@ void RobotSimComponent::declare(runtime::Parameters& params) {
   params.declare("reopen_gap", 0.5, "seconds the line stays down when dropped");
 }
 
-void RobotSimComponent::on_configure(runtime::ComponentContext& ctx) {
+void RobotSim::on_configure(runtime::ComponentContext& ctx) {
   const auto& p = ctx.params();
   const std::string pty = p.get_string("pty");
   const std::string udp = p.get_string("udp");
@@ -65,11 +65,11 @@ void RobotSimComponent::on_configure(runtime::ComponentContext& ctx) {
   state_writer_.emplace(*state_topic_);
 }
 
-double RobotSimComponent::now_s() const {
+double RobotSim::now_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void RobotSimComponent::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& /*tick*/) {
+void RobotSim::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& /*tick*/) {
   const double now = now_s();
   if (pty_ != nullptr && reopen_every_ > 0.0) {
     if (!reopen_at_ && now >= next_drop_) {
@@ -95,7 +95,7 @@ void RobotSimComponent::on_execute(runtime::ComponentContext& ctx, const runtime
   }
 }
 
-void RobotSimComponent::publish_truth(double now) {
+void RobotSim::publish_truth(double now) {
   ++step_;
   const wire::Pose2& pose = sim_->pose();
   const wire::Pose2& toy = sim_->toy();

@@ -1,4 +1,4 @@
-#include "robot_bridge.hpp"
+#include "ethoarena/robot_bridge/robot_bridge.hpp"
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"

@@ -1,4 +1,4 @@
-#include "vision_adapter.hpp"
+#include "ethoarena/vision_adapter/vision_adapter.hpp"
 
 #include <chrono>
 

@@ -19,7 +19,7 @@
 
 namespace ethoarena::robot_sim {
 
-class RobotSimComponent final : public runtime::Component {
+class RobotSim final : public runtime::Component {
  public:
   void declare(runtime::Parameters& params) override;
   void on_configure(runtime::ComponentContext& ctx) override;

@@ -1,4 +1,4 @@
-#include "vision_sim.hpp"
+#include "ethoarena/vision_sim/vision_sim.hpp"
 
 #include <algorithm>
 #include <chrono>
