@@ -1,10 +1,11 @@
-// ethoarena-robot-bridge --udp ADDR:PORT | --serial /dev/ttyX [--baud N] [runtime options]
+// ethoarena-robot-bridge --udp ADDR:PORT [--bind ADDR[:PORT]] | --serial /dev/ttyX [--baud N]
+//   [runtime options]
 #include "ethoarena/ispace_io/args.hpp"
 #include "ethoarena/robot_bridge/robot_bridge.hpp"
 
 int main(int argc, char** argv) {
   auto args = ethoarena::ispace_io::rewrite_device_flags(
-      argc, argv, {{"--udp", "udp"}, {"--serial", "serial"}, {"--baud", "baud"}});
+      argc, argv, {{"--udp", "udp"}, {"--bind", "bind"}, {"--serial", "serial"}, {"--baud", "baud"}});
   auto args_v = ethoarena::ispace_io::to_argv(args);
   ethoarena::robot_bridge::RobotBridge bridge;
   return ethoarena::runtime::run_component(

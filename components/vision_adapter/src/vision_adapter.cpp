@@ -31,14 +31,32 @@ void VisionAdapter::declare(runtime::Parameters& params) {
                  "packets older than this (capture time vs our clock) are stale; 0 = off");
   params.declare("pose_topic", sst_dds::topics::kPose, "topic the device poses are published on");
   params.declare("stats_period", 0.5, "seconds between VisionStats samples");
+  params.declare("allow", "",
+                 "IPv4 ADDR[/PREFIX] ranges, comma-separated, the positioning system may send from "
+                 "(--allow, repeatable); empty = any sender");
+  params.declare("max_seq_jump", 100,
+                 "a packet more than this many sequence numbers after the last accepted one is "
+                 "refused");
+  params.declare("resync_packets", 3,
+                 "consecutive agreeing packets of one sender that re-synchronise the sequence");
 }
 
 void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
   const auto& p = ctx.params();
   if (p.get_string("map").empty()) throw Error(ErrorCategory::kUsage, "--map FILE is required");
   wire::TagMap map = wire::TagMap::from_argument(p.get_string("map"));
-  intake_.emplace(std::move(map), wire::IntakeConfig{.max_age_us = static_cast<std::uint64_t>(
-                                                         p.get_double("max_age_ms") * 1000.0)});
+  const double max_age_ms = p.get_double("max_age_ms");
+  if (!(max_age_ms >= 0.0 && max_age_ms <= 3.6e6))
+    throw Error(ErrorCategory::kUsage, "--max-age-ms must be in [0, 3600000]");
+  if (p.get_int("max_seq_jump") < 1) throw Error(ErrorCategory::kUsage, "max_seq_jump must be >= 1");
+  if (p.get_int("resync_packets") < 1)
+    throw Error(ErrorCategory::kUsage, "resync_packets must be >= 1");
+  intake_.emplace(std::move(map),
+                  wire::IntakeConfig{
+                      .max_age_us = static_cast<std::uint64_t>(max_age_ms * 1000.0),
+                      .max_seq_jump = static_cast<std::uint64_t>(p.get_int("max_seq_jump")),
+                      .resync_packets = static_cast<std::uint64_t>(p.get_int("resync_packets"))});
+  allow_ = ispace_io::AllowList::parse(p.get_string("allow"));
   socket_.emplace(ispace_io::parse_endpoint(p.get_string("listen")));
   pose_topic_.emplace(ctx.participant(), ctx.resolve(p.get_string("pose_topic")),
                       sst_dds::pose_qos());
@@ -49,17 +67,21 @@ void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
   stats_period_ =
       std::chrono::milliseconds(static_cast<std::int64_t>(p.get_double("stats_period") * 1000.0));
   ctx.log("listening on " + socket_->local_endpoint().str() + ", " +
-          std::to_string(intake_->map().tags().size()) + " tags mapped");
+          std::to_string(intake_->map().tags().size()) + " tags mapped, senders allowed: " +
+          allow_.str());
 }
 
 void VisionAdapter::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& /*tick*/) {
   queue_.clear();
-  const ispace_io::DrainResult drained = socket_->drain(queue_, wire::kMaxPacketSize);
+  from_.clear();
+  const ispace_io::DrainResult drained = socket_->drain(queue_, wire::kMaxPacketSize, &from_);
   kernel_drops_ += drained.kernel_drops;
+  // The kernel does not say who sent a datagram it truncated: counted as oversized whoever it was.
   for (std::size_t i = 0; i < drained.oversized; ++i)
     intake_->count_oversized();
+  filter_sources(ctx);
   const std::uint64_t now_us = wall_us();
-  const wire::VisionIntake::Result result = intake_->process(queue_, now_us);
+  const wire::VisionIntake::Result result = intake_->process(queue_, sources_, now_us);
   if (result.frame) {
     last_seq_ = result.frame->seq;
     last_age_s_ =
@@ -86,6 +108,25 @@ void VisionAdapter::on_execute(runtime::ComponentContext& ctx, const runtime::Ti
     }
   }
   if (std::chrono::steady_clock::now() >= next_stats_) publish_stats(ctx);
+}
+
+void VisionAdapter::filter_sources(const runtime::ComponentContext& ctx) {
+  sources_.clear();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < queue_.size(); ++i) {
+    if (!allow_.allows(from_[i].address)) {
+      intake_->count_refused_source();
+      if (auto line = refused_log_.event("refused a datagram from " + from_[i].str() +
+                                         " (not in --allow " + allow_.str() + ")")) {
+        ctx.log(*line);
+      }
+      continue;
+    }
+    if (kept != i) queue_[kept] = std::move(queue_[i]);
+    sources_.push_back(from_[i].key());
+    ++kept;
+  }
+  queue_.resize(kept);
 }
 
 void VisionAdapter::on_shutdown(runtime::ComponentContext& ctx) {
@@ -115,6 +156,9 @@ void VisionAdapter::publish_stats(const runtime::ComponentContext& ctx) {
   out.low_confidence = s.low_confidence;
   out.last_seq = last_seq_;
   out.last_capture_age_s = last_age_s_;
+  out.seq_jumps = s.seq_jumps;
+  out.resyncs = s.resyncs;
+  out.refused_source = s.refused_source;
   stats_writer_->write(out);
 }
 

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
 
@@ -89,39 +91,58 @@ void VisionIntake::count(DecodeStatus status) noexcept {
   }
 }
 
+bool VisionIntake::admit(std::uint64_t seq, std::uint64_t source) noexcept {
+  const auto follows = [&](std::uint64_t reference) {
+    return seq > reference && seq - reference <= config_.max_seq_jump;
+  };
+  if (!last_seq_ || follows(*last_seq_)) {
+    last_seq_ = seq;
+    candidate_.reset();
+    return true;
+  }
+  if (candidate_ && candidate_->source == source && follows(candidate_->seq)) {
+    ++candidate_->count;
+    candidate_->seq = seq;
+  } else {
+    candidate_ = Candidate{.source = source, .seq = seq, .count = 1};
+  }
+  if (candidate_->count >= std::max<std::uint64_t>(config_.resync_packets, 1)) {
+    ++stats_.resyncs;
+    last_seq_ = seq;
+    candidate_.reset();
+    return true;
+  }
+  if (seq <= *last_seq_) {
+    ++stats_.out_of_order;
+  } else {
+    ++stats_.seq_jumps;
+  }
+  return false;
+}
+
 VisionIntake::Result VisionIntake::process(std::span<const std::vector<std::byte>> datagrams,
+                                           std::span<const std::uint64_t> sources,
                                            std::uint64_t now_us) {
   Result result;
   std::optional<VisionFrame> newest;
-  for (const std::vector<std::byte>& datagram : datagrams) {
+  for (std::size_t i = 0; i < datagrams.size(); ++i) {
     ++stats_.received;
-    Decoded<VisionFrame> decoded = decode_vision(datagram);
+    Decoded<VisionFrame> decoded = decode_vision(datagrams[i]);
     if (!decoded.ok()) {
       count(decoded.status);
       continue;
     }
-    VisionFrame& frame = *decoded.value;
-    const bool restarted = last_seq_ && frame.seq + config_.restart_window < *last_seq_;
-    if (last_seq_ && frame.seq <= *last_seq_ && !restarted) {
-      ++stats_.out_of_order;
-      continue;
-    }
-    if (newest) {
-      const bool newer =
-          frame.seq > newest->seq || frame.seq + config_.restart_window < newest->seq;
-      ++stats_.dropped;  // one of the two is superseded
-      if (!newer) continue;
-    }
-    newest = std::move(frame);
+    if (!admit(decoded.value->seq, i < sources.size() ? sources[i] : 0)) continue;
+    // The newest accepted packet is the last one accepted: acceptance follows the sequence.
+    if (newest) ++stats_.dropped;  // superseded in the same cycle
+    newest = std::move(*decoded.value);
   }
   if (!newest) return result;
   if (config_.max_age_us != 0 && now_us > newest->capture_time_us &&
       now_us - newest->capture_time_us > config_.max_age_us) {
     ++stats_.stale;
-    last_seq_ = newest->seq;
     return result;
   }
-  last_seq_ = newest->seq;
   ++stats_.published;
   for (const TaggedObject& object : newest->objects) {
     const std::string* device = map_.device(object.id);

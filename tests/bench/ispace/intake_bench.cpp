@@ -66,8 +66,8 @@ void BM_UdpSendDrainIntake(benchmark::State& state) {
   ispace_io::UdpSocket receiver(loopback);
   ispace_io::UdpSocket sender(loopback);
   const auto to = receiver.local_endpoint();
-  // The same batch every iteration: restart_window 0 accepts it as a restarted sender each time.
-  wire::VisionIntake intake(tag_map(), {.max_age_us = 0, .restart_window = 0});
+  // The same batch every iteration: resync_packets 1 accepts it as a restarted sender each time.
+  wire::VisionIntake intake(tag_map(), {.max_age_us = 0, .resync_packets = 1});
   std::vector<std::vector<std::byte>> datagrams;
   std::vector<std::vector<std::byte>> queue;
   for (std::uint64_t i = 0; i < batch_size; ++i)

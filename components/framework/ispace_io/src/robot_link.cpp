@@ -87,13 +87,8 @@ class SerialLink final : public RobotLink {
 
 class UdpLink final : public RobotLink {
  public:
-  UdpLink(const Endpoint& robot, std::chrono::milliseconds peer_timeout)
-      : robot_(robot),
-        peer_timeout_(peer_timeout),
-        socket_(Endpoint{.address = 0x7F000001U, .port = 0}) {
-    // Listen on the interface that routes to the robot; loopback robots get a loopback socket.
-    if (robot.address != 0x7F000001U) socket_ = UdpSocket(Endpoint{});
-  }
+  UdpLink(const Endpoint& robot, const Endpoint& local, std::chrono::milliseconds peer_timeout)
+      : robot_(robot), peer_timeout_(peer_timeout), socket_(local) {}
 
   bool send(const wire::RobotCommand& command) override {
     if (socket_.send_to(wire::encode(command), robot_)) {
@@ -106,9 +101,14 @@ class UdpLink final : public RobotLink {
 
   void poll(std::vector<wire::RobotStatus>& statuses) override {
     queue_.clear();
-    (void)socket_.drain(queue_, wire::kMaxPacketSize);
-    for (const auto& datagram : queue_) {
-      const auto decoded = wire::decode_robot_status(datagram);
+    from_.clear();
+    (void)socket_.drain(queue_, wire::kMaxPacketSize, &from_);
+    for (std::size_t i = 0; i < queue_.size(); ++i) {
+      if (from_[i] != robot_) {
+        ++stats_.foreign;  // forged or stray: only the robot's own address and port may report
+        continue;
+      }
+      const auto decoded = wire::decode_robot_status(queue_[i]);
       if (!decoded.ok()) {
         ++stats_.malformed;
         continue;
@@ -138,6 +138,7 @@ class UdpLink final : public RobotLink {
   std::optional<Clock::time_point> last_status_;
   bool was_online_ = false;
   std::vector<std::vector<std::byte>> queue_;
+  std::vector<Endpoint> from_;
   LinkStats stats_;
 };
 
@@ -148,9 +149,15 @@ std::unique_ptr<RobotLink> make_serial_link(std::filesystem::path path, int baud
   return std::make_unique<SerialLink>(std::move(path), baud, retry);
 }
 
+std::unique_ptr<RobotLink> make_udp_link(const Endpoint& robot, const Endpoint& local,
+                                         std::chrono::milliseconds peer_timeout) {
+  return std::make_unique<UdpLink>(robot, local, peer_timeout);
+}
+
 std::unique_ptr<RobotLink> make_udp_link(const Endpoint& robot,
                                          std::chrono::milliseconds peer_timeout) {
-  return std::make_unique<UdpLink>(robot, peer_timeout);
+  return make_udp_link(robot, Endpoint{.address = local_address_towards(robot), .port = 0},
+                       peer_timeout);
 }
 
 PtyRobotPort::PtyRobotPort(std::filesystem::path link) : link_(std::move(link)) {

@@ -64,6 +64,29 @@ Endpoint parse_endpoint(const std::string& text) {
   return {.address = ntohl(a.s_addr), .port = static_cast<std::uint16_t>(port)};
 }
 
+std::uint32_t parse_address(const std::string& text) {
+  in_addr a{};
+  if (::inet_pton(AF_INET, text.c_str(), &a) != 1) {
+    throw Error(ErrorCategory::kUsage, "expected an IPv4 address (a.b.c.d), got '" + text + "'");
+  }
+  return ntohl(a.s_addr);
+}
+
+std::uint32_t local_address_towards(const Endpoint& peer) {
+  // connect() on a UDP socket sends nothing: it only asks the routing table for the source address.
+  const FileDescriptor probe(::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0));
+  if (!probe) throw_errno("socket");
+  const sockaddr_in to = to_sockaddr(peer);
+  if (::connect(probe.get(), reinterpret_cast<const sockaddr*>(&to), sizeof to) != 0) {
+    throw_errno("no route to " + peer.str());
+  }
+  sockaddr_in a{};
+  socklen_t len = sizeof a;
+  if (::getsockname(probe.get(), reinterpret_cast<sockaddr*>(&a), &len) != 0)
+    throw_errno("getsockname");
+  return ntohl(a.sin_addr.s_addr);
+}
+
 UdpSocket::UdpSocket(const Endpoint& local, int receive_buffer)
     : fd_(::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0)) {
   if (!fd_) throw_errno("socket");
@@ -114,14 +137,18 @@ bool UdpSocket::receive(std::vector<std::byte>& datagram, Endpoint* from, std::s
   }
 }
 
-DrainResult UdpSocket::drain(std::vector<std::vector<std::byte>>& out, std::size_t max_size) {
+DrainResult UdpSocket::drain(std::vector<std::vector<std::byte>>& out, std::size_t max_size,
+                             std::vector<Endpoint>* from) {
   DrainResult result;
   // One byte more than allowed tells "exactly max_size" from "longer".
   scratch_.resize(max_size + 1);
   alignas(cmsghdr) char control[CMSG_SPACE(sizeof(std::uint32_t))];
   while (true) {
     iovec iov{.iov_base = scratch_.data(), .iov_len = scratch_.size()};
+    sockaddr_in sender{};
     msghdr msg{};
+    msg.msg_name = &sender;
+    msg.msg_namelen = sizeof sender;
     msg.msg_iov = &iov;
     msg.msg_iovlen = 1;
     msg.msg_control = control;
@@ -145,6 +172,7 @@ DrainResult UdpSocket::drain(std::vector<std::vector<std::byte>>& out, std::size
       continue;
     }
     out.emplace_back(scratch_.begin(), scratch_.begin() + n);
+    if (from != nullptr) from->push_back(from_sockaddr(sender));
     ++result.datagrams;
   }
   return result;

@@ -181,6 +181,9 @@ class RobotController {
   explicit RobotController(ControllerConfig config);
 
   void on_intent(const DogIntent& intent, double now);
+  /// Forgets the current intent (the caller refused a bad command): tick() stops the robot at once,
+  /// as after a command timeout, until the next on_intent().
+  void drop_intent() noexcept { intent_.reset(); }
   void on_vision_robot(const Pose2& room_pose, double now) noexcept {
     estimator_.on_vision(room_pose, now);
   }

@@ -2,8 +2,18 @@
 /// @file
 /// What the vision adapter does with the datagrams it found queued in one cycle: decode them all
 /// (so that every bad packet is counted), keep only the newest valid one (the positioning system
-/// sends faster than the model reads; older positions are worthless), refuse packets that are older
-/// than the last one published or too old to use, and map tag ids to devices.
+/// sends faster than the model reads; older positions are worthless), refuse packets whose sequence
+/// number does not follow the last accepted one or that are too old to use, and map tag ids to
+/// devices.
+///
+/// Sequence numbers: a packet is accepted when its `seq` lies in (last, last + max_seq_jump]. Any
+/// other packet (not after the last one: `out_of_order`; further ahead: `seq_jumps`) is refused, so
+/// one spoofed or corrupted packet can neither move a pose nor make the genuine stream look old.
+/// Refused packets are remembered as a candidate stream: when `resync_packets` consecutive refused
+/// packets come from one source and each follows the one before it (by 1 to max_seq_jump), the
+/// last of them is accepted and becomes the new reference (`resyncs`): a positioning system that
+/// restarted with a new sequence base is followed again after that many packets. Any accepted
+/// packet ends a candidate. The very first packet is accepted as it is.
 
 #include <cstdint>
 #include <filesystem>
@@ -48,7 +58,10 @@ struct IntakeStats {
   std::uint64_t published = 0;     ///< frames handed on
   std::uint64_t dropped = 0;       ///< valid, but a newer one arrived in the same cycle
   std::uint64_t stale = 0;         ///< newest of its cycle, but older than max_age
-  std::uint64_t out_of_order = 0;  ///< sequence number not after the last published one
+  std::uint64_t out_of_order = 0;  ///< refused: sequence number not after the last accepted one
+  std::uint64_t seq_jumps = 0;     ///< refused: more than max_seq_jump after the last accepted one
+  std::uint64_t resyncs = 0;       ///< times a consecutive candidate stream became the reference
+  std::uint64_t refused_source = 0;  ///< from a source the transport does not allow (see count_refused_source)
   std::uint64_t malformed = 0;     ///< every decode failure (the kinds below add up to this)
   std::uint64_t truncated = 0;
   std::uint64_t oversized = 0;
@@ -70,8 +83,12 @@ struct IntakeConfig {
   /// Packets whose capture time is further than this behind the receiver's clock are stale; 0 =
   /// never (when the positioning system's clock is not synchronised with ours).
   std::uint64_t max_age_us = 0;
-  /// A sequence number this far below the last one means the sender restarted, not reordering.
-  std::uint64_t restart_window = 1000;
+  /// A packet at most this far after the last accepted one is accepted (lost packets leave gaps; a
+  /// sender numbers every frame it takes, at 30 Hz 100 is 3.3 s of frames).
+  std::uint64_t max_seq_jump = 100;
+  /// Consecutive, mutually consistent packets of one source that re-synchronise the sequence
+  /// (>= 1; 1 accepts every jump at once, which only a test or benchmark wants).
+  std::uint64_t resync_packets = 3;
 };
 
 class VisionIntake {
@@ -83,9 +100,16 @@ class VisionIntake {
     std::optional<VisionFrame> frame;  ///< the newest valid frame of this cycle, if any
     std::vector<DevicePose> poses;     ///< its objects mapped to devices
   };
-  /// One cycle: every datagram queued since the previous cycle, oldest first.
+  /// One cycle: every datagram queued since the previous cycle, oldest first. `sources[i]` names
+  /// the sender of `datagrams[i]` (any stable key, e.g. IPv4 address and port); when `sources` is
+  /// shorter, the missing ones count as source 0.
   [[nodiscard]] Result process(std::span<const std::vector<std::byte>> datagrams,
-                               std::uint64_t now_us);
+                               std::span<const std::uint64_t> sources, std::uint64_t now_us);
+  /// All datagrams from one source.
+  [[nodiscard]] Result process(std::span<const std::vector<std::byte>> datagrams,
+                               std::uint64_t now_us) {
+    return process(datagrams, {}, now_us);
+  }
 
   /// Counts one datagram that the transport already rejected (too big for its buffer).
   void count_oversized() noexcept {
@@ -94,16 +118,33 @@ class VisionIntake {
     ++stats_.oversized;
   }
 
+  /// Counts one datagram that the transport refused for its sender's address (not on the allow
+  /// list).
+  void count_refused_source() noexcept {
+    ++stats_.received;
+    ++stats_.refused_source;
+  }
+
   [[nodiscard]] const IntakeStats& stats() const noexcept { return stats_; }
   [[nodiscard]] const TagMap& map() const noexcept { return map_; }
 
  private:
   void count(DecodeStatus status) noexcept;
+  /// The sequence rule above for one decoded packet: true when it is accepted.
+  [[nodiscard]] bool admit(std::uint64_t seq, std::uint64_t source) noexcept;
+
+  /// Refused packets that may be a restarted sender.
+  struct Candidate {
+    std::uint64_t source = 0;
+    std::uint64_t seq = 0;
+    std::uint64_t count = 0;
+  };
 
   TagMap map_;
   IntakeConfig config_;
   IntakeStats stats_;
   std::optional<std::uint64_t> last_seq_;
+  std::optional<Candidate> candidate_;
 };
 
 }  // namespace ethoarena::wire

@@ -6,16 +6,21 @@
 /// are printed.
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 namespace ethoarena::ispace_io {
 
 /// `flags` maps a flag ("--listen") to the parameter it sets ("listen"). Accepts "--flag value" and
-/// "--flag=value"; everything else is passed through unchanged.
+/// "--flag=value"; everything else is passed through unchanged. A flag in `repeatable` may be given
+/// several times: its values are joined with commas into one parameter (`--allow A --allow B` sets
+/// `allow=A,B`).
 [[nodiscard]] inline std::vector<std::string> rewrite_device_flags(
-    int argc, char** argv, const std::map<std::string, std::string>& flags) {
+    int argc, char** argv, const std::map<std::string, std::string>& flags,
+    const std::set<std::string>& repeatable = {}) {
   std::vector<std::string> out;
+  std::map<std::string, std::size_t> first_of;  // repeatable flag -> index of its "name=value"
   for (int i = 0; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto eq = arg.find('=');
@@ -30,6 +35,14 @@ namespace ethoarena::ispace_io {
       value = arg.substr(eq + 1);
     } else if (i + 1 < argc) {
       value = argv[++i];
+    }
+    if (repeatable.count(flag) != 0) {
+      const auto seen = first_of.find(flag);
+      if (seen != first_of.end()) {
+        out[seen->second] += "," + value;
+        continue;
+      }
+      first_of[flag] = out.size() + 1;
     }
     out.emplace_back("--param");
     out.push_back(it->second + "=" + value);

@@ -28,6 +28,7 @@ struct LinkStats {
   std::uint64_t skipped_bytes = 0;  ///< serial only: garbage between frames
   std::uint64_t connects = 0;       ///< successful (re)connections
   std::uint64_t disconnects = 0;    ///< line or peer lost
+  std::uint64_t foreign = 0;        ///< UDP only: datagrams from another address or port than the peer's, dropped
 };
 
 /// The bridge's end of the link.
@@ -49,8 +50,15 @@ class RobotLink {
 [[nodiscard]] std::unique_ptr<RobotLink> make_serial_link(
     std::filesystem::path path, int baud,
     std::chrono::milliseconds retry = std::chrono::milliseconds(200));
-/// Sends to `robot`; the robot answers to our source address. Offline after `peer_timeout` of
-/// silence.
+/// Sends to `robot` from a socket bound to `local` (address and port; port 0 = any); the robot
+/// answers to our source address. Only datagrams from exactly `robot` (address and port) are
+/// accepted as status; any other sender's are dropped and counted (LinkStats::foreign). The socket
+/// is not connect()ed because the kernel would then drop those without a trace. Offline after
+/// `peer_timeout` of silence. Throws ethoarena::Error (middleware) when `local` cannot be bound.
+[[nodiscard]] std::unique_ptr<RobotLink> make_udp_link(
+    const Endpoint& robot, const Endpoint& local,
+    std::chrono::milliseconds peer_timeout = std::chrono::milliseconds(1000));
+/// As above, bound to the local address that routes to `robot` (local_address_towards), any port.
 [[nodiscard]] std::unique_ptr<RobotLink> make_udp_link(
     const Endpoint& robot,
     std::chrono::milliseconds peer_timeout = std::chrono::milliseconds(1000));

@@ -17,11 +17,20 @@ struct Endpoint {
   std::uint32_t address = 0;  ///< host byte order
   std::uint16_t port = 0;
   [[nodiscard]] std::string str() const;
+  /// Address and port as one number (a stable key for "the same source").
+  [[nodiscard]] std::uint64_t key() const noexcept {
+    return (static_cast<std::uint64_t>(address) << 16U) | port;
+  }
   friend bool operator==(const Endpoint&, const Endpoint&) = default;
 };
 
 /// Parses "ADDR:PORT" (dotted quad or a host name resolved once). Throws ethoarena::Error (usage).
 [[nodiscard]] Endpoint parse_endpoint(const std::string& text);
+/// Parses a dotted-quad IPv4 address (no host names). Throws ethoarena::Error (usage).
+[[nodiscard]] std::uint32_t parse_address(const std::string& text);
+/// The local address the kernel would send from to reach `peer` (the routed interface's address).
+/// Throws ethoarena::Error (middleware) when there is no route.
+[[nodiscard]] std::uint32_t local_address_towards(const Endpoint& peer);
 
 struct DrainResult {
   std::size_t datagrams = 0;  ///< appended to the output
@@ -45,8 +54,10 @@ class UdpSocket {
   [[nodiscard]] bool receive(std::vector<std::byte>& datagram, Endpoint* from = nullptr,
                              std::size_t max_size = 65536);
 
-  /// Appends every queued datagram (oldest first) to `out`. Never blocks.
-  DrainResult drain(std::vector<std::vector<std::byte>>& out, std::size_t max_size);
+  /// Appends every queued datagram (oldest first) to `out` and, when `from` is given, its sender to
+  /// `from` (same order). Never blocks.
+  DrainResult drain(std::vector<std::vector<std::byte>>& out, std::size_t max_size,
+                    std::vector<Endpoint>* from = nullptr);
 
   /// Waits until a datagram is queued or the deadline passes.
   [[nodiscard]] bool wait(Clock::time_point deadline) const {
