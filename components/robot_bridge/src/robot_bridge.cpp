@@ -79,7 +79,8 @@ void RobotBridge::on_configure(runtime::ComponentContext& ctx) {
             ? ispace_io::Endpoint{.address = ispace_io::parse_address(bind)}
             : ispace_io::parse_endpoint(bind);
     link_ = ispace_io::make_udp_link(robot, local);
-    ctx.log("udp link bound to " + local.str() + ", status accepted only from " + robot.str());
+    ctx.log("robot link udp " + robot.str() + ", bound to " + local.str() +
+            (local.port == 0 ? " (any port)" : "") + "; status accepted only from " + robot.str());
   } else {
     link_ = ispace_io::make_serial_link(serial, static_cast<int>(p.get_int("baud")));
   }
@@ -103,8 +104,10 @@ void RobotBridge::on_configure(runtime::ComponentContext& ctx) {
   state_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::kRobotStatus),
                        ispace_dds::robot_status_qos());
   state_writer_.emplace(*state_topic_);
-  ctx.log(std::string("robot link ") + (udp.empty() ? "serial " + serial : "udp " + udp) +
-          (link_->connected() ? " (open)" : " (not yet open, retrying)"));
+  if (!serial.empty()) {
+    ctx.log("robot link serial " + serial +
+            (link_->connected() ? " (open)" : " (not yet open, retrying)"));
+  }
 }
 
 double RobotBridge::now_s() const {
