@@ -1,9 +1,10 @@
 // The Intelligent Space components as real processes on real DDS (loopback config, domains
-// 100-149), real UDP sockets and real pseudo-terminals.
+// 100-149; these use 101, 110-115, 119 and 120), real UDP sockets and real pseudo-terminals.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,7 +16,9 @@
 #include "ethoarena/ispace_io/udp.hpp"
 #include "ethoarena/runtime/participant.hpp"
 #include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/topic.hpp"
+#include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
 #include "ethoarena/wire/packet.hpp"
 #include "wait_until.hpp"
@@ -181,6 +184,160 @@ TEST_F(IspaceProcesses, VisionAdapterPublishesTheNewestOfABurstAndCountsBadPacke
   EXPECT_EQ(xs.size(), last->published);
   EXPECT_DOUBLE_EQ(xs[xs.size() - 2], 1.0) << "the burst's newest packet (seq 1000) was published";
   EXPECT_EQ(adapter.stop(), std::optional<int>(0));
+}
+
+TEST_F(IspaceProcesses, VisionAdapterRefusesSendersOutsideAllowAndASpoofedSequenceJump) {
+  use_domain(120);
+  const std::uint16_t port = free_udp_port();
+  runtime::Topic<sst_dds::DevicePose> poses(*participant_, sst_dds::topics::kPose,
+                                            sst_dds::pose_qos(),
+                                            runtime::TopicType<sst_dds::DevicePose>::descriptor());
+  auto deep = sst_dds::pose_qos();
+  deep.depth = 0;
+  runtime::Reader<sst_dds::DevicePose> pose_reader(poses, {}, deep);
+  runtime::Topic<ispace_dds::VisionStats> stats(
+      *participant_, ispace_dds::topics::kVisionStats, ispace_dds::vision_stats_qos(),
+      runtime::TopicType<ispace_dds::VisionStats>::descriptor());
+  runtime::Reader<ispace_dds::VisionStats> stats_reader(stats);
+  ChildProcess& adapter = start("vision_adapter", "ethoarena-vision-adapter",
+                                {"--listen", "127.0.0.1:" + std::to_string(port), "--map",
+                                 (dir_ / "tags.yaml").string(), "--allow", "127.0.0.1/32",
+                                 "--param", "stats_period=0.1"});
+  std::optional<ispace_dds::VisionStats> last;
+  std::vector<double> xs;
+  const auto poll = [&] {
+    for (const auto& s : stats_reader.take()) {
+      if (s.valid()) last = s.data();
+    }
+    for (const auto& s : pose_reader.take()) {
+      if (s.valid() && sst_dds::view(s->id) == "owner") xs.push_back(s->x);
+    }
+  };
+  const auto wait_received = [&](std::uint64_t n) {
+    return wait_until(
+        [&] {
+          poll();
+          return last && last->received >= n;
+        },
+        {}, 15s);
+  };
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return last.has_value();
+      },
+      {}, 15s))
+      << "adapter never came up";
+  const Endpoint to{.address = 0x7F000001U, .port = port};
+  UdpSocket camera(Endpoint{.address = 0x7F000001U, .port = 0});
+  UdpSocket outside(Endpoint{.address = 0x7F000002U, .port = 0});  // loopback, but not allowed
+  UdpSocket inside(Endpoint{.address = 0x7F000001U, .port = 0});   // allowed address, other port
+  ASSERT_TRUE(camera.send_to(vision_packet(100, 1.0), to));
+  ASSERT_TRUE(wait_received(1));
+  ASSERT_TRUE(outside.send_to(vision_packet(101, 9.0), to));
+  ASSERT_TRUE(inside.send_to(vision_packet(100 + 999, 9.0), to));
+  ASSERT_TRUE(wait_received(3));
+  EXPECT_EQ(last->refused_source, 1U);
+  EXPECT_EQ(last->seq_jumps, 1U);
+  // The next 50 genuine packets: none of them out of order.
+  for (std::uint64_t seq = 101; seq <= 150; ++seq)
+    ASSERT_TRUE(camera.send_to(vision_packet(seq, 1.0 + 0.01 * static_cast<double>(seq - 100)), to));
+  ASSERT_TRUE(wait_received(53));
+  ASSERT_TRUE(wait_until(
+      [&] {
+        poll();
+        return !xs.empty() && xs.back() == 1.5;
+      },
+      {}, 10s))
+      << "the genuine stream's newest pose (seq 150) was published";
+  EXPECT_EQ(last->out_of_order, 0U);
+  EXPECT_EQ(last->last_seq, 150U);
+  EXPECT_EQ(last->published + last->dropped, 51U);
+  for (const double x : xs)
+    EXPECT_LT(x, 2.0) << "a spoofed pose was published";
+  EXPECT_TRUE(adapter.running());
+  EXPECT_EQ(adapter.stop(), std::optional<int>(0));
+}
+
+TEST_F(IspaceProcesses, BridgeDropsANaNCommandStopsTheRobotAndFollowsTheNextValidOne) {
+  use_domain(119);
+  // The test is the robot (a UDP peer) and the dog brain and the cameras (DDS writers).
+  UdpSocket robot(Endpoint{.address = 0x7F000001U, .port = 0});
+  ChildProcess& bridge =
+      start("robot_bridge", "ethoarena-robot-bridge",
+            {"--udp", robot.local_endpoint().str(), "--param", "command_timeout=30", "--param",
+             "vision_timeout=30"});
+  runtime::Topic<sst_dds::DogCommand> commands(
+      *participant_, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos(),
+      runtime::TopicType<sst_dds::DogCommand>::descriptor());
+  runtime::Writer<sst_dds::DogCommand> command_writer(commands);
+  runtime::Topic<sst_dds::DevicePose> poses(*participant_, sst_dds::topics::kPose,
+                                            sst_dds::pose_qos(),
+                                            runtime::TopicType<sst_dds::DevicePose>::descriptor());
+  runtime::Writer<sst_dds::DevicePose> pose_writer(poses);
+  runtime::Topic<ispace_dds::RobotState> states(
+      *participant_, ispace_dds::topics::kRobotStatus, ispace_dds::robot_status_qos(),
+      runtime::TopicType<ispace_dds::RobotState>::descriptor());
+  runtime::Reader<ispace_dds::RobotState> state_reader(states);
+  std::optional<ispace_dds::RobotState> state;
+  sst_dds::DogCommand command{};
+  runtime::copy_bounded(command.id, "dog");
+  command.vx = 0.3;
+  command.tail_rate = 1.0;
+  command.tail_length = 0.5;
+  sst_dds::DevicePose pose{};
+  runtime::copy_bounded(pose.id, "dog");
+  pose.in_room = true;
+  std::optional<wire::RobotCommand> received;
+  const auto next_command = [&] {
+    std::vector<std::byte> datagram;
+    for (const auto& s : state_reader.take()) {
+      if (s.valid()) state = s.data();
+    }
+    while (robot.receive(datagram)) {
+      const auto decoded = wire::decode_robot_command(datagram);
+      if (decoded.ok()) received = *decoded.value;
+    }
+    return received;
+  };
+  const auto moving = [&] {
+    const auto c = next_command();
+    const auto* v = c ? std::get_if<wire::BaseVelocity>(&c->motion) : nullptr;
+    return v != nullptr && !c->stop && v->vx > 0.05;
+  };
+  const auto stopped = [&] {
+    const auto c = next_command();
+    const auto* v = c ? std::get_if<wire::BaseVelocity>(&c->motion) : nullptr;
+    return v != nullptr && c->stop && v->vx == 0.0 && v->vy == 0.0;
+  };
+  // Until discovery has matched, commands may be lost: keep publishing until the robot moves.
+  ASSERT_TRUE(wait_until(
+      [&] {
+        pose_writer.write(pose);
+        command_writer.write(command);
+        return moving();
+      },
+      {robot.fd()}, 20s))
+      << "robot never moved";
+  // One bad command (the reproduction: gaze = NaN). Neither timeout (30 s) can stop the robot.
+  command.gaze = std::numeric_limits<double>::quiet_NaN();
+  command_writer.write(command);
+  ASSERT_TRUE(wait_until(stopped, {robot.fd()}, 5s)) << "the robot was not told to stop";
+  EXPECT_TRUE(bridge.running()) << "the bridge must survive a bad command";
+  ASSERT_TRUE(wait_until(
+      [&] {
+        (void)next_command();
+        return state && state->bad_commands == 1;
+      },
+      {}, 5s))
+      << "the bridge's status counts the dropped command";
+  EXPECT_TRUE(stopped()) << "stays stopped until a valid command arrives";
+  command.gaze = 0.0;
+  command_writer.write(command);
+  ASSERT_TRUE(wait_until(moving, {robot.fd()}, 5s)) << "a valid command moves it again";
+  EXPECT_TRUE(bridge.running());
+  EXPECT_EQ(bridge.stop(), std::optional<int>(0));
+  EXPECT_TRUE(wait_until(stopped, {robot.fd()}, 2s)) << "and the shutdown stops it";
 }
 
 /// The whole loop: robot simulator (pty) -> truth -> vision simulator -> UDP -> vision adapter ->

@@ -1,6 +1,9 @@
 #include "ethoarena/ispace_io/udp.hpp"
 
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/ispace_io/robot_link.hpp"
@@ -14,6 +17,13 @@ namespace {
 using testing::wait_until;
 
 const Endpoint kLoopbackAny{.address = 0x7F000001U, .port = 0};
+
+Endpoint local_endpoint_of(int fd) {
+  sockaddr_in a{};
+  socklen_t len = sizeof a;
+  EXPECT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len), 0);
+  return {.address = ntohl(a.sin_addr.s_addr), .port = ntohs(a.sin_port)};
+}
 
 std::vector<std::byte> vision_packet(std::uint64_t seq) {
   return wire::encode(wire::VisionFrame{
@@ -144,6 +154,39 @@ TEST(UdpRobotLink, CommandsAndStatusBothWays) {
       },
       {link->fd()}));
   EXPECT_EQ(link->stats().disconnects, 1U);
+}
+
+TEST(UdpRobotLink, StatusFromAnotherAddressOrPortIsCountedNotAccepted) {
+  UdpRobotPort robot(kLoopbackAny);
+  const auto link = make_udp_link(robot.local_endpoint());
+  // Bound to loopback (the address that routes to this robot), never 0.0.0.0.
+  EXPECT_EQ(local_endpoint_of(link->fd()).address, 0x7F000001U);
+  ASSERT_TRUE(link->send(wire::RobotCommand{.seq = 1}));
+  std::vector<wire::RobotCommand> commands;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        robot.poll(commands);
+        return !commands.empty();
+      },
+      {robot.fd()}));
+  const Endpoint bridge = local_endpoint_of(link->fd());
+  UdpSocket other_address(Endpoint{.address = 0x7F000002U, .port = 0});
+  UdpSocket other_port(kLoopbackAny);
+  const auto forged = wire::encode(wire::RobotStatus{.seq = 9, .online = true, .battery = 0.1F});
+  ASSERT_TRUE(other_address.send_to(forged, bridge));
+  ASSERT_TRUE(other_port.send_to(forged, bridge));
+  robot.send(wire::RobotStatus{.seq = 1, .online = true, .battery = 0.8F});
+  std::vector<wire::RobotStatus> statuses;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        link->poll(statuses);
+        return !statuses.empty();
+      },
+      {link->fd()}));
+  ASSERT_EQ(statuses.size(), 1U);
+  EXPECT_FLOAT_EQ(statuses[0].battery, 0.8F);
+  EXPECT_EQ(link->stats().foreign, 2U);
+  EXPECT_EQ(link->stats().received, 1U);
 }
 
 }  // namespace
