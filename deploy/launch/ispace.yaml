@@ -62,7 +62,8 @@ components:
              occlusion_rate: 0.05, occlusion_s: 0.5, seed: "${seed}"}
   - name: vision_adapter
     executable: ethoarena-vision-adapter
-    args: [--listen, "127.0.0.1:7600", --map, "{tags: {1: owner, 2: stranger, 3: toy, 4: robot_toy, 10: dog}, min_confidence: 0.5}"]
+    # Only the positioning system may send (here the vision simulator on this host).
+    args: [--listen, "127.0.0.1:7600", --allow, "127.0.0.1/32", --map, "{tags: {1: owner, 2: stranger, 3: toy, 4: robot_toy, 10: dog}, min_confidence: 0.5}"]
     params: {pose_topic: ethoarena/ispace/observed_pose}
   # The bridge fetches the arena's toy as the cameras see it: that is the toy the dog brain means.
   - name: robot_bridge

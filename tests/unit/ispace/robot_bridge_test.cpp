@@ -149,7 +149,7 @@ TEST_F(BridgeOnUdp, ABadCommandIsDroppedAndStopsTheRobotUntilAValidOneArrives) {
 }
 
 TEST_F(BridgeOnUdp, ANonFinitePoseIsDroppedAndCounted) {
-  configure(116);
+  configure(121);
   command_writer_->write(command(0.3));
   ASSERT_TRUE(run_until(moving));
   sst_dds::DevicePose bad{};
@@ -198,7 +198,7 @@ TEST_F(BridgeOnUdp, BindsTheGivenLocalAddress) {
     const UdpSocket probe(Endpoint{.address = kLocalhost, .port = 0});
     port = probe.local_endpoint().port;
   }
-  configure(117, {"bind=127.0.0.1:" + std::to_string(port)});
+  configure(122, {"bind=127.0.0.1:" + std::to_string(port)});
   ASSERT_TRUE(run_until([](const wire::RobotCommand&) { return true; }));
   EXPECT_EQ(bridge_endpoint_, (Endpoint{.address = kLocalhost, .port = port}));
 }

@@ -109,7 +109,7 @@ TEST_F(AdapterOnUdp, SpoofedDatagramsNeitherMoveThePoseNorStallTheGenuineStream)
 }
 
 TEST_F(AdapterOnUdp, ARestartedCameraOnANewPortIsFollowedAfterThreePackets) {
-  configure(118, "");
+  configure(123, "");
   {
     UdpSocket camera(Endpoint{.address = kLocalhost, .port = 0});
     ASSERT_TRUE(camera.send_to(packet(5000, 1.0), listen_));
@@ -127,7 +127,7 @@ TEST_F(AdapterOnUdp, ARestartedCameraOnANewPortIsFollowedAfterThreePackets) {
 }
 
 TEST_F(AdapterOnUdp, BadAllowListIsAUsageError) {
-  ctx_.emplace(118, "vision_adapter");
+  ctx_.emplace(124, "vision_adapter");
   ctx_->declare(adapter_);
   ctx_->mutable_params().set("map", "{tags: {1: owner}}");
   ctx_->mutable_params().set("listen", "127.0.0.1:0");
