@@ -5,7 +5,8 @@
 
 int main(int argc, char** argv) {
   auto args = ethoarena::ispace_io::rewrite_device_flags(
-      argc, argv, {{"--udp", "udp"}, {"--bind", "bind"}, {"--serial", "serial"}, {"--baud", "baud"}});
+      argc, argv,
+      {{"--udp", "udp"}, {"--bind", "bind"}, {"--serial", "serial"}, {"--baud", "baud"}});
   auto args_v = ethoarena::ispace_io::to_argv(args);
   ethoarena::robot_bridge::RobotBridge bridge;
   return ethoarena::runtime::run_component(

@@ -122,8 +122,8 @@ void RobotBridge::send(const runtime::ComponentContext& ctx, wire::RobotCommand 
     last_command_ = command;
   } catch (const Error& e) {
     // The wire refuses a value (inputs are checked, so this is a bug): stop instead of exiting.
-    if (auto line = link_log_.event(std::string("not sent, stopping the robot instead: ") +
-                                    e.what())) {
+    if (auto line =
+            link_log_.event(std::string("not sent, stopping the robot instead: ") + e.what())) {
       ctx.log(*line);
     }
     wire::RobotCommand stop = wire::RobotController::stop_command();

@@ -48,7 +48,8 @@ void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
   const double max_age_ms = p.get_double("max_age_ms");
   if (!(max_age_ms >= 0.0 && max_age_ms <= 3.6e6))
     throw Error(ErrorCategory::kUsage, "--max-age-ms must be in [0, 3600000]");
-  if (p.get_int("max_seq_jump") < 1) throw Error(ErrorCategory::kUsage, "max_seq_jump must be >= 1");
+  if (p.get_int("max_seq_jump") < 1)
+    throw Error(ErrorCategory::kUsage, "max_seq_jump must be >= 1");
   if (p.get_int("resync_packets") < 1)
     throw Error(ErrorCategory::kUsage, "resync_packets must be >= 1");
   intake_.emplace(std::move(map),
@@ -67,8 +68,8 @@ void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
   stats_period_ =
       std::chrono::milliseconds(static_cast<std::int64_t>(p.get_double("stats_period") * 1000.0));
   ctx.log("listening on " + socket_->local_endpoint().str() + ", " +
-          std::to_string(intake_->map().tags().size()) + " tags mapped, senders allowed: " +
-          allow_.str());
+          std::to_string(intake_->map().tags().size()) +
+          " tags mapped, senders allowed: " + allow_.str());
 }
 
 void VisionAdapter::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& /*tick*/) {

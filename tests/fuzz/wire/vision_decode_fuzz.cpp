@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::vector<std::byte>> queue(2, std::vector<std::byte>(bytes.begin(), bytes.end()));
   (void)intake.process(queue, 0);
   const IntakeStats& s = intake.stats();
-  if (s.received != 2 || s.published + s.dropped + s.out_of_order + s.seq_jumps + s.stale + s.malformed != 2)
+  if (s.received != 2 ||
+      s.published + s.dropped + s.out_of_order + s.seq_jumps + s.stale + s.malformed != 2)
     std::abort();
   return 0;
 }

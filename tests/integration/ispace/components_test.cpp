@@ -4,14 +4,13 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
 
-#include "ethoarena/testing/process.hpp"
 #include "ethoarena/ispace_dds/topics.hpp"
 #include "ethoarena/ispace_io/udp.hpp"
 #include "ethoarena/runtime/participant.hpp"
@@ -20,6 +19,7 @@
 #include "ethoarena/runtime/topic.hpp"
 #include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
+#include "ethoarena/testing/process.hpp"
 #include "ethoarena/wire/packet.hpp"
 #include "wait_until.hpp"
 
@@ -63,9 +63,9 @@ class IspaceProcesses : public ::testing::Test {
     args.insert(args.end(),
                 {"--domain", std::to_string(domain_), "--dds-config", kLoopback, "--name", name});
     args.insert(args.begin(), kBin + "/" + program);
-    children_.emplace_back(name, std::make_unique<ChildProcess>(std::move(args),
-                                                                std::map<std::string, std::string>{},
-                                                                dir_, name));
+    children_.emplace_back(
+        name, std::make_unique<ChildProcess>(std::move(args), std::map<std::string, std::string>{},
+                                             dir_, name));
     return *children_.back().second;
   }
 
@@ -199,10 +199,10 @@ TEST_F(IspaceProcesses, VisionAdapterRefusesSendersOutsideAllowAndASpoofedSequen
       *participant_, ispace_dds::topics::kVisionStats, ispace_dds::vision_stats_qos(),
       runtime::TopicType<ispace_dds::VisionStats>::descriptor());
   runtime::Reader<ispace_dds::VisionStats> stats_reader(stats);
-  ChildProcess& adapter = start("vision_adapter", "ethoarena-vision-adapter",
-                                {"--listen", "127.0.0.1:" + std::to_string(port), "--map",
-                                 (dir_ / "tags.yaml").string(), "--allow", "127.0.0.1/32",
-                                 "--param", "stats_period=0.1"});
+  ChildProcess& adapter = start(
+      "vision_adapter", "ethoarena-vision-adapter",
+      {"--listen", "127.0.0.1:" + std::to_string(port), "--map", (dir_ / "tags.yaml").string(),
+       "--allow", "127.0.0.1/32", "--param", "stats_period=0.1"});
   std::optional<ispace_dds::VisionStats> last;
   std::vector<double> xs;
   const auto poll = [&] {
@@ -241,7 +241,8 @@ TEST_F(IspaceProcesses, VisionAdapterRefusesSendersOutsideAllowAndASpoofedSequen
   EXPECT_EQ(last->seq_jumps, 1U);
   // The next 50 genuine packets: none of them out of order.
   for (std::uint64_t seq = 101; seq <= 150; ++seq)
-    ASSERT_TRUE(camera.send_to(vision_packet(seq, 1.0 + 0.01 * static_cast<double>(seq - 100)), to));
+    ASSERT_TRUE(
+        camera.send_to(vision_packet(seq, 1.0 + 0.01 * static_cast<double>(seq - 100)), to));
   ASSERT_TRUE(wait_received(53));
   ASSERT_TRUE(wait_until(
       [&] {
@@ -263,10 +264,9 @@ TEST_F(IspaceProcesses, BridgeDropsANaNCommandStopsTheRobotAndFollowsTheNextVali
   use_domain(119);
   // The test is the robot (a UDP peer) and the dog brain and the cameras (DDS writers).
   UdpSocket robot(Endpoint{.address = 0x7F000001U, .port = 0});
-  ChildProcess& bridge =
-      start("robot_bridge", "ethoarena-robot-bridge",
-            {"--udp", robot.local_endpoint().str(), "--param", "command_timeout=30", "--param",
-             "vision_timeout=30"});
+  ChildProcess& bridge = start("robot_bridge", "ethoarena-robot-bridge",
+                               {"--udp", robot.local_endpoint().str(), "--param",
+                                "command_timeout=30", "--param", "vision_timeout=30"});
   runtime::Topic<sst_dds::DogCommand> commands(
       *participant_, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos(),
       runtime::TopicType<sst_dds::DogCommand>::descriptor());

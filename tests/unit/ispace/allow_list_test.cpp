@@ -47,8 +47,8 @@ TEST(AllowList, BadRangesAreUsageErrors) {
 }
 
 TEST(DeviceFlags, ARepeatableFlagJoinsItsValues) {
-  std::vector<std::string> argv_text{"prog", "--allow", "127.0.0.1/32", "--map", "m.yaml",
-                                     "--allow=10.0.0.0/8", "--rate", "5"};
+  std::vector<std::string> argv_text{
+      "prog", "--allow", "127.0.0.1/32", "--map", "m.yaml", "--allow=10.0.0.0/8", "--rate", "5"};
   std::vector<char*> argv = to_argv(argv_text);
   const auto out = rewrite_device_flags(static_cast<int>(argv_text.size()), argv.data(),
                                         {{"--allow", "allow"}, {"--map", "map"}}, {"--allow"});

@@ -183,9 +183,8 @@ TEST_F(BridgeOnUdp, StatusIsAcceptedOnlyFromTheRobotsAddressAndPort) {
   ASSERT_TRUE(other_port.send_to(status(0.22F, "forged"), bridge_endpoint_));
   // ... then the genuine one, from the robot's socket.
   ASSERT_TRUE(robot_.send_to(status(0.9F, ""), bridge_endpoint_));
-  ASSERT_TRUE(run_until([&](const wire::RobotCommand&) {
-    return state_ && state_->status_received >= 1;
-  }));
+  ASSERT_TRUE(
+      run_until([&](const wire::RobotCommand&) { return state_ && state_->status_received >= 1; }));
   EXPECT_EQ(state_->status_received, 1U);
   EXPECT_EQ(state_->foreign_status, 2U);
   EXPECT_FLOAT_EQ(state_->battery, 0.9F);

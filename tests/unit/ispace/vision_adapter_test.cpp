@@ -21,7 +21,8 @@ std::vector<std::byte> packet(std::uint64_t seq, double owner_x) {
   return wire::encode(wire::VisionFrame{
       .seq = seq,
       .capture_time_us = seq,
-      .objects = {{.id = 1, .pose = {.x = owner_x, .y = 0.5, .heading = 0.0}, .confidence = 1.0F}}});
+      .objects = {
+          {.id = 1, .pose = {.x = owner_x, .y = 0.5, .heading = 0.0}, .confidence = 1.0F}}});
 }
 
 class AdapterOnUdp : public ::testing::Test {

@@ -21,8 +21,8 @@ AddressRange AddressRange::parse(const std::string& text) {
   try {
     range.address = parse_address(text.substr(0, slash));
   } catch (const Error&) {
-    throw Error(ErrorCategory::kUsage, "--allow: expected ADDR[/PREFIX] with an IPv4 ADDR, got '" +
-                                           text + "'");
+    throw Error(ErrorCategory::kUsage,
+                "--allow: expected ADDR[/PREFIX] with an IPv4 ADDR, got '" + text + "'");
   }
   if (slash != std::string::npos) {
     const char* first = text.data() + slash + 1;
@@ -35,13 +35,11 @@ AddressRange AddressRange::parse(const std::string& text) {
     }
   }
   if ((range.address & ~mask(range.prefix)) != 0) {
-    throw Error(ErrorCategory::kUsage, "--allow: '" + text +
-                                           "' has address bits set below its prefix (did you "
-                                           "mean " +
-                                           AddressRange{range.address & mask(range.prefix),
-                                                        range.prefix}
-                                               .str() +
-                                           "?)");
+    throw Error(ErrorCategory::kUsage,
+                "--allow: '" + text +
+                    "' has address bits set below its prefix (did you "
+                    "mean " +
+                    AddressRange{range.address & mask(range.prefix), range.prefix}.str() + "?)");
   }
   return range;
 }
@@ -73,9 +71,8 @@ AllowList AllowList::parse(const std::string& text) {
 }
 
 bool AllowList::allows(std::uint32_t address) const noexcept {
-  return ranges_.empty() || std::any_of(ranges_.begin(), ranges_.end(), [&](const AddressRange& r) {
-           return r.contains(address);
-         });
+  return ranges_.empty() || std::any_of(ranges_.begin(), ranges_.end(),
+                                        [&](const AddressRange& r) { return r.contains(address); });
 }
 
 std::string AllowList::str() const {

@@ -61,8 +61,9 @@ struct IntakeStats {
   std::uint64_t out_of_order = 0;  ///< refused: sequence number not after the last accepted one
   std::uint64_t seq_jumps = 0;     ///< refused: more than max_seq_jump after the last accepted one
   std::uint64_t resyncs = 0;       ///< times a consecutive candidate stream became the reference
-  std::uint64_t refused_source = 0;  ///< from a source the transport does not allow (see count_refused_source)
-  std::uint64_t malformed = 0;     ///< every decode failure (the kinds below add up to this)
+  std::uint64_t refused_source =
+      0;  ///< from a source the transport does not allow (see count_refused_source)
+  std::uint64_t malformed = 0;  ///< every decode failure (the kinds below add up to this)
   std::uint64_t truncated = 0;
   std::uint64_t oversized = 0;
   std::uint64_t wrong_magic = 0;

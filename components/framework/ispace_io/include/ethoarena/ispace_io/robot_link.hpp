@@ -28,7 +28,8 @@ struct LinkStats {
   std::uint64_t skipped_bytes = 0;  ///< serial only: garbage between frames
   std::uint64_t connects = 0;       ///< successful (re)connections
   std::uint64_t disconnects = 0;    ///< line or peer lost
-  std::uint64_t foreign = 0;        ///< UDP only: datagrams from another address or port than the peer's, dropped
+  std::uint64_t foreign =
+      0;  ///< UDP only: datagrams from another address or port than the peer's, dropped
 };
 
 /// The bridge's end of the link.
