@@ -6,6 +6,9 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
+#include <utility>
+
+#include "ethoarena/common/staged_output.hpp"
 
 namespace ethoarena::cli {
 
@@ -16,6 +19,21 @@ struct Context {
   [[nodiscard]] bool quiet() const noexcept { return verbosity < 0; }
   [[nodiscard]] bool verbose() const noexcept { return verbosity > 0; }
 };
+
+/// `--force` of every verb with `--out DIR` (docs/safety.md, "Output directories").
+inline CLI::Option* add_force_flag(CLI::App& cmd, bool& force) {
+  return cmd.add_flag("--force", force,
+                      "Replace --out even if it is a non-empty directory not written by ethoarena");
+}
+
+/// What every verb with `--out DIR` calls before its job runs: throws ethoarena::Error (kUsage,
+/// exit 2) naming the path and the reason when `dir` may not be written, and returns the policy to
+/// write it with (the marker names `verb`).
+inline OutputPolicy checked_output(const std::string& dir, std::string verb, bool force) {
+  OutputPolicy policy{.verb = std::move(verb), .force = force};
+  check_output_dir(dir, policy);
+  return policy;
+}
 
 /// `ethoarena topic …`, `ethoarena component …` (components/runtime)
 void add_runtime_commands(CLI::App& app, Context& context);
@@ -37,6 +55,7 @@ struct DistributedSstRequest {
   bool realtime = false;
   double frame_rate = 1.0;
   int domain = -1;  ///< -1: a private one
+  OutputPolicy output;  ///< how `out` may be replaced (checked_output)
 };
 /// Runs the SST as separate processes (deploy/launch/sst.yaml); returns the exit code.
 int run_sst_distributed(const DistributedSstRequest& request, Context& context);

@@ -134,12 +134,15 @@ void add_five_commands(CLI::App& app, Context& context) {
 
   auto plot_rb = std::make_shared<std::string>();
   auto plot_out = std::make_shared<std::string>();
+  auto plot_force = std::make_shared<bool>(false);
   auto* plot = five->add_subcommand(
       "plot", "Per variable: partition, scaling function and reconstructed partition (SVG)");
   plot->add_option("--rulebase", *plot_rb, "FLL rule base")->required();
   plot->add_option("--out", *plot_out, "Output directory (complete or absent)")->required();
-  plot->callback([plot_rb, plot_out, &context] {
-    const auto files = five::write_partition_plots(five::load_fll(*plot_rb), *plot_out);
+  add_force_flag(*plot, *plot_force);
+  plot->callback([plot_rb, plot_out, plot_force, &context] {
+    const OutputPolicy policy = checked_output(*plot_out, "five plot", *plot_force);
+    const auto files = five::write_partition_plots(five::load_fll(*plot_rb), *plot_out, policy);
     if (!context.quiet()) {
       for (const auto& f : files)
         std::printf("%s\n", f.string().c_str());

@@ -37,6 +37,7 @@ double parse_tolerance(const std::string& text) {
 struct TrainArgs {
   std::string env;
   std::string out;
+  bool force = false;
   std::size_t episodes = 0;  // 0 = the problem's cap
   std::uint64_t seed = 0;
   double epsilon = 0.0;
@@ -47,6 +48,7 @@ struct TrainArgs {
 };
 
 void run_train(const TrainArgs& args, Context& context) {
+  const OutputPolicy policy = checked_output(args.out, "friq train", args.force);
   const Problem problem = make_problem(args.env);
   LearnerOptions options;
   options.seed = args.seed;
@@ -69,7 +71,7 @@ void run_train(const TrainArgs& args, Context& context) {
     }
   });
   const EvaluationResult eval = evaluate_greedy(problem, result.rules, options.q);
-  write_training_outputs(args.out, problem, options, result, eval);
+  write_training_outputs(args.out, problem, options, result, eval, policy);
   fmt::print(
       "{}: {} episodes ({}), {} steps, {} rules in {:.3f} s; greedy evaluation {} steps, reward "
       "{:.4f}\n",
@@ -87,9 +89,11 @@ struct ReduceArgs {
   std::string strategy = "min-q";
   std::string tolerance = "0";
   std::string out;
+  bool force = false;
 };
 
 void run_reduce(const ReduceArgs& args, Context& context) {
+  const OutputPolicy policy = checked_output(args.out, "friq reduce", args.force);
   const Problem problem = make_problem(args.env);
   const RuleBase rules = load_rule_base(args.rulebase, problem.antecedent_count());
   auto strategy = make_reduction_strategy(args.strategy);
@@ -102,7 +106,7 @@ void run_reduce(const ReduceArgs& args, Context& context) {
                      e.rules, e.steps, e.reward, e.accepted ? "kept" : "restored");
         }
       });
-  write_reduction_outputs(args.out, problem, strategy->name(), options, result);
+  write_reduction_outputs(args.out, problem, strategy->name(), options, result, policy);
   if (!context.quiet()) fmt::print("{}", format_rule_base_human(result.rules, problem));
   fmt::print("{}: {} -> {} rules in {} evaluations, reward {:.4f}, steps {}\nwrote {}\n",
              strategy->name(), rules.size(), result.rules.size(), result.evaluations.size(),
@@ -124,6 +128,7 @@ void add_friq_commands(CLI::App& app, Context& context) {
       friq->add_subcommand("train", "Incremental rule-base construction (FRIQ-learning)");
   train->add_option("env", train_args->env, "Environment: " + known)->required();
   train->add_option("--out", train_args->out, "Output directory (written atomically)")->required();
+  add_force_flag(*train, train_args->force);
   train->add_option("--episodes", train_args->episodes, "Episode cap (default: the problem's)");
   train->add_option("--seed", train_args->seed, "Seed of exploration and resets");
   train->add_option("--epsilon", train_args->epsilon,
@@ -148,6 +153,7 @@ void add_friq_commands(CLI::App& app, Context& context) {
                      "Reward tolerance: 0 = strict (exact match), inf = lenient");
   reduce->add_option("--out", reduce_args->out, "Output directory (written atomically)")
       ->required();
+  add_force_flag(*reduce, reduce_args->force);
   reduce->callback([reduce_args, &context] { run_reduce(*reduce_args, context); });
 
   auto eval_args = std::make_shared<ReduceArgs>();
@@ -179,6 +185,7 @@ void add_friq_commands(CLI::App& app, Context& context) {
   struct SarsaArgs {
     std::string env;
     std::string out;
+    bool force = false;
     std::size_t episodes = 2000;
     double epsilon = 0.0;
     std::uint64_t seed = 0;
@@ -188,12 +195,17 @@ void add_friq_commands(CLI::App& app, Context& context) {
   CLI::App* sarsa = baseline->add_subcommand("sarsa", "Martin's discrete SARSA (table method)");
   sarsa->add_option("env", sarsa_args->env, "Environment: " + known)->required();
   sarsa->add_option("--out", sarsa_args->out, "Output directory (optional)");
+  add_force_flag(*sarsa, sarsa_args->force);
   sarsa->add_option("--episodes", sarsa_args->episodes, "Episode cap");
   sarsa->add_option("--epsilon", sarsa_args->epsilon, "Exploration probability (0 = greedy)");
   sarsa->add_option("--seed", sarsa_args->seed, "Seed of exploration");
   sarsa->add_flag("--friq-start", sarsa_args->friq_start,
                   "Cart-pole: start at [1,0,0,0] instead of [0,0,0,0.01]");
   sarsa->callback([sarsa_args, &context] {
+    const OutputPolicy policy =
+        sarsa_args->out.empty()
+            ? OutputPolicy{}
+            : checked_output(sarsa_args->out, "friq baseline sarsa", sarsa_args->force);
     const Problem problem = make_problem(sarsa_args->env);
     SarsaOptions options;
     options.max_episodes = sarsa_args->episodes;
@@ -205,7 +217,7 @@ void add_friq_commands(CLI::App& app, Context& context) {
       for (const auto& e : r.episodes)
         fmt::print("episode {:4}  steps {:5}  reward {:12.4f}\n", e.episode, e.steps, e.reward);
     }
-    if (!sarsa_args->out.empty()) write_baseline_outputs(sarsa_args->out, problem, options, r);
+    if (!sarsa_args->out.empty()) write_baseline_outputs(sarsa_args->out, problem, options, r, policy);
     if (r.first_success) {
       fmt::print("{}: discrete SARSA ({} x {} table) first reached {} steps at episode {}\n",
                  problem.name, r.states, r.actions, problem.parameters.max_steps, *r.first_success);

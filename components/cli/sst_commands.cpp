@@ -59,6 +59,8 @@ void add_sst_commands(CLI::App& app, Context& context) {
     int domain = -1;
     double frame_rate = 1.0;
     std::string out;
+    bool force = false;
+    double max_duration = sst::ScenarioOptions::kDefaultMaxDuration;
   };
   auto run_args = std::make_shared<RunArgs>();
   auto* run = sst->add_subcommand("run", "Run the whole test and write a report directory");
@@ -75,11 +77,24 @@ void add_sst_commands(CLI::App& app, Context& context) {
   run->add_option("--out", run_args->out,
                   "Output directory (report.json, report.txt, timeline.csv, *.svg)")
       ->required();
-  run->callback([run_args, &context] {
+  add_force_flag(*run, run_args->force);
+  auto* max_duration =
+      run->add_option("--max-scenario-duration", run_args->max_duration,
+                      "Longest scenario accepted, in simulated seconds (--inprocess only)")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+  run->callback([run_args, max_duration, &context] {
+    const OutputPolicy policy = checked_output(run_args->out, "sst run", run_args->force);
     if (!run_args->inprocess) {
+      if (max_duration->count() > 0) {
+        throw Error(ErrorCategory::kUsage,
+                    "--max-scenario-duration needs --inprocess (the distributed components read "
+                    "scenarios with the default limit)");
+      }
       // Distributed: the same inputs, resolved here, run as separate processes
-      // (system_commands.cpp).
+      // (system_commands.cpp). A bad scenario fails here, before anything starts.
       const sst::RunOptions o = resolve(run_args->in);
+      (void)sst::Scenario::load(o.scenario);
       context.exit_code = run_sst_distributed({.scenario = o.scenario.string(),
                                                .profile = o.profile.file,
                                                .model = o.model.string(),
@@ -87,13 +102,16 @@ void add_sst_commands(CLI::App& app, Context& context) {
                                                .seed = o.seed,
                                                .realtime = run_args->realtime,
                                                .frame_rate = run_args->frame_rate,
-                                               .domain = run_args->domain},
+                                               .domain = run_args->domain,
+                                               .output = policy},
                                               context);
       return;
     }
-    sst::InProcessRun runner(resolve(run_args->in));
+    sst::RunOptions options = resolve(run_args->in);
+    options.scenario_options.max_duration = run_args->max_duration;
+    sst::InProcessRun runner(std::move(options));
     const sst::RunResult result = runner.run();
-    sst::write_report(result, run_args->out);
+    sst::write_report(result, run_args->out, policy);
     if (!context.quiet()) {
       std::fputs(sst::report_text(result).c_str(), stdout);
       std::printf("\nwrote %s/{report.json,report.txt,timeline.csv,plan_view.svg,states.svg}\n",
@@ -107,6 +125,7 @@ void add_sst_commands(CLI::App& app, Context& context) {
     std::vector<std::string> params;
     unsigned jobs = 0;
     std::string out;
+    bool force = false;
   };
   auto sweep_args = std::make_shared<SweepArgs>();
   auto* sweep = sst->add_subcommand(
@@ -119,11 +138,17 @@ void add_sst_commands(CLI::App& app, Context& context) {
       ->required();
   sweep->add_option("--jobs", sweep_args->jobs, "Threads (default: hardware concurrency)");
   sweep->add_option("--out", sweep_args->out, "Also write DIR/sweep.csv");
+  add_force_flag(*sweep, sweep_args->force);
+  sweep->footer(fmt::format("A sweep has at most {} points (per --param and in all).",
+                            sst::kMaxSweepPoints));
   sweep->callback([sweep_args, &context] {
-    const sst::RunOptions base = resolve(sweep_args->in);
+    const OutputPolicy policy = sweep_args->out.empty()
+                                    ? OutputPolicy{}
+                                    : checked_output(sweep_args->out, "sst sweep", sweep_args->force);
     std::vector<std::pair<std::string, std::vector<double>>> params;
     for (const auto& p : sweep_args->params)
-      params.push_back(sst::parse_sweep_param(p));
+      params.push_back(sst::parse_sweep_param(p));  // bounded: kMaxSweepPoints
+    const sst::RunOptions base = resolve(sweep_args->in);
     const auto profiles = sst::sweep_profiles(base.profile, params);
     const unsigned jobs =
         sweep_args->jobs ? sweep_args->jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -144,7 +169,7 @@ void add_sst_commands(CLI::App& app, Context& context) {
       table += "\n";
     }
     if (!sweep_args->out.empty()) {
-      StagedOutputDir out(sweep_args->out);
+      StagedOutputDir out(sweep_args->out, policy);
       write_file_atomically(out.path("sweep.csv"), table);
       out.commit();
     }

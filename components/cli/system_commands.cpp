@@ -27,7 +27,10 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
   o.profile = request.profile;
   o.model = request.model;
   o.seed = request.seed;
-  o.out = request.out;
+  // The whole output (report, frames, logs) is built in a staging directory and replaces `out`
+  // only when the run wrote its report (docs/safety.md, "Output directories").
+  StagedOutputDir staged(request.out, request.output);
+  o.out = staged.staging_dir();
   o.realtime = request.realtime;
   o.frame_rate = request.frame_rate;
   o.frames = request.frame_rate > 0;
@@ -42,7 +45,8 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
   }
   // Failures are printed as they happen (unless -q); every launcher event is in DIR/logs/.
   const auto result = system::run_distributed_sst(o);
-  const std::filesystem::path out = std::filesystem::absolute(o.out);
+  if (result.report) staged.commit();
+  const std::filesystem::path out = staged.final_dir();
   if (result.report && !context.quiet()) {
     std::fputs(read_file(out / "report.txt").c_str(), stdout);
     std::printf("\nwrote %s/{report.json,report.txt,timeline.csv,plan_view.svg,states.svg}\n",

@@ -173,6 +173,9 @@ void StagedOutputDir::commit(const StepHook& after_step) {
   };
   if (committed_) throw Error(ErrorCategory::kRuntime, "output directory committed twice");
   check_output_dir(final_, policy_);  // it may have changed while the job ran
+  // Written again: a nested writer (e.g. a component writing into this staging directory) may
+  // have replaced it with its own.
+  write_file_atomically(staging_ / kOutputMarker, marker_text(policy_));
   std::error_code ec;
   if (fs::symlink_status(final_, ec).type() == fs::file_type::not_found) {
     if (::rename(staging_.c_str(), final_.c_str()) == 0) {

@@ -68,8 +68,9 @@ svg::Chart partition_chart(const Variable& v) {
 }
 
 std::vector<std::filesystem::path> write_partition_plots(const LinguisticRuleBase& rb,
-                                                         const std::filesystem::path& dir) {
-  StagedOutputDir out(dir);
+                                                         const std::filesystem::path& dir,
+                                                         const OutputPolicy& policy) {
+  StagedOutputDir out(dir, policy);
   std::vector<std::filesystem::path> files;
   auto one = [&](const Variable& v) {
     const std::string name = v.name + ".svg";

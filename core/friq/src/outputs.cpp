@@ -94,8 +94,8 @@ std::string format_evaluations_csv(const std::vector<ReductionEvaluation>& evalu
 
 void write_training_outputs(const std::filesystem::path& dir, const Problem& problem,
                             const LearnerOptions& options, const ConstructionResult& result,
-                            const EvaluationResult& evaluation) {
-  StagedOutputDir out(dir);
+                            const EvaluationResult& evaluation, const OutputPolicy& policy) {
+  StagedOutputDir out(dir, policy);
   write_file_atomically(out.path("episodes.csv"), format_episodes_csv(result.episodes));
   write_file_atomically(out.path("rulebase.csv"), format_rule_base_csv(result.rules, problem));
   write_file_atomically(out.path("rulebase.txt"), format_rule_base_human(result.rules, problem));
@@ -129,8 +129,8 @@ void write_training_outputs(const std::filesystem::path& dir, const Problem& pro
 
 void write_reduction_outputs(const std::filesystem::path& dir, const Problem& problem,
                              const std::string& strategy, const ReductionOptions& options,
-                             const ReductionResult& result) {
-  StagedOutputDir out(dir);
+                             const ReductionResult& result, const OutputPolicy& policy) {
+  StagedOutputDir out(dir, policy);
   write_file_atomically(out.path("rulebase.csv"), format_rule_base_csv(result.rules, problem));
   write_file_atomically(out.path("rulebase.txt"), format_rule_base_human(result.rules, problem));
   write_file_atomically(out.path("evaluations.csv"), format_evaluations_csv(result.evaluations));
@@ -166,8 +166,9 @@ void write_reduction_outputs(const std::filesystem::path& dir, const Problem& pr
 }
 
 void write_baseline_outputs(const std::filesystem::path& dir, const Problem& problem,
-                            const SarsaOptions& options, const SarsaResult& result) {
-  StagedOutputDir out(dir);
+                            const SarsaOptions& options, const SarsaResult& result,
+                            const OutputPolicy& policy) {
+  StagedOutputDir out(dir, policy);
   write_file_atomically(out.path("episodes.csv"), format_episodes_csv(result.episodes));
   nlohmann::ordered_json j;
   j["environment"] = problem.name;

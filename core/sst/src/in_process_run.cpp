@@ -12,7 +12,7 @@ namespace ethoarena::sst {
 
 InProcessRun::InProcessRun(RunOptions options)
     : options_(std::move(options)),
-      scenario_(std::make_unique<Scenario>(Scenario::load(options_.scenario))),
+      scenario_(std::make_unique<Scenario>(Scenario::load(options_.scenario, {}, options_.scenario_options))),
       world_(WorldSettings{}, options_.seed),
       dog_(DogModel::load(options_.model, options_.profile, options_.seed)),
       player_(*scenario_, world_.settings().room, options_.seed),
@@ -226,7 +226,15 @@ std::pair<std::string, std::vector<double>> parse_sweep_param(const std::string&
   if (parts.size() == 1) {
     values = parts;
   } else if (parts.size() == 3 && parts[2] > 0 && parts[1] >= parts[0]) {
-    const auto n = static_cast<long>(std::floor((parts[1] - parts[0]) / parts[2] + 1e-9));
+    const double count = std::floor((parts[1] - parts[0]) / parts[2] + 1e-9) + 1;
+    if (!(count <= static_cast<double>(kMaxSweepPoints))) {
+      throw Error(ErrorCategory::kUsage,
+                  fmt::format("--param '{}' has {:.0f} points, more than the limit of {}: use a "
+                              "larger step",
+                              spec, count, kMaxSweepPoints));
+    }
+    const auto n = static_cast<long>(count) - 1;
+    values.reserve(static_cast<std::size_t>(n) + 1);
     for (long k = 0; k <= n; ++k)
       values.push_back(parts[0] + static_cast<double>(k) * parts[2]);
   } else {
@@ -243,6 +251,15 @@ std::pair<std::string, std::vector<double>> parse_sweep_param(const std::string&
 
 std::vector<Profile> sweep_profiles(
     const Profile& base, const std::vector<std::pair<std::string, std::vector<double>>>& params) {
+  double total = 1;
+  for (const auto& [name, values] : params)
+    total *= static_cast<double>(values.size());
+  if (total > static_cast<double>(kMaxSweepPoints)) {
+    throw Error(ErrorCategory::kUsage,
+                fmt::format("the sweep has {:.0f} points in all, more than the limit of {}: use "
+                            "fewer values or larger steps",
+                            total, kMaxSweepPoints));
+  }
   std::vector<Profile> out{base};
   for (const auto& [name, values] : params) {
     std::vector<Profile> next;

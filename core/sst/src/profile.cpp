@@ -2,12 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
+#include <map>
 #include <cmath>
 #include <optional>
 #include <sstream>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
 
 namespace ethoarena::sst {
@@ -16,6 +19,7 @@ Profile Profile::parse(std::string_view text, const std::string& file) {
   Profile p;
   p.file = file;
   std::optional<double> anx, acc, att;
+  std::map<std::string, int> first_line;  // of each key given
   std::istringstream in{std::string(text)};
   int line_no = 0;
   for (std::string raw; std::getline(in, raw);) {
@@ -32,17 +36,33 @@ Profile Profile::parse(std::string_view text, const std::string& file) {
                ? ""
                : rest.substr(first, rest.find_last_not_of(" \t\r") - first + 1);
     const SourceLocation where{file, line_no, 0};
+    const auto text_value = [&](const char* what) {
+      if (printable(rest, rest.size()) != rest) {
+        throw Error(ErrorCategory::kParse, where,
+                    fmt::format("{} '{}' holds control characters or invalid UTF-8", what,
+                                printable(rest)));
+      }
+      return rest;
+    };
+    const bool known = key == "name" || key == "description" || key == "anxiety" ||
+                       key == "acceptance" || key == "attachment";
+    if (known) {
+      if (const auto [it, fresh] = first_line.emplace(key, line_no); !fresh) {
+        throw Error(ErrorCategory::kParse, where,
+                    fmt::format("duplicate key '{}' (first given on line {})", key, it->second));
+      }
+    }
     if (key == "name") {
       if (rest.empty()) throw Error(ErrorCategory::kParse, where, "name needs a value");
-      p.name = rest;
+      p.name = text_value("name");
     } else if (key == "description") {
-      p.description = rest;
+      p.description = text_value("description");
     } else if (key == "anxiety" || key == "acceptance" || key == "attachment") {
       double v = 0;
       const auto [ptr, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), v);
       if (ec != std::errc() || ptr != rest.data() + rest.size() || rest.empty()) {
         throw Error(ErrorCategory::kParse, where,
-                    fmt::format("{} needs a number, got '{}'", key, rest));
+                    fmt::format("{} needs a number, got '{}'", key, printable(rest)));
       }
       if (!(v >= 0.0 && v <= 1.0)) {
         throw Error(ErrorCategory::kValidation, where,
@@ -53,10 +73,10 @@ Profile Profile::parse(std::string_view text, const std::string& file) {
       throw Error(ErrorCategory::kParse, where,
                   fmt::format("unknown profile key '{}' (expected name, description, anxiety, "
                               "acceptance or attachment)",
-                              key));
+                              printable(key)));
     }
   }
-  const SourceLocation end{file, line_no, 0};
+  const SourceLocation end{file, std::max(line_no, 1), 0};
   if (!anx || !acc || !att) {
     throw Error(ErrorCategory::kParse, end, "profile needs anxiety, acceptance and attachment");
   }
@@ -67,7 +87,7 @@ Profile Profile::parse(std::string_view text, const std::string& file) {
 }
 
 Profile Profile::load(const std::filesystem::path& file) {
-  return parse(read_file(file), file.string());
+  return parse(read_file(file, kMaxProfileFileBytes), file.string());
 }
 
 void Profile::validate() const {

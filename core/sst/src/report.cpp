@@ -273,8 +273,9 @@ std::string states_svg(const RunResult& r) {
   return svg::render(chart).str();
 }
 
-void write_report(const RunResult& r, const std::filesystem::path& dir) {
-  StagedOutputDir out(dir);
+void write_report(const RunResult& r, const std::filesystem::path& dir,
+                  const OutputPolicy& policy) {
+  StagedOutputDir out(dir, policy);
   write_file_atomically(out.path("report.json"), report_json(r));
   write_file_atomically(out.path("report.txt"), report_text(r));
   write_file_atomically(out.path("timeline.csv"), timeline_csv(r));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
 
 namespace ethoarena::sst {
@@ -70,11 +71,18 @@ const char* to_string(ActionKind k) noexcept {
   return "?";
 }
 
-Scenario Scenario::parse(std::string_view text, const std::string& file, const Room& room) {
+Scenario Scenario::parse(std::string_view text, const std::string& file, const Room& room,
+                         const ScenarioOptions& options) {
+  if (!(options.max_duration > 0) || !std::isfinite(options.max_duration)) {
+    throw Error(ErrorCategory::kUsage,
+                fmt::format("the longest scenario duration must be a positive number of seconds, "
+                            "not {}",
+                            options.max_duration));
+  }
   Scenario sc;
   sc.file_ = file;
   double last_time = 0.0;
-  bool have_duration = false;
+  int duration_line = 0;
   int line_no = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
@@ -91,23 +99,37 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
     auto fail = [&](const std::string& msg) { return Error(ErrorCategory::kParse, where, msg); };
     auto need_time = [&](const std::string& w) {
       const auto t = parse_time(w);
-      if (!t) throw fail(fmt::format("expected a time (seconds or m:ss), got '{}'", w));
+      if (!t) throw fail(fmt::format("expected a time (seconds or m:ss), got '{}'", printable(w)));
       return *t;
     };
     if (words[0] == "duration") {
       if (words.size() != 2) throw fail("expected 'duration <time>'");
+      if (duration_line > 0) {
+        throw fail(fmt::format("second 'duration' line (the first is line {})", duration_line));
+      }
       sc.duration_ = need_time(words[1]);
-      have_duration = true;
+      if (!(sc.duration_ > 0)) throw fail("the duration must be longer than 0 s");
+      if (sc.duration_ > options.max_duration) {
+        throw Error(ErrorCategory::kValidation, where,
+                    fmt::format("duration {} s is longer than the limit of {} s (one simulated "
+                                "day unless raised: sst run --max-scenario-duration)",
+                                sc.duration_, options.max_duration));
+      }
+      duration_line = line_no;
       continue;
     }
     if (words[0] == "episode") {
       if (words.size() < 3) throw fail("expected 'episode <number> <start time> [label]'");
       const auto n = parse_number(words[1]);
       if (!n || *n != std::floor(*n) || *n < 1)
-        throw fail(fmt::format("bad episode number '{}'", words[1]));
+        throw fail(fmt::format("bad episode number '{}'", printable(words[1])));
       EpisodeMark mark{static_cast<int>(*n), need_time(words[2]), {}, where};
       for (std::size_t i = 3; i < words.size(); ++i)
         mark.label += (i > 3 ? " " : "") + words[i];
+      if (printable(mark.label, mark.label.size()) != mark.label) {
+        throw fail(fmt::format("episode label '{}' holds control characters or invalid UTF-8",
+                               printable(mark.label)));
+      }
       if (!sc.episodes_.empty()) {
         if (mark.start <= sc.episodes_.back().start) {
           throw fail(fmt::format(
@@ -133,7 +155,10 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
     }
     last_time = a.time;
     const auto who = parse_role(words[1]);
-    if (!who) throw fail(fmt::format("unknown person '{}' (expected owner or stranger)", words[1]));
+    if (!who) {
+      throw fail(fmt::format("unknown person '{}' (expected owner or stranger)",
+                             printable(words[1])));
+    }
     a.who = *who;
     static constexpr std::pair<std::string_view, ActionKind> kActions[] = {
         {"enter", ActionKind::kEnter},
@@ -156,7 +181,7 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
       throw fail(
           fmt::format("unknown action '{}' (expected enter, leave, appear, walk_to, sit, "
                       "invite_play, throw_toy, pet or passive)",
-                      words[2]));
+                      printable(words[2])));
     }
     const bool needs_target = a.kind == ActionKind::kAppear || a.kind == ActionKind::kWalkTo ||
                               a.kind == ActionKind::kSit;
@@ -165,6 +190,7 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
       throw fail(fmt::format("too many arguments for '{}'", words[2]));
     }
     if (needs_target && words.size() < 4) throw fail(fmt::format("'{}' needs a target", words[2]));
+    const std::string quoted = words.size() == 4 ? printable(words[3]) : std::string();
     if (words.size() == 4) {
       const std::string& t = words[3];
       Target target;
@@ -188,18 +214,19 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
       } else if (const auto comma = t.find(','); comma != std::string::npos) {
         const auto x = parse_number(std::string_view(t).substr(0, comma));
         const auto y = parse_number(std::string_view(t).substr(comma + 1));
-        if (!x || !y) throw fail(fmt::format("bad coordinates '{}' (expected x,y in metres)", t));
+        if (!x || !y) throw fail(fmt::format("bad coordinates '{}' (expected x,y in metres)", quoted));
         target.place = {*x, *y};
         if (!room.inside(target.place))
-          throw fail(fmt::format("place '{}' is outside the room", t));
+          throw fail(fmt::format("place '{}' is outside the room", quoted));
       } else {
         throw fail(
             fmt::format("unknown target '{}' (expected door, centre, owner_chair, "
                         "stranger_chair, toy, dog, owner, stranger or x,y)",
-                        t));
+                        quoted));
       }
       if (a.kind == ActionKind::kSit && t != "owner_chair" && t != "stranger_chair") {
-        throw fail(fmt::format("can only sit on owner_chair or stranger_chair, not '{}'", t));
+        throw fail(
+            fmt::format("can only sit on owner_chair or stranger_chair, not '{}'", quoted));
       }
       if (a.kind == ActionKind::kAppear && target.kind != Target::Kind::kPlace) {
         throw fail("appear needs a place");
@@ -208,8 +235,13 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
     }
     sc.actions_.push_back(std::move(a));
   }
-  const SourceLocation at_end{file, line_no, 0};
-  if (!have_duration) throw Error(ErrorCategory::kParse, at_end, "missing 'duration <time>'");
+  const SourceLocation at_end{file, std::max(line_no, 1), 0};
+  if (duration_line == 0) throw Error(ErrorCategory::kParse, at_end, "missing 'duration <time>'");
+  if (options.require_episodes && sc.episodes_.empty()) {
+    throw Error(ErrorCategory::kValidation, at_end,
+                "no 'episode <number> <start time> [label]' line: a scenario needs at least one "
+                "episode");
+  }
   if (last_time > sc.duration_) {
     throw Error(
         ErrorCategory::kValidation, at_end,
@@ -222,8 +254,9 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
   return sc;
 }
 
-Scenario Scenario::load(const std::filesystem::path& file, const Room& room) {
-  return parse(read_file(file), file.string(), room);
+Scenario Scenario::load(const std::filesystem::path& file, const Room& room,
+                        const ScenarioOptions& options) {
+  return parse(read_file(file, kMaxScenarioFileBytes), file.string(), room, options);
 }
 
 int Scenario::episode_at(double t) const noexcept {

@@ -1,5 +1,5 @@
 # End-to-end tests of the `ethoarena` CLI verbs: real processes, real files, exit codes.
-set(cli_test_sources cli_test.cpp)
+set(cli_test_sources cli_test.cpp output_safety_test.cpp)
 # `ethoarena record|replay` (needs the DDS build; records the heartbeat of ethoarena-pong).
 if(TARGET ethoarena_system AND TARGET ethoarena-pong)
   list(APPEND cli_test_sources record_replay_cli_test.cpp)

@@ -40,6 +40,47 @@ TEST(Profile, ValueOutsideUnitIntervalNamesFileAndLine) {
   EXPECT_THROW((void)Profile::parse("fear 0.1\n", "x"), Error);
 }
 
+TEST(Profile, DuplicateKeyNamesItsFirstLine) {
+  try {
+    (void)Profile::parse("anxiety 0.3\nacceptance 0.5\n# again:\nanxiety 0.9\nattachment 1\n",
+                         "dup.profile");
+    FAIL() << "a duplicate key silently won";
+  } catch (const Error& e) {
+    ASSERT_TRUE(e.where());
+    EXPECT_EQ(e.where()->file, "dup.profile");
+    EXPECT_EQ(e.where()->line, 4);
+    EXPECT_NE(e.detail().find("duplicate key 'anxiety' (first given on line 1)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW((void)Profile::parse("name a\nname b\nanxiety 0.3\nacceptance 0.5\nattachment 1\n",
+                                    "x"),
+               Error);
+}
+
+TEST(Profile, BinaryJunkIsQuotedEscapedNeverRaw) {
+  try {
+    (void)Profile::parse("anxiety 0.3\n\x1b[31mfear\xc3 1\n", "junk.profile");
+    FAIL();
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.where()->line, 2);
+    EXPECT_NE(what.find("'\\x1b[31mfear\\xc3'"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\x1b'), std::string::npos);
+  }
+  try {
+    (void)Profile::parse("anxiety \x01" + std::string(300, '9') + "\n", "junk.profile");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("\\x01999"), std::string::npos) << e.what();
+    EXPECT_LT(std::string(e.what()).size(), 250u);
+  }
+  // A name or description is printed in reports: no control characters.
+  EXPECT_THROW(
+      (void)Profile::parse("name a\x1b[2Jb\nanxiety 0.3\nacceptance 0.5\nattachment 1\n", "x"),
+      Error);
+}
+
 TEST(Profile, TwelveSecondaryParametersFollowTheFactors) {
   const Profile typical = Profile::load(testing::scenes() / "profiles" / "typical.profile");
   DogModel dog = DogModel::load(testing::scenes() / "dog.model", typical, 1);

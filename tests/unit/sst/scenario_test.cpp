@@ -1,6 +1,12 @@
 #include "ethoarena/sst/scenario.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "sst_test_support.hpp"
 
@@ -70,7 +76,89 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScenario{"duration 60\n10 owner sit door\n", 2, "sit"},
                       BadScenario{"duration 60\nten owner enter\n", 2, "expected a time"},
                       BadScenario{"duration 60\n10 owner leave now\n", 2, "too many"},
-                      BadScenario{"10 owner enter\n", 1, "duration"}));
+                      BadScenario{"10 owner enter\n", 1, "duration"},
+                      BadScenario{"duration 60\nepisode 1 0\nduration 90\n", 3,
+                                  "second 'duration' line (the first is line 1)"},
+                      BadScenario{"duration 0\nepisode 1 0\n", 1, "longer than 0 s"},
+                      BadScenario{"duration 1e12\nepisode 1 0\n", 1, "limit of 86400 s"},
+                      BadScenario{"duration 60\n10 owner enter\n\n", 3, "no 'episode"},
+                      BadScenario{"duration 60\nepisode 1 0 a\x01" "b\n", 2, "a\\x01b"}));
+
+TEST(Scenario, AScenarioLastsAtMostOneSimulatedDayUnlessTheLimitIsRaised) {
+  EXPECT_DOUBLE_EQ(Scenario::parse("duration 86400\nepisode 1 0\n", "day").duration(), 86400.0);
+  try {
+    (void)Scenario::parse("duration 86400.5\nepisode 1 0\n", "day.scenario");
+    FAIL() << "accepted more than a day";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kValidation);
+    EXPECT_EQ(e.where()->line, 1);
+  }
+  const ScenarioOptions two_days{.max_duration = 2 * 86400.0};
+  EXPECT_DOUBLE_EQ(
+      Scenario::parse("duration 1440:00\nepisode 1 0\n", "long", {}, two_days).duration(),
+      86400.0);
+  EXPECT_DOUBLE_EQ(
+      Scenario::parse("duration 100000\nepisode 1 0\n", "long", {}, two_days).duration(),
+      100000.0);
+  // A limit that is no positive number is the caller's mistake.
+  for (const double bad : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
+    try {
+      (void)Scenario::parse("duration 60\nepisode 1 0\n", "x", {}, {.max_duration = bad});
+      FAIL() << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.category(), ErrorCategory::kUsage);
+    }
+  }
+}
+
+TEST(Scenario, EpisodesAreRequiredExceptForOneStatementTexts) {
+  try {
+    (void)Scenario::parse("duration 60\n10 owner enter\n", "none.scenario");
+    FAIL() << "accepted a scenario without episodes";
+  } catch (const Error& e) {
+    ASSERT_TRUE(e.where());
+    EXPECT_EQ(e.where()->file, "none.scenario");
+    EXPECT_EQ(e.where()->line, 2);
+  }
+  const Scenario one =
+      Scenario::parse("duration 60\n10 owner enter\n", "command", {}, {.require_episodes = false});
+  EXPECT_EQ(one.actions().size(), 1u);
+}
+
+TEST(Scenario, BinaryJunkIsQuotedEscapedAndCut) {
+  const std::string junk = "\x1b]0;owned\x07\xff\xfe" + std::string(5000, 'A');
+  try {
+    (void)Scenario::parse("duration 60\nepisode 1 0\n10 owner " + junk + "\n", "junk.scenario");
+    FAIL();
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.where()->line, 3);
+    EXPECT_NE(what.find("'\\x1b]0;owned\\x07\\xff\\xfeAAA"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\x1b'), std::string::npos);
+    EXPECT_EQ(what.find('\x07'), std::string::npos);
+    EXPECT_EQ(what.find('\xff'), std::string::npos);
+    EXPECT_NE(what.find("(5012 bytes)"), std::string::npos) << what;
+    EXPECT_LT(what.size(), 400u);
+  }
+}
+
+TEST(Scenario, OversizedFileIsRefusedBeforeItIsRead) {
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("ethoarena-big-" + std::to_string(::getpid()) + ".scenario");
+  {
+    std::ofstream out(file);
+    out << "duration 60\nepisode 1 0\n";
+    out << std::string(kMaxScenarioFileBytes, '#');
+  }
+  try {
+    (void)Scenario::load(file);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kValidation);
+    EXPECT_NE(std::string(e.what()).find("limit of"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(file);
+}
 
 TEST(Scenario, ErrorsFromAFileNameThatFile) {
   try {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/common/svg.hpp"
 #include "ethoarena/five/linguistic.hpp"
 
@@ -15,7 +16,9 @@ namespace ethoarena::five {
 [[nodiscard]] svg::Chart partition_chart(const Variable& variable);
 /// Writes `<variable>.svg` for every input and output into `dir` (complete or absent, via
 /// StagedOutputDir). Returns the files written (final paths).
+/// `policy` says whether an existing `dir` may be replaced (ethoarena/common/staged_output.hpp).
 std::vector<std::filesystem::path> write_partition_plots(const LinguisticRuleBase& rb,
-                                                         const std::filesystem::path& dir);
+                                                         const std::filesystem::path& dir,
+                                                         const OutputPolicy& policy = {});
 
 }  // namespace ethoarena::five

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 
+#include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/friq/learner.hpp"
 #include "ethoarena/friq/reduction.hpp"
 #include "ethoarena/friq/sarsa.hpp"
@@ -23,14 +24,16 @@ namespace ethoarena::friq {
 [[nodiscard]] std::string format_evaluations_csv(
     const std::vector<ReductionEvaluation>& evaluations);
 
-/// Writes a training run into `dir` (staged; replaces an existing directory on success).
+/// Writes a training run into `dir` (staged; replaces an existing directory on success where
+/// `policy` allows it: ethoarena/common/staged_output.hpp).
 void write_training_outputs(const std::filesystem::path& dir, const Problem& problem,
                             const LearnerOptions& options, const ConstructionResult& result,
-                            const EvaluationResult& evaluation);
+                            const EvaluationResult& evaluation, const OutputPolicy& policy = {});
 void write_reduction_outputs(const std::filesystem::path& dir, const Problem& problem,
                              const std::string& strategy, const ReductionOptions& options,
-                             const ReductionResult& result);
+                             const ReductionResult& result, const OutputPolicy& policy = {});
 void write_baseline_outputs(const std::filesystem::path& dir, const Problem& problem,
-                            const SarsaOptions& options, const SarsaResult& result);
+                            const SarsaOptions& options, const SarsaResult& result,
+                            const OutputPolicy& policy = {});
 
 }  // namespace ethoarena::friq

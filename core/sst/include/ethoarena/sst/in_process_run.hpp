@@ -26,6 +26,7 @@ struct RunOptions {
   std::filesystem::path scenario;  ///< scenario file
   std::filesystem::path model;     ///< dog model file (scenes/sst/dog.model)
   Profile profile;                 ///< already loaded (Profile::load) or built in code
+  ScenarioOptions scenario_options;  ///< limits the scenario must keep (max_duration, …)
   std::uint64_t seed = 1;
   double dt = 0.1;     ///< control period [s] (one automaton step)
   bool record = true;  ///< keep tracks, frames and the state trace
@@ -103,10 +104,15 @@ struct SweepPoint {
                                                 const std::vector<Profile>& profiles,
                                                 unsigned jobs);
 
-/// Parses `name=from:to:step` (name: anxiety, acceptance or attachment) into values; kUsage errors.
+/// Most points a sweep may have, per parameter and in all (docs/safety.md, "Input limits").
+inline constexpr std::size_t kMaxSweepPoints = 10000;
+
+/// Parses `name=from:to:step` (name: anxiety, acceptance or attachment) into values; kUsage errors,
+/// also for more than kMaxSweepPoints values (refused before anything is allocated).
 [[nodiscard]] std::pair<std::string, std::vector<double>> parse_sweep_param(
     const std::string& spec);
-/// The Cartesian product of the swept values applied to `base`.
+/// The Cartesian product of the swept values applied to `base`; kUsage error (before allocating)
+/// when it has more than kMaxSweepPoints points.
 [[nodiscard]] std::vector<Profile> sweep_profiles(
     const Profile& base, const std::vector<std::pair<std::string, std::vector<double>>>& params);
 

@@ -9,13 +9,20 @@
 ///     acceptance  0.7      # 0 unfriendly … 1 friendly towards the stranger
 ///     attachment  0.8      # 0 weak … 1 strong attachment to the owner
 ///
-/// All three factors are required; a value outside [0, 1] is an error naming the file and line.
+/// All three factors are required, each key at most once; a value outside [0, 1] is an error
+/// naming the file and line. Name and description hold no control characters; words of a bad
+/// line are quoted escaped (ethoarena/common/printable.hpp). Files are at most
+/// kMaxProfileFileBytes.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
 
 namespace ethoarena::sst {
+
+/// Largest profile file Profile::load reads.
+inline constexpr std::uintmax_t kMaxProfileFileBytes = 64u << 10;
 
 struct Profile {
   std::string name = "unnamed";

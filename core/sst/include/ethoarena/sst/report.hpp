@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/sst/in_process_run.hpp"
 
 namespace ethoarena::sst {
@@ -20,6 +21,8 @@ namespace ethoarena::sst {
 [[nodiscard]] std::string states_svg(const RunResult& r);
 
 /// Writes all five files into `dir` (staged: the directory appears complete or not at all).
-void write_report(const RunResult& r, const std::filesystem::path& dir);
+/// `policy` says whether an existing `dir` may be replaced (ethoarena/common/staged_output.hpp).
+void write_report(const RunResult& r, const std::filesystem::path& dir,
+                  const OutputPolicy& policy = {});
 
 }  // namespace ethoarena::sst

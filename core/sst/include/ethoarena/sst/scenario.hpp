@@ -16,7 +16,13 @@
 /// Actions: enter, leave, appear <place>, walk_to <target>, sit <chair>, invite_play,
 /// throw_toy [target], pet, passive. Targets: door, centre, owner_chair, stranger_chair, toy, dog,
 /// owner, stranger, or `x,y` in metres. Errors name the file and line.
+///
+/// Limits (docs/safety.md, "Input limits"): a scenario lasts more than 0 s and at most
+/// ScenarioOptions::max_duration (one simulated day unless raised), has at least one `episode`
+/// line, and its file is at most kMaxScenarioFileBytes. Words of a bad line are quoted escaped
+/// (ethoarena/common/printable.hpp).
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -64,12 +70,27 @@ struct EpisodeMark {
   SourceLocation where;
 };
 
+/// Largest scenario file Scenario::load reads.
+inline constexpr std::uintmax_t kMaxScenarioFileBytes = 8u << 20;
+
+/// What a scenario must keep to.
+struct ScenarioOptions {
+  static constexpr double kDefaultMaxDuration = 86400.0;  ///< one simulated day [s]
+  /// Longest `duration` accepted [s]; the user may raise it (`sst run --max-scenario-duration`).
+  double max_duration = kDefaultMaxDuration;
+  /// At least one `episode` line (off only for one-statement texts, e.g. an operator command).
+  bool require_episodes = true;
+};
+
 class Scenario {
  public:
-  /// Parses `text`; `file` names it in messages. Throws ethoarena::Error (kParse/kValidation).
+  /// Parses `text`; `file` names it in messages. Throws ethoarena::Error (kParse/kValidation,
+  /// with file:line); kUsage if `options.max_duration` is not a positive number.
   [[nodiscard]] static Scenario parse(std::string_view text, const std::string& file,
-                                      const Room& room = {});
-  [[nodiscard]] static Scenario load(const std::filesystem::path& file, const Room& room = {});
+                                      const Room& room = {}, const ScenarioOptions& options = {});
+  /// Reads and parses `file` (kIo if unreadable, kValidation if over kMaxScenarioFileBytes).
+  [[nodiscard]] static Scenario load(const std::filesystem::path& file, const Room& room = {},
+                                     const ScenarioOptions& options = {});
 
   [[nodiscard]] const std::vector<Action>& actions() const noexcept { return actions_; }
   [[nodiscard]] const std::vector<EpisodeMark>& episodes() const noexcept { return episodes_; }

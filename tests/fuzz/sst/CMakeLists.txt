@@ -1,0 +1,8 @@
+ethoarena_fuzz(sst_scenario_fuzz
+  SOURCES scenario_fuzz.cpp
+  LIBS ethoarena_sst
+  CORPUS ${CMAKE_SOURCE_DIR}/tests/data/sst/fuzz_scenario)
+ethoarena_fuzz(sst_profile_fuzz
+  SOURCES profile_fuzz.cpp
+  LIBS ethoarena_sst
+  CORPUS ${CMAKE_SOURCE_DIR}/tests/data/sst/fuzz_profile)
