@@ -157,6 +157,16 @@ TEST_F(OutputSafety, ScenarioLongerThanTheLimitIsRefusedWithFileAndLine) {
   EXPECT_NE(r.err.find("long.scenario:2:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("limit of 86400 s"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_.path() / "out"));
+  // The distributed run checks the scenario before it starts anything.
+  const Result distributed =
+      Run({"sst", "run", "--scenario", scenario.string(), "--out", (dir_.path() / "out").string()});
+  EXPECT_EQ(distributed.code, 65) << distributed.err;
+  EXPECT_NE(distributed.err.find("long.scenario:2:"), std::string::npos) << distributed.err;
+  EXPECT_FALSE(fs::exists(dir_.path() / "out"));
+  const Result raised_distributed = Run({"sst", "run", "--max-scenario-duration", "1e13", "--out",
+                                         (dir_.path() / "out").string()});
+  EXPECT_EQ(raised_distributed.code, 2) << raised_distributed.err;
+  EXPECT_NE(raised_distributed.err.find("needs --inprocess"), std::string::npos);
   // The limit is the user's: lowered below the standard scenario's 14 minutes, it refuses that.
   const Result lowered = Run({"sst", "run", "--inprocess", "--max-scenario-duration", "600",
                               "--out", (dir_.path() / "out").string()});
