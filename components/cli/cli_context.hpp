@@ -54,7 +54,7 @@ struct DistributedSstRequest {
   std::uint64_t seed = 1;
   bool realtime = false;
   double frame_rate = 1.0;
-  int domain = -1;  ///< -1: a private one
+  int domain = -1;      ///< -1: a private one
   OutputPolicy output;  ///< how `out` may be replaced (checked_output)
 };
 /// Runs the SST as separate processes (deploy/launch/sst.yaml); returns the exit code.

@@ -217,7 +217,8 @@ void add_friq_commands(CLI::App& app, Context& context) {
       for (const auto& e : r.episodes)
         fmt::print("episode {:4}  steps {:5}  reward {:12.4f}\n", e.episode, e.steps, e.reward);
     }
-    if (!sarsa_args->out.empty()) write_baseline_outputs(sarsa_args->out, problem, options, r, policy);
+    if (!sarsa_args->out.empty())
+      write_baseline_outputs(sarsa_args->out, problem, options, r, policy);
     if (r.first_success) {
       fmt::print("{}: discrete SARSA ({} x {} table) first reached {} steps at episode {}\n",
                  problem.name, r.states, r.actions, problem.parameters.max_steps, *r.first_success);

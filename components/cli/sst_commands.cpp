@@ -139,12 +139,12 @@ void add_sst_commands(CLI::App& app, Context& context) {
   sweep->add_option("--jobs", sweep_args->jobs, "Threads (default: hardware concurrency)");
   sweep->add_option("--out", sweep_args->out, "Also write DIR/sweep.csv");
   add_force_flag(*sweep, sweep_args->force);
-  sweep->footer(fmt::format("A sweep has at most {} points (per --param and in all).",
-                            sst::kMaxSweepPoints));
+  sweep->footer(
+      fmt::format("A sweep has at most {} points (per --param and in all).", sst::kMaxSweepPoints));
   sweep->callback([sweep_args, &context] {
-    const OutputPolicy policy = sweep_args->out.empty()
-                                    ? OutputPolicy{}
-                                    : checked_output(sweep_args->out, "sst sweep", sweep_args->force);
+    const OutputPolicy policy =
+        sweep_args->out.empty() ? OutputPolicy{}
+                                : checked_output(sweep_args->out, "sst sweep", sweep_args->force);
     std::vector<std::pair<std::string, std::vector<double>>> params;
     for (const auto& p : sweep_args->params)
       params.push_back(sst::parse_sweep_param(p));  // bounded: kMaxSweepPoints

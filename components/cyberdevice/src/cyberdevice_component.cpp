@@ -38,9 +38,8 @@ sst::Action parse_operator_command(const std::string& command, sst::Role who, do
   // An operator command is a scenario statement without its time: reuse the scenario parser.
   const std::string text =
       fmt::format("duration {}\n{} {} {}\n", time + 1.0, time, sst::to_string(who), command);
-  const sst::Scenario one =
-      sst::Scenario::parse(text, fmt::format("operator command '{}'", command), {},
-                           {.require_episodes = false});
+  const sst::Scenario one = sst::Scenario::parse(
+      text, fmt::format("operator command '{}'", command), {}, {.require_episodes = false});
   if (one.actions().size() != 1) {
     throw Error(ErrorCategory::kParse,
                 fmt::format("operator command '{}': expected one action", command));

@@ -88,8 +88,8 @@ void clean_stale_siblings(const fs::path& final) {
     for (const std::string_view kind : {"partial", "trash"}) {
       const auto pid = sibling_pid(entry_name, name, kind);
       if (!pid || (*pid != ::getpid() && pid_alive(*pid))) continue;
-      if (kind == "trash" && !restore && fs::symlink_status(final, ec).type() ==
-                                             fs::file_type::not_found) {
+      if (kind == "trash" && !restore &&
+          fs::symlink_status(final, ec).type() == fs::file_type::not_found) {
         restore = entry.path();
       } else {
         stale.push_back(entry.path());
@@ -123,17 +123,19 @@ void check_output_dir(const fs::path& dir, const OutputPolicy& policy) {
   if (st.type() == fs::file_type::not_found) return;
   if (ec) throw io_error(p, "cannot inspect output directory", ec.value());
   if (st.type() != fs::file_type::directory) {
-    throw refuse(p, "it exists and is not a directory (an output directory is replaced as a "
-                    "whole; give a directory name)");
+    throw refuse(p,
+                 "it exists and is not a directory (an output directory is replaced as a "
+                 "whole; give a directory name)");
   }
   const bool marked = has_output_marker(p);
   std::error_code cwd_ec;
   const fs::path cwd = fs::weakly_canonical(fs::current_path(cwd_ec), cwd_ec);
   if (!marked && !cwd_ec && contains(p, cwd)) {
-    throw refuse(p, fmt::format("it is {} and was not written by ethoarena (no {}); "
-                                "give a new directory name",
-                                p == cwd ? "the current directory" : "a parent of the current directory",
-                                kOutputMarker));
+    throw refuse(
+        p, fmt::format("it is {} and was not written by ethoarena (no {}); "
+                       "give a new directory name",
+                       p == cwd ? "the current directory" : "a parent of the current directory",
+                       kOutputMarker));
   }
   if (marked || policy.force) return;
   const bool empty = fs::is_empty(p, ec);
@@ -165,7 +167,9 @@ StagedOutputDir::~StagedOutputDir() {
   }
 }
 
-fs::path StagedOutputDir::path(std::string_view relative) const { return staging_ / relative; }
+fs::path StagedOutputDir::path(std::string_view relative) const {
+  return staging_ / relative;
+}
 
 void StagedOutputDir::commit(const StepHook& after_step) {
   const auto step = [&](std::string_view name) {

@@ -12,7 +12,8 @@ namespace ethoarena::sst {
 
 InProcessRun::InProcessRun(RunOptions options)
     : options_(std::move(options)),
-      scenario_(std::make_unique<Scenario>(Scenario::load(options_.scenario, {}, options_.scenario_options))),
+      scenario_(std::make_unique<Scenario>(
+          Scenario::load(options_.scenario, {}, options_.scenario_options))),
       world_(WorldSettings{}, options_.seed),
       dog_(DogModel::load(options_.model, options_.profile, options_.seed)),
       player_(*scenario_, world_.settings().room, options_.seed),

@@ -156,8 +156,8 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
     last_time = a.time;
     const auto who = parse_role(words[1]);
     if (!who) {
-      throw fail(fmt::format("unknown person '{}' (expected owner or stranger)",
-                             printable(words[1])));
+      throw fail(
+          fmt::format("unknown person '{}' (expected owner or stranger)", printable(words[1])));
     }
     a.who = *who;
     static constexpr std::pair<std::string_view, ActionKind> kActions[] = {
@@ -214,7 +214,8 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
       } else if (const auto comma = t.find(','); comma != std::string::npos) {
         const auto x = parse_number(std::string_view(t).substr(0, comma));
         const auto y = parse_number(std::string_view(t).substr(comma + 1));
-        if (!x || !y) throw fail(fmt::format("bad coordinates '{}' (expected x,y in metres)", quoted));
+        if (!x || !y)
+          throw fail(fmt::format("bad coordinates '{}' (expected x,y in metres)", quoted));
         target.place = {*x, *y};
         if (!room.inside(target.place))
           throw fail(fmt::format("place '{}' is outside the room", quoted));
@@ -225,8 +226,7 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
                         quoted));
       }
       if (a.kind == ActionKind::kSit && t != "owner_chair" && t != "stranger_chair") {
-        throw fail(
-            fmt::format("can only sit on owner_chair or stranger_chair, not '{}'", quoted));
+        throw fail(fmt::format("can only sit on owner_chair or stranger_chair, not '{}'", quoted));
       }
       if (a.kind == ActionKind::kAppear && target.kind != Target::Kind::kPlace) {
         throw fail("appear needs a place");

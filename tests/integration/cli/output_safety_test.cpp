@@ -64,14 +64,15 @@ TEST_F(OutputSafety, FivePlotIntoTheParentOfTheWorkingDirectoryIsRefused) {
   // The reproduction: mkdir -p p/inner && echo x > p/notes.txt && cd p/inner &&
   // ethoarena five plot --rulebase tests/data/five/example.fll --out ..
   const fs::path p = UserDir("p");
-  const Result r = Run({"five", "plot", "--rulebase", Data("five/example.fll"), "--out", ".."},
-                       p / "inner");
+  const Result r =
+      Run({"five", "plot", "--rulebase", Data("five/example.fll"), "--out", ".."}, p / "inner");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find(p.string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("parent of the current directory"), std::string::npos) << r.err;
   EXPECT_EQ(Tree(p), (std::set<std::string>{"inner", "notes.txt"}));
-  const Result forced = Run(
-      {"five", "plot", "--rulebase", Data("five/example.fll"), "--out", "..", "--force"}, p / "inner");
+  const Result forced =
+      Run({"five", "plot", "--rulebase", Data("five/example.fll"), "--out", "..", "--force"},
+          p / "inner");
   EXPECT_EQ(forced.code, 2) << forced.err;
   const Result here =
       Run({"five", "plot", "--rulebase", Data("five/example.fll"), "--out", "."}, p / "inner");
@@ -106,7 +107,7 @@ TEST_F(OutputSafety, AFileIsNeverAnOutputDirectory) {
   const fs::path file = dir_.path() / "keep.txt";
   std::ofstream(file) << "mine\n";
   for (const bool force : {false, true}) {
-    std::vector<std::string> args = {"five", "plot", "--rulebase", Data("five/example.fll"),
+    std::vector<std::string> args = {"five",  "plot",       "--rulebase", Data("five/example.fll"),
                                      "--out", file.string()};
     if (force) args.push_back("--force");
     const Result r = Run(args);
@@ -118,8 +119,8 @@ TEST_F(OutputSafety, AFileIsNeverAnOutputDirectory) {
 
 TEST_F(OutputSafety, MarkedOutputIsReplacedAndForceReplacesAnyDirectory) {
   const fs::path plots = dir_.path() / "plots";
-  const std::vector<std::string> plot = {"five", "plot", "--rulebase", Data("five/example.fll"),
-                                         "--out", plots.string()};
+  const std::vector<std::string> plot = {
+      "five", "plot", "--rulebase", Data("five/example.fll"), "--out", plots.string()};
   ASSERT_EQ(Run(plot).code, 0);
   EXPECT_NE(ReadFile(plots / ".ethoarena-output").find("ethoarena five plot"), std::string::npos);
   std::ofstream(plots / "stale.svg") << "<svg/>";
@@ -127,7 +128,7 @@ TEST_F(OutputSafety, MarkedOutputIsReplacedAndForceReplacesAnyDirectory) {
   EXPECT_FALSE(fs::exists(plots / "stale.svg"));
 
   const fs::path mine = UserDir("mine");
-  std::vector<std::string> forced = {"five", "plot", "--rulebase", Data("five/example.fll"),
+  std::vector<std::string> forced = {"five",  "plot",        "--rulebase", Data("five/example.fll"),
                                      "--out", mine.string(), "--force"};
   ASSERT_EQ(Run(forced).code, 0);
   EXPECT_FALSE(fs::exists(mine / "notes.txt"));
@@ -142,8 +143,8 @@ TEST_F(OutputSafety, SweepAboveTheLimitIsRefusedBeforeItAllocates) {
   EXPECT_NE(fine.err.find("limit of 10000"), std::string::npos) << fine.err;
   EXPECT_EQ(fine.err.find("bad_alloc"), std::string::npos) << fine.err;
   // 101 x 101 points: each parameter is within the limit, the product is not.
-  const Result product = Run(
-      {"sst", "sweep", "--param", "anxiety=0:1:0.01", "--param", "attachment=0:1:0.01"});
+  const Result product =
+      Run({"sst", "sweep", "--param", "anxiety=0:1:0.01", "--param", "attachment=0:1:0.01"});
   EXPECT_EQ(product.code, 2) << product.err;
   EXPECT_NE(product.err.find("10201 points"), std::string::npos) << product.err;
 }
@@ -163,8 +164,8 @@ TEST_F(OutputSafety, ScenarioLongerThanTheLimitIsRefusedWithFileAndLine) {
   EXPECT_EQ(distributed.code, 65) << distributed.err;
   EXPECT_NE(distributed.err.find("long.scenario:2:"), std::string::npos) << distributed.err;
   EXPECT_FALSE(fs::exists(dir_.path() / "out"));
-  const Result raised_distributed = Run({"sst", "run", "--max-scenario-duration", "1e13", "--out",
-                                         (dir_.path() / "out").string()});
+  const Result raised_distributed = Run(
+      {"sst", "run", "--max-scenario-duration", "1e13", "--out", (dir_.path() / "out").string()});
   EXPECT_EQ(raised_distributed.code, 2) << raised_distributed.err;
   EXPECT_NE(raised_distributed.err.find("needs --inprocess"), std::string::npos);
   // The limit is the user's: lowered below the standard scenario's 14 minutes, it refuses that.

@@ -187,8 +187,8 @@ TEST_F(StagedOutputDirTest, StaleSiblingsOfDeadRunsAreRemovedLiveOnesKept) {
   }
   StagedOutputDir staged(out);
   staged.commit();
-  EXPECT_EQ(entries(root_), (std::set<std::string>{"result", ".result.partial-" + live,
-                                                   ".other.partial-" + dead}));
+  EXPECT_EQ(entries(root_),
+            (std::set<std::string>{"result", ".result.partial-" + live, ".other.partial-" + dead}));
 }
 
 TEST_F(StagedOutputDirTest, TrashOfASwapKilledBetweenItsRenamesIsPutBack) {
@@ -308,9 +308,9 @@ TEST_F(StagedOutputDirTest, KillsAtRandomTimesNeverLeaveAMixedOutput) {
   // How long one generation takes here, to spread the kills over all of it.
   const auto t0 = std::chrono::steady_clock::now();
   generation_in_child(out, 1, {}, -1);
-  const auto span_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                           std::chrono::steady_clock::now() - t0)
-                           .count();
+  const auto span_us =
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0)
+          .count();
   int gen = complete_generation(out);
   ASSERT_EQ(gen, 1);
   std::mt19937 random(11);

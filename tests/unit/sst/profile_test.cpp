@@ -49,13 +49,12 @@ TEST(Profile, DuplicateKeyNamesItsFirstLine) {
     ASSERT_TRUE(e.where());
     EXPECT_EQ(e.where()->file, "dup.profile");
     EXPECT_EQ(e.where()->line, 4);
-    EXPECT_NE(e.detail().find("duplicate key 'anxiety' (first given on line 1)"),
-              std::string::npos)
+    EXPECT_NE(e.detail().find("duplicate key 'anxiety' (first given on line 1)"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW((void)Profile::parse("name a\nname b\nanxiety 0.3\nacceptance 0.5\nattachment 1\n",
-                                    "x"),
-               Error);
+  EXPECT_THROW(
+      (void)Profile::parse("name a\nname b\nanxiety 0.3\nacceptance 0.5\nattachment 1\n", "x"),
+      Error);
 }
 
 TEST(Profile, BinaryJunkIsQuotedEscapedNeverRaw) {

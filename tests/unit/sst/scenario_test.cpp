@@ -82,7 +82,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScenario{"duration 0\nepisode 1 0\n", 1, "longer than 0 s"},
                       BadScenario{"duration 1e12\nepisode 1 0\n", 1, "limit of 86400 s"},
                       BadScenario{"duration 60\n10 owner enter\n\n", 3, "no 'episode"},
-                      BadScenario{"duration 60\nepisode 1 0 a\x01" "b\n", 2, "a\\x01b"}));
+                      BadScenario{"duration 60\nepisode 1 0 a\x01"
+                                  "b\n",
+                                  2, "a\\x01b"}));
 
 TEST(Scenario, AScenarioLastsAtMostOneSimulatedDayUnlessTheLimitIsRaised) {
   EXPECT_DOUBLE_EQ(Scenario::parse("duration 86400\nepisode 1 0\n", "day").duration(), 86400.0);
@@ -95,11 +97,9 @@ TEST(Scenario, AScenarioLastsAtMostOneSimulatedDayUnlessTheLimitIsRaised) {
   }
   const ScenarioOptions two_days{.max_duration = 2 * 86400.0};
   EXPECT_DOUBLE_EQ(
-      Scenario::parse("duration 1440:00\nepisode 1 0\n", "long", {}, two_days).duration(),
-      86400.0);
+      Scenario::parse("duration 1440:00\nepisode 1 0\n", "long", {}, two_days).duration(), 86400.0);
   EXPECT_DOUBLE_EQ(
-      Scenario::parse("duration 100000\nepisode 1 0\n", "long", {}, two_days).duration(),
-      100000.0);
+      Scenario::parse("duration 100000\nepisode 1 0\n", "long", {}, two_days).duration(), 100000.0);
   // A limit that is no positive number is the caller's mistake.
   for (const double bad : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
     try {

@@ -23,9 +23,9 @@
 namespace ethoarena::sst {
 
 struct RunOptions {
-  std::filesystem::path scenario;  ///< scenario file
-  std::filesystem::path model;     ///< dog model file (scenes/sst/dog.model)
-  Profile profile;                 ///< already loaded (Profile::load) or built in code
+  std::filesystem::path scenario;    ///< scenario file
+  std::filesystem::path model;       ///< dog model file (scenes/sst/dog.model)
+  Profile profile;                   ///< already loaded (Profile::load) or built in code
   ScenarioOptions scenario_options;  ///< limits the scenario must keep (max_duration, …)
   std::uint64_t seed = 1;
   double dt = 0.1;     ///< control period [s] (one automaton step)
