@@ -70,14 +70,15 @@ svg::Chart partition_chart(const Variable& v) {
 }
 
 std::vector<std::filesystem::path> write_partition_plots(const LinguisticRuleBase& rb,
-                                                         const std::filesystem::path& dir) {
+                                                         const std::filesystem::path& dir,
+                                                         const OutputPolicy& policy) {
   if (rb.inputs.empty() && rb.outputs.empty()) {
     throw Error(ErrorCategory::kValidation,
                 fmt::format("nothing to plot: rule base '{}' has no InputVariable or "
                             "OutputVariable",
                             rb.name));
   }
-  StagedOutputDir out(dir);
+  StagedOutputDir out(dir, policy);
   std::vector<std::filesystem::path> files;
   auto one = [&](const Variable& v) {
     const std::string name = v.name + ".svg";
