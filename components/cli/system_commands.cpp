@@ -1,11 +1,11 @@
 // Registration of `ethoarena record|replay` (see cli_context.hpp), and the distributed path of
-// `ethoarena sst run`: a launch of deploy/launch/sst.yaml (components/recorder: ethoarena_system,
-// on components/launch).
+// `ethoarena sst run`: a launch of deploy/launch/sst.yaml (on components/framework/launch).
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -16,7 +16,10 @@
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/runtime/participant.hpp"
 #include "ethoarena/runtime/signals.hpp"
+#include "ethoarena/recording/format.hpp"
+#include "ethoarena/recording/recordable.hpp"
 #include "ethoarena/recording/recorder.hpp"
+#include "ethoarena/recording/replayer.hpp"
 #include "ethoarena/cli/sst_distributed.hpp"
 
 namespace ethoarena::cli {
@@ -65,6 +68,7 @@ void add_system_commands(CLI::App& app, Context& context) {
     std::string out;
     double duration = 0;
     int domain = -1;
+    bool force = false;
   };
   auto rec = std::make_shared<RecordArgs>();
   auto* record =
@@ -73,8 +77,11 @@ void add_system_commands(CLI::App& app, Context& context) {
   record->add_option("--out,-o", rec->out, "Recording file")->required();
   record->add_option("--duration", rec->duration, "Seconds to record (0: until SIGINT/SIGTERM)");
   record->add_option("--domain", rec->domain, "DDS domain (default: $ETHOARENA_DOMAIN)");
+  record->add_flag("--force", rec->force, "Replace an existing --out file (refused otherwise)");
   record->footer(
-      "The file is written when recording ends (after --duration, or on SIGINT/SIGTERM).");
+      "The file is written as the recording goes (a chunk every 256 samples or 1 s of data, "
+      "whichever comes first) and completed when it ends (after --duration, or on "
+      "SIGINT/SIGTERM); a killed recorder leaves a file that replays up to its last chunk.");
   record->callback([rec, &context] {
     // First, before DDS starts its threads: they inherit the blocked SIGINT/SIGTERM.
     runtime::SignalWatcher signals{nullptr};
@@ -96,7 +103,15 @@ void add_system_commands(CLI::App& app, Context& context) {
                                     std::chrono::duration_cast<std::chrono::nanoseconds>(
                                         std::chrono::duration<double>(rec->duration))
                               : std::chrono::steady_clock::time_point::max();
-    const auto n = recorder.record(rec->out, deadline);
+    recording::RecordOptions options;
+    options.writer.replace = rec->force;
+    if (context.verbose()) {
+      options.on_flush = [out = rec->out](std::uint64_t flushed) {
+        std::fprintf(stderr, "record: flushed %llu samples to %s\n",
+                     static_cast<unsigned long long>(flushed), out.c_str());
+      };
+    }
+    const auto n = recorder.record(rec->out, deadline, options);
     signals.set_callback(nullptr);
     if (!context.quiet())
       std::printf("recorded %llu samples to %s\n", static_cast<unsigned long long>(n),
@@ -108,6 +123,7 @@ void add_system_commands(CLI::App& app, Context& context) {
     std::string file;
     recording::ReplayOptions options;
     double step_timeout = 10;
+    double max_gap = 10;
     int domain = -1;
   };
   auto rep = std::make_shared<ReplayArgs>();
@@ -127,16 +143,48 @@ void add_system_commands(CLI::App& app, Context& context) {
       ->add_option("--step-timeout", rep->step_timeout,
                    "With --lockstep: seconds to wait for the acks of one tick")
       ->capture_default_str();
+  replay
+      ->add_option("--max-gap", rep->max_gap,
+                   "Real time: seconds a gap between two recorded samples lasts at most in the "
+                   "replay (longer ones are shortened to it, with a message)")
+      ->capture_default_str();
   replay->add_option("--domain", rep->domain, "DDS domain (default: $ETHOARENA_DOMAIN)");
+  replay->footer(
+      "A recording cut short (a killed recorder) or damaged is replayed up to its last good chunk; "
+      "replay says how much it recovered.");
   replay->callback([rep, &context] {
+    if (!std::isfinite(rep->options.rate) || rep->options.rate < 0)
+      throw Error(ErrorCategory::kUsage, "replay: --rate must be a finite number >= 0");
+    if (!std::isfinite(rep->max_gap) || rep->max_gap <= 0 || rep->max_gap > 86400)
+      throw Error(ErrorCategory::kUsage, "replay: --max-gap must be in (0, 86400] seconds");
+    if (!std::isfinite(rep->step_timeout) || rep->step_timeout <= 0 || rep->step_timeout > 86400)
+      throw Error(ErrorCategory::kUsage, "replay: --step-timeout must be in (0, 86400] seconds");
+    // Checked before anything is sent; an incomplete file is replayed up to its last good chunk.
     const recording::Recording recording =
-        recording::read_recording(rep->file);  // checked before anything is sent
+        recording::read_recording(rep->file, recording::ReadMode::kRecover);
+    if (!recording.report.complete || context.verbose())
+      std::fprintf(stderr, "replay: %s: %s\n", rep->file.c_str(),
+                   recording::describe(recording).c_str());
+    const auto max_gap = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::duration<double>(rep->max_gap));
+    if (!rep->options.lockstep) {
+      const auto gaps = recording::long_gaps(recording, max_gap);
+      if (!gaps.empty()) {
+        std::fprintf(stderr,
+                     "replay: %s: %zu gap(s) between samples longer than --max-gap %g s are "
+                     "replayed as %g s (the first before sample %zu, %.3g s after the one before "
+                     "it)\n",
+                     rep->file.c_str(), gaps.size(), rep->max_gap, rep->max_gap,
+                     gaps.front().sample, static_cast<double>(gaps.front().gap_ns) / 1e9);
+      }
+    }
     runtime::DomainOptions d;
     if (rep->domain >= 0) d.domain_id = rep->domain;
     const runtime::Participant participant(d);
     recording::Replayer replayer(participant, recording);
     auto options = rep->options;
     options.step_timeout = std::chrono::milliseconds(static_cast<long>(rep->step_timeout * 1000));
+    options.max_gap = max_gap;
     const auto stats = replayer.run(options);
     if (!context.quiet()) {
       std::printf("replayed %llu samples, %llu disposes, %llu unregisters",

@@ -12,6 +12,9 @@ add_library(ethoarena_runtime STATIC
   src/participant.cpp
   src/qos.cpp
   src/reader.cpp
+  src/serialized_reader.cpp
+  src/serialized_sample.cpp
+  src/serialized_writer.cpp
   src/signals.cpp
   src/type_registry.cpp
   src/waitset.cpp)

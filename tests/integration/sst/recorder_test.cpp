@@ -3,10 +3,7 @@
 #include "ethoarena/recording/recorder.hpp"
 
 #include <fmt/format.h>
-#include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,11 +13,13 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/recording/format.hpp"
+#include "ethoarena/recording/recordable.hpp"
+#include "ethoarena/recording/replayer.hpp"
 #include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
-#include "recording.pb.h"
 #include "sst_test_support.hpp"
 
 namespace ethoarena::testing {
@@ -167,58 +166,49 @@ TEST(Recorder, DamagedRecordingsAreRejectedWithTheOffset) {
   expect_offset_error(bad, bytes + bytes, "data after the footer", "data after the footer");
 }
 
-// The records of a recording file with their byte offsets (the file format, read directly).
-std::vector<std::pair<std::size_t, recorder::Record>> records_of(const std::string& bytes) {
-  std::vector<std::pair<std::size_t, recorder::Record>> out;
-  google::protobuf::io::CodedInputStream in(reinterpret_cast<const std::uint8_t*>(bytes.data()),
-                                            static_cast<int>(bytes.size()));
-  while (static_cast<std::size_t>(in.CurrentPosition()) < bytes.size()) {
-    const auto offset = static_cast<std::size_t>(in.CurrentPosition());
-    std::uint32_t size = 0;
-    EXPECT_TRUE(in.ReadVarint32(&size));
-    const auto limit = in.PushLimit(static_cast<int>(size));
-    recorder::Record r;
-    EXPECT_TRUE(r.ParseFromCodedStream(&in));
-    in.PopLimit(limit);
-    out.emplace_back(offset, r);
-  }
-  return out;
-}
-
-std::string file_of(const std::vector<std::pair<std::size_t, recorder::Record>>& records) {
-  std::string out;
-  google::protobuf::io::StringOutputStream stream(&out);
-  google::protobuf::io::CodedOutputStream coded(&stream);
-  for (const auto& [offset, r] : records) {
-    coded.WriteVarint32(static_cast<std::uint32_t>(r.ByteSizeLong()));
-    r.SerializeToCodedStream(&coded);
-  }
-  coded.Trim();
-  return out;
+// The little-endian u32 at `at` (the recording format's frame fields, read directly).
+std::uint32_t u32_at(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int i = 3; i >= 0; --i)
+    v = (v << 8) | static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(i)]);
+  return v;
 }
 
 // A payload with an intact checksum that is no sample of its type (a writer's bug, an edited
-// file): found when the file is read, at its record's offset, before anything is decoded.
+// file): found when the file is read, at its block's offset, before anything is decoded.
 TEST(Recorder, PayloadThatDoesNotDecodeIsRejectedAtItsOffsetBeforeReplay) {
   const fs::path dir = fresh_dir("recorder_payload");
-  const std::string bytes = read_file(make_recording(dir));
-  auto records = records_of(bytes);
-  ASSERT_EQ(file_of(records), bytes);  // the re-encoding is faithful
-  const auto victim = std::find_if(records.begin(), records.end(), [](const auto& r) {
-    return r.second.has_sample() && r.second.sample().topic_id() == 0;
-  });
-  ASSERT_NE(victim, records.end());
-  const std::size_t offset = victim->first;
-  auto* sample = victim->second.mutable_sample();
+  recording::Recording good = recording::read_recording_file(make_recording(dir));
+  const auto victim = std::find_if(good.samples.begin(), good.samples.end(),
+                                   [](const auto& s) { return s.topic == 0; });
+  ASSERT_NE(victim, good.samples.end());
   // Keep the header, cut the body short: CDR that ends inside the struct.
-  sample->set_cdr(sample->cdr().substr(0, 10));
-  sample->set_crc32(static_cast<std::uint32_t>(
-      ::crc32(0L, reinterpret_cast<const Bytef*>(sample->cdr().data()), sample->cdr().size())));
+  victim->cdr = victim->cdr.substr(0, 10);
   const fs::path bad = dir / "bad_payload.rec";
-  expect_offset_error(bad, file_of(records), "short payload",
-                      fmt::format("{}: offset {}: sample of 'ethoarena/sst/dog/command': payload "
-                                  "is not a valid ethoarena::sst::DogCommand",
-                                  bad.string(), offset));
+  {
+    recording::WriterOptions one_chunk;
+    one_chunk.flush_samples = 1000;
+    recording::RecordingWriter writer(bad, {good.topics, good.start_ns, good.domain_id},
+                                      one_chunk);
+    for (const auto& s : good.samples)
+      writer.add(s);
+    writer.finish(good.start_ns);
+  }
+  // Every sample is in the second block, right after the 20-byte frame and body of the header.
+  const std::string bytes = read_file(bad);
+  const std::size_t offset = 20 + u32_at(bytes, 8);
+  try {
+    (void)recording::read_recording(bad);
+    ADD_FAILURE() << "no error for a short payload";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::kParse);
+    EXPECT_NE(std::string(e.what()).find(fmt::format(
+                  "{}: offset {}: sample of 'ethoarena/sst/dog/command': payload is not a valid "
+                  "ethoarena::sst::DogCommand",
+                  bad.string(), offset)),
+              std::string::npos)
+        << e.what();
+  }
 
   // A Recording built in memory is checked by the Replayer before it writes anything.
   recording::Recording rec = recording::read_recording(make_recording(dir / "again"));

@@ -104,37 +104,51 @@ void LockstepMaster::wait_for_participant_count(std::size_t count,
 }
 
 Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last) {
+  ClockTick t{};
+  t.seq = seq_ + 1;
+  t.sim_time_ns = sim_time_.count();
+  t.dt_ns = dt_.count();
+  t.last = last;
+  const auto expected = publish(t);
+  await_acks(t.seq, expected, timeout);
+  const Tick done = to_tick(t);
+  sim_time_ += dt_;
+  return done;
+}
+
+std::set<std::string> LockstepMaster::publish(const ClockTick& tick,
+                                              std::optional<dds_time_t> source_time) {
   drain();
   std::set<std::string> expected;
   for (const auto& [name, seq] : acked_)
     expected.insert(name);
-  ++seq_;
-  ClockTick t{};
-  t.seq = seq_;
-  t.sim_time_ns = sim_time_.count();
-  t.dt_ns = dt_.count();
-  t.last = last;
-  tick_writer_.write(t);
+  seq_ = tick.seq;
+  if (source_time)
+    tick_writer_.write(tick, *source_time);
+  else
+    tick_writer_.write(tick);
+  return expected;
+}
+
+void LockstepMaster::await_acks(std::uint64_t seq, const std::set<std::string>& expected,
+                                std::chrono::nanoseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     drain();
     std::set<std::string> missing;
     for (const auto& n : expected) {
       const auto it = acked_.find(n);
-      if (it != acked_.end() && it->second < seq_) missing.insert(n);
+      if (it != acked_.end() && it->second < seq) missing.insert(n);
     }
-    if (missing.empty()) break;
+    if (missing.empty()) return;
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds::zero()) {
       throw Error(ErrorCategory::kMiddleware,
-                  fmt::format("lockstep: tick {} not acknowledged in time by: {}", seq_,
+                  fmt::format("lockstep: tick {} not acknowledged in time by: {}", seq,
                               join_missing(missing)));
     }
     (void)ack_reader_.wait_for_data(left);
   }
-  const Tick done = to_tick(t);
-  sim_time_ += dt_;
-  return done;
 }
 
 LockstepClient::LockstepClient(const Participant& participant, std::string name)

@@ -64,6 +64,19 @@ class LockstepMaster {
   Tick step(std::chrono::nanoseconds timeout, bool last = false);
   [[nodiscard]] std::uint64_t ticks_done() const noexcept { return seq_; }
 
+  /// The two halves of step() for a master that issues given ticks (a replay re-issues recorded
+  /// ones, with their seq, times and `last`, and releases other samples between the two):
+  /// publishes `tick` (stamped `source_time` when given) and returns the participants whose acks
+  /// it needs, i.e. those registered now. The next step() continues after `tick.seq`.
+  std::set<std::string> publish(const ClockTick& tick,
+                                std::optional<dds_time_t> source_time = std::nullopt);
+  /// Waits until every participant of `expected` that is still registered acked `seq`; throws
+  /// Error(kMiddleware) naming those that did not within `timeout`.
+  void await_acks(std::uint64_t seq, const std::set<std::string>& expected,
+                  std::chrono::nanoseconds timeout);
+  /// Readers matched by the tick writer.
+  [[nodiscard]] int tick_readers() const { return tick_writer_.matched(); }
+
  private:
   void drain();
 
