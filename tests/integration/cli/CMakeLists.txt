@@ -1,7 +1,8 @@
 # End-to-end tests of the `ethoarena` CLI verbs: real processes, real files, exit codes.
 ethoarena_gtest(cli_tests
   SOURCES cli_test.cpp record_replay_cli_test.cpp
-  LIBS ethoarena_common ethoarena_test_support nlohmann_json::nlohmann_json
+  LIBS ethoarena_common ethoarena_recording_format ethoarena_test_support nlohmann_json::nlohmann_json
+    fmt::fmt
   LABELS integration)
 # topic echo of the Intelligent Space topics (published by its simulators and adapters); record and
 # replay of ethoarena-pong's heartbeat.

@@ -1,6 +1,8 @@
 // `ethoarena record` and `ethoarena replay` as a user runs them (DDS domain 181, loopback): the
-// file is written when the recording ends — also on SIGTERM —, replays, and bad input is refused
-// with the place and what was expected.
+// file is completed when the recording ends — also on SIGTERM —, a SIGKILLed recorder leaves a
+// file that replays up to its last flush, replays, a far-future reception time does not stall a
+// replay, and bad input is refused with the place and what was expected.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -10,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/recording/format.hpp"
 #include "ethoarena/testing/process.hpp"
 
 namespace ethoarena::testing {
@@ -92,6 +96,100 @@ TEST_F(RecordReplayCli, RecordsAComponentsHeartbeatAndReplaysIt) {
                                  "ethoarena/clock/ack in the recording"),
             std::string::npos)
       << lockstep->output();
+}
+
+// The count after `prefix` in `text` at its last occurrence (0 if none).
+unsigned long CountAfterLast(const std::string& text, const std::string& prefix) {
+  const auto at = text.rfind(prefix);
+  return at == std::string::npos ? 0 : std::stoul(text.substr(at + prefix.size()));
+}
+
+TEST_F(RecordReplayCli, KilledRecorderLeavesAFileThatReplaysUpToItsLastFlush) {
+  auto pong = Start({Bin("ethoarena-pong"), "--name", "pong"}, "pong");
+  const std::string file = Path("killed.rec").string();
+  auto record = Cli({"record", "-v", "-t", "ethoarena/heartbeat", "--out", file}, "record");
+  // pong beats every 0.5 s and a chunk is flushed per second of data: wait for the recorder to
+  // say it flushed at least two beats, then kill it without a chance to finish the file.
+  const std::string flushed = "record: flushed ";
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (CountAfterLast(record->err(), flushed) < 2) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << record->output();
+    std::this_thread::sleep_for(10ms);  // polling a log file: there is no event to wait on
+  }
+  record->signal(SIGKILL);
+  const auto st = record->wait(20s);
+  ASSERT_TRUE(st);
+  EXPECT_FALSE(st->exited);
+  const unsigned long on_disk = CountAfterLast(record->err(), flushed);
+  auto replay = Cli({"replay", file, "--rate", "0"}, "replay");
+  const auto rs = replay->wait(30s);
+  ASSERT_TRUE(rs);
+  EXPECT_EQ(rs->code, 0) << replay->output();
+  // Everything flushed before the kill comes back (a flush after the last message may add more).
+  const unsigned long recovered = CountAfterLast(replay->err(), ": recovered ");
+  EXPECT_GE(recovered, on_disk) << replay->output();
+  EXPECT_NE(replay->err().find("samples of 1 topic up to t="), std::string::npos)
+      << replay->output();
+  EXPECT_NE(replay->err().find("no footer: the recording is incomplete"), std::string::npos)
+      << replay->output();
+  EXPECT_EQ(CountAfterLast(replay->out(), "replayed "), recovered) << replay->output();
+}
+
+TEST_F(RecordReplayCli, ExistingOutputIsNotOverwrittenWithoutForce) {
+  std::ofstream(Path("notes.rec")) << "my notes";
+  auto record = Cli({"record", "-t", "ethoarena/heartbeat", "--out", Path("notes.rec").string(),
+                     "--duration", "0.1"},
+                    "record");
+  const auto st = record->wait(30s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 2) << record->output();
+  EXPECT_NE(record->err().find("exists"), std::string::npos) << record->output();
+  EXPECT_EQ(read_file(Path("notes.rec")), "my notes");
+  auto forced = Cli({"record", "-t", "ethoarena/heartbeat", "--out", Path("notes.rec").string(),
+                     "--duration", "0.1", "--force"},
+                    "forced");
+  const auto fs = forced->wait(30s);
+  ASSERT_TRUE(fs);
+  EXPECT_EQ(fs->code, 0) << forced->output();
+  EXPECT_TRUE(recording::read_recording_file(Path("notes.rec")).report.complete);
+}
+
+// A recording whose last reception time lies 10^15 ns (11.6 days) after the one before: a
+// real-time replay shortens the gap to --max-gap and says so instead of waiting silently.
+TEST_F(RecordReplayCli, FarFutureReceptionTimeIsClampedToMaxGapWithAMessage) {
+  auto pong = Start({Bin("ethoarena-pong"), "--name", "pong"}, "pong");
+  auto record = Cli({"record", "-t", "ethoarena/heartbeat", "--out", Path("hb.rec").string(),
+                     "--duration", "2"},
+                    "record");
+  const auto st = record->wait(60s);
+  ASSERT_TRUE(st);
+  ASSERT_EQ(st->code, 0) << record->output();
+  recording::Recording rec = recording::read_recording_file(Path("hb.rec"));
+  ASSERT_GE(rec.samples.size(), 2U);
+  rec.samples.back().received_ns += 1'000'000'000'000'000;
+  {
+    recording::RecordingWriter w(Path("future.rec"), {rec.topics, rec.start_ns, rec.domain_id});
+    for (const auto& s : rec.samples)
+      w.add(s);
+    w.finish(rec.samples.back().received_ns);
+  }
+  auto replay = Cli({"replay", Path("future.rec").string(), "--max-gap", "2"}, "replay");
+  const auto rs = replay->wait(30s);  // without the clamp it would wait 11.6 days
+  ASSERT_TRUE(rs) << "replay did not end: " << replay->output();
+  EXPECT_EQ(rs->code, 0) << replay->output();
+  EXPECT_NE(replay->err().find(fmt::format(
+                "1 gap(s) between samples longer than --max-gap 2 s are replayed as 2 s (the "
+                "first before sample {}, 1e+06 s after",
+                rec.samples.size() - 1)),
+            std::string::npos)
+      << replay->output();
+  EXPECT_NE(replay->out().find(fmt::format("replayed {} samples", rec.samples.size())),
+            std::string::npos)
+      << replay->output();
+  auto bad = Cli({"replay", Path("future.rec").string(), "--max-gap", "0"}, "bad");
+  const auto bs = bad->wait(30s);
+  ASSERT_TRUE(bs);
+  EXPECT_EQ(bs->code, 2) << bad->output();
 }
 
 TEST_F(RecordReplayCli, DamagedRecordingIsRefusedWithItsOffset) {
