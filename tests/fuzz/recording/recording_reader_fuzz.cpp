@@ -1,18 +1,46 @@
 // Any bytes as a recording file: the reader either throws ethoarena::Error or returns a
 // recording whose samples and report are consistent, in both modes, and the replay pacing of
-// what it returns is computed without overflow.
+// what it returns is computed without overflow. Random bytes rarely pass a block checksum, so
+// each input is also read a second time framed as valid blocks (the frame of
+// idl/recorder/recording.proto with a correct CRC-32): that reaches the protobuf parsing and the
+// checks behind it.
+#include <zlib.h>
+
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <string_view>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/recording/format.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+namespace {
+
+// One stored (uncompressed) block around `body`.
+std::string frame(std::string_view body) {
+  std::string f(20, '\0');
+  f[0] = 'E';
+  f[1] = 'A';
+  f[2] = 'R';
+  f[3] = 'B';
+  const auto put = [&](std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i)
+      f[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xFFU);
+  };
+  put(8, static_cast<std::uint32_t>(body.size()));
+  put(12, static_cast<std::uint32_t>(body.size()));
+  auto crc = ::crc32(0L, reinterpret_cast<const Bytef*>(f.data()), 16);
+  crc = ::crc32(crc, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()));
+  put(16, static_cast<std::uint32_t>(crc));
+  f.append(body);
+  return f;
+}
+
+void read_both_ways(std::string_view bytes) {
   using namespace ethoarena;
-  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  const std::size_t size = bytes.size();
   bool strict_ok = false;
   std::size_t strict_samples = 0;
   try {
@@ -38,6 +66,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)recording::long_gaps(rec, std::chrono::seconds(10));
   } catch (const Error&) {
     if (strict_ok) std::abort();  // what strict accepts, recovery accepts too
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  read_both_ways(bytes);
+  if (size > 0) {
+    // First byte: where the input splits into the bodies of a first (header) and further blocks.
+    const std::size_t split = std::min<std::size_t>(static_cast<std::uint8_t>(bytes[0]), size - 1);
+    std::string framed = frame(bytes.substr(1, split));
+    for (std::size_t at = 1 + split; at < size; at += 64)
+      framed += frame(bytes.substr(at, 64));
+    read_both_ways(framed);
   }
   return 0;
 }
