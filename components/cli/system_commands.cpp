@@ -12,15 +12,15 @@
 #include <vector>
 
 #include "cli_context.hpp"
+#include "ethoarena/cli/sst_distributed.hpp"
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
-#include "ethoarena/runtime/participant.hpp"
-#include "ethoarena/runtime/signals.hpp"
 #include "ethoarena/recording/format.hpp"
 #include "ethoarena/recording/recordable.hpp"
 #include "ethoarena/recording/recorder.hpp"
 #include "ethoarena/recording/replayer.hpp"
-#include "ethoarena/cli/sst_distributed.hpp"
+#include "ethoarena/runtime/participant.hpp"
+#include "ethoarena/runtime/signals.hpp"
 
 namespace ethoarena::cli {
 

@@ -158,9 +158,9 @@ TEST_F(RecordReplayCli, ExistingOutputIsNotOverwrittenWithoutForce) {
 // real-time replay shortens the gap to --max-gap and says so instead of waiting silently.
 TEST_F(RecordReplayCli, FarFutureReceptionTimeIsClampedToMaxGapWithAMessage) {
   auto pong = Start({Bin("ethoarena-pong"), "--name", "pong"}, "pong");
-  auto record = Cli({"record", "-t", "ethoarena/heartbeat", "--out", Path("hb.rec").string(),
-                     "--duration", "2"},
-                    "record");
+  auto record = Cli(
+      {"record", "-t", "ethoarena/heartbeat", "--out", Path("hb.rec").string(), "--duration", "2"},
+      "record");
   const auto st = record->wait(60s);
   ASSERT_TRUE(st);
   ASSERT_EQ(st->code, 0) << record->output();

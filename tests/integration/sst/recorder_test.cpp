@@ -188,8 +188,7 @@ TEST(Recorder, PayloadThatDoesNotDecodeIsRejectedAtItsOffsetBeforeReplay) {
   {
     recording::WriterOptions one_chunk;
     one_chunk.flush_samples = 1000;
-    recording::RecordingWriter writer(bad, {good.topics, good.start_ns, good.domain_id},
-                                      one_chunk);
+    recording::RecordingWriter writer(bad, {good.topics, good.start_ns, good.domain_id}, one_chunk);
     for (const auto& s : good.samples)
       writer.add(s);
     writer.finish(good.start_ns);

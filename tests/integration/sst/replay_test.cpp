@@ -12,12 +12,12 @@
 #include <thread>
 
 #include "ethoarena/common/staged_output.hpp"
-#include "ethoarena/runtime/clock.hpp"
-#include "ethoarena/runtime/runtime_types.hpp"
-#include "ethoarena/sst_dds/topics.hpp"
 #include "ethoarena/recording/recordable.hpp"
 #include "ethoarena/recording/recorder.hpp"
 #include "ethoarena/recording/replayer.hpp"
+#include "ethoarena/runtime/clock.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
+#include "ethoarena/sst_dds/topics.hpp"
 #include "ethoarena/testing/process.hpp"
 #include "sst_test_support.hpp"
 

@@ -131,10 +131,11 @@ TEST(RecordingFormat, RecoveryIsDescribedWithCountsTimeAndLostBytes) {
   std::vector<RecordedSample> written;
   const std::string bytes = read_file(small_recording(fresh("describe"), written));
   const auto ends = block_ends(bytes);
-  // Cut 30 bytes into the third chunk (past its 20-byte frame): two chunks (4 samples, both topics, up to t=0.3 s) remain.
+  // Cut 30 bytes into the third chunk (past its 20-byte frame): two chunks (4 samples, both topics,
+  // up to t=0.3 s) remain.
   const std::size_t cut = ends[2] + 30;
-  const Recording rec = parse_recording(std::string_view(bytes.data(), cut), "x.rec",
-                                        ReadMode::kRecover);
+  const Recording rec =
+      parse_recording(std::string_view(bytes.data(), cut), "x.rec", ReadMode::kRecover);
   EXPECT_EQ(describe(rec),
             fmt::format("recovered 4 samples of 2 topics up to t=0.3 s; the last 30 bytes were "
                         "incomplete (offset {}: block of {} bytes runs past the end of the file)",
@@ -242,8 +243,8 @@ TEST(RecordingFormat, GapsLongerThanTheMaximumAreListedAndClamped) {
   EXPECT_EQ(gaps[0].gap_ns, 1'000'000'000'000'000);
   EXPECT_EQ(gaps[1].sample, 4U);
   const auto at = replay_offsets(rec, std::chrono::seconds(10));
-  const std::vector<std::int64_t> expected{0, kSecond, 11 * kSecond, 11 * kSecond, 21 * kSecond,
-                                           21 * kSecond};
+  const std::vector<std::int64_t> expected{
+      0, kSecond, 11 * kSecond, 11 * kSecond, 21 * kSecond, 21 * kSecond};
   EXPECT_EQ(at, expected);
 }
 

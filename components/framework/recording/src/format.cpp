@@ -69,8 +69,8 @@ pb::QosInfo to_proto(const RecordedQos& q) {
 }
 
 RecordedQos from_proto(const pb::QosInfo& p) {
-  return {p.reliable(),       p.depth(),        p.transient_local(), p.liveliness_lease_ms(),
-          p.lifespan_ms(),    p.deadline_ms()};
+  return {p.reliable(),    p.depth(),      p.transient_local(), p.liveliness_lease_ms(),
+          p.lifespan_ms(), p.deadline_ms()};
 }
 
 // One block as read from the file: either its body or why it cannot be read.
@@ -149,8 +149,7 @@ std::string describe(const Recording& recording) {
     topics.insert(s.topic);
     last = std::max(last, s.received_ns);
   }
-  const double t =
-      (static_cast<double>(last) - static_cast<double>(recording.start_ns)) / 1e9;
+  const double t = (static_cast<double>(last) - static_cast<double>(recording.start_ns)) / 1e9;
   std::string out = fmt::format("{} {} sample{} of {} topic{} up to t={:.1f} s",
                                 recording.report.complete ? "read" : "recovered",
                                 recording.samples.size(), recording.samples.size() == 1 ? "" : "s",
@@ -308,8 +307,8 @@ std::vector<LongGap> long_gaps(const Recording& recording, std::chrono::nanoseco
   std::vector<LongGap> out;
   const auto& s = recording.samples;
   for (std::size_t i = 1; i < s.size(); ++i) {
-    const std::int64_t gap =
-        clamped_gap(s[i - 1].received_ns, s[i].received_ns, std::numeric_limits<std::int64_t>::max());
+    const std::int64_t gap = clamped_gap(s[i - 1].received_ns, s[i].received_ns,
+                                         std::numeric_limits<std::int64_t>::max());
     if (gap > max_gap.count()) out.push_back({i, gap});
   }
   return out;
@@ -374,8 +373,8 @@ RecordingWriter::~RecordingWriter() {
 void RecordingWriter::write_block(const std::string& body) {
   if (body.size() > kMaxBlockBytes) {
     throw Error(ErrorCategory::kValidation,
-                fmt::format("{}: a block of {} bytes exceeds the format's {} bytes",
-                            file_.string(), body.size(), kMaxBlockBytes));
+                fmt::format("{}: a block of {} bytes exceeds the format's {} bytes", file_.string(),
+                            body.size(), kMaxBlockBytes));
   }
   std::string stored;
   std::uint8_t codec = kStored;
@@ -419,8 +418,8 @@ void RecordingWriter::add(const RecordedSample& sample) {
   pending_.push_back(sample);
   pending_bytes_ += sample.cdr.size() + 32;
   ++added_;
-  const bool old = sample.received_ns - pending_.front().received_ns >=
-                   options_.flush_interval.count();
+  const bool old =
+      sample.received_ns - pending_.front().received_ns >= options_.flush_interval.count();
   if (pending_.size() >= options_.flush_samples || pending_bytes_ >= options_.flush_bytes || old)
     flush();
 }

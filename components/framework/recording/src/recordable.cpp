@@ -57,8 +57,9 @@ std::vector<runtime::CdrCheck> check_recording(const Recording& recording,
   for (std::size_t i = 0; i < recording.samples.size(); ++i) {
     const RecordedSample& s = recording.samples[i];
     if (s.topic >= types.size()) {
-      throw Error(ErrorCategory::kParse, fmt::format("{}: offset {}: sample {}: unknown topic id {}",
-                                                     name, s.offset, i, s.topic));
+      throw Error(
+          ErrorCategory::kParse,
+          fmt::format("{}: offset {}: sample {}: unknown topic id {}", name, s.offset, i, s.topic));
     }
     if (s.key_only) continue;
     // The block checksum only proves the bytes are the ones written; they must also be a sample

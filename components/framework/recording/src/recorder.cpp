@@ -118,8 +118,8 @@ Recorder::Recorder(const runtime::Participant& participant, const std::vector<st
     runtime::SerializedReader reader(topic, reader_qos);
     impl_->waitset.attach_reader(reader.handle(), static_cast<dds_attach_t>(impl_->subs.size()));
     impl_->topics.push_back({k.name, k.descriptor->m_typename, recorded(k.qos)});
-    impl_->subs.push_back(std::make_unique<Impl::Sub>(
-        Impl::Sub{name, std::move(topic), std::move(reader), {}}));
+    impl_->subs.push_back(
+        std::make_unique<Impl::Sub>(Impl::Sub{name, std::move(topic), std::move(reader), {}}));
   }
 }
 
@@ -156,8 +156,8 @@ bool Recorder::wait_for_writers(const std::map<std::string, int>& writers,
   });
 }
 
-std::uint64_t Recorder::record(const std::filesystem::path& file,
-                               SteadyClock::time_point deadline, const RecordOptions& options) {
+std::uint64_t Recorder::record(const std::filesystem::path& file, SteadyClock::time_point deadline,
+                               const RecordOptions& options) {
   Impl& m = *impl_;
   RecordingWriter writer(file, {m.topics, now_ns(), m.domain_id}, options.writer);
   {
@@ -176,7 +176,8 @@ std::uint64_t Recorder::record(const std::filesystem::path& file,
     if (now >= deadline) break;
     auto timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now);
     if (const auto due = writer.next_flush_ns())
-      timeout = std::min(timeout, std::chrono::nanoseconds(std::max<std::int64_t>(0, *due - now_ns())));
+      timeout =
+          std::min(timeout, std::chrono::nanoseconds(std::max<std::int64_t>(0, *due - now_ns())));
     for (const dds_attach_t token : m.waitset.wait(timeout)) {
       if (token != runtime::WaitSet::kGuard) m.drain(writer, static_cast<std::uint32_t>(token));
     }

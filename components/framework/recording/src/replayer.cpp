@@ -188,7 +188,8 @@ ReplayStats Replayer::Impl::run_lockstep(const ReplayOptions& options) const {
 }
 
 ReplayStats Replayer::run(const ReplayOptions& options) {
-  ReplayStats stats = options.lockstep ? impl_->run_lockstep(options) : impl_->run_realtime(options);
+  ReplayStats stats =
+      options.lockstep ? impl_->run_lockstep(options) : impl_->run_realtime(options);
   // Reliable readers get what was written before the replay returns (bounded: a reader that
   // left must not hold it up).
   for (const auto& p : impl_->pubs)

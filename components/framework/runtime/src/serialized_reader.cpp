@@ -37,8 +37,9 @@ std::string key_sample_cdr(const ddsi_sertype* type, const dds_topic_descriptor_
 SerializedReader::SerializedReader(const UntypedTopic& topic, const std::optional<QosSpec>& qos)
     : descriptor_(&topic.descriptor()), topic_name_(topic.name()) {
   const Qos q(qos.value_or(topic.qos()));
-  reader_ = Entity(dds_check(dds_create_reader(topic.participant(), topic.handle(), q.get(), nullptr),
-                             "dds_create_reader(" + topic_name_ + ")"));
+  reader_ =
+      Entity(dds_check(dds_create_reader(topic.participant(), topic.handle(), q.get(), nullptr),
+                       "dds_create_reader(" + topic_name_ + ")"));
 }
 
 std::vector<SerializedSample> SerializedReader::take(std::size_t max) {
@@ -48,9 +49,9 @@ std::vector<SerializedSample> SerializedReader::take(std::size_t max) {
     std::array<ddsi_serdata*, kBatch> sds{};
     std::array<dds_sample_info_t, kBatch> infos{};
     const auto want = static_cast<std::uint32_t>(std::min(kBatch, max - out.size()));
-    const dds_return_t n = dds_check(
-        dds_takecdr(reader_.get(), sds.data(), want, infos.data(), DDS_ANY_STATE),
-        "dds_takecdr(" + topic_name_ + ")");
+    const dds_return_t n =
+        dds_check(dds_takecdr(reader_.get(), sds.data(), want, infos.data(), DDS_ANY_STATE),
+                  "dds_takecdr(" + topic_name_ + ")");
     // Every taken serdata is ours to release, whatever happens below.
     struct Unref {
       std::array<ddsi_serdata*, kBatch>& sds;

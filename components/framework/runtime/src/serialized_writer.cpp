@@ -12,8 +12,9 @@ SerializedWriter::SerializedWriter(const UntypedTopic& topic, const std::optiona
     : descriptor_(&topic.descriptor()), topic_name_(topic.name()) {
   Qos q(qos.value_or(topic.qos()));
   dds_qset_writer_data_lifecycle(q.get(), options.autodispose_unregistered);
-  writer_ = Entity(dds_check(dds_create_writer(topic.participant(), topic.handle(), q.get(), nullptr),
-                             "dds_create_writer(" + topic_name_ + ")"));
+  writer_ =
+      Entity(dds_check(dds_create_writer(topic.participant(), topic.handle(), q.get(), nullptr),
+                       "dds_create_writer(" + topic_name_ + ")"));
 }
 
 void SerializedWriter::write(std::string_view cdr, const CdrCheck& check,

@@ -88,8 +88,8 @@ enum class ReadMode {
 
 /// A gap between consecutive samples' reception times longer than a replay waits.
 struct LongGap {
-  std::size_t sample = 0;    ///< index of the sample after the gap
-  std::int64_t gap_ns = 0;   ///< the recorded gap
+  std::size_t sample = 0;   ///< index of the sample after the gap
+  std::int64_t gap_ns = 0;  ///< the recorded gap
 };
 /// The gaps longer than `max_gap` (a real-time replay shortens them to `max_gap`).
 [[nodiscard]] std::vector<LongGap> long_gaps(const Recording& recording,
@@ -102,9 +102,9 @@ struct LongGap {
 
 /// Options of RecordingWriter.
 struct WriterOptions {
-  std::size_t flush_samples = 256;                  ///< a chunk holds at most this many samples
+  std::size_t flush_samples = 256;  ///< a chunk holds at most this many samples
   std::chrono::nanoseconds flush_interval{1'000'000'000};  ///< … and at most this much data time
-  std::size_t flush_bytes = 1U << 20;               ///< … and about this many payload bytes
+  std::size_t flush_bytes = 1U << 20;  ///< … and about this many payload bytes
   bool replace = false;  ///< false: an existing file is refused (Error (usage)), never overwritten
 };
 
