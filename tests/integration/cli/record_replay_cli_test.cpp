@@ -1,7 +1,8 @@
-// `ethoarena record` and `ethoarena replay` as a user runs them (DDS domain 181, loopback): the
-// file is completed when the recording ends — also on SIGTERM —, a SIGKILLed recorder leaves a
-// file that replays up to its last flush, replays, a far-future reception time does not stall a
-// replay, and bad input is refused with the place and what was expected.
+// `ethoarena record` and `ethoarena replay` as a user runs them (DDS domains 181, 185–187,
+// loopback): the file is completed when the recording ends — also on SIGTERM —, a SIGKILLed
+// recorder leaves a file that replays up to its last flush, an existing --out is kept, a
+// far-future reception time does not stall a replay, and bad input is refused with the place and
+// what was expected.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -27,7 +28,7 @@ class RecordReplayCli : public ::testing::Test {
   std::unique_ptr<Process> Start(std::vector<std::string> args, const std::string& label) {
     return std::make_unique<Process>(
         std::move(args),
-        std::map<std::string, std::string>{{"ETHOARENA_DOMAIN", "181"},
+        std::map<std::string, std::string>{{"ETHOARENA_DOMAIN", domain_},
                                            {"CYCLONEDDS_URI", LoopbackUri()}},
         dir_.path(), label);
   }
@@ -46,6 +47,7 @@ class RecordReplayCli : public ::testing::Test {
   }
   fs::path Path(const std::string& name) const { return dir_.path() / name; }
   TempDir dir_;
+  std::string domain_ = "181";  ///< tests that run a publisher use one of their own (185–187)
 };
 
 TEST_F(RecordReplayCli, SigtermEndsTheRecordingCleanlyAndTheFileIsWritten) {
@@ -105,6 +107,7 @@ unsigned long CountAfterLast(const std::string& text, const std::string& prefix)
 }
 
 TEST_F(RecordReplayCli, KilledRecorderLeavesAFileThatReplaysUpToItsLastFlush) {
+  domain_ = "185";
   auto pong = Start({Bin("ethoarena-pong"), "--name", "pong"}, "pong");
   const std::string file = Path("killed.rec").string();
   auto record = Cli({"record", "-v", "-t", "ethoarena/heartbeat", "--out", file}, "record");
@@ -136,6 +139,7 @@ TEST_F(RecordReplayCli, KilledRecorderLeavesAFileThatReplaysUpToItsLastFlush) {
 }
 
 TEST_F(RecordReplayCli, ExistingOutputIsNotOverwrittenWithoutForce) {
+  domain_ = "186";
   std::ofstream(Path("notes.rec")) << "my notes";
   auto record = Cli({"record", "-t", "ethoarena/heartbeat", "--out", Path("notes.rec").string(),
                      "--duration", "0.1"},
@@ -157,6 +161,7 @@ TEST_F(RecordReplayCli, ExistingOutputIsNotOverwrittenWithoutForce) {
 // A recording whose last reception time lies 10^15 ns (11.6 days) after the one before: a
 // real-time replay shortens the gap to --max-gap and says so instead of waiting silently.
 TEST_F(RecordReplayCli, FarFutureReceptionTimeIsClampedToMaxGapWithAMessage) {
+  domain_ = "187";
   auto pong = Start({Bin("ethoarena-pong"), "--name", "pong"}, "pong");
   auto record = Cli(
       {"record", "-t", "ethoarena/heartbeat", "--out", Path("hb.rec").string(), "--duration", "2"},
