@@ -45,8 +45,7 @@ endif()
 
 add_subdirectory(idl)
 add_subdirectory(core)
-# In a core-only build components/ contributes only the DDS-free launch-file parser (fuzzed there).
-add_subdirectory(components)
+add_subdirectory(components)  # core-only: just its DDS-free libraries (components/CMakeLists.txt)
 if(ETHOARENA_TESTS)
   add_subdirectory(tests)
 endif()
