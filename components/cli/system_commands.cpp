@@ -49,7 +49,7 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
   // Failures are printed as they happen (unless -q); every launcher event is in DIR/logs/.
   const auto result = cli::run_distributed_sst(o);
   if (result.report) staged.commit();
-  const std::filecli::path out = staged.final_dir();
+  const std::filesystem::path out = staged.final_dir();
   if (result.report && !context.quiet()) {
     std::fputs(read_file(out / "report.txt").c_str(), stdout);
     std::printf("\nwrote %s/{report.json,report.txt,timeline.csv,plan_view.svg,states.svg}\n",

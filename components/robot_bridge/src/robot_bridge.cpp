@@ -52,7 +52,7 @@ void RobotBridge::declare(runtime::Parameters& params) {
   params.declare("baud", 115200, "serial baud rate (--baud)");
   params.declare("dog_id", "dog", "device id of the dog the robot embodies");
   params.declare("toy_id", "toy", "device id of the toy");
-  params.declare("pose_topic", sst_dds::topics::kPose,
+  params.declare("pose_topic", sst_dds::topics::pose.name,
                  "observed poses (the vision adapter's topic)");
   params.declare("command_timeout", 0.5, "s without a dog command before the robot is stopped");
   params.declare("vision_timeout", 0.3, "s without a vision pose before odometry is used");
@@ -95,14 +95,14 @@ void RobotBridge::on_configure(runtime::ComponentContext& ctx) {
   config.limits.max_accel = p.get_double("max_accel");
   config.grip.grasp_distance = p.get_double("grasp_distance");
   controller_.emplace(config);
-  command_topic_.emplace(ctx.participant(), ctx.resolve(sst_dds::topics::kDogCommand),
-                         sst_dds::dog_command_qos());
+  command_topic_.emplace(ctx.participant(), ctx.resolve(sst_dds::topics::dog_command.name),
+                         sst_dds::topics::dog_command.qos);
   command_reader_.emplace(*command_topic_);
   pose_topic_.emplace(ctx.participant(), ctx.resolve(p.get_string("pose_topic")),
-                      sst_dds::pose_qos());
+                      sst_dds::topics::pose.qos);
   pose_reader_.emplace(*pose_topic_);
-  state_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::kRobotStatus),
-                       ispace_dds::robot_status_qos());
+  state_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::robot_status.name),
+                       ispace_dds::topics::robot_status.qos);
   state_writer_.emplace(*state_topic_);
   if (!serial.empty()) {
     ctx.log("robot link serial " + serial +

@@ -58,10 +58,10 @@ void RobotSim::on_configure(runtime::ComponentContext& ctx) {
   reopen_gap_ = p.get_double("reopen_gap");
   next_drop_ = reopen_every_;
   truth_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::kTruth),
-                       sst_dds::pose_qos());
+                       sst_dds::topics::pose.qos);
   truth_writer_.emplace(*truth_topic_);
-  state_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::kSimRobot),
-                       ispace_dds::robot_status_qos());
+  state_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::sim_robot.name),
+                       ispace_dds::topics::robot_status.qos);
   state_writer_.emplace(*state_topic_);
 }
 

@@ -29,7 +29,7 @@ void VisionAdapter::declare(runtime::Parameters& params) {
   params.declare("map", "", "YAML file: tag id -> device id (--map)");
   params.declare("max_age_ms", 0.0,
                  "packets older than this (capture time vs our clock) are stale; 0 = off");
-  params.declare("pose_topic", sst_dds::topics::kPose, "topic the device poses are published on");
+  params.declare("pose_topic", sst_dds::topics::pose.name, "topic the device poses are published on");
   params.declare("stats_period", 0.5, "seconds between VisionStats samples");
   params.declare("allow", "",
                  "IPv4 ADDR[/PREFIX] ranges, comma-separated, the positioning system may send from "
@@ -60,10 +60,10 @@ void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
   allow_ = ispace_io::AllowList::parse(p.get_string("allow"));
   socket_.emplace(ispace_io::parse_endpoint(p.get_string("listen")));
   pose_topic_.emplace(ctx.participant(), ctx.resolve(p.get_string("pose_topic")),
-                      sst_dds::pose_qos());
+                      sst_dds::topics::pose.qos);
   pose_writer_.emplace(*pose_topic_);
-  stats_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::kVisionStats),
-                       ispace_dds::vision_stats_qos());
+  stats_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::vision_stats.name),
+                       ispace_dds::topics::vision_stats.qos);
   stats_writer_.emplace(*stats_topic_);
   stats_period_ =
       std::chrono::milliseconds(static_cast<std::int64_t>(p.get_double("stats_period") * 1000.0));

@@ -45,7 +45,7 @@ void VisionSim::on_configure(runtime::ComponentContext& ctx) {
   topics_.reserve(names.size());
   readers_.reserve(names.size());
   for (const std::string& name : names) {
-    topics_.emplace_back(ctx.participant(), ctx.resolve(name), sst_dds::pose_qos());
+    topics_.emplace_back(ctx.participant(), ctx.resolve(name), sst_dds::topics::pose.qos);
     readers_.emplace_back(topics_.back());
   }
 }

@@ -49,8 +49,7 @@ int main(int argc, char** argv) {
   const ispace_io::Endpoint to{.address = 0x7F000001U, .port = port};
   runtime::Participant participant(runtime::DomainOptions{.domain_id = domain, .config = config});
   runtime::Topic<ispace_dds::VisionStats> topic(
-      participant, ispace_dds::topics::kVisionStats, ispace_dds::vision_stats_qos(),
-      runtime::TopicType<ispace_dds::VisionStats>::descriptor());
+      participant, ispace_dds::topics::vision_stats);
   runtime::Reader<ispace_dds::VisionStats> reader(topic);
   ethoarena::testing::Process adapter(
       std::string(ETHOARENA_BIN_DIR) + "/ethoarena-vision-adapter",

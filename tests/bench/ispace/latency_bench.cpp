@@ -101,9 +101,7 @@ int main(int argc, char** argv) {
       dir / "bridge.log");
 
   runtime::Participant participant(runtime::DomainOptions{.domain_id = domain, .config = config});
-  runtime::Topic<sst_dds::DogCommand> topic(participant, sst_dds::topics::kDogCommand,
-                                            sst_dds::dog_command_qos(),
-                                            runtime::TopicType<sst_dds::DogCommand>::descriptor());
+  runtime::Topic<sst_dds::DogCommand> topic(participant, sst_dds::topics::dog_command);
   runtime::Writer<sst_dds::DogCommand> dog(topic);
   sst_dds::DogCommand intent{};
   runtime::copy_bounded(intent.id, "dog");

@@ -42,15 +42,12 @@ class ArenaTracking : public ::testing::Test {
   void use_domain(int domain) {
     domain_ = domain;
     participant_.emplace(runtime::DomainOptions{.domain_id = domain, .config = LoopbackUri()});
-    observed_topic_.emplace(*participant_, ispace_dds::topics::kObservedPose, sst_dds::pose_qos(),
+    observed_topic_.emplace(*participant_, ispace_dds::topics::kObservedPose, sst_dds::topics::pose.qos,
                             runtime::TopicType<sst_dds::DevicePose>::descriptor());
     observed_writer_.emplace(*observed_topic_);
-    pose_topic_.emplace(*participant_, sst_dds::topics::kPose, sst_dds::pose_qos(),
-                        runtime::TopicType<sst_dds::DevicePose>::descriptor());
+    pose_topic_.emplace(*participant_, sst_dds::topics::pose);
     poses_.emplace(*pose_topic_);
-    tracking_topic_.emplace(*participant_, ispace_dds::topics::kTracking,
-                            ispace_dds::tracking_qos(),
-                            runtime::TopicType<ispace_dds::TrackedBody>::descriptor());
+    tracking_topic_.emplace(*participant_, ispace_dds::topics::tracking);
     tracking_.emplace(*tracking_topic_);
   }
 

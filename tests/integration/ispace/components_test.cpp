@@ -98,15 +98,12 @@ std::vector<std::byte> vision_packet(std::uint64_t seq, double x) {
 TEST_F(IspaceProcesses, VisionAdapterPublishesTheNewestOfABurstAndCountsBadPackets) {
   use_domain(101);
   const std::uint16_t port = free_udp_port();
-  runtime::Topic<sst_dds::DevicePose> poses(*participant_, sst_dds::topics::kPose,
-                                            sst_dds::pose_qos(),
-                                            runtime::TopicType<sst_dds::DevicePose>::descriptor());
-  auto deep = sst_dds::pose_qos();
+  runtime::Topic<sst_dds::DevicePose> poses(*participant_, sst_dds::topics::pose);
+  auto deep = sst_dds::topics::pose.qos;
   deep.depth = 0;  // keep every pose the adapter publishes
   runtime::Reader<sst_dds::DevicePose> pose_reader(poses, {}, deep);
   runtime::Topic<ispace_dds::VisionStats> stats(
-      *participant_, ispace_dds::topics::kVisionStats, ispace_dds::vision_stats_qos(),
-      runtime::TopicType<ispace_dds::VisionStats>::descriptor());
+      *participant_, ispace_dds::topics::vision_stats);
   runtime::Reader<ispace_dds::VisionStats> stats_reader(stats);
   // A slow cycle (2 Hz) so that the whole burst lands in one or two cycles.
   ChildProcess& adapter =
@@ -189,15 +186,12 @@ TEST_F(IspaceProcesses, VisionAdapterPublishesTheNewestOfABurstAndCountsBadPacke
 TEST_F(IspaceProcesses, VisionAdapterRefusesSendersOutsideAllowAndASpoofedSequenceJump) {
   use_domain(120);
   const std::uint16_t port = free_udp_port();
-  runtime::Topic<sst_dds::DevicePose> poses(*participant_, sst_dds::topics::kPose,
-                                            sst_dds::pose_qos(),
-                                            runtime::TopicType<sst_dds::DevicePose>::descriptor());
-  auto deep = sst_dds::pose_qos();
+  runtime::Topic<sst_dds::DevicePose> poses(*participant_, sst_dds::topics::pose);
+  auto deep = sst_dds::topics::pose.qos;
   deep.depth = 0;
   runtime::Reader<sst_dds::DevicePose> pose_reader(poses, {}, deep);
   runtime::Topic<ispace_dds::VisionStats> stats(
-      *participant_, ispace_dds::topics::kVisionStats, ispace_dds::vision_stats_qos(),
-      runtime::TopicType<ispace_dds::VisionStats>::descriptor());
+      *participant_, ispace_dds::topics::vision_stats);
   runtime::Reader<ispace_dds::VisionStats> stats_reader(stats);
   ChildProcess& adapter = start(
       "vision_adapter", "ethoarena-vision-adapter",
@@ -268,16 +262,12 @@ TEST_F(IspaceProcesses, BridgeDropsANaNCommandStopsTheRobotAndFollowsTheNextVali
                                {"--udp", robot.local_endpoint().str(), "--param",
                                 "command_timeout=30", "--param", "vision_timeout=30"});
   runtime::Topic<sst_dds::DogCommand> commands(
-      *participant_, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos(),
-      runtime::TopicType<sst_dds::DogCommand>::descriptor());
+      *participant_, sst_dds::topics::dog_command);
   runtime::Writer<sst_dds::DogCommand> command_writer(commands);
-  runtime::Topic<sst_dds::DevicePose> poses(*participant_, sst_dds::topics::kPose,
-                                            sst_dds::pose_qos(),
-                                            runtime::TopicType<sst_dds::DevicePose>::descriptor());
+  runtime::Topic<sst_dds::DevicePose> poses(*participant_, sst_dds::topics::pose);
   runtime::Writer<sst_dds::DevicePose> pose_writer(poses);
   runtime::Topic<ispace_dds::RobotState> states(
-      *participant_, ispace_dds::topics::kRobotStatus, ispace_dds::robot_status_qos(),
-      runtime::TopicType<ispace_dds::RobotState>::descriptor());
+      *participant_, ispace_dds::topics::robot_status);
   runtime::Reader<ispace_dds::RobotState> state_reader(states);
   std::optional<ispace_dds::RobotState> state;
   sst_dds::DogCommand command{};
@@ -368,12 +358,10 @@ class IspaceLoop : public IspaceProcesses {
                                          udp_robot ? robot_udp : link};
     bridge_args.insert(bridge_args.end(), bridge_params.begin(), bridge_params.end());
     start("robot_bridge", "ethoarena-robot-bridge", bridge_args);
-    sim_topic_.emplace(*participant_, ispace_dds::topics::kSimRobot, ispace_dds::robot_status_qos(),
+    sim_topic_.emplace(*participant_, ispace_dds::topics::sim_robot.name, ispace_dds::topics::robot_status.qos,
                        runtime::TopicType<ispace_dds::RobotState>::descriptor());
     sim_reader_.emplace(*sim_topic_);
-    bridge_topic_.emplace(*participant_, ispace_dds::topics::kRobotStatus,
-                          ispace_dds::robot_status_qos(),
-                          runtime::TopicType<ispace_dds::RobotState>::descriptor());
+    bridge_topic_.emplace(*participant_, ispace_dds::topics::robot_status);
     bridge_reader_.emplace(*bridge_topic_);
   }
 

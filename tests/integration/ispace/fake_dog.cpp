@@ -20,8 +20,7 @@ class FakeDog final : public runtime::Component {
     p.declare("toy", 0, "0 none, 1 pick, 2 drop");
   }
   void on_configure(runtime::ComponentContext& ctx) override {
-    topic_.emplace(ctx.participant(), sst_dds::topics::kDogCommand, sst_dds::dog_command_qos(),
-                   runtime::TopicType<sst_dds::DogCommand>::descriptor());
+    topic_.emplace(ctx.participant(), sst_dds::topics::dog_command);
     writer_.emplace(*topic_);
     const auto& p = ctx.params();
     runtime::copy_bounded(command_.id, p.get_string("id"));

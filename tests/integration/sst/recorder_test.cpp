@@ -30,16 +30,13 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 runtime::Topic<sst_dds::DogCommand> command_topic(const runtime::Participant& p) {
-  return {p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos(),
-          runtime::TopicType<sst_dds::DogCommand>::descriptor()};
+  return {p, sst_dds::topics::dog_command};
 }
 runtime::Topic<sst_dds::DogProfile> profile_topic(const runtime::Participant& p) {
-  return {p, sst_dds::topics::kDogProfile, sst_dds::dog_profile_qos(),
-          runtime::TopicType<sst_dds::DogProfile>::descriptor()};
+  return {p, sst_dds::topics::dog_profile};
 }
 runtime::Topic<sst_dds::DevicePose> pose_topic(const runtime::Participant& p) {
-  return {p, sst_dds::topics::kPose, sst_dds::pose_qos(),
-          runtime::TopicType<sst_dds::DevicePose>::descriptor()};
+  return {p, sst_dds::topics::pose};
 }
 
 // Records on a thread until stop(); the file is written when it stops.
@@ -76,7 +73,7 @@ fs::path make_recording(const fs::path& dir) {
   runtime::copy_bounded(latched.id, "dog");
   latched.anxiety = 0.9;
   profile_writer.write(latched);  // before the recorder exists: it must get it as history
-  RecordingThread recording(p, {sst_dds::topics::kDogCommand, sst_dds::topics::kDogProfile},
+  RecordingThread recording(p, {sst_dds::topics::dog_command.name, sst_dds::topics::dog_profile.name},
                             dir / "run.rec");
   const auto topic = command_topic(p);
   const runtime::Writer<sst_dds::DogCommand> writer(topic);
@@ -226,9 +223,9 @@ TEST(Recorder, DisposeAndUnregisterAreRecordedAndReplayed) {
   {
     const auto p = test_participant(81);
     const auto topic = pose_topic(p);
-    RecordingThread recording(p, {sst_dds::topics::kPose}, dir / "poses.rec");
+    RecordingThread recording(p, {sst_dds::topics::pose.name}, dir / "poses.rec");
     // Unregister without dispose: the writer leaves the instance alive for other writers.
-    const runtime::Qos base(sst_dds::pose_qos());
+    const runtime::Qos base(sst_dds::topics::pose.qos);
     dds_qos_t* q = dds_create_qos();
     dds_copy_qos(q, base.get());
     dds_qset_writer_data_lifecycle(q, false);

@@ -61,8 +61,8 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
   {
     const auto p = test_participant(kRunDomain);
     recording::Recorder recorder(
-        p, {sst_dds::topics::kWorld, sst_dds::topics::kDogState, sst_dds::topics::kDogInfo,
-            runtime::topics::kClockTick, runtime::topics::kClockAck});
+        p, {sst_dds::topics::world.name, sst_dds::topics::dog_state.name, sst_dds::topics::dog_info.name,
+            runtime::topics::clock_tick.name, runtime::topics::clock_ack.name});
     std::thread worker([&] { recorded = recorder.record(file, Clock::now() + 300s); });
     cli::SstLaunch launch(options);
     launch.start();
@@ -70,11 +70,11 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
     // the brain's state and info, the acks of brain, owner, stranger and observer), and answers
     // each tick at once.
     std::thread client([&] {
-      if (!recorder.wait_for_writers({{sst_dds::topics::kWorld, 1},
-                                      {sst_dds::topics::kDogState, 1},
-                                      {sst_dds::topics::kDogInfo, 1},
-                                      {runtime::topics::kClockTick, 1},
-                                      {runtime::topics::kClockAck, 4}},
+      if (!recorder.wait_for_writers({{sst_dds::topics::world.name, 1},
+                                      {sst_dds::topics::dog_state.name, 1},
+                                      {sst_dds::topics::dog_info.name, 1},
+                                      {runtime::topics::clock_tick.name, 1},
+                                      {runtime::topics::clock_ack.name, 4}},
                                      60s)) {
         ADD_FAILURE() << "the recorder did not hear every writer";
         return;
@@ -99,11 +99,11 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
   }
   // Everything the observer codes: an update per tick (840 s at 0.1 s, plus the initial and final
   // ticks), the dog's state per step, its info.
-  const std::uint64_t ticks = valid[runtime::topics::kClockTick];
+  const std::uint64_t ticks = valid[runtime::topics::clock_tick.name];
   EXPECT_GE(ticks, 8402U);
-  EXPECT_GE(valid[sst_dds::topics::kWorld], 8402U);
-  EXPECT_GE(valid[sst_dds::topics::kDogState], 8400U);
-  EXPECT_GE(valid[sst_dds::topics::kDogInfo], 1U);
+  EXPECT_GE(valid[sst_dds::topics::world.name], 8402U);
+  EXPECT_GE(valid[sst_dds::topics::dog_state.name], 8400U);
+  EXPECT_GE(valid[sst_dds::topics::dog_info.name], 1U);
 
   // A fresh observer, as sst.yaml starts it, on a domain where nothing but the replay runs.
   const TempDir logs;

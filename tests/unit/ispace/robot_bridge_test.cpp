@@ -57,14 +57,11 @@ class BridgeOnUdp : public ::testing::Test {
       ctx_->mutable_params().set_assignment(a);
     bridge_.on_configure(*ctx_);
     const auto& p = ctx_->participant();
-    commands_.emplace(p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos(),
-                      runtime::TopicType<sst_dds::DogCommand>::descriptor());
+    commands_.emplace(p, sst_dds::topics::dog_command);
     command_writer_.emplace(*commands_);
-    poses_.emplace(p, sst_dds::topics::kPose, sst_dds::pose_qos(),
-                   runtime::TopicType<sst_dds::DevicePose>::descriptor());
+    poses_.emplace(p, sst_dds::topics::pose);
     pose_writer_.emplace(*poses_);
-    states_.emplace(p, ispace_dds::topics::kRobotStatus, ispace_dds::robot_status_qos(),
-                    runtime::TopicType<ispace_dds::RobotState>::descriptor());
+    states_.emplace(p, ispace_dds::topics::robot_status);
     state_reader_.emplace(*states_);
     sst_dds::DevicePose dog{};
     runtime::copy_bounded(dog.id, "dog");

@@ -40,14 +40,11 @@ class AdapterOnUdp : public ::testing::Test {
     p.set("allow", allow);
     p.set("stats_period", "0");  // every cycle
     adapter_.on_configure(*ctx_);
-    poses_.emplace(ctx_->participant(), sst_dds::topics::kPose, sst_dds::pose_qos(),
-                   runtime::TopicType<sst_dds::DevicePose>::descriptor());
-    auto keep_all = sst_dds::pose_qos();
+    poses_.emplace(ctx_->participant(), sst_dds::topics::pose);
+    auto keep_all = sst_dds::topics::pose.qos;
     keep_all.depth = 0;
     pose_reader_.emplace(*poses_, runtime::ReaderListeners{}, keep_all);
-    stats_.emplace(ctx_->participant(), ispace_dds::topics::kVisionStats,
-                   ispace_dds::vision_stats_qos(),
-                   runtime::TopicType<ispace_dds::VisionStats>::descriptor());
+    stats_.emplace(ctx_->participant(), ispace_dds::topics::vision_stats);
     stats_reader_.emplace(*stats_);
   }
 

@@ -2,15 +2,6 @@
 
 namespace ethoarena::ispace_dds {
 
-runtime::QosSpec vision_stats_qos() {
-  return topics::vision_stats.qos;
-}
-runtime::QosSpec robot_status_qos() {
-  return topics::robot_status.qos;
-}
-runtime::QosSpec tracking_qos() {
-  return topics::tracking.qos;
-}
 
 void add_ispace_types(runtime::TypeRegistry& registry) {
   registry.add<VisionStats>([](const VisionStats& s) {
@@ -20,6 +11,9 @@ void add_ispace_types(runtime::TypeRegistry& registry) {
                           {"dropped", s.dropped},
                           {"stale", s.stale},
                           {"out_of_order", s.out_of_order},
+                          {"seq_jumps", s.seq_jumps},
+                          {"resyncs", s.resyncs},
+                          {"refused_source", s.refused_source},
                           {"malformed", s.malformed},
                           {"truncated", s.truncated},
                           {"oversized", s.oversized},
@@ -49,6 +43,9 @@ void add_ispace_types(runtime::TypeRegistry& registry) {
                           {"gripper", r.gripper},
                           {"grip_phase", r.grip_phase},
                           {"timed_out", r.timed_out},
+                          {"bad_commands", r.bad_commands},
+                          {"bad_poses", r.bad_poses},
+                          {"foreign_status", r.foreign_status},
                           {"toy_x", r.toy_x},
                           {"toy_y", r.toy_y},
                           {"error_code", r.error_code},

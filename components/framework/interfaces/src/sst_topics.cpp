@@ -54,42 +54,6 @@ TopicEntry entry(const runtime::TopicSpec<T>& spec) {
 
 }  // namespace
 
-QosSpec world_qos() {
-  return topics::world.qos;
-}
-QosSpec pose_qos() {
-  return topics::pose.qos;
-}
-QosSpec dog_command_qos() {
-  return topics::dog_command.qos;
-}
-QosSpec dog_state_qos() {
-  return topics::dog_state.qos;
-}
-QosSpec dog_profile_qos() {
-  return topics::dog_profile.qos;
-}
-QosSpec dog_info_qos() {
-  return topics::dog_info.qos;
-}
-QosSpec device_intent_qos() {
-  return topics::device_intent.qos;
-}
-QosSpec device_state_qos() {
-  return topics::device_state.qos;
-}
-QosSpec operator_qos() {
-  return topics::operator_command.qos;
-}
-QosSpec observer_event_qos() {
-  return topics::observer_event.qos;
-}
-QosSpec observer_summary_qos() {
-  return topics::observer_summary.qos;
-}
-QosSpec frame_qos() {
-  return topics::frame.qos;
-}
 
 const std::vector<TopicEntry>& all_topics() {
   static const std::vector<TopicEntry> table{

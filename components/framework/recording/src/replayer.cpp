@@ -111,12 +111,12 @@ ReplayStats Replayer::Impl::run_realtime(const ReplayOptions& options) const {
 }
 
 ReplayStats Replayer::Impl::run_lockstep(const ReplayOptions& options) const {
-  const auto tick_topic = topic_index(runtime::topics::kClockTick);
-  const auto ack_topic = topic_index(runtime::topics::kClockAck);
+  const auto tick_topic = topic_index(runtime::topics::clock_tick.name);
+  const auto ack_topic = topic_index(runtime::topics::clock_ack.name);
   if (!tick_topic || !ack_topic) {
     throw Error(ErrorCategory::kUsage,
                 fmt::format("lock-step replay needs {} and {} in the recording",
-                            runtime::topics::kClockTick, runtime::topics::kClockAck));
+                            runtime::topics::clock_tick.name, runtime::topics::clock_ack.name));
   }
   ReplayStats stats;
   const auto& samples = recording->samples;

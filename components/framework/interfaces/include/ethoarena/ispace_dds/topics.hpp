@@ -36,16 +36,8 @@ inline constexpr TopicSpec<TrackedBody> tracking{"ethoarena/ispace/arena/trackin
 /// (the arena's Intelligent Space mode reads them there by default). Their QoS is the SST pose's.
 inline constexpr const char* kTruth = "ethoarena/ispace/sim/truth";
 inline constexpr const char* kObservedPose = "ethoarena/ispace/observed_pose";
-// Transitional names (removed once every component uses the TopicSpec constants above).
-inline constexpr const char* kVisionStats = vision_stats.name;
-inline constexpr const char* kRobotStatus = robot_status.name;
-inline constexpr const char* kSimRobot = sim_robot.name;
-inline constexpr const char* kTracking = tracking.name;
 }  // namespace topics
 
-[[nodiscard]] runtime::QosSpec vision_stats_qos();  ///< transitional: topics::vision_stats.qos
-[[nodiscard]] runtime::QosSpec robot_status_qos();  ///< transitional: topics::robot_status.qos
-[[nodiscard]] runtime::QosSpec tracking_qos();      ///< transitional: topics::tracking.qos
 
 /// Adds VisionStats, RobotState and TrackedBody to a registry (`ethoarena topic echo`).
 void add_ispace_types(runtime::TypeRegistry& registry);

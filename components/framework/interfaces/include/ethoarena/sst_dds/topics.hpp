@@ -62,34 +62,7 @@ inline constexpr TopicSpec<ObserverEvent> observer_event{"ethoarena/sst/observer
 inline constexpr TopicSpec<ObserverSummary> observer_summary{"ethoarena/sst/observer/summary",
                                                              preset(TopicKind::kParameter)};
 inline constexpr TopicSpec<Frame> frame{"ethoarena/sst/frame", preset(TopicKind::kFrame)};
-// Transitional names (removed once every component uses the TopicSpec constants above).
-inline constexpr const char* kWorld = world.name;
-inline constexpr const char* kPose = pose.name;
-inline constexpr const char* kDogCommand = dog_command.name;
-inline constexpr const char* kDogState = dog_state.name;
-inline constexpr const char* kDogProfile = dog_profile.name;
-inline constexpr const char* kDogInfo = dog_info.name;
-inline constexpr const char* kDeviceIntent = device_intent.name;
-inline constexpr const char* kDeviceState = device_state.name;
-inline constexpr const char* kOperator = operator_command.name;
-inline constexpr const char* kObserverEvent = observer_event.name;
-inline constexpr const char* kObserverSummary = observer_summary.name;
-inline constexpr const char* kFrame = frame.name;
 }  // namespace topics
-
-// Transitional (removed once every component uses the TopicSpec constants): topics::X.qos.
-[[nodiscard]] runtime::QosSpec world_qos();
-[[nodiscard]] runtime::QosSpec pose_qos();
-[[nodiscard]] runtime::QosSpec dog_command_qos();
-[[nodiscard]] runtime::QosSpec dog_state_qos();
-[[nodiscard]] runtime::QosSpec dog_profile_qos();
-[[nodiscard]] runtime::QosSpec dog_info_qos();
-[[nodiscard]] runtime::QosSpec device_intent_qos();
-[[nodiscard]] runtime::QosSpec device_state_qos();
-[[nodiscard]] runtime::QosSpec operator_qos();
-[[nodiscard]] runtime::QosSpec observer_event_qos();
-[[nodiscard]] runtime::QosSpec observer_summary_qos();
-[[nodiscard]] runtime::QosSpec frame_qos();
 
 /// Every SST topic: name, DDS type descriptor and QoS (for the recorder and `topic echo`).
 struct TopicEntry {

@@ -20,9 +20,6 @@ inline constexpr TopicSpec<Heartbeat> heartbeat{"ethoarena/heartbeat", preset(To
 /// Lock-step clock: reliable transient-local, so a participant that joins late sees the last tick.
 inline constexpr TopicSpec<ClockTick> clock_tick{"ethoarena/clock/tick", preset(TopicKind::kParameter)};
 inline constexpr TopicSpec<ClockAck> clock_ack{"ethoarena/clock/ack", preset(TopicKind::kParameter)};
-inline constexpr const char* kHeartbeat = heartbeat.name;
-inline constexpr const char* kClockTick = clock_tick.name;
-inline constexpr const char* kClockAck = clock_ack.name;
 }  // namespace topics
 
 
