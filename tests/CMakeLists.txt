@@ -17,3 +17,14 @@ if(NOT ETHOARENA_CORE_ONLY)
     endif()
   endforeach()
 endif()
+
+# The layer rule of docs/architecture.md: the tree passes, and a tree with an upward include, code
+# under idl/ and a cross-process include fails (so the check itself is known to work).
+add_test(NAME layers.IncludesPointDownwards
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/CheckLayers.cmake)
+add_test(NAME layers.UpwardIncludesAreFound
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/tests/data/layers/upward
+          -P ${CMAKE_SOURCE_DIR}/cmake/CheckLayers.cmake)
+set_tests_properties(layers.UpwardIncludesAreFound PROPERTIES
+  PASS_REGULAR_EXPRESSION "4 layer violation")
+set_tests_properties(layers.IncludesPointDownwards layers.UpwardIncludesAreFound PROPERTIES LABELS unit)

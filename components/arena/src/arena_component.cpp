@@ -14,7 +14,7 @@
 #include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/writer.hpp"
-#include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
 
 namespace ethoarena::arena {
@@ -146,9 +146,7 @@ void ArenaComponent::declare(runtime::Parameters& p) {
 
 void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
   const auto& p = ctx.params();
-  scenario_path_ = p.get_string("scenario");
-  if (scenario_path_.empty())
-    scenario_path_ = (sst::find_scenes_dir() / "sst" / "standard.scenario").string();
+  scenario_path_ = sst::SceneInputs{.scenario = p.get_string("scenario")}.with_defaults().scenario;
   seed_ = static_cast<std::uint64_t>(p.get_int("seed"));
   dt_ = p.get_double("dt");
   const std::string sync = p.get_string("sync");

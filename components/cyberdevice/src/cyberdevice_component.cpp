@@ -8,7 +8,7 @@
 #include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/writer.hpp"
-#include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
 
 namespace ethoarena::cyberdevice {
@@ -92,8 +92,8 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
   scripted_ = mode == "script" && role_ != DeviceRole::kToy;
   lookahead_ = p.get_double("lookahead_s");
   if (scripted_) {
-    std::string path = p.get_string("scenario");
-    if (path.empty()) path = (sst::find_scenes_dir() / "sst" / "standard.scenario").string();
+    const std::string path =
+        sst::SceneInputs{.scenario = p.get_string("scenario")}.with_defaults().scenario;
     scenario_ = std::make_unique<sst::Scenario>(sst::Scenario::load(path));
     const auto& actions = scenario_->actions();
     for (std::size_t i = 0; i < actions.size(); ++i) {

@@ -8,7 +8,7 @@
 #include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/writer.hpp"
-#include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
 
 namespace ethoarena::dog_brain {
@@ -58,16 +58,13 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
   const auto& p = ctx.params();
   id_ = p.get_string("id");
   dt_ = p.get_double("dt");
-  const auto scenes = sst::find_scenes_dir();
-  std::string model = p.get_string("model");
-  if (model.empty()) model = (scenes / "sst" / "dog.model").string();
-  std::string profile_file = p.get_string("profile");
-  if (profile_file.empty())
-    profile_file = (scenes / "sst" / "profiles" / "typical.profile").string();
-  const sst::Profile profile = sst::Profile::load(profile_file);
+  const sst::SceneInputs in = sst::SceneInputs{.profile = p.get_string("profile"),
+                                                .model = p.get_string("model"),
+                                                .seed = static_cast<std::uint64_t>(p.get_int("seed"))}
+                                   .with_defaults();
+  const sst::Profile profile = sst::Profile::load(in.profile);
   profile.validate();
-  model_ = std::make_unique<sst::DogModel>(
-      sst::DogModel::load(model, profile, static_cast<std::uint64_t>(p.get_int("seed"))));
+  model_ = std::make_unique<sst::DogModel>(sst::DogModel::load(in.model, profile, in.seed));
   model_->automaton().enable_trace(true);
   topics_ = std::make_unique<Topics>(ctx.participant());
   publish_info();
@@ -80,7 +77,7 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
       if (finished_) ctx.request_stop(0);
     });
   }
-  ctx.log(fmt::format("model {}, profile {} (anxiety {}, acceptance {}, attachment {})", model,
+  ctx.log(fmt::format("model {}, profile {} (anxiety {}, acceptance {}, attachment {})", in.model,
                       profile.name, profile.anxiety, profile.acceptance, profile.attachment));
 }
 

@@ -10,6 +10,7 @@
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst/report.hpp"
+#include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
 
 namespace ethoarena::observer {
@@ -64,9 +65,7 @@ void ObserverComponent::declare(runtime::Parameters& p) {
 void ObserverComponent::on_configure(runtime::ComponentContext& ctx) {
   const auto& p = ctx.params();
   out_ = p.get_string("out");
-  scenario_path_ = p.get_string("scenario");
-  if (scenario_path_.empty())
-    scenario_path_ = (sst::find_scenes_dir() / "sst" / "standard.scenario").string();
+  scenario_path_ = sst::SceneInputs{.scenario = p.get_string("scenario")}.with_defaults().scenario;
   seed_ = static_cast<std::uint64_t>(p.get_int("seed"));
   dt_ = p.get_double("dt");
   scenario_ = std::make_unique<sst::Scenario>(sst::Scenario::load(scenario_path_));

@@ -72,34 +72,6 @@ RunResult InProcessRun::result() const {
   return r;
 }
 
-std::filesystem::path find_scenes_dir() {
-  namespace fs = std::filesystem;
-  auto ok = [](const fs::path& p) {
-    std::error_code ec;
-    return fs::exists(p / "sst" / "dog.model", ec);
-  };
-  if (const char* env = std::getenv("ETHOARENA_SCENES"); env && *env) {
-    if (!ok(env)) {
-      throw Error(ErrorCategory::kIo, fmt::format("ETHOARENA_SCENES={} has no sst/dog.model", env));
-    }
-    return env;
-  }
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    for (fs::path dir = exe.parent_path(); !dir.empty(); dir = dir.parent_path()) {
-      if (ok(dir / "scenes")) return dir / "scenes";
-      if (ok(dir / "share" / "ethoarena" / "scenes")) return dir / "share" / "ethoarena" / "scenes";
-      if (dir == dir.parent_path()) break;
-    }
-  }
-#ifdef ETHOARENA_SST_SOURCE_SCENES
-  if (ok(ETHOARENA_SST_SOURCE_SCENES)) return ETHOARENA_SST_SOURCE_SCENES;
-#endif
-  throw Error(ErrorCategory::kIo,
-              "cannot find the scenes directory (sst/dog.model): set ETHOARENA_SCENES");
-}
-
 std::map<std::string, double> key_figures(const std::vector<EpisodeSummary>& episodes) {
   std::map<std::string, double> f;
   auto ep = [&](int n) -> const EpisodeSummary* {

@@ -256,7 +256,7 @@ TEST(Dds, DiscoveryListsTopicsOfOtherParticipants) {
   const auto it = std::find_if(topics.begin(), topics.end(),
                                [](const TopicSummary& t) { return t.topic == "test/listed"; });
   ASSERT_NE(it, topics.end());
-  EXPECT_EQ(it->type, "ethoarena::runtime::Ping");
+  EXPECT_EQ(it->type, "ethoarena::demo::Ping");
   EXPECT_EQ(it->writers, 1);
 }
 

@@ -17,6 +17,7 @@
 #include "ethoarena/sst/humans.hpp"
 #include "ethoarena/sst/observer.hpp"
 #include "ethoarena/sst/profile.hpp"
+#include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst/scenario.hpp"
 #include "ethoarena/sst/world.hpp"
 
@@ -81,11 +82,6 @@ class InProcessRun {
   std::uint64_t steps_ = 0;
 };
 
-/// Locates the scenes/ directory: $ETHOARENA_SCENES if set, else the first `scenes/` that holds
-/// `sst/dog.model` walking up from the running executable's directory (build/bin → the source
-/// tree; <prefix>/bin → <prefix>/share/ethoarena/scenes), else the source tree this library was
-/// built from. Throws ethoarena::Error (kIo) when none exists.
-[[nodiscard]] std::filesystem::path find_scenes_dir();
 
 /// One point of a parameter sweep.
 struct SweepPoint {

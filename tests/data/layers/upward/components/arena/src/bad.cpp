@@ -1,0 +1,1 @@
+#include "ethoarena/dog_brain/dog_brain_component.hpp"

@@ -1,0 +1,2 @@
+#include "ethoarena/runtime/topic.hpp"
+#include <dds/dds.h>

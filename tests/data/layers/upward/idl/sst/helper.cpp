@@ -1,0 +1,2 @@
+// hand-written code under idl/
+int x;
