@@ -86,8 +86,6 @@ services:
       - ethoarena-observer
       - --name
       - observer
-      - --heartbeat-period
-      - "1"
       - --clock
       - "${ETHOARENA_CLOCK:-lockstep}"
       - --param
@@ -102,8 +100,6 @@ services:
       - ethoarena-arena
       - --name
       - arena
-      - --heartbeat-period
-      - "1"
       - --param
       - "seed=${ETHOARENA_SEED:-1}"
       - --param

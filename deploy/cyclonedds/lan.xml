@@ -10,7 +10,8 @@
       <AllowMulticast>true</AllowMulticast>
     </General>
     <Discovery>
-      <LeaseDuration>3s</LeaseDuration>
+      <!-- Longer than five heartbeat periods: a paused peer is not dropped (docs/safety.md). -->
+      <LeaseDuration>10s</LeaseDuration>
     </Discovery>
   </Domain>
 </CycloneDDS>

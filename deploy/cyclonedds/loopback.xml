@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Loopback only: tests and single-host demos. multicast="true" matters: without it Cyclone falls back
      to unicast on lo and the 10th process on a host fails to start. The interface is pinned so nothing
-     leaves the machine. LeaseDuration 2 s: a killed process is noticed within ~2 s, not 10 s. -->
+     leaves the machine. LeaseDuration 10 s: DDS keeps a silent peer (paused, overloaded) at least as
+     long as our own rule does (dead after five heartbeat periods, docs/safety.md); a killed process is
+     noticed by its heartbeat and by the launcher, not by this lease. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General>
@@ -11,7 +13,7 @@
       <AllowMulticast>true</AllowMulticast>
     </General>
     <Discovery>
-      <LeaseDuration>2s</LeaseDuration>
+      <LeaseDuration>10s</LeaseDuration>
     </Discovery>
   </Domain>
 </CycloneDDS>

@@ -18,7 +18,8 @@
         <Peer Address="${ETHOARENA_PEER2:-localhost}"/>
         <Peer Address="${ETHOARENA_PEER3:-localhost}"/>
       </Peers>
-      <LeaseDuration>3s</LeaseDuration>
+      <!-- Longer than five heartbeat periods: a paused peer is not dropped (docs/safety.md). -->
+      <LeaseDuration>10s</LeaseDuration>
     </Discovery>
   </Domain>
 </CycloneDDS>

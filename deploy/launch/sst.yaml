@@ -33,17 +33,16 @@ components:
     args: [--role, toy, --id, toy]
     required: false
   # The run is done when the arena (last tick) and the observer (report written) have exited; the
-  # others are then stopped. Both block for up to a DDS lease (2 s) when a peer dies, so their
-  # heartbeat period is 1 s: the launcher calls a component hung after five silent periods.
+  # others are then stopped. Every component heartbeats once a second (the runtime's default, from
+  # its own thread, also while it waits for a peer): one that pauses is waited for, one silent for
+  # five periods (5 s) is hung and killed (docs/safety.md).
   - name: observer
     executable: ethoarena-observer
-    args: [--heartbeat-period, "1"]
     clock: ${clock}
     wait: true
     params: {seed: "${seed}", scenario: "${scenario}", out: "${out}"}
   - name: arena
     executable: ethoarena-arena
-    args: [--heartbeat-period, "1"]
     wait: true
     params:
       seed: "${seed}"

@@ -316,7 +316,9 @@ void ArenaComponent::wait_for_intents(runtime::ComponentContext& ctx, std::uint6
       throw Error(ErrorCategory::kMiddleware, fmt::format("tick {}: no intent from device(s) {}",
                                                           tick, fmt::join(missing, ", ")));
     }
-    (void)topics_->intent_reader.wait_for_data(deadline - Clock::now());
+    // A device that dies meanwhile leaves `registered` by its heartbeat: look again every 100 ms.
+    (void)topics_->intent_reader.wait_for_data(
+        std::min<std::chrono::nanoseconds>(deadline - Clock::now(), 100ms));
   }
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 
 #include "ethoarena/common/error.hpp"
@@ -19,6 +20,17 @@ using runtime::Topic;
 using runtime::Writer;
 using Clock = std::chrono::steady_clock;
 constexpr std::uint8_t kPhaseFinal = 2;
+
+std::string utc_now() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  std::tm tm{};
+  ::gmtime_r(&t, &tm);
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  return fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}.{:03}Z", tm.tm_year + 1900, tm.tm_mon + 1,
+                     tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, ms);
+}
 }  // namespace
 
 struct ObserverComponent::Topics {
@@ -73,6 +85,8 @@ void ObserverComponent::on_configure(runtime::ComponentContext& ctx) {
   scenario_ = std::make_unique<sst::Scenario>(sst::Scenario::load(scenario_path_));
   observer_ = std::make_unique<sst::Observer>(room_, scenario_->episodes(), scenario_->duration());
   topics_ = std::make_unique<Topics>(ctx.participant());
+  self_ = ctx.qualified_name();
+  monitor_.emplace(ctx.participant());
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
     ctx.on_data(topics_->world_reader, [this, &ctx] { (void)take_updates(ctx, 0); });
   }
@@ -100,6 +114,7 @@ void ObserverComponent::observe(const sst::Snapshot& after) {
 }
 
 bool ObserverComponent::take_updates(runtime::ComponentContext& ctx, std::uint64_t tick) {
+  watch_peers(false);
   bool seen = false;
   for (const auto& s : topics_->world_reader.take(16)) {
     if (!s.valid()) continue;
@@ -143,6 +158,60 @@ void ObserverComponent::take_dog_topics() {
   }
 }
 
+sst::RunInstant ObserverComponent::now_instant() const {
+  return {tracks_.time.empty() ? 0.0 : tracks_.time.back(), utc_now()};
+}
+
+void ObserverComponent::watch_peers(bool final) {
+  const auto now = Clock::now();
+  if (!final && now < next_watch_) return;
+  next_watch_ = now + std::chrono::milliseconds(100);
+  const sst::RunInstant here = now_instant();
+  for (const auto& peer : monitor_->snapshot()) {
+    if (peer.name == self_) continue;
+    auto [it, fresh] = peers_.try_emplace(peer.name);
+    PeerWatch& w = it->second;
+    if (!fresh && peer.pid != w.pid && !w.open_loss) {
+      // Restarted between two looks (e.g. by a restart policy): it was away in between.
+      lost_.push_back({peer.name, fmt::format("restarted (pid {} → {})", w.pid, peer.pid), w.heard,
+                       here, true});
+    }
+    if (fresh || peer.seq != w.seq || peer.pid != w.pid) {
+      w.seq = peer.seq;
+      w.pid = peer.pid;
+      w.heard = here;
+    }
+    const bool said_goodbye =
+        peer.state == runtime::LifecycleState::kFinalized && peer.last_error.empty();
+    if (peer.liveness == runtime::Liveness::kAlive) {
+      if (w.open_loss) {
+        lost_[*w.open_loss].to = here;
+        lost_[*w.open_loss].back = true;
+        w.open_loss.reset();
+      }
+      continue;
+    }
+    // Dead (five silent periods, or an error); at the end also stale: not heard from now.
+    const bool lost = peer.liveness == runtime::Liveness::kDead || final;
+    if (!lost || said_goodbye || w.open_loss) continue;
+    sst::ComponentLoss loss;
+    loss.component = peer.name;
+    loss.reason =
+        !peer.last_error.empty()
+            ? fmt::format("error: {}", peer.last_error)
+            : fmt::format("no heartbeat for {:.1f} s (period {:.1f} s): killed or hung",
+                          peer.age_s, peer.period_s);
+    loss.from = w.heard;
+    w.open_loss = lost_.size();
+    lost_.push_back(std::move(loss));
+  }
+  if (final) {
+    for (auto& [name, w] : peers_) {
+      if (w.open_loss) lost_[*w.open_loss].to = here;
+    }
+  }
+}
+
 void ObserverComponent::finish(runtime::ComponentContext& ctx) {
   if (finished_) return;
   finished_ = true;
@@ -172,6 +241,12 @@ void ObserverComponent::finish(runtime::ComponentContext& ctx) {
   r.secondary_names = secondary_names_;
   r.secondary_values = secondary_values_;
   r.steps = steps_;
+  watch_peers(true);
+  r.lost = lost_;
+  for (const auto& l : lost_) {
+    ctx.log(fmt::format("degraded run: '{}' lost from {:.1f} s to {:.1f} s ({})", l.component,
+                        l.from.sim_s, l.to.sim_s, l.reason));
+  }
   const std::string json = sst::report_json(r);
   if (!out_.empty()) {
     sst::write_report(r, out_);

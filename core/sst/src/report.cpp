@@ -60,6 +60,36 @@ nlohmann::ordered_json episode_json(const EpisodeSummary& e) {
   return j;
 }
 
+nlohmann::ordered_json instant_json(const RunInstant& t) {
+  return {{"sim_s", r3(t.sim_s)}, {"wall_utc", t.wall_utc}};
+}
+
+// Only a run that lost a component has this section, so complete runs stay byte-identical.
+nlohmann::ordered_json degraded_json(const std::vector<ComponentLoss>& lost) {
+  using J = nlohmann::ordered_json;
+  J components = J::array();
+  for (const auto& l : lost) {
+    components.push_back({{"component", l.component},
+                          {"reason", l.reason},
+                          {"from", instant_json(l.from)},
+                          {"to", instant_json(l.to)},
+                          {"until", l.back ? "back" : "end of run"}});
+  }
+  return {{"note",
+           "components were lost during the run: the figures after `from` lack their part"},
+          {"components", components}};
+}
+
+std::string degraded_text(const std::vector<ComponentLoss>& lost) {
+  std::string out = "DEGRADED RUN: components were lost; the figures after `from` lack their part\n";
+  for (const auto& l : lost) {
+    out += fmt::format("  {:<10} lost from {:.1f} s ({}) to {} {:.1f} s ({}): {}\n", l.component,
+                       l.from.sim_s, l.from.wall_utc, l.back ? "its return at" : "the end,",
+                       l.to.sim_s, l.to.wall_utc, l.reason);
+  }
+  return out + "\n";
+}
+
 }  // namespace
 
 std::string report_json(const RunResult& r) {
@@ -87,6 +117,7 @@ std::string report_json(const RunResult& r) {
   for (const auto& [k, v] : key_figures(r.episodes))
     fig[k] = r3(v);
   j["figures"] = fig;
+  if (!r.lost.empty()) j["degraded"] = degraded_json(r.lost);
   return j.dump(2) + "\n";
 }
 
@@ -98,6 +129,7 @@ std::string report_text(const RunResult& r) {
       "{}\n\n",
       r.scenario_file, r.profile.name, r.profile.anxiety, r.profile.acceptance,
       r.profile.attachment, r.seed);
+  if (!r.lost.empty()) out += degraded_text(r.lost);
   out += "Seconds per episode (activity classes are exclusive; contact and proximity overlap)\n";
   out += fmt::format(
       "{:>2} {:<16} {:>6} {:>7} {:>7} {:>6} {:>7} | {:>6} {:>6} | {:>6} {:>6} {:>6} {:>6} | "

@@ -80,7 +80,9 @@ TEST_F(RuntimeIntegration, LateJoinerGetsLatestStateOfEveryKey) {
   EXPECT_EQ(latest, (std::map<std::string, std::uint64_t>{{"key0", 5}, {"key1", 5}, {"key2", 5}}));
 }
 
-TEST_F(RuntimeIntegration, KilledWriterIsReportedDeadWithinThreeSecondsAndRestartIsPickedUp) {
+// Dead after five heartbeat periods of silence (the default period is 1 s), never from a DDS lease
+// alone: a killed process and a paused one look the same until then.
+TEST_F(RuntimeIntegration, KilledWriterIsReportedDeadAfterFivePeriodsAndRestartIsPickedUp) {
   constexpr int kDomain = 22;
   const Participant p = Observer(kDomain);
   HeartbeatMonitor monitor(p);
@@ -91,9 +93,9 @@ TEST_F(RuntimeIntegration, KilledWriterIsReportedDeadWithinThreeSecondsAndRestar
   pong->signal(SIGKILL);
   ASSERT_TRUE(pong->wait(5s));
   ASSERT_TRUE(monitor.wait_until(
-      [](const auto& peers) { return HasPeer(peers, "pong", Liveness::kDead); }, 5s));
+      [](const auto& peers) { return HasPeer(peers, "pong", Liveness::kDead); }, 10s));
   const auto detected = std::chrono::steady_clock::now() - killed_at;
-  EXPECT_LT(detected, 3s) << "took " << std::chrono::duration<double>(detected).count() << " s";
+  EXPECT_LT(detected, 6s) << "took " << std::chrono::duration<double>(detected).count() << " s";
   // Its last state is still known: it never said goodbye.
   EXPECT_EQ(monitor.peer("pong")->state, LifecycleState::kActive);
 

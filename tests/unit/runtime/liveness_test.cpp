@@ -25,12 +25,31 @@ TEST_F(LivenessTrackerTest, AgeMovesAliveToStaleToDead) {
   EXPECT_EQ(tracker.liveness("a", t0 + 3100ms), Liveness::kAlive);
 }
 
-TEST_F(LivenessTrackerTest, WriterLossIsDeadImmediatelyAndOnlyForThatWriter) {
+// Over DDS a paused process looks exactly like a killed one: a lost writer is stale, and dead only
+// after five periods of silence like any other peer, so a short pause is survived.
+TEST_F(LivenessTrackerTest, WriterLossIsStaleAndOnlyForThatWriterDeadAfterFivePeriods) {
   tracker.on_sample("a", 11, 500ms, t0);
   tracker.on_sample("b", 22, 500ms, t0);
   tracker.on_writer_not_alive(11);
-  EXPECT_EQ(tracker.liveness("a", t0), Liveness::kDead);
+  EXPECT_EQ(tracker.liveness("a", t0), Liveness::kStale);
   EXPECT_EQ(tracker.liveness("b", t0), Liveness::kAlive);
+  EXPECT_EQ(tracker.liveness("a", t0 + 2400ms), Liveness::kStale);  // < 5 periods
+  EXPECT_EQ(tracker.liveness("a", t0 + 2600ms), Liveness::kDead);   // > 5 periods
+}
+
+TEST_F(LivenessTrackerTest, PausedPeerIsAliveAgainWhenItsSamplesResume) {
+  tracker.on_sample("a", 11, 1s, t0);
+  tracker.on_writer_not_alive(11);  // liveliness lease expired during a 3 s SIGSTOP
+  EXPECT_EQ(tracker.liveness("a", t0 + 3s), Liveness::kStale);
+  tracker.on_sample("a", 11, 1s, t0 + 3s);  // SIGCONT: the same writer speaks again
+  EXPECT_EQ(tracker.liveness("a", t0 + 3s), Liveness::kAlive);
+}
+
+TEST_F(LivenessTrackerTest, FinalSampleThenWriterGoneIsDeadAtOnce) {
+  tracker.on_sample("a", 11, 1s, t0, /*last_word=*/true);
+  EXPECT_EQ(tracker.liveness("a", t0), Liveness::kAlive);
+  tracker.on_writer_not_alive(11);
+  EXPECT_EQ(tracker.liveness("a", t0), Liveness::kDead);
 }
 
 TEST_F(LivenessTrackerTest, RestartedWriterIsAliveAgainAndOldWriterLossIgnored) {
@@ -53,10 +72,14 @@ TEST_F(LivenessTrackerTest, DeadlineMissedIsStaleUntilNextSample) {
   EXPECT_EQ(tracker.liveness("a", t0 + 3s), Liveness::kAlive);
 }
 
-TEST_F(LivenessTrackerTest, InstanceNotAliveIsDead) {
+TEST_F(LivenessTrackerTest, InstanceNotAliveIsStaleUnlessThePeerSaidGoodbye) {
   tracker.on_sample("a", 11, 500ms, t0);
-  tracker.on_instance_not_alive("a");
-  EXPECT_EQ(tracker.liveness("a", t0), Liveness::kDead);
+  tracker.on_instance_not_alive("a");  // e.g. DDS dropped a paused participant
+  EXPECT_EQ(tracker.liveness("a", t0), Liveness::kStale);
+  EXPECT_EQ(tracker.liveness("a", t0 + 2600ms), Liveness::kDead);
+  tracker.on_sample("b", 22, 500ms, t0, /*last_word=*/true);
+  tracker.on_instance_not_alive("b");  // finalized, then its writer was deleted
+  EXPECT_EQ(tracker.liveness("b", t0), Liveness::kDead);
 }
 
 TEST_F(LivenessTrackerTest, ShortPeriodsUseMinimumStaleTime) {

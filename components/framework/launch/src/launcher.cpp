@@ -37,6 +37,7 @@ struct Child {
   bool running = false;
   bool done = false;  ///< ended and will not come back (exited 0, or failed and not required)
   bool seen_alive = false;
+  bool silent = false;  ///< its heartbeat is stale (reported once, until it is heard again)
   SteadyClock::time_point started{};
   std::string kill_reason;  ///< set when the launcher killed it (hung, never started)
 };
@@ -174,6 +175,7 @@ struct Launcher::State {
     c.running = true;
     c.done = false;
     c.seen_alive = false;
+    c.silent = false;
     c.kill_reason.clear();
     c.started = SteadyClock::now();
     log(fmt::format("launch: started '{}' (pid {}): {}", s.qualified_name(), c.pid,
@@ -231,8 +233,10 @@ struct Launcher::State {
     outcome = LaunchResult{code, failed, reason, failures};
   }
 
-  // Heartbeats: a running process whose heartbeat went dead is hung; one that never sent one
-  // within the startup timeout did not start properly. Either is killed and handled as an exit.
+  // Heartbeats: a running process whose heartbeat is dead — nothing for five of the periods it
+  // announces (LivenessTracker's rule; DDS lease events only make it stale) — is hung; one that
+  // never sent one within the startup timeout did not start properly. Either is killed and
+  // handled as an exit. A stale one (paused, overloaded) is only logged: it may come back.
   void check_heartbeats() {
     if (!monitor) return;
     const auto now = SteadyClock::now();
@@ -245,10 +249,20 @@ struct Launcher::State {
           if (!c.seen_alive)
             log(fmt::format("launch: '{}' is alive ({})", c.spec->qualified_name(),
                             rt::to_string(peer.state)));
+          if (c.silent) log(fmt::format("launch: '{}' is heard again", c.spec->qualified_name()));
           c.seen_alive = true;
+          c.silent = false;
+        } else if (peer.liveness == rt::Liveness::kStale && c.seen_alive && !c.silent) {
+          log(fmt::format("launch: '{}' is silent (no heartbeat for {:.1f} s; hung after {:.1f} s)",
+                          c.spec->qualified_name(), peer.age_s,
+                          rt::LivenessTracker::Thresholds{}.dead_periods * peer.period_s));
+          c.silent = true;
         } else if (peer.liveness == rt::Liveness::kDead && c.seen_alive && c.kill_reason.empty() &&
                    peer.state != rt::LifecycleState::kFinalized) {
-          c.kill_reason = "heartbeat lost (process hung): killed";
+          c.kill_reason = fmt::format(
+              "heartbeat lost: none for {:.1f} s ({} periods of {:.1f} s) while the process "
+              "runs: hung, killed",
+              peer.age_s, rt::LivenessTracker::Thresholds{}.dead_periods, peer.period_s);
           ::kill(-c.pid, SIGKILL);
         }
       }

@@ -41,7 +41,8 @@ LockstepMaster::LockstepMaster(const Participant& participant, std::chrono::nano
       tick_writer_(tick_topic_),
       ack_reader_(ack_topic_),
       dt_(dt),
-      sim_time_(start_time) {}
+      sim_time_(start_time),
+      heartbeats_(participant) {}
 
 void LockstepMaster::drain() {
   for (;;) {
@@ -59,11 +60,27 @@ void LockstepMaster::drain() {
   }
 }
 
+std::set<std::string> LockstepMaster::dead() {
+  // Heartbeat verdicts change on a scale of heartbeat periods: look at most every 50 ms, so a
+  // fast lock-step loop does not pay for it on every tick.
+  const auto now = std::chrono::steady_clock::now();
+  if (now - dead_checked_ >= std::chrono::milliseconds(50)) {
+    dead_checked_ = now;
+    dead_.clear();
+    for (const auto& peer : heartbeats_.snapshot()) {
+      if (peer.liveness == Liveness::kDead) dead_.insert(peer.name);
+    }
+  }
+  return dead_;
+}
+
 std::set<std::string> LockstepMaster::registered() {
   drain();
+  const auto gone = dead();
   std::set<std::string> out;
-  for (const auto& [name, seq] : acked_)
-    out.insert(name);
+  for (const auto& [name, seq] : acked_) {
+    if (gone.count(name) == 0) out.insert(name);
+  }
   return out;
 }
 
@@ -104,10 +121,7 @@ void LockstepMaster::wait_for_participant_count(std::size_t count,
 }
 
 Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last) {
-  drain();
-  std::set<std::string> expected;
-  for (const auto& [name, seq] : acked_)
-    expected.insert(name);
+  const std::set<std::string> expected = registered();
   ++seq_;
   ClockTick t{};
   t.seq = seq_;
@@ -116,12 +130,17 @@ Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last) {
   t.last = last;
   tick_writer_.write(t);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  for (;;) {
+  for (bool first = true;; first = false) {
     drain();
     std::set<std::string> missing;
     for (const auto& n : expected) {
       const auto it = acked_.find(n);
       if (it != acked_.end() && it->second < seq_) missing.insert(n);
+    }
+    // Heartbeats only matter while someone is late (the common case costs nothing).
+    if (!missing.empty() && !first) {
+      for (const auto& n : dead())
+        missing.erase(n);
     }
     if (missing.empty()) break;
     const auto left = deadline - std::chrono::steady_clock::now();
@@ -130,7 +149,9 @@ Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last) {
                   fmt::format("lockstep: tick {} not acknowledged in time by: {}", seq_,
                               join_missing(missing)));
     }
-    (void)ack_reader_.wait_for_data(left);
+    // Re-check the heartbeats of the late ones at least every 100 ms.
+    (void)ack_reader_.wait_for_data(
+        std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(100)));
   }
   const Tick done = to_tick(t);
   sim_time_ += dt_;

@@ -4,8 +4,10 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <condition_variable>
 #include <cstdlib>
 #include <mutex>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "ethoarena/common/error.hpp"
@@ -39,7 +41,7 @@ struct Options {
   double rate_hz = 0;
   std::string clock = "realtime";
   double run_for_s = 0;
-  double heartbeat_period_s = 0.5;
+  double heartbeat_period_s = 1.0;
 };
 
 class Runner final : public ComponentContext {
@@ -61,7 +63,11 @@ class Runner final : public ComponentContext {
                        std::chrono::duration<double>(options.heartbeat_period_s))) {
     signals.set_callback([this](int) { request_stop(0); });
     if (signals.received() != 0) request_stop(0);
+    start_heartbeat_thread();
   }
+  ~Runner() override { stop_heartbeat_thread(); }
+  Runner(const Runner&) = delete;
+  Runner& operator=(const Runner&) = delete;
 
   // ComponentContext
   const Participant& participant() const override { return participant_; }
@@ -132,12 +138,74 @@ class Runner final : public ComponentContext {
     publish_heartbeat();
   }
 
+  // On the main thread, at every state change: the heartbeat thread publishes this status from
+  // then on.
   void publish_heartbeat() {
+    {
+      const std::lock_guard lock(status_mutex_);
+      status_state_ = lifecycle_.state();
+      status_error_ = last_error_;
+      status_valid_ = true;
+    }
+    publish_status();
+  }
+
+  void publish_status() {
+    LifecycleState state{};
+    std::string error;
+    double measured = 0;
+    {
+      const std::lock_guard lock(status_mutex_);
+      if (!status_valid_) return;  // the first heartbeat says "configured"
+      state = status_state_;
+      error = status_error_;
+      measured = measured_rate_;
+    }
     try {
-      heartbeat_.publish(lifecycle_.state(), rate_hz_, measured_rate_, last_error_);
+      heartbeat_.publish(state, rate_hz_, measured, error);
     } catch (const std::exception& e) {
       log(fmt::format("heartbeat: {}", e.what()));
     }
+  }
+
+  // The heartbeat says "this process runs and its DDS stack works", so it must not depend on the
+  // main thread: a component blocked in a long wait (the lock-step master waiting for a slow
+  // peer, a start-up wait) is busy, not hung. One runtime-owned thread publishes every period
+  // from the first state change (on_configure done; before it the launcher's startup timeout
+  // applies) until the final state. It stops only when the whole process does (SIGSTOP, a
+  // debugger, a host that no longer schedules it) or DDS fails: that is what "hung" means.
+  void start_heartbeat_thread() {
+    heartbeat_thread_ = std::thread([this] {
+      const auto period = heartbeat_.period();
+      auto last = SteadyClock::now();
+      std::uint64_t executions_at_last = executions_.load();
+      std::unique_lock lock(thread_mutex_);
+      while (!thread_stop_) {
+        if (thread_cv_.wait_for(lock, period, [this] { return thread_stop_; })) break;
+        lock.unlock();
+        const auto now = SteadyClock::now();
+        const double dt = std::chrono::duration<double>(now - last).count();
+        const std::uint64_t executions = executions_.load();
+        {
+          const std::lock_guard status(status_mutex_);
+          measured_rate_ =
+              dt > 0 ? static_cast<double>(executions - executions_at_last) / dt : 0.0;
+        }
+        executions_at_last = executions;
+        last = now;
+        publish_status();
+        lock.lock();
+      }
+    });
+  }
+
+  void stop_heartbeat_thread() {
+    {
+      const std::lock_guard lock(thread_mutex_);
+      thread_stop_ = true;
+    }
+    thread_cv_.notify_all();
+    if (heartbeat_thread_.joinable()) heartbeat_thread_.join();
   }
 
   // Runs a hook; on an exception asks the component whether to carry on. False = leave the loop.
@@ -185,15 +253,12 @@ class Runner final : public ComponentContext {
   }
 
   void loop() {
-    const auto hb_period = heartbeat_.period();
-    auto next_hb = start_ + hb_period;
     auto next_exec = start_ + (rate_hz_ > 0 ? period() : nanoseconds::zero());
     const auto end = run_for_.count() > 0 ? start_ + run_for_ : SteadyClock::time_point::max();
     std::uint64_t seq = 0;
-    std::uint64_t executions_at_last_hb = 0;
-    auto last_hb = start_;
     while (!stop_requested()) {
-      auto wake = std::min(next_hb, end);
+      // Heartbeats come from their own thread; wake at least once a second anyway.
+      auto wake = std::min(SteadyClock::now() + std::chrono::seconds(1), end);
       if (mode_ == ClockMode::kRealtime && rate_hz_ > 0) wake = std::min(wake, next_exec);
       const auto tokens = waitset_.wait(wake - SteadyClock::now());
       if (!drain_async_errors()) return;
@@ -214,14 +279,6 @@ class Runner final : public ComponentContext {
         if (!execute(Tick{++seq, now - start_, period(), false})) return;
         next_exec += period();
         if (next_exec < now) next_exec = now + period();  // overran: skip, do not burst
-      }
-      if (now >= next_hb) {
-        const double dt = std::chrono::duration<double>(now - last_hb).count();
-        measured_rate_ = dt > 0 ? static_cast<double>(executions_ - executions_at_last_hb) / dt : 0;
-        executions_at_last_hb = executions_;
-        last_hb = now;
-        publish_heartbeat();
-        next_hb = now + hb_period;
       }
       if (now >= end) request_stop(0);
     }
@@ -246,6 +303,7 @@ class Runner final : public ComponentContext {
     }
     (void)guarded([&] { component_.on_shutdown(*this); });
     lifecycle_.apply(Transition::kShutdown);
+    stop_heartbeat_thread();  // the final state is the last heartbeat
     publish_heartbeat();
     // Let readers (component list, launcher, tests) see the final state before the writer goes.
     try {
@@ -272,10 +330,21 @@ class Runner final : public ComponentContext {
   Lifecycle lifecycle_;
   SteadyClock::time_point start_ = SteadyClock::now();
   nanoseconds sim_now_{};
-  std::uint64_t executions_ = 0;
-  double measured_rate_ = 0;
-  std::string last_error_;
+  std::atomic<std::uint64_t> executions_{0};
+  std::string last_error_;  ///< main thread
   int failure_code_ = 0;
+
+  // What the heartbeat thread publishes.
+  std::mutex status_mutex_;
+  bool status_valid_ = false;
+  LifecycleState status_state_ = LifecycleState::kUnconfigured;
+  std::string status_error_;
+  double measured_rate_ = 0;
+  // The heartbeat thread (last members: it uses the ones above).
+  std::mutex thread_mutex_;
+  std::condition_variable thread_cv_;
+  bool thread_stop_ = false;
+  std::thread heartbeat_thread_;
 
   std::mutex mutex_;
   bool stop_ = false;

@@ -24,6 +24,7 @@ HeartbeatPublisher::HeartbeatPublisher(const Participant& participant, std::stri
 void HeartbeatPublisher::publish(LifecycleState state, double rate_hz, double measured_rate_hz,
                                  const std::string& last_error) {
   static const std::string host = host_name();
+  const std::lock_guard lock(mutex_);
   Heartbeat hb{};
   copy_bounded(hb.name, name_);
   copy_bounded(hb.ns, ns_);
@@ -76,10 +77,11 @@ void HeartbeatMonitor::poll() {
       p.host = s->host;
       p.pid = s->pid;
       p.seq = s->seq;
+      p.period_s = s->period_s;
       tracker_->on_sample(name, s.info().publication_handle,
                           std::chrono::duration_cast<std::chrono::nanoseconds>(
                               std::chrono::duration<double>(s->period_s)),
-                          now);
+                          now, p.state == LifecycleState::kFinalized);
     }
   }
   for (auto& [name, p] : peers_) {

@@ -18,7 +18,8 @@ std::string_view to_string(Liveness liveness) noexcept {
 }
 
 void LivenessTracker::on_sample(const std::string& peer, dds_instance_handle_t writer,
-                                std::chrono::nanoseconds period, Clock::time_point now) {
+                                std::chrono::nanoseconds period, Clock::time_point now,
+                                bool last_word) {
   const std::lock_guard lock(mutex_);
   Peer& p = peers_[peer];
   p.writer = writer;
@@ -26,6 +27,7 @@ void LivenessTracker::on_sample(const std::string& peer, dds_instance_handle_t w
   p.last_sample = now;
   p.writer_gone = false;
   p.deadline_missed = false;
+  p.last_word = last_word;
 }
 
 void LivenessTracker::on_writer_not_alive(dds_instance_handle_t writer) {
@@ -50,14 +52,14 @@ Liveness LivenessTracker::liveness(const std::string& peer, Clock::time_point no
   const auto it = peers_.find(peer);
   if (it == peers_.end()) return Liveness::kDead;
   const Peer& p = it->second;
-  if (p.writer_gone) return Liveness::kDead;
+  if (p.writer_gone && p.last_word) return Liveness::kDead;  // said goodbye, then left
   const auto age = now - p.last_sample;
   const auto period = std::chrono::duration<double>(p.period);
   const auto dead = std::chrono::duration_cast<Clock::duration>(period * thresholds_.dead_periods);
   auto stale = std::chrono::duration_cast<Clock::duration>(period * thresholds_.stale_periods);
   if (stale < thresholds_.min_stale) stale = thresholds_.min_stale;
   if (age > std::max(dead, stale)) return Liveness::kDead;
-  if (age > stale || p.deadline_missed) return Liveness::kStale;
+  if (age > stale || p.deadline_missed || p.writer_gone) return Liveness::kStale;
   return Liveness::kAlive;
 }
 

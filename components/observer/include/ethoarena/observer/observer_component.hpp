@@ -6,13 +6,22 @@
 /// `ethoarena sst run --inprocess` (report.json, report.txt, timeline.csv, plan_view.svg,
 /// states.svg) and publishes the report (ObserverSummary). The timeline's state columns come from
 /// the dog brain's DogState samples — what a lab's logging would record next to the coding.
+///
+/// It also watches every other component's heartbeat: one that goes dead during the run (five
+/// silent heartbeat periods, or an error) makes the report degraded — which component, from its
+/// last sign of life to its return or the end of the run, in simulated and wall time
+/// (sst::ComponentLoss; docs/safety.md).
 
+#include <chrono>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ethoarena/automaton/trace.hpp"
 #include "ethoarena/runtime/component.hpp"
+#include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/sst/in_process_run.hpp"
 #include "ethoarena/sst/observer.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
@@ -39,6 +48,18 @@ class ObserverComponent final : public runtime::Component {
   void observe(const sst::Snapshot& after);
   void take_dog_topics();
   void finish(runtime::ComponentContext& ctx);
+  /// Looks at the peers' heartbeats (at most every 100 ms unless `final`): opens a loss for a
+  /// peer that went dead, closes it when the peer is heard again; `final`: the run ends, every
+  /// peer not heard from now is lost up to here.
+  void watch_peers(bool final);
+  [[nodiscard]] sst::RunInstant now_instant() const;
+
+  struct PeerWatch {
+    std::uint64_t seq = 0;
+    std::uint32_t pid = 0;
+    sst::RunInstant heard;                ///< its last heartbeat
+    std::optional<std::size_t> open_loss;  ///< index into lost_ while it is lost
+  };
 
   std::string out_;
   std::string scenario_path_;
@@ -60,6 +81,11 @@ class ObserverComponent final : public runtime::Component {
   std::size_t states_seen_ = 0;
   bool have_info_ = false;
   bool finished_ = false;
+  std::string self_;
+  std::optional<runtime::HeartbeatMonitor> monitor_;
+  std::map<std::string, PeerWatch> peers_;
+  std::vector<sst::ComponentLoss> lost_;
+  std::chrono::steady_clock::time_point next_watch_{};
 };
 
 }  // namespace ethoarena::observer

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ethoarena/automaton/trace.hpp"
+#include "ethoarena/sst/component_loss.hpp"
 #include "ethoarena/sst/dog_model.hpp"
 #include "ethoarena/sst/humans.hpp"
 #include "ethoarena/sst/observer.hpp"
@@ -53,6 +54,8 @@ struct RunResult {
   std::vector<std::string> secondary_names;
   std::vector<double> secondary_values;
   std::uint64_t steps = 0;
+  /// Distributed runs only: components lost during the run (empty: complete).
+  std::vector<ComponentLoss> lost;
 };
 
 class InProcessRun {

@@ -26,6 +26,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/writer.hpp"
@@ -46,6 +47,11 @@ struct Tick {
   bool last = false;  ///< lockstep: the master stops after this tick
 };
 
+/// The master waits for every registered participant. A participant leaves the wait set when its
+/// ack instance loses its writer (it exited) or when its heartbeat (same name, when it sends one)
+/// is dead — five of its heartbeat periods of silence. A participant that is merely paused or
+/// slow (stale) is waited for, so a pause shorter than that loses nothing; one that comes back
+/// (a restart registers again, or a late heartbeat) is waited for from the next tick on.
 class LockstepMaster {
  public:
   LockstepMaster(const Participant& participant, std::chrono::nanoseconds dt,
@@ -57,6 +63,7 @@ class LockstepMaster {
                              std::chrono::nanoseconds timeout);
   /// Waits until at least `count` participants registered.
   void wait_for_participant_count(std::size_t count, std::chrono::nanoseconds timeout);
+  /// The participants a tick waits for: registered, and not dead by their heartbeat.
   [[nodiscard]] std::set<std::string> registered();
 
   /// Publishes the next tick and waits for every registered participant's ack; throws
@@ -66,6 +73,8 @@ class LockstepMaster {
 
  private:
   void drain();
+  /// Peers whose heartbeat is dead (refreshed at most every 50 ms).
+  [[nodiscard]] std::set<std::string> dead();
 
   Topic<ClockTick> tick_topic_;
   Topic<ClockAck> ack_topic_;
@@ -75,6 +84,9 @@ class LockstepMaster {
   std::chrono::nanoseconds sim_time_;
   std::uint64_t seq_ = 0;
   std::map<std::string, std::uint64_t> acked_;  ///< participant → last acked seq
+  HeartbeatMonitor heartbeats_;
+  std::set<std::string> dead_;  ///< heartbeats dead at dead_checked_
+  std::chrono::steady_clock::time_point dead_checked_{};
 };
 
 class LockstepClient {

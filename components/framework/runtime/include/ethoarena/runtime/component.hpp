@@ -43,7 +43,8 @@ struct ComponentInfo {
   std::string description;  ///< --help text
   double rate_hz = 0;       ///< default --rate (0 = only event driven)
   std::string ns;           ///< default --namespace
-  double heartbeat_period_s = 0.5;
+  /// default --heartbeat-period: stale after 2.5 periods of silence, dead (hung) after 5
+  double heartbeat_period_s = 1.0;
 };
 
 class ComponentContext;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,7 +25,8 @@ class HeartbeatPublisher {
   HeartbeatPublisher(const Participant& participant, std::string name, std::string ns,
                      std::chrono::nanoseconds period);
 
-  /// Publishes now (also call it on every state change).
+  /// Publishes now (also call it on every state change). Thread-safe: a component's heartbeat
+  /// thread and its main thread (state changes) may both publish.
   void publish(LifecycleState state, double rate_hz, double measured_rate_hz,
                const std::string& last_error);
   /// Waits until readers acknowledged the last heartbeat (used for the final state at shutdown).
@@ -37,6 +39,7 @@ class HeartbeatPublisher {
   std::string name_;
   std::string ns_;
   std::chrono::nanoseconds period_;
+  std::mutex mutex_;  ///< one publication at a time, seq in order
   std::uint64_t seq_ = 0;
 };
 
@@ -51,7 +54,8 @@ struct PeerStatus {
   std::string host;
   std::uint32_t pid = 0;
   std::uint64_t seq = 0;
-  double age_s = 0;
+  double period_s = 0;  ///< the heartbeat period it announces
+  double age_s = 0;     ///< seconds since its last heartbeat arrived
   Liveness liveness = Liveness::kDead;
 };
 

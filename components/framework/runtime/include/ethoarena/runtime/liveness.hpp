@@ -1,10 +1,13 @@
 #pragma once
 /// @file
-/// Per-peer alive/stale/dead judgement that does not rely on DDS instance state alone (Cyclone
-/// 0.10.2: once a deadline was missed, a killed writer's instance never becomes NOT_ALIVE). Three
-/// inputs are combined: the age of the peer's last sample (against its announced period),
-/// liveliness-changed events of the writer that sent it, and deadline-missed / instance-state
-/// events. Pure logic and thread-safe; HeartbeatMonitor feeds it from DDS.
+/// Per-peer alive/stale/dead judgement. The rule (docs/runtime.md, "Heartbeat and liveness"):
+/// a peer is **dead** when it said goodbye (its last heartbeat was its last word: `finalized`) and its writer is gone,
+/// or when nothing came from it for `dead_periods` of the period it announced; it is **stale**
+/// after `stale_periods` of silence, or as soon as DDS reports its writer lost (liveliness lease
+/// expired, no writers) or a missed deadline, until its next sample. DDS events alone never make a
+/// peer dead: over DDS a paused process (SIGSTOP, debugger, overloaded host) looks exactly like a
+/// killed one, and a pause shorter than `dead_periods` must be survived. Pure logic and
+/// thread-safe; HeartbeatMonitor feeds it from DDS.
 
 #include <dds/dds.h>
 
@@ -34,14 +37,16 @@ class LivenessTracker {
   LivenessTracker() = default;
   explicit LivenessTracker(Thresholds thresholds) : thresholds_(thresholds) {}
 
-  /// A sample from `peer`, written by publication `writer`, announcing its period.
+  /// A sample from `peer`, written by publication `writer`, announcing its period; `last_word`: the
+  /// peer's last word (it is shutting down), dead as soon as its writer is gone.
   void on_sample(const std::string& peer, dds_instance_handle_t writer,
-                 std::chrono::nanoseconds period, Clock::time_point now);
-  /// The writer lost liveliness (killed, lease expired) or was deleted.
+                 std::chrono::nanoseconds period, Clock::time_point now, bool last_word = false);
+  /// The writer lost liveliness (killed, paused, lease expired) or was deleted: stale (dead after
+  /// a final sample) until its next sample.
   void on_writer_not_alive(dds_instance_handle_t writer);
   /// A deadline was missed on the peer's instance: at least stale until the next sample.
   void on_deadline_missed(const std::string& peer);
-  /// The peer's instance became not alive (disposed / no writers).
+  /// The peer's instance became not alive (disposed / no writers): as on_writer_not_alive.
   void on_instance_not_alive(const std::string& peer);
 
   [[nodiscard]] Liveness liveness(const std::string& peer, Clock::time_point now) const;
@@ -56,6 +61,7 @@ class LivenessTracker {
     Clock::time_point last_sample{};
     bool writer_gone = false;
     bool deadline_missed = false;
+    bool last_word = false;
   };
   Thresholds thresholds_{};
   mutable std::mutex mutex_;
