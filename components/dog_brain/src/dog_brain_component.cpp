@@ -22,9 +22,18 @@ constexpr std::uint8_t kPhaseFinal = 2;
 }  // namespace
 
 struct DogBrainComponent::Topics {
-  explicit Topics(const runtime::Participant& p)
+  Topics(const runtime::Participant& p, bool lockstep)
       : world(p, sst_dds::topics::kWorld, sst_dds::world_qos()),
-        command(p, sst_dds::topics::kDogCommand, sst_dds::dog_command_qos()),
+        // Lock-step: a command names its tick and the arena waits for exactly that one, also
+        // across a pause of either process (docs/safety.md); the 300 ms lifespan would let it
+        // expire in the arena's cache while the arena waits for a paused peer. (A writer takes
+        // a policy it does not set from its topic, so the topic goes without it.) In real time
+        // stale commands must expire.
+        command(p, sst_dds::topics::kDogCommand, [lockstep] {
+          auto q = sst_dds::dog_command_qos();
+          if (lockstep) q.lifespan.reset();
+          return q;
+        }()),
         state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos()),
         info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos()),
         profile(p, sst_dds::topics::kDogProfile, sst_dds::dog_profile_qos()),
@@ -71,7 +80,8 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
   model_ = std::make_unique<sst::DogModel>(
       sst::DogModel::load(model, profile, static_cast<std::uint64_t>(p.get_int("seed"))));
   model_->automaton().enable_trace(true);
-  topics_ = std::make_unique<Topics>(ctx.participant());
+  topics_ = std::make_unique<Topics>(ctx.participant(),
+                                     ctx.clock_mode() == runtime::ClockMode::kLockstep);
   publish_info();
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
     ctx.on_data(topics_->world_reader, [this, &ctx] {

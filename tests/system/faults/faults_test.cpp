@@ -253,7 +253,9 @@ TEST(FaultsSst, ThreeSecondPausesOfArenaDogBrainAndObserverGiveTheInProcessRepor
                                                                                 << log;
     EXPECT_NE(log.find("launch: '" + name + "' is heard again"), std::string::npos) << name;
   }
-  EXPECT_EQ(log.find("hung"), std::string::npos) << log;
+  EXPECT_EQ(log.find("heartbeat lost"), std::string::npos) << log;
+  EXPECT_EQ(read_file(dir / "distributed" / "logs" / "arena.log").find("the dog is stopped"),
+            std::string::npos);
 }
 
 TEST(FaultsSst, KilledOwnerDeviceGivesADegradedReportAndExitOne) {

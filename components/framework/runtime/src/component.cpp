@@ -150,19 +150,12 @@ class Runner final : public ComponentContext {
     publish_status();
   }
 
+  // Under the status lock, so a state change is never overtaken by an older status.
   void publish_status() {
-    LifecycleState state{};
-    std::string error;
-    double measured = 0;
-    {
-      const std::lock_guard lock(status_mutex_);
-      if (!status_valid_) return;  // the first heartbeat says "configured"
-      state = status_state_;
-      error = status_error_;
-      measured = measured_rate_;
-    }
+    const std::lock_guard lock(status_mutex_);
+    if (!status_valid_) return;  // the first heartbeat says "configured"
     try {
-      heartbeat_.publish(state, rate_hz_, measured, error);
+      heartbeat_.publish(status_state_, rate_hz_, measured_rate_, status_error_);
     } catch (const std::exception& e) {
       log(fmt::format("heartbeat: {}", e.what()));
     }
