@@ -7,12 +7,35 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/launch/launch_file.hpp"
 
 namespace ethoarena::cli {
 namespace fs = std::filesystem;
+
+namespace {
+// The components the observer found lost during the run (report.json's `degraded` section).
+std::vector<std::string> report_losses(const fs::path& report) {
+  std::vector<std::string> out;
+  try {
+    std::ifstream in(report);
+    const auto j = nlohmann::json::parse(in);
+    if (!j.contains("degraded")) return out;
+    for (const auto& c : j.at("degraded").at("components")) {
+      out.push_back(
+          fmt::format("component '{}' lost from {:.1f} s to {:.1f} s ({}): {}",
+                      c.at("component").get<std::string>(), c.at("from").at("sim_s").get<double>(),
+                      c.at("to").at("sim_s").get<double>(), c.at("until").get<std::string>(),
+                      c.at("reason").get<std::string>()));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    out.push_back(fmt::format("report.json does not parse: {}", e.what()));
+  }
+  return out;
+}
+}  // namespace
 
 fs::path default_launch_file() {
   if (const char* dir = std::getenv("ETHOARENA_LAUNCH_DIR"); dir != nullptr && *dir != '\0') {
@@ -124,6 +147,16 @@ DistributedSstResult SstLaunch::wait(std::chrono::seconds time_limit) {
     fs::remove_all(out / "logs");
     fs::rename(log_dir_, out / "logs");
     log_dir_ = out / "logs";
+    // A degraded report (the run lost a component) is never a success, even where the launcher
+    // saw no failure (e.g. a component not heard from at the end).
+    result.degraded = report_losses(out / "report.json");
+    for (const auto& loss : result.degraded) {
+      if (!options_.quiet) std::fprintf(stderr, "sst: degraded run: %s\n", loss.c_str());
+    }
+    if (!result.degraded.empty() && result.exit_code == exit_code::kOk) {
+      result.exit_code = exit_code::kFailure;
+      result.failures.push_back("the report is degraded: " + result.degraded.front());
+    }
   } else {
     fs::remove_all(frames_dir_);
     if (r.signal != 0) {

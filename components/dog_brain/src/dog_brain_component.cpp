@@ -29,18 +29,28 @@ struct DogBrainComponent::Topics {
         // expire in the arena's cache while the arena waits for a paused peer. (A writer takes
         // a policy it does not set from its topic, so the topic goes without it.) In real time
         // stale commands must expire.
-        command(p, sst_dds::topics::kDogCommand, [lockstep] {
-          auto q = sst_dds::dog_command_qos();
-          if (lockstep) q.lifespan.reset();
-          return q;
-        }()),
+        command(p, sst_dds::topics::kDogCommand,
+                [lockstep] {
+                  auto q = sst_dds::dog_command_qos();
+                  if (lockstep) q.lifespan.reset();
+                  return q;
+                }()),
         state(p, sst_dds::topics::kDogState, sst_dds::dog_state_qos()),
         info(p, sst_dds::topics::kDogInfo, sst_dds::dog_info_qos()),
         profile(p, sst_dds::topics::kDogProfile, sst_dds::dog_profile_qos()),
         world_reader(world),
         profile_reader(profile),
         command_writer(command),
-        state_writer(state),
+        // The observer's timeline needs every step's state. Keep-last 1 lets a state the observer
+        // has not acknowledged yet (it is paused, docs/safety.md) be replaced by the next one;
+        // eight are more than a lock-step run ever has in flight. Late joiners still get the
+        // newest per instance from their own keep-last 1 readers.
+        state_writer(state,
+                     [] {
+                       auto q = sst_dds::dog_state_qos();
+                       q.depth = 8;
+                       return q;
+                     }()),
         info_writer(info) {}
   Topic<sst_dds::WorldUpdate> world;
   Topic<sst_dds::DogCommand> command;

@@ -196,11 +196,10 @@ void ObserverComponent::watch_peers(bool final) {
     if (!lost || said_goodbye || w.open_loss) continue;
     sst::ComponentLoss loss;
     loss.component = peer.name;
-    loss.reason =
-        !peer.last_error.empty()
-            ? fmt::format("error: {}", peer.last_error)
-            : fmt::format("no heartbeat for {:.1f} s (period {:.1f} s): killed or hung",
-                          peer.age_s, peer.period_s);
+    loss.reason = !peer.last_error.empty()
+                      ? fmt::format("error: {}", peer.last_error)
+                      : fmt::format("no heartbeat for {:.1f} s (period {:.1f} s): killed or hung",
+                                    peer.age_s, peer.period_s);
     loss.from = w.heard;
     w.open_loss = lost_.size();
     lost_.push_back(std::move(loss));

@@ -75,13 +75,13 @@ nlohmann::ordered_json degraded_json(const std::vector<ComponentLoss>& lost) {
                           {"to", instant_json(l.to)},
                           {"until", l.back ? "back" : "end of run"}});
   }
-  return {{"note",
-           "components were lost during the run: the figures after `from` lack their part"},
+  return {{"note", "components were lost during the run: the figures after `from` lack their part"},
           {"components", components}};
 }
 
 std::string degraded_text(const std::vector<ComponentLoss>& lost) {
-  std::string out = "DEGRADED RUN: components were lost; the figures after `from` lack their part\n";
+  std::string out =
+      "DEGRADED RUN: components were lost; the figures after `from` lack their part\n";
   for (const auto& l : lost) {
     out += fmt::format("  {:<10} lost from {:.1f} s ({}) to {} {:.1f} s ({}): {}\n", l.component,
                        l.from.sim_s, l.from.wall_utc, l.back ? "its return at" : "the end,",

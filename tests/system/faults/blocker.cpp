@@ -14,7 +14,9 @@ class Blocker final : public Component {
   void declare(Parameters& p) override {
     p.declare("block_s", 0.0, "seconds the first execution blocks the main thread (0: never)");
   }
-  void on_configure(ComponentContext& ctx) override { block_s_ = ctx.params().get_double("block_s"); }
+  void on_configure(ComponentContext& ctx) override {
+    block_s_ = ctx.params().get_double("block_s");
+  }
   void on_execute(ComponentContext& ctx, const Tick& /*tick*/) override {
     if (block_s_ <= 0) return;
     ctx.log("blocking the main thread");
@@ -30,8 +32,7 @@ class Blocker final : public Component {
 
 int main(int argc, char** argv) {
   Blocker blocker;
-  return run_component(blocker, argc, argv,
-                       {.name = "blocker",
-                        .description = "test fixture: blocks its main thread",
-                        .rate_hz = 20.0});
+  return run_component(
+      blocker, argc, argv,
+      {.name = "blocker", .description = "test fixture: blocks its main thread", .rate_hz = 20.0});
 }

@@ -53,8 +53,7 @@ launch::LaunchSpec BlockerLaunch(int domain, double heartbeat_period_s, double b
 struct Supervised {
   Supervised(int domain, double period_s, double block_s, const fs::path& dir)
       : launcher(BlockerLaunch(domain, period_s, block_s),
-                 {.log = [this](const std::string& line) { log += line + "\n"; },
-                  .log_dir = dir}),
+                 {.log = [this](const std::string& line) { log += line + "\n"; }, .log_dir = dir}),
         participant(test_participant(domain)),
         monitor(participant) {}
   // Supervises (the launcher's heartbeat checks run only while it does) until `pred(peer)` holds.
@@ -63,7 +62,8 @@ struct Supervised {
     const auto deadline = Clock::now() + timeout;
     while (Clock::now() < deadline && !launcher.outcome()) {
       if (auto p = monitor.peer("blocker"); p && pred(*p)) return p;
-      for (const auto& e : launcher.supervise(50ms)) exits.push_back(e);
+      for (const auto& e : launcher.supervise(50ms))
+        exits.push_back(e);
     }
     return std::nullopt;
   }
@@ -84,8 +84,8 @@ TEST(Faults, MainThreadBlockedForSixHeartbeatPeriodsKeepsItsHeartbeat) {
   const TempDir dir;
   Supervised s(160, 0.5, 3.0, dir.path());  // blocks 3 s = six periods of 0.5 s
   s.launcher.start();
-  const auto active = s.until(
-      [](const auto& p) { return p.state == runtime::LifecycleState::kActive; }, 30s);
+  const auto active =
+      s.until([](const auto& p) { return p.state == runtime::LifecycleState::kActive; }, 30s);
   ASSERT_TRUE(active) << s.log;
   const auto active_at = Clock::now();
   // Its first execution, 50 ms after activation, blocks the main thread until active_at + ~3 s.
@@ -99,7 +99,8 @@ TEST(Faults, MainThreadBlockedForSixHeartbeatPeriodsKeepsItsHeartbeat) {
       ever_not_alive = true;
     if (p->seq > seq) heartbeats += p->seq - seq;
     seq = p->seq;
-    for (const auto& e : s.launcher.supervise(50ms)) s.exits.push_back(e);
+    for (const auto& e : s.launcher.supervise(50ms))
+      s.exits.push_back(e);
   }
   EXPECT_FALSE(ever_not_alive);
   EXPECT_GE(heartbeats, 4U);  // one per 0.5 s while the main thread slept
@@ -131,7 +132,8 @@ TEST(Faults, PausedComponentIsStaleNotDeadAndOneThatStaysPausedIsKilledAfterFive
     const auto p = s.monitor.peer("blocker");
     stale = stale || (p && p->liveness == Liveness::kStale);
     dead = dead || (p && p->liveness == Liveness::kDead);
-    for (const auto& e : s.launcher.supervise(50ms)) s.exits.push_back(e);
+    for (const auto& e : s.launcher.supervise(50ms))
+      s.exits.push_back(e);
   }
   ASSERT_TRUE(s.launcher.kill("blocker", SIGCONT));
   EXPECT_TRUE(stale);
@@ -150,7 +152,8 @@ TEST(Faults, PausedComponentIsStaleNotDeadAndOneThatStaysPausedIsKilledAfterFive
   ASSERT_TRUE(s.launcher.kill("blocker", SIGSTOP));
   const auto hung_from = Clock::now();
   while (s.exits.empty() && Clock::now() < hung_from + 20s) {
-    for (const auto& e : s.launcher.supervise(100ms)) s.exits.push_back(e);
+    for (const auto& e : s.launcher.supervise(100ms))
+      s.exits.push_back(e);
   }
   const auto killed_after = Clock::now() - hung_from;
   ASSERT_EQ(s.exits.size(), 1U) << s.log;
@@ -191,7 +194,8 @@ class SimClock {
       }
       if (seen_s_ >= sim_s) return true;
       (void)reader_.wait_for_data(50ms);
-      for (const auto& e : launcher.supervise(0ms)) exits_.push_back(e);
+      for (const auto& e : launcher.supervise(0ms))
+        exits_.push_back(e);
     }
     return false;
   }
@@ -212,8 +216,8 @@ std::vector<launch::ComponentExit> Pause(launch::Launcher& launcher, const std::
   if (!launcher.kill(name, SIGSTOP)) return {{name, false, "not running"}};
   const auto until = Clock::now() + pause;
   while (Clock::now() < until && !launcher.outcome()) {
-    for (const auto& e : launcher.supervise(std::chrono::duration_cast<std::chrono::milliseconds>(
-             until - Clock::now())))
+    for (const auto& e : launcher.supervise(
+             std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now())))
       exits.push_back(e);
   }
   (void)launcher.kill(name, SIGCONT);
@@ -242,6 +246,7 @@ TEST(FaultsSst, ThreeSecondPausesOfArenaDogBrainAndObserverGiveTheInProcessRepor
   ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front())
                                  << "; logs in " << (dir / "distributed" / "logs");
   EXPECT_TRUE(result.failures.empty());
+  EXPECT_TRUE(result.degraded.empty());
   EXPECT_EQ(read_file(dir / "distributed" / "report.json"), expected);
   for (const char* f : {"report.txt", "timeline.csv", "plan_view.svg", "states.svg"}) {
     EXPECT_EQ(read_file(dir / "distributed" / f), read_file(dir / "inprocess" / f)) << f;
@@ -250,7 +255,7 @@ TEST(FaultsSst, ThreeSecondPausesOfArenaDogBrainAndObserverGiveTheInProcessRepor
   const std::string log = read_file(dir / "distributed" / "logs" / "launch.log");
   for (const auto& [name, at_s] : pauses) {
     EXPECT_NE(log.find("launch: '" + name + "' is silent"), std::string::npos) << name << "\n"
-                                                                                << log;
+                                                                               << log;
     EXPECT_NE(log.find("launch: '" + name + "' is heard again"), std::string::npos) << name;
   }
   EXPECT_EQ(log.find("heartbeat lost"), std::string::npos) << log;
@@ -274,6 +279,9 @@ TEST(FaultsSst, KilledOwnerDeviceGivesADegradedReportAndExitOne) {
   ASSERT_EQ(result.failures.size(), 1U);
   EXPECT_NE(result.failures[0].find("component 'owner' killed by signal 9"), std::string::npos)
       << result.failures[0];
+  ASSERT_EQ(result.degraded.size(), 1U);
+  EXPECT_NE(result.degraded[0].find("component 'owner' lost from"), std::string::npos)
+      << result.degraded[0];
 
   const auto report = nlohmann::json::parse(read_file(dir / "out" / "report.json"));
   ASSERT_TRUE(report.contains("degraded")) << report.dump(2);

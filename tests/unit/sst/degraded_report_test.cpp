@@ -12,11 +12,16 @@ namespace {
 
 RunResult WithLosses() {
   RunResult r = testing::standard_run();
-  r.lost.push_back({"owner", "no heartbeat for 5.1 s (period 1.0 s): killed or hung",
-                    {87.5, "2025-05-01T10:00:03.250Z"}, {840.0, "2025-05-01T10:00:20.125Z"},
+  r.lost.push_back({"owner",
+                    "no heartbeat for 5.1 s (period 1.0 s): killed or hung",
+                    {87.5, "2025-05-01T10:00:03.250Z"},
+                    {840.0, "2025-05-01T10:00:20.125Z"},
                     false});
-  r.lost.push_back({"dog_brain", "restarted (pid 10 → 11)", {100.3, "2025-05-01T10:00:04.000Z"},
-                    {101.0, "2025-05-01T10:00:05.500Z"}, true});
+  r.lost.push_back({"dog_brain",
+                    "restarted (pid 10 → 11)",
+                    {100.3, "2025-05-01T10:00:04.000Z"},
+                    {101.0, "2025-05-01T10:00:05.500Z"},
+                    true});
   return r;
 }
 
@@ -52,9 +57,10 @@ TEST(DegradedReport, TextShowsTheLossUnderTheHeader) {
   const auto block = text.find("DEGRADED RUN");
   ASSERT_NE(block, std::string::npos) << text;
   EXPECT_LT(block, text.find("Seconds per episode"));
-  EXPECT_NE(text.find("  owner      lost from 87.5 s (2025-05-01T10:00:03.250Z) to the end, 840.0 s "
-                      "(2025-05-01T10:00:20.125Z): no heartbeat for 5.1 s"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("  owner      lost from 87.5 s (2025-05-01T10:00:03.250Z) to the end, 840.0 s "
+                "(2025-05-01T10:00:20.125Z): no heartbeat for 5.1 s"),
+      std::string::npos)
       << text;
   EXPECT_NE(text.find("  dog_brain  lost from 100.3 s (2025-05-01T10:00:04.000Z) to its return at "
                       "101.0 s (2025-05-01T10:00:05.500Z): restarted"),

@@ -7,8 +7,8 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <mutex>
-#include <thread>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
@@ -181,8 +181,7 @@ class Runner final : public ComponentContext {
         const std::uint64_t executions = executions_.load();
         {
           const std::lock_guard status(status_mutex_);
-          measured_rate_ =
-              dt > 0 ? static_cast<double>(executions - executions_at_last) / dt : 0.0;
+          measured_rate_ = dt > 0 ? static_cast<double>(executions - executions_at_last) / dt : 0.0;
         }
         executions_at_last = executions;
         last = now;

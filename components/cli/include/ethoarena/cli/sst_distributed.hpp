@@ -43,6 +43,9 @@ struct DistributedSstResult {
   int exit_code = 0;  ///< 0 ok, 1 a component failed, 70 no report / time limit, 128+N signal N
   std::vector<std::string> failures;  ///< "component 'dog_brain' killed by signal 9 (Killed)", …
   bool report = false;                ///< the observer wrote this run's report to `out`
+  /// The report's `degraded` section, one line per lost component (empty: a complete run). A
+  /// degraded run exits 1 even where the launcher saw no failure.
+  std::vector<std::string> degraded;
   double wall_s = 0.0;
 };
 

@@ -57,7 +57,7 @@ class ObserverComponent final : public runtime::Component {
   struct PeerWatch {
     std::uint64_t seq = 0;
     std::uint32_t pid = 0;
-    sst::RunInstant heard;                ///< its last heartbeat
+    sst::RunInstant heard;                 ///< its last heartbeat
     std::optional<std::size_t> open_loss;  ///< index into lost_ while it is lost
   };
 

@@ -1,13 +1,13 @@
 #pragma once
 /// @file
 /// Per-peer alive/stale/dead judgement. The rule (docs/runtime.md, "Heartbeat and liveness"):
-/// a peer is **dead** when it said goodbye (its last heartbeat was its last word: `finalized`) and its writer is gone,
-/// or when nothing came from it for `dead_periods` of the period it announced; it is **stale**
-/// after `stale_periods` of silence, or as soon as DDS reports its writer lost (liveliness lease
-/// expired, no writers) or a missed deadline, until its next sample. DDS events alone never make a
-/// peer dead: over DDS a paused process (SIGSTOP, debugger, overloaded host) looks exactly like a
-/// killed one, and a pause shorter than `dead_periods` must be survived. Pure logic and
-/// thread-safe; HeartbeatMonitor feeds it from DDS.
+/// a peer is **dead** when it said goodbye (its last heartbeat was its last word: `finalized`) and
+/// its writer is gone, or when nothing came from it for `dead_periods` of the period it announced;
+/// it is **stale** after `stale_periods` of silence, or as soon as DDS reports its writer lost
+/// (liveliness lease expired, no writers) or a missed deadline, until its next sample. DDS events
+/// alone never make a peer dead: over DDS a paused process (SIGSTOP, debugger, overloaded host)
+/// looks exactly like a killed one, and a pause shorter than `dead_periods` must be survived. Pure
+/// logic and thread-safe; HeartbeatMonitor feeds it from DDS.
 
 #include <dds/dds.h>
 
