@@ -171,12 +171,22 @@ TEST(Faults, PausedComponentIsStaleNotDeadAndOneThatStaysPausedIsKilledAfterFive
 
 // --- the distributed SST --------------------------------------------------------------------
 
-cli::DistributedSstOptions ShortRun(int domain, const fs::path& out) {
+// The standard 14-minute test (8400 lock-step ticks, a few seconds): long enough that every
+// process has discovered every other before the first fault.
+cli::DistributedSstOptions StandardRun(int domain, const fs::path& out) {
   auto o = standard_options(domain, out);
-  o.scenario = (scenes() / "short.scenario").string();  // 70 s, 700 lock-step ticks
   o.frames = false;
   o.frame_rate = 0;
   return o;
+}
+
+// The launcher logged every component alive: from then on it judges their heartbeats.
+bool LauncherSeesAll(cli::SstLaunch& launch) {
+  const std::string log = read_file(launch.log_dir() / "launch.log");
+  return std::all_of(launch.launcher().spec().components.begin(),
+                     launch.launcher().spec().components.end(), [&](const auto& c) {
+                       return log.find("launch: '" + c.name + "' is alive") != std::string::npos;
+                     });
 }
 
 // The arena's clock as the lock-step clients see it (a plain reader: not a lock-step participant).
@@ -185,14 +195,17 @@ class SimClock {
   explicit SimClock(const runtime::Participant& p)
       : topic_(p, runtime::topics::kClockTick, runtime::preset(runtime::TopicKind::kParameter)),
         reader_(topic_) {}
-  // Supervises the launch until a tick at or after `sim_s` was published; false if it ended first.
-  bool supervise_until(launch::Launcher& launcher, double sim_s, std::chrono::seconds timeout) {
+  // Supervises the launch until a tick at or after `sim_s` was published (and `ready()` holds);
+  // false if it ended first.
+  bool supervise_until(
+      launch::Launcher& launcher, double sim_s, std::chrono::seconds timeout,
+      const std::function<bool()>& ready = [] { return true; }) {
     const auto deadline = Clock::now() + timeout;
     while (Clock::now() < deadline && !launcher.outcome()) {
       for (const auto& s : reader_.take(16)) {
         if (s.valid()) seen_s_ = std::max(seen_s_, static_cast<double>(s->sim_time_ns) * 1e-9);
       }
-      if (seen_s_ >= sim_s) return true;
+      if (seen_s_ >= sim_s && ready()) return true;
       (void)reader_.wait_for_data(50ms);
       for (const auto& e : launcher.supervise(0ms))
         exits_.push_back(e);
@@ -226,7 +239,7 @@ std::vector<launch::ComponentExit> Pause(launch::Launcher& launcher, const std::
 
 TEST(FaultsSst, ThreeSecondPausesOfArenaDogBrainAndObserverGiveTheInProcessReport) {
   const fs::path dir = fresh_dir("faults_pauses");
-  const auto options = ShortRun(162, dir / "distributed");
+  const auto options = StandardRun(162, dir / "distributed");
   const std::string expected = in_process_report(options, dir / "inprocess");
   const auto participant = test_participant(162);
   SimClock clock(participant);
@@ -234,9 +247,9 @@ TEST(FaultsSst, ThreeSecondPausesOfArenaDogBrainAndObserverGiveTheInProcessRepor
   launch.start();
   launch::Launcher& launcher = launch.launcher();
   const std::vector<std::pair<std::string, double>> pauses = {
-      {"arena", 10.0}, {"dog_brain", 25.0}, {"observer", 40.0}};
+      {"arena", 150.0}, {"dog_brain", 400.0}, {"observer", 650.0}};
   for (const auto& [name, at_s] : pauses) {
-    ASSERT_TRUE(clock.supervise_until(launcher, at_s, 60s))
+    ASSERT_TRUE(clock.supervise_until(launcher, at_s, 60s, [&] { return LauncherSeesAll(launch); }))
         << "no tick at " << at_s << " s; logs in " << launch.log_dir();
     const auto exits = Pause(launcher, name, 3s);
     EXPECT_TRUE(exits.empty()) << name << ": " << (exits.empty() ? "" : exits[0].reason);
@@ -265,12 +278,14 @@ TEST(FaultsSst, ThreeSecondPausesOfArenaDogBrainAndObserverGiveTheInProcessRepor
 
 TEST(FaultsSst, KilledOwnerDeviceGivesADegradedReportAndExitOne) {
   const fs::path dir = fresh_dir("faults_degraded");
-  const auto options = ShortRun(163, dir / "out");
+  const auto options = StandardRun(163, dir / "out");
   const auto participant = test_participant(163);
   SimClock clock(participant);
   cli::SstLaunch launch(options);
   launch.start();
-  ASSERT_TRUE(clock.supervise_until(launch.launcher(), 15.0, 60s)) << launch.log_dir();
+  ASSERT_TRUE(clock.supervise_until(launch.launcher(), 200.0, 60s, [&] {
+    return LauncherSeesAll(launch);
+  })) << launch.log_dir();
   const double killed_at_s = clock.seen_s();
   ASSERT_TRUE(launch.launcher().kill("owner", SIGKILL));
   const auto result = launch.wait(120s);
@@ -289,12 +304,12 @@ TEST(FaultsSst, KilledOwnerDeviceGivesADegradedReportAndExitOne) {
   ASSERT_EQ(lost.size(), 1U) << report["degraded"].dump(2);
   EXPECT_EQ(lost[0]["component"], "owner");
   EXPECT_EQ(lost[0]["until"], "end of run");
-  // From its last heartbeat (at most a period before the kill) to the end of the 70 s scenario.
+  // From its last heartbeat (at most a period before the kill) to the end of the 840 s scenario.
   const double from_s = lost[0]["from"]["sim_s"];
   const double to_s = lost[0]["to"]["sim_s"];
   EXPECT_GE(from_s, 0.0);
   EXPECT_LE(from_s, killed_at_s + 1.0);
-  EXPECT_NEAR(to_s, 70.0, 0.15);
+  EXPECT_NEAR(to_s, 840.0, 0.15);
   const std::string from_wall = lost[0]["from"]["wall_utc"];
   const std::string to_wall = lost[0]["to"]["wall_utc"];
   EXPECT_EQ(from_wall.size(), std::string("2025-01-01T00:00:00.000Z").size()) << from_wall;
