@@ -144,7 +144,13 @@ TEST(Faults, PausedComponentIsStaleNotDeadAndOneThatStaysPausedIsKilledAfterFive
   EXPECT_TRUE(s.launcher.running("blocker"));
   EXPECT_TRUE(s.launcher.failures().empty()) << s.log;
   EXPECT_NE(s.log.find("launch: 'blocker' is silent"), std::string::npos) << s.log;
-  EXPECT_NE(s.log.find("launch: 'blocker' is heard again"), std::string::npos) << s.log;
+  // The launcher judges at its next supervision step.
+  EXPECT_TRUE(s.until(
+      [&](const auto&) {
+        return s.log.find("launch: 'blocker' is heard again") != std::string::npos;
+      },
+      5s))
+      << s.log;
 
   // Paused for good: hung, killed once five periods (5 s) passed without a heartbeat.
   hb = s.fresh_heartbeat(hb->seq);
