@@ -45,8 +45,11 @@ struct LaunchOptions {
   /// Each component's stdout and stderr go to `log_dir/<name>.log` (appended to on a restart);
   /// empty: they share the launcher's.
   std::filesystem::path log_dir;
-  /// Watch heartbeats (startup timeout, hung processes). Off only where the launcher cannot reach
-  /// the components over DDS (e.g. they run in other network namespaces); exits are always watched.
+  /// Watch heartbeats (startup timeout, hung processes). A running component whose heartbeat is
+  /// dead — none for five of the periods it announces — is hung and killed; a stale one (a shorter
+  /// silence: paused, overloaded) is only logged ("is silent", "is heard again"). Off only where
+  /// the launcher cannot reach the components over DDS (e.g. they run in other network
+  /// namespaces); exits are always watched.
   bool watch_heartbeats = true;
 };
 
