@@ -20,16 +20,32 @@ using Clock = std::chrono::steady_clock;
 }  // namespace
 
 struct DogBrainComponent::Topics {
-  explicit Topics(const runtime::Participant& p)
+  Topics(const runtime::Participant& p, bool lockstep)
       : world(p, sst_dds::topics::world),
-        command(p, sst_dds::topics::dog_command),
+        // Lock-step: a command names its tick and the arena waits for exactly that one, also
+        // across a pause of either process (docs/safety.md); the 300 ms lifespan would let it
+        // expire in the arena's cache while the arena waits for a paused peer. (A writer takes
+        // a policy it does not set from its topic, so the topic goes without it.) In real time
+        // stale commands must expire.
+        command(p, sst_dds::topics::dog_command.name,
+                lockstep ? runtime::without_lifespan(sst_dds::topics::dog_command.qos)
+                         : sst_dds::topics::dog_command.qos),
         state(p, sst_dds::topics::dog_state),
         info(p, sst_dds::topics::dog_info),
         profile(p, sst_dds::topics::dog_profile),
         world_reader(world),
         profile_reader(profile),
         command_writer(command),
-        state_writer(state),
+        // The observer's timeline needs every step's state. Keep-last 1 lets a state the observer
+        // has not acknowledged yet (it is paused, docs/safety.md) be replaced by the next one;
+        // eight are more than a lock-step run ever has in flight. Late joiners still get the
+        // newest per instance from their own keep-last 1 readers.
+        state_writer(state,
+                     [] {
+                       auto q = sst_dds::dog_state_qos();
+                       q.depth = 8;
+                       return q;
+                     }()),
         info_writer(info) {}
   Topic<sst_dds::WorldUpdate> world;
   Topic<sst_dds::DogCommand> command;
@@ -66,7 +82,8 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
   profile.validate();
   model_ = std::make_unique<sst::DogModel>(sst::DogModel::load(in.model, profile, in.seed));
   model_->automaton().enable_trace(true);
-  topics_ = std::make_unique<Topics>(ctx.participant());
+  topics_ = std::make_unique<Topics>(ctx.participant(),
+                                     ctx.clock_mode() == runtime::ClockMode::kLockstep);
   publish_info();
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
     ctx.on_data(topics_->world_reader, [this, &ctx] {
