@@ -40,12 +40,7 @@ struct DogBrainComponent::Topics {
         // has not acknowledged yet (it is paused, docs/safety.md) be replaced by the next one;
         // eight are more than a lock-step run ever has in flight. Late joiners still get the
         // newest per instance from their own keep-last 1 readers.
-        state_writer(state,
-                     [] {
-                       auto q = sst_dds::dog_state_qos();
-                       q.depth = 8;
-                       return q;
-                     }()),
+        state_writer(state, runtime::with_depth(sst_dds::topics::dog_state.qos, 8)),
         info_writer(info) {}
   Topic<sst_dds::WorldUpdate> world;
   Topic<sst_dds::DogCommand> command;

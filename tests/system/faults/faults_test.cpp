@@ -199,7 +199,7 @@ bool LauncherSeesAll(cli::SstLaunch& launch) {
 class SimClock {
  public:
   explicit SimClock(const runtime::Participant& p)
-      : topic_(p, runtime::topics::kClockTick, runtime::preset(runtime::TopicKind::kParameter)),
+      : topic_(p, runtime::topics::clock_tick),
         reader_(topic_) {}
   // Supervises the launch until a tick at or after `sim_s` was published (and `ready()` holds);
   // false if it ended first.
