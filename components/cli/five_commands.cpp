@@ -15,6 +15,7 @@
 #include "ethoarena/five/bench.hpp"
 #include "ethoarena/five/linguistic.hpp"
 #include "ethoarena/five/plot.hpp"
+#include "ethoarena/friq/bench.hpp"
 
 namespace ethoarena::cli {
 
@@ -159,7 +160,11 @@ void add_five_commands(CLI::App& app, Context& context) {
       o.scaling = false;
     }
     if (*no_scaling) o.scaling = false;
-    std::printf("%s", five::bench::format(five::bench::run(o)).c_str());
+    // The cart-pole rows (friq::QModel on FIVE's kernels) first, then FIVE's own.
+    auto rows = friq::bench::run(o);
+    for (auto& row : five::bench::run(o))
+      rows.push_back(std::move(row));
+    std::printf("%s", five::bench::format(rows).c_str());
     context.exit_code = exit_code::kOk;
   });
 }

@@ -10,16 +10,17 @@ add_library(ethoarena_five
   src/kernels.cpp
   src/reasoner.cpp
   src/conclusion_table.cpp
-  src/q_model.cpp
   src/fll.cpp
   src/rule_table.cpp
-  src/presets.cpp
   src/plot.cpp
   src/bench.cpp)
 add_library(ethoarena::five ALIAS ethoarena_five)
 target_include_directories(ethoarena_five PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ethoarena_five PUBLIC ethoarena_common)
 # sqrt without errno lets the compiler vectorise the distance kernels; results are unchanged for the
-# non-negative arguments the kernels pass. The hot kernels are multi-versioned (AVX2/AVX-512/baseline)
-# and the loader picks one at run time.
-target_compile_options(ethoarena_five PRIVATE -fno-math-errno -ffp-contract=off)
+# non-negative arguments the kernels pass. The hot kernels (include/ethoarena/five/kernels.hpp) are
+# multi-versioned (AVX2/AVX-512/baseline) and picked at run time. Libraries that combine kernel
+# results bit-exactly (core/friq's Q model) compile with ETHOARENA_FIVE_KERNEL_FLAGS too.
+set(ETHOARENA_FIVE_KERNEL_FLAGS -fno-math-errno -ffp-contract=off CACHE INTERNAL
+    "Compile flags of FIVE's kernels and of the code that combines their results")
+target_compile_options(ethoarena_five PRIVATE ${ETHOARENA_FIVE_KERNEL_FLAGS})

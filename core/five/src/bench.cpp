@@ -9,7 +9,6 @@
 #include <random>
 
 #include "ethoarena/five/conclusion_table.hpp"
-#include "ethoarena/five/presets.hpp"
 #include "ethoarena/five/reasoner.hpp"
 #include "ethoarena/five/reference.hpp"
 #include "fmt/format.h"
@@ -19,41 +18,6 @@ namespace ethoarena::five::bench {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// Seconds of CPU time of this thread: on a shared machine wall time mostly measures the others.
-double thread_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-// CPU ns per call of f, repeated until min_seconds have passed (at least one call). The results
-// are summed into `sink` so the calls cannot be optimised away.
-template <class F>
-double time_ns(F&& f, double min_seconds, double& sink) {
-  sink += f();  // warm-up
-  std::size_t calls = 0;
-  const double start = thread_seconds();
-  double elapsed = 0;
-  std::size_t batch = 1;
-  while (elapsed < min_seconds) {
-    for (std::size_t i = 0; i < batch; ++i)
-      sink += f();
-    calls += batch;
-    elapsed = thread_seconds() - start;
-    batch = std::min<std::size_t>(batch * 2, 1 << 16);
-  }
-  return elapsed * 1e9 / double(calls);
-}
-
-std::vector<double> random_q(std::size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> d(-1000, 1000);
-  std::vector<double> q(n);
-  for (auto& v : q)
-    v = d(rng);
-  return q;
-}
 
 // Triangle partitions with `terms` Ruspini sets on a 1001-point universe [0, 1].
 VagueEnvironment ruspini_ve(std::size_t terms) {
@@ -93,86 +57,39 @@ std::vector<std::vector<double>> observations(const RuleBase& rb, std::size_t n,
   return xs;
 }
 
-void conclusion_rows(std::vector<Row>& rows, const std::string& name, const RuleBase& rb,
-                     const Options& o, double& sink) {
+}  // namespace
+
+double thread_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+std::vector<double> random_q(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> d(-1000, 1000);
+  std::vector<double> q(n);
+  for (auto& v : q)
+    v = d(rng);
+  return q;
+}
+
+Row conclusion_row(const std::string& name, const RuleBase& rb, const Options& o, double& sink) {
   const auto xs = observations(rb, 64, 5);
   std::size_t i = 0;
   const Reasoner r(rb);
   const double ref =
       time_ns([&] { return reference::conclude(rb, xs[i++ % xs.size()]); }, o.min_seconds, sink);
   const double opt = time_ns([&] { return r.conclude(xs[i++ % xs.size()]); }, o.min_seconds, sink);
-  rows.push_back({name, ref, opt, fmt::format("kernel {}", r.kernel_name())});
+  return {name, ref, opt, fmt::format("kernel {}", r.kernel_name())};
 }
-
-}  // namespace
 
 std::vector<Row> run(const Options& o) {
   std::vector<Row> rows;
   double sink = 0;
 
-  // FRIQ best action over 21 actions on the full 2268-rule cart-pole grid.
-  {
-    const auto q = random_q(2268, 1);
-    const RuleBase rb = presets::cartpole_full_grid_rule_base(q);
-    QModelOptions cold_opt;
-    cold_opt.weight_cache_bytes = 0;
-    const QModel cold = presets::cartpole_full_grid(q, cold_opt);
-    QModelOptions per_rule_opt = cold_opt;
-    per_rule_opt.group_weights = false;
-    const QModel per_rule = presets::cartpole_full_grid(q, per_rule_opt);
-    const QModel cached = presets::cartpole_full_grid(q);
-    const std::vector<double> s = {0, -1, -0.1571, -1};
-    const auto& acts = cold.actions();
-    const double ref = time_ns(
-        [&] {
-          std::size_t best = 0;
-          double bq = -std::numeric_limits<double>::infinity();
-          for (std::size_t v = 0; v < acts.size(); ++v) {
-            const double x[] = {s[0], s[1], s[2], s[3], acts[v]};
-            const double y = reference::conclude(rb, x);
-            if (y > bq) {
-              bq = y;
-              best = v;
-            }
-          }
-          return double(best);
-        },
-        o.min_seconds, sink);
-    const double c = time_ns([&] { return double(cold.best_action(s)); }, o.min_seconds, sink);
-    const double pr = time_ns([&] { return double(per_rule.best_action(s)); }, o.min_seconds, sink);
-    const double w = time_ns([&] { return double(cached.best_action(s)); }, o.min_seconds, sink);
-    QModel learning = presets::cartpole_full_grid(q);
-    double dq = 0;
-    const double wq = time_ns(
-        [&] {
-          learning.set_q(17, dq += 1e-3);
-          return double(learning.best_action(s));
-        },
-        o.min_seconds, sink);
-    rows.push_back({"best action, 21 actions, 2268 rules (cold)", ref, c,
-                    fmt::format("QModel, no weight cache, weights shared per state group ({:.1f}x "
-                                "the per-rule rows, {:.1f} us)",
-                                pr / c, pr / 1000)});
-    rows.push_back({"best action, 21 actions, 2268 rules (repeated state, q changed)", ref, wq,
-                    "QModel, cached weights, 21 weighted sums"});
-    rows.push_back({"best action, 21 actions, 2268 rules (repeated state, q unchanged)", ref, w,
-                    "QModel, cached action values"});
-  }
-
-  conclusion_rows(rows, "conclusion, 10 antecedents, 11 rules", random_rule_base(10, 11, 2, 0.3), o,
-                  sink);
-  {
-    // 182 rules of the cart-pole grid (the size of the reference FRIQ base), 5 antecedents.
-    std::vector<std::size_t> idx(2268);
-    std::iota(idx.begin(), idx.end(), 0);
-    std::shuffle(idx.begin(), idx.end(), std::mt19937_64(3));
-    const RuleBase full = presets::cartpole_full_grid_rule_base(random_q(2268, 4));
-    auto ves = full.antecedent_ves();
-    RuleBase rb(ves);
-    for (std::size_t k = 0; k < 182; ++k)
-      rb.add_rule(full.antecedents(idx[k]), full.consequent(idx[k]));
-    conclusion_rows(rows, "conclusion, 5 antecedents, 182 rules", rb, o, sink);
-  }
+  rows.push_back(conclusion_row("conclusion, 10 antecedents, 11 rules",
+                                random_rule_base(10, 11, 2, 0.3), o, sink));
   {
     const RuleBase rb = random_rule_base(1, 9, 6, 0.0);
     const Reasoner r(rb);

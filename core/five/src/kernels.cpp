@@ -1,4 +1,4 @@
-#include "kernels.hpp"
+#include "ethoarena/five/kernels.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <type_traits>
 
-namespace ethoarena::five::detail {
+namespace ethoarena::five::kernels {
 
 namespace {
 
@@ -619,9 +619,9 @@ double dot(Isa isa, const double* w, const double* q, std::size_t n) noexcept {
   return dot_baseline(w, q, n);
 }
 
-}  // namespace ethoarena::five::detail
+}  // namespace ethoarena::five::kernels
 
-namespace ethoarena::five::detail {
+namespace ethoarena::five::kernels {
 
 void action_rows(Isa isa, const double* base, const double* a, const double* av, std::size_t stride,
                  std::size_t n, Power p, double* w, double* den, unsigned char* row_hit) noexcept {
@@ -708,4 +708,4 @@ void normalised_weights(Isa isa, const double* x, double* w, std::size_t n, Powe
     w[k] /= sum;
 }
 
-}  // namespace ethoarena::five::detail
+}  // namespace ethoarena::five::kernels

@@ -7,8 +7,6 @@
 
 #include "conclusion.hpp"
 #include "ethoarena/common/error.hpp"
-#include "isa.hpp"
-#include "kernels.hpp"
 
 namespace ethoarena::five {
 
@@ -20,8 +18,8 @@ constexpr std::uint32_t kDontCare = std::numeric_limits<std::uint32_t>::max();
 struct Reasoner::Impl {
   RuleBase rb;
   ReasonerOptions options;
-  detail::Isa isa;
-  detail::Power power;
+  kernels::Isa isa;
+  kernels::Power power;
   bool any_infinite = false;
   std::vector<std::vector<double>> ve_cache;          // [dim][rule]: VE value, NaN = don't care
   std::vector<std::vector<std::uint32_t>> idx_cache;  // [dim][rule]: aligned index (Inf-VE dims)
@@ -33,8 +31,8 @@ struct Reasoner::Impl {
   Impl(RuleBase r, ReasonerOptions o)
       : rb(std::move(r)),
         options(o),
-        isa(detail::isa_for(o.kernel)),
-        power(detail::Power::of(rb.lambda())) {
+        isa(kernels::isa_for(o.kernel)),
+        power(kernels::Power::of(rb.lambda())) {
     const std::size_t m = rb.dims();
     for (std::size_t i = 0; i < m; ++i)
       any_infinite = any_infinite || rb.antecedent_ve(i).is_infinite();
@@ -80,7 +78,7 @@ struct Reasoner::Impl {
       if (std::isnan(x[i])) continue;
       const auto& ve = rb.antecedent_ve(i);
       const double o = ve.values()[ve.universe().align_unchecked(x[i], options.alignment)];
-      detail::accumulate_squares(isa, acc.data(), ve_cache[i].data(), o, n);
+      kernels::accumulate_squares(isa, acc.data(), ve_cache[i].data(), o, n);
     }
   }
 
@@ -115,7 +113,7 @@ struct Reasoner::Impl {
       return detail::conclude_from_distances(rb, scratch);
     }
     squared(x);
-    const auto s = detail::shepard(isa, acc.data(), values.data(), rb.size(), power);
+    const auto s = kernels::shepard(isa, acc.data(), values.data(), rb.size(), power);
     double y = kNaN;
     if (s.hits > 0) {
       y = s.hit_sum / s.hits;
@@ -138,7 +136,7 @@ struct Reasoner::Impl {
       return;
     }
     squared(x);
-    detail::normalised_weights(isa, acc.data(), out.data(), rb.size(), power);
+    kernels::normalised_weights(isa, acc.data(), out.data(), rb.size(), power);
   }
 };
 
@@ -198,7 +196,7 @@ const RuleBase& Reasoner::rule_base() const noexcept {
   return impl_->rb;
 }
 const char* Reasoner::kernel_name() const noexcept {
-  return detail::isa_name(impl_->isa);
+  return kernels::isa_name(impl_->isa);
 }
 
 }  // namespace ethoarena::five

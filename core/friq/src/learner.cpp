@@ -195,7 +195,7 @@ ConstructionResult FriqLearner::construct(
 }
 
 EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules, QOptions q) {
-  const five::QModel model = make_q_model(problem, rules, q);
+  const QModel model = make_q_model(problem, rules, q);
   const auto env = problem.environment();
   EvaluationResult result;
   Observation s = env->reset(0);

@@ -8,8 +8,8 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/five/colon.hpp"
-#include "ethoarena/five/presets.hpp"
 #include "ethoarena/friq/environments.hpp"
+#include "ethoarena/friq/presets.hpp"
 
 namespace ethoarena::friq {
 
@@ -54,9 +54,9 @@ Problem cartpole() {
   p.title = "FRIQ cart-pole (Barto-Sutton-Anderson, 21 graded forces, start [1, 0, 0, 0])";
   p.make_environment = [] { return std::make_unique<CartPoleFriq>(); };
   // Grids, universes and steepness come from five::presets, their one home.
-  const auto grids = five::presets::cartpole_state_grids();
-  const auto universes = five::presets::cartpole_state_universes();
-  const auto scalings = five::presets::cartpole_state_scalings();
+  const auto grids = presets::cartpole_state_grids();
+  const auto universes = presets::cartpole_state_universes();
+  const auto scalings = presets::cartpole_state_scalings();
   const std::array<std::pair<const char*, const char*>, 4> names{{
       {"s1", "shift of the cart"},
       {"s2", "velocity of the cart"},
@@ -76,13 +76,13 @@ Problem cartpole() {
     p.states.push_back({names[i].first, names[i].second, grids[i], insertion_epsilon[i],
                         scalings[i], universes[i].points(), labels[i]});
   }
-  const auto actions = five::presets::cartpole_actions();
+  const auto actions = presets::cartpole_actions();
   p.action = {"a",
               "compensation action of the cart",
               actions,
               0.1,
-              five::presets::cartpole_action_scaling(),
-              five::presets::cartpole_action_universe().points(),
+              presets::cartpole_action_scaling(),
+              presets::cartpole_action_universe().points(),
               action_labels(actions.size())};
   p.quantise = quantise_cartpole_friq;
   p.parameters = LearningParameters{};

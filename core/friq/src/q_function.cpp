@@ -17,7 +17,7 @@ five::VagueEnvironment vague_environment_of(const Dimension& dim) {
 
 }  // namespace
 
-five::QModel make_q_model(const Problem& problem, const RuleBase& rules, QOptions options) {
+QModel make_q_model(const Problem& problem, const RuleBase& rules, QOptions options) {
   if (rules.antecedent_count() != problem.antecedent_count()) {
     throw Error(ErrorCategory::kValidation,
                 fmt::format("rule base has {} antecedents, {} needs {}", rules.antecedent_count(),
@@ -26,10 +26,10 @@ five::QModel make_q_model(const Problem& problem, const RuleBase& rules, QOption
   std::vector<five::VagueEnvironment> states;
   for (const auto& dim : problem.states)
     states.push_back(vague_environment_of(dim));
-  five::QModelOptions model_options;
+  QModelOptions model_options;
   if (!options.cache) model_options.weight_cache_bytes = 0;
-  five::QModel model(std::move(states), vague_environment_of(problem.action), problem.action.values,
-                     model_options);
+  QModel model(std::move(states), vague_environment_of(problem.action), problem.action.values,
+               model_options);
   const std::size_t m = problem.state_count();
   for (std::size_t k = 0; k < rules.size(); ++k) {
     const auto a = rules.antecedents(k);
@@ -38,7 +38,7 @@ five::QModel make_q_model(const Problem& problem, const RuleBase& rules, QOption
   return model;
 }
 
-RuleBase rules_of(const five::QModel& model) {
+RuleBase rules_of(const QModel& model) {
   const std::size_t m = model.state_dims();
   RuleBase rules(m + 1);
   std::vector<double> row(m + 1);

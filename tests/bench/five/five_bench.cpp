@@ -1,4 +1,5 @@
-// FIVE benchmarks (docs/perf.md, section FIVE). Run: build/bin/five_bench
+// FIVE benchmarks (docs/perf.md, section FIVE). Run: build/bin/five_bench. The rows on the FRIQ
+// cart-pole model (BestAction*, Conclusion182x5*) are in friq_bench (tests/bench/friq).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -9,7 +10,6 @@
 
 #include "ethoarena/five/conclusion_table.hpp"
 #include "ethoarena/five/linguistic.hpp"
-#include "ethoarena/five/presets.hpp"
 #include "ethoarena/five/reasoner.hpp"
 #include "ethoarena/five/reference.hpp"
 #include "ethoarena/five/rule_table.hpp"
@@ -21,82 +21,6 @@
 namespace five = ethoarena::five;
 
 namespace {
-
-std::vector<double> RandomQ(std::size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> d(-1000, 1000);
-  std::vector<double> q(n);
-  for (auto& v : q)
-    v = d(rng);
-  return q;
-}
-
-const std::vector<double> kState = {0, -1, -0.1571, -1};
-
-void BestActionReference(benchmark::State& st) {
-  const auto rb = five::presets::cartpole_full_grid_rule_base(RandomQ(2268, 1));
-  const auto acts = five::presets::cartpole_actions();
-  for (auto _ : st) {
-    std::size_t best = 0;
-    double bq = -std::numeric_limits<double>::infinity();
-    for (std::size_t v = 0; v < acts.size(); ++v) {
-      const double x[] = {kState[0], kState[1], kState[2], kState[3], acts[v]};
-      const double y = five::reference::conclude(rb, x);
-      if (y > bq) {
-        bq = y;
-        best = v;
-      }
-    }
-    benchmark::DoNotOptimize(best);
-  }
-}
-BENCHMARK(BestActionReference)->Unit(benchmark::kMicrosecond)->Iterations(3);
-
-// Best action on the full grid without the weight cache; `o` picks the path measured.
-void RunBestActionCold(benchmark::State& st, five::QModelOptions o) {
-  o.weight_cache_bytes = 0;
-  const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1), o);
-  for (auto _ : st)
-    benchmark::DoNotOptimize(q.best_action(kState));
-}
-
-void BestActionQModelCold(benchmark::State& st) {
-  RunBestActionCold(st, {});
-}
-BENCHMARK(BestActionQModelCold)->Unit(benchmark::kMicrosecond);
-
-void BestActionQModelColdPerRuleRows(benchmark::State& st) {
-  five::QModelOptions o;
-  o.group_weights = false;
-  RunBestActionCold(st, o);
-}
-BENCHMARK(BestActionQModelColdPerRuleRows)->Unit(benchmark::kMicrosecond);
-
-void BestActionQModelColdBaselineKernel(benchmark::State& st) {
-  five::QModelOptions o;
-  o.kernel = five::Kernel::kBaseline;
-  RunBestActionCold(st, o);
-}
-BENCHMARK(BestActionQModelColdBaselineKernel)->Unit(benchmark::kMicrosecond);
-
-void BestActionQModelCachedState(benchmark::State& st) {
-  const auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1));
-  for (auto _ : st)
-    benchmark::DoNotOptimize(q.best_action(kState));
-}
-BENCHMARK(BestActionQModelCachedState)->Unit(benchmark::kMicrosecond);
-
-// The FRIQ learning case: the state repeats but a q changes between calls (weights stay cached,
-// the 21 weighted sums are recomputed).
-void BestActionQModelCachedWeightsQChanged(benchmark::State& st) {
-  auto q = five::presets::cartpole_full_grid(RandomQ(2268, 1));
-  double v = 0;
-  for (auto _ : st) {
-    q.set_q(17, v += 1e-3);
-    benchmark::DoNotOptimize(q.best_action(kState));
-  }
-}
-BENCHMARK(BestActionQModelCachedWeightsQChanged)->Unit(benchmark::kMicrosecond);
 
 five::VagueEnvironment Ruspini(std::size_t terms) {
   std::vector<five::ScalingPoint> p;
@@ -132,17 +56,6 @@ std::vector<std::vector<double>> Observations(const five::RuleBase& rb, std::siz
   return xs;
 }
 
-// The 182-rule base of the reference FRIQ run (tests/data/five), 5 antecedents.
-five::RuleBase Cartpole182() {
-  const auto t = five::load_rule_table(std::string(ETHOARENA_TEST_DATA_DIR) +
-                                       "/five/cartpole_58ep_rulebase.txt");
-  auto ves = five::presets::cartpole_state_ves();
-  ves.push_back(five::presets::cartpole_action_ve());
-  five::RuleBase rb(ves);
-  five::add_rules(rb, t);
-  return rb;
-}
-
 template <class F>
 void Loop(benchmark::State& st, const std::vector<std::vector<double>>& xs, F&& f) {
   std::size_t i = 0;
@@ -161,17 +74,6 @@ void Conclusion10x11Reasoner(benchmark::State& st) {
   Loop(st, Observations(rb, 64), [&](const auto& x) { return r.conclude(x); });
 }
 BENCHMARK(Conclusion10x11Reasoner);
-void Conclusion182x5Reference(benchmark::State& st) {
-  const auto rb = Cartpole182();
-  Loop(st, Observations(rb, 64), [&](const auto& x) { return five::reference::conclude(rb, x); });
-}
-BENCHMARK(Conclusion182x5Reference);
-void Conclusion182x5Reasoner(benchmark::State& st) {
-  const auto rb = Cartpole182();
-  const five::Reasoner r(rb);
-  Loop(st, Observations(rb, 64), [&](const auto& x) { return r.conclude(x); });
-}
-BENCHMARK(Conclusion182x5Reasoner);
 void Conclusion1dLookUpTable(benchmark::State& st) {
   const auto rb = RandomRuleBase(1, 9, 6);
   const five::ConclusionTable t{five::Reasoner(rb)};

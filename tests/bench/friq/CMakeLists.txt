@@ -1,1 +1,1 @@
-ethoarena_benchmark(friq_bench SOURCES friq_bench.cpp LIBS ethoarena_friq)
+ethoarena_benchmark(friq_bench SOURCES friq_bench.cpp cartpole_model_bench.cpp LIBS ethoarena_friq)

@@ -1,5 +1,8 @@
-// One contract, many implementations: every optimised path must reproduce the reference path
-// (five::reference, argmin alignment) on random rule bases with NaN antecedents.
+// One contract, many implementations: every optimised path of FIVE must reproduce the reference
+// path (five::reference, argmin alignment) on random rule bases with NaN antecedents
+// (equivalence.hpp; friq::QModel runs the same check in tests/unit/friq).
+#include "equivalence.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,28 +11,18 @@
 #include <string>
 
 #include "ethoarena/five/conclusion_table.hpp"
-#include "ethoarena/five/q_model.hpp"
 #include "ethoarena/five/reasoner.hpp"
 #include "ethoarena/five/reference.hpp"
-#include "random_rule_base.hpp"
 
 namespace ethoarena::five {
 namespace {
 
+using testing::Cases;
+using testing::Engine;
+using testing::ExpectMatchesReference;
+using testing::Implementation;
 using testing::RandomSpec;
-
-// An implementation under test, built from a rule base.
-struct Engine {
-  std::function<double(std::span<const double>)> conclude;
-  std::function<std::vector<double>(std::span<const double>)> weights;    // may be empty
-  std::function<std::vector<double>(std::span<const double>)> distances;  // may be empty
-};
-
-struct Implementation {
-  std::string name;
-  std::function<bool(const RandomSpec&)> supports;
-  std::function<Engine(const RuleBase&)> make;
-};
+using testing::SameOrBothNaN;
 
 Implementation ReferenceWith(Alignment a, std::string name) {
   return {std::move(name),
@@ -75,34 +68,6 @@ Implementation Table() {
           }};
 }
 
-// QModel: the last dimension is the action (singleton consequents, finite VEs only).
-Implementation QModelWith(std::size_t cache_bytes, std::string name,
-                          Kernel kernel = Kernel::kAuto) {
-  return {std::move(name),
-          [](const RandomSpec& s) { return !s.consequent_ve && !s.infinite && s.dims >= 2; },
-          [cache_bytes, kernel](const RuleBase& rb) {
-            std::vector<VagueEnvironment> states(rb.antecedent_ves().begin(),
-                                                 rb.antecedent_ves().end() - 1);
-            const auto& ave = rb.antecedent_ves().back();
-            // A few actions on the action universe, so best_action's cache path runs too.
-            std::vector<double> acts = {ave.universe().front(),
-                                        ave.universe()[ave.universe().size() / 3],
-                                        ave.universe().back()};
-            QModelOptions o;
-            o.weight_cache_bytes = cache_bytes;
-            o.kernel = kernel;
-            auto q = std::make_shared<QModel>(states, ave, acts, o);
-            const std::size_t m = rb.dims() - 1;
-            for (std::size_t k = 0; k < rb.size(); ++k) {
-              const auto a = rb.antecedents(k);
-              q->add_rule(a.first(m), a[m], rb.consequent(k));
-            }
-            return Engine{[q, m](auto x) { return q->evaluate(x.first(m), x[m]); },
-                          [q, m](auto x) { return q->weights(x.first(m), x[m]); },
-                          {}};
-          }};
-}
-
 std::vector<Implementation> Implementations() {
   return {ReferenceWith(Alignment::kFixedResolution, "ReferenceFixedResolution"),
           ReferenceWith(Alignment::kBisect, "ReferenceBisect"),
@@ -112,92 +77,19 @@ std::vector<Implementation> Implementations() {
           ReasonerWith(Kernel::kAuto, Alignment::kArgmin, "ReasonerArgmin"),
           ReasonerWith(Kernel::kAuto, Alignment::kFixedResolution, "ReasonerFixedResolution"),
           IncrementalReasoner(),
-          Table(),
-          QModelWith(0, "QModelCold"),
-          QModelWith(std::size_t{1} << 24, "QModelCached"),
-          QModelWith(0, "QModelBaselineKernel", Kernel::kBaseline)};
-}
-
-struct Case {
-  std::string name;
-  RandomSpec spec;
-};
-
-std::vector<Case> Cases() {
-  return {{"Uniform3d", {3, 20, true, false, false, 0.2, 101}},
-          {"Arbitrary3d", {3, 20, false, false, false, 0.2, 101}},
-          {"Uniform1d", {1, 7, true, false, false, 0.1, 201}},
-          {"Uniform2dVe", {2, 9, true, true, false, 0.2, 41}},
-          {"Arbitrary5dVe", {5, 30, false, true, false, 0.3, 101}},
-          {"Infinite3d", {3, 15, true, false, true, 0.2, 101}},
-          {"InfiniteVe2d", {2, 10, false, true, true, 0.2, 41}},
-          {"Wide10d", {10, 11, true, false, false, 0.3, 1001}},
-          {"Many4d", {4, 300, true, false, false, 0.1, 1001}}};
+          Table()};
 }
 
 using Param = std::tuple<std::size_t, std::size_t>;  // implementation, case
 
 class FiveEquivalence : public ::testing::TestWithParam<Param> {};
 
-bool SameOrBothNaN(double a, double b) {
-  return a == b || (std::isnan(a) && std::isnan(b));
-}
-
 TEST_P(FiveEquivalence, MatchesReference) {
   const auto impl = Implementations()[std::get<0>(GetParam())];
-  const auto c = Cases()[std::get<1>(GetParam())];
-  if (!impl.supports(c.spec)) GTEST_SKIP() << impl.name << " does not take " << c.name;
-  std::mt19937_64 rng(1234 + std::get<1>(GetParam()));
-  for (int base = 0; base < 4; ++base) {
-    const RuleBase rb = testing::random_rule_base(rng, c.spec);
-    const Engine e = impl.make(rb);
-    for (int t = 0; t < 25; ++t) {
-      const auto x = testing::random_observation(rng, rb);
-      const auto rd = reference::rule_distances(rb, x);
-      const auto w_ref = reference::weights(rb, x);
-      const double y_ref = reference::conclude(rb, x);
-      if (e.distances) {
-        const auto rd2 = e.distances(x);
-        ASSERT_EQ(rd2.size(), rd.size());
-        for (std::size_t k = 0; k < rd.size(); ++k)
-          ASSERT_EQ(rd2[k], rd[k]) << "rule " << k;
-      }
-      if (e.weights) {
-        const auto w = e.weights(x);
-        ASSERT_EQ(w.size(), w_ref.size());
-        for (std::size_t k = 0; k < w.size(); ++k) {
-          if (std::isnan(w_ref[k])) {
-            ASSERT_TRUE(std::isnan(w[k])) << "rule " << k;
-          } else {
-            ASSERT_NEAR(w[k], w_ref[k], 1e-12) << "rule " << k;
-          }
-        }
-      }
-      const double y = e.conclude(x);
-      if (SameOrBothNaN(y, y_ref)) continue;
-      ASSERT_FALSE(std::isnan(y) || std::isnan(y_ref)) << y << " vs " << y_ref;
-      if (const auto& cve = rb.consequent_ve()) {
-        // Quantised output: a 1e-16 difference in the vague conclusion may flip a tie between
-        // two neighbouring grid points, nothing more.
-        const auto& u = cve->universe();
-        const auto i = static_cast<long>(u.align(y));
-        const auto j = static_cast<long>(u.align(y_ref));
-        ASSERT_LE(std::abs(i - j), 1) << y << " vs " << y_ref;
-        continue;
-      }
-      double scale = std::abs(y_ref);
-      if (!std::isnan(w_ref[0])) {
-        double s = 0;
-        double sw = 0;
-        for (std::size_t k = 0; k < rb.size(); ++k) {
-          s += w_ref[k] * std::abs(rb.consequent(k));
-          sw += w_ref[k];
-        }
-        scale = std::max(scale, s / sw);
-      }
-      ASSERT_LE(std::abs(y - y_ref), 1e-12 * scale) << y << " vs " << y_ref;
-    }
-  }
+  const std::size_t c = std::get<1>(GetParam());
+  if (!impl.supports(Cases()[c].spec))
+    GTEST_SKIP() << impl.name << " does not take " << Cases()[c].name;
+  ExpectMatchesReference(impl, c);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllPaths, FiveEquivalence,

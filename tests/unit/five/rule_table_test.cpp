@@ -5,8 +5,9 @@
 #include <cmath>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/five/presets.hpp"
 #include "ethoarena/five/reference.hpp"
+#include "ethoarena/five/universe.hpp"
+#include "ethoarena/five/vague_environment.hpp"
 
 namespace ethoarena::five {
 namespace {
@@ -29,25 +30,6 @@ TEST(FiveRuleTable, ReadsWhitespaceTablesLikeTheFriqReference) {
   EXPECT_EQ(t.at(1, 5), 1325.14);
 }
 
-TEST(FiveRuleTable, RoundTripsBitExactly) {
-  std::vector<double> q(2268);
-  for (std::size_t i = 0; i < q.size(); ++i)
-    q[i] = std::sin(double(i)) * 1e3 / 7.0;
-  const RuleBase rb = presets::cartpole_full_grid_rule_base(q);
-  const auto t = to_rule_table(rb, {"s1", "s2", "s3", "s4", "a", "q"});
-  const auto back = parse_rule_table(to_csv(t), "rt.csv");
-  EXPECT_EQ(back.names, t.names);
-  ASSERT_EQ(back.values.size(), t.values.size());
-  for (std::size_t i = 0; i < t.values.size(); ++i)
-    EXPECT_EQ(back.values[i], t.values[i]);
-  auto ves = presets::cartpole_state_ves();
-  ves.push_back(presets::cartpole_action_ve());
-  RuleBase rb2(ves);
-  add_rules(rb2, back);
-  const double x[] = {0, -1, -0.1571, -1, 0.2};
-  EXPECT_EQ(reference::conclude(rb2, x), reference::conclude(rb, x));
-}
-
 TEST(FiveRuleTable, ErrorsNameLineAndColumn) {
   try {
     (void)parse_rule_table("a,b,c\n1,2,3\n3,x,4\n", "e.csv");
@@ -68,8 +50,9 @@ TEST(FiveRuleTable, ErrorsNameLineAndColumn) {
   EXPECT_THROW((void)parse_rule_table("1,NaN\n"), Error);    // consequent must be finite
   EXPECT_THROW((void)parse_rule_table("1,inf,2\n"), Error);  // antecedent infinite
   EXPECT_THROW((void)parse_rule_table("5\n"), Error);        // one column
-  auto ves = presets::cartpole_state_ves();
-  RuleBase rb(ves);
+  // A 4-antecedent rule base does not take a 3-column table.
+  RuleBase rb(std::vector<VagueEnvironment>(
+      4, VagueEnvironment::constant(Universe::colon(-8, 0.016, 8), 1.0)));
   EXPECT_THROW(add_rules(rb, parse_rule_table("1,2,3\n")), Error);
 }
 
@@ -141,37 +124,6 @@ TEST(FiveRuleTable, DirectoryIsAnIoError) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.category(), ErrorCategory::kIo);
-  }
-}
-
-}  // namespace
-}  // namespace ethoarena::five
-
-namespace ethoarena::five {
-namespace {
-
-// The reference 182-rule FRIQ base (tests/data/five): it loads, and the
-// QModel and the reference path agree on it.
-TEST(FiveRuleTable, LoadsTheReferenceFriqRuleBase) {
-  const auto t =
-      load_rule_table(std::string(ETHOARENA_TEST_DATA_DIR) + "/five/cartpole_58ep_rulebase.txt");
-  ASSERT_EQ(t.rows(), 182u);
-  ASSERT_EQ(t.columns, 6u);
-  QModel q = presets::cartpole_q_model();
-  for (std::size_t r = 0; r < t.rows(); ++r) {
-    const double s[] = {t.at(r, 0), t.at(r, 1), t.at(r, 2), t.at(r, 3)};
-    q.add_rule(s, t.at(r, 4), t.at(r, 5));
-  }
-  const RuleBase rb = q.to_rule_base();
-  const std::vector<double> s = {1, 0, 0, 0};  // the FRIQ start state, quantised
-  std::vector<double> qv(21);
-  q.action_values(s, qv);
-  double scale = 0;
-  for (std::size_t k = 0; k < rb.size(); ++k)
-    scale = std::max(scale, std::abs(rb.consequent(k)));
-  for (std::size_t v = 0; v < 21; v += 5) {
-    const double x[] = {s[0], s[1], s[2], s[3], q.actions()[v]};
-    EXPECT_NEAR(qv[v], reference::conclude(rb, x), 1e-12 * scale);
   }
 }
 

@@ -1,4 +1,4 @@
-// Acceptance: the FRIQ cart-pole construction on five::QModel reproduces the reference exactly
+// Acceptance: the FRIQ cart-pole construction on QModel reproduces the reference exactly
 // (tests/data/friq: the reference trace, cartpole_58ep_rulebase.txt, greedy evaluation 1000 /
 // 5010.5752).
 #include <gtest/gtest.h>
@@ -85,7 +85,7 @@ TEST(FriqCartPoleGolden, GreedyEvaluationOfTheFinalBase) {
 }
 
 TEST(FriqCartPoleGolden, CacheDoesNotChangeABit) {
-  // five::QModel's per-state weight cache must give bit-identical results (first 12 episodes:
+  // QModel's per-state weight cache must give bit-identical results (first 12 episodes:
   // 75 rules).
   auto run = [](bool cache) {
     LearnerOptions options;

@@ -169,7 +169,7 @@ TEST(FriqQModel, BadArgumentsAreValidationErrors) {
   const Problem problem = make_problem("cartpole");
   const auto model = make_q_model(problem, initial_rule_base(problem));
   const std::vector<double> state{1.0, 0.0, 0.0, 1.0};
-  // Actions are values now (five::QModel): 21 lies outside the action universe [-4, 4].
+  // Actions are values now (QModel): 21 lies outside the action universe [-4, 4].
   EXPECT_THROW((void)model.evaluate(state, 21), Error);
   EXPECT_THROW((void)model.evaluate(std::vector<double>{1.0, 0.0}, 0), Error);
   std::vector<double> w;

@@ -15,14 +15,10 @@
 #include <span>
 #include <vector>
 
+#include "ethoarena/five/kernels.hpp"
 #include "ethoarena/five/rule_base.hpp"
 
 namespace ethoarena::five {
-
-/// Which compiled version of the kernels runs. Requests the CPU cannot run fall back to the best
-/// one it can; all versions give bit-identical results. (An rsqrt14 + Newton variant of the
-/// Shepard step was measured slower than sqrt + division on this machine and is not offered.)
-enum class Kernel { kAuto, kBaseline, kAvx2, kAvx512 };
 
 struct ReasonerOptions {
   Alignment alignment = Alignment::kAuto;  ///< for observations (rules are aligned once)

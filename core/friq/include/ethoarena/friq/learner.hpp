@@ -96,7 +96,7 @@ class FriqLearner {
 
   Problem problem_;
   LearnerOptions options_;
-  five::QModel model_;
+  QModel model_;
   std::unique_ptr<Environment> env_;
   std::vector<std::vector<double>> positions_;  ///< possible rule positions, states then action
   std::size_t active_rules_ = 0;                ///< the reference's numofrules

@@ -1,4 +1,4 @@
-#include "ethoarena/five/q_model.hpp"
+#include "ethoarena/friq/q_model.hpp"
 
 #include <algorithm>
 #include <array>
@@ -10,11 +10,14 @@
 #include <unordered_map>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/five/kernels.hpp"
 #include "fmt/format.h"
-#include "isa.hpp"
-#include "kernels.hpp"
 
-namespace ethoarena::five {
+namespace ethoarena::friq {
+
+namespace kernels = five::kernels;
+using five::Alignment;
+using five::VagueEnvironment;
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -33,8 +36,8 @@ struct QModel::Impl {
   VagueEnvironment action_ve;
   std::vector<double> actions;
   QModelOptions options;
-  detail::Power power;
-  detail::Isa isa;
+  kernels::Power power;
+  kernels::Isa isa;
   std::vector<double> action_ve_values;  // VE value of every entry of `actions`
   std::size_t stride = 0;                // actions padded to a multiple of 4 (SIMD lanes)
   std::vector<double> action_lanes;      // action_ve_values padded with NaN to `stride`
@@ -137,8 +140,8 @@ struct QModel::Impl {
         action_ve(std::move(a)),
         actions(std::move(acts)),
         options(o),
-        power(detail::Power::of(o.lambda ? *o.lambda : double(state_ves.size() + 1))),
-        isa(detail::isa_for(o.kernel)) {
+        power(kernels::Power::of(o.lambda ? *o.lambda : double(state_ves.size() + 1))),
+        isa(kernels::isa_for(o.kernel)) {
     if (state_ves.empty()) throw Error(ErrorCategory::kValidation, "QModel: no state dimensions");
     if (o.lambda && (!(*o.lambda > 0) || !std::isfinite(*o.lambda))) {
       throw Error(ErrorCategory::kValidation, "QModel: lambda must be > 0");
@@ -236,11 +239,11 @@ struct QModel::Impl {
         x[i] = base[g] + action_terms[i];
     }
     group_w.resize(group_x.size());
-    detail::inverse_power(isa, group_x.data(), group_w.data(), group_x.size(), power);
+    kernels::inverse_power(isa, group_x.data(), group_w.data(), group_x.size(), power);
     num.assign(stride, 0.0);
     den.assign(stride, 0.0);
-    detail::gathered_rows(isa, group_w.data(), terms, group_of.data(), action_slot.data(),
-                          term_index.data(), q.data(), n(), stride, num.data(), den.data());
+    kernels::gathered_rows(isa, group_w.data(), terms, group_of.data(), action_slot.data(),
+                           term_index.data(), q.data(), n(), stride, num.data(), den.data());
     for (std::size_t v = 0; v < na(); ++v)
       out[v] = den[v] != 0 && !std::isnan(den[v]) ? num[v] / den[v] : kNaN;
     return true;
@@ -338,11 +341,11 @@ struct QModel::Impl {
     base.assign(count, 0.0);
     for (std::size_t i = 0; i < m(); ++i) {
       if (std::isnan(o[i])) continue;
-      detail::accumulate_squares(isa, base.data(), cols[i].data() + from, o[i], count);
+      kernels::accumulate_squares(isa, base.data(), cols[i].data() + from, o[i], count);
     }
   }
 
-  static double finish(const detail::ShepardSums& s) {
+  static double finish(const kernels::ShepardSums& s) {
     if (s.hits > 0) return s.hit_sum / s.hits;
     if (s.den != 0 && !std::isnan(s.den)) return s.num / s.den;
     return kNaN;
@@ -370,8 +373,8 @@ struct QModel::Impl {
     state_part(e.o, from);
     e.w.resize(n() * stride);
     chunk_hit.resize(added);
-    detail::action_rows(isa, base.data(), action_cache.data() + from, action_lanes.data(), stride,
-                        added, power, e.w.data() + from * stride, e.den.data(), chunk_hit.data());
+    kernels::action_rows(isa, base.data(), action_cache.data() + from, action_lanes.data(), stride,
+                         added, power, e.w.data() + from * stride, e.den.data(), chunk_hit.data());
     for (std::size_t r = 0; r < added; ++r) {
       if (chunk_hit[r] == 0) continue;
       for (std::size_t v = 0; v < na(); ++v) {
@@ -436,7 +439,7 @@ struct QModel::Impl {
 
   void values_of(const Entry& e, std::span<double> out) const {
     num.assign(stride, 0.0);
-    detail::accumulate_rows(isa, e.w.data(), q.data(), e.rows, stride, num.data());
+    kernels::accumulate_rows(isa, e.w.data(), q.data(), e.rows, stride, num.data());
     for (std::size_t v = 0; v < na(); ++v) {
       if (!e.hits[v].empty()) {
         double sum = 0;
@@ -464,9 +467,9 @@ struct QModel::Impl {
     hit_count.assign(na(), 0.0);
     for (std::size_t from = 0; from < n(); from += kChunk) {
       const std::size_t rows = std::min(kChunk, n() - from);
-      detail::action_rows(isa, base.data() + from, action_cache.data() + from, action_lanes.data(),
-                          stride, rows, power, chunk_w.data(), den.data(), chunk_hit.data());
-      detail::accumulate_rows(isa, chunk_w.data(), q.data() + from, rows, stride, num.data());
+      kernels::action_rows(isa, base.data() + from, action_cache.data() + from, action_lanes.data(),
+                           stride, rows, power, chunk_w.data(), den.data(), chunk_hit.data());
+      kernels::accumulate_rows(isa, chunk_w.data(), q.data() + from, rows, stride, num.data());
       for (std::size_t r = 0; r < rows; ++r) {
         if (chunk_hit[r] == 0) continue;
         for (std::size_t v = 0; v < na(); ++v) {
@@ -612,8 +615,8 @@ double QModel::evaluate(std::span<const double> state, double action) const {
   if (v && d.cache_enabled() && d.n() > 0) return d.value_of(d.entry_for(state), *v);
   const auto o = d.observed_values(d.state_key(state));
   d.state_part(o, 0);
-  return Impl::finish(detail::shepard_ordered(d.base.data(), d.action_cache.data(),
-                                              d.action_value(action), d.q.data(), d.n(), d.power));
+  return Impl::finish(kernels::shepard_ordered(d.base.data(), d.action_cache.data(),
+                                               d.action_value(action), d.q.data(), d.n(), d.power));
 }
 
 std::vector<double> QModel::weights(std::span<const double> state, double action) const {
@@ -645,9 +648,9 @@ void QModel::weights(std::span<const double> state, double action, std::span<dou
   }
   d.state_part(d.observed_values(d.state_key(state)), 0);
   d.x2.resize(d.n());
-  detail::add_action_square(d.isa, d.base.data(), d.action_cache.data(), d.action_value(action),
-                            d.x2.data(), d.n());
-  detail::normalised_weights(d.isa, d.x2.data(), out.data(), d.n(), d.power);
+  kernels::add_action_square(d.isa, d.base.data(), d.action_cache.data(), d.action_value(action),
+                             d.x2.data(), d.n());
+  kernels::normalised_weights(d.isa, d.x2.data(), out.data(), d.n(), d.power);
 }
 
 void QModel::significant_weights(std::span<const double> state, double action, double threshold,
@@ -711,11 +714,11 @@ void QModel::clear_weight_cache() const {
   impl_->invalidate();
 }
 
-RuleBase QModel::to_rule_base() const {
+five::RuleBase QModel::to_rule_base() const {
   const auto& d = *impl_;
   auto ves = d.state_ves;
   ves.push_back(d.action_ve);
-  RuleBase rb(std::move(ves));
+  five::RuleBase rb(std::move(ves));
   rb.set_lambda(d.power.lambda);
   std::vector<double> a(d.m() + 1);
   for (std::size_t k = 0; k < d.n(); ++k) {
@@ -726,4 +729,4 @@ RuleBase QModel::to_rule_base() const {
   return rb;
 }
 
-}  // namespace ethoarena::five
+}  // namespace ethoarena::friq

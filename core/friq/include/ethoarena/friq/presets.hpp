@@ -1,29 +1,31 @@
 #pragma once
 /// @file
-/// The FRIQ cart-pole model as FIVE sees it (docs/friq.md, "Cart-pole"): fixed-resolution
-/// 1001-point universes, constant scalings, the rule grid and the action list. The one home of
-/// these numbers: core/friq's "cartpole" problem, the golden tests and the benchmarks read them
-/// from here.
+/// The FRIQ cart-pole model (docs/friq.md, "Cart-pole"): fixed-resolution 1001-point universes,
+/// constant scalings, the rule grid and the action list, as FIVE vague environments and as
+/// friq::QModel / five::RuleBase builders. The one home of these numbers: the "cartpole" problem
+/// (problem.hpp), the golden tests and the benchmarks read them from here.
 
 #include <vector>
 
-#include "ethoarena/five/q_model.hpp"
 #include "ethoarena/five/rule_base.hpp"
+#include "ethoarena/five/universe.hpp"
+#include "ethoarena/five/vague_environment.hpp"
+#include "ethoarena/friq/q_model.hpp"
 
-namespace ethoarena::five::presets {
+namespace ethoarena::friq::presets {
 
 /// State universes s1..s4: -8:0.016:8, -16:0.032:16, -pi/2:pi/1000:pi/2, -8:0.016:8.
-[[nodiscard]] std::vector<Universe> cartpole_state_universes();
+[[nodiscard]] std::vector<five::Universe> cartpole_state_universes();
 /// Action universe -4:0.008:4.
-[[nodiscard]] Universe cartpole_action_universe();
+[[nodiscard]] five::Universe cartpole_action_universe();
 /// The constant scaling (steepness) of every state dimension: 1, 1, 21.485917317405871, 1.
 [[nodiscard]] std::vector<double> cartpole_state_scalings();
 /// The action dimension's constant scaling (actions - 1) / 2 = 10.
 [[nodiscard]] double cartpole_action_scaling();
 /// Constant-scaling VEs of the state dimensions (cartpole_state_scalings()).
-[[nodiscard]] std::vector<VagueEnvironment> cartpole_state_ves();
+[[nodiscard]] std::vector<five::VagueEnvironment> cartpole_state_ves();
 /// The action VE (cartpole_action_scaling()).
-[[nodiscard]] VagueEnvironment cartpole_action_ve();
+[[nodiscard]] five::VagueEnvironment cartpole_action_ve();
 /// The action list -1:0.1:1 (MATLAB colon values).
 [[nodiscard]] std::vector<double> cartpole_actions();
 /// The possible state values per dimension (FRIQ's rule grid).
@@ -34,7 +36,7 @@ namespace ethoarena::five::presets {
 /// ((((i1*3 + i2)*9 + i3)*2 + i4)*21 + ia)), q[index] as consequents (q must have 2268 values); as
 /// a QModel.
 [[nodiscard]] QModel cartpole_full_grid(const std::vector<double>& q, QModelOptions options = {});
-/// The same grid as a plain RuleBase (state dims then action), for the reference path.
-[[nodiscard]] RuleBase cartpole_full_grid_rule_base(const std::vector<double>& q);
+/// The same grid as a plain five::RuleBase (state dims then action), for the reference path.
+[[nodiscard]] five::RuleBase cartpole_full_grid_rule_base(const std::vector<double>& q);
 
-}  // namespace ethoarena::five::presets
+}  // namespace ethoarena::friq::presets

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// FIVE as the action-state value model of FRIQ-learning (docs/friq.md, "The Q model"): rules
+/// FRIQ-learning's action-state value model Q(s, a) on FIVE (docs/friq.md, "The Q model"): rules
 /// "If s_1 = S_k1 ... and a = A_k Then Q = q_k" with singleton consequents q_k and
 /// lambda = state dims + 1 by default.
 ///
@@ -15,11 +15,13 @@
 /// removed one drops the cache, changing q keeps it valid. Every sum runs over the rules in
 /// order (one running sum per action), so cached, cold and single-action results are bit-identical.
 ///
-/// Semantics (same as reference::conclude / reference::weights on the equivalent RuleBase, see
-/// to_rule_base()): exact hit (distance exactly 0) -> Q = mean of the hit rules' q, weights 1 for
-/// each hit rule and 0 elsewhere; otherwise Shepard. NaN antecedents (rules) and NaN state values
-/// (observations) are "don't care". An empty model gives Q = NaN and best_action() = 0.
-/// Not safe for concurrent calls on one object (scratch buffers, weight cache).
+/// The distance and weight arithmetic is FIVE's (ethoarena/five/kernels.hpp); this class owns the
+/// rule caches, the state groups and the weight cache. Semantics (same as five::reference::conclude
+/// / five::reference::weights on the equivalent five::RuleBase, see to_rule_base()): exact hit
+/// (distance exactly 0) -> Q = mean of the hit rules' q, weights 1 for each hit rule and 0
+/// elsewhere; otherwise Shepard. NaN antecedents (rules) and NaN state values (observations) are
+/// "don't care". An empty model gives Q = NaN and best_action() = 0. Not safe for concurrent calls
+/// on one object (scratch buffers, weight cache).
 
 #include <cstddef>
 #include <memory>
@@ -28,19 +30,19 @@
 #include <utility>
 #include <vector>
 
-#include "ethoarena/five/reasoner.hpp"
+#include "ethoarena/five/kernels.hpp"
 #include "ethoarena/five/rule_base.hpp"
 
-namespace ethoarena::five {
+namespace ethoarena::friq {
 
 struct QModelOptions {
   /// Shepard exponent; empty = number of antecedents (state dims + 1).
   std::optional<double> lambda;
   /// Memory for cached per-state weights (0 disables the cache).
   std::size_t weight_cache_bytes = std::size_t{64} << 20;
-  Alignment alignment = Alignment::kAuto;
-  /// Kernel version (see Kernel).
-  Kernel kernel = Kernel::kAuto;
+  five::Alignment alignment = five::Alignment::kAuto;
+  /// Kernel version (see five::Kernel).
+  five::Kernel kernel = five::Kernel::kAuto;
   /// Uncached action values of rules that share their state antecedents use one weight per
   /// (state group, distinct squared action difference) instead of one per (rule, action); the
   /// results are bit-identical either way (off: for comparisons).
@@ -51,7 +53,7 @@ class QModel {
  public:
   /// `actions`: the action list (values inside the action universe), in the order best_action()
   /// scans. All VEs must be finite (no Inf scaling): kValidation otherwise.
-  QModel(std::vector<VagueEnvironment> state_ves, VagueEnvironment action_ve,
+  QModel(std::vector<five::VagueEnvironment> state_ves, five::VagueEnvironment action_ve,
          std::vector<double> actions, QModelOptions options = {});
   QModel(const QModel&);
   QModel& operator=(const QModel&);
@@ -63,8 +65,8 @@ class QModel {
   [[nodiscard]] std::size_t size() const noexcept;
   [[nodiscard]] double lambda() const noexcept;
   [[nodiscard]] const std::vector<double>& actions() const noexcept;
-  [[nodiscard]] const VagueEnvironment& state_ve(std::size_t i) const noexcept;
-  [[nodiscard]] const VagueEnvironment& action_ve() const noexcept;
+  [[nodiscard]] const five::VagueEnvironment& state_ve(std::size_t i) const noexcept;
+  [[nodiscard]] const five::VagueEnvironment& action_ve() const noexcept;
 
   /// Appends a rule (incremental: caches grow, nothing is rebuilt); returns its index.
   std::size_t add_rule(std::span<const double> state, double action, double q);
@@ -99,11 +101,11 @@ class QModel {
   /// Drops the weight cache (it is also dropped automatically on insertion/removal).
   void clear_weight_cache() const;
   /// The equivalent plain rule base (state dims then the action dim), for the reference path.
-  [[nodiscard]] RuleBase to_rule_base() const;
+  [[nodiscard]] five::RuleBase to_rule_base() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace ethoarena::five
+}  // namespace ethoarena::friq

@@ -1,10 +1,13 @@
-#include "ethoarena/five/presets.hpp"
+#include "ethoarena/friq/presets.hpp"
 
 #include <numbers>
 
 #include "ethoarena/common/error.hpp"
 
-namespace ethoarena::five::presets {
+namespace ethoarena::friq::presets {
+
+using five::Universe;
+using five::VagueEnvironment;
 
 std::vector<Universe> cartpole_state_universes() {
   const double pi = std::numbers::pi;
@@ -83,10 +86,10 @@ QModel cartpole_full_grid(const std::vector<double>& q, QModelOptions options) {
   return m;
 }
 
-RuleBase cartpole_full_grid_rule_base(const std::vector<double>& q) {
+five::RuleBase cartpole_full_grid_rule_base(const std::vector<double>& q) {
   auto ves = cartpole_state_ves();
   ves.push_back(cartpole_action_ve());
-  RuleBase rb(std::move(ves));
+  five::RuleBase rb(std::move(ves));
   for_full_grid(q, [&](std::span<const double> s, double a, double v) {
     const double r[] = {s[0], s[1], s[2], s[3], a};
     rb.add_rule(r, v);
@@ -94,4 +97,4 @@ RuleBase cartpole_full_grid_rule_base(const std::vector<double>& q) {
   return rb;
 }
 
-}  // namespace ethoarena::five::presets
+}  // namespace ethoarena::friq::presets

@@ -5,11 +5,16 @@
 #include <random>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/five/presets.hpp"
 #include "ethoarena/five/reference.hpp"
+#include "ethoarena/friq/presets.hpp"
 
+// friq::QModel against FIVE's reference path (the test body speaks FIVE's names).
 namespace ethoarena::five {
 namespace {
+
+using friq::QModel;
+using friq::QModelOptions;
+namespace presets = friq::presets;
 
 std::vector<double> RandomQ(std::size_t n, unsigned seed) {
   std::mt19937_64 rng(seed);
