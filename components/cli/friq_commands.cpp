@@ -11,6 +11,7 @@
 #include "ethoarena/friq/learner.hpp"
 #include "ethoarena/friq/outputs.hpp"
 #include "ethoarena/friq/reduction.hpp"
+#include "ethoarena/friq/registry.hpp"
 #include "ethoarena/friq/sarsa.hpp"
 
 namespace ethoarena::cli {
@@ -171,6 +172,21 @@ void add_friq_commands(CLI::App& app, Context& context) {
   show->callback([show_args] {
     const Problem problem = make_problem(show_args->env);
     fmt::print("{}", format_rule_base_human(load_rule_base(show_args->rulebase, problem), problem));
+  });
+
+  CLI::App* envs = friq->add_subcommand("envs", "List the registered environments");
+  envs->callback([] {
+    fmt::print("{:<12} {:<14} {:<12} {:>9} {:>9}  {}\n", "id", "action_space", "observation",
+               "max_steps", "threshold", "title");
+    for (const EnvSpec& spec : registered_envs()) {
+      const auto env = spec.entry_point();
+      const Discrete a = env->action_space();
+      fmt::print(
+          "{:<12} {:<14} {:<12} {:>9} {:>9}  {}\n", spec.id, fmt::format("Discrete({})", a.n),
+          fmt::format("Box({})", env->observation_space().size()),
+          spec.max_episode_steps ? fmt::format("{}", *spec.max_episode_steps) : "-",
+          spec.reward_threshold ? fmt::format("{:g}", *spec.reward_threshold) : "-", spec.title);
+    }
   });
 
   CLI::App* baseline = friq->add_subcommand("baseline", "Baselines on the same environments");

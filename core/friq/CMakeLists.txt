@@ -4,7 +4,9 @@ add_library(ethoarena_friq
   src/q_model.cpp
   src/presets.cpp
   src/bench.cpp
+  src/spaces.cpp
   src/environments.cpp
+  src/registry.cpp
   src/problem.cpp
   src/rule_base.cpp
   src/q_function.cpp

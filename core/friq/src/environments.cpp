@@ -2,22 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/five/colon.hpp"
+#include "ethoarena/friq/presets.hpp"
 
 namespace ethoarena::friq {
 
 namespace {
 
-void check_action(std::size_t action, std::size_t count) {
-  if (action >= count) {
-    throw Error(ErrorCategory::kValidation, "action index " + std::to_string(action) +
-                                                " out of range (" + std::to_string(count) +
-                                                " actions)");
+// The action as an index into the environment's action values.
+std::size_t check_action(std::int64_t action, const Discrete& space) {
+  if (!space.contains(action)) {
+    throw Error(ErrorCategory::kValidation, "action " + std::to_string(action) +
+                                                " not in Discrete(" + std::to_string(space.n) +
+                                                ", start=" + std::to_string(space.start) + ")");
   }
+  return static_cast<std::size_t>(action - space.start);
 }
+
+Observation observation_of(const auto& state) {
+  return {state.begin(), state.end()};
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double deg2rad(double deg) {
   return deg * std::numbers::pi / 180.0;
@@ -33,12 +42,12 @@ TimeLimit::TimeLimit(std::unique_ptr<Environment> inner, std::size_t max_steps)
   if (max_steps_ == 0) throw Error(ErrorCategory::kValidation, "TimeLimit needs max_steps > 0");
 }
 
-Observation TimeLimit::reset(std::optional<std::uint64_t> seed) {
+ResetResult TimeLimit::reset(std::optional<std::uint64_t> seed) {
   elapsed_ = 0;
   return inner_->reset(seed);
 }
 
-StepResult TimeLimit::step(std::size_t action) {
+StepResult TimeLimit::step(std::int64_t action) {
   StepResult result = inner_->step(action);
   ++elapsed_;
   if (elapsed_ >= max_steps_ && !result.terminated) result.truncated = true;
@@ -48,11 +57,20 @@ StepResult TimeLimit::step(std::size_t action) {
 // ---- FRIQ / Martin cart-pole -----------------------------------------------------------------
 
 CartPoleFriq::CartPoleFriq(std::array<double, 4> start)
-    : start_(start), state_(start), actions_(five::colon(-1.0, 0.1, 1.0)) {}
+    : start_(start), state_(start), actions_(presets::cartpole_actions()) {}
 
-Observation CartPoleFriq::reset(std::optional<std::uint64_t> /*seed*/) {
+Discrete CartPoleFriq::action_space() const {
+  return {static_cast<std::int64_t>(actions_.size()), 0};
+}
+
+Box CartPoleFriq::observation_space() const {
+  const double theta = 2 * deg2rad(45.0);
+  return Box::of({-8.0, -kInf, -theta, -kInf}, {8.0, kInf, theta, kInf});
+}
+
+ResetResult CartPoleFriq::reset(std::optional<std::uint64_t> /*seed*/) {
   state_ = start_;
-  return {state_.begin(), state_.end()};
+  return {observation_of(state_), {}};
 }
 
 std::array<double, 4> CartPoleFriq::dynamics(const std::array<double, 4>& s, double action) {
@@ -77,9 +95,8 @@ std::array<double, 4> CartPoleFriq::dynamics(const std::array<double, 4>& s, dou
           theta_dot + tau * theta_acc};
 }
 
-StepResult CartPoleFriq::step(std::size_t action) {
-  check_action(action, actions_.size());
-  state_ = dynamics(state_, actions_[action]);
+StepResult CartPoleFriq::step(std::int64_t action) {
+  state_ = dynamics(state_, actions_[check_action(action, action_space())]);
   const auto [x, x_dot, theta, theta_dot] = state_;
   StepResult result;
   result.observation.assign(state_.begin(), state_.end());
@@ -100,7 +117,16 @@ StepResult CartPoleFriq::step(std::size_t action) {
 
 CartPoleV1::CartPoleV1() = default;
 
-Observation CartPoleV1::reset(std::optional<std::uint64_t> seed) {
+Box CartPoleV1::observation_space() const {
+  // Gymnasium: high = [x_threshold * 2, float32 max, theta_threshold_radians * 2, float32 max] as
+  // float32.
+  const double max = std::numeric_limits<float>::max();
+  const double x = static_cast<float>(2.4 * 2);
+  const double theta = static_cast<float>(12 * 2 * std::numbers::pi / 360 * 2);
+  return Box::of({-x, -max, -theta, -max}, {x, max, theta, max});
+}
+
+ResetResult CartPoleV1::reset(std::optional<std::uint64_t> seed) {
   if (seed) rng_.seed(*seed);
   for (double& v : state_) {
     const double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
@@ -108,14 +134,14 @@ Observation CartPoleV1::reset(std::optional<std::uint64_t> seed) {
   }
   terminated_ = false;
   steps_beyond_terminated_ = false;
-  Observation obs;
+  ResetResult result;
   for (const double v : state_)
-    obs.push_back(static_cast<float>(v));
-  return obs;
+    result.observation.push_back(static_cast<float>(v));
+  return result;
 }
 
-StepResult CartPoleV1::step(std::size_t action) {
-  check_action(action, actions_.size());
+StepResult CartPoleV1::step(std::int64_t action) {
+  action = static_cast<std::int64_t>(check_action(action, action_space()));
   constexpr double gravity = 9.8;
   constexpr double masscart = 1.0;
   constexpr double masspole = 0.1;
@@ -160,16 +186,19 @@ StepResult CartPoleV1::step(std::size_t action) {
 
 MountainCar::MountainCar() = default;
 
-Observation MountainCar::reset(std::optional<std::uint64_t> /*seed*/) {
-  state_ = {-0.5, 0.0};
-  return {state_.begin(), state_.end()};
+Box MountainCar::observation_space() const {
+  return Box::of({-1.5, -0.07}, {0.6, 0.07});
 }
 
-StepResult MountainCar::step(std::size_t action) {
-  check_action(action, actions_.size());
+ResetResult MountainCar::reset(std::optional<std::uint64_t> /*seed*/) {
+  state_ = {-0.5, 0.0};
+  return {observation_of(state_), {}};
+}
+
+StepResult MountainCar::step(std::int64_t action) {
+  const double force = actions_[check_action(action, action_space())];
   const auto [position, speed] = state_;
-  double speed_next =
-      (speed + 0.001 * actions_[action] + -0.0025 * std::cos(3.0 * position)) * 0.999;
+  double speed_next = (speed + 0.001 * force + -0.0025 * std::cos(3.0 * position)) * 0.999;
   if (speed_next < -0.07) speed_next = -0.07;
   if (speed_next > 0.07) speed_next = 0.07;
   double position_next = position + speed_next;
@@ -189,13 +218,18 @@ StepResult MountainCar::step(std::size_t action) {
 
 Acrobot::Acrobot() = default;
 
-Observation Acrobot::reset(std::optional<std::uint64_t> /*seed*/) {
-  state_ = {0.0, 0.0, 0.0, 0.0};
-  return {state_.begin(), state_.end()};
+Box Acrobot::observation_space() const {
+  constexpr double pi = std::numbers::pi;
+  return Box::of({-pi, -pi, -4 * pi, -9 * pi}, {pi, pi, 4 * pi, 9 * pi});
 }
 
-StepResult Acrobot::step(std::size_t action) {
-  check_action(action, actions_.size());
+ResetResult Acrobot::reset(std::optional<std::uint64_t> /*seed*/) {
+  state_ = {0.0, 0.0, 0.0, 0.0};
+  return {observation_of(state_), {}};
+}
+
+StepResult Acrobot::step(std::int64_t action) {
+  const std::size_t index = check_action(action, action_space());
   constexpr double pi = std::numbers::pi;
   constexpr double max_speed1 = 4 * pi;
   constexpr double max_speed2 = 9 * pi;
@@ -203,7 +237,7 @@ StepResult Acrobot::step(std::size_t action) {
   constexpr double g = 9.8;
   constexpr double dt = 0.05;
   auto [theta1, theta2, theta1_dot, theta2_dot] = state_;
-  const double torque = actions_[action];
+  const double torque = actions_[index];
   const double d1 =
       m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2 * l1 * lc2 * std::cos(theta2)) + i1 + i2;
   const double d2 = m2 * (lc2 * lc2 + l1 * lc2 * std::cos(theta2)) + i2;

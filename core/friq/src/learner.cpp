@@ -15,6 +15,16 @@ double uniform01(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
+// The problem's action values index the environment's Discrete action space.
+void check_action_count(const Problem& problem, const Environment& env) {
+  const Discrete space = env.action_space();
+  if (space.n < 0 || static_cast<std::size_t>(space.n) != problem.action.values.size()) {
+    throw Error(ErrorCategory::kValidation,
+                fmt::format("{}: {} action values for an action space Discrete({})", problem.name,
+                            problem.action.values.size(), space.n));
+  }
+}
+
 void check_reward(double reward, std::size_t step) {
   if (std::isnan(reward)) {
     throw Error(ErrorCategory::kNumeric,
@@ -79,6 +89,7 @@ FriqLearner::FriqLearner(Problem problem, LearnerOptions options, const RuleBase
   if (!(options_.epsilon >= 0 && options_.epsilon <= 1)) {
     throw Error(ErrorCategory::kValidation, "epsilon must lie in [0, 1]");
   }
+  check_action_count(problem_, *env_);
   for (const auto& dim : problem_.states)
     positions_.push_back(dim.values);
   positions_.push_back(problem_.action.values);
@@ -140,10 +151,11 @@ EpisodeRecord FriqLearner::run_episode(bool learn) {
   const std::size_t rules_before = model_.size();
   const std::vector<double> q_before(model_.qs().begin(), model_.qs().end());
 
-  Observation s = env_->reset(options_.seed + episode_);
+  Observation s = env_->reset(options_.seed + episode_).observation;
+  const std::int64_t first_action = env_->action_space().start;
   std::size_t a = select_action(s);
   for (;;) {
-    const StepResult step = env_->step(a);
+    const StepResult step = env_->step(first_action + static_cast<std::int64_t>(a));
     ++record.steps;
     check_reward(step.reward, record.steps);
     record.reward += step.reward;
@@ -197,11 +209,13 @@ ConstructionResult FriqLearner::construct(
 EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules, QOptions q) {
   const QModel model = make_q_model(problem, rules, q);
   const auto env = problem.environment();
+  check_action_count(problem, *env);
   EvaluationResult result;
-  Observation s = env->reset(0);
+  Observation s = env->reset(0).observation;
+  const std::int64_t first_action = env->action_space().start;
   std::size_t a = model.best_action(s);
   for (;;) {
-    const StepResult step = env->step(a);
+    const StepResult step = env->step(first_action + static_cast<std::int64_t>(a));
     ++result.steps;
     check_reward(step.reward, result.steps);
     result.reward += step.reward;

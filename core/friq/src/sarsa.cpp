@@ -94,7 +94,8 @@ SarsaResult run_discrete_sarsa(const Problem& problem, const SarsaOptions& optio
   list.build();
   SarsaResult result;
   result.states = list.size();
-  result.actions = env->actions().size();
+  result.actions = static_cast<std::size_t>(env->action_space().n);
+  const std::int64_t first_action = env->action_space().start;
   const std::size_t actions = result.actions;
   result.q.assign(result.states * actions, 0.0);
   std::mt19937_64 rng(options.seed);
@@ -110,12 +111,12 @@ SarsaResult run_discrete_sarsa(const Problem& problem, const SarsaOptions& optio
     record.episode = episode;
     record.epsilon = epsilon;
     record.rules = result.q.size();
-    Observation x = env->reset(options.seed + episode);
+    Observation x = env->reset(options.seed + episode).observation;
     std::size_t s = list.index(x);
     std::size_t a = select(s);
     bool truncated = false;
     for (;;) {
-      const StepResult step = env->step(a);
+      const StepResult step = env->step(first_action + static_cast<std::int64_t>(a));
       ++record.steps;
       if (std::isnan(step.reward))
         throw Error(ErrorCategory::kNumeric, "environment returned a NaN reward");

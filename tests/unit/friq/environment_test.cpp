@@ -5,6 +5,7 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/friq/environments.hpp"
+#include "ethoarena/friq/presets.hpp"
 #include "ethoarena/friq/problem.hpp"
 
 namespace ethoarena::friq {
@@ -12,9 +13,9 @@ namespace {
 
 TEST(FriqCartPoleEnv, StartsOffCentreAndRewardsTheNextState) {
   CartPoleFriq env;
-  const Observation s = env.reset();
+  const Observation s = env.reset().observation;
   EXPECT_EQ(s, (Observation{1.0, 0.0, 0.0, 0.0}));
-  ASSERT_EQ(env.actions().size(), 21U);
+  ASSERT_EQ(env.action_space().n, 21);
   const StepResult r = env.step(10);  // zero force
   // x moves by tau * x_dot = 0; reward 10 - 0 - 5 * |1| - 10 * 0 = 5.
   EXPECT_DOUBLE_EQ(r.observation[0], 1.0);
@@ -47,8 +48,8 @@ TEST(FriqTimeLimit, TruncatesAtTheLimit) {
 
 TEST(FriqCartPoleV1, GymnasiumTerminationAndReward) {
   CartPoleV1 env;
-  const Observation a = env.reset(42);
-  const Observation b = env.reset(42);
+  const Observation a = env.reset(42).observation;
+  const Observation b = env.reset(42).observation;
   EXPECT_EQ(a, b);
   for (const double v : a) {
     EXPECT_GE(v, -0.05);
@@ -70,7 +71,7 @@ TEST(FriqCartPoleV1, GymnasiumTerminationAndReward) {
 
 TEST(FriqMountainCar, GoalGivesThousandAndTerminates) {
   MountainCar env;
-  EXPECT_EQ(env.reset(), (Observation{-0.5, 0.0}));
+  EXPECT_EQ(env.reset().observation, (Observation{-0.5, 0.0}));
   const StepResult r = env.step(2);
   EXPECT_EQ(r.reward, -10.0);
   EXPECT_FALSE(r.terminated);
@@ -99,12 +100,12 @@ TEST(FriqProblems, UnknownEnvironmentNamesTheKnownOnes) {
 }
 
 TEST(FriqProblems, CartPoleQuantiser) {
-  const Observation q = quantise_cartpole_friq({0.3, -1.7, 0.06, -0.2});
+  const Observation q = presets::quantise_cartpole_friq({0.3, -1.7, 0.06, -0.2});
   EXPECT_EQ(q[0], 1.0);
   EXPECT_EQ(q[1], -1.0);
   EXPECT_DOUBLE_EQ(q[2], 3 * std::numbers::pi / 180);
   EXPECT_EQ(q[3], -1.0);
-  EXPECT_DOUBLE_EQ(quantise_cartpole_friq({0, 0, 0.5, 0})[2], 12 * std::numbers::pi / 180);
+  EXPECT_DOUBLE_EQ(presets::quantise_cartpole_friq({0, 0, 0.5, 0})[2], 12 * std::numbers::pi / 180);
 }
 
 }  // namespace

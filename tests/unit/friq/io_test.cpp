@@ -101,20 +101,18 @@ TEST(FriqRuleBaseIo, RuleOutsideTheUniverseNamesFileAndLine) {
 /// An environment that goes wrong after a few steps.
 class NanRewardEnvironment final : public Environment {
  public:
-  std::string name() const override { return "nan"; }
-  std::size_t observation_size() const override { return 2; }
-  const std::vector<double>& actions() const override { return actions_; }
-  Observation reset(std::optional<std::uint64_t>) override {
+  Discrete action_space() const override { return {3, 0}; }
+  Box observation_space() const override { return Box::of({-1.5, -0.07}, {0.6, 0.07}); }
+  ResetResult reset(std::optional<std::uint64_t>) override {
     steps_ = 0;
-    return {-0.5, 0.0};
+    return {{-0.5, 0.0}, {}};
   }
-  StepResult step(std::size_t) override {
+  StepResult step(std::int64_t) override {
     ++steps_;
-    return {{-0.5, 0.0}, steps_ < 3 ? -1.0 : std::nan(""), false, false};
+    return {{-0.5, 0.0}, steps_ < 3 ? -1.0 : std::nan(""), false, false, {}};
   }
 
  private:
-  std::vector<double> actions_{-1.0, 0.0, 1.0};
   int steps_ = 0;
 };
 

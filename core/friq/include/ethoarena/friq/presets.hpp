@@ -1,15 +1,18 @@
 #pragma once
 /// @file
-/// The FRIQ cart-pole model (docs/friq.md, "Cart-pole"): fixed-resolution 1001-point universes,
-/// constant scalings, the rule grid and the action list, as FIVE vague environments and as
-/// friq::QModel / five::RuleBase builders. The one home of these numbers: the "cartpole" problem
-/// (problem.hpp), the golden tests and the benchmarks read them from here.
+/// FRIQ's problem presets: the FRIQ set-up (state grids, universes, steepness, quantiser, learning
+/// parameters, labels) of every registered environment (registry.hpp), and the FRIQ cart-pole
+/// model (docs/friq.md, "Cart-pole"): fixed-resolution 1001-point universes, constant scalings,
+/// the rule grid and the action list, as FIVE vague environments and as friq::QModel /
+/// five::RuleBase builders. The one home of these numbers: the problems, the cart-pole
+/// environment's forces, the golden tests and the benchmarks read them from here.
 
 #include <vector>
 
 #include "ethoarena/five/rule_base.hpp"
 #include "ethoarena/five/universe.hpp"
 #include "ethoarena/five/vague_environment.hpp"
+#include "ethoarena/friq/problem.hpp"
 #include "ethoarena/friq/q_model.hpp"
 
 namespace ethoarena::friq::presets {
@@ -38,5 +41,21 @@ namespace ethoarena::friq::presets {
 [[nodiscard]] QModel cartpole_full_grid(const std::vector<double>& q, QModelOptions options = {});
 /// The same grid as a plain five::RuleBase (state dims then action), for the reference path.
 [[nodiscard]] five::RuleBase cartpole_full_grid_rule_base(const std::vector<double>& q);
+
+/// The FRIQ set-ups of the registered environments, without what the registry holds (name, title,
+/// environment, max_episode_steps, reward_threshold: make_problem fills those in).
+/// "cartpole": the grids, universes and steepness above, FRIQ's quantiser, the reference learning
+/// parameters and Martin's 108-state SARSA table.
+[[nodiscard]] Problem cartpole();
+/// "cartpole-v1": cartpole()'s state model, two push directions, gamma 0.99, tighter Qdiff bounds.
+[[nodiscard]] Problem cartpole_v1();
+/// "mountaincar": the FRIQ framework's mountain car grids, nearest-grid quantiser.
+[[nodiscard]] Problem mountaincar();
+/// "acrobot": the FRIQ framework's acrobot grids, nearest-grid quantiser.
+[[nodiscard]] Problem acrobot();
+
+/// FRIQ's cart-pole quantiser (docs/friq.md): sign(x), round(x_dot) clipped to [-1, 1],
+/// floor(theta / 3 deg) * 3 deg clipped to +-12 deg, sign(theta_dot).
+[[nodiscard]] Observation quantise_cartpole_friq(const Observation& raw);
 
 }  // namespace ethoarena::friq::presets

@@ -2,9 +2,10 @@
 /// @file
 /// A FRIQ-learning problem: the environment factory plus everything FRIQ needs to model Q(s, a)
 /// with FIVE (state grids, insertion epsilons, steepness, universes), the observation quantiser,
-/// the learning parameters and the linguistic labels used to print rule bases. The built-in
-/// problems follow the FRIQ reference (cart-pole, docs/friq.md) and the FRIQ framework's examples
-/// (mountain car, acrobot).
+/// the learning parameters and the linguistic labels used to print rule bases. make_problem builds
+/// one for each registered environment (registry.hpp) from its preset (presets.hpp): the FRIQ
+/// reference (cart-pole, docs/friq.md) and the FRIQ framework's examples (mountain car, acrobot).
+/// Learners use only the Environment API and these fields, never the name.
 
 #include <functional>
 #include <memory>
@@ -37,8 +38,9 @@ struct LearningParameters {
   double qdiff_pos_boundary = 1.0;     ///< insert a rule when Qdiff > this …
   double qdiff_neg_boundary = -200.0;  ///< … or Qdiff < this
   double qdiff_final_tolerance = 250.0;  ///< stop needs max |q change| in an episode below this
-  double reward_good_above = 0.0;        ///< stop / reduction need a total reward above this
-  std::size_t max_steps = 1000;
+  double reward_good_above = 0.0;        ///< stop / reduction need a total reward above this (the
+                                         ///< registry's reward_threshold)
+  std::size_t max_steps = 1000;          ///< the registry's max_episode_steps
   std::size_t max_episodes = 2000;
 };
 
@@ -74,14 +76,12 @@ struct Problem {
   [[nodiscard]] std::unique_ptr<Environment> environment() const;
 };
 
-/// Names in the registry of built-in problems: cartpole, cartpole-v1, mountaincar, acrobot.
+/// The ids of the registered environments (registry.hpp), in registration order.
 [[nodiscard]] std::vector<std::string> problem_names();
-/// The registered problem of that name; throws ethoarena::Error (kValidation) naming the known
-/// ones otherwise.
+/// The FRIQ problem of a registered environment: its preset (presets.hpp) with the registry's
+/// name, title, environment, max_episode_steps (parameters.max_steps) and reward_threshold
+/// (parameters.reward_good_above). Throws ethoarena::Error (kValidation) naming the known ids for
+/// an unknown one.
 [[nodiscard]] Problem make_problem(std::string_view name);
-
-/// FRIQ's cart-pole quantiser (docs/friq.md): sign(x), round(x_dot) clipped to [-1, 1],
-/// floor(theta / 3 deg) * 3 deg clipped to +-12 deg, sign(theta_dot).
-[[nodiscard]] Observation quantise_cartpole_friq(const Observation& raw);
 
 }  // namespace ethoarena::friq
