@@ -239,13 +239,13 @@ Problem mountaincar() {
               five::colon(-2.0, 0.1, 2.0),
               {"LEFT", "STOPPED", "RIGHT"}};
   p.quantise = nearest_grid_quantiser(p.states);
-  p.parameters.alpha = 0.5;
-  p.parameters.gamma = 1.0;
-  p.parameters.epsilon = 0.01;
-  p.parameters.qdiff_pos_boundary = 1.0;
-  p.parameters.qdiff_neg_boundary = -4.0;
-  p.parameters.qdiff_final_tolerance = 500.0;
-  p.parameters.max_episodes = 1000;
+  p.parameters = {.alpha = 0.5,
+                  .gamma = 1.0,
+                  .epsilon = 0.01,
+                  .qdiff_pos_boundary = 1.0,
+                  .qdiff_neg_boundary = -4.0,
+                  .qdiff_final_tolerance = 500.0,
+                  .max_episodes = 1000};
   return p;
 }
 
@@ -273,13 +273,13 @@ Problem acrobot() {
               five::colon(-2.0, 0.1, 2.0),
               {"NEG", "ZERO", "POS"}};
   p.quantise = nearest_grid_quantiser(p.states);
-  p.parameters.alpha = 0.5;
-  p.parameters.gamma = 1.0;
-  p.parameters.epsilon = 0.001;
-  p.parameters.qdiff_pos_boundary = 1.0;
-  p.parameters.qdiff_neg_boundary = -200.0;
-  p.parameters.qdiff_final_tolerance = 50.0;
-  p.parameters.max_episodes = 1000;
+  p.parameters = {.alpha = 0.5,
+                  .gamma = 1.0,
+                  .epsilon = 0.001,
+                  .qdiff_pos_boundary = 1.0,
+                  .qdiff_neg_boundary = -200.0,
+                  .qdiff_final_tolerance = 50.0,
+                  .max_episodes = 1000};
   return p;
 }
 
