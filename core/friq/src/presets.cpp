@@ -123,6 +123,13 @@ std::vector<std::string> action_labels(std::size_t count) {
   return labels;
 }
 
+/// The FRIQ framework's action dimension of mountain car and acrobot: values -1, 0, 1, insertion
+/// epsilon 1, steepness 1, universe -2:0.1:2.
+Dimension framework_actions(std::string description, std::vector<std::string> labels) {
+  return {"a", std::move(description),      {-1.0, 0.0, 1.0}, 1.0,
+          1.0, five::colon(-2.0, 0.1, 2.0), std::move(labels)};
+}
+
 /// The FRIQ framework's generic quantiser: nearest grid value by index arithmetic.
 Quantiser nearest_grid_quantiser(std::vector<Dimension> states) {
   return [states = std::move(states)](const Observation& raw) {
@@ -231,13 +238,7 @@ Problem mountaincar() {
        five::colon(-0.1, 0.005, 0.1),
        {"LEFT3", "LEFT2", "LEFT1", "RIGHT1", "RIGHT2", "RIGHT3"}},
   };
-  p.action = {"a",
-              "force to apply",
-              {-1.0, 0.0, 1.0},
-              1.0,
-              1.0,
-              five::colon(-2.0, 0.1, 2.0),
-              {"LEFT", "STOPPED", "RIGHT"}};
+  p.action = framework_actions("force to apply", {"LEFT", "STOPPED", "RIGHT"});
   p.quantise = nearest_grid_quantiser(p.states);
   p.parameters = {.alpha = 0.5,
                   .gamma = 1.0,
@@ -265,13 +266,7 @@ Problem acrobot() {
       {"dth2", "angular velocity of link 2", speeds, div, 1.0, five::colon(-1.0, 0.05, 1.0),
        speed_labels},
   };
-  p.action = {"a",
-              "torque",
-              {-1.0, 0.0, 1.0},
-              1.0,
-              1.0,
-              five::colon(-2.0, 0.1, 2.0),
-              {"NEG", "ZERO", "POS"}};
+  p.action = framework_actions("torque", {"NEG", "ZERO", "POS"});
   p.quantise = nearest_grid_quantiser(p.states);
   p.parameters = {.alpha = 0.5,
                   .gamma = 1.0,

@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "bench_inputs.hpp"
 #include "ethoarena/five/conclusion_table.hpp"
 #include "ethoarena/five/linguistic.hpp"
 #include "ethoarena/five/reasoner.hpp"
@@ -21,6 +22,9 @@
 namespace five = ethoarena::five;
 
 namespace {
+
+using ethoarena::five::bench_inputs::Loop;
+using ethoarena::five::bench_inputs::Observations;
 
 five::VagueEnvironment Ruspini(std::size_t terms) {
   std::vector<five::ScalingPoint> p;
@@ -42,25 +46,6 @@ five::RuleBase RandomRuleBase(std::size_t dims, std::size_t rules, unsigned seed
     rb.add_rule(a, x(rng) - 0.5);
   }
   return rb;
-}
-
-std::vector<std::vector<double>> Observations(const five::RuleBase& rb, std::size_t n) {
-  std::mt19937_64 rng(42);
-  std::vector<std::vector<double>> xs(n, std::vector<double>(rb.dims()));
-  for (auto& x : xs) {
-    for (std::size_t i = 0; i < rb.dims(); ++i) {
-      const auto& u = rb.antecedent_ve(i).universe();
-      x[i] = std::uniform_real_distribution<double>(u.front(), u.back())(rng);
-    }
-  }
-  return xs;
-}
-
-template <class F>
-void Loop(benchmark::State& st, const std::vector<std::vector<double>>& xs, F&& f) {
-  std::size_t i = 0;
-  for (auto _ : st)
-    benchmark::DoNotOptimize(f(xs[i++ % xs.size()]));
 }
 
 void Conclusion10x11Reference(benchmark::State& st) {

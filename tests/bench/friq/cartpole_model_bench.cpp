@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../five/bench_inputs.hpp"
 #include "ethoarena/five/bench.hpp"
 #include "ethoarena/five/reasoner.hpp"
 #include "ethoarena/five/reference.hpp"
@@ -20,6 +21,9 @@ namespace friq = ethoarena::friq;
 namespace presets = ethoarena::friq::presets;
 
 namespace {
+
+using five::bench_inputs::Loop;
+using five::bench_inputs::Observations;
 
 // The consequents of the benchmark table (`ethoarena five bench`): uniform in [-1000, 1000).
 std::vector<double> RandomQ(std::size_t n, unsigned seed) {
@@ -93,18 +97,6 @@ void BestActionQModelCachedWeightsQChanged(benchmark::State& st) {
 }
 BENCHMARK(BestActionQModelCachedWeightsQChanged)->Unit(benchmark::kMicrosecond);
 
-std::vector<std::vector<double>> Observations(const five::RuleBase& rb, std::size_t n) {
-  std::mt19937_64 rng(42);
-  std::vector<std::vector<double>> xs(n, std::vector<double>(rb.dims()));
-  for (auto& x : xs) {
-    for (std::size_t i = 0; i < rb.dims(); ++i) {
-      const auto& u = rb.antecedent_ve(i).universe();
-      x[i] = std::uniform_real_distribution<double>(u.front(), u.back())(rng);
-    }
-  }
-  return xs;
-}
-
 // The 182-rule base of the reference FRIQ run (tests/data/five), 5 antecedents.
 five::RuleBase Cartpole182() {
   const auto t = five::load_rule_table(std::string(ETHOARENA_TEST_DATA_DIR) +
@@ -114,13 +106,6 @@ five::RuleBase Cartpole182() {
   five::RuleBase rb(ves);
   five::add_rules(rb, t);
   return rb;
-}
-
-template <class F>
-void Loop(benchmark::State& st, const std::vector<std::vector<double>>& xs, F&& f) {
-  std::size_t i = 0;
-  for (auto _ : st)
-    benchmark::DoNotOptimize(f(xs[i++ % xs.size()]));
 }
 
 void Conclusion182x5Reference(benchmark::State& st) {

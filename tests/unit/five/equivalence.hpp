@@ -1,6 +1,7 @@
 #pragma once
-// The equivalence check shared by FIVE's optimised paths (equivalence_test.cpp) and models built on
-// FIVE (tests/unit/friq): on random rule bases (random_rule_base.hpp) an implementation must give
+// The equivalence suite shared by FIVE's optimised paths (equivalence_test.cpp) and models built on
+// FIVE (tests/unit/friq); include it from one file per test binary, which defines
+// Implementations(): on random rule bases (random_rule_base.hpp) an implementation must give
 // the reference path's rule distances bit for bit, its weights within 1e-12 and its conclusions
 // within 1e-12 relative (one grid step for quantised consequents).
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "ethoarena/five/reference.hpp"
@@ -104,5 +106,31 @@ inline void ExpectMatchesReference(const Implementation& impl, std::size_t case_
     }
   }
 }
+
+/// The implementations under test: defined once per test binary (five_tests: FIVE's paths,
+/// friq_tests: friq::QModel), run by the suite below over every case.
+std::vector<Implementation> Implementations();
+
+using EquivalenceParam = std::tuple<std::size_t, std::size_t>;  // implementation, case
+
+class FiveEquivalence : public ::testing::TestWithParam<EquivalenceParam> {};
+
+TEST_P(FiveEquivalence, MatchesReference) {
+  const auto impl = Implementations()[std::get<0>(GetParam())];
+  const std::size_t c = std::get<1>(GetParam());
+  if (!impl.supports(Cases()[c].spec)) {
+    GTEST_SKIP() << impl.name << " does not take " << Cases()[c].name;
+  }
+  ExpectMatchesReference(impl, c);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPaths, FiveEquivalence,
+                         ::testing::Combine(::testing::Range<std::size_t>(0,
+                                                                          Implementations().size()),
+                                            ::testing::Range<std::size_t>(0, Cases().size())),
+                         [](const ::testing::TestParamInfo<EquivalenceParam>& info) {
+                           return Implementations()[std::get<0>(info.param)].name + "_" +
+                                  Cases()[std::get<1>(info.param)].name;
+                         });
 
 }  // namespace ethoarena::five::testing

@@ -68,39 +68,6 @@ Implementation Table() {
           }};
 }
 
-std::vector<Implementation> Implementations() {
-  return {ReferenceWith(Alignment::kFixedResolution, "ReferenceFixedResolution"),
-          ReferenceWith(Alignment::kBisect, "ReferenceBisect"),
-          ReasonerWith(Kernel::kBaseline, Alignment::kAuto, "ReasonerBaseline"),
-          ReasonerWith(Kernel::kAvx2, Alignment::kAuto, "ReasonerAvx2"),
-          ReasonerWith(Kernel::kAvx512, Alignment::kAuto, "ReasonerAvx512"),
-          ReasonerWith(Kernel::kAuto, Alignment::kArgmin, "ReasonerArgmin"),
-          ReasonerWith(Kernel::kAuto, Alignment::kFixedResolution, "ReasonerFixedResolution"),
-          IncrementalReasoner(),
-          Table()};
-}
-
-using Param = std::tuple<std::size_t, std::size_t>;  // implementation, case
-
-class FiveEquivalence : public ::testing::TestWithParam<Param> {};
-
-TEST_P(FiveEquivalence, MatchesReference) {
-  const auto impl = Implementations()[std::get<0>(GetParam())];
-  const std::size_t c = std::get<1>(GetParam());
-  if (!impl.supports(Cases()[c].spec))
-    GTEST_SKIP() << impl.name << " does not take " << Cases()[c].name;
-  ExpectMatchesReference(impl, c);
-}
-
-INSTANTIATE_TEST_SUITE_P(AllPaths, FiveEquivalence,
-                         ::testing::Combine(::testing::Range<std::size_t>(0,
-                                                                          Implementations().size()),
-                                            ::testing::Range<std::size_t>(0, Cases().size())),
-                         [](const ::testing::TestParamInfo<Param>& info) {
-                           return Implementations()[std::get<0>(info.param)].name + "_" +
-                                  Cases()[std::get<1>(info.param)].name;
-                         });
-
 TEST(FiveKernels, AllVersionsBitIdentical) {
   std::mt19937_64 rng(99);
   const RuleBase rb = testing::random_rule_base(rng, {6, 257, true, false, false, 0.2, 1001});
@@ -117,4 +84,20 @@ TEST(FiveKernels, AllVersionsBitIdentical) {
 }
 
 }  // namespace
+
+namespace testing {
+
+std::vector<Implementation> Implementations() {
+  return {ReferenceWith(Alignment::kFixedResolution, "ReferenceFixedResolution"),
+          ReferenceWith(Alignment::kBisect, "ReferenceBisect"),
+          ReasonerWith(Kernel::kBaseline, Alignment::kAuto, "ReasonerBaseline"),
+          ReasonerWith(Kernel::kAvx2, Alignment::kAuto, "ReasonerAvx2"),
+          ReasonerWith(Kernel::kAvx512, Alignment::kAuto, "ReasonerAvx512"),
+          ReasonerWith(Kernel::kAuto, Alignment::kArgmin, "ReasonerArgmin"),
+          ReasonerWith(Kernel::kAuto, Alignment::kFixedResolution, "ReasonerFixedResolution"),
+          IncrementalReasoner(),
+          Table()};
+}
+
+}  // namespace testing
 }  // namespace ethoarena::five

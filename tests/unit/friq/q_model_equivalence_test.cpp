@@ -49,31 +49,14 @@ Implementation QModelWith(std::size_t cache_bytes, std::string name,
           }};
 }
 
+}  // namespace
+
+namespace testing {
+
 std::vector<Implementation> Implementations() {
   return {QModelWith(0, "QModelCold"), QModelWith(std::size_t{1} << 24, "QModelCached"),
           QModelWith(0, "QModelBaselineKernel", Kernel::kBaseline)};
 }
 
-using Param = std::tuple<std::size_t, std::size_t>;  // implementation, case
-
-class FiveEquivalence : public ::testing::TestWithParam<Param> {};
-
-TEST_P(FiveEquivalence, MatchesReference) {
-  const auto impl = Implementations()[std::get<0>(GetParam())];
-  const std::size_t c = std::get<1>(GetParam());
-  if (!impl.supports(Cases()[c].spec))
-    GTEST_SKIP() << impl.name << " does not take " << Cases()[c].name;
-  ExpectMatchesReference(impl, c);
-}
-
-INSTANTIATE_TEST_SUITE_P(AllPaths, FiveEquivalence,
-                         ::testing::Combine(::testing::Range<std::size_t>(0,
-                                                                          Implementations().size()),
-                                            ::testing::Range<std::size_t>(0, Cases().size())),
-                         [](const ::testing::TestParamInfo<Param>& info) {
-                           return Implementations()[std::get<0>(info.param)].name + "_" +
-                                  Cases()[std::get<1>(info.param)].name;
-                         });
-
-}  // namespace
+}  // namespace testing
 }  // namespace ethoarena::five
