@@ -35,9 +35,9 @@ inline OutputPolicy checked_output(const std::string& dir, std::string verb, boo
   return policy;
 }
 
-/// `ethoarena topic …`, `ethoarena component …` (components/runtime)
+/// `ethoarena topic …`, `ethoarena component …` (components/framework/runtime)
 void add_runtime_commands(CLI::App& app, Context& context);
-/// `ethoarena launch FILE.yaml` (components/launch)
+/// `ethoarena launch FILE.yaml` (components/framework/launch)
 void add_launch_commands(CLI::App& app, Context& context);
 /// `ethoarena five …` (core/five)
 void add_five_commands(CLI::App& app, Context& context);

@@ -1,4 +1,4 @@
-// `ethoarena launch FILE.yaml`: thin wrapper over components/launch. Owned by the runtime area.
+// `ethoarena launch FILE.yaml`: thin wrapper over components/framework/launch. Owned by the runtime area.
 #include <unistd.h>
 
 #include <cstdio>

@@ -1,5 +1,5 @@
 // `ethoarena topic list|echo|hz` and `ethoarena component list`: thin wrappers over
-// components/runtime (introspection.hpp, heartbeat.hpp). Owned by the runtime area.
+// components/framework/runtime (introspection.hpp, heartbeat.hpp). Owned by the runtime area.
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -3,18 +3,11 @@
 #include <cmath>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/ispace_io/wall_clock.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 
 namespace ethoarena::robot_bridge {
-namespace {
-
-std::uint64_t wall_us() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
-
-}  // namespace
+using ispace_io::wall_us;
 
 std::optional<std::string> check_command(const sst_dds::DogCommand& command) {
   const std::pair<const char*, double> values[] = {{"vx", command.vx},

@@ -3,16 +3,13 @@
 #include <chrono>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/ispace_io/wall_clock.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 
 namespace ethoarena::vision_adapter {
-namespace {
+using ispace_io::wall_us;
 
-std::uint64_t wall_us() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+namespace {
 
 /// DevicePose.kind: 0 dog, 1 human, 2 toy.
 std::uint8_t kind_of(const std::string& device) {

@@ -51,7 +51,7 @@ class IspaceLaunchFile : public ::testing::Test {
 };
 
 TEST_F(IspaceLaunchFile, UsesOnlyTheLaunchersVariables) {
-  // The variables the SST launcher fills in (components/recorder sst_distributed.cpp).
+  // The variables the SST launcher fills in (components/cli/src/sst_distributed.cpp).
   const std::set<std::string> known{"seed",       "scenario",   "profile", "model", "out",
                                     "frames_out", "frame_rate", "clock",   "sync"};
   std::ifstream in(file_);

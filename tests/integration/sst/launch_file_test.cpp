@@ -1,4 +1,4 @@
-// deploy/launch/sst.yaml through the one launcher (components/launch): it validates against the
+// deploy/launch/sst.yaml through the one launcher (components/framework/launch): it validates against the
 // real component binaries, and a bad SST launch file is an error naming file:line:col and what
 // was expected — from the library and from `ethoarena sst run`.
 #include "ethoarena/launch/launch_file.hpp"

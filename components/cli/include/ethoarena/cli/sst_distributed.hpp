@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The Strange Situation Test as separate processes: fills in the variables of a launch file
-/// (deploy/launch/sst.yaml by default) and runs it with the launcher of components/launch on a
+/// (deploy/launch/sst.yaml by default) and runs it with the launcher of components/framework/launch on a
 /// private DDS domain — heartbeats watched, every failure reported, all stopped at the end.
 /// Produces the same report directory as `ethoarena sst run --inprocess` plus `frames/` (PNG) and
 /// `logs/` (one log per component and the launcher's own, launch.log).

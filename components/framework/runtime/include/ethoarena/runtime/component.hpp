@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The base of every ethoarena process. Derive from Component, override the hooks you need, and
-/// call `run_component` from main (see components/runtime/README.md):
+/// call `run_component` from main (see components/framework/runtime/README.md):
 /// @code
 ///   class Talker : public Component {
 ///     void declare(Parameters& p) override { p.declare("greeting", "hello"); }

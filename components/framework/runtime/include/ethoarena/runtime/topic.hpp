@@ -16,6 +16,7 @@
 #include "ethoarena/runtime/entity.hpp"
 #include "ethoarena/runtime/participant.hpp"
 #include "ethoarena/runtime/qos.hpp"
+#include "ethoarena/runtime/untyped_topic.hpp"
 
 namespace ethoarena::runtime {
 
@@ -37,42 +38,22 @@ struct TopicSpec {
   }
 };
 
+/// A topic of the idlc-generated C type T: an UntypedTopic whose descriptor is T's.
 template <class T>
-class Topic {
+class Topic : public UntypedTopic {
  public:
   Topic(const Participant& participant, const TopicSpec<T>& spec)
-      : Topic(participant, spec.name, spec.qos, TopicType<T>::descriptor()) {}
+      : UntypedTopic(participant, spec.name, spec.qos, TopicType<T>::descriptor()) {}
   Topic(const Participant& participant, std::string name, TopicKind kind)
-      : Topic(participant, std::move(name), kind, TopicType<T>::descriptor()) {}
+      : UntypedTopic(participant, std::move(name), preset(kind), TopicType<T>::descriptor()) {}
   Topic(const Participant& participant, std::string name, TopicKind kind,
         const dds_topic_descriptor_t& descriptor)
-      : Topic(participant, std::move(name), preset(kind), descriptor) {}
+      : UntypedTopic(participant, std::move(name), preset(kind), descriptor) {}
   Topic(const Participant& participant, std::string name, const QosSpec& qos)
-      : Topic(participant, std::move(name), qos, TopicType<T>::descriptor()) {}
+      : UntypedTopic(participant, std::move(name), qos, TopicType<T>::descriptor()) {}
   Topic(const Participant& participant, std::string name, const QosSpec& qos,
         const dds_topic_descriptor_t& descriptor)
-      : participant_(participant.handle()),
-        name_(std::move(name)),
-        qos_(qos),
-        descriptor_(&descriptor) {
-    const Qos q(qos_);
-    topic_ = Entity(
-        dds_check(dds_create_topic(participant_, descriptor_, name_.c_str(), q.get(), nullptr),
-                  "dds_create_topic(" + name_ + ")"));
-  }
-
-  [[nodiscard]] dds_entity_t handle() const noexcept { return topic_.get(); }
-  [[nodiscard]] dds_entity_t participant() const noexcept { return participant_; }
-  [[nodiscard]] const std::string& name() const noexcept { return name_; }
-  [[nodiscard]] const QosSpec& qos() const noexcept { return qos_; }
-  [[nodiscard]] const dds_topic_descriptor_t& descriptor() const noexcept { return *descriptor_; }
-
- private:
-  dds_entity_t participant_;
-  std::string name_;
-  QosSpec qos_;
-  const dds_topic_descriptor_t* descriptor_;
-  Entity topic_;
+      : UntypedTopic(participant, std::move(name), qos, descriptor) {}
 };
 
 }  // namespace ethoarena::runtime
