@@ -3,7 +3,7 @@
 # the SST's variables filled in; tests drive it directly.
 add_library(ethoarena_cli_sst STATIC src/sst_distributed.cpp)
 target_include_directories(ethoarena_cli_sst PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ethoarena_cli_sst PUBLIC ethoarena_common ethoarena_runtime ethoarena_launch
+target_link_libraries(ethoarena_cli_sst PUBLIC ethoarena_common ethoarena_runtime ethoarena_launch ethoarena_sst
   PRIVATE ethoarena_interfaces yaml-cpp fmt::fmt)
 target_compile_definitions(ethoarena_cli_sst PRIVATE ETHOARENA_LAUNCH_DIR="${CMAKE_SOURCE_DIR}/deploy/launch")
 

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/sst/scene_inputs.hpp"
 
 namespace ethoarena::cli {
 
@@ -50,8 +51,8 @@ void add_system_commands(CLI::App& app, Context& context);
 
 /// What `ethoarena sst run` without --inprocess asks of the distributed system (system_commands.cpp).
 struct DistributedSstRequest {
-  std::string scenario, profile, model, out;
-  std::uint64_t seed = 1;
+  sst::SceneInputs scene;  ///< with defaults filled in
+  std::string out;
   bool realtime = false;
   double frame_rate = 1.0;
   int domain = -1;      ///< -1: a private one

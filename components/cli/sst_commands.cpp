@@ -17,14 +17,7 @@
 namespace ethoarena::cli {
 namespace {
 
-struct SstInputs {
-  std::string scenario;
-  std::string profile;
-  std::string model;
-  std::uint64_t seed = 1;
-};
-
-void add_inputs(CLI::App& cmd, SstInputs& in) {
+void add_inputs(CLI::App& cmd, sst::SceneInputs& in) {
   cmd.add_option("--scenario", in.scenario,
                  "Scenario script (default: <scenes>/sst/standard.scenario)");
   cmd.add_option("--profile", in.profile,
@@ -33,18 +26,6 @@ void add_inputs(CLI::App& cmd, SstInputs& in) {
   cmd.add_option("--seed", in.seed, "Random seed (same seed = same run)")->capture_default_str();
 }
 
-sst::RunOptions resolve(const SstInputs& in) {
-  // The scenes directory is only looked up when a default is needed.
-  auto scenes = [] { return sst::find_scenes_dir() / "sst"; };
-  sst::RunOptions o;
-  o.scenario =
-      in.scenario.empty() ? scenes() / "standard.scenario" : std::filesystem::path(in.scenario);
-  o.model = in.model.empty() ? scenes() / "dog.model" : std::filesystem::path(in.model);
-  o.profile = sst::Profile::load(in.profile.empty() ? scenes() / "profiles" / "typical.profile"
-                                                    : std::filesystem::path(in.profile));
-  o.seed = in.seed;
-  return o;
-}
 
 }  // namespace
 
@@ -53,7 +34,7 @@ void add_sst_commands(CLI::App& app, Context& context) {
   sst->require_subcommand(1);
 
   struct RunArgs {
-    SstInputs in;
+    sst::SceneInputs in;
     bool inprocess = false;
     bool realtime = false;
     int domain = -1;
@@ -94,13 +75,11 @@ void add_sst_commands(CLI::App& app, Context& context) {
       }
       // Distributed: the same inputs, resolved here, run as separate processes
       // (system_commands.cpp). A bad scenario fails here, before anything starts.
-      const sst::RunOptions o = resolve(run_args->in);
-      (void)sst::Scenario::load(o.scenario);
-      context.exit_code = run_sst_distributed({.scenario = o.scenario.string(),
-                                               .profile = o.profile.file,
-                                               .model = o.model.string(),
+      const sst::SceneInputs scene = run_args->in.with_defaults();
+      (void)sst::Scenario::load(scene.scenario);
+      (void)sst::Profile::load(scene.profile);
+      context.exit_code = run_sst_distributed({.scene = scene,
                                                .out = run_args->out,
-                                               .seed = o.seed,
                                                .realtime = run_args->realtime,
                                                .frame_rate = run_args->frame_rate,
                                                .domain = run_args->domain,
@@ -108,7 +87,7 @@ void add_sst_commands(CLI::App& app, Context& context) {
                                               context);
       return;
     }
-    sst::RunOptions options = resolve(run_args->in);
+    sst::RunOptions options = sst::run_options(run_args->in);
     options.scenario_options.max_duration = run_args->max_duration;
     sst::InProcessRun runner(std::move(options));
     const sst::RunResult result = runner.run();
@@ -122,7 +101,7 @@ void add_sst_commands(CLI::App& app, Context& context) {
   });
 
   struct SweepArgs {
-    SstInputs in;
+    sst::SceneInputs in;
     std::vector<std::string> params;
     unsigned jobs = 0;
     std::string out;
@@ -149,7 +128,7 @@ void add_sst_commands(CLI::App& app, Context& context) {
     std::vector<std::pair<std::string, std::vector<double>>> params;
     for (const auto& p : sweep_args->params)
       params.push_back(sst::parse_sweep_param(p));  // bounded: kMaxSweepPoints
-    const sst::RunOptions base = resolve(sweep_args->in);
+    const sst::RunOptions base = sst::run_options(sweep_args->in);
     const auto profiles = sst::sweep_profiles(base.profile, params);
     const unsigned jobs =
         sweep_args->jobs ? sweep_args->jobs : std::max(1u, std::thread::hardware_concurrency());

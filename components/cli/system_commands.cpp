@@ -26,10 +26,7 @@ namespace ethoarena::cli {
 
 int run_sst_distributed(const DistributedSstRequest& request, Context& context) {
   cli::DistributedSstOptions o;
-  o.scenario = request.scenario;
-  o.profile = request.profile;
-  o.model = request.model;
-  o.seed = request.seed;
+  o.scene = request.scene;
   // The whole output (report, frames, logs) is built in a staging directory and replaces `out`
   // only when the run wrote its report (docs/safety.md, "Output directories").
   StagedOutputDir staged(request.out, request.output);

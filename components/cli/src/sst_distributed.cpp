@@ -70,10 +70,10 @@ fs::path executable_dir() {
 std::map<std::string, std::string> sst_launch_variables(const DistributedSstOptions& options,
                                                         const fs::path& frames_dir) {
   const char* clock = options.realtime ? "realtime" : "lockstep";
-  return {{"seed", std::to_string(options.seed)},
-          {"scenario", options.scenario},
-          {"profile", options.profile},
-          {"model", options.model},
+  return {{"seed", std::to_string(options.scene.seed)},
+          {"scenario", options.scene.scenario},
+          {"profile", options.scene.profile},
+          {"model", options.scene.model},
           {"out", fs::absolute(options.out).string()},
           {"frames_out", options.frames ? frames_dir.string() : std::string()},
           {"frame_rate", fmt::format("{}", options.frame_rate)},

@@ -72,6 +72,16 @@ RunResult InProcessRun::result() const {
   return r;
 }
 
+RunOptions run_options(const SceneInputs& scene) {
+  const SceneInputs in = scene.with_defaults();
+  RunOptions o;
+  o.scenario = in.scenario;
+  o.model = in.model;
+  o.profile = Profile::load(in.profile);
+  o.seed = in.seed;
+  return o;
+}
+
 std::map<std::string, double> key_figures(const std::vector<EpisodeSummary>& episodes) {
   std::map<std::string, double> f;
   auto ep = [&](int n) -> const EpisodeSummary* {

@@ -42,7 +42,7 @@ bool has_colour_variety(const render::Image& image) {
 TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
   const fs::path dir = fresh_dir("lockstep");
   auto options = standard_options(50, dir / "distributed");
-  options.seed = 3;
+  options.scene.seed = 3;
   options.frame_rate = 0.05;  // a frame every 20 simulated seconds
   const std::string expected = in_process_report(options, dir / "inprocess");
   const auto result = cli::run_distributed_sst(options);

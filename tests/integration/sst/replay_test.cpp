@@ -52,7 +52,7 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
   const fs::path dir = fresh_dir("replay_lockstep");
   fs::create_directories(dir);
   auto options = standard_options(kRunDomain, dir / "recorded");
-  options.seed = 5;
+  options.scene.seed = 5;
   options.frames = false;
   options.frame_rate = 0;
   options.launch_file = launch_file_with_recorder(dir);
@@ -110,7 +110,7 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
   const fs::path replayed = dir / "replayed";
   Process observer(
       {Bin("ethoarena-observer"), "--name", "observer", "--clock", "lockstep", "--param", "seed=5",
-       "--param", "scenario=" + options.scenario, "--param", "out=" + replayed.string()},
+       "--param", "scenario=" + options.scene.scenario, "--param", "out=" + replayed.string()},
       {{"ETHOARENA_DOMAIN", std::to_string(kReplayDomain)}, {"CYCLONEDDS_URI", LoopbackUri()}},
       logs.path(), "observer");
   const auto p = test_participant(kReplayDomain);

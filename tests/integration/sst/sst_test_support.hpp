@@ -22,10 +22,10 @@ inline std::filesystem::path loopback_config() {
 inline cli::DistributedSstOptions standard_options(int domain,
                                                       const std::filesystem::path& out) {
   cli::DistributedSstOptions o;
-  o.scenario = (scenes() / "standard.scenario").string();
-  o.profile = (scenes() / "profiles" / "typical.profile").string();
-  o.model = (scenes() / "dog.model").string();
-  o.seed = 1;
+  o.scene = {.scenario = (scenes() / "standard.scenario").string(),
+             .profile = (scenes() / "profiles" / "typical.profile").string(),
+             .model = (scenes() / "dog.model").string(),
+             .seed = 1};
   o.out = out;
   o.domain = domain;
   o.bin_dir = ETHOARENA_BIN_DIR;
@@ -38,12 +38,7 @@ inline cli::DistributedSstOptions standard_options(int domain,
 /// written to `dir`.
 inline std::string in_process_report(const cli::DistributedSstOptions& o,
                                      const std::filesystem::path& dir) {
-  sst::RunOptions r;
-  r.scenario = o.scenario;
-  r.model = o.model;
-  r.profile = sst::Profile::load(o.profile);
-  r.seed = o.seed;
-  sst::InProcessRun run(r);
+  sst::InProcessRun run(sst::run_options(o.scene));
   sst::write_report(run.run(), dir);
   return read_file(dir / "report.json");
 }

@@ -59,7 +59,7 @@ TEST(SstNetns, ThreeHostsGiveTheLoopbackReport) {
   if (!hosts.ok()) GTEST_SKIP() << "cannot create network namespaces/veth/bridge here";
   const fs::path dir = fresh_dir("netns");
   cli::DistributedSstOptions o = standard_options(70, dir / "netns");
-  o.seed = 2;
+  o.scene.seed = 2;
   o.frames = false;
   o.frame_rate = 0;
   o.netns = {{"dog_brain", "ea-sst-brain"}, {"arena", "ea-sst-arena"},

@@ -15,14 +15,12 @@
 #include <vector>
 
 #include "ethoarena/launch/launcher.hpp"
+#include "ethoarena/sst/scene_inputs.hpp"
 
 namespace ethoarena::cli {
 
 struct DistributedSstOptions {
-  std::string scenario;  ///< as given to the in-process run (the report names it verbatim)
-  std::string profile;
-  std::string model;
-  std::uint64_t seed = 1;
+  sst::SceneInputs scene;             ///< scenario, profile, model, seed (as `sst run --inprocess`)
   std::filesystem::path out;          ///< report directory (replaced when the run succeeds)
   bool frames = true;                 ///< write PNG frames to out/frames
   double frame_rate = 1.0;            ///< frames per simulated second

@@ -34,6 +34,9 @@ struct RunOptions {
   bool record = true;  ///< keep tracks, frames and the state trace
 };
 
+/// The options of an in-process run of `scene` (defaults filled in, the profile loaded).
+[[nodiscard]] RunOptions run_options(const SceneInputs& scene);
+
 /// Positions over time (one entry per control step), for the plan view.
 struct Tracks {
   std::vector<double> time;
