@@ -1,5 +1,5 @@
 // The `ethoarena` verbs as a user runs them: exit codes, files written, and values that come from
-// the design references (friq.md golden trace, dissertation Tables 4-5) or from the FIVE formula.
+// the references (the reference implementation's FRIQ trace in tests/data/friq, dissertation Tables 4-5) or from the FIVE formula.
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -113,7 +113,7 @@ TEST_F(CliTest, FriqTrainReproducesTheGoldenRunAndReduceKeepsSevenRules) {
   const Result train = Run({"-q", "friq", "train", "cartpole", "--out", Out("cp").string()}, "train");
   ASSERT_EQ(train.code, 0) << train.err;
   const auto episodes = Lines(Out("cp") / "episodes.csv");
-  ASSERT_EQ(episodes.size(), 59u);  // header + 58 episodes (friq.md section 4)
+  ASSERT_EQ(episodes.size(), 59u);  // header + 58 episodes (the reference construction, docs/friq.md)
   EXPECT_EQ(episodes.front(), "episode,steps,reward,rules");
   std::istringstream last(episodes.back());
   std::string field;
@@ -131,7 +131,7 @@ TEST_F(CliTest, FriqTrainReproducesTheGoldenRunAndReduceKeepsSevenRules) {
                              "cartpole", "--strategy", "min-q", "--tolerance", "0", "--out", Out("strict").string()},
                             "reduce");
   ASSERT_EQ(reduce.code, 0) << reduce.err;
-  // friq.md section 5: strict min-|q| keeps 7 rules of the 58-episode base.
+  // The reference reduction (docs/friq.md): strict min-|q| keeps 7 rules of the 58-episode base.
   std::size_t rules = 0;
   for (const auto& line : Lines(Out("strict") / "rulebase.csv")) {
     if (line.find_first_of("0123456789") == 0 || line[0] == '-') ++rules;
@@ -163,7 +163,7 @@ TEST_F(CliTest, SstRunInProcessWritesTheDocumentedReport) {
     EXPECT_TRUE(episode.at("contact_s").contains("owner"));
     EXPECT_TRUE(episode.at("near_s").contains("toy"));
   }
-  // The classes are exclusive and cover the whole 14-minute test (sst.md: seven 2-minute episodes).
+  // The classes are exclusive and cover the whole 14-minute test (docs/sst.md: seven 2-minute episodes).
   EXPECT_NEAR(total, 7 * 120.0, 1.0);
 }
 

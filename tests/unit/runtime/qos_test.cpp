@@ -18,7 +18,7 @@ struct PresetCase {
 
 class QosPreset : public ::testing::TestWithParam<PresetCase> {};
 
-// The table of middleware.md ("QoS per kind of topic").
+// The QoS presets of docs/runtime.md ("QoS presets").
 INSTANTIATE_TEST_SUITE_P(
     MiddlewareTable, QosPreset,
     ::testing::Values(

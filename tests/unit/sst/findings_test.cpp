@@ -1,4 +1,4 @@
-// The five real-dog findings of sst.md for the typical profile on the standard scenario, judged on
+// The five real-dog findings of docs/sst.md for the typical profile on the standard scenario, judged on
 // the observer's figures only (never the automaton), for several seeds: a different seed changes
 // the tracks but not the findings.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Sweeping one factor moves the observer's figures monotonically in the expected direction
-// (sst.md). Figures are averaged over two seeds; a step may dip by at most 5 % of the figure's
+// (docs/sst.md). Figures are averaged over two seeds; a step may dip by at most 5 % of the figure's
 // range.
 #include <gtest/gtest.h>
 
