@@ -23,10 +23,24 @@ int main(int argc, char** argv) {
   cli::add_sst_commands(app, context);
   cli::add_system_commands(app, context);
 
+  // An unknown verb is a usage error even when --help follows it (CLI11 would print the main help
+  // and exit 0 for `ethoarena security --help`).
+  const auto known_verb = [&app](const char* word) {
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      if (sub->check_name(word)) return true;
+    }
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known_verb(argv[1])) {
+    std::fprintf(stderr, "ethoarena: unknown verb '%s' (`ethoarena --help` lists them)\n", argv[1]);
+    return exit_code::kUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (or the help) and returns its own codes (105–114 for parse
+    // errors); the README's convention is 0 for --help/--version and 2 for every usage error.
+    return app.exit(e) == 0 ? exit_code::kOk : exit_code::kUsage;
   } catch (const Error& e) {
     std::fprintf(stderr, "ethoarena: %s\n", e.what());
     return exit_code_for(e.category());

@@ -6,5 +6,5 @@ ethoarena_gtest(cli_tests
   LABELS integration)
 # topic echo of the Intelligent Space topics (published by its simulators and adapters); record and
 # replay of ethoarena-pong's heartbeat.
-add_dependencies(cli_tests ethoarena ethoarena-pong ethoarena-robot-sim ethoarena-vision-sim
+add_dependencies(cli_tests ethoarena ethoarena-arena ethoarena-pong ethoarena-robot-sim ethoarena-vision-sim
   ethoarena-vision-adapter ethoarena-robot-bridge)

@@ -72,6 +72,29 @@ TEST_F(CliTest, UnknownVerbIsAUsageError) {
   EXPECT_FALSE(r.err.empty());
 }
 
+// CLI11's own exit codes (105-114) never leak: every command-line mistake is exit 2 (README).
+TEST_F(CliTest, EveryCommandLineMistakeExitsTwo) {
+  const std::vector<std::vector<std::string>> mistakes = {
+      {"sst", "run"},                                       // a required option missing (was 106)
+      {"five", "eval", "--rulebase", Data("five/example.fll"), "--obs", "0.1", "--obs", "0.3"},
+      {"five", "plot", "--bogus"},                          // an unknown option (was 109)
+      {"no-such-verb"},
+      {"security", "--help"}};                            // an unknown verb, help or not (was 0)
+  for (const auto& args : mistakes) {
+    const Result r = Run(args);
+    EXPECT_EQ(r.code, 2) << args[0] << " " << (args.size() > 1 ? args[1] : "") << ": " << r.err;
+    EXPECT_FALSE(r.err.empty());
+  }
+}
+
+TEST_F(CliTest, ComponentCommandLineMistakeExitsTwo) {
+  Process p({Bin("ethoarena-arena"), "--bogus"}, {}, ".", "arena-bogus");
+  const auto status = p.wait(std::chrono::seconds(30));
+  ASSERT_TRUE(status.has_value());
+  EXPECT_TRUE(status->exited);
+  EXPECT_EQ(status->code, 2) << p.err();
+}
+
 TEST_F(CliTest, FiveEvalGivesTheShepardConclusion) {
   // lambda 1, two rules at 0 and 10, constant scaling: y = x / 10 exactly on grid points.
   const Result r = Run({"five", "eval", "--rulebase", Data("cli/two_rules.fll"), "--obs", "2.5", "--json"});

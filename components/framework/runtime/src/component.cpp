@@ -394,7 +394,8 @@ int run_component(Component& component, int argc, char** argv, const ComponentIn
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-      return app.exit(e);
+      // CLI11's own codes (105–114) become the convention: 0 for --help, 2 for a usage error.
+      return app.exit(e) == 0 ? exit_code::kOk : exit_code::kUsage;
     }
     if (describe) {
       nlohmann::json j{
