@@ -121,8 +121,11 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
     if (words[0] == "episode") {
       if (words.size() < 3) throw fail("expected 'episode <number> <start time> [label]'");
       const auto n = parse_number(words[1]);
-      if (!n || *n != std::floor(*n) || *n < 1)
-        throw fail(fmt::format("bad episode number '{}'", printable(words[1])));
+      // Whole numbers 1..kMaxEpisodeNumber (the fuzzer found 6.7e29, which no int holds).
+      if (!n || *n != std::floor(*n) || *n < 1 || *n > kMaxEpisodeNumber) {
+        throw fail(fmt::format("bad episode number '{}' (expected a whole number 1..{})",
+                               printable(words[1]), kMaxEpisodeNumber));
+      }
       EpisodeMark mark{static_cast<int>(*n), need_time(words[2]), {}, where};
       for (std::size_t i = 3; i < words.size(); ++i)
         mark.label += (i > 3 ? " " : "") + words[i];

@@ -82,6 +82,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScenario{"duration 0\nepisode 1 0\n", 1, "longer than 0 s"},
                       BadScenario{"duration 1e12\nepisode 1 0\n", 1, "limit of 86400 s"},
                       BadScenario{"duration 60\n10 owner enter\n\n", 3, "no 'episode"},
+                      BadScenario{"duration 60\nepisode 666666666666666666666666666666 0\n", 2,
+                                  "bad episode number"},
                       BadScenario{"duration 60\nepisode 1 0 a\x01"
                                   "b\n",
                                   2, "a\\x01b"}));

@@ -72,6 +72,8 @@ struct EpisodeMark {
 
 /// Largest scenario file Scenario::load reads.
 inline constexpr std::uintmax_t kMaxScenarioFileBytes = 8u << 20;
+/// Episode numbers are whole numbers 1..kMaxEpisodeNumber (the SST has 7).
+inline constexpr int kMaxEpisodeNumber = 10000;
 
 /// What a scenario must keep to.
 struct ScenarioOptions {
