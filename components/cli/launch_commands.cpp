@@ -1,6 +1,7 @@
 // `ethoarena launch FILE.yaml`: thin wrapper over components/framework/launch. Owned by the runtime area.
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
@@ -32,6 +33,9 @@ void add_launch_commands(CLI::App& app, Context& context) {
       "Exit code: 0 when done or stopped by SIGINT/SIGTERM, 1 when a component failed, "
       "65 for an invalid launch file.");
   cmd->callback([=, &context] {
+    // The launcher forwards its components' output; a reader that goes away (`… | head -3`) must
+    // not kill it with SIGPIPE and leave its components unsupervised: writes just fail.
+    std::signal(SIGPIPE, SIG_IGN);
     launch::ParseOptions options;
     if (const auto dir = own_bin_dir(); !dir.empty()) options.search_path.push_back(dir);
     for (const auto& v : *vars) {

@@ -1,6 +1,10 @@
 // `ethoarena launch` with the ping/pong demo: real processes, loopback config, domains 150–159.
 #include <gtest/gtest.h>
 
+#include <poll.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <fstream>
 
 #include "ethoarena/launch/launch_file.hpp"
@@ -67,6 +71,51 @@ TEST_F(Launch, DemoRunsToCompletionAndStopsEverything) {
   EXPECT_NE(launch->out().find("ping: 20 samples"), std::string::npos) << launch->out();
   EXPECT_NE(launch->err().find("launch: 'pong' stopped (exited with code 0)"), std::string::npos)
       << launch->err();
+}
+
+// `ethoarena launch f.yaml | head -1`: the reader goes away, the launcher is not killed by SIGPIPE
+// and still supervises its run to the end (exit 0, not 141).
+TEST_F(Launch, AClosedOutputPipeDoesNotKillTheLauncher) {
+  const auto file = Write("pipe.yaml", Header(155) + R"(components:
+  - name: pong
+    binary: ethoarena-pong
+  - name: ping
+    binary: ethoarena-ping
+    args: [--rate, "50"]
+    params: {count: 40}
+    wait: true
+)");
+  const std::string script = "set -o pipefail; '" + testing::Bin("ethoarena") + "' launch '" +
+                             file + "' 2>&1 | head -c 1 >/dev/null; exit ${PIPESTATUS[0]}";
+  Process shell({"/bin/bash", "-c", script}, {}, dir_.path(), "pipe");
+  const auto st = shell.wait(60s);
+  ASSERT_TRUE(st);
+  EXPECT_TRUE(st->exited);
+  EXPECT_EQ(st->code, 0) << shell.err();
+}
+
+// A launcher killed with SIGKILL (no chance to stop anything) orphans nothing: its components get
+// SIGTERM from the kernel (PR_SET_PDEATHSIG) and stop.
+TEST_F(Launch, ComponentsDieWithAKilledLauncher) {
+  constexpr int kDomain = 156;
+  const auto file = Write("orphans.yaml", Header(kDomain) + R"(components:
+  - name: pong
+    binary: ethoarena-pong
+)");
+  const auto observer = Observer(kDomain);
+  runtime::HeartbeatMonitor monitor(observer);
+  auto launch = Run(file, "launch");
+  const auto pong = AlivePeer(monitor, "pong", 20s);
+  ASSERT_TRUE(pong);
+  const pid_t pid = static_cast<pid_t>(pong->pid);
+  // A pidfd becomes readable when the process ends (also for a process that is not our child).
+  const int pidfd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+  ASSERT_GE(pidfd, 0) << "pidfd_open(" << pid << ")";
+  launch->kill_hard();
+  pollfd ready{.fd = pidfd, .events = POLLIN, .revents = 0};
+  const int n = ::poll(&ready, 1, 10000);
+  ::close(pidfd);
+  EXPECT_EQ(n, 1) << "pong (pid " << pid << ") outlived its launcher by 10 s";
 }
 
 TEST_F(Launch, FailedComponentIsReportedByNameWithNonZeroExit) {

@@ -127,6 +127,9 @@ struct Launcher::State {
     auto merged = env;
     for (const auto& [k, v] : s.env)
       merged[k] = v;
+    // An ethoarena component dies with the launcher (runtime: PR_SET_PDEATHSIG), so nothing is
+    // orphaned when the launcher itself is killed.
+    merged["ETHOARENA_LAUNCHER_PID"] = std::to_string(::getpid());
     std::vector<std::string> env_strings;
     for (const auto& [k, v] : merged)
       env_strings.push_back(k + "=" + v);

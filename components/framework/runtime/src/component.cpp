@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <sys/prctl.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <atomic>
 #include <condition_variable>
 #include <cstdlib>
@@ -351,6 +355,16 @@ int run_component(Component& component, int argc, char** argv, const ComponentIn
   try {
     // First, before DDS starts threads: they inherit the blocked SIGINT/SIGTERM.
     SignalWatcher signals{nullptr};
+    // Started directly by a launcher (its child, not through a forking wrapper): stop (SIGTERM,
+    // handled like Ctrl-C) when the launcher dies, so a killed launcher orphans nothing.
+    if (const char* launcher = std::getenv("ETHOARENA_LAUNCHER_PID");
+        launcher && std::to_string(::getppid()) == launcher) {
+      if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) {
+        std::fprintf(stderr, "%s: prctl(PR_SET_PDEATHSIG) failed\n", program.c_str());
+      } else if (std::to_string(::getppid()) != launcher) {
+        return exit_code::kSoftware;  // the launcher died between the two checks
+      }
+    }
     Parameters params;
     component.declare(params);
 
