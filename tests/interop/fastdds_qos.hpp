@@ -28,6 +28,10 @@ inline constexpr Preset kFrame{true, 1, false, std::nullopt, std::nullopt};
 inline constexpr Preset kDogCommand{true, 8, false, std::nullopt, 300};
 inline constexpr Preset kOperatorCommand{true, 16, false, std::nullopt, 300};
 inline constexpr Preset kDeviceIntent{true, 0, false, std::nullopt, std::nullopt};
+// ROS 2's profiles, as the bridge offers them
+inline constexpr Preset kRosDefault{true, 10, false, std::nullopt, std::nullopt};
+inline constexpr Preset kRosLatched{true, 1, true, std::nullopt, std::nullopt};
+inline constexpr Preset kRosTf{true, 100, false, std::nullopt, std::nullopt};
 }  // namespace presets
 
 inline eprosima::fastrtps::Duration_t millis(int ms) { return {ms / 1000, static_cast<std::uint32_t>((ms % 1000) * 1000000)}; }

@@ -27,6 +27,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <deque>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -42,6 +44,7 @@
 #include "checks.hpp"
 #include "ethoarena_types.hpp"
 #include "fastdds_qos.hpp"
+#include "ros2_types.hpp"
 
 extern char** environ;
 
@@ -53,6 +56,9 @@ using namespace interop;
 constexpr std::uint64_t kCommandTick = 56;  // t = 5.6 s: the owner sits in her chair (1.0, 0.9)
 constexpr double kTargetX = 4.5;
 constexpr const char* kCommand = "walk_to 4.5,1.5";
+constexpr std::uint64_t kRosCommandTick = 150;  // t = 15 s: the stranger is in the room until 0:16
+constexpr const char* kRosCommand = "walk_to 0.8,4.0";
+const std::set<std::string> kDevices{"dog", "owner", "stranger", "toy"};
 
 /// A Fast DDS participant on 127.0.0.1 only (UDPv4, multicast discovery on lo as
 /// deploy/cyclonedds/loopback.xml gives Cyclone), with typed readers and writers.
@@ -187,6 +193,11 @@ class Run {
   Run(const Run&) = delete;
   Run& operator=(const Run&) = delete;
 
+  /// True once the process has ended (its pidfd is readable); does not reap it.
+  bool exited() const {
+    pollfd p{pidfd_, POLLIN, 0};
+    return pidfd_ < 0 || poll(&p, 1, 0) == 1;
+  }
   /// The exit code, or -1 when it did not end within `timeout` (then it is stopped).
   int wait(std::chrono::milliseconds timeout) {
     pollfd p{pidfd_, POLLIN, 0};
@@ -215,6 +226,12 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
   std::size_t state_names = 0;
   bool saw_command_effect = false;
   bool summary_ok = false;
+  std::deque<ea::ClockTick> ticks;  // from the listener to the main thread, which acks them
+  std::condition_variable_any wake;
+  bool ros_command_forwarded = false;
+  bool saw_ros_command_effect = false;
+  double ros_clock = -1;
+  bool ros_clock_ok = true;
   Client client(domain);
 
   // ---- lock-step: register as "interop" and ack every tick ----------------------------------------
@@ -225,23 +242,12 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
     ea::ClockAck reg{"interop", 0};
     checks.expect(ack_writer->write(&reg), "registration ack written");
   }
-  client.subscribe<ea::ClockTick>(
-      "ethoarena/clock/tick", presets::kParameter, [&](const ea::ClockTick& t) {
-        checks.count("ethoarena/clock/tick");
-        if (t.seq <= last_tick) return;  // a latched repeat
-        checks.expect(last_tick == 0 || t.seq == last_tick + 1, "clock: ticks follow each other");
-        checks.expect(t.sim_time_ns > last_sim_ns && t.dt_ns > 0, "clock: simulated time advances");
-        last_tick = t.seq;
-        last_sim_ns = t.sim_time_ns;
-        if (t.seq == kCommandTick) {
-          ea::OperatorCommand c{"owner", 1, kCommand};
-          command_sent = command_writer->write(&c);
-          command_time = static_cast<double>(t.sim_time_ns) * 1e-9;
-          checks.expect(command_sent, "operator command written");
-        }
-        ea::ClockAck ack{"interop", t.seq};
-        checks.expect(ack_writer->write(&ack), "tick acked");
-      });
+  client.subscribe<ea::ClockTick>("ethoarena/clock/tick", presets::kParameter,
+                                  [&](const ea::ClockTick& t) {
+                                    checks.count("ethoarena/clock/tick");
+                                    ticks.push_back(t);
+                                    wake.notify_all();
+                                  });
   client.subscribe<ea::ClockAck>("ethoarena/clock/ack", presets::kParameter,
                                  [&](const ea::ClockAck& a) {
                                    checks.count("ethoarena/clock/ack");
@@ -337,6 +343,7 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
         checks.count("ethoarena/sst/device/state");
         checks.expect(s.mode == "script" || s.mode == "operator", "device state: mode");
         if (s.id == "owner" && s.current_action == kCommand) saw_command_effect = true;
+        if (s.id == "stranger" && s.current_action == kRosCommand) saw_ros_command_effect = true;
       });
 
   // ---- the observer ----------------------------------------------------------------------------------
@@ -356,9 +363,132 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
       },
       1024 * 1024);
 
-  // ---- the run ---------------------------------------------------------------------------------------
+  // ---- the ROS 2 face (ethoarena-ros2-bridge): ROS 2 names, standard shapes, ROS 2's CDR ------------
+  client.subscribe<ea::OperatorCommand>(
+      "ethoarena/sst/device/operator", presets::kOperatorCommand, [&](const ea::OperatorCommand& c) {
+        if (c.id == "stranger" && c.command == kRosCommand) ros_command_forwarded = true;
+        wake.notify_all();
+      });
+  auto* ros_command_writer =
+      client.writer<ros2::OperatorCommand>("rt/ethoarena/sst/device/operator", presets::kRosDefault);
+  client.subscribe<ros2::Clock>("rt/clock", presets::kRosDefault, [&](const ros2::Clock& c) {
+    checks.count("rt/clock");
+    ros_clock_ok = ros_clock_ok && c.clock.seconds() > ros_clock;
+    ros_clock = c.clock.seconds();
+  });
+  for (const std::string& id : kDevices) {
+    client.subscribe<ros2::PoseStamped>(
+        "rt/ethoarena/sst/pose/" + id, presets::kRosDefault, [&, id](const ros2::PoseStamped& p) {
+          checks.count("rt/ethoarena/sst/pose/" + id);
+          const auto& q = p.orientation;
+          checks.expect(p.header.frame_id == "room" && p.position.z == 0.0 &&
+                            std::abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0) < 1e-9,
+                        "ROS pose: frame room, z 0, unit quaternion");
+          if (id == "dog")
+            checks.expect(room.inside(p.position.x, p.position.y), "ROS pose: the dog is in the room");
+        });
+  }
+  client.subscribe<ros2::TFMessage>("rt/tf", presets::kRosTf, [&](const ros2::TFMessage& m) {
+    checks.count("rt/tf");
+    checks.expect(!m.transforms.empty(), "tf: transforms");
+    for (const auto& t : m.transforms)
+      checks.expect(t.header.frame_id == "room" && kDevices.count(t.child_frame_id) == 1,
+                    "tf: room -> device frames");
+  });
+  client.subscribe<ros2::CompressedImage>(
+      "rt/ethoarena/sst/frame/compressed", presets::kRosDefault,
+      [&](const ros2::CompressedImage& c) {
+        checks.count("rt/ethoarena/sst/frame/compressed");
+        checks.expect(c.format == "jpeg" && c.data.size() > 2 && c.data[0] == 0xFF &&
+                          c.data[1] == 0xD8,
+                      "ROS compressed image: JPEG");
+      },
+      8 * 1024 * 1024);
+  client.subscribe<ros2::Image>(
+      "rt/ethoarena/sst/frame", presets::kRosDefault,
+      [&](const ros2::Image& i) {
+        checks.count("rt/ethoarena/sst/frame");
+        checks.expect(i.encoding == "rgb8" && i.width == 320 && i.height == 240 &&
+                          i.step == i.width * 3 && i.data.size() == std::size_t{i.step} * i.height &&
+                          i.is_bigendian == 0,
+                      "ROS image: rgb8 320x240, step and size");
+      },
+      8 * 1024 * 1024);
+  client.subscribe<ros2::DogState>("rt/ethoarena/sst/dog/state", presets::kRosDefault,
+                                   [&](const ros2::DogState& d) {
+                                     checks.count("rt/ethoarena/sst/dog/state");
+                                     bool ok = d.id == "dog" && !d.states.empty();
+                                     for (double v : d.states)
+                                       ok = ok && in01(v);
+                                     checks.expect(ok, "ROS dog state: states in [0, 1]");
+                                   });
+  client.subscribe<ros2::DogInfo>("rt/ethoarena/sst/dog/info", presets::kRosLatched,
+                                  [&](const ros2::DogInfo& d) {
+                                    checks.count("rt/ethoarena/sst/dog/info");
+                                    checks.expect(in01(d.anxiety) && !d.state_names.empty() &&
+                                                      !d.secondary.empty(),
+                                                  "ROS dog info: profile, names, parameters");
+                                  });
+  client.subscribe<ros2::ObserverEvent>(
+      "rt/ethoarena/sst/observer/event", presets::kRosDefault, [&](const ros2::ObserverEvent& e) {
+        checks.count("rt/ethoarena/sst/observer/event");
+        checks.expect(e.episode >= 0 && e.episode <= 7 && !e.behaviour.empty(),
+                      "ROS observer event: episode, behaviour");
+      });
+  client.subscribe<ros2::ObserverSummary>(
+      "rt/ethoarena/sst/observer/summary", presets::kRosLatched,
+      [&](const ros2::ObserverSummary& o) {
+        checks.count("rt/ethoarena/sst/observer/summary");
+        checks.expect(o.steps > 0 && !o.report_json.empty(), "ROS observer summary");
+      },
+      1024 * 1024);
+
+  // ---- the run: ack every tick (commands first) until the run ends ----------------------------------
   Run sst(std::move(command));
-  const int rc = sst.wait(timeout);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  {
+    std::unique_lock lock(client.mutex());
+    while (!sst.exited() && std::chrono::steady_clock::now() < deadline) {
+      // Bounded wait: the pidfd is checked at least every 50 ms.
+      wake.wait_for(lock, std::chrono::milliseconds(50), [&] { return !ticks.empty(); });
+      while (!ticks.empty()) {
+        const ea::ClockTick t = ticks.front();
+        ticks.pop_front();
+        if (t.seq <= last_tick) continue;  // a latched repeat
+        checks.expect(last_tick == 0 || t.seq == last_tick + 1, "clock: ticks follow each other");
+        checks.expect(t.sim_time_ns > last_sim_ns && t.dt_ns > 0, "clock: simulated time advances");
+        last_tick = t.seq;
+        last_sim_ns = t.sim_time_ns;
+        // Writes happen without our mutex: Fast DDS may deliver to our own readers in the same call,
+        // and its listener threads take our mutex while holding their reader's lock.
+        if (t.seq == kCommandTick) {  // Fast DDS -> the owner's cyberdevice
+          ea::OperatorCommand c{"owner", 1, kCommand};
+          command_time = static_cast<double>(t.sim_time_ns) * 1e-9;
+          lock.unlock();
+          command_sent = command_writer->write(&c);
+          lock.lock();
+          checks.expect(command_sent, "operator command written");
+        }
+        if (t.seq == kRosCommandTick) {  // ROS 2 -> bridge -> the stranger's cyberdevice
+          ros2::OperatorCommand c{"stranger", 1, kRosCommand};
+          lock.unlock();
+          const bool written = ros_command_writer->write(&c);
+          lock.lock();
+          checks.expect(written, "ROS operator command written");
+          // Hold the tick until the bridge has forwarded it (it is no lock-step participant).
+          checks.expect(wake.wait_for(lock, std::chrono::seconds(5),
+                                      [&] { return ros_command_forwarded; }),
+                        "the bridge forwards the ROS 2 operator command");
+        }
+        ea::ClockAck ack{"interop", t.seq};
+        lock.unlock();
+        const bool acked = ack_writer->write(&ack);
+        lock.lock();
+        checks.expect(acked, "tick acked");
+      }
+    }
+  }
+  const int rc = sst.wait(std::chrono::milliseconds(0));
   const std::lock_guard lock(client.mutex());
   checks.expect(rc == 0, "the SST run exits 0 (got " + std::to_string(rc) + ")");
   for (const char* topic :
@@ -369,7 +499,18 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
         "ethoarena/sst/device/state", "ethoarena/sst/observer/event",
         "ethoarena/sst/observer/summary"})
     checks.expect_received(topic);
-  checks.expect(last_tick > kCommandTick, "the run went past the command tick");
+  for (const char* topic :
+       {"rt/clock", "rt/tf", "rt/ethoarena/sst/pose/dog", "rt/ethoarena/sst/pose/owner",
+        "rt/ethoarena/sst/pose/stranger", "rt/ethoarena/sst/pose/toy",
+        "rt/ethoarena/sst/frame/compressed", "rt/ethoarena/sst/frame", "rt/ethoarena/sst/dog/state",
+        "rt/ethoarena/sst/dog/info", "rt/ethoarena/sst/observer/event",
+        "rt/ethoarena/sst/observer/summary"})
+    checks.expect_received(topic);
+  checks.expect(ros_clock_ok && ros_clock > 60.0, "/clock advances to the end of the run");
+  checks.expect(saw_ros_command_effect, std::string("stranger device state reports the ROS 2 "
+                                                    "operator command '") +
+                                            kRosCommand + "'");
+  checks.expect(last_tick > kRosCommandTick, "the run went past the command ticks");
   checks.expect(summary_ok, "observer summary: steps, duration, report JSON");
   checks.expect(client.decode_failures() == 0, "every sample decoded");
   // Fast DDS -> Cyclone: the operator command changed what the owner does.

@@ -1,10 +1,13 @@
 # The lock-step SST of deploy/launch/sst.yaml (without the toy device) with one more lock-step
 # participant, "interop": the Fast DDS client of interop_client.cpp, which starts this file and acks
-# every tick. Used only by the interop test (tests/interop/CMakeLists.txt).
+# every tick; plus the ROS 2 bridge (event driven, not in the lock-step). Used only by the interop
+# test (tests/interop/CMakeLists.txt).
 launch: sst_interop
 dds_config: ../../deploy/cyclonedds/loopback.xml
 startup_timeout: 20
 components:
+  - name: ros2_bridge
+    executable: ethoarena-ros2-bridge
   - name: dog_brain
     executable: ethoarena-dog-brain
     clock: lockstep
