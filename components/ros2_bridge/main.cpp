@@ -1,4 +1,5 @@
-// ethoarena-ros2-bridge: the arena's topics under ROS 2's names and message shapes (docs/interop.md).
+// ethoarena-ros2-bridge: the arena's topics under ROS 2's names and message shapes
+// (docs/interop.md).
 #include "ethoarena/ros2_bridge/ros2_bridge_component.hpp"
 
 int main(int argc, char** argv) {

@@ -1,5 +1,7 @@
 # idl/ros2 (the ethoarena_msgs ROS 2 package) stays in step with idl/sst/sst.idl: pure parsing.
-ethoarena_gtest(ros2_msgs_tests SOURCES ros2_msgs_test.cpp LABELS "unit;interop")
+ethoarena_gtest(ros2_msgs_tests SOURCES ros2_msgs_test.cpp)
+# The bridge's conversions to ROS 2 conventions (time stamps, heading as a quaternion).
+ethoarena_gtest(ros2_bridge_tests SOURCES ros2_convert_test.cpp LIBS ethoarena_ros2_bridge)
 
 # An independent DDS client written against eProsima Fast DDS only (Debian libfastrtps-dev 2.9): no
 # generated code of ours, no Cyclone headers. It joins a distributed lock-step SST run as one more

@@ -1,19 +1,19 @@
 #pragma once
 /// @file
-/// One Fast DDS TopicDataType for every hand-written struct of ethoarena_types.hpp / ros2_types.hpp:
-/// serialises with the struct's io() in classic CDR (little endian, encapsulation CDR_LE), and
-/// computes the instance handle of keyed types as the DDS specification does (the key serialised
-/// big-endian, MD5 of it since our string keys may exceed 16 bytes).
+/// One Fast DDS TopicDataType for every hand-written struct of ethoarena_types.hpp /
+/// ros2_types.hpp: serialises with the struct's io() in classic CDR (little endian, encapsulation
+/// CDR_LE), and computes the instance handle of keyed types as the DDS specification does (the key
+/// serialised big-endian, MD5 of it since our string keys may exceed 16 bytes).
 
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
 #include <fastcdr/exceptions/Exception.h>
-#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <fastrtps/utils/md5.h>
 
 #include <cstring>
+#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <functional>
 #include <string>
 #include <type_traits>

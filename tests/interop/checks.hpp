@@ -19,7 +19,9 @@ struct Room {
   }
 };
 
-[[nodiscard]] inline bool in01(double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; }
+[[nodiscard]] inline bool in01(double v) {
+  return std::isfinite(v) && v >= 0.0 && v <= 1.0;
+}
 
 class Checks {
  public:

@@ -6,7 +6,6 @@
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-
 #include <optional>
 
 namespace interop {
@@ -34,12 +33,15 @@ inline constexpr Preset kRosLatched{true, 1, true, std::nullopt, std::nullopt};
 inline constexpr Preset kRosTf{true, 100, false, std::nullopt, std::nullopt};
 }  // namespace presets
 
-inline eprosima::fastrtps::Duration_t millis(int ms) { return {ms / 1000, static_cast<std::uint32_t>((ms % 1000) * 1000000)}; }
+inline eprosima::fastrtps::Duration_t millis(int ms) {
+  return {ms / 1000, static_cast<std::uint32_t>((ms % 1000) * 1000000)};
+}
 
 inline eprosima::fastdds::dds::DataReaderQos reader_qos(const Preset& p) {
   namespace dds = eprosima::fastdds::dds;
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
-  q.reliability().kind = p.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.reliability().kind =
+      p.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   q.durability().kind =
       p.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
@@ -54,7 +56,8 @@ inline eprosima::fastdds::dds::DataReaderQos reader_qos(const Preset& p) {
 inline eprosima::fastdds::dds::DataWriterQos writer_qos(const Preset& p) {
   namespace dds = eprosima::fastdds::dds;
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
-  q.reliability().kind = p.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.reliability().kind =
+      p.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   q.reliability().max_blocking_time = millis(100);
   q.durability().kind =
       p.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;

@@ -1,12 +1,27 @@
 // An independent DDS user of the arena, written against eProsima Fast DDS only (no ethoarena code,
-// no Cyclone headers): it starts a distributed lock-step SST run (the command after `--`), joins it as
-// one more lock-step participant ("interop", acking every tick over Fast DDS), subscribes to every
-// topic of the run and checks the values, and at tick kCommandTick sends the owner's cyberdevice an
-// operator command ("walk_to 4.5,1.5") whose effect it then sees on the device state and the world.
-// Exit 0 when every check held, 1 otherwise (each failure is printed), 2 on usage errors.
+// no Cyclone headers): it starts a distributed lock-step SST run (the command after `--`), joins it
+// as one more lock-step participant ("interop", acking every tick over Fast DDS), subscribes to
+// every topic of the run and checks the values, and at tick kCommandTick sends the owner's
+// cyberdevice an operator command ("walk_to 4.5,1.5") whose effect it then sees on the device state
+// and the world. Exit 0 when every check held, 1 otherwise (each failure is printed), 2 on usage
+// errors.
 //
 //   interop_client --domain 170 [--timeout 60] -- ethoarena launch tests/interop/sst_interop.yaml …
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -18,20 +33,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <poll.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/syscall.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <condition_variable>
-#include <deque>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <map>
 #include <memory>
@@ -87,8 +88,8 @@ class Client {
   /// Subscribes to `topic` with our preset `qos`; `on_sample` runs (under the client's mutex) for
   /// every valid sample.
   template <class T>
-  void subscribe(const std::string& topic, const Preset& qos, std::function<void(const T&)> on_sample,
-                 std::uint32_t max_size = 64 * 1024) {
+  void subscribe(const std::string& topic, const Preset& qos,
+                 std::function<void(const T&)> on_sample, std::uint32_t max_size = 64 * 1024) {
     dds::Topic* t = topic_for<T>(topic, max_size);
     auto listener = std::make_unique<Listener<T>>(mutex_, std::move(on_sample));
     dds::DataReader* r = subscriber_->create_datareader(t, reader_qos(qos), listener.get());
@@ -98,7 +99,8 @@ class Client {
 
   template <class T>
   dds::DataWriter* writer(const std::string& topic, const Preset& qos) {
-    dds::DataWriter* w = publisher_->create_datawriter(topic_for<T>(topic, 64 * 1024), writer_qos(qos));
+    dds::DataWriter* w =
+        publisher_->create_datawriter(topic_for<T>(topic, 64 * 1024), writer_qos(qos));
     if (w == nullptr) throw std::runtime_error("cannot create a writer of " + topic);
     return w;
   }
@@ -118,12 +120,13 @@ class Client {
   };
   template <class T>
   struct Listener final : ListenerBase {
-    Listener(std::recursive_mutex& m, std::function<void(const T&)> f) : mutex(m), on_sample(std::move(f)) {}
+    Listener(std::recursive_mutex& m, std::function<void(const T&)> f)
+        : mutex(m), on_sample(std::move(f)) {}
     void on_subscription_matched(dds::DataReader* reader,
                                  const dds::SubscriptionMatchedStatus& status) override {
       if (std::getenv("INTEROP_VERBOSE") != nullptr)
-        std::printf("interop: reader %s matched %d\n", reader->get_topicdescription()->get_name().c_str(),
-                    status.current_count);
+        std::printf("interop: reader %s matched %d\n",
+                    reader->get_topicdescription()->get_name().c_str(), status.current_count);
     }
     void on_data_available(dds::DataReader* reader) override {
       T sample;
@@ -153,8 +156,9 @@ class Client {
 
   /// Prints discovery events with INTEROP_VERBOSE set (for diagnosing a run that does not meet).
   struct ParticipantListener final : dds::DomainParticipantListener {
-    void on_participant_discovery(dds::DomainParticipant*,
-                                  eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    void on_participant_discovery(
+        dds::DomainParticipant*,
+        eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
       if (std::getenv("INTEROP_VERBOSE") != nullptr)
         std::printf("interop: participant %s: status %d\n", info.info.m_participantName.c_str(),
                     static_cast<int>(info.status));
@@ -167,7 +171,8 @@ class Client {
   std::map<std::string, dds::Topic*> topics_;
   std::vector<std::unique_ptr<ListenerBase>> listeners_;
   std::vector<std::function<int()>> failure_counters_;
-  std::recursive_mutex mutex_;  // recursive: a write from a listener may deliver to our own reader at once
+  std::recursive_mutex
+      mutex_;  // recursive: a write from a listener may deliver to our own reader at once
 };
 
 /// The child process running the SST (`ethoarena launch …`), watched through a pidfd.
@@ -234,10 +239,11 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
   bool ros_clock_ok = true;
   Client client(domain);
 
-  // ---- lock-step: register as "interop" and ack every tick ----------------------------------------
+  // ---- lock-step: register as "interop" and ack every tick
+  // ----------------------------------------
   auto* ack_writer = client.writer<ea::ClockAck>("ethoarena/clock/ack", presets::kParameter);
-  auto* command_writer =
-      client.writer<ea::OperatorCommand>("ethoarena/sst/device/operator", presets::kOperatorCommand);
+  auto* command_writer = client.writer<ea::OperatorCommand>("ethoarena/sst/device/operator",
+                                                            presets::kOperatorCommand);
   {
     ea::ClockAck reg{"interop", 0};
     checks.expect(ack_writer->write(&reg), "registration ack written");
@@ -260,21 +266,23 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
                       "heartbeat: name, pid, period, lifecycle state");
       });
 
-  // ---- the arena -------------------------------------------------------------------------------------
+  // ---- the arena
+  // -------------------------------------------------------------------------------------
   client.subscribe<ea::WorldUpdate>(
       "ethoarena/sst/world", presets::kWorld, [&](const ea::WorldUpdate& u) {
         checks.count("ethoarena/sst/world");
         checks.expect(u.phase <= ea::Phase::kFinal && u.episode >= 0 && u.episode <= 7,
                       "world: phase and episode");
-        for (const ea::View* v : {u.has_after ? &u.after : nullptr,
-                                  u.has_decision ? &u.decision : nullptr}) {
+        for (const ea::View* v :
+             {u.has_after ? &u.after : nullptr, u.has_decision ? &u.decision : nullptr}) {
           if (v == nullptr) continue;
           checks.expect(room.inside(v->dog.body.x, v->dog.body.y), "world: the dog is in the room");
           checks.expect(v->dog.tail_length >= 0 && v->dog.tail_length <= 1,
                         "world: tail length in [0, 1]");
           for (const ea::HumanBody* h : {&v->owner, &v->stranger}) {
             if (h->in_room)
-              checks.expect(room.inside(h->body.x, h->body.y), "world: people in the room inside it");
+              checks.expect(room.inside(h->body.x, h->body.y),
+                            "world: people in the room inside it");
           }
         }
         if (u.has_decision && u.decision.owner.in_room) {
@@ -289,7 +297,8 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
         checks.count("ethoarena/sst/pose");
         checks.count("ethoarena/sst/pose id=" + p.id);
         checks.expect(p.kind <= 2, "pose: kind 0..2");
-        checks.expect(!p.in_room || room.inside(p.x, p.y), "pose: a device in the room is inside it");
+        checks.expect(!p.in_room || room.inside(p.x, p.y),
+                      "pose: a device in the room is inside it");
         checks.expect(std::isfinite(p.heading) && std::isfinite(p.vx) && std::isfinite(p.vy),
                       "pose: finite");
       });
@@ -303,7 +312,8 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
       },
       8 * 1024 * 1024);
 
-  // ---- the dog brain ---------------------------------------------------------------------------------
+  // ---- the dog brain
+  // ---------------------------------------------------------------------------------
   client.subscribe<ea::DogCommand>(
       "ethoarena/sst/dog/command", presets::kDogCommand, [&](const ea::DogCommand& c) {
         checks.count("ethoarena/sst/dog/command");
@@ -311,26 +321,27 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
                           c.tail_length >= 0 && c.tail_length <= 1,
                       "dog command: id, toy action, finite, tail length");
       });
-  client.subscribe<ea::DogInfo>("ethoarena/sst/dog/info", presets::kParameter,
-                                [&](const ea::DogInfo& i) {
-                                  checks.count("ethoarena/sst/dog/info");
-                                  checks.expect(in01(i.anxiety) && in01(i.acceptance) &&
-                                                    in01(i.attachment) && !i.state_names.empty(),
-                                                "dog info: profile in [0, 1], state names");
-                                  state_names = i.state_names.size();
-                                });
-  client.subscribe<ea::DogState>(
-      "ethoarena/sst/dog/state", presets::kState, [&](const ea::DogState& s) {
-        checks.count("ethoarena/sst/dog/state");
-        bool ok = !s.states.empty();
-        for (double v : s.states)
-          ok = ok && in01(v);
-        checks.expect(ok, "dog state: every state variable in [0, 1]");
-        checks.expect(state_names == 0 || s.states.size() == state_names,
-                      "dog state: one value per DogInfo state name");
+  client.subscribe<ea::DogInfo>(
+      "ethoarena/sst/dog/info", presets::kParameter, [&](const ea::DogInfo& i) {
+        checks.count("ethoarena/sst/dog/info");
+        checks.expect(
+            in01(i.anxiety) && in01(i.acceptance) && in01(i.attachment) && !i.state_names.empty(),
+            "dog info: profile in [0, 1], state names");
+        state_names = i.state_names.size();
       });
+  client.subscribe<ea::DogState>("ethoarena/sst/dog/state", presets::kState,
+                                 [&](const ea::DogState& s) {
+                                   checks.count("ethoarena/sst/dog/state");
+                                   bool ok = !s.states.empty();
+                                   for (double v : s.states)
+                                     ok = ok && in01(v);
+                                   checks.expect(ok, "dog state: every state variable in [0, 1]");
+                                   checks.expect(state_names == 0 || s.states.size() == state_names,
+                                                 "dog state: one value per DogInfo state name");
+                                 });
 
-  // ---- cyberdevices ----------------------------------------------------------------------------------
+  // ---- cyberdevices
+  // ----------------------------------------------------------------------------------
   client.subscribe<ea::DeviceIntent>(
       "ethoarena/sst/device/intent", presets::kDeviceIntent, [&](const ea::DeviceIntent& i) {
         checks.count("ethoarena/sst/device/intent");
@@ -346,7 +357,8 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
         if (s.id == "stranger" && s.current_action == kRosCommand) saw_ros_command_effect = true;
       });
 
-  // ---- the observer ----------------------------------------------------------------------------------
+  // ---- the observer
+  // ----------------------------------------------------------------------------------
   client.subscribe<ea::ObserverEvent>(
       "ethoarena/sst/observer/event", presets::kState, [&](const ea::ObserverEvent& e) {
         checks.count("ethoarena/sst/observer/event");
@@ -358,19 +370,21 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
       "ethoarena/sst/observer/summary", presets::kParameter,
       [&](const ea::ObserverSummary& s) {
         checks.count("ethoarena/sst/observer/summary");
-        summary_ok = s.steps > 0 && s.duration > 0 && !s.report_json.empty() &&
-                     s.report_json.front() == '{';
+        summary_ok =
+            s.steps > 0 && s.duration > 0 && !s.report_json.empty() && s.report_json.front() == '{';
       },
       1024 * 1024);
 
-  // ---- the ROS 2 face (ethoarena-ros2-bridge): ROS 2 names, standard shapes, ROS 2's CDR ------------
-  client.subscribe<ea::OperatorCommand>(
-      "ethoarena/sst/device/operator", presets::kOperatorCommand, [&](const ea::OperatorCommand& c) {
-        if (c.id == "stranger" && c.command == kRosCommand) ros_command_forwarded = true;
-        wake.notify_all();
-      });
-  auto* ros_command_writer =
-      client.writer<ros2::OperatorCommand>("rt/ethoarena/sst/device/operator", presets::kRosDefault);
+  // ---- the ROS 2 face (ethoarena-ros2-bridge): ROS 2 names, standard shapes, ROS 2's CDR
+  // ------------
+  client.subscribe<ea::OperatorCommand>("ethoarena/sst/device/operator", presets::kOperatorCommand,
+                                        [&](const ea::OperatorCommand& c) {
+                                          if (c.id == "stranger" && c.command == kRosCommand)
+                                            ros_command_forwarded = true;
+                                          wake.notify_all();
+                                        });
+  auto* ros_command_writer = client.writer<ros2::OperatorCommand>(
+      "rt/ethoarena/sst/device/operator", presets::kRosDefault);
   client.subscribe<ros2::Clock>("rt/clock", presets::kRosDefault, [&](const ros2::Clock& c) {
     checks.count("rt/clock");
     ros_clock_ok = ros_clock_ok && c.clock.seconds() > ros_clock;
@@ -385,7 +399,8 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
                             std::abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0) < 1e-9,
                         "ROS pose: frame room, z 0, unit quaternion");
           if (id == "dog")
-            checks.expect(room.inside(p.position.x, p.position.y), "ROS pose: the dog is in the room");
+            checks.expect(room.inside(p.position.x, p.position.y),
+                          "ROS pose: the dog is in the room");
         });
   }
   client.subscribe<ros2::TFMessage>("rt/tf", presets::kRosTf, [&](const ros2::TFMessage& m) {
@@ -399,9 +414,9 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
       "rt/ethoarena/sst/frame/compressed", presets::kRosDefault,
       [&](const ros2::CompressedImage& c) {
         checks.count("rt/ethoarena/sst/frame/compressed");
-        checks.expect(c.format == "jpeg" && c.data.size() > 2 && c.data[0] == 0xFF &&
-                          c.data[1] == 0xD8,
-                      "ROS compressed image: JPEG");
+        checks.expect(
+            c.format == "jpeg" && c.data.size() > 2 && c.data[0] == 0xFF && c.data[1] == 0xD8,
+            "ROS compressed image: JPEG");
       },
       8 * 1024 * 1024);
   client.subscribe<ros2::Image>(
@@ -409,8 +424,8 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
       [&](const ros2::Image& i) {
         checks.count("rt/ethoarena/sst/frame");
         checks.expect(i.encoding == "rgb8" && i.width == 320 && i.height == 240 &&
-                          i.step == i.width * 3 && i.data.size() == std::size_t{i.step} * i.height &&
-                          i.is_bigendian == 0,
+                          i.step == i.width * 3 &&
+                          i.data.size() == std::size_t{i.step} * i.height && i.is_bigendian == 0,
                       "ROS image: rgb8 320x240, step and size");
       },
       8 * 1024 * 1024);
@@ -422,13 +437,12 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
                                        ok = ok && in01(v);
                                      checks.expect(ok, "ROS dog state: states in [0, 1]");
                                    });
-  client.subscribe<ros2::DogInfo>("rt/ethoarena/sst/dog/info", presets::kRosLatched,
-                                  [&](const ros2::DogInfo& d) {
-                                    checks.count("rt/ethoarena/sst/dog/info");
-                                    checks.expect(in01(d.anxiety) && !d.state_names.empty() &&
-                                                      !d.secondary.empty(),
-                                                  "ROS dog info: profile, names, parameters");
-                                  });
+  client.subscribe<ros2::DogInfo>(
+      "rt/ethoarena/sst/dog/info", presets::kRosLatched, [&](const ros2::DogInfo& d) {
+        checks.count("rt/ethoarena/sst/dog/info");
+        checks.expect(in01(d.anxiety) && !d.state_names.empty() && !d.secondary.empty(),
+                      "ROS dog info: profile, names, parameters");
+      });
   client.subscribe<ros2::ObserverEvent>(
       "rt/ethoarena/sst/observer/event", presets::kRosDefault, [&](const ros2::ObserverEvent& e) {
         checks.count("rt/ethoarena/sst/observer/event");
@@ -443,7 +457,8 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
       },
       1024 * 1024);
 
-  // ---- the run: ack every tick (commands first) until the run ends ----------------------------------
+  // ---- the run: ack every tick (commands first) until the run ends
+  // ----------------------------------
   Run sst(std::move(command));
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   {
@@ -459,8 +474,8 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
         checks.expect(t.sim_time_ns > last_sim_ns && t.dt_ns > 0, "clock: simulated time advances");
         last_tick = t.seq;
         last_sim_ns = t.sim_time_ns;
-        // Writes happen without our mutex: Fast DDS may deliver to our own readers in the same call,
-        // and its listener threads take our mutex while holding their reader's lock.
+        // Writes happen without our mutex: Fast DDS may deliver to our own readers in the same
+        // call, and its listener threads take our mutex while holding their reader's lock.
         if (t.seq == kCommandTick) {  // Fast DDS -> the owner's cyberdevice
           ea::OperatorCommand c{"owner", 1, kCommand};
           command_time = static_cast<double>(t.sim_time_ns) * 1e-9;
@@ -476,9 +491,9 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
           lock.lock();
           checks.expect(written, "ROS operator command written");
           // Hold the tick until the bridge has forwarded it (it is no lock-step participant).
-          checks.expect(wake.wait_for(lock, std::chrono::seconds(5),
-                                      [&] { return ros_command_forwarded; }),
-                        "the bridge forwards the ROS 2 operator command");
+          checks.expect(
+              wake.wait_for(lock, std::chrono::seconds(5), [&] { return ros_command_forwarded; }),
+              "the bridge forwards the ROS 2 operator command");
         }
         ea::ClockAck ack{"interop", t.seq};
         lock.unlock();
@@ -516,9 +531,9 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
   // Fast DDS -> Cyclone: the operator command changed what the owner does.
   checks.expect(saw_command_effect,
                 std::string("owner device state reports the operator command '") + kCommand + "'");
-  checks.expect(owner_x_before > 0 && owner_x_before < 1.6,
-                "before the command the owner is at her chair (x " + std::to_string(owner_x_before) +
-                    ")");
+  checks.expect(
+      owner_x_before > 0 && owner_x_before < 1.6,
+      "before the command the owner is at her chair (x " + std::to_string(owner_x_before) + ")");
   checks.expect(owner_x_max_after > kTargetX - 1.5,
                 "after the command the owner walks towards x = 4.5 (reached x " +
                     std::to_string(owner_x_max_after) + ")");

@@ -1,10 +1,11 @@
 // Keeps the ROS 2 package idl/ros2 (ethoarena_msgs) in step with our DDS IDL: every msg/X.msg has
 // exactly the fields of struct X of idl/sst/sst.idl, in the same order, with the ROS 2 type that
-// corresponds to the IDL type (double -> float64, string<N> -> string<=N, sequence<T, N> -> T[<=N]).
-// Pure file parsing: no DDS, no ROS 2 needed.
+// corresponds to the IDL type (double -> float64, string<N> -> string<=N, sequence<T, N> ->
+// T[<=N]). Pure file parsing: no DDS, no ROS 2 needed.
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -35,13 +36,14 @@ std::string trim(std::string s) {
 std::string ros2_type(std::string idl) {
   idl = std::regex_replace(trim(idl), std::regex(R"(\s+)"), " ");
   static const std::map<std::string, std::string> kPrimitive{
-      {"double", "float64"}, {"float", "float32"}, {"boolean", "bool"},   {"octet", "byte"},
-      {"uint8", "uint8"},    {"int8", "int8"},     {"uint16", "uint16"},  {"int16", "int16"},
-      {"uint32", "uint32"},  {"int32", "int32"},   {"uint64", "uint64"},  {"int64", "int64"},
+      {"double", "float64"}, {"float", "float32"}, {"boolean", "bool"},  {"octet", "byte"},
+      {"uint8", "uint8"},    {"int8", "int8"},     {"uint16", "uint16"}, {"int16", "int16"},
+      {"uint32", "uint32"},  {"int32", "int32"},   {"uint64", "uint64"}, {"int64", "int64"},
       {"string", "string"}};
   if (auto it = kPrimitive.find(idl); it != kPrimitive.end()) return it->second;
   std::smatch m;
-  if (std::regex_match(idl, m, std::regex(R"(string ?< ?(\d+) ?>)"))) return "string<=" + m[1].str();
+  if (std::regex_match(idl, m, std::regex(R"(string ?< ?(\d+) ?>)")))
+    return "string<=" + m[1].str();
   if (idl.rfind("sequence", 0) == 0) {
     const auto open = idl.find('<');
     const auto close = idl.rfind('>');
@@ -66,7 +68,8 @@ std::map<std::string, Fields> idl_structs(const std::string& text) {
   s = std::regex_replace(s, std::regex(R"(@\w+(\([^)]*\))?)"), "");
   std::map<std::string, Fields> out;
   const std::regex head(R"(struct\s+(\w+)\s*\{)");
-  for (auto it = std::sregex_iterator(s.begin(), s.end(), head); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), head); it != std::sregex_iterator();
+       ++it) {
     const auto body_begin = static_cast<std::size_t>(it->position() + it->length());
     const auto body_end = s.find('}', body_begin);
     std::stringstream body(s.substr(body_begin, body_end - body_begin));
@@ -112,9 +115,32 @@ TEST(Ros2Msgs, EveryMessageMirrorsTheIdlStructOfItsName) {
   EXPECT_EQ(messages, 6);
 }
 
+// The bridge's DDS form of ethoarena_msgs (idl/ros2_dds, struct X_ in ethoarena_msgs::msg::dds_) is
+// what rosidl would generate from msg/X.msg: same fields, same types.
+TEST(Ros2Msgs, BridgeDdsTypesMirrorTheMessages) {
+  const std::string text = read(kIdl / "ros2_dds" / "ros2_dds.idl");
+  const auto begin = text.find("module ethoarena_msgs");
+  ASSERT_NE(begin, std::string::npos);
+  const auto structs = idl_structs(text.substr(begin));
+  int messages = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kIdl / "ros2" / "msg")) {
+    const std::string name = entry.path().stem().string();
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(structs.count(name + "_")) << "no struct " << name << "_ in idl/ros2_dds";
+    Fields expected = msg_fields(read(entry.path()));
+    for (auto& [field, type] : expected)  // nested ethoarena_msgs types carry the suffix
+      if (!type.empty() && std::isupper(static_cast<unsigned char>(type[0])))
+        type.insert(type.find_first_of("[") == std::string::npos ? type.size() : type.find('['),
+                    "_");
+    EXPECT_EQ(structs.at(name + "_"), expected);
+    ++messages;
+  }
+  EXPECT_EQ(messages, 6);
+}
+
 TEST(Ros2Msgs, TheMessagesNamedByTheIssueAreThere) {
-  for (const char* m : {"DogState", "DogInfo", "NamedValue", "ObserverEvent", "ObserverSummary",
-                        "OperatorCommand"})
+  for (const char* m :
+       {"DogState", "DogInfo", "NamedValue", "ObserverEvent", "ObserverSummary", "OperatorCommand"})
     EXPECT_TRUE(std::filesystem::exists(kIdl / "ros2" / "msg" / (std::string(m) + ".msg"))) << m;
 }
 

@@ -1,10 +1,10 @@
 #pragma once
 /// @file
 /// ROS 2 messages as ROS 2's rmw layers put them on DDS, written by hand from the message
-/// definitions (builtin_interfaces, std_msgs, geometry_msgs, sensor_msgs, tf2_msgs, rosgraph_msgs of
-/// ROS 2 Humble, and idl/ros2/msg for ethoarena_msgs): DDS type `pkg::msg::dds_::Type_`, classic CDR
-/// in field order (what rosidl_typesupport_fastrtps serialises). Nothing here comes from ethoarena's
-/// IDL or code.
+/// definitions (builtin_interfaces, std_msgs, geometry_msgs, sensor_msgs, tf2_msgs, rosgraph_msgs
+/// of ROS 2 Humble, and idl/ros2/msg for ethoarena_msgs): DDS type `pkg::msg::dds_::Type_`, classic
+/// CDR in field order (what rosidl_typesupport_fastrtps serialises). Nothing here comes from
+/// ethoarena's IDL or code.
 
 #include <cstdint>
 #include <string>
@@ -115,7 +115,8 @@ void io(Ar& ar, Clock& v) {
   ar(v.clock);
 }
 
-// ---- ethoarena_msgs (idl/ros2/msg) ------------------------------------------------------------------
+// ---- ethoarena_msgs (idl/ros2/msg)
+// ------------------------------------------------------------------
 
 struct DogState {
   static constexpr const char* kTypeName = "ethoarena_msgs::msg::dds_::DogState_";

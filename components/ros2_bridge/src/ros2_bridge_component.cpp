@@ -241,7 +241,8 @@ void Ros2BridgeComponent::forward_dog() {
     point(d.secondary, secondary);
     // string<48> elements have the same layout on both sides (char[49]).
     static_assert(sizeof(*d.state_names._buffer) == sizeof(*s->state_names._buffer));
-    d.state_names._buffer = reinterpret_cast<decltype(d.state_names._buffer)>(s->state_names._buffer);
+    d.state_names._buffer =
+        reinterpret_cast<decltype(d.state_names._buffer)>(s->state_names._buffer);
     d.state_names._length = d.state_names._maximum = s->state_names._length;
     d.state_names._release = false;
     topics_->ros_dog_info.write(d);

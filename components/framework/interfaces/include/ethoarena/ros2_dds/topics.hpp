@@ -1,11 +1,11 @@
 #pragma once
 /// @file
 /// The arena's ROS 2 face (docs/interop.md, "ROS 2 face"): C types generated from
-/// idl/ros2_dds/ros2_dds.idl (ROS 2's own DDS type names, `pkg::msg::dds_::Type_`) and one TopicSpec
-/// per topic, named as ROS 2 maps its topics to DDS (`/x` is DDS topic `rt/x`). QoS as ROS 2 tools
-/// expect: reliable keep-last 10 volatile ("default"), latched topics transient-local. A reliable
-/// writer also serves best-effort readers (rviz2's sensor-data profile).
-/// Targets using it link ethoarena_idl_ros2 as well as ethoarena_interfaces.
+/// idl/ros2_dds/ros2_dds.idl (ROS 2's own DDS type names, `pkg::msg::dds_::Type_`) and one
+/// TopicSpec per topic, named as ROS 2 maps its topics to DDS (`/x` is DDS topic `rt/x`). QoS as
+/// ROS 2 tools expect: reliable keep-last 10 volatile ("default"), latched topics transient-local.
+/// A reliable writer also serves best-effort readers (rviz2's sensor-data profile). Targets using
+/// it link ethoarena_idl_ros2 as well as ethoarena_interfaces.
 
 #include <string>
 #include <string_view>
@@ -52,11 +52,11 @@ inline constexpr QosSpec kPose = kRosDefault;
 [[nodiscard]] inline std::string pose_topic(std::string_view device_id) {
   return std::string(kPosePrefix) + std::string(device_id);
 }
-/// `/ethoarena/sst/frame` (raw rgb8) and `/ethoarena/sst/frame/compressed` (JPEG), as image_transport
-/// names a raw image and its compressed transport.
+/// `/ethoarena/sst/frame` (raw rgb8) and `/ethoarena/sst/frame/compressed` (JPEG), as
+/// image_transport names a raw image and its compressed transport.
 inline constexpr TopicSpec<Image> frame_raw{"rt/ethoarena/sst/frame", kRosDefault};
 inline constexpr TopicSpec<CompressedImage> frame_compressed{"rt/ethoarena/sst/frame/compressed",
-                                                              kRosDefault};
+                                                             kRosDefault};
 inline constexpr TopicSpec<DogState> dog_state{"rt/ethoarena/sst/dog/state", kRosDefault};
 inline constexpr TopicSpec<DogInfo> dog_info{"rt/ethoarena/sst/dog/info", kRosLatched};
 inline constexpr TopicSpec<ObserverEvent> observer_event{"rt/ethoarena/sst/observer/event",
