@@ -123,7 +123,7 @@ void Ros2BridgeComponent::on_configure(runtime::ComponentContext& ctx) {
   room_frame_ = ctx.params().get_string("room_frame");
   raw_frames_ = ctx.params().get_bool("raw_frames");
   topics_ = std::make_unique<Topics>(ctx.participant());
-  ctx.on_data(topics_->pose_reader, [this, &ctx] { forward_poses(ctx); });
+  ctx.on_data(topics_->pose_reader, [this] { forward_poses(); });
   ctx.on_data(topics_->world_reader, [this] { forward_world(); });
   ctx.on_data(topics_->frame_reader, [this, &ctx] { forward_frames(ctx); });
   ctx.on_data(topics_->dog_state_reader, [this] { forward_dog(); });
@@ -135,7 +135,7 @@ void Ros2BridgeComponent::on_configure(runtime::ComponentContext& ctx) {
                       room_frame_));
 }
 
-void Ros2BridgeComponent::forward_poses(runtime::ComponentContext& ctx) {
+void Ros2BridgeComponent::forward_poses() {
   std::vector<ros2_dds::TransformStamped> transforms;
   std::vector<std::string> ids;  // storage for child_frame_id strings
   const auto samples = topics_->pose_reader.take(64);
@@ -162,7 +162,6 @@ void Ros2BridgeComponent::forward_poses(runtime::ComponentContext& ctx) {
   ros2_dds::TFMessage tf{};
   point(tf.transforms, transforms);
   topics_->tf.write(tf);
-  (void)ctx;
 }
 
 void Ros2BridgeComponent::forward_world() {

@@ -36,7 +36,7 @@ class Ros2BridgeComponent final : public runtime::Component {
 
  private:
   struct Topics;
-  void forward_poses(runtime::ComponentContext& ctx);
+  void forward_poses();
   void forward_world();
   void forward_frames(runtime::ComponentContext& ctx);
   void forward_dog();
