@@ -56,8 +56,7 @@ void io(Ar& ar, ClockAck& v) {
   ar(v.participant), ar(v.seq);
 }
 
-// ---- idl/sst/sst.idl
-// ------------------------------------------------------------------------------
+// ---- idl/sst/sst.idl ----------------------------------------------------------------------------
 
 struct BodyState {
   double x = 0, y = 0, vx = 0, vy = 0, heading = 0;

@@ -239,8 +239,7 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
   bool ros_clock_ok = true;
   Client client(domain);
 
-  // ---- lock-step: register as "interop" and ack every tick
-  // ----------------------------------------
+  // ---- lock-step: register as "interop" and ack every tick --------------------------------------
   auto* ack_writer = client.writer<ea::ClockAck>("ethoarena/clock/ack", presets::kParameter);
   auto* command_writer = client.writer<ea::OperatorCommand>("ethoarena/sst/device/operator",
                                                             presets::kOperatorCommand);
@@ -266,8 +265,7 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
                       "heartbeat: name, pid, period, lifecycle state");
       });
 
-  // ---- the arena
-  // -------------------------------------------------------------------------------------
+  // ---- the arena --------------------------------------------------------------------------------
   client.subscribe<ea::WorldUpdate>(
       "ethoarena/sst/world", presets::kWorld, [&](const ea::WorldUpdate& u) {
         checks.count("ethoarena/sst/world");
@@ -312,8 +310,7 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
       },
       8 * 1024 * 1024);
 
-  // ---- the dog brain
-  // ---------------------------------------------------------------------------------
+  // ---- the dog brain ----------------------------------------------------------------------------
   client.subscribe<ea::DogCommand>(
       "ethoarena/sst/dog/command", presets::kDogCommand, [&](const ea::DogCommand& c) {
         checks.count("ethoarena/sst/dog/command");
@@ -340,8 +337,7 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
                                                  "dog state: one value per DogInfo state name");
                                  });
 
-  // ---- cyberdevices
-  // ----------------------------------------------------------------------------------
+  // ---- cyberdevices -----------------------------------------------------------------------------
   client.subscribe<ea::DeviceIntent>(
       "ethoarena/sst/device/intent", presets::kDeviceIntent, [&](const ea::DeviceIntent& i) {
         checks.count("ethoarena/sst/device/intent");
@@ -357,8 +353,7 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
         if (s.id == "stranger" && s.current_action == kRosCommand) saw_ros_command_effect = true;
       });
 
-  // ---- the observer
-  // ----------------------------------------------------------------------------------
+  // ---- the observer -----------------------------------------------------------------------------
   client.subscribe<ea::ObserverEvent>(
       "ethoarena/sst/observer/event", presets::kState, [&](const ea::ObserverEvent& e) {
         checks.count("ethoarena/sst/observer/event");
@@ -375,8 +370,7 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
       },
       1024 * 1024);
 
-  // ---- the ROS 2 face (ethoarena-ros2-bridge): ROS 2 names, standard shapes, ROS 2's CDR
-  // ------------
+  // ---- the ROS 2 face (ethoarena-ros2-bridge): ROS 2 names, standard shapes, ROS 2's CDR --------
   client.subscribe<ea::OperatorCommand>("ethoarena/sst/device/operator", presets::kOperatorCommand,
                                         [&](const ea::OperatorCommand& c) {
                                           if (c.id == "stranger" && c.command == kRosCommand)
@@ -457,8 +451,7 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
       },
       1024 * 1024);
 
-  // ---- the run: ack every tick (commands first) until the run ends
-  // ----------------------------------
+  // ---- the run: ack every tick (commands first) until the run ends ------------------------------
   Run sst(std::move(command));
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   {

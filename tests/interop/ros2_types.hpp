@@ -115,8 +115,7 @@ void io(Ar& ar, Clock& v) {
   ar(v.clock);
 }
 
-// ---- ethoarena_msgs (idl/ros2/msg)
-// ------------------------------------------------------------------
+// ---- ethoarena_msgs (idl/ros2/msg) --------------------------------------------------------------
 
 struct DogState {
   static constexpr const char* kTypeName = "ethoarena_msgs::msg::dds_::DogState_";
