@@ -5,14 +5,10 @@ ethoarena_gtest(ros2_bridge_tests SOURCES ros2_convert_test.cpp LIBS ethoarena_r
 
 # An independent DDS client written against eProsima Fast DDS only (Debian libfastrtps-dev 2.9): no
 # generated code of ours, no Cyclone headers. It joins a distributed lock-step SST run as one more
-# participant, checks every topic and commands a cyberdevice (docs/interop.md). Skipped when Fast DDS
-# is not installed (deploy/setup.sh installs it).
-find_package(fastrtps QUIET)
-find_package(fastcdr QUIET)
-if(NOT fastrtps_FOUND OR NOT fastcdr_FOUND)
-  message(STATUS "Fast DDS (libfastrtps-dev, libfastcdr-dev) not found: interop tests skipped")
-  return()
-endif()
+# participant, checks every topic and commands a cyberdevice (docs/interop.md). Fast DDS is a
+# dependency like any other (deploy/packages.txt): without it the configure step fails.
+find_package(fastrtps REQUIRED)
+find_package(fastcdr REQUIRED)
 
 add_executable(interop_client interop_client.cpp)
 set_target_properties(interop_client PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
