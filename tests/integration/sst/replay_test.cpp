@@ -79,8 +79,20 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
         ADD_FAILURE() << "the recorder did not hear every writer";
         return;
       }
+      // Answers tick N once it holds what the run wrote before it (world updates, dog states,
+      // the others' acks, a few in flight): the writers keep only the last few samples, so a
+      // recorder that answered at once could fall further behind than their history when a
+      // loopback datagram is lost and waits for its retransmission.
       runtime::LockstepClient lockstep(p, "recorder");
       while (const auto tick = lockstep.wait_tick(30s)) {
+        const std::uint64_t behind = tick->seq > 3 ? tick->seq - 3 : 0;
+        if (!recorder.wait_for_topic_samples(sst_dds::topics::world.name, behind, 30s) ||
+            !recorder.wait_for_topic_samples(sst_dds::topics::dog_state.name,
+                                             behind > 1 ? behind - 1 : 0, 30s) ||
+            !recorder.wait_for_topic_samples(runtime::topics::clock_ack.name, 4 * behind, 30s)) {
+          ADD_FAILURE() << "the recorder fell behind at tick " << tick->seq;
+          return;
+        }
         lockstep.ack(*tick);
         if (tick->last) break;
       }

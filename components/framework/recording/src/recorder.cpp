@@ -55,6 +55,7 @@ struct Recorder::Impl {
   mutable std::mutex mutex;
   mutable std::condition_variable taken;
   std::uint64_t count = 0;
+  std::vector<std::uint64_t> valid_per_topic;  // by subscription index
 
   void append(RecordingWriter& writer, std::uint32_t id, const dds_sample_info_t& info,
               std::int64_t source_ns, std::int64_t received_ns, const std::string& cdr, bool valid,
@@ -70,6 +71,10 @@ struct Recorder::Impl {
     writer.add(s);
     const std::lock_guard lock(mutex);
     ++count;
+    if (valid) {
+      if (valid_per_topic.size() <= id) valid_per_topic.resize(id + 1, 0);
+      ++valid_per_topic[id];
+    }
     taken.notify_all();
   }
 
@@ -138,6 +143,21 @@ std::uint64_t Recorder::samples() const noexcept {
 bool Recorder::wait_for_samples(std::uint64_t count, std::chrono::nanoseconds timeout) const {
   std::unique_lock lock(impl_->mutex);
   return impl_->taken.wait_for(lock, timeout, [&] { return impl_->count >= count; });
+}
+
+bool Recorder::wait_for_topic_samples(const std::string& topic, std::uint64_t count,
+                                      std::chrono::nanoseconds timeout) const {
+  std::size_t id = impl_->subs.size();
+  for (std::size_t i = 0; i < impl_->subs.size(); ++i) {
+    if (impl_->subs[i]->name == topic) id = i;
+  }
+  if (id == impl_->subs.size()) {
+    throw Error(ErrorCategory::kValidation, "recorder: '" + topic + "' is not recorded");
+  }
+  std::unique_lock lock(impl_->mutex);
+  return impl_->taken.wait_for(lock, timeout, [&] {
+    return id < impl_->valid_per_topic.size() && impl_->valid_per_topic[id] >= count;
+  });
 }
 
 bool Recorder::wait_for_writers(const std::map<std::string, int>& writers,

@@ -50,6 +50,11 @@ class Recorder {
   [[nodiscard]] std::uint64_t samples() const noexcept;
   /// Waits until at least `count` records were taken; false on timeout (thread-safe).
   bool wait_for_samples(std::uint64_t count, std::chrono::nanoseconds timeout) const;
+  /// Waits until at least `count` valid samples of `topic` were taken; false on timeout. A
+  /// recorder that joins a lock-step run answers a tick only once it holds the samples before it,
+  /// so no keep-last writer can replace a sample it has not received yet (thread-safe).
+  bool wait_for_topic_samples(const std::string& topic, std::uint64_t count,
+                              std::chrono::nanoseconds timeout) const;
   /// Waits until each named topic's reader has matched at least that many writers (thread-safe):
   /// what a recording that must hold a run from its first sample waits for before the run
   /// starts. False on timeout.
