@@ -47,28 +47,23 @@ nlohmann::json named_values(const Seq& seq) {
   return out;
 }
 
-template <class T>
-TopicEntry entry(const runtime::TopicSpec<T>& spec) {
-  return {spec.name, &spec.descriptor(), spec.qos};
-}
-
 }  // namespace
 
 
 const std::vector<TopicEntry>& all_topics() {
   static const std::vector<TopicEntry> table{
-      entry(topics::world),
-      entry(topics::pose),
-      entry(topics::dog_command),
-      entry(topics::dog_state),
-      entry(topics::dog_profile),
-      entry(topics::dog_info),
-      entry(topics::device_intent),
-      entry(topics::device_state),
-      entry(topics::operator_command),
-      entry(topics::observer_event),
-      entry(topics::observer_summary),
-      entry(topics::frame),
+      runtime::erased(topics::world),
+      runtime::erased(topics::pose),
+      runtime::erased(topics::dog_command),
+      runtime::erased(topics::dog_state),
+      runtime::erased(topics::dog_profile),
+      runtime::erased(topics::dog_info),
+      runtime::erased(topics::device_intent),
+      runtime::erased(topics::device_state),
+      runtime::erased(topics::operator_command),
+      runtime::erased(topics::observer_event),
+      runtime::erased(topics::observer_summary),
+      runtime::erased(topics::frame),
   };
   return table;
 }

@@ -9,15 +9,10 @@
 namespace ethoarena::recording {
 
 std::vector<RecordableTopic> recordable_topic_table() {
-  std::vector<RecordableTopic> out;
-  for (const auto& t : sst_dds::all_topics())
-    out.push_back({t.name, t.descriptor, t.qos});
-  out.push_back({runtime::topics::heartbeat.name, &runtime::TopicType<runtime::Heartbeat>::descriptor(),
-                 runtime::preset(runtime::TopicKind::kHeartbeat)});
-  out.push_back({runtime::topics::clock_tick.name, &runtime::TopicType<runtime::ClockTick>::descriptor(),
-                 runtime::preset(runtime::TopicKind::kParameter)});
-  out.push_back({runtime::topics::clock_ack.name, &runtime::TopicType<runtime::ClockAck>::descriptor(),
-                 runtime::preset(runtime::TopicKind::kParameter)});
+  std::vector<RecordableTopic> out = sst_dds::all_topics();
+  out.push_back(runtime::erased(runtime::topics::heartbeat));
+  out.push_back(runtime::erased(runtime::topics::clock_tick));
+  out.push_back(runtime::erased(runtime::topics::clock_ack));
   return out;
 }
 

@@ -65,11 +65,7 @@ inline constexpr TopicSpec<Frame> frame{"ethoarena/sst/frame", preset(TopicKind:
 }  // namespace topics
 
 /// Every SST topic: name, DDS type descriptor and QoS (for the recorder and `topic echo`).
-struct TopicEntry {
-  const char* name;
-  const dds_topic_descriptor_t* descriptor;
-  runtime::QosSpec qos;
-};
+using TopicEntry = runtime::AnyTopicSpec;
 [[nodiscard]] const std::vector<TopicEntry>& all_topics();
 /// The entry of a topic name, or nullptr.
 [[nodiscard]] const TopicEntry* find_topic(std::string_view name);

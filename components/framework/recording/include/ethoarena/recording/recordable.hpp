@@ -13,15 +13,12 @@
 
 #include "ethoarena/recording/format.hpp"
 #include "ethoarena/runtime/qos.hpp"
+#include "ethoarena/runtime/topic.hpp"
 #include "ethoarena/runtime/serialized_sample.hpp"
 
 namespace ethoarena::recording {
 
-struct RecordableTopic {
-  std::string name;
-  const dds_topic_descriptor_t* descriptor = nullptr;
-  runtime::QosSpec qos;
-};
+using RecordableTopic = runtime::AnyTopicSpec;
 
 /// Every recordable topic.
 [[nodiscard]] std::vector<RecordableTopic> recordable_topic_table();

@@ -38,6 +38,19 @@ struct TopicSpec {
   }
 };
 
+/// A topic contract with its type erased, for tools that handle every topic alike (the recorder,
+/// `topic echo`): made from a TopicSpec by erased(), so it never restates a name or a QoS.
+struct AnyTopicSpec {
+  const char* name = nullptr;
+  const dds_topic_descriptor_t* descriptor = nullptr;
+  QosSpec qos;
+};
+
+template <class T>
+[[nodiscard]] AnyTopicSpec erased(const TopicSpec<T>& spec) {
+  return {spec.name, &spec.descriptor(), spec.qos};
+}
+
 /// A topic of the idlc-generated C type T: an UntypedTopic whose descriptor is T's.
 template <class T>
 class Topic : public UntypedTopic {
