@@ -355,6 +355,10 @@ TEST(LaunchFile, RejectsUnknownKeysAndBadValuesWithLocation) {
       "used twice");
   expect_error("components: [\n", "t.yaml:");
   expect_error("domain: 999\ncomponents:\n  - {name: a, binary: ethoarena-pong}\n", "t.yaml:1:9");
+  // A path the kernel refuses (ENAMETOOLONG) is an error at its line, not an escaping exception.
+  expect_error("dds_config: " + std::string(5000, 'S') +
+                   "\ncomponents:\n  - {name: a, binary: " + std::string(5000, 'b') + "}\n",
+               "t.yaml:1:13");
 }
 
 }  // namespace

@@ -250,7 +250,8 @@ double seconds(const fs::path& file, const YAML::Node& node, const std::string& 
 }
 
 bool executable(const fs::path& p) {
-  return ::access(p.c_str(), X_OK) == 0 && fs::is_regular_file(p);
+  std::error_code ec;  // a name too long or a loop in the path is "not found", never a throw
+  return ::access(p.c_str(), X_OK) == 0 && fs::is_regular_file(p, ec);
 }
 
 std::optional<fs::path> find_binary(const std::string& binary, const fs::path& base,
@@ -466,7 +467,12 @@ LaunchSpec read_spec(const YAML::Node& root, const fs::path& file, const ParseOp
     } else {
       const fs::path p =
           fs::path(s).is_absolute() ? fs::path(s) : fs::absolute(file).parent_path() / s;
-      if (!fs::exists(p)) fail(file, c, fmt::format("dds_config '{}' does not exist", p.string()));
+      std::error_code ec;  // e.g. ENAMETOOLONG: reported like a missing file, never thrown
+      if (!fs::exists(p, ec) || ec) {
+        fail(file, c,
+             fmt::format("dds_config '{}' does not exist{}", p.string(),
+                         ec ? fmt::format(" ({})", ec.message()) : std::string{}));
+      }
       spec.dds_config = "file://" + fs::absolute(p).lexically_normal().string();
     }
   }
