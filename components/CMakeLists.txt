@@ -4,6 +4,7 @@ if(ETHOARENA_CORE_ONLY)
   # parser (ethoarena_launch_file) and the recording file format (ethoarena_recording_format).
   add_subdirectory(framework/launch)
   add_subdirectory(framework/recording)
+  add_subdirectory(console)  # only its DDS-free message protocol and token file (fuzzed)
   return()
 endif()
 ethoarena_add_subdirectories()

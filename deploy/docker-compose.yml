@@ -13,6 +13,7 @@
 #   ETHOARENA_DOMAIN   DDS domain id (default 0)          ETHOARENA_SEED   seed (default 1)
 #   ETHOARENA_CLOCK    lockstep (default) or realtime     ETHOARENA_OUT    host directory (../out)
 #   CYCLONEDDS_CONFIG  host path of the Cyclone config mounted as the containers' CYCLONEDDS_URI
+#   ETHOARENA_CONSOLE_TOKENS, ETHOARENA_CONSOLE_PORT   the optional console (`--profile console`)
 #   ETHOARENA_SCENARIO, ETHOARENA_PROFILE, ETHOARENA_MODEL   paths inside the image (scenes/ is in
 #                      /opt/ethoarena/scenes; mount your own next to /out to use other files)
 # In real time the arena exits before the observer has written its report: run `up -d`, wait for the
@@ -110,6 +111,21 @@ services:
       - frames_out=/out/sst-frames
       - --param
       - frame_rate=1
+  # The operator console (docs/console.md), only with `--profile console`; outside a container's
+  # loopback it needs a token file: ETHOARENA_CONSOLE_TOKENS (a path inside the container, e.g. a
+  # file mounted next to /out). Port 8080 of the host.
+  console:
+    <<: *component
+    profiles: [console]
+    ports: ["${ETHOARENA_CONSOLE_PORT:-8080}:8080"]
+    command:
+      - ethoarena-console
+      - --name
+      - console
+      - --param
+      - listen=0.0.0.0:8080
+      - --param
+      - "tokens=${ETHOARENA_CONSOLE_TOKENS:-/out/console.tokens}"
 
 networks:
   sst:

@@ -42,6 +42,8 @@ void add_sst_commands(CLI::App& app, Context& context) {
     std::string out;
     bool force = false;
     double max_duration = sst::ScenarioOptions::kDefaultMaxDuration;
+    std::string console;
+    std::string console_tokens;
   };
   auto run_args = std::make_shared<RunArgs>();
   auto* run = sst->add_subcommand("run", "Run the whole test and write a report directory");
@@ -60,6 +62,11 @@ void add_sst_commands(CLI::App& app, Context& context) {
                   "Output directory (report.json, report.txt, timeline.csv, *.svg)")
       ->required();
   add_force_flag(*run, run_args->force);
+  run->add_option("--console", run_args->console,
+                  "Distributed: serve the operator console on HOST:PORT, e.g. 127.0.0.1:8080 "
+                  "(docs/console.md; another than a loopback address needs --console-tokens)");
+  run->add_option("--console-tokens", run_args->console_tokens,
+                  "Distributed: the console's token file ('TOKEN viewer|operator [NAME]' lines)");
   auto* max_duration =
       run->add_option("--max-scenario-duration", run_args->max_duration,
                       "Longest scenario accepted, in simulated seconds (--inprocess only)")
@@ -83,7 +90,9 @@ void add_sst_commands(CLI::App& app, Context& context) {
                                                .realtime = run_args->realtime,
                                                .frame_rate = run_args->frame_rate,
                                                .domain = run_args->domain,
-                                               .output = policy},
+                                               .output = policy,
+                                               .console = run_args->console,
+                                               .console_tokens = run_args->console_tokens},
                                               context);
       return;
     }

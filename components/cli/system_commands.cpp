@@ -34,6 +34,13 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
   o.realtime = request.realtime;
   o.frame_rate = request.frame_rate;
   o.frames = request.frame_rate > 0;
+  o.console = request.console;
+  o.console_tokens = request.console_tokens;
+  if (!o.console.empty() && !context.quiet()) {
+    // The console logs its exact URL (logs/console.log, and with -v); this is where to point a browser.
+    std::fprintf(stderr, "sst: operator console at http://%s/%s\n", o.console.c_str(),
+                 o.console_tokens.empty() ? "" : "?token=<your token>");
+  }
   // --domain, else $ETHOARENA_DOMAIN, else a private domain per run (200–231).
   o.domain = cli::sst_run_domain(request.domain);
   o.quiet = context.quiet();

@@ -1,7 +1,9 @@
 # The standard Strange Situation Test, distributed: `ethoarena sst run` (without --inprocess) and
 # deploy/run.sh start these components with the launcher of `ethoarena launch` (docs/launch.md) on a
 # private DDS domain. ${…} are filled in by `ethoarena sst run`: seed, scenario, profile, model, out,
-# frames_out, frame_rate, clock (lockstep|realtime), sync (the same, for the arena). By hand:
+# frames_out, frame_rate, clock (lockstep|realtime), sync (the same, for the arena), console
+# (HOST:PORT of the operator console; `sst run` leaves that component out without --console) and
+# console_tokens (its token file, may be empty). By hand:
 #   ethoarena launch deploy/launch/sst.yaml --domain 42 --set seed=1 --set clock=lockstep …
 # In lock-step mode the arena is the clock master; the others answer every tick.
 # deploy/docker-compose.yml runs the same components as containers (a test keeps the two in step).
@@ -50,3 +52,10 @@ components:
       sync: "${sync}"
       frames_out: "${frames_out}"
       frame_rate: "${frame_rate}"
+  # Optional: the operator console (docs/console.md), a browser's view of the run and its controls.
+  # `ethoarena sst run --console HOST:PORT [--console-tokens FILE]` keeps it; without --console it is
+  # left out. It is not a lock-step participant; the arena obeys its clock control in real time.
+  - name: console
+    executable: ethoarena-console
+    required: false
+    params: {listen: "${console}", tokens: "${console_tokens}"}

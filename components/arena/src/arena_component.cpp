@@ -65,13 +65,15 @@ struct ArenaComponent::Topics {
         dog_state(p, sst_dds::topics::dog_state),
         dog_info(p, sst_dds::topics::dog_info),
         frame(p, sst_dds::topics::frame),
+        clock(p, sst_dds::topics::clock_control),
         world_writer(world),
         pose_writer(pose),
         frame_writer(frame),
         command_reader(command),
         intent_reader(intent),
         dog_state_reader(dog_state),
-        dog_info_reader(dog_info) {}
+        dog_info_reader(dog_info),
+        clock_reader(clock) {}
 
   Topic<sst_dds::WorldUpdate> world;
   Topic<sst_dds::DevicePose> pose;
@@ -87,6 +89,8 @@ struct ArenaComponent::Topics {
   Reader<sst_dds::DeviceIntent> intent_reader;
   Reader<sst_dds::DogState> dog_state_reader;
   Reader<sst_dds::DogInfo> dog_info_reader;
+  Topic<sst_dds::ClockControl> clock;  // the console's pause / step / speed (real time)
+  Reader<sst_dds::ClockControl> clock_reader;
 
   // Intelligent Space mode only: observed poses in, the tracked bodies' state out.
   struct Tracking {
@@ -530,10 +534,18 @@ void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
     started_ = true;
   }
   const auto now = Clock::now();
-  if (next_realtime_step_ == Clock::time_point{}) next_realtime_step_ = now;
-  if (now < next_realtime_step_) return;
-  next_realtime_step_ += seconds(dt_);
-  if (next_realtime_step_ < now) next_realtime_step_ = now + seconds(dt_);  // overran: no burst
+  take_clock_control(ctx);
+  const auto period = seconds(dt_ / clock_speed_);
+  if (clock_paused_) {
+    if (clock_steps_pending_ == 0) return;
+    --clock_steps_pending_;                  // one single step, now
+    next_realtime_step_ = Clock::time_point{};  // resuming paces from then on
+  } else {
+    if (next_realtime_step_ == Clock::time_point{}) next_realtime_step_ = now;
+    if (now < next_realtime_step_) return;
+    next_realtime_step_ += period;
+    if (next_realtime_step_ < now) next_realtime_step_ = now + period;  // overran: no burst
+  }
   take_intents(0, nullptr);
   take_dog_state();
   if (sim_->finished()) {
@@ -549,7 +561,7 @@ void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
   last_decision_at_ = Clock::now();
   // Act on the answer to this very view if the brain gives it within half a step (it normally does
   // in well under a millisecond); otherwise on its newest command, until that is too old.
-  const auto budget = last_decision_at_ + seconds(dt_ / 2);
+  const auto budget = last_decision_at_ + seconds(dt_ / (2 * std::max(1.0, clock_speed_)));
   while (!fresh_command_ && Clock::now() < budget) {
     if (!topics_->command_reader.wait_for_data(budget - Clock::now())) break;
     (void)latest_command(ctx);
@@ -560,6 +572,22 @@ void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
   last_after_ = sim_->end_step(command);
   publish_poses(*last_after_);
   maybe_render(*last_after_, false);
+}
+
+void ArenaComponent::take_clock_control(runtime::ComponentContext& ctx) {
+  for (const auto& s : topics_->clock_reader.take(8)) {
+    if (!s.valid()) continue;
+    const bool was_paused = clock_paused_;
+    clock_paused_ = s->paused;
+    if (std::isfinite(s->speed) && s->speed >= 0.1 && s->speed <= 10.0) clock_speed_ = s->speed;
+    // Steps asked for while paused; a first sample (a late arena) or a resume owes none.
+    if (s->steps > clock_steps_seen_ && clock_paused_ && was_paused)
+      clock_steps_pending_ += s->steps - clock_steps_seen_;
+    if (!clock_paused_) clock_steps_pending_ = 0;
+    clock_steps_seen_ = s->steps;
+    ctx.log(fmt::format("clock control from {}: {}, speed {}", sst_dds::view(s->sender),
+                        clock_paused_ ? "paused" : "running", clock_speed_));
+  }
 }
 
 void ArenaComponent::maybe_render(const sst::Snapshot& view, bool force) {

@@ -78,7 +78,11 @@ std::map<std::string, std::string> sst_launch_variables(const DistributedSstOpti
           {"frames_out", options.frames ? frames_dir.string() : std::string()},
           {"frame_rate", fmt::format("{}", options.frame_rate)},
           {"clock", clock},
-          {"sync", clock}};
+          {"sync", clock},
+          {"console", options.console},
+          {"console_tokens", options.console_tokens.empty()
+                                 ? std::string()
+                                 : fs::absolute(options.console_tokens).string()}};
 }
 
 SstLaunch::SstLaunch(const DistributedSstOptions& options) : options_(options) {
@@ -97,6 +101,10 @@ SstLaunch::SstLaunch(const DistributedSstOptions& options) : options_(options) {
   const fs::path file = options_.launch_file.empty() ? default_launch_file() : options_.launch_file;
   launch::LaunchSpec spec = launch::parse_launch_file(file, parse);
   spec.domain = options_.domain;  // private to this run
+  // The operator console is optional: without --console its component is left out.
+  if (options_.console.empty()) {
+    std::erase_if(spec.components, [](const launch::ComponentSpec& c) { return c.name == "console"; });
+  }
   for (auto& c : spec.components) {
     if (const auto ns = options_.netns.find(c.name); ns != options_.netns.end())
       c.wrapper = {"ip", "netns", "exec", ns->second};

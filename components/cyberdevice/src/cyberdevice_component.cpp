@@ -120,7 +120,7 @@ void CyberdeviceComponent::publish_state(std::uint64_t step) {
   sst_dds::DeviceState s{};
   runtime::copy_bounded(s.id, id_);
   s.role = static_cast<std::uint8_t>(role_);
-  runtime::copy_bounded(s.mode, scripted_ ? "script" : "operator");
+  runtime::copy_bounded(s.mode, scripted_ && !held_ ? "script" : "operator");
   runtime::copy_bounded(s.current_action, current_);
   s.actions_sent = sent_;
   s.step = step;
@@ -131,6 +131,10 @@ void CyberdeviceComponent::take_operator_commands(runtime::ComponentContext& ctx
   for (const auto& s : topics_->operator_reader.take(16)) {
     if (!s.valid() || sst_dds::view(s->id) != id_) continue;
     const std::string command(sst_dds::view(s->command));
+    if (command == "operator" || command == "script") {
+      set_held(ctx, command == "operator");
+      continue;
+    }
     // The toy device acts through whoever holds the toy; by default the owner.
     const sst::Role who = role_ == DeviceRole::kStranger ? sst::Role::kStranger : sst::Role::kOwner;
     try {
@@ -141,6 +145,23 @@ void CyberdeviceComponent::take_operator_commands(runtime::ComponentContext& ctx
       ctx.log(fmt::format("operator command rejected: {}", e.what()));
     }
   }
+}
+
+void CyberdeviceComponent::set_held(runtime::ComponentContext& ctx, bool held) {
+  if (role_ == DeviceRole::kToy || held == held_) return;
+  held_ = held;
+  if (!held_ && scripted_) {
+    // Back to the script: the latest scripted action already due, again (now).
+    for (std::size_t i = next_; i-- > 0;) {
+      if (script_[i].second.time <= time_) {
+        operator_queue_.emplace_back(kOperatorIndexBase + operator_seq_++, script_[i].second);
+        break;
+      }
+    }
+  }
+  ctx.log(held_ ? "operator mode: an operator controls this person"
+                : "script mode: the script controls this person again");
+  publish_state(step_);
 }
 
 void CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
@@ -155,9 +176,12 @@ void CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
   if (u.has_decision) {
     time_ = u.decision.time;
     step = u.decision.step;
+    step_ = step;
     while (next_ < script_.size() && script_[next_].second.time <= time_ + lookahead_) {
-      actions.push_back(sst_dds::to_idl(script_[next_].second, script_[next_].first));
-      current_ = describe(script_[next_].second);
+      if (!held_) {  // held by an operator: the script's actions are skipped
+        actions.push_back(sst_dds::to_idl(script_[next_].second, script_[next_].first));
+        current_ = describe(script_[next_].second);
+      }
       ++next_;
     }
   }

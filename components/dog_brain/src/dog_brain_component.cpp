@@ -81,6 +81,8 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
                                      ctx.clock_mode() == runtime::ClockMode::kLockstep);
   publish_info();
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
+    // A profile change applies at once, also while the arena is paused (the console's sliders).
+    ctx.on_data(topics_->profile_reader, [this, &ctx] { take_profile_changes(ctx); });
     ctx.on_data(topics_->world_reader, [this, &ctx] {
       take_profile_changes(ctx);
       for (const auto& s : topics_->world_reader.take(16)) {

@@ -217,9 +217,13 @@ TEST(DeployLaunchFiles, SstAndIspaceLaunchFilesPassTheLaunchersCheck) {
       "--set",
       "clock=lockstep",
       "--set",
-      "sync=lockstep"};
+      "sync=lockstep",
+      "--set",
+      "console=127.0.0.1:0",
+      "--set",
+      "console_tokens="};
   for (const auto& [file, count] :
-       std::vector<std::pair<std::string, std::string>>{{"sst.yaml", "6"}, {"ispace.yaml", ""}}) {
+       std::vector<std::pair<std::string, std::string>>{{"sst.yaml", "7"}, {"ispace.yaml", ""}}) {
     SCOPED_TRACE(file);
     std::vector<std::string> args{Bin("ethoarena"), "launch", "--check",
                                   (kDeploy / "launch" / file).string()};

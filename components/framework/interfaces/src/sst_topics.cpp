@@ -64,6 +64,7 @@ const std::vector<TopicEntry>& all_topics() {
       runtime::erased(topics::observer_event),
       runtime::erased(topics::observer_summary),
       runtime::erased(topics::frame),
+      runtime::erased(topics::clock_control),
   };
   return table;
 }
@@ -144,6 +145,13 @@ void add_sst_types(runtime::TypeRegistry& registry) {
                           {"current_action", s.current_action},
                           {"actions_sent", s.actions_sent},
                           {"step", s.step}};
+  });
+  registry.add<ClockControl>([](const ClockControl& c) {
+    return nlohmann::json{{"seq", c.seq},
+                          {"paused", c.paused},
+                          {"speed", c.speed},
+                          {"steps", c.steps},
+                          {"sender", c.sender}};
   });
   registry.add<OperatorCommand>([](const OperatorCommand& c) {
     return nlohmann::json{{"id", c.id}, {"seq", c.seq}, {"command", c.command}};

@@ -74,6 +74,8 @@ class ArenaComponent final : public runtime::Component {
   [[nodiscard]] double since_start_s() const;
   void take_observations(runtime::ComponentContext& ctx);
   [[nodiscard]] bool realtime_ready(runtime::ComponentContext& ctx);
+  /// Real time: takes the operator's clock control (pause, single steps, speed; docs/console.md).
+  void take_clock_control(runtime::ComponentContext& ctx);
   void publish_tracking();
 
   // parameters
@@ -126,6 +128,11 @@ class ArenaComponent final : public runtime::Component {
   std::optional<sst::DogCommand> latest_;
   std::chrono::steady_clock::time_point latest_at_{};
   std::chrono::steady_clock::time_point next_realtime_step_{};
+  // The operator's clock control (real time only): paused, single steps still to make, speed.
+  bool clock_paused_ = false;
+  std::uint64_t clock_steps_seen_ = 0;
+  std::uint64_t clock_steps_pending_ = 0;
+  double clock_speed_ = 1.0;
   std::chrono::steady_clock::time_point started_at_{};
   std::uint64_t last_decision_step_ = 0;
   std::chrono::steady_clock::time_point last_decision_at_{};

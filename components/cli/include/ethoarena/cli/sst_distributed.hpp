@@ -33,6 +33,10 @@ struct DistributedSstOptions {
   std::map<std::string, std::string> netns;
   /// Per component: replaces the launch file's DDS config (e.g. pinned to a namespace's interface).
   std::map<std::string, std::filesystem::path> dds_config;
+  /// HOST:PORT of the operator console (the launch file's `console` component); empty: the
+  /// component is left out of the run.
+  std::string console;
+  std::string console_tokens;  ///< the console's token file (empty: none)
   bool quiet = false;    ///< no failure lines on stderr
   bool verbose = false;  ///< every launcher event on stderr (always in logs/launch.log)
 };
@@ -56,7 +60,7 @@ struct DistributedSstResult {
 /// The directory of the running executable (where the component binaries are).
 [[nodiscard]] std::filesystem::path executable_dir();
 /// The `${…}` values an SST launch file may use, for `options` (seed, scenario, profile, model,
-/// out, frames_out, frame_rate, clock, sync).
+/// out, frames_out, frame_rate, clock, sync, console, console_tokens).
 [[nodiscard]] std::map<std::string, std::string> sst_launch_variables(
     const DistributedSstOptions& options, const std::filesystem::path& frames_dir);
 

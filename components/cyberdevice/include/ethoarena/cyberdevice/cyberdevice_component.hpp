@@ -6,7 +6,9 @@
 /// reaches its time and moves the person's body (a VirCA cyberdevice: intent here, body in the
 /// arena). In lock-step mode it answers every tick with exactly one intent (often empty). A toy
 /// device has no script; it takes operator commands (e.g. `throw_toy`) for the person who holds it.
-/// It publishes its own DeviceState (transient-local) for consoles.
+/// It publishes its own DeviceState (transient-local) for consoles. The operator commands
+/// `operator` and `script` switch a scripted device to operator mode (the console's take-over: only
+/// operator commands move the person) and back to the script.
 
 #include <cstdint>
 #include <memory>
@@ -50,6 +52,10 @@ class CyberdeviceComponent final : public runtime::Component {
                      bool always_send);
   void take_operator_commands(runtime::ComponentContext& ctx);
   void publish_state(std::uint64_t step);
+  /// The operator takes the person over ("operator") or hands it back ("script"): while held the
+  /// script's actions are skipped; on release the latest scripted action that is due is re-issued,
+  /// so the person goes on as the script says.
+  void set_held(runtime::ComponentContext& ctx, bool held);
 
   std::string id_;
   DeviceRole role_ = DeviceRole::kOwner;
@@ -65,6 +71,8 @@ class CyberdeviceComponent final : public runtime::Component {
   std::string current_ = "-";
   double time_ = 0.0;
   bool finished_ = false;
+  bool held_ = false;  ///< an operator holds the person (operator mode)
+  std::uint64_t step_ = 0;
 };
 
 }  // namespace ethoarena::cyberdevice

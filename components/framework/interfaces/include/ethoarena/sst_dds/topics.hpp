@@ -30,6 +30,7 @@ using OperatorCommand = ethoarena_sst_OperatorCommand;
 using ObserverEvent = ethoarena_sst_ObserverEvent;
 using ObserverSummary = ethoarena_sst_ObserverSummary;
 using Frame = ethoarena_sst_Frame;
+using ClockControl = ethoarena_sst_ClockControl;
 
 /// The contract of every SST topic: name, type and QoS (docs/distributed.md, "Topics"). Components
 /// use them as `runtime::Writer<DevicePose> w{participant, topics::pose};`.
@@ -62,6 +63,9 @@ inline constexpr TopicSpec<ObserverEvent> observer_event{"ethoarena/sst/observer
 inline constexpr TopicSpec<ObserverSummary> observer_summary{"ethoarena/sst/observer/summary",
                                                              preset(TopicKind::kParameter)};
 inline constexpr TopicSpec<Frame> frame{"ethoarena/sst/frame", preset(TopicKind::kFrame)};
+/// The operator console's pause / step / speed of a real-time run; the arena obeys the newest.
+inline constexpr TopicSpec<ClockControl> clock_control{"ethoarena/sst/clock/control",
+                                                       preset(TopicKind::kParameter)};
 }  // namespace topics
 
 /// Every SST topic: name, DDS type descriptor and QoS (for the recorder and `topic echo`).
@@ -96,3 +100,4 @@ ETHOARENA_TOPIC_TYPE(ethoarena_sst_OperatorCommand);
 ETHOARENA_TOPIC_TYPE(ethoarena_sst_ObserverEvent);
 ETHOARENA_TOPIC_TYPE(ethoarena_sst_ObserverSummary);
 ETHOARENA_TOPIC_TYPE(ethoarena_sst_Frame);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_ClockControl);
