@@ -68,6 +68,7 @@ struct ConsoleComponent::Topics {
         dog_info(p, sst_dds::topics::dog_info),
         dog_profile(p, sst_dds::topics::dog_profile),
         device_state(p, sst_dds::topics::device_state),
+        pose(p, sst_dds::topics::pose),
         op(p, sst_dds::topics::operator_command),
         observer_event(p, sst_dds::topics::observer_event),
         summary(p, sst_dds::topics::observer_summary),
@@ -77,6 +78,7 @@ struct ConsoleComponent::Topics {
         dog_state_reader(dog_state),
         dog_info_reader(dog_info),
         device_state_reader(device_state),
+        pose_reader(pose, {}, runtime::with_depth(sst_dds::topics::pose.qos, 8)),
         // The observer codes every step; a deeper history keeps the running seconds exact when
         // the console is briefly busy.
         observer_reader(observer_event, {}, runtime::with_depth(sst_dds::topics::observer_event.qos, 64)),
@@ -91,6 +93,7 @@ struct ConsoleComponent::Topics {
   Topic<sst_dds::DogInfo> dog_info;
   Topic<sst_dds::DogProfile> dog_profile;
   Topic<sst_dds::DeviceState> device_state;
+  Topic<sst_dds::DevicePose> pose;
   Topic<sst_dds::OperatorCommand> op;
   Topic<sst_dds::ObserverEvent> observer_event;
   Topic<sst_dds::ObserverSummary> summary;
@@ -100,6 +103,7 @@ struct ConsoleComponent::Topics {
   Reader<sst_dds::DogState> dog_state_reader;
   Reader<sst_dds::DogInfo> dog_info_reader;
   Reader<sst_dds::DeviceState> device_state_reader;
+  Reader<sst_dds::DevicePose> pose_reader;
   Reader<sst_dds::ObserverEvent> observer_reader;
   Reader<sst_dds::ObserverSummary> summary_reader;
   Reader<sst_dds::Frame> frame_reader;
@@ -196,6 +200,7 @@ void ConsoleComponent::declare(runtime::Parameters& p) {
   p.declare("dog_id", "dog", "device id of the dog");
   p.declare("owner_id", "owner", "device id of the owner");
   p.declare("stranger_id", "stranger", "device id of the stranger");
+  p.declare("toy_id", "toy", "device id of the toy");
   p.declare("message_rate", 40.0, "messages per second a browser may send (flood limit)");
 }
 
@@ -205,6 +210,7 @@ void ConsoleComponent::on_configure(runtime::ComponentContext& ctx) {
   dog_id_ = p.get_string("dog_id");
   owner_id_ = p.get_string("owner_id");
   stranger_id_ = p.get_string("stranger_id");
+  world_ = WorldState({}, {dog_id_, owner_id_, stranger_id_, p.get_string("toy_id")});
   ServerOptions options;
   options.listen = parse_listen_address(p.get_string("listen"));
   if (const std::string t = p.get_string("tokens"); !t.empty()) options.tokens = TokenTable::load(t);
@@ -233,6 +239,7 @@ void ConsoleComponent::on_configure(runtime::ComponentContext& ctx) {
   }
   topics_ = std::make_unique<Topics>(ctx.participant());
   ctx.on_data(topics_->world_reader, [this] { take_world(); });
+  ctx.on_data(topics_->pose_reader, [this] { take_poses(); });
   ctx.on_data(topics_->dog_state_reader, [this] { take_others(); });
   ctx.on_data(topics_->dog_info_reader, [this] { take_others(); });
   ctx.on_data(topics_->device_state_reader, [this] { take_others(); });
@@ -256,12 +263,25 @@ void ConsoleComponent::take_world() {
   for (const auto& s : samples) {
     if (!s.valid()) continue;
     const std::int64_t source = s.info().source_timestamp;
-    if (dds_latency_ms_.size() < 1'000'000)
-      dds_latency_ms_.push_back(static_cast<double>(wall_ns() - source) / 1e6);
     for (const auto& e : world_.on_world(s.data(), source))
       publish_event_locked(e);
     any = true;
   }
+  if (any) push_state_locked();
+}
+
+void ConsoleComponent::take_poses() {
+  const auto samples = topics_->pose_reader.take(32);
+  std::lock_guard lock(mutex_);
+  bool any = false;
+  for (const auto& s : samples) {
+    if (!s.valid()) continue;
+    world_.on_pose(s.data(), s.info().source_timestamp);
+    if (sst_dds::view(s->id) == dog_id_ && dds_latency_ms_.size() < 1'000'000)
+      dds_latency_ms_.push_back(static_cast<double>(wall_ns() - s.info().source_timestamp) / 1e6);
+    any = true;
+  }
+  // One state per World step: the arena writes the dog's pose first and the toy's last.
   if (any) push_state_locked();
 }
 

@@ -46,7 +46,12 @@ json human(const ethoarena_sst_HumanBody& h) {
 
 json to_json(const Event& e) { return {{"time", e.time}, {"kind", e.kind}, {"text", e.text}}; }
 
-WorldState::WorldState(sst::Room room) : room_(room) {}
+WorldState::WorldState(sst::Room room, Ids ids) : room_(room), ids_(std::move(ids)) {}
+
+void WorldState::on_pose(const sst_dds::DevicePose& pose, std::int64_t source_ns) {
+  poses_[std::string(sst_dds::view(pose.id))] = pose;
+  source_ns_ = std::max(source_ns_, source_ns);
+}
 
 Event& WorldState::push(std::string kind, std::string text) {
   if (events_.size() >= kEventLog) events_.pop_front();
@@ -64,7 +69,7 @@ std::vector<Event> WorldState::on_world(const sst_dds::WorldUpdate& u, std::int6
   const sst_dds::View* next = u.has_decision ? &u.decision : (u.has_after ? &u.after : nullptr);
   if (next != nullptr) view_ = *next;
   ++updates_;
-  source_ns_ = source_ns;
+  source_ns_ = std::max(source_ns_, source_ns);
   const std::string phase = phase_name(u.phase);
   if (phase != phase_) {
     phase_ = phase;
@@ -197,6 +202,26 @@ json WorldState::state() const {
     j["time"] = 0.0;
     j["step"] = 0;
   }
+  // The newest authoritative poses (one World step ahead of the view while the world update of
+  // the next step is not out yet).
+  const auto pose = [&](const std::string& id, const char* key, bool heading) {
+    const auto it = poses_.find(id);
+    if (it == poses_.end() || !j.contains(key)) return;
+    const auto& p = it->second;
+    auto& e = j[key];
+    e["x"] = p.x;
+    e["y"] = p.y;
+    e["vx"] = p.vx;
+    e["vy"] = p.vy;
+    if (heading) e["heading"] = p.heading;
+    if (std::string(key) != "dog" && std::string(key) != "toy") e["in_room"] = p.in_room;
+    j["step"] = std::max(j["step"].get<std::uint64_t>(), p.step);
+    j["time"] = std::max(j["time"].get<double>(), p.time);
+  };
+  pose(ids_.dog, "dog", true);
+  pose(ids_.owner, "owner", true);
+  pose(ids_.stranger, "stranger", true);
+  pose(ids_.toy, "toy", false);
   j["door"] = {{"x", room_.door_x}, {"y", room_.depth}, {"width", room_.door_width}};
   json automaton = json::array();
   for (std::size_t i = 0; i < state_names_.size(); ++i)

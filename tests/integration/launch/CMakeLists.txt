@@ -11,7 +11,7 @@ ethoarena_gtest(deploy_files_tests
     LIBS ethoarena_cli_sst ethoarena_recording ethoarena_launch ethoarena_test_support yaml-cpp
     LABELS integration
     PROPERTIES TIMEOUT 120)
-  add_dependencies(deploy_files_tests ethoarena ethoarena-arena ethoarena-dog-brain
+  add_dependencies(deploy_files_tests ethoarena ethoarena-arena ethoarena-dog-brain ethoarena-console
     ethoarena-cyberdevice ethoarena-observer)
   add_dependencies(deploy_files_tests ethoarena-robot-sim ethoarena-vision-sim ethoarena-vision-adapter
     ethoarena-robot-bridge)

@@ -6,4 +6,4 @@ ethoarena_gtest(sst_distributed_tests
     ethoarena_render ethoarena_runtime ethoarena_test_support fmt::fmt yaml-cpp
   LABELS integration
   PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
-add_dependencies(sst_distributed_tests ethoarena ethoarena-arena ethoarena-dog-brain ethoarena-cyberdevice ethoarena-observer)
+add_dependencies(sst_distributed_tests ethoarena ethoarena-arena ethoarena-dog-brain ethoarena-console ethoarena-cyberdevice ethoarena-observer)

@@ -13,5 +13,5 @@ ethoarena_gtest(faults_system_tests
 target_include_directories(faults_system_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/sst)
 target_compile_definitions(faults_system_tests PRIVATE
   ETHOARENA_TEST_BLOCKER="$<TARGET_FILE:ethoarena-test-blocker>")
-add_dependencies(faults_system_tests ethoarena-test-blocker ethoarena-arena ethoarena-dog-brain
+add_dependencies(faults_system_tests ethoarena-test-blocker ethoarena-arena ethoarena-dog-brain ethoarena-console
   ethoarena-cyberdevice ethoarena-observer)

@@ -7,5 +7,5 @@ ethoarena_gtest(ispace_system_tests
     nlohmann_json::nlohmann_json
   LABELS system
   PROPERTIES TIMEOUT 180)
-add_dependencies(ispace_system_tests ethoarena ethoarena-arena ethoarena-dog-brain ethoarena-cyberdevice
+add_dependencies(ispace_system_tests ethoarena ethoarena-arena ethoarena-dog-brain ethoarena-console ethoarena-cyberdevice
   ethoarena-observer ethoarena-robot-sim ethoarena-robot-bridge ethoarena-vision-sim ethoarena-vision-adapter)

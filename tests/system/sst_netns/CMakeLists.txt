@@ -6,4 +6,4 @@ ethoarena_gtest(sst_netns_tests
   LABELS system
   PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
 target_include_directories(sst_netns_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/sst)
-add_dependencies(sst_netns_tests ethoarena-arena ethoarena-dog-brain ethoarena-cyberdevice ethoarena-observer)
+add_dependencies(sst_netns_tests ethoarena-arena ethoarena-dog-brain ethoarena-console ethoarena-cyberdevice ethoarena-observer)

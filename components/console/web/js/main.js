@@ -50,7 +50,7 @@ const connection = new Connection({
   },
 });
 // For scripts and the benchmark: the page's connection statistics.
-window.ethoarenaConsole = { stats: connection.stats, plan };
+window.ethoarenaConsole = { stats: connection.stats, plan, connection, send: (command) => send(command) };
 
 function send(command) {
   if (page.role !== 'operator') { note('viewers cannot send commands', true); return; }

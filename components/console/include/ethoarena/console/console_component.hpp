@@ -66,6 +66,7 @@ class ConsoleComponent final : public runtime::Component, public ConsoleBackend 
 
   // main thread: DDS in
   void take_world();
+  void take_poses();
   void take_others();
   void take_frames();
   void watch_components();
@@ -95,7 +96,7 @@ class ConsoleComponent final : public runtime::Component, public ConsoleBackend 
   std::unique_ptr<Recording> recording_;
   std::vector<std::filesystem::path> recordings_;  ///< finished ones, downloadable
   std::optional<nlohmann::json> frame_meta_;
-  std::vector<double> dds_latency_ms_;  ///< world sample: source time stamp → taken here
+  std::vector<double> dds_latency_ms_;  ///< the dog's pose: source time stamp → taken here
   std::map<std::string, bool> alive_;   ///< components by heartbeat
   std::chrono::steady_clock::time_point next_watch_{};
   std::unique_ptr<HttpServer> server_;  ///< last: stopped first

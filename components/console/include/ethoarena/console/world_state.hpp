@@ -33,11 +33,19 @@ class WorldState {
   /// Events kept for new clients.
   static constexpr std::size_t kEventLog = 200;
 
-  explicit WorldState(sst::Room room = {});
+  /// Device ids of the dog, the owner, the stranger and the toy on the pose topic.
+  struct Ids {
+    std::string dog = "dog", owner = "owner", stranger = "stranger", toy = "toy";
+  };
+  explicit WorldState(sst::Room room = {}, Ids ids = {});
 
   /// A world update (`source_ns`: its DDS source time stamp, wall clock). Returns the events it
   /// caused (also appended to the log).
   std::vector<Event> on_world(const sst_dds::WorldUpdate& update, std::int64_t source_ns);
+  /// An authoritative device pose (published after each World step, so newer than the last world
+  /// update's view): positions, headings and velocities in state() come from here. `source_ns` as
+  /// for on_world.
+  void on_pose(const sst_dds::DevicePose& pose, std::int64_t source_ns);
   void on_dog_state(const sst_dds::DogState& state);
   std::vector<Event> on_dog_info(const sst_dds::DogInfo& info);
   std::vector<Event> on_device_state(const sst_dds::DeviceState& state);
@@ -62,11 +70,13 @@ class WorldState {
   Event& push(std::string kind, std::string text);
 
   sst::Room room_;
+  Ids ids_;
   std::optional<sst_dds::View> view_;
   std::int32_t episode_ = 0;
   std::string phase_ = "waiting";
   std::uint64_t updates_ = 0;
   std::int64_t source_ns_ = 0;
+  std::map<std::string, sst_dds::DevicePose> poses_;  ///< by device id
   std::vector<std::string> state_names_;
   std::vector<double> states_;
   std::optional<std::size_t> anxiety_index_;

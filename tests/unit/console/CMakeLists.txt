@@ -1,0 +1,5 @@
+# The console's message protocol, token file and claims (pure C++, also in the core-only
+# sanitizer build; the protocol parser is fuzzed by tests/fuzz/console).
+ethoarena_gtest(console_protocol_tests
+  SOURCES protocol_test.cpp access_test.cpp claims_test.cpp
+  LIBS ethoarena_console_protocol ethoarena_common)
