@@ -267,6 +267,7 @@ def main():
         g = geometry(a)
         tx, ty = to_pixel(g, *target)
         owner_el = a.find_element(By.CSS_SELECTOR, "#owner .body")
+        t_drag = time.monotonic()
         ox, oy = g["owner"]
         (ActionChains(a).move_to_element(owner_el).click_and_hold()
          .move_by_offset(int((tx - ox) / 2), int((ty - oy) / 2)).pause(0.3)
@@ -274,7 +275,7 @@ def main():
          .release().perform())
         _, p = poses.wait_for(lambda s: s["id"] == "owner" and
                               ((s["x"] - target[0]) ** 2 + (s["y"] - target[1]) ** 2) ** 0.5 < 0.3,
-                              15, f"of the owner near the dropped spot {target}")
+                              15, f"of the owner near the dropped spot {target}", since=t_drag)
         print(f"  owner at ({p['x']:.2f}, {p['y']:.2f}) on DDS")
 
         print("4. a second browser cannot take the owner alice holds")
@@ -287,13 +288,14 @@ def main():
         assert console.state()["claims"]["owner"]["name"] == "alice"
 
         print("5. release: back to the script (the chair)")
+        t_release = time.monotonic()
         a.find_element(By.ID, "take-owner").click()
         devices.wait_for(lambda s: s["id"] == "owner" and s["mode"] == "script", 5, "owner in script mode",
-                         since=time.monotonic() - 1)
+                         since=t_release)
         chair = (1.0, 0.9)
         _, p = poses.wait_for(lambda s: s["id"] == "owner" and
                               ((s["x"] - chair[0]) ** 2 + (s["y"] - chair[1]) ** 2) ** 0.5 < 0.3,
-                              15, "of the owner back at his chair")
+                              15, "of the owner back at his chair", since=t_release)
         print(f"  owner at ({p['x']:.2f}, {p['y']:.2f}) on DDS")
 
         print("6. the Anxiety slider reaches the dog brain within 0.5 s")

@@ -301,7 +301,9 @@ void ConsoleComponent::take_others() {
       publish_event_locked(e);
   }
   for (const auto& s : topics_->observer_reader.take(64)) {
-    if (s.valid()) world_.on_observer_event(s.data());
+    if (!s.valid()) continue;
+    for (const auto& e : world_.on_observer_event(s.data()))
+      publish_event_locked(e);
   }
   for (const auto& s : topics_->summary_reader.take(2)) {
     if (!s.valid()) continue;

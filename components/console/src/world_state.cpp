@@ -46,7 +46,7 @@ json human(const ethoarena_sst_HumanBody& h) {
 
 json to_json(const Event& e) { return {{"time", e.time}, {"kind", e.kind}, {"text", e.text}}; }
 
-WorldState::WorldState(sst::Room room, Ids ids) : room_(room), ids_(std::move(ids)) {}
+WorldState::WorldState(sst::Room room, DeviceIds ids) : room_(room), ids_(std::move(ids)) {}
 
 void WorldState::on_pose(const sst_dds::DevicePose& pose, std::int64_t source_ns) {
   poses_[std::string(sst_dds::view(pose.id))] = pose;
@@ -76,7 +76,7 @@ std::vector<Event> WorldState::on_world(const sst_dds::WorldUpdate& u, std::int6
     if (phase_ == "running") out.push_back(push("run", "the test runs"));
     if (phase_ == "ended") out.push_back(push("run", "the test has ended"));
   }
-  if (u.phase == ethoarena_sst_PHASE_DECISION && u.episode != episode_) {
+  if (u.phase == ethoarena_sst_PHASE_DECISION && u.episode != 0 && u.episode != episode_) {
     episode_ = u.episode;
     out.push_back(push("episode", fmt::format("episode {} begins", episode_)));
   }
@@ -140,9 +140,15 @@ std::vector<Event> WorldState::on_device_state(const sst_dds::DeviceState& s) {
   return out;
 }
 
-void WorldState::on_observer_event(const sst_dds::ObserverEvent& e) {
+std::vector<Event> WorldState::on_observer_event(const sst_dds::ObserverEvent& e) {
+  std::vector<Event> out;
   if (e.episode != observer_episode_) {
     observer_episode_ = e.episode;
+    // The observer knows the scenario's episode marks (world updates may carry none).
+    if (e.episode > episode_) {
+      episode_ = e.episode;
+      out.push_back(push("episode", fmt::format("episode {} begins", episode_)));
+    }
     class_seconds_.clear();
     observer_last_time_ = -1;
   }
@@ -153,6 +159,7 @@ void WorldState::on_observer_event(const sst_dds::ObserverEvent& e) {
   const double dt = observer_last_time_ < 0 ? 0.0 : e.time - observer_last_time_;
   if (dt > 0 && dt < 5.0) class_seconds_[observer_class_] += dt;
   observer_last_time_ = e.time;
+  return out;
 }
 
 std::vector<Event> WorldState::on_summary(const sst_dds::ObserverSummary& s) {

@@ -77,9 +77,9 @@ export class PlanView {
     }
     this.trails = {
       dog: el('polyline', { id: 'trail-dog', fill: 'none', stroke: '#333', 'stroke-width': 1.2, opacity: 0.6 }, this.svg),
-      owner: el('polyline', { id: 'trail-owner', fill: 'none', stroke: 'var(--owner)', 'stroke-width': 1.2,
+      owner: el('polyline', { id: 'trail-owner', fill: 'none', stroke: '#1f5fd6', 'stroke-width': 1.2,
                               'stroke-dasharray': '5 4', opacity: 0.7 }, this.svg),
-      stranger: el('polyline', { id: 'trail-stranger', fill: 'none', stroke: 'var(--stranger)', 'stroke-width': 1.2,
+      stranger: el('polyline', { id: 'trail-stranger', fill: 'none', stroke: '#c026b8', 'stroke-width': 1.2,
                                  'stroke-dasharray': '5 4', opacity: 0.7 }, this.svg),
     };
     this.trailPoints = { dog: [], owner: [], stranger: [] };
@@ -89,7 +89,7 @@ export class PlanView {
     this.people = {};
     for (const who of ['owner', 'stranger']) {
       const g = el('g', { id: who, class: 'person', 'data-person': who }, this.svg);
-      el('circle', { class: 'body', r: room.human_radius * SCALE, fill: `var(--${who})`, 'fill-opacity': 0.85 }, g);
+      el('circle', { class: 'body', r: room.human_radius * SCALE, fill: who === 'owner' ? '#1f5fd6' : '#c026b8', 'fill-opacity': 0.85 }, g);
       el('line', { class: 'facing', x1: 0, y1: 0, x2: room.human_radius * SCALE, y2: 0, stroke: '#fff', 'stroke-width': 3 }, g);
       el('circle', { class: 'held', r: room.human_radius * SCALE + 5, fill: 'none', stroke: '#000',
                      'stroke-width': 2, 'stroke-dasharray': '3 3', visibility: 'hidden' }, g);

@@ -28,16 +28,20 @@ struct Event {
 };
 [[nodiscard]] nlohmann::json to_json(const Event& e);
 
+/// Device ids of the dog, the owner, the stranger and the toy on the pose topic.
+struct DeviceIds {
+  std::string dog = "dog";
+  std::string owner = "owner";
+  std::string stranger = "stranger";
+  std::string toy = "toy";
+};
+
 class WorldState {
  public:
   /// Events kept for new clients.
   static constexpr std::size_t kEventLog = 200;
 
-  /// Device ids of the dog, the owner, the stranger and the toy on the pose topic.
-  struct Ids {
-    std::string dog = "dog", owner = "owner", stranger = "stranger", toy = "toy";
-  };
-  explicit WorldState(sst::Room room = {}, Ids ids = {});
+  explicit WorldState(sst::Room room = {}, DeviceIds ids = {});
 
   /// A world update (`source_ns`: its DDS source time stamp, wall clock). Returns the events it
   /// caused (also appended to the log).
@@ -49,7 +53,7 @@ class WorldState {
   void on_dog_state(const sst_dds::DogState& state);
   std::vector<Event> on_dog_info(const sst_dds::DogInfo& info);
   std::vector<Event> on_device_state(const sst_dds::DeviceState& state);
-  void on_observer_event(const sst_dds::ObserverEvent& event);
+  std::vector<Event> on_observer_event(const sst_dds::ObserverEvent& event);
   std::vector<Event> on_summary(const sst_dds::ObserverSummary& summary);
   /// An event from elsewhere (commands, components lost or back); appended and returned.
   Event add_event(std::string kind, std::string text);
@@ -70,7 +74,7 @@ class WorldState {
   Event& push(std::string kind, std::string text);
 
   sst::Room room_;
-  Ids ids_;
+  DeviceIds ids_;
   std::optional<sst_dds::View> view_;
   std::int32_t episode_ = 0;
   std::string phase_ = "waiting";
