@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Who may reach the console, and what bad client input does to it — real ethoarena-console
 processes on a non-loopback address, real sockets. Runs inside a private network namespace
-(`unshare -n`, see CMakeLists.txt) with a dummy interface holding ADDRESS, so nothing is exposed.
+(`unshare -n`, see CMakeLists.txt) with a veth interface holding ADDRESS, so nothing is exposed.
 
   1. without --tokens a non-loopback address is refused at start (exit 2, says why);
   2. with tokens: no token / a wrong token → HTTP 401 for the page, the API and the WebSocket

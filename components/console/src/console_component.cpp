@@ -210,7 +210,8 @@ void ConsoleComponent::on_configure(runtime::ComponentContext& ctx) {
   dog_id_ = p.get_string("dog_id");
   owner_id_ = p.get_string("owner_id");
   stranger_id_ = p.get_string("stranger_id");
-  world_ = WorldState({}, {dog_id_, owner_id_, stranger_id_, p.get_string("toy_id")});
+  toy_id_ = p.get_string("toy_id");
+  world_ = WorldState({}, {dog_id_, owner_id_, stranger_id_, toy_id_});
   ServerOptions options;
   options.listen = parse_listen_address(p.get_string("listen"));
   if (const std::string t = p.get_string("tokens"); !t.empty()) options.tokens = TokenTable::load(t);
@@ -259,30 +260,37 @@ void ConsoleComponent::on_configure(runtime::ComponentContext& ctx) {
 void ConsoleComponent::take_world() {
   const auto samples = topics_->world_reader.take(16);
   std::lock_guard lock(mutex_);
-  bool any = false;
+  bool push = false;
   for (const auto& s : samples) {
     if (!s.valid()) continue;
     const std::int64_t source = s.info().source_timestamp;
     for (const auto& e : world_.on_world(s.data(), source))
       publish_event_locked(e);
-    any = true;
+    // While the test runs a state goes out per World step, with its poses (take_poses); the
+    // first and the last update have none.
+    push = push || s->phase != ethoarena_sst_PHASE_DECISION;
   }
-  if (any) push_state_locked();
+  if (push) push_state_locked();
 }
 
 void ConsoleComponent::take_poses() {
   const auto samples = topics_->pose_reader.take(32);
   std::lock_guard lock(mutex_);
-  bool any = false;
+  bool push = false;
   for (const auto& s : samples) {
     if (!s.valid()) continue;
     world_.on_pose(s.data(), s.info().source_timestamp);
-    if (sst_dds::view(s->id) == dog_id_ && dds_latency_ms_.size() < 1'000'000)
+    const auto id = sst_dds::view(s->id);
+    if (id == dog_id_ && dds_latency_ms_.size() < 1'000'000)
       dds_latency_ms_.push_back(static_cast<double>(wall_ns() - s.info().source_timestamp) / 1e6);
-    any = true;
+    // One state per World step: the arena writes the toy's pose last (and, should that one not
+    // come, the dog's pose of a newer step pushes the older step out).
+    if (id == toy_id_ || (id == dog_id_ && s->step > pushed_step_ + 1)) {
+      push = true;
+      pushed_step_ = s->step;
+    }
   }
-  // One state per World step: the arena writes the dog's pose first and the toy's last.
-  if (any) push_state_locked();
+  if (push) push_state_locked();
 }
 
 void ConsoleComponent::take_others() {

@@ -52,15 +52,19 @@ struct Fields {
   std::string_view cmd;
   std::optional<ProtocolError> error;
 
+  void fail(std::string message) {  // the first problem is the one reported
+    if (!error) error = bad(std::move(message));
+  }
+
   std::optional<double> number(const char* key, double lo, double hi) {
     const auto it = j.find(key);
     if (it == j.end() || !it->is_number()) {
-      error = bad(fmt::format("{}: '{}' must be a number", cmd, key));
+      fail(fmt::format("{}: '{}' must be a number", cmd, key));
       return std::nullopt;
     }
     const double v = it->get<double>();
     if (!std::isfinite(v) || v < lo || v > hi) {
-      error = bad(fmt::format("{}: '{}' must be a number in [{}, {}]", cmd, key, lo, hi));
+      fail(fmt::format("{}: '{}' must be a number in [{}, {}]", cmd, key, lo, hi));
       return std::nullopt;
     }
     return v;
@@ -72,7 +76,7 @@ struct Fields {
       if (s == "owner") return Person::kOwner;
       if (s == "stranger") return Person::kStranger;
     }
-    error = bad(fmt::format("{}: 'person' must be \"owner\" or \"stranger\"", cmd));
+    fail(fmt::format("{}: 'person' must be \"owner\" or \"stranger\"", cmd));
     return std::nullopt;
   }
   std::optional<PersonAction> action() {
@@ -85,14 +89,14 @@ struct Fields {
         if (s == to_string(a)) return a;
       }
     }
-    error = bad(fmt::format(
+    fail(fmt::format(
         "{}: 'action' must be one of sit, pet, play, throw, leave, enter, passive", cmd));
     return std::nullopt;
   }
   std::optional<bool> flag(const char* key) {
     const auto it = j.find(key);
     if (it == j.end() || !it->is_boolean()) {
-      error = bad(fmt::format("{}: '{}' must be true or false", cmd, key));
+      fail(fmt::format("{}: '{}' must be true or false", cmd, key));
       return std::nullopt;
     }
     return it->get<bool>();

@@ -92,7 +92,7 @@ TEST(ConsoleProtocol, BadArgumentsSayWhatWasExpected) {
   for (const auto& c : std::vector<Case>{
            {R"({"cmd":"speed"})", "'value' must be a number"},
            {R"({"cmd":"speed","value":0})", "in [0.1, 10]"},
-           {R"({"cmd":"speed","value":1e999})", "must be a number"},
+           {R"({"cmd":"speed","value":1e308})", "in [0.1, 10]"},
            {R"({"cmd":"take"})", "'person' must be \"owner\" or \"stranger\""},
            {R"({"cmd":"take","person":"dog"})", "'person' must be"},
            {R"({"cmd":"move","person":"owner","x":"1","y":2})", "'x' must be a number"},

@@ -91,6 +91,8 @@ class ConsoleComponent final : public runtime::Component, public ConsoleBackend 
   std::string dog_id_ = "dog";
   std::string owner_id_ = "owner";
   std::string stranger_id_ = "stranger";
+  std::string toy_id_ = "toy";
+  std::uint64_t pushed_step_ = 0;  ///< the World step of the last state pushed from the poses
   std::filesystem::path recordings_dir_;
   std::filesystem::path profiles_dir_;
   std::unique_ptr<Recording> recording_;
