@@ -12,18 +12,18 @@ processes on a non-loopback address, real sockets. Runs inside a private network
   4. TLS (--tls-cert/--tls-key, a self-signed certificate made here): HTTPS with a token → 200.
 """
 import argparse
-import base64
 import json
 import os
 import socket
 import ssl
-import struct
 import subprocess
 import sys
 import tempfile
 import time
 import urllib.error
 import urllib.request
+
+from console_ws import WebSocket
 
 ADDRESS = "10.199.0.1"
 DOMAIN = 194
@@ -51,74 +51,6 @@ def http_status(url, context=None):
             return r.status, dict(r.headers), r.read()
     except urllib.error.HTTPError as e:
         return e.code, dict(e.headers), e.read()
-
-
-class WebSocket:
-    """A minimal RFC 6455 client: enough to speak to the console like a browser does."""
-
-    def __init__(self, port, path):
-        self.sock = socket.create_connection((ADDRESS, port), timeout=10)
-        key = base64.b64encode(os.urandom(16)).decode()
-        self.sock.sendall((f"GET {path} HTTP/1.1\r\nHost: {ADDRESS}:{port}\r\nUpgrade: websocket\r\n"
-                           f"Connection: Upgrade\r\nSec-WebSocket-Key: {key}\r\n"
-                           "Sec-WebSocket-Version: 13\r\n\r\n").encode())
-        head = b""
-        while b"\r\n\r\n" not in head:
-            chunk = self.sock.recv(4096)
-            if not chunk:
-                break
-            head += chunk
-        self.status = int(head.split(b" ", 2)[1]) if head else 0
-        self.buf = head.split(b"\r\n\r\n", 1)[1] if b"\r\n\r\n" in head else b""
-
-    def send(self, payload, opcode=1):
-        data = payload.encode() if isinstance(payload, str) else payload
-        mask = os.urandom(4)
-        n = len(data)
-        header = bytes([0x80 | opcode])
-        if n < 126:
-            header += bytes([0x80 | n])
-        elif n < 65536:
-            header += bytes([0x80 | 126]) + struct.pack(">H", n)
-        else:
-            header += bytes([0x80 | 127]) + struct.pack(">Q", n)
-        self.sock.sendall(header + mask + bytes(b ^ mask[i % 4] for i, b in enumerate(data)))
-
-    def _read(self, n):
-        while len(self.buf) < n:
-            chunk = self.sock.recv(65536)
-            if not chunk:
-                raise ConnectionError("closed")
-            self.buf += chunk
-        out, self.buf = self.buf[:n], self.buf[n:]
-        return out
-
-    def recv(self):
-        """The next complete message as (opcode, bytes)."""
-        message, opcode = b"", None
-        while True:
-            b0, b1 = self._read(2)
-            n = b1 & 0x7F
-            if n == 126:
-                n = struct.unpack(">H", self._read(2))[0]
-            elif n == 127:
-                n = struct.unpack(">Q", self._read(8))[0]
-            data = self._read(n)
-            if opcode is None:
-                opcode = b0 & 0x0F
-            message += data
-            if b0 & 0x80:
-                return opcode, message
-
-    def recv_json(self, want_type, timeout=10):
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            opcode, data = self.recv()
-            if opcode == 1:
-                m = json.loads(data)
-                if m.get("type") == want_type:
-                    return m
-        raise AssertionError(f"no {want_type} message")
 
 
 def start_console(console, port, tokens, extra=()):
@@ -158,16 +90,16 @@ def main():
                      "/?token=wrong-token-wrong-token-x"):
             status, headers, _ = http_status(base + path)
             assert status == 401, f"{path}: {status}"
-        ws = WebSocket(port, "/ws")
+        ws = WebSocket(ADDRESS, port, "/ws")
         assert ws.status == 401, f"WebSocket upgrade without a token: {ws.status}"
-        ws = WebSocket(port, "/ws?token=wrong-token-wrong-token-x")
+        ws = WebSocket(ADDRESS, port, "/ws?token=wrong-token-wrong-token-x")
         assert ws.status == 401, f"WebSocket upgrade with a wrong token: {ws.status}"
         status, headers, body = http_status(f"{base}/?token={VIEWER}")
         assert status == 200 and b"ethoarena console" in body, status
         assert "ethoarena_console=" in headers.get("Set-Cookie", ""), headers
         status, _, body = http_status(f"{base}/api/state?token={VIEWER}")
         assert status == 200 and json.loads(body)["type"] == "state", status
-        viewer = WebSocket(port, f"/ws?token={VIEWER}")
+        viewer = WebSocket(ADDRESS, port, f"/ws?token={VIEWER}")
         assert viewer.status == 101, viewer.status
         hello = viewer.recv_json("hello")
         assert hello["role"] == "viewer" and hello["name"] == "projector", hello
@@ -177,8 +109,8 @@ def main():
         print(f"  401 without/with a wrong token; viewer: {e['message']}")
 
         print("3. bad client input is dropped and counted; others are served")
-        flood = WebSocket(port, f"/ws?token={OPERATOR}")
-        other = WebSocket(port, f"/ws?token={OPERATOR2}")
+        flood = WebSocket(ADDRESS, port, f"/ws?token={OPERATOR}")
+        other = WebSocket(ADDRESS, port, f"/ws?token={OPERATOR2}")
         assert flood.status == 101 and other.status == 101
         flood.recv_json("hello")
         other.recv_json("hello")

@@ -8,6 +8,8 @@ pages (default 5, one browser, one window each) and measures for --seconds:
     sample in that state (the page records it, connection.js), per page and over all;
   * raw DDS: the console's own reception − source time stamp of the dog's pose (GET /api/stats,
     the same run);
+  * a plain WebSocket client (Python, no browser) on the same console: what the console and the
+    network add without a browser's event loop;
   * the console process's CPU (utime + stime from /proc over the window) as % of one core;
   * states per second each page received, and the machine's load average.
 Prints a table and one JSON line. docs/perf.md ("Operator console") records the results.
@@ -24,8 +26,11 @@ import subprocess
 import sys
 import tempfile
 import time
+import threading
 import urllib.request
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "browser"))
+from console_ws import WebSocket  # noqa: E402
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 
@@ -110,7 +115,23 @@ def main():
                 time.sleep(0.1)
         driver.switch_to.window(handles[0])
         driver.execute_script(f"window.ethoarenaConsole.send({{cmd: 'speed', value: {args.speed}}})")
+        raw_ms, raw_on = [], threading.Event()
+        raw = WebSocket("127.0.0.1", port, "/ws")
+        raw.recv_json("hello")
+
+        def raw_reader():
+            while True:
+                try:
+                    opcode, data = raw.recv()
+                except (OSError, ConnectionError):
+                    return
+                if opcode == 1 and raw_on.is_set():
+                    m = json.loads(data)
+                    if m.get("type") == "state" and m.get("source_ns"):
+                        raw_ms.append((time.time_ns() - m["source_ns"]) / 1e6)
+        threading.Thread(target=raw_reader, daemon=True).start()
         time.sleep(2)  # let the new rate settle before measuring
+        raw_on.set()
         for h in handles:
             driver.switch_to.window(h)
             driver.execute_script("const s = window.ethoarenaConsole.stats; s.latenciesMs.length = 0; s.states = 0;")
@@ -118,6 +139,7 @@ def main():
         cpu0, t0 = cpu_seconds(console_pid), time.monotonic()
         time.sleep(args.seconds)  # the measurement window
         cpu1, t1 = cpu_seconds(console_pid), time.monotonic()
+        raw_on.clear()
         per_page = []
         for h in handles:
             driver.switch_to.window(h)
@@ -142,6 +164,8 @@ def main():
         print(f"  page {i + 1}: {len(page) / window:5.1f} states/s, median {statistics.median(page):6.2f} ms, "
               f"p99 {pct(page, 0.99):6.2f} ms")
     print(f"  all pages: median {statistics.median(all_ms):.2f} ms, p99 {pct(all_ms, 0.99):.2f} ms")
+    print(f"  plain WebSocket client: {len(raw_ms) / window:5.1f} states/s, median {statistics.median(raw_ms):.2f} ms, "
+          f"p99 {pct(raw_ms, 0.99):.2f} ms")
     dds = stats["dds_latency_ms"]
     print(f"  raw DDS (console's reception of the dog's pose, whole run): median {dds['median']:.2f} ms, "
           f"p99 {dds['p99']:.2f} ms over {dds['samples']} samples")
@@ -149,6 +173,7 @@ def main():
           f"sending (slow pages): {stats['states_replaced']}")
     print(json.dumps({"clients": args.clients, "speed": args.speed, "window_s": window,
                       "browser_median_ms": statistics.median(all_ms), "browser_p99_ms": pct(all_ms, 0.99),
+                      "plain_ws_median_ms": statistics.median(raw_ms), "plain_ws_p99_ms": pct(raw_ms, 0.99),
                       "dds_median_ms": dds["median"], "dds_p99_ms": dds["p99"],
                       "console_cpu_pct": 100 * (cpu1 - cpu0) / window,
                       "states_per_s": [len(p) / window for p in per_page], "load": [load0[0], load1[0]]}))

@@ -150,13 +150,13 @@ export class PlanView {
     this.lastStateAt = now;
     if (state.episode !== this.episode) {
       this.episode = state.episode;
-      for (const k of Object.keys(this.trailPoints)) this.trailPoints[k] = [];
+      for (const k of Object.keys(this.trailPoints)) { this.trailPoints[k] = []; this.trails[k].points.clear(); }
     }
     if (!state.dog) return;
     const set = (id, to) => {
       const e = this.entities[id];
       if (!e) { this.entities[id] = { shown: { ...to }, from: { ...to }, to, at: now }; return; }
-      e.from = { ...e.shown }; e.to = to; e.at = now;
+      e.from = { ...e.shown }; e.to = to; e.at = now; e.done = false;
     };
     set('dog', { x: state.dog.x, y: state.dog.y, heading: state.dog.heading, gaze: state.dog.gaze });
     set('owner', { x: state.owner.x, y: state.owner.y, heading: state.owner.heading });
@@ -179,8 +179,12 @@ export class PlanView {
       const last = pts[pts.length - 1];
       if (last && Math.hypot(last[0] - p.x, last[1] - p.y) < 0.02) return;
       pts.push([p.x, p.y]);
-      if (pts.length > TRAIL_POINTS) pts.shift();
-      this.trails[id].setAttribute('points', pts.map(([x, y]) => this.toSvg(x, y).map((v) => v.toFixed(1)).join(',')).join(' '));
+      // Append to the polyline's point list: constant work per state, however long the trail.
+      const list = this.trails[id].points;
+      const q = this.svg.createSVGPoint();
+      [q.x, q.y] = this.toSvg(p.x, p.y);
+      list.appendItem(q);
+      if (pts.length > TRAIL_POINTS) { pts.shift(); list.removeItem(0); }
     };
     addTrail('dog', state.dog, true);
     addTrail('owner', state.owner, state.owner.in_room);
@@ -191,10 +195,14 @@ export class PlanView {
   animate(t) {
     requestAnimationFrame((tt) => this.animate(tt));
     if (!this.room) return;
-    this.frames += 1;
     const now = performance.now();
+    // Nothing moves (paused, or every entity at its latest state and the tail still): no DOM work.
+    const moving = Object.values(this.entities).some((e) => !e.done);
+    if (!moving && !(this.tail && this.tail.rate > 0)) return;
+    this.frames += 1;
     for (const [id, e] of Object.entries(this.entities)) {
       const a = Math.min(1, (now - e.at) / this.interval);
+      e.done = a >= 1;  // drawn at the latest state itself
       e.shown = { x: mix(e.from.x, e.to.x, a), y: mix(e.from.y, e.to.y, a),
                   heading: e.to.heading, gaze: e.to.gaze };
       const [sx, sy] = this.toSvg(e.shown.x, e.shown.y);
