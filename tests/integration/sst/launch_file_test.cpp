@@ -39,7 +39,7 @@ TEST(SstLaunchFile, StandardFileIsValidAgainstTheRealComponents) {
   const auto spec = launch::parse_launch_file(
       fs::path(ETHOARENA_SOURCE_DIR) / "deploy" / "launch" / "sst.yaml", sst_parse_options());
   EXPECT_EQ(spec.name, "sst");
-  ASSERT_EQ(spec.components.size(), 6U);
+  ASSERT_EQ(spec.components.size(), 7U);  // with the optional console (`sst run` drops it without --console)
   std::map<std::string, const launch::ComponentSpec*> by_name;
   for (const auto& c : spec.components)
     by_name[c.name] = &c;
@@ -47,7 +47,7 @@ TEST(SstLaunchFile, StandardFileIsValidAgainstTheRealComponents) {
   EXPECT_TRUE(by_name.at("arena")->wait);
   EXPECT_TRUE(by_name.at("observer")->wait);
   EXPECT_TRUE(by_name.at("arena")->required);
-  for (const char* optional : {"dog_brain", "owner", "stranger", "toy"}) {
+  for (const char* optional : {"dog_brain", "owner", "stranger", "toy", "console"}) {
     EXPECT_FALSE(by_name.at(optional)->required) << optional;
     EXPECT_FALSE(by_name.at(optional)->wait) << optional;
   }
