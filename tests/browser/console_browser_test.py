@@ -7,10 +7,12 @@ dog brain, the cyberdevices, the observer and ethoarena-console as processes on 
 AssertionError with what it saw):
 
   1. pause/resume: three times, paused, the dog's element sits at the pixel the DDS pose topic and
-     /api/state give (within 2 px = 3 cm), and /api/state equals the DDS pose exactly;
+     /api/state give (within 2 px = 3 cm), and /api/state equals the DDS pose exactly; Step while
+     paused makes exactly one World step;
   2. speed: at × 2 the simulated clock on the pose topic runs faster than 1.3 × the wall clock;
   3. take over + drag: the owner's device switches to operator mode (device/state on DDS), dragging
-     the owner's element with the mouse walks the owner to the dropped spot (pose on DDS);
+     the owner's element with the mouse walks the owner to the dropped spot (pose on DDS); the key g
+     makes him invite play (device/state);
   4. two browsers: while alice holds the owner, bob's page shows her as holder, his take is refused
      by the console (error message) and the claim stays hers;
   5. release: the device is back in script mode and the owner walks back to the chair the script
@@ -203,6 +205,12 @@ def check_dog_position(a, console, poses, round_no):
     dx, dy = wait_until(on_pixel, 3, f"the dog element at the DDS pose's pixel {expected}")
     print(f"  round {round_no}: step {state['step']}, dog ({pose['x']:.3f}, {pose['y']:.3f}) m, "
           f"element off by ({dx:.2f}, {dy:.2f}) px")
+    if round_no == 1:  # paused, Step makes exactly one World step
+        a.find_element(By.ID, "step").click()
+        poses.wait_for(lambda s: s["id"] == "dog" and s["step"] == state["step"] + 1, 5, "one step later")
+        time.sleep(0.5)  # and no more: nothing may arrive in this half second
+        assert poses.latest(lambda s: s["id"] == "dog")["step"] == state["step"] + 1, "Step made more than one step"
+        print(f"  step: {state['step']} → {state['step'] + 1}, then still")
     a.find_element(By.ID, "resume").click()
     wait_until(lambda: console.state()["step"] >= state["step"] + 15, 10, "the run to go on")
 
@@ -277,6 +285,10 @@ def main():
                               ((s["x"] - target[0]) ** 2 + (s["y"] - target[1]) ** 2) ** 0.5 < 0.3,
                               15, f"of the owner near the dropped spot {target}", since=t_drag)
         print(f"  owner at ({p['x']:.2f}, {p['y']:.2f}) on DDS")
+        a.find_element(By.TAG_NAME, "body").send_keys("g")  # the key for "invite play"
+        devices.wait_for(lambda s: s["id"] == "owner" and s["current_action"] == "invite_play", 5,
+                         "the owner inviting play (key g)", since=t_drag)
+        print("  key g: the owner invites play (device/state)")
 
         print("4. a second browser cannot take the owner alice holds")
         b = browser(f"{console.base}/?token={TOKENS['bob'][0]}", work, "bob")
