@@ -3,3 +3,9 @@
 ethoarena_gtest(console_protocol_tests
   SOURCES protocol_test.cpp access_test.cpp claims_test.cpp
   LIBS ethoarena_console_protocol ethoarena_common)
+if(NOT ETHOARENA_CORE_ONLY)
+  # The state the console serves, built from IDL samples (no DDS participant).
+  ethoarena_gtest(console_state_tests
+    SOURCES world_state_test.cpp
+    LIBS ethoarena_console)
+endif()
