@@ -64,7 +64,9 @@ std::string_view trim(std::string_view s) {
 
 }  // namespace
 
-const char* to_string(Role r) noexcept { return r == Role::kOperator ? "operator" : "viewer"; }
+const char* to_string(Role r) noexcept {
+  return r == Role::kOperator ? "operator" : "viewer";
+}
 
 TokenTable TokenTable::parse(std::string_view text, const std::string& file) {
   TokenTable table;
@@ -97,9 +99,9 @@ TokenTable TokenTable::parse(std::string_view text, const std::string& file) {
     } else if (f[1] == "viewer") {
       id.role = Role::kViewer;
     } else {
-      throw Error(ErrorCategory::kParse, where,
-                  fmt::format("role '{}': expected viewer or operator",
-                              std::string(f[1].substr(0, 32))));
+      throw Error(
+          ErrorCategory::kParse, where,
+          fmt::format("role '{}': expected viewer or operator", std::string(f[1].substr(0, 32))));
     }
     id.name = f.size() == 3 ? std::string(f[2].substr(0, 64))
                             : fmt::format("{}-{}", f[1], table.tokens_.size() + 1);
@@ -118,12 +120,12 @@ TokenTable TokenTable::load(const std::filesystem::path& file) {
                 fmt::format("token file {}: cannot read it ({})", file.string(), ec.message()));
   }
   if (size > kMaxTokenFileBytes) {
-    throw Error(ErrorCategory::kValidation,
-                fmt::format("token file {}: {} bytes, at most {}", file.string(), size,
-                            kMaxTokenFileBytes));
+    throw Error(ErrorCategory::kValidation, fmt::format("token file {}: {} bytes, at most {}",
+                                                        file.string(), size, kMaxTokenFileBytes));
   }
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(ErrorCategory::kIo, fmt::format("token file {}: cannot open it", file.string()));
+  if (!in)
+    throw Error(ErrorCategory::kIo, fmt::format("token file {}: cannot open it", file.string()));
   std::ostringstream text;
   text << in.rdbuf();
   return parse(text.str(), file.string());
@@ -167,8 +169,8 @@ std::optional<Identity> authorize(const std::optional<TokenTable>& tokens, std::
 }
 
 void check_bind(std::string_view address, bool have_tokens) {
-  const bool loopback = address == "localhost" || address == "::1" ||
-                        address.substr(0, 4) == "127.";
+  const bool loopback =
+      address == "localhost" || address == "::1" || address.substr(0, 4) == "127.";
   if (!loopback && !have_tokens) {
     throw Error(ErrorCategory::kUsage,
                 fmt::format("listening on {} (not a loopback address) needs --tokens FILE: anyone "
@@ -193,7 +195,8 @@ ListenAddress parse_listen_address(std::string_view text) {
     host = host.substr(1, host.size() - 2);
   }
   unsigned port = 0;
-  const auto [end, ec] = std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
+  const auto [end, ec] =
+      std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
   if (ec != std::errc() || end != port_text.data() + port_text.size() || port > 65535 ||
       port_text.empty()) {
     throw fail();

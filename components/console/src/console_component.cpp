@@ -30,8 +30,8 @@ using Clock = std::chrono::steady_clock;
 
 /// The topics of a movement recording: what a replay needs to show the run again.
 const std::vector<std::string> kRecordedTopics{
-    sst_dds::topics::world.name,     sst_dds::topics::pose.name,
-    sst_dds::topics::dog_state.name, sst_dds::topics::dog_info.name,
+    sst_dds::topics::world.name,        sst_dds::topics::pose.name,
+    sst_dds::topics::dog_state.name,    sst_dds::topics::dog_info.name,
     sst_dds::topics::device_state.name, sst_dds::topics::observer_event.name};
 
 std::int64_t wall_ns() {
@@ -40,7 +40,9 @@ std::int64_t wall_ns() {
       .count();
 }
 
-std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+std::string dump(const json& j) {
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
 
 std::string ack(const char* cmd, std::string text) {
   return dump({{"type", "ack"}, {"cmd", cmd}, {"message", std::move(text)}});
@@ -81,7 +83,8 @@ struct ConsoleComponent::Topics {
         pose_reader(pose, {}, runtime::with_depth(sst_dds::topics::pose.qos, 8)),
         // The observer codes every step; a deeper history keeps the running seconds exact when
         // the console is briefly busy.
-        observer_reader(observer_event, {}, runtime::with_depth(sst_dds::topics::observer_event.qos, 64)),
+        observer_reader(observer_event, {},
+                        runtime::with_depth(sst_dds::topics::observer_event.qos, 64)),
         summary_reader(summary),
         frame_reader(frame),
         profile_writer(dog_profile),
@@ -131,7 +134,8 @@ fs::path find_web_root(const fs::path& web_root) {
   };
   if (!web_root.empty()) {
     if (!has_index(web_root))
-      throw Error(ErrorCategory::kIo, fmt::format("web_root {}: no index.html there", web_root.string()));
+      throw Error(ErrorCategory::kIo,
+                  fmt::format("web_root {}: no index.html there", web_root.string()));
     return web_root;
   }
   std::error_code ec;
@@ -154,10 +158,10 @@ fs::path find_web_root(const fs::path& web_root) {
 std::vector<std::string> expand_shorthands(int argc, char** argv) {
   std::vector<std::string> args(argv, argv + argc);
   static const std::map<std::string, std::string> kShort{{"--listen", "listen"},
-                                                          {"--tokens", "tokens"},
-                                                          {"--tls-cert", "tls_cert"},
-                                                          {"--tls-key", "tls_key"},
-                                                          {"--web-root", "web_root"}};
+                                                         {"--tokens", "tokens"},
+                                                         {"--tls-cert", "tls_cert"},
+                                                         {"--tls-key", "tls_key"},
+                                                         {"--web-root", "web_root"}};
   for (std::size_t i = 1; i + 1 < args.size(); ++i) {
     if (const auto it = kShort.find(args[i]); it != kShort.end()) {
       args[i + 1] = it->second + "=" + args[i + 1];
@@ -170,13 +174,20 @@ std::vector<std::string> expand_shorthands(int argc, char** argv) {
 
 std::string operator_statement(Person person, PersonAction action) {
   switch (action) {
-    case PersonAction::kSit: return person == Person::kOwner ? "sit owner_chair" : "sit stranger_chair";
-    case PersonAction::kPet: return "pet";
-    case PersonAction::kPlay: return "invite_play";
-    case PersonAction::kThrow: return "throw_toy";
-    case PersonAction::kLeave: return "leave";
-    case PersonAction::kEnter: return "enter";
-    case PersonAction::kPassive: return "passive";
+    case PersonAction::kSit:
+      return person == Person::kOwner ? "sit owner_chair" : "sit stranger_chair";
+    case PersonAction::kPet:
+      return "pet";
+    case PersonAction::kPlay:
+      return "invite_play";
+    case PersonAction::kThrow:
+      return "throw_toy";
+    case PersonAction::kLeave:
+      return "leave";
+    case PersonAction::kEnter:
+      return "enter";
+    case PersonAction::kPassive:
+      return "passive";
   }
   return "passive";
 }
@@ -214,7 +225,8 @@ void ConsoleComponent::on_configure(runtime::ComponentContext& ctx) {
   world_ = WorldState({}, {dog_id_, owner_id_, stranger_id_, toy_id_});
   ServerOptions options;
   options.listen = parse_listen_address(p.get_string("listen"));
-  if (const std::string t = p.get_string("tokens"); !t.empty()) options.tokens = TokenTable::load(t);
+  if (const std::string t = p.get_string("tokens"); !t.empty())
+    options.tokens = TokenTable::load(t);
   const std::string cert = p.get_string("tls_cert");
   const std::string key = p.get_string("tls_key");
   if (cert.empty() != key.empty()) {
@@ -324,12 +336,15 @@ void ConsoleComponent::take_others() {
 void ConsoleComponent::take_frames() {
   for (const auto& s : topics_->frame_reader.take(4)) {
     if (!s.valid() || sst_dds::view(s->encoding) != "jpeg") continue;
-    auto bytes = std::make_shared<const std::string>(
-        reinterpret_cast<const char*>(s->data._buffer), s->data._length);
+    auto bytes = std::make_shared<const std::string>(reinterpret_cast<const char*>(s->data._buffer),
+                                                     s->data._length);
     {
       std::lock_guard lock(mutex_);
-      frame_meta_ = json{{"seq", s->seq}, {"time", s->time}, {"width", s->width},
-                         {"height", s->height}, {"bytes", s->data._length}};
+      frame_meta_ = json{{"seq", s->seq},
+                         {"time", s->time},
+                         {"width", s->width},
+                         {"height", s->height},
+                         {"bytes", s->data._length}};
     }
     server_->publish_frame(std::move(bytes));
   }
@@ -353,7 +368,7 @@ void ConsoleComponent::watch_components() {
     if (it->second == alive) continue;
     it->second = alive;
     publish_event_locked(world_.add_event(
-        "component", alive          ? fmt::format("component '{}' is back", peer.name)
+        "component", alive      ? fmt::format("component '{}' is back", peer.name)
                      : finished ? fmt::format("component '{}' has finished", peer.name)
                                 : fmt::format("component '{}' is lost", peer.name)));
   }
@@ -397,11 +412,16 @@ json ConsoleComponent::full_state() const {
   if (frame_meta_) j["frame"] = *frame_meta_;
   if (server_) {
     const ServerStats s = server_->stats();
-    j["console"] = {{"clients", s.clients},         {"unauthorized", s.unauthorized},
-                    {"malformed", s.malformed},     {"unknown", s.unknown},
-                    {"bad_argument", s.bad_argument}, {"too_large", s.too_large},
-                    {"flooded", s.flooded},         {"forbidden", s.forbidden},
-                    {"commands", s.commands},       {"states_replaced", s.states_replaced},
+    j["console"] = {{"clients", s.clients},
+                    {"unauthorized", s.unauthorized},
+                    {"malformed", s.malformed},
+                    {"unknown", s.unknown},
+                    {"bad_argument", s.bad_argument},
+                    {"too_large", s.too_large},
+                    {"flooded", s.flooded},
+                    {"forbidden", s.forbidden},
+                    {"commands", s.commands},
+                    {"states_replaced", s.states_replaced},
                     {"events_dropped", s.events_dropped}};
   }
   return j;
@@ -424,7 +444,8 @@ std::optional<HttpReply> ConsoleComponent::get(const std::string& path, const Cl
   if (path == "state") return HttpReply{200, "application/json", dump(full_state()), {}};
   if (path == "report") {
     if (world_.report().empty()) {
-      return HttpReply{404, "application/json",
+      return HttpReply{404,
+                       "application/json",
                        dump({{"error", "no report yet: the observer writes it when the run ends"}}),
                        {}};
     }
@@ -500,9 +521,9 @@ void ConsoleComponent::closed(const ClientInfo& client) {
   std::lock_guard lock(mutex_);
   for (const Person p : claims_.release_all(client.id)) {
     send_operator(p, "script");
-    publish_event_locked(world_.add_event(
-        "command", fmt::format("{} left: the {} follows the script again", client.identity.name,
-                               to_string(p))));
+    publish_event_locked(
+        world_.add_event("command", fmt::format("{} left: the {} follows the script again",
+                                                client.identity.name, to_string(p))));
   }
   push_state_locked();
 }
@@ -557,8 +578,8 @@ std::string ConsoleComponent::command(const ClientInfo& client, const ClientComm
   }
   if (const auto* t = std::get_if<Take>(&c)) {
     if (const auto other = claims_.take(t->person, client.id, who)) {
-      return error_message("held", fmt::format("the {} is held by {}", to_string(t->person),
-                                               other->name));
+      return error_message("held",
+                           fmt::format("the {} is held by {}", to_string(t->person), other->name));
     }
     send_operator(t->person, "operator");
     log(fmt::format("take {}", to_string(t->person)));
@@ -567,8 +588,8 @@ std::string ConsoleComponent::command(const ClientInfo& client, const ClientComm
   }
   if (const auto* r = std::get_if<Release>(&c)) {
     if (!claims_.release(r->person, client.id)) {
-      return error_message("not_held", fmt::format("release: you do not hold the {}",
-                                                   to_string(r->person)));
+      return error_message("not_held",
+                           fmt::format("release: you do not hold the {}", to_string(r->person)));
     }
     send_operator(r->person, "script");
     log(fmt::format("release {}", to_string(r->person)));
@@ -606,8 +627,9 @@ std::string ConsoleComponent::command(const ClientInfo& client, const ClientComm
     out.acceptance = p->acceptance;
     out.attachment = p->attachment;
     topics_->profile_writer.write(out);
-    const std::string text = fmt::format("profile anxiety {:.2f}, acceptance {:.2f}, attachment {:.2f}",
-                                         p->anxiety, p->acceptance, p->attachment);
+    const std::string text =
+        fmt::format("profile anxiety {:.2f}, acceptance {:.2f}, attachment {:.2f}", p->anxiety,
+                    p->acceptance, p->attachment);
     log(text);
     event(text);
     return ack(name, text);
@@ -622,7 +644,8 @@ std::string ConsoleComponent::command(const ClientInfo& client, const ClientComm
 }
 
 std::string ConsoleComponent::start_recording(const std::string& who) {
-  if (recording_) return fmt::format("already recording to {}", recording_->file.filename().string());
+  if (recording_)
+    return fmt::format("already recording to {}", recording_->file.filename().string());
   std::error_code ec;
   fs::create_directories(recordings_dir_, ec);
   if (ec) {
@@ -640,7 +663,8 @@ std::string ConsoleComponent::start_recording(const std::string& who) {
     try {
       recording::RecordOptions options;
       options.on_flush = [r](std::uint64_t n) { r->records = n; };
-      r->records = r->recorder.record(r->file, Clock::now() + std::chrono::hours(24 * 365), options);
+      r->records =
+          r->recorder.record(r->file, Clock::now() + std::chrono::hours(24 * 365), options);
     } catch (const std::exception& e) {
       r->error = e.what();
     }

@@ -102,7 +102,8 @@ class WsSession final : public Subscriber, public std::enable_shared_from_this<W
   void run(http::request<http::string_body> req) {
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.read_message_max(kMaxReadBytes);
-    ws_.async_accept(req, beast::bind_front_handler(&WsSession::on_accept, this->shared_from_this()));
+    ws_.async_accept(req,
+                     beast::bind_front_handler(&WsSession::on_accept, this->shared_from_this()));
   }
 
   void deliver_state(const Message& m) override {
@@ -128,7 +129,8 @@ class WsSession final : public Subscriber, public std::enable_shared_from_this<W
   }
 
   void do_read() {
-    ws_.async_read(buffer_, beast::bind_front_handler(&WsSession::on_read, this->shared_from_this()));
+    ws_.async_read(buffer_,
+                   beast::bind_front_handler(&WsSession::on_read, this->shared_from_this()));
   }
 
   void on_read(beast::error_code ec, std::size_t /*bytes*/) {
@@ -161,12 +163,21 @@ class WsSession final : public Subscriber, public std::enable_shared_from_this<W
     const ParseResult parsed = parse_client_message(text);
     if (const auto* err = std::get_if<ProtocolError>(&parsed)) {
       switch (err->kind) {
-        case ProtocolError::Kind::kTooLarge: ++shared_.stats.too_large; break;
-        case ProtocolError::Kind::kMalformed: ++shared_.stats.malformed; break;
-        case ProtocolError::Kind::kUnknownCommand: ++shared_.stats.unknown; break;
-        case ProtocolError::Kind::kBadArgument: ++shared_.stats.bad_argument; break;
+        case ProtocolError::Kind::kTooLarge:
+          ++shared_.stats.too_large;
+          break;
+        case ProtocolError::Kind::kMalformed:
+          ++shared_.stats.malformed;
+          break;
+        case ProtocolError::Kind::kUnknownCommand:
+          ++shared_.stats.unknown;
+          break;
+        case ProtocolError::Kind::kBadArgument:
+          ++shared_.stats.bad_argument;
+          break;
       }
-      enqueue(std::make_shared<const std::string>(error_message(to_string(err->kind), err->message)));
+      enqueue(
+          std::make_shared<const std::string>(error_message(to_string(err->kind), err->message)));
       return;
     }
     const auto& command = std::get<ClientCommand>(parsed);
@@ -294,8 +305,8 @@ class HttpSession final : public std::enable_shared_from_this<HttpSession<Stream
     }
     http::request<http::string_body> req = parser_->release();
     const std::string target(req.target());
-    const std::string token = request_token(target, req[http::field::authorization],
-                                            req[http::field::cookie]);
+    const std::string token =
+        request_token(target, req[http::field::authorization], req[http::field::cookie]);
     const auto identity = authorize(shared_.options.tokens, token);
     if (!identity) {
       ++shared_.stats.unauthorized;
@@ -343,9 +354,10 @@ class HttpSession final : public std::enable_shared_from_this<HttpSession<Stream
         return text_response(req, http::status::internal_server_error, e.what());
       }
       if (!reply) return text_response(req, http::status::not_found, "no such API path\n");
-      auto res = text_response(req, static_cast<http::status>(reply->status), std::move(reply->body),
-                               reply->content_type);
-      if (!reply->disposition.empty()) res.set(http::field::content_disposition, reply->disposition);
+      auto res = text_response(req, static_cast<http::status>(reply->status),
+                               std::move(reply->body), reply->content_type);
+      if (!reply->disposition.empty())
+        res.set(http::field::content_disposition, reply->disposition);
       return res;
     }
     const auto file = static_file(shared_.options.web_root, path);
@@ -421,8 +433,8 @@ HttpServer::HttpServer(ServerOptions options, ConsoleBackend& backend) {
   check_bind(options.listen.host, options.tokens.has_value());
   std::error_code fec;
   if (!std::filesystem::is_regular_file(options.web_root / "index.html", fec)) {
-    throw Error(ErrorCategory::kIo, fmt::format("web root {}: no index.html there",
-                                                options.web_root.string()));
+    throw Error(ErrorCategory::kIo,
+                fmt::format("web root {}: no index.html there", options.web_root.string()));
   }
   impl_ = std::make_unique<Impl>(std::move(options), backend);
   auto& o = impl_->shared.options;
@@ -434,8 +446,8 @@ HttpServer::HttpServer(ServerOptions options, ConsoleBackend& backend) {
     beast::error_code ec;
     ctx.use_certificate_chain_file(o.tls->cert.string(), ec);
     if (ec) {
-      throw Error(ErrorCategory::kIo, fmt::format("--tls-cert {}: {}", o.tls->cert.string(),
-                                                  ec.message()));
+      throw Error(ErrorCategory::kIo,
+                  fmt::format("--tls-cert {}: {}", o.tls->cert.string(), ec.message()));
     }
     ctx.use_private_key_file(o.tls->key.string(), ssl::context::pem, ec);
     if (ec) {
@@ -444,7 +456,8 @@ HttpServer::HttpServer(ServerOptions options, ConsoleBackend& backend) {
     }
   }
   beast::error_code ec;
-  const auto address = net::ip::make_address(o.listen.host == "localhost" ? "127.0.0.1" : o.listen.host, ec);
+  const auto address =
+      net::ip::make_address(o.listen.host == "localhost" ? "127.0.0.1" : o.listen.host, ec);
   if (ec) {
     throw Error(ErrorCategory::kUsage,
                 fmt::format("listen address '{}': not an IP address", o.listen.host));
@@ -452,8 +465,8 @@ HttpServer::HttpServer(ServerOptions options, ConsoleBackend& backend) {
   const tcp::endpoint endpoint{address, o.listen.port};
   auto& acc = impl_->acceptor;
   const auto fail = [&](const char* what) {
-    return Error(ErrorCategory::kMiddleware,
-                 fmt::format("cannot {} {}:{}: {}", what, o.listen.host, o.listen.port, ec.message()));
+    return Error(ErrorCategory::kMiddleware, fmt::format("cannot {} {}:{}: {}", what, o.listen.host,
+                                                         o.listen.port, ec.message()));
   };
   if (acc.open(endpoint.protocol(), ec)) throw fail("open a socket for");
   if (acc.set_option(net::socket_base::reuse_address(true), ec)) throw fail("set options on");
@@ -478,8 +491,12 @@ HttpServer::~HttpServer() {
   if (impl_->thread.joinable()) impl_->thread.join();
 }
 
-std::uint16_t HttpServer::port() const noexcept { return impl_->port; }
-bool HttpServer::tls() const noexcept { return impl_->ssl_ctx.has_value(); }
+std::uint16_t HttpServer::port() const noexcept {
+  return impl_->port;
+}
+bool HttpServer::tls() const noexcept {
+  return impl_->ssl_ctx.has_value();
+}
 
 void HttpServer::publish_state(std::shared_ptr<const std::string> state) {
   net::post(impl_->ioc, [impl = impl_.get(), state = std::move(state)] {
@@ -501,9 +518,9 @@ void HttpServer::publish_event(std::shared_ptr<const std::string> event) {
 
 ServerStats HttpServer::stats() const {
   const auto& s = impl_->shared.stats;
-  return {s.clients, s.connections, s.unauthorized, s.malformed, s.unknown, s.bad_argument,
-          s.too_large, s.flooded, s.forbidden, s.commands, s.states_sent, s.states_replaced,
-          s.events_dropped};
+  return {s.clients,      s.connections,     s.unauthorized,  s.malformed, s.unknown,
+          s.bad_argument, s.too_large,       s.flooded,       s.forbidden, s.commands,
+          s.states_sent,  s.states_replaced, s.events_dropped};
 }
 
 const char* mime_type(const std::filesystem::path& file) noexcept {

@@ -13,7 +13,8 @@ using nlohmann::json;
 
 constexpr int kMaxDepth = 4;
 
-// Deepest nesting of objects/arrays outside strings (JSON's own grammar; the parser checks the rest).
+// Deepest nesting of objects/arrays outside strings (JSON's own grammar; the parser checks the
+// rest).
 int nesting(std::string_view text) noexcept {
   int depth = 0;
   int deepest = 0;
@@ -83,14 +84,14 @@ struct Fields {
     const auto it = j.find("action");
     if (it != j.end() && it->is_string()) {
       const auto& s = it->get_ref<const std::string&>();
-      for (const auto a : {PersonAction::kSit, PersonAction::kPet, PersonAction::kPlay,
-                           PersonAction::kThrow, PersonAction::kLeave, PersonAction::kEnter,
-                           PersonAction::kPassive}) {
+      for (const auto a :
+           {PersonAction::kSit, PersonAction::kPet, PersonAction::kPlay, PersonAction::kThrow,
+            PersonAction::kLeave, PersonAction::kEnter, PersonAction::kPassive}) {
         if (s == to_string(a)) return a;
       }
     }
-    fail(fmt::format(
-        "{}: 'action' must be one of sit, pet, play, throw, leave, enter, passive", cmd));
+    fail(fmt::format("{}: 'action' must be one of sit, pet, play, throw, leave, enter, passive",
+                     cmd));
     return std::nullopt;
   }
   std::optional<bool> flag(const char* key) {
@@ -166,46 +167,62 @@ ParseResult parse_object(const json& j) {
 
 }  // namespace
 
-const char* to_string(Person p) noexcept { return p == Person::kOwner ? "owner" : "stranger"; }
+const char* to_string(Person p) noexcept {
+  return p == Person::kOwner ? "owner" : "stranger";
+}
 
 const char* to_string(PersonAction a) noexcept {
   switch (a) {
-    case PersonAction::kSit: return "sit";
-    case PersonAction::kPet: return "pet";
-    case PersonAction::kPlay: return "play";
-    case PersonAction::kThrow: return "throw";
-    case PersonAction::kLeave: return "leave";
-    case PersonAction::kEnter: return "enter";
-    case PersonAction::kPassive: return "passive";
+    case PersonAction::kSit:
+      return "sit";
+    case PersonAction::kPet:
+      return "pet";
+    case PersonAction::kPlay:
+      return "play";
+    case PersonAction::kThrow:
+      return "throw";
+    case PersonAction::kLeave:
+      return "leave";
+    case PersonAction::kEnter:
+      return "enter";
+    case PersonAction::kPassive:
+      return "passive";
   }
   return "?";
 }
 
 const char* to_string(ProtocolError::Kind k) noexcept {
   switch (k) {
-    case ProtocolError::Kind::kTooLarge: return "too_large";
-    case ProtocolError::Kind::kMalformed: return "malformed";
-    case ProtocolError::Kind::kUnknownCommand: return "unknown_command";
-    case ProtocolError::Kind::kBadArgument: return "bad_argument";
+    case ProtocolError::Kind::kTooLarge:
+      return "too_large";
+    case ProtocolError::Kind::kMalformed:
+      return "malformed";
+    case ProtocolError::Kind::kUnknownCommand:
+      return "unknown_command";
+    case ProtocolError::Kind::kBadArgument:
+      return "bad_argument";
   }
   return "?";
 }
 
 const char* command_name(const ClientCommand& c) noexcept {
-  static constexpr const char* kNames[] = {"pause", "resume", "step",    "speed",  "take", "release",
-                                           "move",  "act",    "profile", "record", "ping"};
+  static constexpr const char* kNames[] = {"pause",   "resume",  "step", "speed",
+                                           "take",    "release", "move", "act",
+                                           "profile", "record",  "ping"};
   static_assert(std::size(kNames) == std::variant_size_v<ClientCommand>);
   return kNames[c.index()];
 }
 
-bool needs_operator(const ClientCommand& c) noexcept { return !std::holds_alternative<Ping>(c); }
+bool needs_operator(const ClientCommand& c) noexcept {
+  return !std::holds_alternative<Ping>(c);
+}
 
 ParseResult parse_client_message(std::string_view text) noexcept {
   try {
     if (text.size() > kMaxMessageBytes) {
-      return ProtocolError{ProtocolError::Kind::kTooLarge,
-                           fmt::format("message of {} bytes (at most {})", text.size(),
-                                       kMaxMessageBytes)};
+      return ProtocolError{
+          ProtocolError::Kind::kTooLarge,
+          fmt::format("message of {} bytes (at most {})", text.size(), kMaxMessageBytes)};
     }
     if (nesting(text) > kMaxDepth) {
       return ProtocolError{ProtocolError::Kind::kMalformed,

@@ -11,40 +11,58 @@ using nlohmann::json;
 
 const char* phase_name(sst_dds::Phase p) {
   switch (p) {
-    case ethoarena_sst_PHASE_INITIAL: return "initial";
-    case ethoarena_sst_PHASE_DECISION: return "running";
-    case ethoarena_sst_PHASE_FINAL: return "ended";
+    case ethoarena_sst_PHASE_INITIAL:
+      return "initial";
+    case ethoarena_sst_PHASE_DECISION:
+      return "running";
+    case ethoarena_sst_PHASE_FINAL:
+      return "ended";
   }
   return "?";
 }
 
 const char* activity_name(std::uint8_t a) {
   switch (a) {
-    case 1: return "passive";
-    case 2: return "invite_play";
-    case 3: return "petting";
-    default: return "none";
+    case 1:
+      return "passive";
+    case 2:
+      return "invite_play";
+    case 3:
+      return "petting";
+    default:
+      return "none";
   }
 }
 
 const char* holder_name(std::uint8_t h) {
   switch (h) {
-    case 1: return "dog";
-    case 2: return "owner";
-    case 3: return "stranger";
-    default: return "none";
+    case 1:
+      return "dog";
+    case 2:
+      return "owner";
+    case 3:
+      return "stranger";
+    default:
+      return "none";
   }
 }
 
 json human(const ethoarena_sst_HumanBody& h) {
-  return {{"x", h.body.x},           {"y", h.body.y},         {"vx", h.body.vx},
-          {"vy", h.body.vy},         {"heading", h.body.heading}, {"in_room", h.in_room},
-          {"sitting", h.sitting},    {"activity", activity_name(h.activity)}};
+  return {{"x", h.body.x},
+          {"y", h.body.y},
+          {"vx", h.body.vx},
+          {"vy", h.body.vy},
+          {"heading", h.body.heading},
+          {"in_room", h.in_room},
+          {"sitting", h.sitting},
+          {"activity", activity_name(h.activity)}};
 }
 
 }  // namespace
 
-json to_json(const Event& e) { return {{"time", e.time}, {"kind", e.kind}, {"text", e.text}}; }
+json to_json(const Event& e) {
+  return {{"time", e.time}, {"kind", e.kind}, {"text", e.text}};
+}
 
 WorldState::WorldState(sst::Room room, DeviceIds ids) : room_(room), ids_(std::move(ids)) {}
 
@@ -197,10 +215,14 @@ json WorldState::state() const {
         anxiety_index_ && *anxiety_index_ < states_.size() ? states_[*anxiety_index_] : 0.0;
     j["time"] = v.time;
     j["step"] = v.step;
-    j["dog"] = {{"x", v.dog.body.x},         {"y", v.dog.body.y},
-                {"vx", v.dog.body.vx},       {"vy", v.dog.body.vy},
-                {"heading", v.dog.body.heading}, {"gaze", v.dog.gaze},
-                {"tail_rate", v.dog.tail_rate},  {"tail_length", v.dog.tail_length},
+    j["dog"] = {{"x", v.dog.body.x},
+                {"y", v.dog.body.y},
+                {"vx", v.dog.body.vx},
+                {"vy", v.dog.body.vy},
+                {"heading", v.dog.body.heading},
+                {"gaze", v.dog.gaze},
+                {"tail_rate", v.dog.tail_rate},
+                {"tail_length", v.dog.tail_length},
                 {"anxiety", anxiety}};
     j["owner"] = human(v.owner);
     j["stranger"] = human(v.stranger);
@@ -232,7 +254,8 @@ json WorldState::state() const {
   j["door"] = {{"x", room_.door_x}, {"y", room_.depth}, {"width", room_.door_width}};
   json automaton = json::array();
   for (std::size_t i = 0; i < state_names_.size(); ++i)
-    automaton.push_back({{"name", state_names_[i]}, {"value", i < states_.size() ? states_[i] : 0.0}});
+    automaton.push_back(
+        {{"name", state_names_[i]}, {"value", i < states_.size() ? states_[i] : 0.0}});
   j["automaton"] = automaton;
   j["profile"] = profile_;
   json devices = json::object();

@@ -1,9 +1,10 @@
 // Who may use the console: the token file's format (errors name file:line and what was expected),
 // where a request's token is found, and the bind rule (no tokens: loopback only).
+#include "ethoarena/console/access.hpp"
+
 #include <gtest/gtest.h>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/console/access.hpp"
 
 namespace ethoarena::console {
 namespace {
@@ -12,9 +13,9 @@ const std::string kOp = "op-token-0123456789";
 const std::string kView = "viewer-token-abcdefgh";
 
 TEST(ConsoleTokens, ParsesRolesNamesAndComments) {
-  const auto t = TokenTable::parse("# lab tokens\n" + kOp + " operator alice\n\n" + kView +
-                                       "\tviewer   # the projector\n",
-                                   "lab.tokens");
+  const auto t = TokenTable::parse(
+      "# lab tokens\n" + kOp + " operator alice\n\n" + kView + "\tviewer   # the projector\n",
+      "lab.tokens");
   EXPECT_EQ(t.size(), 2u);
   const auto op = t.find(kOp);
   ASSERT_TRUE(op);
@@ -34,11 +35,13 @@ TEST(ConsoleTokens, ErrorsNameFileLineAndWhatWasExpected) {
     std::string expected;
   };
   for (const auto& c : std::vector<Case>{
-           {"\n" + kOp + " admin\n", "lab.tokens:2: parse error: role 'admin': expected viewer or operator"},
+           {"\n" + kOp + " admin\n",
+            "lab.tokens:2: parse error: role 'admin': expected viewer or operator"},
            {"short operator\n", "lab.tokens:1: parse error: a token must be 16..128 printable"},
            {kOp + "\n", "lab.tokens:1: parse error: expected 'TOKEN ROLE [NAME]', got 1 field(s)"},
            {kOp + " operator a b\n", "got 4 field(s)"},
-           {kOp + " operator\n" + kOp + " viewer\n", "lab.tokens:2: parse error: this token is given twice"},
+           {kOp + " operator\n" + kOp + " viewer\n",
+            "lab.tokens:2: parse error: this token is given twice"},
            {std::string(200, 'x') + " viewer\n", "16..128"},
        }) {
     try {

@@ -1,8 +1,8 @@
 // One operator at a time per person: a second one is refused and told who holds it; a client that
 // leaves releases what it held.
-#include <gtest/gtest.h>
-
 #include "ethoarena/console/claims.hpp"
+
+#include <gtest/gtest.h>
 
 namespace ethoarena::console {
 namespace {

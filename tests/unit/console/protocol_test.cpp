@@ -1,11 +1,11 @@
 // The console's WebSocket messages: every command a browser may send parses to what it says, and
-// everything else — malformed JSON, wrong types, unknown commands, out-of-range values, oversized or
-// deeply nested text — is a ProtocolError of the right kind, never an exception or a crash.
+// everything else — malformed JSON, wrong types, unknown commands, out-of-range values, oversized
+// or deeply nested text — is a ProtocolError of the right kind, never an exception or a crash.
+#include "ethoarena/console/protocol.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
-
-#include "ethoarena/console/protocol.hpp"
 
 namespace ethoarena::console {
 namespace {
@@ -70,9 +70,9 @@ TEST(ConsoleProtocol, OnlyPingIsAllowedToViewers) {
 }
 
 TEST(ConsoleProtocol, MalformedTextIsMalformed) {
-  for (const char* text : {"", "{", "not json", "[1,2]", "42", "\"pause\"", "{\"cmd\":7}",
-                           "{\"command\":\"pause\"}", "{\"cmd\":\"pause\"} trailing",
-                           "{\"cmd\":\"pa\xff\xfeuse\"}"}) {
+  for (const char* text :
+       {"", "{", "not json", "[1,2]", "42", "\"pause\"", "{\"cmd\":7}", "{\"command\":\"pause\"}",
+        "{\"cmd\":\"pause\"} trailing", "{\"cmd\":\"pa\xff\xfeuse\"}"}) {
     EXPECT_EQ(fails(text).kind, ProtocolError::Kind::kMalformed) << text;
   }
 }

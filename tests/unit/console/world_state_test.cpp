@@ -1,10 +1,10 @@
 // The console's state from the samples it receives: positions from the authoritative poses, the
 // observer's running seconds per class within an episode, and the events of the log.
+#include "ethoarena/console/world_state.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
-
-#include "ethoarena/console/world_state.hpp"
 
 namespace ethoarena::console {
 namespace {

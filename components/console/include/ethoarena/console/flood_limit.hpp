@@ -16,7 +16,8 @@ class FloodLimit {
   /// True when a message arriving at `now` may be handled (and takes its token).
   bool allow(Clock::time_point now) {
     if (last_ != Clock::time_point{}) {
-      tokens_ = std::min(burst_, tokens_ + rate_ * std::chrono::duration<double>(now - last_).count());
+      tokens_ =
+          std::min(burst_, tokens_ + rate_ * std::chrono::duration<double>(now - last_).count());
     }
     last_ = now;
     if (tokens_ < 1.0) return false;

@@ -70,19 +70,19 @@ struct ServerOptions {
 
 /// Counters of what the server refused or dropped (all since start).
 struct ServerStats {
-  std::uint64_t clients = 0;         ///< WebSocket clients now
-  std::uint64_t connections = 0;     ///< WebSocket clients ever
-  std::uint64_t unauthorized = 0;    ///< requests refused with 401
-  std::uint64_t malformed = 0;       ///< not JSON, not an object, no cmd, binary frames
-  std::uint64_t unknown = 0;         ///< unknown commands
-  std::uint64_t bad_argument = 0;    ///< known commands with bad arguments
-  std::uint64_t too_large = 0;       ///< messages over kMaxMessageBytes
-  std::uint64_t flooded = 0;         ///< messages over the flood limit
-  std::uint64_t forbidden = 0;       ///< commands from viewers
-  std::uint64_t commands = 0;        ///< commands handled
-  std::uint64_t states_sent = 0;     ///< state messages written to clients
-  std::uint64_t states_replaced = 0; ///< states replaced before they were sent (slow clients)
-  std::uint64_t events_dropped = 0;  ///< events/replies dropped from full queues
+  std::uint64_t clients = 0;          ///< WebSocket clients now
+  std::uint64_t connections = 0;      ///< WebSocket clients ever
+  std::uint64_t unauthorized = 0;     ///< requests refused with 401
+  std::uint64_t malformed = 0;        ///< not JSON, not an object, no cmd, binary frames
+  std::uint64_t unknown = 0;          ///< unknown commands
+  std::uint64_t bad_argument = 0;     ///< known commands with bad arguments
+  std::uint64_t too_large = 0;        ///< messages over kMaxMessageBytes
+  std::uint64_t flooded = 0;          ///< messages over the flood limit
+  std::uint64_t forbidden = 0;        ///< commands from viewers
+  std::uint64_t commands = 0;         ///< commands handled
+  std::uint64_t states_sent = 0;      ///< state messages written to clients
+  std::uint64_t states_replaced = 0;  ///< states replaced before they were sent (slow clients)
+  std::uint64_t events_dropped = 0;   ///< events/replies dropped from full queues
 };
 
 class HttpServer {

@@ -22,9 +22,10 @@ namespace ethoarena::console {
 
 /// One line of the event log.
 struct Event {
-  double time = 0;    ///< simulated seconds (the latest view's time when it happened)
-  std::string kind;   ///< "episode", "entry", "exit", "profile", "mode", "command", "component", "run"
-  std::string text;   ///< e.g. "owner leaves the room"
+  double time = 0;  ///< simulated seconds (the latest view's time when it happened)
+  std::string
+      kind;  ///< "episode", "entry", "exit", "profile", "mode", "command", "component", "run"
+  std::string text;  ///< e.g. "owner leaves the room"
 };
 [[nodiscard]] nlohmann::json to_json(const Event& e);
 
