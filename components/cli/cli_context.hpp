@@ -57,7 +57,7 @@ struct DistributedSstRequest {
   double frame_rate = 1.0;
   int domain = -1;      ///< -1: a private one
   OutputPolicy output;  ///< how `out` may be replaced (checked_output)
-  std::string console;         ///< HOST:PORT of the operator console (empty: none)
+  std::string console;  ///< HOST:PORT of the operator console (empty: none)
   std::string console_tokens;  ///< its token file (empty: local operator only)
 };
 /// Runs the SST as separate processes (deploy/launch/sst.yaml); returns the exit code.

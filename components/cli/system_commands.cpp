@@ -37,7 +37,8 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
   o.console = request.console;
   o.console_tokens = request.console_tokens;
   if (!o.console.empty() && !context.quiet()) {
-    // The console logs its exact URL (logs/console.log, and with -v); this is where to point a browser.
+    // The console logs its exact URL (logs/console.log, and with -v); this is where to point a
+    // browser.
     std::fprintf(stderr, "sst: operator console at http://%s/%s\n", o.console.c_str(),
                  o.console_tokens.empty() ? "" : "?token=<your token>");
   }

@@ -538,7 +538,7 @@ void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
   const auto period = seconds(dt_ / clock_speed_);
   if (clock_paused_) {
     if (clock_steps_pending_ == 0) return;
-    --clock_steps_pending_;                  // one single step, now
+    --clock_steps_pending_;                     // one single step, now
     next_realtime_step_ = Clock::time_point{};  // resuming paces from then on
   } else {
     if (next_realtime_step_ == Clock::time_point{}) next_realtime_step_ = now;

@@ -103,7 +103,8 @@ SstLaunch::SstLaunch(const DistributedSstOptions& options) : options_(options) {
   spec.domain = options_.domain;  // private to this run
   // The operator console is optional: without --console its component is left out.
   if (options_.console.empty()) {
-    std::erase_if(spec.components, [](const launch::ComponentSpec& c) { return c.name == "console"; });
+    std::erase_if(spec.components,
+                  [](const launch::ComponentSpec& c) { return c.name == "console"; });
   }
   for (auto& c : spec.components) {
     if (const auto ns = options_.netns.find(c.name); ns != options_.netns.end())

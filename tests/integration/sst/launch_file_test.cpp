@@ -39,7 +39,8 @@ TEST(SstLaunchFile, StandardFileIsValidAgainstTheRealComponents) {
   const auto spec = launch::parse_launch_file(
       fs::path(ETHOARENA_SOURCE_DIR) / "deploy" / "launch" / "sst.yaml", sst_parse_options());
   EXPECT_EQ(spec.name, "sst");
-  ASSERT_EQ(spec.components.size(), 7U);  // with the optional console (`sst run` drops it without --console)
+  ASSERT_EQ(spec.components.size(),
+            7U);  // with the optional console (`sst run` drops it without --console)
   std::map<std::string, const launch::ComponentSpec*> by_name;
   for (const auto& c : spec.components)
     by_name[c.name] = &c;
