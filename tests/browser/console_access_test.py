@@ -5,7 +5,8 @@ processes on a non-loopback address, real sockets. Runs inside a private network
 
   1. without --tokens a non-loopback address is refused at start (exit 2, says why);
   2. with tokens: no token / a wrong token → HTTP 401 for the page, the API and the WebSocket
-     upgrade; a viewer token → 200 and the console's cookie; a viewer's command → "forbidden";
+     upgrade; a WebSocket from another origin → 403; a viewer token → 200 and the console's
+     cookie; a viewer's command → "forbidden";
   3. bad client input: one operator floods malformed JSON, unknown commands, bad arguments,
      oversized and binary messages; each kind is dropped and counted (/api/stats), the flood limit
      drops the excess, and a second operator is answered all the while;
@@ -99,14 +100,16 @@ def main():
         assert "ethoarena_console=" in headers.get("Set-Cookie", ""), headers
         status, _, body = http_status(f"{base}/api/state?token={VIEWER}")
         assert status == 200 and json.loads(body)["type"] == "state", status
-        viewer = WebSocket(ADDRESS, port, f"/ws?token={VIEWER}")
+        ws = WebSocket(ADDRESS, port, f"/ws?token={VIEWER}", origin="http://evil.example")
+        assert ws.status == 403, f"WebSocket from another site's page: {ws.status}"
+        viewer = WebSocket(ADDRESS, port, f"/ws?token={VIEWER}", origin=f"http://{ADDRESS}:{port}")
         assert viewer.status == 101, viewer.status
         hello = viewer.recv_json("hello")
         assert hello["role"] == "viewer" and hello["name"] == "projector", hello
         viewer.send(json.dumps({"cmd": "pause"}))
         e = viewer.recv_json("error")
         assert e["error"] == "forbidden", e
-        print(f"  401 without/with a wrong token; viewer: {e['message']}")
+        print(f"  401 without/with a wrong token, 403 from another origin; viewer: {e['message']}")
 
         print("3. bad client input is dropped and counted; others are served")
         flood = WebSocket(ADDRESS, port, f"/ws?token={OPERATOR}")

@@ -247,6 +247,15 @@ class WsSession final : public Subscriber, public std::enable_shared_from_this<W
 
 // ---- HTTP -----------------------------------------------------------------------------------
 
+// An Origin header (sent by browsers) must name the host the request went to; other clients
+// send none.
+bool same_origin(std::string_view origin, std::string_view host) {
+  if (origin.empty()) return true;
+  const std::size_t scheme = origin.find("://");
+  if (scheme == std::string_view::npos) return false;
+  return origin.substr(scheme + 3) == host;
+}
+
 template <class Body>
 void common_headers(http::response<Body>& res) {
   res.set(http::field::server, "ethoarena-console");
@@ -319,6 +328,14 @@ class HttpSession final : public std::enable_shared_from_this<HttpSession<Stream
     const std::string path(target_path(target));
     if (websocket::is_upgrade(req)) {
       if (path != "/ws") return send(text_response(req, http::status::not_found, "not found\n"));
+      // Browsers let any site open a WebSocket anywhere: only the console's own page may.
+      if (!same_origin(req[http::field::origin], req[http::field::host])) {
+        ++shared_.stats.unauthorized;
+        auto res = text_response(req, http::status::forbidden,
+                                 "403 forbidden: a WebSocket from another site's page\n");
+        res.keep_alive(false);
+        return send(std::move(res));
+      }
       if (shared_.stats.clients >= shared_.options.max_clients) {
         return send(text_response(req, http::status::service_unavailable, "too many clients\n"));
       }

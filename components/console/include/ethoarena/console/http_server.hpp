@@ -72,7 +72,7 @@ struct ServerOptions {
 struct ServerStats {
   std::uint64_t clients = 0;          ///< WebSocket clients now
   std::uint64_t connections = 0;      ///< WebSocket clients ever
-  std::uint64_t unauthorized = 0;     ///< requests refused with 401
+  std::uint64_t unauthorized = 0;     ///< refused: 401 (token), 403 (foreign origin)
   std::uint64_t malformed = 0;        ///< not JSON, not an object, no cmd, binary frames
   std::uint64_t unknown = 0;          ///< unknown commands
   std::uint64_t bad_argument = 0;     ///< known commands with bad arguments
