@@ -4,7 +4,7 @@
 # frames_out, frame_rate, clock (lockstep|realtime), sync (the same, for the arena), console
 # (HOST:PORT of the operator console; `sst run` leaves that component out without --console) and
 # console_tokens (its token file, may be empty). By hand:
-#   ethoarena launch deploy/launch/sst.yaml --domain 42 --set seed=1 --set clock=lockstep …
+#   ethoarena launch deploy/launch/sst.yaml --domain 42 --set seed=1 --set clock=lockstep … --set console=127.0.0.1:8080 --set console_tokens=
 # In lock-step mode the arena is the clock master; the others answer every tick.
 # deploy/docker-compose.yml runs the same components as containers (a test keeps the two in step).
 launch: sst

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -29,10 +30,11 @@ using runtime::Writer;
 using Clock = std::chrono::steady_clock;
 
 /// The topics of a movement recording: what a replay needs to show the run again.
-const std::vector<std::string> kRecordedTopics{
-    sst_dds::topics::world.name,        sst_dds::topics::pose.name,
-    sst_dds::topics::dog_state.name,    sst_dds::topics::dog_info.name,
-    sst_dds::topics::device_state.name, sst_dds::topics::observer_event.name};
+std::vector<std::string> recorded_topics() {
+  return {sst_dds::topics::world.name,        sst_dds::topics::pose.name,
+          sst_dds::topics::dog_state.name,    sst_dds::topics::dog_info.name,
+          sst_dds::topics::device_state.name, sst_dds::topics::observer_event.name};
+}
 
 std::int64_t wall_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -118,7 +120,7 @@ struct ConsoleComponent::Topics {
 
 struct ConsoleComponent::Recording {
   Recording(const runtime::Participant& p, fs::path f)
-      : recorder(p, kRecordedTopics), file(std::move(f)) {}
+      : recorder(p, recorded_topics()), file(std::move(f)) {}
   recording::Recorder recorder;
   fs::path file;
   std::string started_by;
@@ -157,14 +159,17 @@ fs::path find_web_root(const fs::path& web_root) {
 
 std::vector<std::string> expand_shorthands(int argc, char** argv) {
   std::vector<std::string> args(argv, argv + argc);
-  static const std::map<std::string, std::string> kShort{{"--listen", "listen"},
-                                                         {"--tokens", "tokens"},
-                                                         {"--tls-cert", "tls_cert"},
-                                                         {"--tls-key", "tls_key"},
-                                                         {"--web-root", "web_root"}};
+  constexpr std::array<std::pair<std::string_view, std::string_view>, 5> kShort{
+      {{"--listen", "listen"},
+       {"--tokens", "tokens"},
+       {"--tls-cert", "tls_cert"},
+       {"--tls-key", "tls_key"},
+       {"--web-root", "web_root"}}};
   for (std::size_t i = 1; i + 1 < args.size(); ++i) {
-    if (const auto it = kShort.find(args[i]); it != kShort.end()) {
-      args[i + 1] = it->second + "=" + args[i + 1];
+    const auto it = std::find_if(kShort.begin(), kShort.end(),
+                                 [&](const auto& s) { return s.first == args[i]; });
+    if (it != kShort.end()) {
+      args[i + 1] = std::string(it->second) + "=" + args[i + 1];
       args[i] = "--param";
       ++i;
     }
