@@ -177,26 +177,6 @@ std::vector<std::string> expand_shorthands(int argc, char** argv) {
   return args;
 }
 
-std::string operator_statement(Person person, PersonAction action) {
-  switch (action) {
-    case PersonAction::kSit:
-      return person == Person::kOwner ? "sit owner_chair" : "sit stranger_chair";
-    case PersonAction::kPet:
-      return "pet";
-    case PersonAction::kPlay:
-      return "invite_play";
-    case PersonAction::kThrow:
-      return "throw_toy";
-    case PersonAction::kLeave:
-      return "leave";
-    case PersonAction::kEnter:
-      return "enter";
-    case PersonAction::kPassive:
-      return "passive";
-  }
-  return "passive";
-}
-
 ConsoleComponent::ConsoleComponent() {
   clock_.speed = 1.0;
 }

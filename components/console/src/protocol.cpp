@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -12,6 +13,21 @@ namespace {
 using nlohmann::json;
 
 constexpr int kMaxDepth = 4;
+
+// The one table of person actions: the protocol's name and the scenario statement it stands for
+// ("sit" adds the person's chair).
+struct ActionEntry {
+  PersonAction action;
+  const char* name;
+  const char* statement;
+};
+constexpr std::array<ActionEntry, 7> kActions{{{PersonAction::kSit, "sit", "sit"},
+                                               {PersonAction::kPet, "pet", "pet"},
+                                               {PersonAction::kPlay, "play", "invite_play"},
+                                               {PersonAction::kThrow, "throw", "throw_toy"},
+                                               {PersonAction::kLeave, "leave", "leave"},
+                                               {PersonAction::kEnter, "enter", "enter"},
+                                               {PersonAction::kPassive, "passive", "passive"}}};
 
 // Deepest nesting of objects/arrays outside strings (JSON's own grammar; the parser checks the
 // rest).
@@ -40,6 +56,13 @@ int nesting(std::string_view text) noexcept {
     }
   }
   return deepest;
+}
+
+const ActionEntry& entry(PersonAction a) noexcept {
+  for (const auto& e : kActions) {
+    if (e.action == a) return e;
+  }
+  return kActions.back();
 }
 
 ProtocolError bad(std::string message) {
@@ -84,10 +107,8 @@ struct Fields {
     const auto it = j.find("action");
     if (it != j.end() && it->is_string()) {
       const auto& s = it->get_ref<const std::string&>();
-      for (const auto a :
-           {PersonAction::kSit, PersonAction::kPet, PersonAction::kPlay, PersonAction::kThrow,
-            PersonAction::kLeave, PersonAction::kEnter, PersonAction::kPassive}) {
-        if (s == to_string(a)) return a;
+      for (const auto& e : kActions) {
+        if (s == e.name) return e.action;
       }
     }
     fail(fmt::format("{}: 'action' must be one of sit, pet, play, throw, leave, enter, passive",
@@ -172,23 +193,13 @@ const char* to_string(Person p) noexcept {
 }
 
 const char* to_string(PersonAction a) noexcept {
-  switch (a) {
-    case PersonAction::kSit:
-      return "sit";
-    case PersonAction::kPet:
-      return "pet";
-    case PersonAction::kPlay:
-      return "play";
-    case PersonAction::kThrow:
-      return "throw";
-    case PersonAction::kLeave:
-      return "leave";
-    case PersonAction::kEnter:
-      return "enter";
-    case PersonAction::kPassive:
-      return "passive";
-  }
-  return "?";
+  return entry(a).name;
+}
+
+std::string operator_statement(Person person, PersonAction action) {
+  if (action == PersonAction::kSit)
+    return person == Person::kOwner ? "sit owner_chair" : "sit stranger_chair";
+  return entry(action).statement;
 }
 
 const char* to_string(ProtocolError::Kind k) noexcept {

@@ -48,6 +48,14 @@ TEST(ConsoleProtocol, PersonCommandsParse) {
   }
 }
 
+TEST(ConsoleProtocol, ActionsBecomeScenarioStatements) {
+  EXPECT_EQ(operator_statement(Person::kOwner, PersonAction::kSit), "sit owner_chair");
+  EXPECT_EQ(operator_statement(Person::kStranger, PersonAction::kSit), "sit stranger_chair");
+  EXPECT_EQ(operator_statement(Person::kOwner, PersonAction::kPlay), "invite_play");
+  EXPECT_EQ(operator_statement(Person::kStranger, PersonAction::kThrow), "throw_toy");
+  EXPECT_EQ(operator_statement(Person::kOwner, PersonAction::kLeave), "leave");
+}
+
 TEST(ConsoleProtocol, ProfileRecordAndPingParse) {
   const auto p =
       std::get<SetProfile>(ok(R"({"cmd":"profile","anxiety":1,"acceptance":0,"attachment":0.25})"));

@@ -39,9 +39,6 @@ namespace ethoarena::console {
 /// `--tls-cert F`, `--tls-key F`, `--web-root D` become `--param listen=A` etc.
 [[nodiscard]] std::vector<std::string> expand_shorthands(int argc, char** argv);
 
-/// The scenario statement an action of `person` stands for ("sit owner_chair", "invite_play", …).
-[[nodiscard]] std::string operator_statement(Person person, PersonAction action);
-
 class ConsoleComponent final : public runtime::Component, public ConsoleBackend {
  public:
   ConsoleComponent();

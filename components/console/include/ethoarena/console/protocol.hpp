@@ -24,6 +24,9 @@ enum class Person : std::uint8_t { kOwner = 0, kStranger = 1 };
 /// Actions an operator gives a person (keys in the page); each maps to a scenario statement.
 enum class PersonAction : std::uint8_t { kSit, kPet, kPlay, kThrow, kLeave, kEnter, kPassive };
 [[nodiscard]] const char* to_string(PersonAction a) noexcept;
+/// The scenario statement an action of `person` stands for ("sit owner_chair", "invite_play", …):
+/// what the console sends the person's cyberdevice.
+[[nodiscard]] std::string operator_statement(Person person, PersonAction action);
 
 struct Pause {};
 struct Resume {};
