@@ -52,7 +52,9 @@ void add_launch_commands(CLI::App& app, Context& context) {
         std::printf("%s: %zu components OK\n", file->c_str(), spec.components.size());
       return;
     }
-    const auto result = launch::run_launch(spec);
+    launch::LaunchOptions run;
+    run.verbosity = context.verbosity;
+    const auto result = launch::run_launch(spec, run);
     context.exit_code = result.exit_code;
   });
 }

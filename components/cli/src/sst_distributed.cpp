@@ -110,6 +110,9 @@ SstLaunch::SstLaunch(const DistributedSstOptions& options) : options_(options) {
   fs::remove_all(log_dir_);
   fs::create_directories(log_dir_);
   launch::LaunchOptions run;
+  // The components write only into their log files, never to the terminal: keep everything there
+  // (their parameters included). What reaches the terminal is decided below (quiet, verbose).
+  run.verbosity = 1;
   run.log_dir = log_dir_;
   run.log = [log = log_dir_ / "launch.log", verbose = options_.verbose](const std::string& line) {
     std::ofstream(log, std::ios::app) << line << '\n';

@@ -1,4 +1,5 @@
-// `ethoarena launch` with the ping/pong demo: real processes, loopback config, domains 150–159.
+// `ethoarena launch` with the ping/pong demo: real processes, loopback config, domains 150–159
+// and 230–232.
 #include <gtest/gtest.h>
 
 #include <poll.h>
@@ -116,6 +117,40 @@ TEST_F(Launch, ComponentsDieWithAKilledLauncher) {
   const int n = ::poll(&ready, 1, 10000);
   ::close(pidfd);
   EXPECT_EQ(n, 1) << "pong (pid " << pid << ") outlived its launcher by 10 s";
+}
+
+// -q and -v reach the launcher and, through $ETHOARENA_VERBOSITY, every component it starts:
+// quiet prints no launcher event and no parameter dump (only the result on stdout), the default
+// prints events but no parameters, -v prints each component's parameters.
+TEST_F(Launch, QuietAndVerboseReachTheLauncherAndEveryComponent) {
+  const auto file = Write("verbosity.yaml", Header(230) + R"(components:
+  - name: pong
+    binary: ethoarena-pong
+  - name: ping
+    binary: ethoarena-ping
+    args: [--rate, "50"]
+    params: {count: 10}
+    wait: true
+)");
+  const auto run = [&](const std::vector<std::string>& flags, const std::string& label) {
+    std::vector<std::string> args{Bin("ethoarena")};
+    args.insert(args.end(), flags.begin(), flags.end());
+    args.insert(args.end(), {"launch", file});
+    Process p(args, {}, dir_.path(), label);
+    const auto st = p.wait(60s);
+    EXPECT_TRUE(st && st->exited && st->code == 0) << p.err();
+    return std::pair{p.out(), p.err()};
+  };
+  const auto [quiet_out, quiet_err] = run({"-q"}, "quiet");
+  EXPECT_NE(quiet_out.find("ping: 10 samples"), std::string::npos) << quiet_out;
+  EXPECT_EQ(quiet_err.find("launch:"), std::string::npos) << quiet_err;
+  EXPECT_EQ(quiet_err.find("parameters:"), std::string::npos) << quiet_err;
+  const auto [normal_out, normal_err] = run({}, "normal");
+  EXPECT_NE(normal_err.find("launch: started 'pong'"), std::string::npos) << normal_err;
+  EXPECT_EQ(normal_err.find("parameters:"), std::string::npos) << normal_err;
+  const auto [verbose_out, verbose_err] = run({"-v"}, "verbose");
+  EXPECT_NE(verbose_err.find("[pong] parameters:"), std::string::npos) << verbose_err;
+  EXPECT_NE(verbose_err.find("[ping] parameters:"), std::string::npos) << verbose_err;
 }
 
 TEST_F(Launch, FailedComponentIsReportedByNameWithNonZeroExit) {

@@ -17,6 +17,7 @@
 #include <map>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/runtime/component.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/signals.hpp"
 
@@ -89,8 +90,13 @@ struct Launcher::State {
           (void)!::write(wake.get(), &one, sizeof one);
         }),
         env(launch_environment(spec)) {
-    if (!options.log)
-      options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+    if (!options.log) {
+      default_log = true;
+      options.log = [quiet = options.verbosity < 0](const std::string& line) {
+        if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
+      };
+    }
+    env[rt::kVerbosityEnv] = std::to_string(options.verbosity);
     if (options.watch_heartbeats) {
       participant.emplace(rt::DomainOptions{.domain_id = spec.domain, .config = spec.dds_config});
       monitor.emplace(*participant);
@@ -104,6 +110,11 @@ struct Launcher::State {
   }
 
   void log(const std::string& line) const { options.log(line); }
+  // A failure is printed also when quiet (-q prints only results and errors).
+  void log_failure(const std::string& line) const {
+    options.log(line);
+    if (default_log && options.verbosity < 0) std::fprintf(stderr, "%s\n", line.c_str());
+  }
 
   Child& child(const std::string& name) {
     for (auto& c : children) {
@@ -332,6 +343,7 @@ struct Launcher::State {
   std::optional<rt::HeartbeatMonitor> monitor;
   std::vector<Child> children;
   bool any_wait = false;
+  bool default_log = false;  ///< options.log is the launcher's own (stderr, by verbosity)
   bool started = false;
   std::vector<std::string> failures;
   std::string failed;
@@ -448,7 +460,7 @@ LaunchResult Launcher::run(std::optional<milliseconds> time_limit) {
   s.outcome->failures = s.failures;
   stop();
   for (const auto& f : s.outcome->failures)
-    s.log(fmt::format("launch: FAILED: {}", f));
+    s.log_failure(fmt::format("launch: FAILED: {}", f));
   return *s.outcome;
 }
 

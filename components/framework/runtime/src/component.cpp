@@ -8,7 +8,10 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <atomic>
+#include <algorithm>
+#include <charconv>
 #include <condition_variable>
+#include <cstring>
 #include <cstdlib>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -28,7 +31,21 @@ std::string ComponentContext::resolve(const std::string& relative) const {
 }
 
 void ComponentContext::log(const std::string& message) const {
-  std::fprintf(stderr, "[%s] %s\n", qualified_name().c_str(), message.c_str());
+  if (verbosity() >= 0) std::fprintf(stderr, "[%s] %s\n", qualified_name().c_str(), message.c_str());
+}
+
+void ComponentContext::debug(const std::string& message) const {
+  if (verbosity() > 0) std::fprintf(stderr, "[%s] %s\n", qualified_name().c_str(), message.c_str());
+}
+
+int verbosity_from_environment() {
+  const char* text = std::getenv(kVerbosityEnv);
+  if (text == nullptr || *text == '\0') return 0;
+  int v = 0;
+  const char* const end = text + std::strlen(text);
+  const auto [ptr, ec] = std::from_chars(text, end, v);
+  if (ec != std::errc() || ptr != end) return 0;
+  return std::clamp(v, -1, 3);
 }
 
 namespace {
@@ -46,6 +63,7 @@ struct Options {
   std::string clock = "realtime";
   double run_for_s = 0;
   double heartbeat_period_s = 1.0;
+  int verbosity = 0;
 };
 
 class Runner final : public ComponentContext {
@@ -58,6 +76,7 @@ class Runner final : public ComponentContext {
         params_(std::move(params)),
         mode_(clock_mode_from_string(options.clock)),
         rate_hz_(options.rate_hz),
+        verbosity_(options.verbosity),
         run_for_(std::chrono::duration_cast<nanoseconds>(
             std::chrono::duration<double>(options.run_for_s))),
         participant_(make_domain(options)),
@@ -81,6 +100,7 @@ class Runner final : public ComponentContext {
   const Parameters& params() const override { return params_; }
   ClockMode clock_mode() const override { return mode_; }
   double rate_hz() const override { return rate_hz_; }
+  int verbosity() const override { return verbosity_; }
   nanoseconds now() const override {
     if (mode_ == ClockMode::kLockstep) return sim_now_;
     return SteadyClock::now() - start_;
@@ -217,12 +237,13 @@ class Runner final : public ComponentContext {
 
   bool handle_error(const std::exception& e) {
     last_error_ = e.what();
-    log(fmt::format("error: {}", last_error_));
+    // Whatever the verbosity: this is the line a launcher shows when the component fails.
+    std::fprintf(stderr, "[%s] error: %s\n", qualified_.c_str(), last_error_.c_str());
     bool recover = false;
     try {
       recover = component_.on_error(*this, e);
     } catch (const std::exception& inner) {
-      log(fmt::format("on_error failed: {}", inner.what()));
+      std::fprintf(stderr, "[%s] on_error failed: %s\n", qualified_.c_str(), inner.what());
     }
     if (recover) {
       publish_heartbeat();
@@ -317,6 +338,7 @@ class Runner final : public ComponentContext {
   Parameters params_;
   ClockMode mode_;
   double rate_hz_;
+  int verbosity_;
   nanoseconds run_for_;
   Participant participant_;
   WaitSet waitset_;
@@ -395,6 +417,12 @@ int run_component(Component& component, int argc, char** argv, const ComponentIn
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     bool describe = false;
+    bool quiet = false;
+    int verbose = 0;
+    app.add_flag("-q,--quiet", quiet, "Print only errors (default: $ETHOARENA_VERBOSITY)");
+    app.add_flag("-v,--verbose", verbose,
+                 "Print more, e.g. every parameter at start (repeatable; default: "
+                 "$ETHOARENA_VERBOSITY)");
     app.add_flag(
         "--describe", describe,
         "Print the component's declared parameters as JSON and exit (used by `ethoarena launch`)");
@@ -430,8 +458,11 @@ int run_component(Component& component, int argc, char** argv, const ComponentIn
       params.set_assignment(p);
     if (options.rate_hz < 0) throw Error(ErrorCategory::kUsage, "--rate must not be negative");
 
-    std::fprintf(stderr, "[%s] parameters:\n%s", options.name.c_str(),
-                 params.entries().empty() ? "  (none)\n" : params.dump().c_str());
+    options.verbosity = quiet ? -1 : verbose > 0 ? verbose : verbosity_from_environment();
+    if (options.verbosity > 0) {
+      std::fprintf(stderr, "[%s] parameters:\n%s", options.name.c_str(),
+                   params.entries().empty() ? "  (none)\n" : params.dump().c_str());
+    }
     Runner runner(component, options, std::move(params), signals);
     return runner.run();
   } catch (const Error& e) {

@@ -37,8 +37,13 @@ struct LaunchResult {
 };
 
 struct LaunchOptions {
-  /// One line per launcher event ("launch: started 'pong' (pid 12)"); default: stderr.
+  /// One line per launcher event ("launch: started 'pong' (pid 12)"); default: stderr, unless
+  /// `verbosity` is negative (then only the final "launch: FAILED: …" lines are printed).
   std::function<void(const std::string&)> log;
+  /// -1 quiet, 0 normal, > 0 verbose (`ethoarena -q|-v launch`): passed to every component in
+  /// $ETHOARENA_VERBOSITY (a component prints its parameters only when verbose, nothing but
+  /// errors when quiet).
+  int verbosity = 0;
   /// Called once per failure as it happens ("component 'x' exited with code 1"), also when the
   /// component is not required and the launch carries on.
   std::function<void(const std::string&)> on_failure;

@@ -16,7 +16,8 @@
 ///   "talker", .rate_hz = 10}); }
 /// @endcode
 /// run_component parses the command line (`--name --namespace --param k=v --params FILE --domain
-/// --rate --clock realtime|lockstep --run-for --heartbeat-period`), prints the parameters, creates
+/// --rate --clock realtime|lockstep --run-for --heartbeat-period -q -v`), prints the parameters
+/// (only with -v), creates
 /// the participant (ETHOARENA_DOMAIN / CYCLONEDDS_URI), drives the lifecycle, publishes the
 /// heartbeat and stops cleanly on SIGINT/SIGTERM (exit 0). Exceptions from hooks move the component
 /// to the error state (heartbeat carries the message) and give a non-zero exit.
@@ -98,9 +99,20 @@ class ComponentContext {
   /// "<ns>/<relative>" when a namespace is set, else `relative`; a leading '/' makes a name
   /// absolute.
   [[nodiscard]] std::string resolve(const std::string& relative) const;
-  /// One log line on stderr: "[name] message".
+  /// -1 quiet, 0 normal, > 0 verbose: the component's `-q`/`-v`, else $ETHOARENA_VERBOSITY (which
+  /// `ethoarena [-q|-v] launch` sets for the components it starts), else 0.
+  [[nodiscard]] virtual int verbosity() const { return 0; }
+  /// One log line on stderr: "[name] message"; nothing when quiet (errors are printed by the
+  /// runtime whatever the verbosity).
   void log(const std::string& message) const;
+  /// As log, but only when verbose.
+  void debug(const std::string& message) const;
 };
+
+/// Name of the environment variable a launcher passes its verbosity in (-1, 0, 1, …).
+inline constexpr const char* kVerbosityEnv = "ETHOARENA_VERBOSITY";
+/// The verbosity in $ETHOARENA_VERBOSITY (0 when unset or not a number; clamped to -1..3).
+[[nodiscard]] int verbosity_from_environment();
 
 /// Parses argv, runs the lifecycle of `component` and returns the process exit code. Never throws:
 /// errors are printed as one line on stderr ("<name>: <category> error: …").
