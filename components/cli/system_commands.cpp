@@ -23,6 +23,12 @@
 #include "ethoarena/runtime/signals.hpp"
 
 namespace ethoarena::cli {
+namespace {
+bool fs_exists(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::exists(p, ec) && !ec;
+}
+}  // namespace
 
 int run_sst_distributed(const DistributedSstRequest& request, Context& context) {
   cli::DistributedSstOptions o;
@@ -45,7 +51,9 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
   }
   // Failures are printed as they happen (unless -q); every launcher event is in DIR/logs/.
   const auto result = cli::run_distributed_sst(o);
-  if (result.report) staged.commit();
+  // A failed run leaves its logs in OUT/logs (and no report): committed like a report, so
+  // nothing hidden is left behind and a previous output is replaced only as the policy allows.
+  if (result.report || fs_exists(staged.staging_dir() / "logs")) staged.commit();
   const std::filesystem::path out = staged.final_dir();
   if (result.report && !context.quiet()) {
     std::fputs(read_file(out / "report.txt").c_str(), stdout);
@@ -56,6 +64,8 @@ int run_sst_distributed(const DistributedSstRequest& request, Context& context) 
     std::printf("component logs %s/logs/\n", out.c_str());
     std::printf("distributed run took %.1f s wall-clock\n", result.wall_s);
   }
+  if (!result.report && !context.quiet() && fs_exists(out / "logs"))
+    std::fprintf(stderr, "sst: component logs in %s/logs/\n", out.c_str());
   if (result.exit_code == exit_code::kFailure && !context.quiet()) {
     std::fprintf(stderr, "sst: the run completed with %zu component failure(s) (exit code 1)\n",
                  result.failures.size());

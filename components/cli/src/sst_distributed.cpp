@@ -118,6 +118,9 @@ SstLaunch::SstLaunch(const DistributedSstOptions& options) : options_(options) {
     std::ofstream(log, std::ios::app) << line << '\n';
     if (verbose) std::fprintf(stderr, "%s\n", line.c_str());
   };
+  // A component that fails at start (bad input) fails the run with its own error, even one that
+  // may be lost later (dog_brain: required: false). Needs the heartbeats to know "at start".
+  run.fail_on_start_error = options_.netns.empty();
   run.on_failure = [quiet = options_.quiet](const std::string& failure) {
     if (!quiet) std::fprintf(stderr, "sst: %s\n", failure.c_str());
   };
@@ -169,7 +172,18 @@ DistributedSstResult SstLaunch::wait(std::chrono::seconds time_limit) {
     }
   } else {
     fs::remove_all(frames_dir_);
-    if (r.signal != 0) {
+    // The logs of a failed run are what the user needs: visible in out/logs, nothing hidden left.
+    fs::create_directories(out);
+    fs::remove_all(out / "logs");
+    fs::rename(log_dir_, out / "logs");
+    log_dir_ = out / "logs";
+    if (r.start_error_code != 0) {
+      // A component failed at start (e.g. its model file does not parse): its own error line and
+      // exit code are the run's, as they would be in process.
+      result.exit_code = r.start_error_code;
+      result.failures.push_back(fmt::format("'{}' failed at start: {}", r.failed,
+                                            r.start_error.empty() ? r.reason : r.start_error));
+    } else if (r.signal != 0) {
       // Interrupted (Ctrl-C): the shell's convention, 128 + the signal.
       result.exit_code = 128 + r.signal;
       result.failures.push_back(fmt::format("stopped by {} before the end: no report (logs in {})",

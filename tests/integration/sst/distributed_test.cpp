@@ -212,7 +212,41 @@ TEST(DistributedSst, InterruptedRunStopsEveryComponent) {
   }
   EXPECT_EQ(names.size(), 6U) << err;
   EXPECT_EQ(err.find("SIGKILL"), std::string::npos) << err;
-  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  // No report, but the logs of the interrupted run, visible; nothing hidden is left.
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "report.json"));
+  EXPECT_TRUE(fs::exists(dir.path() / "out" / "logs" / "launch.log"));
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
+}
+
+// A component that fails at start fails the run with its own error line and the in-process exit
+// code: the dog brain's parse error of a bad model (file:line), exit 65, not "heartbeat lost".
+TEST(DistributedSst, ComponentFailingAtStartFailsTheRunWithItsOwnError) {
+  const TempDir dir;
+  const std::string model = std::string(ETHOARENA_SOURCE_DIR) + "/tests/data/sst/bad/dog.model";
+  Process inprocess({Bin("ethoarena"), "sst", "run", "--inprocess", "--model", model, "--out",
+                     (dir.path() / "in").string()},
+                    {}, dir.path(), "sst_inprocess");
+  const auto in_st = inprocess.wait(60s);
+  ASSERT_TRUE(in_st);
+  Process run({Bin("ethoarena"), "sst", "run", "--domain", "231", "--frame-rate", "0", "--model",
+               model, "--out", (dir.path() / "out").string()},
+              {}, dir.path(), "sst_bad_model");
+  const auto st = run.wait(90s);
+  ASSERT_TRUE(st) << run.err();
+  EXPECT_TRUE(st->exited);
+  EXPECT_EQ(st->code, 65) << run.err();
+  EXPECT_EQ(st->code, in_st->code);
+  const std::string err = run.err();
+  EXPECT_NE(err.find("'dog_brain' failed at start: [dog_brain] error: " + model + ":3"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("unknown statement 'stat'"), std::string::npos) << err;
+  EXPECT_EQ(err.find("heartbeat lost"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "report.json"));
+  EXPECT_TRUE(fs::exists(dir.path() / "out" / "logs" / "dog_brain.log"));
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
 }
 
 TEST(DistributedSst, LateJoinerGetsEveryDeviceAtOnce) {

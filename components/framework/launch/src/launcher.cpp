@@ -38,6 +38,7 @@ struct Child {
   bool running = false;
   bool done = false;  ///< ended and will not come back (exited 0, or failed and not required)
   bool seen_alive = false;
+  bool seen_active = false;  ///< its heartbeat said `active` (it got past its start)
   bool silent = false;  ///< its heartbeat is stale (reported once, until it is heard again)
   SteadyClock::time_point started{};
   std::string kill_reason;  ///< set when the launcher killed it (hung, never started)
@@ -189,6 +190,7 @@ struct Launcher::State {
     c.running = true;
     c.done = false;
     c.seen_alive = false;
+    c.seen_active = false;
     c.silent = false;
     c.kill_reason.clear();
     c.started = SteadyClock::now();
@@ -222,7 +224,17 @@ struct Launcher::State {
     const std::string why = c.kill_reason.empty() ? describe_status(status) : c.kill_reason;
     const std::string name = c.spec->qualified_name();
     log(fmt::format("launch: '{}' {}", name, why));
-    exits.push_back(ComponentExit{name, ok, why});
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const bool at_start = monitor && !c.seen_active && c.kill_reason.empty() && code > 0;
+    exits.push_back(ComponentExit{name, ok, why, code, at_start});
+    if (at_start && options.fail_on_start_error) {
+      c.done = true;
+      fail(c, fmt::format("{} at start", why));
+      end(exit_code::kFailure, failed_reason);
+      outcome->start_error_code = code;
+      outcome->start_error = last_output_line(c);
+      return;
+    }
     const bool restart = c.spec->restart == RestartPolicy::kAlways ||
                          (c.spec->restart == RestartPolicy::kOnFailure && !ok);
     if (restart && c.restarts < c.spec->max_restarts) {
@@ -240,6 +252,23 @@ struct Launcher::State {
       return;
     }
     end(exit_code::kFailure, failed_reason);
+  }
+
+  // The last non-empty line `c` printed (its log file's last 4 KiB); empty without a log_dir.
+  std::string last_output_line(const Child& c) const {
+    if (options.log_dir.empty()) return {};
+    const int fd = ::open((options.log_dir / (c.spec->name + ".log")).c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return {};
+    const Fd file(fd);
+    const off_t size = ::lseek(fd, 0, SEEK_END);
+    const off_t from = std::max<off_t>(0, size - 4096);
+    std::string tail(static_cast<std::size_t>(size - from), '\0');
+    const ssize_t n = ::pread(fd, tail.data(), tail.size(), from);
+    tail.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+    while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r' || tail.back() == ' '))
+      tail.pop_back();
+    const auto nl = tail.rfind('\n');
+    return nl == std::string::npos ? tail : tail.substr(nl + 1);
   }
 
   void end(int code, const std::string& reason) {
@@ -266,6 +295,7 @@ struct Launcher::State {
           if (c.silent) log(fmt::format("launch: '{}' is heard again", c.spec->qualified_name()));
           c.seen_alive = true;
           c.silent = false;
+          if (peer.state == rt::LifecycleState::kActive) c.seen_active = true;
         } else if (peer.liveness == rt::Liveness::kStale && c.seen_alive && !c.silent) {
           log(fmt::format("launch: '{}' is silent (no heartbeat for {:.1f} s; hung after {:.1f} s)",
                           c.spec->qualified_name(), peer.age_s,

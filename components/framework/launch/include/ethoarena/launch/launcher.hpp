@@ -34,6 +34,10 @@ struct LaunchResult {
   std::string reason;  ///< why it ended ("done", "exited with code 3", "heartbeat lost", …)
   std::vector<std::string> failures;  ///< every failure: "component 'x' killed by signal 9 (…)"
   int signal = 0;  ///< the signal (SIGINT, SIGTERM) that stopped the launch, if one did
+  /// With LaunchOptions::fail_on_start_error: the exit code of the component that failed at start
+  /// (0: none did) and the last line it printed (its own error, e.g. "file:12: …").
+  int start_error_code = 0;
+  std::string start_error;
 };
 
 struct LaunchOptions {
@@ -56,6 +60,11 @@ struct LaunchOptions {
   /// the launcher cannot reach the components over DDS (e.g. they run in other network
   /// namespaces); exits are always watched.
   bool watch_heartbeats = true;
+  /// A component that exits with a non-zero code before its heartbeat ever said `active` (it
+  /// failed at start: a bad input file, a usage error) ends the launch at once, required or not
+  /// and whatever its restart policy; LaunchResult then names its exit code and its last output
+  /// line (from `log_dir`). Needs watch_heartbeats.
+  bool fail_on_start_error = false;
 };
 
 /// One component exit seen by a supervision step.
@@ -63,6 +72,9 @@ struct ComponentExit {
   std::string name;    ///< qualified name
   bool ok = false;     ///< exited with 0 and the launcher did not kill it
   std::string reason;  ///< "exited with code 3", "killed by signal 9 (Killed)", …
+  int code = -1;       ///< its exit code (-1: killed by a signal)
+  /// It exited non-zero before its heartbeat said `active` (heartbeats watched only).
+  bool at_start = false;
 };
 
 class Launcher {
