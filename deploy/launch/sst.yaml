@@ -4,8 +4,20 @@
 # frames_out, frame_rate, clock (lockstep|realtime), sync (the same, for the arena). By hand:
 #   ethoarena launch deploy/launch/sst.yaml --domain 42 --set seed=1 --set clock=lockstep …
 # In lock-step mode the arena is the clock master; the others answer every tick.
+# `ethoarena launch deploy/launch/sst.yaml --show-args` lists the arguments below; each has a
+# default, so `--check` works without any --set.
 # deploy/docker-compose.yml runs the same components as containers (a test keeps the two in step).
 launch: sst
+args:
+  seed: {default: "1", description: "random seed (as ethoarena sst run --seed)"}
+  scenario: {default: "", description: "scenario file (empty: scenes/sst/standard.scenario)"}
+  profile: {default: "", description: "dog profile (empty: scenes/sst/profiles/typical.profile)"}
+  model: {default: "", description: "dog model file (empty: scenes/sst/dog.model)"}
+  out: {default: "", description: "report directory the observer writes (empty: publish only)"}
+  frames_out: {default: "", description: "directory for the arena's PNG frames (empty: none)"}
+  frame_rate: {default: "1", description: "frames per simulated second"}
+  clock: {default: lockstep, description: "lockstep (as fast as possible) or realtime"}
+  sync: {default: lockstep, description: "the arena's clock: the same as clock"}
 dds_config: ../cyclonedds/loopback.xml
 startup_timeout: 20            # first heartbeat; generous for a loaded machine
 components:

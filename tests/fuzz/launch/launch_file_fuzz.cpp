@@ -22,5 +22,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)ethoarena::launch::parse_launch_text(text, "fuzz.yaml", options);
   } catch (const ethoarena::Error&) {
   }
+  // Once more without values: a file with `args:` then runs on its defaults (with the values
+  // above, an argument it does not declare stops it early).
+  options.variables.clear();
+  try {
+    const auto spec = ethoarena::launch::parse_launch_text(text, "fuzz.yaml", options);
+    (void)ethoarena::launch::describe_arguments(spec.args);
+  } catch (const ethoarena::Error&) {
+  }
   return 0;
 }

@@ -31,3 +31,12 @@ ethoarena_gtest(dds_defaults_tests
   LABELS integration
   PROPERTIES TIMEOUT 120)
 add_dependencies(dds_defaults_tests ethoarena ethoarena-pong)
+
+# Launch-file arguments (`args:`): the parser, and `ethoarena launch --show-args/--check` (no DDS).
+ethoarena_gtest(launch_args_tests
+  SOURCES launch_args_test.cpp
+  LIBS ethoarena_launch_file ethoarena_test_support
+  LABELS integration
+  PROPERTIES TIMEOUT 60)
+add_dependencies(launch_args_tests ethoarena ethoarena-ping ethoarena-pong ethoarena-arena
+  ethoarena-dog-brain ethoarena-cyberdevice ethoarena-observer)

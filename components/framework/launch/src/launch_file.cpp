@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -21,11 +22,20 @@
 #include <sstream>
 #include <system_error>
 
+#include "ethoarena/common/printable.hpp"
+
 extern char** environ;
 
 namespace ethoarena::launch {
 namespace {
 namespace fs = std::filesystem;
+
+// fs::absolute without a throw (it may fail on a name the kernel refuses): the path as given.
+fs::path absolute_path(const fs::path& p) {
+  std::error_code ec;
+  fs::path a = fs::absolute(p, ec);
+  return ec ? p : a;
+}
 
 SourceLocation at(const fs::path& file, const YAML::Node& node) {
   const YAML::Mark m = node.Mark();
@@ -258,11 +268,11 @@ std::optional<fs::path> find_binary(const std::string& binary, const fs::path& b
                                     const ParseOptions& o) {
   if (binary.find('/') != std::string::npos) {
     const fs::path p = fs::path(binary).is_absolute() ? fs::path(binary) : base / binary;
-    if (executable(p)) return fs::absolute(p).lexically_normal();
+    if (executable(p)) return absolute_path(p).lexically_normal();
     return std::nullopt;
   }
   for (const auto& dir : o.search_path) {
-    if (executable(dir / binary)) return fs::absolute(dir / binary).lexically_normal();
+    if (executable(dir / binary)) return absolute_path(dir / binary).lexically_normal();
   }
   if (const char* path = std::getenv("PATH")) {
     std::stringstream ss(path);
@@ -278,9 +288,9 @@ std::string components_in(const std::vector<fs::path>& dirs) {
   std::set<std::string> names;
   for (const auto& dir : dirs) {
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-      const std::string n = e.path().filename().string();
-      if (n.rfind("ethoarena-", 0) == 0 && executable(e.path())) names.insert(n);
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string n = it->path().filename().string();
+      if (n.rfind("ethoarena-", 0) == 0 && executable(it->path())) names.insert(n);
     }
   }
   return names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "));
@@ -368,7 +378,7 @@ ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, cons
   c.name = value(node["name"], "name");
   if (node["namespace"]) c.ns = value(node["namespace"], "namespace");
   c.binary = value(binary_node, "binary");
-  const auto path = o.resolve_binaries ? find_binary(c.binary, fs::absolute(file).parent_path(), o)
+  const auto path = o.resolve_binaries ? find_binary(c.binary, absolute_path(file).parent_path(), o)
                                        : std::optional<fs::path>(c.binary);
   if (!path) {
     std::string dirs;
@@ -446,16 +456,116 @@ ComponentSpec parse_component(const fs::path& file, const YAML::Node& node, cons
 
 namespace {
 
+// `args:` (LaunchArgument): a mapping of names to a default (a scalar), to nothing (required), or
+// to {default, description}. Its own function: the rest of the file only sees the variables.
+std::vector<LaunchArgument> read_arguments(const YAML::Node& root, const fs::path& file) {
+  std::vector<LaunchArgument> out;
+  const YAML::Node section = root["args"];
+  if (!section || section.IsNull()) return out;
+  if (!section.IsMap())
+    fail(file, section, "args must be a mapping of name: default (or name: {default, description})");
+  for (const auto& kv : section) {
+    LaunchArgument a;
+    a.name = kv.first.Scalar();
+    a.where = at(file, kv.first);
+    const bool valid_name =
+        !a.name.empty() && a.name.size() <= kMaxArgumentName &&
+        std::all_of(a.name.begin(), a.name.end(),
+                    [](char ch) {
+                      return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_';
+                    }) &&
+        std::isdigit(static_cast<unsigned char>(a.name.front())) == 0;
+    if (!valid_name) {
+      fail(file, kv.first,
+           fmt::format("argument name '{}' must be letters, digits and '_' (not first a digit), at "
+                       "most {} characters",
+                       printable(a.name.substr(0, kMaxArgumentName + 1)), kMaxArgumentName));
+    }
+    const YAML::Node& v = kv.second;
+    if (v.IsScalar()) {
+      a.default_value = v.Scalar();
+    } else if (v.IsMap()) {
+      check_keys(file, v, {"default", "description"}, fmt::format("argument '{}'", a.name));
+      if (const auto d = v["default"]; d && !d.IsNull())
+        a.default_value = scalar(file, d, fmt::format("the default of argument '{}'", a.name));
+      if (const auto d = v["description"]; d && !d.IsNull())
+        a.description = scalar(file, d, fmt::format("the description of argument '{}'", a.name));
+    } else if (!v.IsNull()) {
+      fail(file, v, fmt::format("argument '{}' must be a default value or {{default, description}}",
+                                a.name));
+    }
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+// The variables of a launch: --set values over the declared defaults. Where the file declares
+// arguments, a value for an undeclared one is a mistake (a typo would silently be ignored).
+std::map<std::string, std::string> argument_values(const std::vector<LaunchArgument>& args,
+                                                   const fs::path& file,
+                                                   const std::map<std::string, std::string>& set) {
+  std::map<std::string, std::string> vars;
+  for (const auto& a : args) {
+    if (a.default_value) vars[a.name] = *a.default_value;
+  }
+  if (!args.empty()) {
+    for (const auto& [name, value] : set) {
+      const bool declared = std::any_of(args.begin(), args.end(),
+                                        [&](const LaunchArgument& a) { return a.name == name; });
+      if (!declared) {
+        std::vector<std::string> names;
+        for (const auto& a : args)
+          names.push_back(a.name);
+        throw Error(ErrorCategory::kUsage, SourceLocation{file.string()},
+                    fmt::format("no argument '{}' in the launch file (its arguments: {}; "
+                                "`ethoarena launch {} --show-args`)",
+                                printable(name), fmt::join(names, ", "), file.string()));
+      }
+    }
+  }
+  for (const auto& [name, value] : set)
+    vars[name] = value;
+  return vars;
+}
+
+}  // namespace
+
+std::string describe_arguments(const std::vector<LaunchArgument>& args) {
+  if (args.empty()) return "This launch file declares no arguments.\n";
+  std::string out = "Arguments (set with --set NAME=VALUE or NAME:=VALUE):\n";
+  for (const auto& a : args) {
+    out += fmt::format("\n    '{}':\n", a.name);
+    if (!a.description.empty()) out += fmt::format("        {}\n", a.description);
+    out += a.default_value ? fmt::format("        (default: '{}')\n", *a.default_value)
+                           : std::string("        (required)\n");
+  }
+  return out;
+}
+
+namespace {
+
+LaunchSpec read_body(const YAML::Node& root, const fs::path& file, const ParseOptions& options,
+                     LaunchSpec spec);
+
 LaunchSpec read_spec(const YAML::Node& root, const fs::path& file, const ParseOptions& options) {
   if (!root.IsMap())
     throw Error(ErrorCategory::kParse, at(file, root),
                 "a launch file is a mapping with 'components'");
-  check_keys(
-      file, root,
-      {"launch", "domain", "dds_config", "grace_period", "startup_timeout", "main", "components"},
-      "the launch file");
+  check_keys(file, root,
+             {"launch", "args", "domain", "dds_config", "grace_period", "startup_timeout", "main",
+              "components"},
+             "the launch file");
   LaunchSpec spec;
   spec.file = file;
+  spec.args = read_arguments(root, file);
+  // From here on ${…} are the --set values over the declared defaults.
+  ParseOptions with_args = options;
+  with_args.variables = argument_values(spec.args, file, options.variables);
+  return read_body(root, file, with_args, std::move(spec));
+}
+
+LaunchSpec read_body(const YAML::Node& root, const fs::path& file, const ParseOptions& options,
+                     LaunchSpec spec) {
   if (const auto n = root["launch"]) spec.name = scalar(file, n, "launch");
   if (const auto d = root["domain"]) {
     spec.domain = integer(file, d, "domain", 0, kMaxDomainId, options.variables);
@@ -466,14 +576,14 @@ LaunchSpec read_spec(const YAML::Node& root, const fs::path& file, const ParseOp
       spec.dds_config = s;
     } else {
       const fs::path p =
-          fs::path(s).is_absolute() ? fs::path(s) : fs::absolute(file).parent_path() / s;
+          fs::path(s).is_absolute() ? fs::path(s) : absolute_path(file).parent_path() / s;
       std::error_code ec;  // e.g. ENAMETOOLONG: reported like a missing file, never thrown
       if (!fs::exists(p, ec) || ec) {
         fail(file, c,
              fmt::format("dds_config '{}' does not exist{}", p.string(),
                          ec ? fmt::format(" ({})", ec.message()) : std::string{}));
       }
-      spec.dds_config = "file://" + fs::absolute(p).lexically_normal().string();
+      spec.dds_config = "file://" + absolute_path(p).lexically_normal().string();
     }
   }
   if (const auto g = root["grace_period"])
@@ -537,7 +647,9 @@ std::vector<std::string> declared_parameters(const fs::path& binary) {
   return names;
 }
 
-LaunchSpec parse_launch_file(const fs::path& file, const ParseOptions& options) {
+namespace {
+// The file's text, at most limits.max_bytes + 1 bytes of it (load_bounded refuses more).
+std::string read_bounded(const fs::path& file, const LaunchFileLimits& limits) {
   std::error_code ec;
   if (fs::is_directory(file, ec))
     throw Error(ErrorCategory::kIo, SourceLocation{file.string()},
@@ -546,12 +658,31 @@ LaunchSpec parse_launch_file(const fs::path& file, const ParseOptions& options) 
   if (!in)
     throw Error(ErrorCategory::kIo, SourceLocation{file.string()}, "cannot read launch file");
   // Read at most one byte past the limit: a huge file is refused without reading it whole.
-  std::string text(options.limits.max_bytes + 1, '\0');
+  std::string text(limits.max_bytes + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad())
     throw Error(ErrorCategory::kIo, SourceLocation{file.string()}, "cannot read launch file");
   text.resize(static_cast<std::size_t>(in.gcount()));
-  return parse_launch_text(text, file, options);
+  return text;
+}
+}  // namespace
+
+LaunchSpec parse_launch_file(const fs::path& file, const ParseOptions& options) {
+  return parse_launch_text(read_bounded(file, options.limits), file, options);
+}
+
+std::vector<LaunchArgument> read_launch_arguments(const fs::path& file,
+                                                  const LaunchFileLimits& limits) {
+  const YAML::Node root = load_bounded(read_bounded(file, limits), file, limits);
+  try {
+    if (!root.IsMap())
+      throw Error(ErrorCategory::kParse, at(file, root),
+                  "a launch file is a mapping with 'components'");
+    return read_arguments(root, file);
+  } catch (const YAML::Exception& e) {
+    throw Error(ErrorCategory::kParse,
+                SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
 }
 
 }  // namespace ethoarena::launch

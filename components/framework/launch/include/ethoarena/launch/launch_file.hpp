@@ -52,8 +52,25 @@ struct ComponentSpec {
   [[nodiscard]] std::string qualified_name() const { return ns.empty() ? name : ns + "/" + name; }
 };
 
+/// One entry of the launch file's `args:` section (as `DeclareLaunchArgument` in ROS 2 launch):
+/// a name usable as `${name}`, its default (none: it must be given) and what it means.
+///     args:
+///       seed: 1                                        # default only
+///       clock: {default: lockstep, description: "lockstep or realtime"}
+///       out: {description: "report directory"}         # required
+struct LaunchArgument {
+  std::string name;
+  std::optional<std::string> default_value;
+  std::string description;
+  SourceLocation where;
+};
+
+/// Longest argument name accepted in `args:` (docs/launch.md, "Arguments").
+inline constexpr std::size_t kMaxArgumentName = 64;
+
 struct LaunchSpec {
   std::filesystem::path file;
+  std::vector<LaunchArgument> args;  ///< the `args:` section, in file order
   std::string name;  ///< optional `launch:` name
   std::optional<int> domain;
   std::optional<std::string> dds_config;  ///< a CYCLONEDDS_URI value (file:// URI or XML)
@@ -103,5 +120,13 @@ struct ParseOptions {
 [[nodiscard]] LaunchSpec parse_launch_text(const std::string& text,
                                            const std::filesystem::path& file,
                                            const ParseOptions& options);
+
+/// Only the `args:` section of a launch file (`ethoarena launch FILE --show-args`): nothing is
+/// substituted or looked up, so it works before any value is known. Errors as parse_launch_file.
+[[nodiscard]] std::vector<LaunchArgument> read_launch_arguments(const std::filesystem::path& file,
+                                                                const LaunchFileLimits& limits = {});
+/// The `--show-args` text: one block per argument with its description and default (or
+/// "required").
+[[nodiscard]] std::string describe_arguments(const std::vector<LaunchArgument>& args);
 
 }  // namespace ethoarena::launch
