@@ -93,6 +93,8 @@ services:
       - --param
       - "scenario=${ETHOARENA_SCENARIO:-/opt/ethoarena/scenes/sst/standard.scenario}"
       - --param
+      - "model=${ETHOARENA_MODEL:-/opt/ethoarena/scenes/sst/dog.model}"
+      - --param
       - out=/out/sst
   arena:
     <<: *component

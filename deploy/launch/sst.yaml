@@ -52,7 +52,7 @@ components:
     executable: ethoarena-observer
     clock: ${clock}
     wait: true
-    params: {seed: "${seed}", scenario: "${scenario}", out: "${out}"}
+    params: {seed: "${seed}", scenario: "${scenario}", model: "${model}", out: "${out}"}
   - name: arena
     executable: ethoarena-arena
     wait: true

@@ -10,6 +10,7 @@
 #include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/writer.hpp"
+#include "ethoarena/sst/dog_model.hpp"
 #include "ethoarena/sst/report.hpp"
 #include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
@@ -70,6 +71,9 @@ void ObserverComponent::declare(runtime::Parameters& p) {
   p.declare("scenario", "",
             "scenario file (default: scenes/sst/standard.scenario), for the episodes");
   p.declare("seed", 1, "seed of the run (recorded in the report)");
+  p.declare("model", "",
+            "dog model file (default: scenes/sst/dog.model): its rule bases are hashed into the "
+            "report's inputs");
   p.declare("dt", 0.1, "control period [s]");
 }
 
@@ -78,6 +82,7 @@ void ObserverComponent::on_configure(runtime::ComponentContext& ctx) {
   out_ = p.get_string("out");
   scenario_path_ = sst::SceneInputs{.scenario = p.get_string("scenario")}.with_defaults().scenario;
   seed_ = static_cast<std::uint64_t>(p.get_int("seed"));
+  model_path_ = sst::SceneInputs{.model = p.get_string("model")}.with_defaults().model;
   dt_ = p.get_double("dt");
   scenario_ = std::make_unique<sst::Scenario>(sst::Scenario::load(scenario_path_));
   observer_ = std::make_unique<sst::Observer>(room_, scenario_->episodes(), scenario_->duration());
@@ -237,6 +242,14 @@ void ObserverComponent::finish(runtime::ComponentContext& ctx) {
   r.secondary_names = secondary_names_;
   r.secondary_values = secondary_values_;
   r.steps = steps_;
+  // Provenance as in process: the files, hashed now; the rule bases are the ones the model names.
+  try {
+    r.inputs = sst::input_files(
+        r.scenario_file, profile_.file, model_path_,
+        sst::DogModel::load(model_path_, profile_, seed_).rule_base_files());
+  } catch (const std::exception& e) {
+    ctx.log(fmt::format("warning: the report's inputs are not recorded: {}", e.what()));
+  }
   watch_peers(true);
   r.lost = lost_;
   for (const auto& l : lost_) {

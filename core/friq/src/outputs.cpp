@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "ethoarena/common/build_info.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/common/svg.hpp"
 
@@ -92,6 +93,16 @@ std::string format_evaluations_csv(const std::vector<ReductionEvaluation>& evalu
   return out;
 }
 
+namespace {
+// summary.json with the program that wrote it (version and commit: provenance, as report.json).
+void write_summary(const StagedOutputDir& out, nlohmann::ordered_json j) {
+  j["program"] = {{"name", "ethoarena"},
+                  {"version", std::string(program_version())},
+                  {"commit", std::string(program_commit())}};
+  write_file_atomically(out.path("summary.json"), j.dump(2) + "\n");
+}
+}  // namespace
+
 void write_training_outputs(const std::filesystem::path& dir, const Problem& problem,
                             const LearnerOptions& options, const ConstructionResult& result,
                             const EvaluationResult& evaluation, const OutputPolicy& policy) {
@@ -121,7 +132,7 @@ void write_training_outputs(const std::filesystem::path& dir, const Problem& pro
   j["weight_threshold"] = options.weight_threshold;
   j["exclude_newest_rule"] = options.exclude_newest_rule;
   j["parameters"] = parameters_json(problem.parameters);
-  write_file_atomically(out.path("summary.json"), j.dump(2) + "\n");
+  write_summary(out, std::move(j));
   svg::write_chart(learning_chart("FRIQ-learning: " + problem.title, result.episodes, true),
                    out.path("learning.svg"));
   out.commit();
@@ -144,7 +155,7 @@ void write_reduction_outputs(const std::filesystem::path& dir, const Problem& pr
   j["rules"] = result.rules.size();
   j["steps"] = result.steps;
   j["reward"] = number_or_null(result.reward);
-  write_file_atomically(out.path("summary.json"), j.dump(2) + "\n");
+  write_summary(out, std::move(j));
   std::vector<double> x, steps, reward, rules, kept;
   std::size_t current = result.evaluations.empty() ? 0 : result.evaluations.front().rules;
   for (const auto& e : result.evaluations) {
@@ -182,7 +193,7 @@ void write_baseline_outputs(const std::filesystem::path& dir, const Problem& pro
   j["gamma"] = options.gamma;
   j["epsilon"] = options.epsilon;
   j["seed"] = options.seed;
-  write_file_atomically(out.path("summary.json"), j.dump(2) + "\n");
+  write_summary(out, std::move(j));
   svg::write_chart(learning_chart("Discrete SARSA: " + problem.title, result.episodes, false),
                    out.path("learning.svg"));
   out.commit();

@@ -439,4 +439,13 @@ DogCommand DogModel::step(const Snapshot& view, double dt) {
   return fuse(view, dt);
 }
 
+std::vector<std::string> DogModel::rule_base_files() const {
+  std::vector<std::string> files;
+  for (const auto& rule : secondary_rules_)
+    files.push_back(rule->source());
+  for (std::size_t i = 0; i < automaton_.state_names().size(); ++i)
+    files.push_back(automaton_.transition(i).source());
+  return files;
+}
+
 }  // namespace ethoarena::sst

@@ -1,5 +1,7 @@
 #include "ethoarena/sst/in_process_run.hpp"
 
+#include "ethoarena/common/sha256.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -23,6 +25,10 @@ InProcessRun::InProcessRun(RunOptions options)
                 fmt::format("control period {} s must lie in (0, 1]", options_.dt));
   }
   dog_.automaton().enable_trace(options_.record);
+  if (options_.record) {
+    inputs_ = input_files(scenario_->file(), options_.profile.file, options_.model.string(),
+                          dog_.rule_base_files());
+  }
 }
 
 bool InProcessRun::step() {
@@ -47,6 +53,21 @@ bool InProcessRun::step() {
   return true;
 }
 
+std::vector<InputFile> input_files(const std::string& scenario, const std::string& profile_file,
+                                   const std::string& model_file,
+                                   const std::vector<std::string>& rule_bases) {
+  std::vector<InputFile> out;
+  const auto add = [&out](const char* role, const std::string& file) {
+    if (!file.empty()) out.push_back({role, file, sha256_file(file)});
+  };
+  add("scenario", scenario);
+  add("profile", profile_file);
+  add("model", model_file);
+  for (const auto& f : rule_bases)
+    add("rule_base", f);
+  return out;
+}
+
 RunResult InProcessRun::run() {
   while (step()) {
   }
@@ -55,6 +76,7 @@ RunResult InProcessRun::run() {
 
 RunResult InProcessRun::result() const {
   RunResult r;
+  r.inputs = inputs_;
   r.scenario_file = scenario_->file();
   r.profile = dog_.profile();
   r.seed = options_.seed;

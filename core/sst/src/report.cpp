@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "ethoarena/common/build_info.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/common/svg.hpp"
 
@@ -96,7 +98,9 @@ std::string report_json(const RunResult& r) {
   using J = nlohmann::ordered_json;
   J j;
   j["format"] = "ethoarena.sst.report/1";
-  j["program"] = {{"name", "ethoarena"}, {"version", ETHOARENA_VERSION}};
+  j["program"] = {{"name", "ethoarena"},
+                  {"version", std::string(program_version())},
+                  {"commit", std::string(program_commit())}};
   j["scenario"] = r.scenario_file;
   j["profile"] = {{"name", r.profile.name},
                   {"file", r.profile.file},
@@ -105,6 +109,13 @@ std::string report_json(const RunResult& r) {
                   {"attachment", r.profile.attachment}};
   j["seed"] = r.seed;
   j["dt_s"] = r.dt;
+  // Provenance: every file the run read with its content hash (an edited rule base shows here).
+  if (!r.inputs.empty()) {
+    J inputs = J::array();
+    for (const auto& f : r.inputs)
+      inputs.push_back({{"role", f.role}, {"file", f.file}, {"sha256", f.sha256}});
+    j["inputs"] = inputs;
+  }
   J sec = J::object();
   for (std::size_t i = 0; i < r.secondary_names.size(); ++i)
     sec[r.secondary_names[i]] = r3(r.secondary_values[i]);
@@ -123,7 +134,8 @@ std::string report_json(const RunResult& r) {
 
 std::string report_text(const RunResult& r) {
   std::string out;
-  out += fmt::format("Strange Situation Test — ethoarena {}\n", ETHOARENA_VERSION);
+  out += fmt::format("Strange Situation Test — ethoarena {} (commit {})\n", program_version(),
+                     program_commit().substr(0, 12));
   out += fmt::format(
       "scenario {}\nprofile  {} (anxiety {:.2f}, acceptance {:.2f}, attachment {:.2f})\nseed     "
       "{}\n\n",
@@ -267,42 +279,202 @@ std::string plan_view_svg(const RunResult& r, const Room& room) {
   return c.str();
 }
 
+namespace {
+
+// Text widths for layout: sans-serif averages about 0.6 em per character; the pictures reserve at
+// least that much so that no label runs past the picture (tests check it with the same rule).
+double text_width(std::string_view text, double size) {
+  return static_cast<double>(text.size()) * size * 0.6;
+}
+
+// The state panels of states.svg: the groups of the dissertation's Fig. 32 first; every other state
+// of the trace joins the panel it names, or the last one, so that no state is left out.
+std::vector<std::pair<std::string, std::vector<std::string>>> state_panels(
+    const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> panels = {
+      {"Fig. 32 states", {"DogExploresTheRoom", "DogGoesToOwner", "DogGoesToDoor",
+                          "DogMissTheOwner", "DogAnxietyLevel"}},
+      {"social", {"DogGreetsOwner", "DogGreetsStranger", "DogGoesToStranger", "DogFollowsStranger",
+                  "DogAcceptsPetting"}},
+      {"play and stress", {"DogPlayMoodWithOwner", "DogPlayMoodWithStranger", "DogGoesToToy",
+                           "DogRunsInCircles", "DogPassivity"}}};
+  std::vector<std::string> listed;
+  for (auto& [title, states] : panels) {
+    std::erase_if(states, [&](const std::string& n) {
+      return std::find(names.begin(), names.end(), n) == names.end();
+    });
+    listed.insert(listed.end(), states.begin(), states.end());
+  }
+  std::vector<std::string> other;
+  for (const auto& n : names) {
+    if (std::find(listed.begin(), listed.end(), n) == listed.end()) other.push_back(n);
+  }
+  if (!other.empty()) panels.emplace_back("other states", other);
+  std::erase_if(panels, [](const auto& p) { return p.second.empty(); });
+  return panels;
+}
+
+// Episode bands behind a plot: alternating shades, the episode's number and label on top.
+void episode_bands(svg::Canvas& c, const RunResult& r, double x0, double y0, double w, double h,
+                   double t_end, bool labels) {
+  for (std::size_t k = 0; k < r.episodes.size(); ++k) {
+    const auto& e = r.episodes[k];
+    const double a = x0 + e.start_s / t_end * w;
+    const double b = x0 + std::min(e.start_s + e.duration_s, t_end) / t_end * w;
+    c.rect(a, y0, b - a, h,
+           {.stroke = "none", .fill = k % 2 == 0 ? "#f2f2f2" : "#e4e4ea", .stroke_width = 0});
+    if (!labels) continue;
+    // The label only where it fits in the band; the number always.
+    const std::string full = fmt::format("{} {}", e.episode, e.label);
+    const std::string text = text_width(full, 9) <= b - a - 4 ? full : std::to_string(e.episode);
+    c.text((a + b) / 2, y0 - 4, text, 9, "middle", "#333");
+  }
+}
+
+}  // namespace
+
 std::string states_svg(const RunResult& r) {
-  svg::Chart chart;
-  chart.title =
-      fmt::format("Automaton states over time — profile {}, seed {}", r.profile.name, r.seed);
-  const std::vector<std::vector<std::string>> groups = {
-      {"DogExploresTheRoom", "DogGoesToOwner", "DogGoesToDoor", "DogMissTheOwner",
-       "DogAnxietyLevel"},
-      {"DogGreetsOwner", "DogGreetsStranger", "DogGoesToStranger", "DogAcceptsPetting"},
-      {"DogPlayMoodWithOwner", "DogPlayMoodWithStranger", "DogGoesToToy", "DogRunsInCircles",
-       "DogPassivity"}};
-  const std::vector<std::string> titles = {"Fig. 32 states", "social", "play and stress"};
   const auto& names = r.trace.names();
+  const auto panels = state_panels(names);
+  constexpr double kLeft = 60, kTop = 58, kPanelH = 170, kGap = 46, kLegendLine = 16;
+  constexpr double kPlotW = 900, kLegendFont = 11, kBottom = 40;
+  double legend_w = 0;
+  for (const auto& [title, states] : panels) {
+    for (const auto& n : states)
+      legend_w = std::max(legend_w, text_width(n, kLegendFont));
+  }
+  const double width = kLeft + kPlotW + 12 + 24 + legend_w + 16;
+  const double height = kTop + static_cast<double>(panels.size()) * (kPanelH + kGap) + kBottom;
+  svg::Canvas c(width, height);
+  const std::string title =
+      fmt::format("Automaton states over time — profile {}, seed {}", r.profile.name, r.seed);
+  c.text(std::max(width / 2, text_width(title, 15) / 2 + 4), 20, title, 15, "middle");
+  const double t_end =
+      r.trace.size() > 0 ? std::max(r.trace.time(r.trace.size() - 1), 1e-9)
+                         : (r.episodes.empty() ? 1.0
+                                               : r.episodes.back().start_s +
+                                                     r.episodes.back().duration_s);
   // Thin the series to at most ~2000 points per line; the picture does not need more.
   const std::size_t stride = std::max<std::size_t>(1, r.trace.size() / 2000);
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    svg::Panel p;
-    p.title = titles[g];
-    p.x_label = "time [s]";
-    p.y_label = "state";
-    p.y_range = std::pair{0.0, 1.0};
-    for (const auto& want : groups[g]) {
-      const auto it = std::find(names.begin(), names.end(), want);
-      if (it == names.end()) continue;
-      const auto idx = static_cast<std::size_t>(it - names.begin());
-      svg::Series s;
-      s.label = want;
-      for (std::size_t i = 0; i < r.trace.size(); i += stride) {
-        s.x.push_back(r3(r.trace.time(i)));
-        s.y.push_back(std::round(r.trace.at(i)[idx] * 1e4) / 1e4);
-      }
-      p.series.push_back(std::move(s));
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const auto& [panel_title, states] = panels[p];
+    const double y0 = kTop + static_cast<double>(p) * (kPanelH + kGap);
+    c.text(kLeft, y0 - 18, panel_title, 13);
+    episode_bands(c, r, kLeft, y0, kPlotW, kPanelH, t_end, true);
+    const svg::Style grid{.stroke = "#cccccc", .stroke_width = 0.6};
+    for (const double v : {0.0, 0.5, 1.0}) {
+      const double y = y0 + kPanelH * (1 - v);
+      c.line(kLeft, y, kLeft + kPlotW, y, grid);
+      c.text(kLeft - 6, y + 4, fmt::format("{}", v), 10, "end");
     }
-    chart.panels.push_back(std::move(p));
+    for (const double t : svg::nice_ticks(0, t_end, 8)) {
+      const double x = kLeft + t / t_end * kPlotW;
+      c.text(x, y0 + kPanelH + 14, fmt::format("{:g}", t), 10, "middle");
+    }
+    c.rect(kLeft, y0, kPlotW, kPanelH, {.stroke = "#444444"});
+    c.text(kLeft + kPlotW / 2, y0 + kPanelH + 30, "time [s]", 11, "middle");
+    c.text(18, y0 + kPanelH / 2, "state", 11, "middle", "black", -90);
+    for (std::size_t si = 0; si < states.size(); ++si) {
+      const auto idx = static_cast<std::size_t>(
+          std::find(names.begin(), names.end(), states[si]) - names.begin());
+      const std::string& colour = svg::palette(si);
+      std::vector<std::pair<double, double>> line;
+      for (std::size_t i = 0; i < r.trace.size(); i += stride) {
+        const double v = std::clamp(std::round(r.trace.at(i)[idx] * 1e4) / 1e4, 0.0, 1.0);
+        line.emplace_back(kLeft + r3(r.trace.time(i)) / t_end * kPlotW, y0 + kPanelH * (1 - v));
+      }
+      c.polyline(line, {.stroke = colour, .stroke_width = 1.4});
+      const double ly = y0 + 12 + kLegendLine * static_cast<double>(si);
+      c.line(kLeft + kPlotW + 12, ly - 4, kLeft + kPlotW + 30, ly - 4,
+             {.stroke = colour, .stroke_width = 2});
+      c.text(kLeft + kPlotW + 36, ly, states[si], kLegendFont);
+    }
   }
-  chart.width = 1100;
-  return svg::render(chart).str();
+  return c.str();
+}
+
+std::string time_budget_svg(const RunResult& r) {
+  // Per episode: a stacked bar of the observer's exclusive classes (they sum to the episode) and,
+  // beside it, the overlapping measures — contact with and proximity to each person.
+  struct Part {
+    const char* label;
+    const char* colour;
+    double EpisodeSummary::*seconds;
+  };
+  static const std::vector<Part> classes = {
+      {"playing", "#2ca02c", &EpisodeSummary::playing_s},
+      {"exploring", "#1f77b4", &EpisodeSummary::exploring_s},
+      {"at the door", "#ff7f0e", &EpisodeSummary::door_s},
+      {"passive", "#7f7f7f", &EpisodeSummary::passive_s}};
+  static const std::vector<Part> beside = {
+      {"contact owner", "#08519c", &EpisodeSummary::contact_owner_s},
+      {"contact stranger", "#a50f15", &EpisodeSummary::contact_stranger_s},
+      {"near owner", "#6baed6", &EpisodeSummary::near_owner_s},
+      {"near stranger", "#fb6a4a", &EpisodeSummary::near_stranger_s}};
+  constexpr double kLeft = 60, kTop = 50, kPlotH = 300, kBar = 34, kThin = 8, kGroupGap = 30;
+  const double group_w = kBar + 4 + static_cast<double>(beside.size()) * (kThin + 2) + kGroupGap;
+  const double plot_w = std::max(1.0, static_cast<double>(r.episodes.size())) * group_w + 10;
+  double legend_w = 0;
+  for (const auto* parts : {&classes, &beside}) {
+    for (const auto& part : *parts)
+      legend_w = std::max(legend_w, 18 + text_width(part.label, 11));
+  }
+  for (const auto& e : r.episodes)
+    legend_w = std::max(legend_w, text_width(fmt::format("{} {}", e.episode, e.label), 10));
+  const double width = kLeft + plot_w + 20 + legend_w + 16;
+  const double legend_h = 8 + 16 * 9 + 48 + 14 * static_cast<double>(r.episodes.size());
+  const double height = std::max(kTop + kPlotH + 40, kTop + legend_h + 10);
+  double y_max = 1;
+  for (const auto& e : r.episodes)
+    y_max = std::max(y_max, e.duration_s);
+  const auto ticks = svg::nice_ticks(0, y_max, 6);
+  if (!ticks.empty()) y_max = std::max(y_max, ticks.back());
+  svg::Canvas c(width, height);
+  const std::string title =
+      fmt::format("Time budget per episode — profile {}, seed {}", r.profile.name, r.seed);
+  c.text(std::max(width / 2, text_width(title, 15) / 2 + 4), 22, title, 15, "middle");
+  const auto sy = [&](double s) { return kTop + kPlotH * (1 - s / y_max); };
+  for (const double t : ticks) {
+    c.line(kLeft, sy(t), kLeft + plot_w, sy(t), {.stroke = "#dddddd", .stroke_width = 0.6});
+    c.text(kLeft - 6, sy(t) + 4, fmt::format("{:g}", t), 10, "end");
+  }
+  c.text(18, kTop + kPlotH / 2, "seconds", 11, "middle", "black", -90);
+  for (std::size_t k = 0; k < r.episodes.size(); ++k) {
+    const auto& e = r.episodes[k];
+    const double x = kLeft + 10 + static_cast<double>(k) * group_w;
+    double bottom = 0;
+    for (const auto& part : classes) {
+      const double v = e.*part.seconds;
+      c.rect(x, sy(bottom + v), kBar, sy(bottom) - sy(bottom + v),
+             {.stroke = "white", .fill = part.colour, .stroke_width = 0.5});
+      bottom += v;
+    }
+    for (std::size_t b = 0; b < beside.size(); ++b) {
+      const double v = e.*beside[b].seconds;
+      const double bx = x + kBar + 4 + static_cast<double>(b) * (kThin + 2);
+      c.rect(bx, sy(v), kThin, sy(0) - sy(v),
+             {.stroke = "none", .fill = beside[b].colour, .stroke_width = 0});
+    }
+    c.text(x + (group_w - kGroupGap) / 2, kTop + kPlotH + 16, fmt::format("ep {}", e.episode), 10,
+           "middle");
+  }
+  c.rect(kLeft, kTop, plot_w, kPlotH, {.stroke = "#444444"});
+  double ly = kTop + 8;
+  const double lx = kLeft + plot_w + 20;
+  c.text(lx, ly, "classes (stacked):", 11);
+  for (const auto* parts : {&classes, &beside}) {
+    if (parts == &beside) c.text(lx, ly += 24, "beside (overlap):", 11);
+    for (const auto& part : *parts) {
+      ly += 16;
+      c.rect(lx, ly - 9, 12, 10, {.stroke = "none", .fill = part.colour, .stroke_width = 0});
+      c.text(lx + 18, ly, part.label, 11);
+    }
+  }
+  // The episodes' labels (longer than a bar group is wide).
+  c.text(lx, ly += 24, "episodes:", 11);
+  for (const auto& e : r.episodes)
+    c.text(lx, ly += 14, fmt::format("{} {}", e.episode, e.label), 10);
+  return c.str();
 }
 
 void write_report(const RunResult& r, const std::filesystem::path& dir,
@@ -313,6 +485,7 @@ void write_report(const RunResult& r, const std::filesystem::path& dir,
   write_file_atomically(out.path("timeline.csv"), timeline_csv(r));
   write_file_atomically(out.path("plan_view.svg"), plan_view_svg(r));
   write_file_atomically(out.path("states.svg"), states_svg(r));
+  write_file_atomically(out.path("time_budget.svg"), time_budget_svg(r));
   out.commit();
 }
 

@@ -1,3 +1,3 @@
 ethoarena_gtest(common_tests
-  SOURCES error_test.cpp svg_test.cpp staged_output_test.cpp printable_test.cpp
+  SOURCES error_test.cpp svg_test.cpp staged_output_test.cpp printable_test.cpp sha256_test.cpp
   LIBS ethoarena_common)

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/common/build_info.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/friq/environments.hpp"
 #include "ethoarena/friq/learner.hpp"
@@ -153,6 +154,9 @@ TEST(FriqOutputs, TrainingDirectoryHasEveryFile) {
   EXPECT_NE(episodes.find("\n1,32,-14310.82378"), std::string::npos) << episodes;
   EXPECT_EQ(parse_rule_base(read_file(dir / "rulebase.csv"), 5), run.rules);
   EXPECT_NE(read_file(dir / "summary.json").find("\"episodes\": 3"), std::string::npos);
+  // Provenance: the program and the commit it was built from.
+  EXPECT_NE(read_file(dir / "summary.json").find("\"commit\": \"" + std::string(program_commit())),
+            std::string::npos);
   EXPECT_NE(read_file(dir / "learning.svg").find("<svg"), std::string::npos);
   std::filesystem::remove_all(dir);
 }

@@ -63,6 +63,7 @@ class ObserverComponent final : public runtime::Component {
 
   std::string out_;
   std::string scenario_path_;
+  std::string model_path_;  ///< for the report's inputs (provenance)
   std::uint64_t seed_ = 1;
   double dt_ = 0.1;
   std::unique_ptr<Topics> topics_;

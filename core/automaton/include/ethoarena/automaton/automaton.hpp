@@ -75,6 +75,10 @@ class Automaton {
   [[nodiscard]] const std::vector<std::string>& state_names() const noexcept {
     return state_names_;
   }
+  /// The transition rule base of a state (by index, as state_index gives it).
+  [[nodiscard]] const TransitionFunction& transition(std::size_t index) const {
+    return *state_defs_.at(index).transition;
+  }
   /// State indices in evaluation order.
   [[nodiscard]] const std::vector<std::size_t>& order() const noexcept { return order_; }
 

@@ -51,6 +51,9 @@ class DogModel {
     return secondary_names_;
   }
   [[nodiscard]] std::vector<double> secondary_values() const;
+  /// Every rule-base file the model loaded (secondary parameters, then states, as listed in the
+  /// model file), as named there relative to it: what a report's provenance hashes.
+  [[nodiscard]] std::vector<std::string> rule_base_files() const;
   /// Value of a named observation or secondary parameter from the last step.
   [[nodiscard]] double input(std::string_view name) const {
     return automaton_.input(automaton_.input_index(name));

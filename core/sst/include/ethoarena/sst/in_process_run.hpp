@@ -46,7 +46,23 @@ struct Tracks {
   std::vector<Vec2> toy;
 };
 
+/// One file a run read, with its content hash (the report's `inputs`: what reproduces the run).
+struct InputFile {
+  std::string role;    ///< scenario, profile, model, rule_base
+  std::string file;    ///< as the run named it
+  std::string sha256;  ///< of its content when the run was set up
+};
+
+/// The files of a run, hashed now: the scenario, the profile (when it came from a file), the dog
+/// model and its rule bases (DogModel::rule_base_files). Throws ethoarena::Error (kIo) for a file
+/// that cannot be read.
+[[nodiscard]] std::vector<InputFile> input_files(const std::string& scenario,
+                                                 const std::string& profile_file,
+                                                 const std::string& model_file,
+                                                 const std::vector<std::string>& rule_bases);
+
 struct RunResult {
+  std::vector<InputFile> inputs;  ///< provenance (empty: not recorded, e.g. sweep points)
   std::string scenario_file;
   Profile profile;
   std::uint64_t seed = 0;
@@ -86,6 +102,7 @@ class InProcessRun {
   Observer observer_;
   Tracks tracks_;
   std::uint64_t steps_ = 0;
+  std::vector<InputFile> inputs_;  ///< hashed when the run is set up (record only)
 };
 
 
