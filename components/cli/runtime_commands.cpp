@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -95,18 +97,75 @@ void topic_list(const DdsOptions& o, bool verbose) {
                  static_cast<int>(participant.domain_id()));
 }
 
+std::string guid_text(const dds_guid_t& g) {
+  std::string out;
+  for (std::size_t i = 0; i < sizeof g.v; ++i)
+    out += fmt::format("{:02x}{}", g.v[i], i % 4 == 3 && i + 1 < sizeof g.v ? "." : "");
+  return out;
+}
+
+// `topic info TOPIC`: its type, and every writer and reader with its QoS (as `ros2 topic info -v`).
+int topic_info(const std::string& topic, const DdsOptions& o) {
+  const rt::SignalWatcher signals{nullptr};
+  const rt::Participant participant = make_participant(o);
+  std::vector<rt::EndpointInfo> found;
+  for (auto& e : rt::discover_endpoints(participant, to_ns(o.timeout_s))) {
+    if (e.topic == topic) found.push_back(std::move(e));
+  }
+  if (found.empty()) {
+    std::fprintf(stderr, "topic info: no writer or reader of '%s' seen in %.1f s on domain %d\n",
+                 topic.c_str(), o.timeout_s, static_cast<int>(participant.domain_id()));
+    return exit_code::kFailure;
+  }
+  std::set<std::string> types;
+  for (const auto& e : found)
+    types.insert(e.type);
+  const auto count = [&](bool writer) {
+    return std::count_if(found.begin(), found.end(),
+                         [&](const rt::EndpointInfo& e) { return e.writer == writer; });
+  };
+  if (o.json) {
+    nlohmann::json j{{"topic", topic}, {"types", types}};
+    for (const bool writer : {true, false}) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const auto& e : found) {
+        if (e.writer == writer)
+          list.push_back({{"participant", guid_text(e.participant)},
+                          {"type", e.type},
+                          {"qos", rt::describe(e.qos)}});
+      }
+      j[writer ? "writers" : "readers"] = list;
+    }
+    std::printf("%s\n", j.dump(2).c_str());
+    return exit_code::kOk;
+  }
+  std::printf("Topic: %s\nType: %s\nWriter count: %ld\nReader count: %ld\n", topic.c_str(),
+              fmt::format("{}", fmt::join(types, ", ")).c_str(), static_cast<long>(count(true)),
+              static_cast<long>(count(false)));
+  if (types.size() > 1)
+    std::printf("warning: the endpoints disagree on the type: they do not match each other\n");
+  for (const bool writer : {true, false}) {
+    for (const auto& e : found) {
+      if (e.writer != writer) continue;
+      std::printf("\n%s\n  participant %s\n  type %s\n  QoS %s\n", writer ? "Writer" : "Reader",
+                  guid_text(e.participant).c_str(), e.type.c_str(), rt::describe(e.qos).c_str());
+    }
+  }
+  return exit_code::kOk;
+}
+
 std::string instance_note(const dds_sample_info_t& info) {
   return info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED ? "disposed" : "no writers";
 }
 
 int topic_echo(const std::string& topic, const DdsOptions& o, long count, double duration_s,
-               bool raw) {
+               bool raw, bool quiet) {
   std::atomic<bool> stop{false};
   rt::SignalWatcher signals{[&stop](int) { stop = true; }};
   const rt::Participant participant = make_participant(o);
   const rt::TypeRegistry registry = raw ? rt::TypeRegistry{} : known_types();
   rt::GenericReader reader(participant, topic, registry, to_ns(o.timeout_s));
-  if (!o.json) {
+  if (!o.json && !quiet) {
     std::fprintf(stderr, "echo: %s [%s]%s, %s\n", topic.c_str(), reader.type_name().c_str(),
                  reader.known_type() ? "" : " (type not known here: serialized CDR shown)",
                  rt::describe(reader.qos()).c_str());
@@ -180,17 +239,23 @@ int topic_hz(const std::string& topic, const DdsOptions& o, double window_s, dou
       sum += g;
     const double mean = sum / static_cast<double>(gaps.size());
     const auto [mn, mx] = std::minmax_element(gaps.begin(), gaps.end());
+    // The gaps' standard deviation (population, as `ros2 topic hz` prints it).
+    double sq = 0;
+    for (const double g : gaps)
+      sq += (g - mean) * (g - mean);
+    const double sd = std::sqrt(sq / static_cast<double>(gaps.size()));
     if (o.json) {
       std::printf("%s\n", nlohmann::json{{"topic", topic},
                                          {"rate_hz", 1.0 / mean},
                                          {"samples", gaps.size()},
                                          {"min_gap_s", *mn},
-                                         {"max_gap_s", *mx}}
+                                         {"max_gap_s", *mx},
+                                         {"std_dev_gap_s", sd}}
                               .dump()
                               .c_str());
     } else {
-      std::printf("average rate: %.3f Hz  min %.2f ms  max %.2f ms  n=%zu\n", 1.0 / mean, *mn * 1e3,
-                  *mx * 1e3, gaps.size());
+      std::printf("average rate: %.3f Hz  min %.2f ms  max %.2f ms  std dev %.2f ms  n=%zu\n",
+                  1.0 / mean, *mn * 1e3, *mx * 1e3, sd * 1e3, gaps.size());
     }
     std::fflush(stdout);
     any_window = true;
@@ -290,6 +355,15 @@ void add_runtime_commands(CLI::App& app, Context& context) {
   }
   {
     auto* cmd = topic->add_subcommand(
+        "info", "Show a topic's type and every writer and reader with its QoS");
+    auto o = std::make_shared<DdsOptions>();
+    auto name = std::make_shared<std::string>();
+    cmd->add_option("topic", *name, "Topic name")->required();
+    add_dds_options(*cmd, *o, 1.5, "Seconds to collect discovery data");
+    cmd->callback([=, &context] { context.exit_code = topic_info(*name, *o); });
+  }
+  {
+    auto* cmd = topic->add_subcommand(
         "echo", "Print samples of a topic (JSON for known types, CDR hex otherwise)");
     auto o = std::make_shared<DdsOptions>();
     auto name = std::make_shared<std::string>();
@@ -301,8 +375,9 @@ void add_runtime_commands(CLI::App& app, Context& context) {
     cmd->add_option("-n,--count", *count, "Exit after this many samples (0 = until Ctrl-C)");
     cmd->add_option("--duration", *duration, "Stop after this many seconds (0 = no limit)");
     cmd->add_flag("--raw", *raw, "Print the serialized CDR (size + hex) even for known types");
-    cmd->callback(
-        [=, &context] { context.exit_code = topic_echo(*name, *o, *count, *duration, *raw); });
+    cmd->callback([=, &context] {
+      context.exit_code = topic_echo(*name, *o, *count, *duration, *raw, context.quiet());
+    });
   }
   {
     auto* cmd = topic->add_subcommand("hz", "Measure the publishing rate of a topic");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "ethoarena/arena/scene_view.hpp"
@@ -197,6 +198,7 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
     if (scenario.actions()[i].time <= 1e-9) first_actions_.push_back(static_cast<std::uint32_t>(i));
   }
   sim_ = std::make_unique<ArenaSim>(seed_, dt_, scenario.duration());
+  episode_marks_ = scenario.episodes();
   room_ = sim_->world().settings().room;
   topics_ = std::make_unique<Topics>(ctx.participant());
   if (tracking_) {
@@ -585,8 +587,22 @@ void ArenaComponent::maybe_render(const sst::Snapshot& view, bool force) {
   f.data._release = false;
   topics_->frame_writer.write(f);
   if (!frames_out_.empty()) {
-    render::write_png(
-        std::filesystem::path(frames_out_) / fmt::format("frame_{:06d}.png", frame_seq_), image);
+    // Each frame carries what it shows (tEXt chunks) and index.csv maps frames to simulated time
+    // and episode (docs/sst.md, "Frames").
+    int episode = 0;
+    for (const auto& m : episode_marks_) {
+      if (m.start <= view.time + 1e-9) episode = m.number;
+    }
+    const std::string name = fmt::format("frame_{:06d}.png", frame_seq_);
+    const std::filesystem::path dir(frames_out_);
+    render::write_png(dir / name, image, 1,
+                      {{"ethoarena:frame", std::to_string(frame_seq_)},
+                       {"ethoarena:step", std::to_string(view.step)},
+                       {"ethoarena:time_s", fmt::format("{:.3f}", view.time)},
+                       {"ethoarena:episode", std::to_string(episode)}});
+    std::ofstream index(dir / "index.csv", std::ios::app);
+    if (frame_seq_ == 0) index << "frame,file,step,time_s,episode\n";
+    index << fmt::format("{},{},{},{:.3f},{}\n", frame_seq_, name, view.step, view.time, episode);
   }
   ++frame_seq_;
 }

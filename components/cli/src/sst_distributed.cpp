@@ -143,7 +143,18 @@ DistributedSstResult SstLaunch::wait(std::chrono::seconds time_limit) {
   std::error_code ec;
   const auto before = fs::last_write_time(out / "report.json", ec);
   const bool had_report = !ec;
-  const launch::LaunchResult r = launcher_->run(time_limit);
+  if (options_.progress) {
+    // Supervised in steps of a second, with progress between them; run() then only finishes.
+    const auto deadline = std::chrono::steady_clock::now() + time_limit;
+    while (!launcher_->outcome() && std::chrono::steady_clock::now() < deadline) {
+      (void)launcher_->supervise(std::chrono::milliseconds(1000));
+      options_.progress(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
+    }
+  }
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+      started_ + time_limit - std::chrono::steady_clock::now());
+  const launch::LaunchResult r = launcher_->run(std::max(left, std::chrono::milliseconds(0)));
   DistributedSstResult result;
   result.exit_code = r.exit_code;
   result.failures = r.failures;

@@ -244,9 +244,9 @@ void ObserverComponent::finish(runtime::ComponentContext& ctx) {
   r.steps = steps_;
   // Provenance as in process: the files, hashed now; the rule bases are the ones the model names.
   try {
-    r.inputs = sst::input_files(
-        r.scenario_file, profile_.file, model_path_,
-        sst::DogModel::load(model_path_, profile_, seed_).rule_base_files());
+    r.inputs =
+        sst::input_files(r.scenario_file, profile_.file, model_path_,
+                         sst::DogModel::load(model_path_, profile_, seed_).rule_base_files());
   } catch (const std::exception& e) {
     ctx.log(fmt::format("warning: the report's inputs are not recorded: {}", e.what()));
   }

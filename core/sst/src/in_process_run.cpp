@@ -1,7 +1,5 @@
 #include "ethoarena/sst/in_process_run.hpp"
 
-#include "ethoarena/common/sha256.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,6 +7,8 @@
 #include <charconv>
 #include <cmath>
 #include <thread>
+
+#include "ethoarena/common/sha256.hpp"
 
 namespace ethoarena::sst {
 

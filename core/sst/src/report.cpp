@@ -292,12 +292,15 @@ double text_width(std::string_view text, double size) {
 std::vector<std::pair<std::string, std::vector<std::string>>> state_panels(
     const std::vector<std::string>& names) {
   std::vector<std::pair<std::string, std::vector<std::string>>> panels = {
-      {"Fig. 32 states", {"DogExploresTheRoom", "DogGoesToOwner", "DogGoesToDoor",
-                          "DogMissTheOwner", "DogAnxietyLevel"}},
-      {"social", {"DogGreetsOwner", "DogGreetsStranger", "DogGoesToStranger", "DogFollowsStranger",
-                  "DogAcceptsPetting"}},
-      {"play and stress", {"DogPlayMoodWithOwner", "DogPlayMoodWithStranger", "DogGoesToToy",
-                           "DogRunsInCircles", "DogPassivity"}}};
+      {"Fig. 32 states",
+       {"DogExploresTheRoom", "DogGoesToOwner", "DogGoesToDoor", "DogMissTheOwner",
+        "DogAnxietyLevel"}},
+      {"social",
+       {"DogGreetsOwner", "DogGreetsStranger", "DogGoesToStranger", "DogFollowsStranger",
+        "DogAcceptsPetting"}},
+      {"play and stress",
+       {"DogPlayMoodWithOwner", "DogPlayMoodWithStranger", "DogGoesToToy", "DogRunsInCircles",
+        "DogPassivity"}}};
   std::vector<std::string> listed;
   for (auto& [title, states] : panels) {
     std::erase_if(states, [&](const std::string& n) {
@@ -350,10 +353,9 @@ std::string states_svg(const RunResult& r) {
       fmt::format("Automaton states over time — profile {}, seed {}", r.profile.name, r.seed);
   c.text(std::max(width / 2, text_width(title, 15) / 2 + 4), 20, title, 15, "middle");
   const double t_end =
-      r.trace.size() > 0 ? std::max(r.trace.time(r.trace.size() - 1), 1e-9)
-                         : (r.episodes.empty() ? 1.0
-                                               : r.episodes.back().start_s +
-                                                     r.episodes.back().duration_s);
+      r.trace.size() > 0
+          ? std::max(r.trace.time(r.trace.size() - 1), 1e-9)
+          : (r.episodes.empty() ? 1.0 : r.episodes.back().start_s + r.episodes.back().duration_s);
   // Thin the series to at most ~2000 points per line; the picture does not need more.
   const std::size_t stride = std::max<std::size_t>(1, r.trace.size() / 2000);
   for (std::size_t p = 0; p < panels.size(); ++p) {
@@ -375,8 +377,8 @@ std::string states_svg(const RunResult& r) {
     c.text(kLeft + kPlotW / 2, y0 + kPanelH + 30, "time [s]", 11, "middle");
     c.text(18, y0 + kPanelH / 2, "state", 11, "middle", "black", -90);
     for (std::size_t si = 0; si < states.size(); ++si) {
-      const auto idx = static_cast<std::size_t>(
-          std::find(names.begin(), names.end(), states[si]) - names.begin());
+      const auto idx = static_cast<std::size_t>(std::find(names.begin(), names.end(), states[si]) -
+                                                names.begin());
       const std::string& colour = svg::palette(si);
       std::vector<std::pair<double, double>> line;
       for (std::size_t i = 0; i < r.trace.size(); i += stride) {
@@ -401,11 +403,10 @@ std::string time_budget_svg(const RunResult& r) {
     const char* colour;
     double EpisodeSummary::*seconds;
   };
-  static const std::vector<Part> classes = {
-      {"playing", "#2ca02c", &EpisodeSummary::playing_s},
-      {"exploring", "#1f77b4", &EpisodeSummary::exploring_s},
-      {"at the door", "#ff7f0e", &EpisodeSummary::door_s},
-      {"passive", "#7f7f7f", &EpisodeSummary::passive_s}};
+  static const std::vector<Part> classes = {{"playing", "#2ca02c", &EpisodeSummary::playing_s},
+                                            {"exploring", "#1f77b4", &EpisodeSummary::exploring_s},
+                                            {"at the door", "#ff7f0e", &EpisodeSummary::door_s},
+                                            {"passive", "#7f7f7f", &EpisodeSummary::passive_s}};
   static const std::vector<Part> beside = {
       {"contact owner", "#08519c", &EpisodeSummary::contact_owner_s},
       {"contact stranger", "#a50f15", &EpisodeSummary::contact_stranger_s},

@@ -1,6 +1,6 @@
 # End-to-end tests of the `ethoarena` CLI verbs: real processes, real files, exit codes.
 ethoarena_gtest(cli_tests
-  SOURCES cli_test.cpp output_safety_test.cpp record_replay_cli_test.cpp
+  SOURCES cli_test.cpp output_safety_test.cpp record_replay_cli_test.cpp ros_tools_cli_test.cpp
   LIBS ethoarena_common ethoarena_recording_format ethoarena_test_support nlohmann_json::nlohmann_json
     fmt::fmt
   LABELS integration)

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "ethoarena/testing/process.hpp"
+#include "ethoarena/testing/udp_port.hpp"
 
 namespace ethoarena::testing {
 namespace {
@@ -201,25 +202,69 @@ TEST_F(CliTest, QuietSstSweepPrintsOnlyTheCsvTable) {
   EXPECT_NE(lines[3].find(",1.000,"), std::string::npos) << lines[3];
 }
 
+// --seeds 1:3: every figure as mean and sample standard deviation over the seeds, equal to what
+// the three single-seed sweeps give; the table's headers are printed whole.
+TEST_F(CliTest, SstSweepOverSeedsReportsMeanAndStandardDeviation) {
+  const auto csv_row = [](const std::string& out) {
+    std::istringstream in(out);
+    std::string header, row;
+    std::getline(in, header);
+    std::getline(in, row);
+    std::map<std::string, double> values;
+    std::istringstream h(header), v(row);
+    for (std::string name, cell; std::getline(h, name, ',') && std::getline(v, cell, ',');) {
+      if (name != "seeds") values[name] = std::stod(cell);
+    }
+    return values;
+  };
+  std::vector<std::map<std::string, double>> single;
+  for (const char* seed : {"1", "2", "3"}) {
+    const Result r = Run({"-q", "sst", "sweep", "--param", "attachment=0.5", "--seed", seed,
+                          "--jobs", "1"},
+                         std::string("seed") + seed);
+    ASSERT_EQ(r.code, 0) << r.err;
+    single.push_back(csv_row(r.out));
+  }
+  const Result r = Run({"-q", "sst", "sweep", "--param", "attachment=0.5", "--seeds", "1:3",
+                        "--jobs", "2"},
+                       "seeds");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find(",seeds,"), std::string::npos) << r.out;
+  const auto stats = csv_row(r.out);
+  for (const char* figure : {"exploring_s", "contact_owner_s", "passive_s"}) {
+    double mean = 0;
+    for (const auto& s : single) mean += s.at(figure) / 3;
+    double sq = 0;
+    for (const auto& s : single) sq += (s.at(figure) - mean) * (s.at(figure) - mean);
+    // The single-seed table rounds to 0.1 s.
+    EXPECT_NEAR(stats.at(std::string(figure) + "_mean"), mean, 0.06) << figure;
+    EXPECT_NEAR(stats.at(std::string(figure) + "_sd"), std::sqrt(sq / 2), 0.1) << figure;
+  }
+  const Result table = Run({"sst", "sweep", "--param", "attachment=0.5", "--seeds", "1:2"}, "table");
+  ASSERT_EQ(table.code, 0) << table.err;
+  for (const char* header : {"door_separation_s", "play_with_stranger_s", "contact_stranger_s"})
+    EXPECT_NE(table.out.find(header), std::string::npos) << header << " cut in\n" << table.out;
+  EXPECT_NE(table.out.find(" ± "), std::string::npos) << table.out;
+  for (const char* bad : {"3:1", "x", "1:100000"}) {
+    EXPECT_EQ(Run({"sst", "sweep", "--param", "attachment=0.5", "--seeds", bad}, "bad").code, 2)
+        << bad;
+  }
+}
+
+// In process there are no frames: --frame-rate is refused there instead of being ignored.
+TEST_F(CliTest, SstRunInProcessRefusesFrameRate) {
+  const Result r = Run({"sst", "run", "--inprocess", "--frame-rate", "2", "--out", Out("f").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--frame-rate needs the distributed run"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Out("f")));
+}
+
 TEST_F(CliTest, SstRunRejectsAProfileOutsideTheUnitInterval) {
   const Result r = Run({"sst", "run", "--inprocess", "--profile", Data("sst/bad/out_of_range.profile"), "--out",
                         Out("bad").string()});
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("out_of_range.profile:"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(Out("bad")));
-}
-
-// A free loopback UDP port (bound and released: the components bind it right after).
-std::uint16_t FreeUdpPort() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  (void)::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t n = sizeof a;
-  (void)::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-  ::close(fd);
-  return ntohs(a.sin_port);
 }
 
 std::vector<nlohmann::json> JsonLines(const std::string& text) {

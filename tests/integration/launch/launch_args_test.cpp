@@ -74,8 +74,9 @@ TEST_F(LaunchArgs, DefaultsFillTheVariablesAndSetValuesOverrideThem) {
 }
 
 TEST_F(LaunchArgs, RequiredArgumentWithoutValueIsAnErrorAtItsUse) {
-  const auto file = Write("r.yaml", "args:\n  out:\ncomponents:\n  - name: x\n    binary: "
-                                    "ethoarena-pong\n    params: {out: \"${out}\"}\n");
+  const auto file = Write("r.yaml",
+                          "args:\n  out:\ncomponents:\n  - name: x\n    binary: "
+                          "ethoarena-pong\n    params: {out: \"${out}\"}\n");
   try {
     (void)parse_launch_file(file, NoBinaries());
     ADD_FAILURE() << "no error";
@@ -101,11 +102,11 @@ TEST_F(LaunchArgs, ValueForAnUndeclaredArgumentIsAUsageErrorNamingTheDeclaredOne
 TEST_F(LaunchArgs, BadArgumentSectionsAreErrorsWithLineAndColumn) {
   const std::string tail = "components:\n  - {name: x, binary: y}\n";
   const std::vector<std::pair<std::string, int>> cases = {
-      {"args: [a, b]\n", 1},                     // not a mapping
-      {"args:\n  9lives: 1\n", 2},               // name starts with a digit
-      {"args:\n  a-b: 1\n", 2},                  // not a name
+      {"args: [a, b]\n", 1},                         // not a mapping
+      {"args:\n  9lives: 1\n", 2},                   // name starts with a digit
+      {"args:\n  a-b: 1\n", 2},                      // not a name
       {"args:\n  a: {default: 1, colour: 2}\n", 2},  // unknown key
-      {"args:\n  a: [1, 2]\n", 2},               // neither a value nor a mapping
+      {"args:\n  a: [1, 2]\n", 2},                   // neither a value nor a mapping
       {"args:\n  " + std::string(kMaxArgumentName + 1, 'a') + ": 1\n", 2},  // too long
   };
   for (const auto& [args, line] : cases) {

@@ -5,6 +5,10 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <span>
+#include <sstream>
+#include <map>
+#include <fstream>
 #include <optional>
 #include <regex>
 #include <set>
@@ -56,6 +60,7 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
   // Plus the frames: 840 s at 0.05 Hz → 43 frames (first and last included), none blank.
   std::size_t frames = 0;
   for (const auto& e : fs::directory_iterator(dir / "distributed" / "frames")) {
+    if (e.path().extension() != ".png") continue;  // index.csv
     ++frames;
     if (frames == 1) {
       EXPECT_TRUE(has_colour_variety(render::read_png(e.path())));
@@ -63,6 +68,36 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
   }
   EXPECT_GE(frames, 40U);
   EXPECT_TRUE(fs::exists(dir / "distributed" / "logs" / "arena.log"));
+  // Every frame is stamped (PNG tEXt) with its simulated time and episode, and index.csv maps each
+  // frame file to the same (docs/sst.md, "Frames"); times grow, episodes follow the scenario.
+  std::ifstream index(dir / "distributed" / "frames" / "index.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(index, line));
+  EXPECT_EQ(line, "frame,file,step,time_s,episode");
+  std::size_t rows = 0;
+  double last_time = -1;
+  while (std::getline(index, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 5U) << line;
+    const double t = std::stod(cells[3]);
+    EXPECT_GT(t, last_time) << line;
+    last_time = t;
+    // 120 s episodes in standard.scenario.
+    EXPECT_EQ(std::stoi(cells[4]), std::min(7, static_cast<int>(t / 120.0 + 1e-9) + 1)) << line;
+    if (rows++ % 10 == 0) {
+      const std::string png = read_file(dir / "distributed" / "frames" / cells[1]);
+      std::map<std::string, std::string> text;
+      for (const auto& [k, v] : render::read_png_text(std::span(
+               reinterpret_cast<const std::uint8_t*>(png.data()), png.size())))
+        text[k] = v;
+      EXPECT_EQ(text["ethoarena:time_s"], cells[3]) << cells[1];
+      EXPECT_EQ(text["ethoarena:episode"], cells[4]) << cells[1];
+      EXPECT_EQ(text["ethoarena:frame"], cells[0]) << cells[1];
+    }
+  }
+  EXPECT_EQ(rows, frames);
 }
 
 // Waits for a sample satisfying `pred` on `reader`.

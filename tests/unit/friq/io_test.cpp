@@ -4,8 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "ethoarena/common/error.hpp"
 #include "ethoarena/common/build_info.hpp"
+#include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/friq/environments.hpp"
 #include "ethoarena/friq/learner.hpp"

@@ -37,6 +37,24 @@ TEST(Png, RoundTripIsLossless) {
   EXPECT_EQ(back.rgb, image.rgb);
 }
 
+// Frames carry their stamp as tEXt chunks (PNG spec 11.3.4.3): read back as written, and the
+// image itself is unchanged by them.
+TEST(Png, TextChunksAreWrittenAndReadBack) {
+  const Image image = gradient(32, 24);
+  const std::string png =
+      encode_png(image, 1, {{"ethoarena:time_s", "12.300"}, {"ethoarena:episode", "2"}});
+  const auto text = read_png_text(bytes(png));
+  ASSERT_EQ(text.size(), 2U);
+  EXPECT_EQ(text[0].key, "ethoarena:time_s");
+  EXPECT_EQ(text[0].value, "12.300");
+  EXPECT_EQ(text[1].key, "ethoarena:episode");
+  EXPECT_EQ(text[1].value, "2");
+  EXPECT_EQ(decode_png(bytes(png)).rgb, image.rgb);
+  EXPECT_TRUE(read_png_text(bytes(encode_png(image))).empty());
+  EXPECT_THROW((void)encode_png(image, 1, {{"", "x"}}), Error);
+  EXPECT_THROW((void)read_png_text(bytes("not a png")), Error);
+}
+
 TEST(Png, WriteAndReadFile) {
   const auto file = std::filesystem::path(::testing::TempDir()) / "render_codec_test.png";
   const Image image = gradient(20, 10);

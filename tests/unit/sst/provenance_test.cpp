@@ -57,7 +57,8 @@ TEST(Provenance, ReportNamesTheProgramCommitAndEveryInputFileWithItsHash) {
 }
 
 TEST(Provenance, EditingARuleBaseChangesOnlyItsRecordedHash) {
-  const fs::path dir = fs::temp_directory_path() / ("ethoarena-provenance-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("ethoarena-provenance-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::copy(testing::scenes(), dir, fs::copy_options::recursive);
   const auto before = hashes(short_report(dir));

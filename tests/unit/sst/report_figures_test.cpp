@@ -45,7 +45,9 @@ void ExpectNoTextOutside(const std::string& svg) {
   for (const Text& t : all) {
     if (t.rotated) continue;
     const double width = static_cast<double>(t.content.size()) * t.size * 0.6;
-    const double left = t.anchor == "start" ? t.x : t.anchor == "middle" ? t.x - width / 2 : t.x - width;
+    const double left = t.anchor == "start"    ? t.x
+                        : t.anchor == "middle" ? t.x - width / 2
+                                               : t.x - width;
     EXPECT_GE(left, 0) << t.content;
     EXPECT_LE(left + width, w) << t.content << " runs past the width " << w;
     EXPECT_GE(t.y - t.size, 0) << t.content;
@@ -86,10 +88,12 @@ TEST(ReportFigures, TimeBudgetHasAStackedBarPerEpisodeThatSumsToItsDuration) {
     height_per_bar[(*it)[1]] += std::stod((*it)[3]);
   ASSERT_EQ(height_per_bar.size(), r.episodes.size());
   double longest = 0;
-  for (const auto& e : r.episodes) longest = std::max(longest, e.duration_s);
+  for (const auto& e : r.episodes)
+    longest = std::max(longest, e.duration_s);
   std::size_t k = 0;
   std::vector<double> heights;
-  for (const auto& [x, h] : height_per_bar) heights.push_back(h);
+  for (const auto& [x, h] : height_per_bar)
+    heights.push_back(h);
   // Episodes of equal length have bars of equal height; 120 s of 120 s fills 300 px (top tick 120).
   for (const auto& e : r.episodes)
     EXPECT_NEAR(heights[k++], 300.0 * e.duration_s / longest, 0.05 * 300) << e.episode;

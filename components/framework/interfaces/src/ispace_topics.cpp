@@ -1,7 +1,22 @@
 #include "ethoarena/ispace_dds/topics.hpp"
 
+#include "ethoarena/sst_dds/topics.hpp"
+
 namespace ethoarena::ispace_dds {
 
+const std::vector<runtime::AnyTopicSpec>& all_topics() {
+  static const std::vector<runtime::AnyTopicSpec> table{
+      runtime::erased(topics::vision_stats),
+      runtime::erased(topics::robot_status),
+      runtime::erased(topics::sim_robot),
+      runtime::erased(topics::tracking),
+      runtime::AnyTopicSpec{topics::kTruth, &sst_dds::topics::pose.descriptor(),
+                            sst_dds::topics::pose.qos},
+      runtime::AnyTopicSpec{topics::kObservedPose, &sst_dds::topics::pose.descriptor(),
+                            sst_dds::topics::pose.qos},
+  };
+  return table;
+}
 
 void add_ispace_types(runtime::TypeRegistry& registry) {
   registry.add<VisionStats>([](const VisionStats& s) {

@@ -463,7 +463,8 @@ std::vector<LaunchArgument> read_arguments(const YAML::Node& root, const fs::pat
   const YAML::Node section = root["args"];
   if (!section || section.IsNull()) return out;
   if (!section.IsMap())
-    fail(file, section, "args must be a mapping of name: default (or name: {default, description})");
+    fail(file, section,
+         "args must be a mapping of name: default (or name: {default, description})");
   for (const auto& kv : section) {
     LaunchArgument a;
     a.name = kv.first.Scalar();
@@ -491,8 +492,9 @@ std::vector<LaunchArgument> read_arguments(const YAML::Node& root, const fs::pat
       if (const auto d = v["description"]; d && !d.IsNull())
         a.description = scalar(file, d, fmt::format("the description of argument '{}'", a.name));
     } else if (!v.IsNull()) {
-      fail(file, v, fmt::format("argument '{}' must be a default value or {{default, description}}",
-                                a.name));
+      fail(
+          file, v,
+          fmt::format("argument '{}' must be a default value or {{default, description}}", a.name));
     }
     out.push_back(std::move(a));
   }

@@ -39,7 +39,7 @@ struct Child {
   bool done = false;  ///< ended and will not come back (exited 0, or failed and not required)
   bool seen_alive = false;
   bool seen_active = false;  ///< its heartbeat said `active` (it got past its start)
-  bool silent = false;  ///< its heartbeat is stale (reported once, until it is heard again)
+  bool silent = false;       ///< its heartbeat is stale (reported once, until it is heard again)
   SteadyClock::time_point started{};
   std::string kill_reason;  ///< set when the launcher killed it (hung, never started)
 };
@@ -257,7 +257,8 @@ struct Launcher::State {
   // The last non-empty line `c` printed (its log file's last 4 KiB); empty without a log_dir.
   std::string last_output_line(const Child& c) const {
     if (options.log_dir.empty()) return {};
-    const int fd = ::open((options.log_dir / (c.spec->name + ".log")).c_str(), O_RDONLY | O_CLOEXEC);
+    const int fd =
+        ::open((options.log_dir / (c.spec->name + ".log")).c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) return {};
     const Fd file(fd);
     const off_t size = ::lseek(fd, 0, SEEK_END);

@@ -167,6 +167,51 @@ std::string describe(const Recording& recording) {
   return out;
 }
 
+std::vector<TopicCount> topic_counts(const Recording& recording) {
+  std::vector<TopicCount> out;
+  for (const auto& t : recording.topics)
+    out.push_back({t.name, t.type_name});
+  for (const auto& s : recording.samples) {
+    if (s.topic >= out.size()) continue;
+    TopicCount& c = out[s.topic];
+    if (c.samples++ == 0) c.first_ns = s.received_ns;
+    c.first_ns = std::min(c.first_ns, s.received_ns);
+    c.last_ns = std::max(c.last_ns, s.received_ns);
+  }
+  return out;
+}
+
+Recording select_topics(const Recording& recording, const std::vector<std::string>& names) {
+  Recording out;
+  out.start_ns = recording.start_ns;
+  out.domain_id = recording.domain_id;
+  out.report = recording.report;
+  std::vector<std::optional<std::uint32_t>> renumber(recording.topics.size());
+  for (const auto& name : names) {
+    const auto it = std::find_if(recording.topics.begin(), recording.topics.end(),
+                                 [&](const RecordedTopic& t) { return t.name == name; });
+    if (it == recording.topics.end()) {
+      std::vector<std::string> have;
+      for (const auto& t : recording.topics)
+        have.push_back(t.name);
+      throw Error(ErrorCategory::kUsage,
+                  fmt::format("topic '{}' is not in the recording (it has: {})", name,
+                              fmt::join(have, ", ")));
+    }
+    auto& slot = renumber[static_cast<std::size_t>(it - recording.topics.begin())];
+    if (slot) continue;  // named twice
+    slot = static_cast<std::uint32_t>(out.topics.size());
+    out.topics.push_back(*it);
+  }
+  for (const auto& s : recording.samples) {
+    if (s.topic < renumber.size() && renumber[s.topic]) {
+      out.samples.push_back(s);
+      out.samples.back().topic = *renumber[s.topic];
+    }
+  }
+  return out;
+}
+
 Recording parse_recording(std::string_view bytes, const std::string& name, ReadMode mode) {
   const auto fail = [&](std::size_t offset, const std::string& what) {
     return Error(ErrorCategory::kParse, fmt::format("{}: offset {}: {}", name, offset, what));

@@ -37,6 +37,7 @@
 #include "ethoarena/render/scene_renderer.hpp"
 #include "ethoarena/runtime/clock.hpp"
 #include "ethoarena/runtime/component.hpp"
+#include "ethoarena/sst/scenario.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
 
 namespace ethoarena::arena {
@@ -78,6 +79,7 @@ class ArenaComponent final : public runtime::Component {
 
   // parameters
   std::string scenario_path_;
+  std::vector<sst::EpisodeMark> episode_marks_;  ///< to stamp frames with their episode
   std::uint64_t seed_ = 1;
   double dt_ = 0.1;
   bool lockstep_ = true;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -33,6 +34,9 @@ struct DistributedSstOptions {
   std::map<std::string, std::string> netns;
   /// Per component: replaces the launch file's DDS config (e.g. pinned to a namespace's interface).
   std::map<std::string, std::filesystem::path> dds_config;
+  /// Called about once a second while the run lasts, with the wall-clock seconds since its start
+  /// (`sst run --realtime` shows progress with it); empty: none.
+  std::function<void(double elapsed_s)> progress;
   bool quiet = false;    ///< no failure lines on stderr
   bool verbose = false;  ///< every launcher event on stderr (always in logs/launch.log)
 };

@@ -4,7 +4,8 @@
 /// stable format documented in docs/sst.md, "format": "ethoarena.sst.report/1"), `timeline.csv`
 /// (time, episode, class, contact, every automaton state), `plan_view.svg` (the room with the dog's
 /// and the humans' tracks per episode, dissertation Figs. 30–31) and `states.svg` (states over
-/// time, Fig. 32) and `time_budget.svg` (seconds per class and episode). Numbers are rounded to the millisecond so equal runs give byte-identical files.
+/// time, Fig. 32) and `time_budget.svg` (seconds per class and episode). Numbers are rounded to the
+/// millisecond so equal runs give byte-identical files.
 
 #include <filesystem>
 #include <string>

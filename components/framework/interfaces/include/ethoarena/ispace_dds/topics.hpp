@@ -3,6 +3,8 @@
 /// The Intelligent Space's own DDS topics (idl/ispace/ispace.idl). Poses and dog commands are the
 /// distributed SST's (idl/sst, ethoarena/sst_dds/topics.hpp).
 
+#include <vector>
+
 #include "ethoarena/runtime/qos.hpp"
 #include "ethoarena/runtime/topic.hpp"
 #include "ethoarena/runtime/type_registry.hpp"
@@ -38,6 +40,10 @@ inline constexpr const char* kTruth = "ethoarena/ispace/sim/truth";
 inline constexpr const char* kObservedPose = "ethoarena/ispace/observed_pose";
 }  // namespace topics
 
+
+/// Every Intelligent Space topic with its contract (the recorder's table, `ethoarena record`): the
+/// four above and the two DevicePose topics with the SST pose's QoS.
+[[nodiscard]] const std::vector<runtime::AnyTopicSpec>& all_topics();
 
 /// Adds VisionStats, RobotState and TrackedBody to a registry (`ethoarena topic echo`).
 void add_ispace_types(runtime::TypeRegistry& registry);

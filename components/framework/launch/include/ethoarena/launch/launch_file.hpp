@@ -71,7 +71,7 @@ inline constexpr std::size_t kMaxArgumentName = 64;
 struct LaunchSpec {
   std::filesystem::path file;
   std::vector<LaunchArgument> args;  ///< the `args:` section, in file order
-  std::string name;  ///< optional `launch:` name
+  std::string name;                  ///< optional `launch:` name
   std::optional<int> domain;
   std::optional<std::string> dds_config;  ///< a CYCLONEDDS_URI value (file:// URI or XML)
   double grace_period_s = 3.0;            ///< SIGTERM → SIGKILL
@@ -123,8 +123,8 @@ struct ParseOptions {
 
 /// Only the `args:` section of a launch file (`ethoarena launch FILE --show-args`): nothing is
 /// substituted or looked up, so it works before any value is known. Errors as parse_launch_file.
-[[nodiscard]] std::vector<LaunchArgument> read_launch_arguments(const std::filesystem::path& file,
-                                                                const LaunchFileLimits& limits = {});
+[[nodiscard]] std::vector<LaunchArgument> read_launch_arguments(
+    const std::filesystem::path& file, const LaunchFileLimits& limits = {});
 /// The `--show-args` text: one block per argument with its description and default (or
 /// "required").
 [[nodiscard]] std::string describe_arguments(const std::vector<LaunchArgument>& args);

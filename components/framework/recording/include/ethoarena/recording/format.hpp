@@ -71,6 +71,21 @@ struct Recording {
 /// "read 1234 samples of 5 topics up to t=12.3 s" for a complete file.
 [[nodiscard]] std::string describe(const Recording& recording);
 
+/// One topic of a recording as `ethoarena bag info` shows it.
+struct TopicCount {
+  std::string name;
+  std::string type_name;
+  std::uint64_t samples = 0;  ///< every recorded sample (data, disposes, unregisters)
+  std::int64_t first_ns = 0;  ///< reception time of its first sample (0: none)
+  std::int64_t last_ns = 0;
+};
+/// Per topic, in the recording's order: its type and how many samples it has, and when.
+[[nodiscard]] std::vector<TopicCount> topic_counts(const Recording& recording);
+/// The part of `recording` with only the topics named (re-numbered; samples in their order). Error
+/// (kUsage) for a name the recording lacks, listing the ones it has.
+[[nodiscard]] Recording select_topics(const Recording& recording,
+                                      const std::vector<std::string>& names);
+
 enum class ReadMode {
   kStrict,   ///< anything but a complete, undamaged file is an error
   kRecover,  ///< keep every sample up to the first bad or missing block; `report` says what
