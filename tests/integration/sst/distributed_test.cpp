@@ -5,13 +5,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <span>
-#include <sstream>
-#include <map>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <regex>
 #include <set>
+#include <span>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -80,7 +80,8 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
   while (std::getline(index, line)) {
     std::vector<std::string> cells;
     std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    for (std::string c; std::getline(ss, c, ',');)
+      cells.push_back(c);
     ASSERT_EQ(cells.size(), 5U) << line;
     const double t = std::stod(cells[3]);
     EXPECT_GE(t, last_time) << line;  // the final frame may repeat the last time
@@ -90,8 +91,8 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
     if (rows++ % 10 == 0) {
       const std::string png = read_file(dir / "distributed" / "frames" / cells[1]);
       std::map<std::string, std::string> text;
-      for (const auto& [k, v] : render::read_png_text(std::span(
-               reinterpret_cast<const std::uint8_t*>(png.data()), png.size())))
+      for (const auto& [k, v] : render::read_png_text(
+               std::span(reinterpret_cast<const std::uint8_t*>(png.data()), png.size())))
         text[k] = v;
       EXPECT_EQ(text["ethoarena:time_s"], cells[3]) << cells[1];
       EXPECT_EQ(text["ethoarena:episode"], cells[4]) << cells[1];
@@ -315,8 +316,7 @@ TEST(DistributedSst, LateJoinerGetsEveryDeviceAtOnce) {
   // Transient-local history arrives with discovery, well before the next 10 Hz publication round
   // would have filled all four.
   EXPECT_LT(Clock::now() - joined, 3s);
-  const runtime::Topic<sst_dds::DeviceState> state_topic(
-      late, sst_dds::topics::device_state);
+  const runtime::Topic<sst_dds::DeviceState> state_topic(late, sst_dds::topics::device_state);
   const runtime::Reader<sst_dds::DeviceState> states(state_topic);
   std::set<std::string> devices;
   const auto until = Clock::now() + 5s;
