@@ -204,7 +204,8 @@ DistributedSstResult SstLaunch::wait(std::chrono::seconds time_limit) {
       result.failures.push_back(
           fmt::format("no report was written to {} (logs in {})", out.string(), log_dir_.string()));
     }
-    if (!options_.quiet) std::fprintf(stderr, "sst: %s\n", result.failures.back().c_str());
+    // An error: printed also with -q (which keeps only results and errors).
+    std::fprintf(stderr, "sst: %s\n", result.failures.back().c_str());
   }
   return result;
 }

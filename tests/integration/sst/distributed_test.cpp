@@ -266,8 +266,9 @@ TEST(DistributedSst, ComponentFailingAtStartFailsTheRunWithItsOwnError) {
                     {}, dir.path(), "sst_inprocess");
   const auto in_st = inprocess.wait(60s);
   ASSERT_TRUE(in_st);
-  Process run({Bin("ethoarena"), "sst", "run", "--domain", "231", "--frame-rate", "0", "--model",
-               model, "--out", (dir.path() / "out").string()},
+  // -q: only results and errors, and this is an error.
+  Process run({Bin("ethoarena"), "-q", "sst", "run", "--domain", "231", "--frame-rate", "0",
+               "--model", model, "--out", (dir.path() / "out").string()},
               {}, dir.path(), "sst_bad_model");
   const auto st = run.wait(90s);
   ASSERT_TRUE(st) << run.err();
