@@ -151,6 +151,21 @@ TEST_F(Launch, QuietAndVerboseReachTheLauncherAndEveryComponent) {
   const auto [verbose_out, verbose_err] = run({"-v"}, "verbose");
   EXPECT_NE(verbose_err.find("[pong] parameters:"), std::string::npos) << verbose_err;
   EXPECT_NE(verbose_err.find("[ping] parameters:"), std::string::npos) << verbose_err;
+  // Quiet keeps the errors: the component's own line and the launcher's verdict.
+  const auto failing = Write("failing.yaml", Header(230) + R"(components:
+  - name: lonely
+    binary: ethoarena-ping
+    args: [--rate, "-1"]
+)");
+  Process p({Bin("ethoarena"), "-q", "launch", failing}, {}, dir_.path(), "quiet_failure");
+  const auto st = p.wait(60s);
+  ASSERT_TRUE(st && st->exited);
+  EXPECT_EQ(st->code, 1);
+  EXPECT_NE(p.err().find("--rate must not be negative"), std::string::npos) << p.err();
+  EXPECT_NE(p.err().find("launch: FAILED: component 'lonely' exited with code 2"),
+            std::string::npos)
+      << p.err();
+  EXPECT_EQ(p.err().find("launch: started"), std::string::npos) << p.err();
 }
 
 TEST_F(Launch, FailedComponentIsReportedByNameWithNonZeroExit) {
