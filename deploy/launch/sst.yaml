@@ -4,10 +4,24 @@
 # frames_out, frame_rate, clock (lockstep|realtime), sync (the same, for the arena), console
 # (HOST:PORT of the operator console; `sst run` leaves that component out without --console) and
 # console_tokens (its token file, may be empty). By hand:
-#   ethoarena launch deploy/launch/sst.yaml --domain 42 --set seed=1 --set clock=lockstep … --set console=127.0.0.1:8080 --set console_tokens=
+#   ethoarena launch deploy/launch/sst.yaml --domain 42 --set seed=1 --set clock=lockstep …
 # In lock-step mode the arena is the clock master; the others answer every tick.
+# `ethoarena launch deploy/launch/sst.yaml --show-args` lists the arguments below; each has a
+# default, so `--check` works without any --set.
 # deploy/docker-compose.yml runs the same components as containers (a test keeps the two in step).
 launch: sst
+args:
+  seed: {default: "1", description: "random seed (as ethoarena sst run --seed)"}
+  scenario: {default: "", description: "scenario file (empty: scenes/sst/standard.scenario)"}
+  profile: {default: "", description: "dog profile (empty: scenes/sst/profiles/typical.profile)"}
+  model: {default: "", description: "dog model file (empty: scenes/sst/dog.model)"}
+  out: {default: "", description: "report directory the observer writes (empty: publish only)"}
+  frames_out: {default: "", description: "directory for the arena's PNG frames (empty: none)"}
+  frame_rate: {default: "1", description: "frames per simulated second"}
+  clock: {default: lockstep, description: "lockstep (as fast as possible) or realtime"}
+  sync: {default: lockstep, description: "the arena's clock: the same as clock"}
+  console: {default: "127.0.0.1:8080", description: "HOST:PORT of the operator console (sst run leaves it out without --console)"}
+  console_tokens: {default: "", description: "the console's token file (empty: none; required off loopback)"}
 dds_config: ../cyclonedds/loopback.xml
 startup_timeout: 20            # first heartbeat; generous for a loaded machine
 components:
@@ -42,7 +56,7 @@ components:
     executable: ethoarena-observer
     clock: ${clock}
     wait: true
-    params: {seed: "${seed}", scenario: "${scenario}", out: "${out}"}
+    params: {seed: "${seed}", scenario: "${scenario}", model: "${model}", out: "${out}"}
   - name: arena
     executable: ethoarena-arena
     wait: true

@@ -119,11 +119,17 @@ SstLaunch::SstLaunch(const DistributedSstOptions& options) : options_(options) {
   fs::remove_all(log_dir_);
   fs::create_directories(log_dir_);
   launch::LaunchOptions run;
+  // The components write only into their log files, never to the terminal: keep everything there
+  // (their parameters included). What reaches the terminal is decided below (quiet, verbose).
+  run.verbosity = 1;
   run.log_dir = log_dir_;
   run.log = [log = log_dir_ / "launch.log", verbose = options_.verbose](const std::string& line) {
     std::ofstream(log, std::ios::app) << line << '\n';
     if (verbose) std::fprintf(stderr, "%s\n", line.c_str());
   };
+  // A component that fails at start (bad input) fails the run with its own error, even one that
+  // may be lost later (dog_brain: required: false). Needs the heartbeats to know "at start".
+  run.fail_on_start_error = options_.netns.empty();
   run.on_failure = [quiet = options_.quiet](const std::string& failure) {
     if (!quiet) std::fprintf(stderr, "sst: %s\n", failure.c_str());
   };
@@ -146,7 +152,18 @@ DistributedSstResult SstLaunch::wait(std::chrono::seconds time_limit) {
   std::error_code ec;
   const auto before = fs::last_write_time(out / "report.json", ec);
   const bool had_report = !ec;
-  const launch::LaunchResult r = launcher_->run(time_limit);
+  if (options_.progress) {
+    // Supervised in steps of a second, with progress between them; run() then only finishes.
+    const auto deadline = std::chrono::steady_clock::now() + time_limit;
+    while (!launcher_->outcome() && std::chrono::steady_clock::now() < deadline) {
+      (void)launcher_->supervise(std::chrono::milliseconds(1000));
+      options_.progress(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
+    }
+  }
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+      started_ + time_limit - std::chrono::steady_clock::now());
+  const launch::LaunchResult r = launcher_->run(std::max(left, std::chrono::milliseconds(0)));
   DistributedSstResult result;
   result.exit_code = r.exit_code;
   result.failures = r.failures;
@@ -175,7 +192,18 @@ DistributedSstResult SstLaunch::wait(std::chrono::seconds time_limit) {
     }
   } else {
     fs::remove_all(frames_dir_);
-    if (r.signal != 0) {
+    // The logs of a failed run are what the user needs: visible in out/logs, nothing hidden left.
+    fs::create_directories(out);
+    fs::remove_all(out / "logs");
+    fs::rename(log_dir_, out / "logs");
+    log_dir_ = out / "logs";
+    if (r.start_error_code != 0) {
+      // A component failed at start (e.g. its model file does not parse): its own error line and
+      // exit code are the run's, as they would be in process.
+      result.exit_code = r.start_error_code;
+      result.failures.push_back(fmt::format("'{}' failed at start: {}", r.failed,
+                                            r.start_error.empty() ? r.reason : r.start_error));
+    } else if (r.signal != 0) {
       // Interrupted (Ctrl-C): the shell's convention, 128 + the signal.
       result.exit_code = 128 + r.signal;
       result.failures.push_back(fmt::format("stopped by {} before the end: no report (logs in {})",
@@ -185,7 +213,8 @@ DistributedSstResult SstLaunch::wait(std::chrono::seconds time_limit) {
       result.failures.push_back(
           fmt::format("no report was written to {} (logs in {})", out.string(), log_dir_.string()));
     }
-    if (!options_.quiet) std::fprintf(stderr, "sst: %s\n", result.failures.back().c_str());
+    // An error: printed also with -q (which keeps only results and errors).
+    std::fprintf(stderr, "sst: %s\n", result.failures.back().c_str());
   }
   return result;
 }

@@ -5,9 +5,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <optional>
 #include <regex>
 #include <set>
+#include <span>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -56,6 +60,7 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
   // Plus the frames: 840 s at 0.05 Hz → 43 frames (first and last included), none blank.
   std::size_t frames = 0;
   for (const auto& e : fs::directory_iterator(dir / "distributed" / "frames")) {
+    if (e.path().extension() != ".png") continue;  // index.csv
     ++frames;
     if (frames == 1) {
       EXPECT_TRUE(has_colour_variety(render::read_png(e.path())));
@@ -63,6 +68,38 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
   }
   EXPECT_GE(frames, 40U);
   EXPECT_TRUE(fs::exists(dir / "distributed" / "logs" / "arena.log"));
+  // Every frame is stamped (PNG tEXt) with its simulated time and episode, and index.csv maps each
+  // frame file to the same (docs/sst.md, "Frames"); times never go back, episodes follow the
+  // scenario.
+  std::ifstream index(dir / "distributed" / "frames" / "index.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(index, line));
+  EXPECT_EQ(line, "frame,file,step,time_s,episode");
+  std::size_t rows = 0;
+  double last_time = -1;
+  while (std::getline(index, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');)
+      cells.push_back(c);
+    ASSERT_EQ(cells.size(), 5U) << line;
+    const double t = std::stod(cells[3]);
+    EXPECT_GE(t, last_time) << line;  // the final frame may repeat the last time
+    last_time = t;
+    // 120 s episodes in standard.scenario.
+    EXPECT_EQ(std::stoi(cells[4]), std::min(7, static_cast<int>(t / 120.0 + 1e-9) + 1)) << line;
+    if (rows++ % 10 == 0) {
+      const std::string png = read_file(dir / "distributed" / "frames" / cells[1]);
+      std::map<std::string, std::string> text;
+      for (const auto& [k, v] : render::read_png_text(
+               std::span(reinterpret_cast<const std::uint8_t*>(png.data()), png.size())))
+        text[k] = v;
+      EXPECT_EQ(text["ethoarena:time_s"], cells[3]) << cells[1];
+      EXPECT_EQ(text["ethoarena:episode"], cells[4]) << cells[1];
+      EXPECT_EQ(text["ethoarena:frame"], cells[0]) << cells[1];
+    }
+  }
+  EXPECT_EQ(rows, frames);
 }
 
 // Waits for a sample satisfying `pred` on `reader`.
@@ -212,7 +249,42 @@ TEST(DistributedSst, InterruptedRunStopsEveryComponent) {
   }
   EXPECT_EQ(names.size(), 6U) << err;
   EXPECT_EQ(err.find("SIGKILL"), std::string::npos) << err;
-  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  // No report, but the logs of the interrupted run, visible; nothing hidden is left.
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "report.json"));
+  EXPECT_TRUE(fs::exists(dir.path() / "out" / "logs" / "launch.log"));
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
+}
+
+// A component that fails at start fails the run with its own error line and the in-process exit
+// code: the dog brain's parse error of a bad model (file:line), exit 65, not "heartbeat lost".
+TEST(DistributedSst, ComponentFailingAtStartFailsTheRunWithItsOwnError) {
+  const TempDir dir;
+  const std::string model = std::string(ETHOARENA_SOURCE_DIR) + "/tests/data/sst/bad/dog.model";
+  Process inprocess({Bin("ethoarena"), "sst", "run", "--inprocess", "--model", model, "--out",
+                     (dir.path() / "in").string()},
+                    {}, dir.path(), "sst_inprocess");
+  const auto in_st = inprocess.wait(60s);
+  ASSERT_TRUE(in_st);
+  // -q: only results and errors, and this is an error.
+  Process run({Bin("ethoarena"), "-q", "sst", "run", "--domain", "231", "--frame-rate", "0",
+               "--model", model, "--out", (dir.path() / "out").string()},
+              {}, dir.path(), "sst_bad_model");
+  const auto st = run.wait(90s);
+  ASSERT_TRUE(st) << run.err();
+  EXPECT_TRUE(st->exited);
+  EXPECT_EQ(st->code, 65) << run.err();
+  EXPECT_EQ(st->code, in_st->code);
+  const std::string err = run.err();
+  EXPECT_NE(err.find("'dog_brain' failed at start: [dog_brain] error: " + model + ":3"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("unknown statement 'stat'"), std::string::npos) << err;
+  EXPECT_EQ(err.find("heartbeat lost"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "report.json"));
+  EXPECT_TRUE(fs::exists(dir.path() / "out" / "logs" / "dog_brain.log"));
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
 }
 
 TEST(DistributedSst, LateJoinerGetsEveryDeviceAtOnce) {
@@ -245,8 +317,7 @@ TEST(DistributedSst, LateJoinerGetsEveryDeviceAtOnce) {
   // Transient-local history arrives with discovery, well before the next 10 Hz publication round
   // would have filled all four.
   EXPECT_LT(Clock::now() - joined, 3s);
-  const runtime::Topic<sst_dds::DeviceState> state_topic(
-      late, sst_dds::topics::device_state);
+  const runtime::Topic<sst_dds::DeviceState> state_topic(late, sst_dds::topics::device_state);
   const runtime::Reader<sst_dds::DeviceState> states(state_topic);
   std::set<std::string> devices;
   const auto until = Clock::now() + 5s;

@@ -17,6 +17,7 @@
 #include <map>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/runtime/component.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/signals.hpp"
 
@@ -37,7 +38,8 @@ struct Child {
   bool running = false;
   bool done = false;  ///< ended and will not come back (exited 0, or failed and not required)
   bool seen_alive = false;
-  bool silent = false;  ///< its heartbeat is stale (reported once, until it is heard again)
+  bool seen_active = false;  ///< its heartbeat said `active` (it got past its start)
+  bool silent = false;       ///< its heartbeat is stale (reported once, until it is heard again)
   SteadyClock::time_point started{};
   std::string kill_reason;  ///< set when the launcher killed it (hung, never started)
 };
@@ -89,8 +91,13 @@ struct Launcher::State {
           (void)!::write(wake.get(), &one, sizeof one);
         }),
         env(launch_environment(spec)) {
-    if (!options.log)
-      options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+    if (!options.log) {
+      default_log = true;
+      options.log = [quiet = options.verbosity < 0](const std::string& line) {
+        if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
+      };
+    }
+    env[rt::kVerbosityEnv] = std::to_string(options.verbosity);
     if (options.watch_heartbeats) {
       participant.emplace(rt::DomainOptions{.domain_id = spec.domain, .config = spec.dds_config});
       monitor.emplace(*participant);
@@ -104,6 +111,11 @@ struct Launcher::State {
   }
 
   void log(const std::string& line) const { options.log(line); }
+  // A failure is printed also when quiet (-q prints only results and errors).
+  void log_failure(const std::string& line) const {
+    options.log(line);
+    if (default_log && options.verbosity < 0) std::fprintf(stderr, "%s\n", line.c_str());
+  }
 
   Child& child(const std::string& name) {
     for (auto& c : children) {
@@ -178,6 +190,7 @@ struct Launcher::State {
     c.running = true;
     c.done = false;
     c.seen_alive = false;
+    c.seen_active = false;
     c.silent = false;
     c.kill_reason.clear();
     c.started = SteadyClock::now();
@@ -211,7 +224,17 @@ struct Launcher::State {
     const std::string why = c.kill_reason.empty() ? describe_status(status) : c.kill_reason;
     const std::string name = c.spec->qualified_name();
     log(fmt::format("launch: '{}' {}", name, why));
-    exits.push_back(ComponentExit{name, ok, why});
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const bool at_start = monitor && !c.seen_active && c.kill_reason.empty() && code > 0;
+    exits.push_back(ComponentExit{name, ok, why, code, at_start});
+    if (at_start && options.fail_on_start_error) {
+      c.done = true;
+      fail(c, fmt::format("{} at start", why));
+      end(exit_code::kFailure, failed_reason);
+      outcome->start_error_code = code;
+      outcome->start_error = last_output_line(c);
+      return;
+    }
     const bool restart = c.spec->restart == RestartPolicy::kAlways ||
                          (c.spec->restart == RestartPolicy::kOnFailure && !ok);
     if (restart && c.restarts < c.spec->max_restarts) {
@@ -229,6 +252,24 @@ struct Launcher::State {
       return;
     }
     end(exit_code::kFailure, failed_reason);
+  }
+
+  // The last non-empty line `c` printed (its log file's last 4 KiB); empty without a log_dir.
+  std::string last_output_line(const Child& c) const {
+    if (options.log_dir.empty()) return {};
+    const int fd =
+        ::open((options.log_dir / (c.spec->name + ".log")).c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return {};
+    const Fd file(fd);
+    const off_t size = ::lseek(fd, 0, SEEK_END);
+    const off_t from = std::max<off_t>(0, size - 4096);
+    std::string tail(static_cast<std::size_t>(size - from), '\0');
+    const ssize_t n = ::pread(fd, tail.data(), tail.size(), from);
+    tail.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+    while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r' || tail.back() == ' '))
+      tail.pop_back();
+    const auto nl = tail.rfind('\n');
+    return nl == std::string::npos ? tail : tail.substr(nl + 1);
   }
 
   void end(int code, const std::string& reason) {
@@ -255,6 +296,7 @@ struct Launcher::State {
           if (c.silent) log(fmt::format("launch: '{}' is heard again", c.spec->qualified_name()));
           c.seen_alive = true;
           c.silent = false;
+          if (peer.state == rt::LifecycleState::kActive) c.seen_active = true;
         } else if (peer.liveness == rt::Liveness::kStale && c.seen_alive && !c.silent) {
           log(fmt::format("launch: '{}' is silent (no heartbeat for {:.1f} s; hung after {:.1f} s)",
                           c.spec->qualified_name(), peer.age_s,
@@ -332,6 +374,7 @@ struct Launcher::State {
   std::optional<rt::HeartbeatMonitor> monitor;
   std::vector<Child> children;
   bool any_wait = false;
+  bool default_log = false;  ///< options.log is the launcher's own (stderr, by verbosity)
   bool started = false;
   std::vector<std::string> failures;
   std::string failed;
@@ -448,7 +491,7 @@ LaunchResult Launcher::run(std::optional<milliseconds> time_limit) {
   s.outcome->failures = s.failures;
   stop();
   for (const auto& f : s.outcome->failures)
-    s.log(fmt::format("launch: FAILED: {}", f));
+    s.log_failure(fmt::format("launch: FAILED: {}", f));
   return *s.outcome;
 }
 

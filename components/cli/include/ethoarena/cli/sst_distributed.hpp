@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -37,6 +38,9 @@ struct DistributedSstOptions {
   /// component is left out of the run.
   std::string console;
   std::string console_tokens;  ///< the console's token file (empty: none)
+  /// Called about once a second while the run lasts, with the wall-clock seconds since its start
+  /// (`sst run --realtime` shows progress with it); empty: none.
+  std::function<void(double elapsed_s)> progress;
   bool quiet = false;    ///< no failure lines on stderr
   bool verbose = false;  ///< every launcher event on stderr (always in logs/launch.log)
 };
