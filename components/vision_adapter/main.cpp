@@ -1,5 +1,5 @@
-// ethoarena-vision-adapter --listen ADDR:PORT --map FILE [--allow ADDR[/PREFIX]]... [runtime
-// options]
+// ethoarena-vision-adapter --listen ADDR:PORT --map FILE [--calibration FILE]
+//   [--allow ADDR[/PREFIX]]... [runtime options]
 #include "ethoarena/ispace_io/args.hpp"
 #include "ethoarena/vision_adapter/vision_adapter.hpp"
 
@@ -7,6 +7,7 @@ int main(int argc, char** argv) {
   auto args = ethoarena::ispace_io::rewrite_device_flags(argc, argv,
                                                          {{"--listen", "listen"},
                                                           {"--map", "map"},
+                                                          {"--calibration", "calibration"},
                                                           {"--max-age-ms", "max_age_ms"},
                                                           {"--allow", "allow"}},
                                                          {"--allow"});

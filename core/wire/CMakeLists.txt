@@ -4,6 +4,7 @@ add_library(ethoarena_wire
   src/packet.cpp
   src/serial_framer.cpp
   src/vision_intake.cpp
+  src/calibration.cpp
   src/robot_control.cpp
   src/robot_sim.cpp)
 add_library(ethoarena::wire ALIAS ethoarena_wire)

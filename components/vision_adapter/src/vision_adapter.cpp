@@ -24,9 +24,13 @@ void VisionAdapter::declare(runtime::Parameters& params) {
   params.declare("listen", "127.0.0.1:7600",
                  "UDP ADDR:PORT the positioning system sends to (--listen)");
   params.declare("map", "", "YAML file: tag id -> device id (--map)");
+  params.declare("calibration", "",
+                 "YAML file: positioning-system frame -> room frame (rotation, scale, translation, "
+                 "or measured point pairs); empty = the identity (--calibration)");
   params.declare("max_age_ms", 0.0,
                  "packets older than this (capture time vs our clock) are stale; 0 = off");
-  params.declare("pose_topic", sst_dds::topics::pose.name, "topic the device poses are published on");
+  params.declare("pose_topic", sst_dds::topics::pose.name,
+                 "topic the device poses are published on");
   params.declare("stats_period", 0.5, "seconds between VisionStats samples");
   params.declare("allow", "",
                  "IPv4 ADDR[/PREFIX] ranges, comma-separated, the positioning system may send from "
@@ -49,11 +53,15 @@ void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
     throw Error(ErrorCategory::kUsage, "max_seq_jump must be >= 1");
   if (p.get_int("resync_packets") < 1)
     throw Error(ErrorCategory::kUsage, "resync_packets must be >= 1");
-  intake_.emplace(std::move(map),
-                  wire::IntakeConfig{
-                      .max_age_us = static_cast<std::uint64_t>(max_age_ms * 1000.0),
-                      .max_seq_jump = static_cast<std::uint64_t>(p.get_int("max_seq_jump")),
-                      .resync_packets = static_cast<std::uint64_t>(p.get_int("resync_packets"))});
+  const std::string calibration_file = p.get_string("calibration");
+  const wire::Calibration calibration =
+      calibration_file.empty() ? wire::Calibration{} : wire::Calibration::load(calibration_file);
+  intake_.emplace(
+      std::move(map),
+      wire::IntakeConfig{.max_age_us = static_cast<std::uint64_t>(max_age_ms * 1000.0),
+                         .max_seq_jump = static_cast<std::uint64_t>(p.get_int("max_seq_jump")),
+                         .resync_packets = static_cast<std::uint64_t>(p.get_int("resync_packets"))},
+      calibration);
   allow_ = ispace_io::AllowList::parse(p.get_string("allow"));
   socket_.emplace(ispace_io::parse_endpoint(p.get_string("listen")));
   pose_topic_.emplace(ctx.participant(), ctx.resolve(p.get_string("pose_topic")),
@@ -66,7 +74,9 @@ void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
       std::chrono::milliseconds(static_cast<std::int64_t>(p.get_double("stats_period") * 1000.0));
   ctx.log("listening on " + socket_->local_endpoint().str() + ", " +
           std::to_string(intake_->map().tags().size()) +
-          " tags mapped, senders allowed: " + allow_.str());
+          " tags mapped, senders allowed: " + allow_.str() + ", calibration " +
+          (intake_->calibration().is_identity() ? std::string("identity")
+                                                : intake_->calibration().str()));
 }
 
 void VisionAdapter::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& /*tick*/) {

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
@@ -27,7 +28,9 @@ TagMap TagMap::parse(const std::string& yaml, const std::string& name) {
     throw Error(ErrorCategory::kParse, SourceLocation{name, e.mark.line + 1, e.mark.column + 1},
                 e.msg);
   }
-  const YAML::Node tags = root["tags"];
+  // A document that is not a map (a bare word, a list) has no 'tags': yaml-cpp would throw a
+  // BadSubscript for root["tags"] on it.
+  const YAML::Node tags = root.IsMap() ? root["tags"] : YAML::Node{};
   if (!tags || !tags.IsMap()) {
     throw Error(ErrorCategory::kValidation, SourceLocation{name, 0, 0},
                 "expected a 'tags' map of tag id: device");
@@ -154,8 +157,13 @@ VisionIntake::Result VisionIntake::process(std::span<const std::vector<std::byte
       ++stats_.low_confidence;
       continue;
     }
+    const Pose2 room = calibration_.is_identity() ? object.pose : calibration_.apply(object.pose);
+    if (!std::isfinite(room.x) || !std::isfinite(room.y) || !std::isfinite(room.heading)) {
+      ++stats_.unplaceable;
+      continue;
+    }
     result.poses.push_back({.device = *device,
-                            .pose = object.pose,
+                            .pose = room,
                             .confidence = object.confidence,
                             .capture_time_us = newest->capture_time_us});
   }

@@ -3,6 +3,11 @@
 #include "ethoarena/vision_adapter/vision_adapter.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
 
 #include "ethoarena/ispace_io/udp.hpp"
 #include "ethoarena/runtime/reader.hpp"
@@ -27,7 +32,7 @@ std::vector<std::byte> packet(std::uint64_t seq, double owner_x) {
 
 class AdapterOnUdp : public ::testing::Test {
  protected:
-  void configure(int domain, const std::string& allow) {
+  void configure(int domain, const std::string& allow, const std::string& calibration = "") {
     {
       const UdpSocket probe(Endpoint{.address = kLocalhost, .port = 0});
       listen_ = probe.local_endpoint();
@@ -38,6 +43,7 @@ class AdapterOnUdp : public ::testing::Test {
     p.set("listen", listen_.str());
     p.set("map", "{tags: {1: owner}}");
     p.set("allow", allow);
+    p.set("calibration", calibration);
     p.set("stats_period", "0");  // every cycle
     adapter_.on_configure(*ctx_);
     poses_.emplace(ctx_->participant(), sst_dds::topics::pose);
@@ -57,7 +63,10 @@ class AdapterOnUdp : public ::testing::Test {
         if (s.valid()) last_ = s.data();
       }
       for (const auto& s : pose_reader_->take()) {
-        if (s.valid()) xs_.push_back(s->x);
+        if (s.valid()) {
+          xs_.push_back(s->x);
+          poses_seen_.push_back(s.data());
+        }
       }
       if (last_ && last_->received >= received) return true;
       (void)stats_reader_->wait_for_data(20ms);
@@ -74,7 +83,29 @@ class AdapterOnUdp : public ::testing::Test {
   std::optional<runtime::Reader<ispace_dds::VisionStats>> stats_reader_;
   std::optional<ispace_dds::VisionStats> last_;
   std::vector<double> xs_;  ///< every published owner x, in order
+  std::vector<sst_dds::DevicePose> poses_seen_;
 };
+
+TEST_F(AdapterOnUdp, CalibrationFileCarriesPosesIntoTheRoomFrame) {
+  // Cameras surveyed from the room's lower-right corner with their x axis along the room's y axis
+  // (docs/ispace.md): vision (2.0, 0.5) heading 0 is room (5.5, 2.0) heading π/2, by hand.
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("ethoarena-calibration-" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ofstream out(file);
+    out << "pairs:\n  - {vision: [0, 0], room: [6, 0]}\n  - {vision: [1, 0], room: [6, 1]}\n"
+           "  - {vision: [0, 1], room: [5, 0]}\n";
+  }
+  configure(173, "", file.string());
+  std::filesystem::remove(file);
+  UdpSocket camera(Endpoint{.address = kLocalhost, .port = 0});
+  ASSERT_TRUE(camera.send_to(packet(1, 2.0), listen_));
+  ASSERT_TRUE(cycle_until_received(1));
+  ASSERT_EQ(poses_seen_.size(), 1U);
+  EXPECT_NEAR(poses_seen_[0].x, 5.5, 1e-9);
+  EXPECT_NEAR(poses_seen_[0].y, 2.0, 1e-9);
+  EXPECT_NEAR(poses_seen_[0].heading, std::numbers::pi / 2, 1e-9);
+}
 
 TEST_F(AdapterOnUdp, SpoofedDatagramsNeitherMoveThePoseNorStallTheGenuineStream) {
   configure(118, "127.0.0.1/32");

@@ -36,6 +36,9 @@ TEST(TagMap, ParsesAndRejects) {
   EXPECT_THROW((void)TagMap::parse("tags: {x: owner}"), Error);
   EXPECT_THROW((void)TagMap::parse("tags: {1: owner}\nmin_confidence: 3"), Error);
   EXPECT_THROW((void)TagMap::parse("tags: [1, 2"), Error);
+  // Not a map at all (found by fuzz_wire_config): an Error, not yaml-cpp's BadSubscript.
+  EXPECT_THROW((void)TagMap::parse("rrotatoi"), Error);
+  EXPECT_THROW((void)TagMap::parse("- 1\n- 2\n"), Error);
   const TagMap inline_map = TagMap::from_argument(" {tags: {10: dog}, min_confidence: 0.2}");
   ASSERT_NE(inline_map.device(10), nullptr);
   EXPECT_FLOAT_EQ(inline_map.min_confidence(), 0.2F);

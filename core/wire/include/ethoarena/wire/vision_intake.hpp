@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "ethoarena/wire/calibration.hpp"
 #include "ethoarena/wire/messages.hpp"
 #include "ethoarena/wire/packet.hpp"
 
@@ -70,6 +71,9 @@ struct IntakeStats {
   std::uint64_t wrong_version = 0;
   std::uint64_t unknown_tags = 0;    ///< objects whose tag is not in the map
   std::uint64_t low_confidence = 0;  ///< objects below the map's min_confidence
+  /// Objects whose calibrated room position is not a finite number (a coordinate so large that
+  /// the calibration overflows it): dropped. Not on VisionStats; the adapter logs it.
+  std::uint64_t unplaceable = 0;
   friend bool operator==(const IntakeStats&, const IntakeStats&) = default;
 };
 
@@ -94,8 +98,10 @@ struct IntakeConfig {
 
 class VisionIntake {
  public:
-  explicit VisionIntake(TagMap map, IntakeConfig config = {})
-      : map_(std::move(map)), config_(config) {}
+  /// `calibration` carries every published pose from the positioning system's frame into the
+  /// room's (identity by default: poses pass bit for bit).
+  explicit VisionIntake(TagMap map, IntakeConfig config = {}, Calibration calibration = {})
+      : map_(std::move(map)), config_(config), calibration_(calibration) {}
 
   struct Result {
     std::optional<VisionFrame> frame;  ///< the newest valid frame of this cycle, if any
@@ -128,6 +134,7 @@ class VisionIntake {
 
   [[nodiscard]] const IntakeStats& stats() const noexcept { return stats_; }
   [[nodiscard]] const TagMap& map() const noexcept { return map_; }
+  [[nodiscard]] const Calibration& calibration() const noexcept { return calibration_; }
 
  private:
   void count(DecodeStatus status) noexcept;
@@ -143,6 +150,7 @@ class VisionIntake {
 
   TagMap map_;
   IntakeConfig config_;
+  Calibration calibration_;
   IntakeStats stats_;
   std::optional<std::uint64_t> last_seq_;
   std::optional<Candidate> candidate_;

@@ -1,0 +1,3 @@
+rotation_deg: 90
+translation: [6.0, 0.0]
+scale: 1.0
