@@ -13,7 +13,7 @@
 #   ETHOARENA_DOMAIN   DDS domain id (default 0)          ETHOARENA_SEED   seed (default 1)
 #   ETHOARENA_CLOCK    lockstep (default) or realtime     ETHOARENA_OUT    host directory (../out)
 #   CYCLONEDDS_CONFIG  host path of the Cyclone config mounted as the containers' CYCLONEDDS_URI
-#   ETHOARENA_SCENARIO, ETHOARENA_PROFILE, ETHOARENA_MODEL   paths inside the image (scenes/ is in
+#   ETHOARENA_SCENARIO, ETHOARENA_PROFILE, ETHOARENA_MODEL, ETHOARENA_ROOM   paths inside the image (scenes/ is in
 #                      /opt/ethoarena/scenes; mount your own next to /out to use other files)
 # In real time the arena exits before the observer has written its report: run `up -d`, wait for the
 # observer to exit (`docker compose wait observer`), then `down`.
@@ -49,6 +49,8 @@ services:
       - "profile=${ETHOARENA_PROFILE:-/opt/ethoarena/scenes/sst/profiles/typical.profile}"
       - --param
       - "model=${ETHOARENA_MODEL:-/opt/ethoarena/scenes/sst/dog.model}"
+      - --param
+      - "room=${ETHOARENA_ROOM:-/opt/ethoarena/scenes/sst/room.scene}"
   owner:
     <<: *component
     command:
@@ -63,6 +65,8 @@ services:
       - "${ETHOARENA_CLOCK:-lockstep}"
       - --param
       - "scenario=${ETHOARENA_SCENARIO:-/opt/ethoarena/scenes/sst/standard.scenario}"
+      - --param
+      - "room=${ETHOARENA_ROOM:-/opt/ethoarena/scenes/sst/room.scene}"
   stranger:
     <<: *component
     command:
@@ -77,6 +81,8 @@ services:
       - "${ETHOARENA_CLOCK:-lockstep}"
       - --param
       - "scenario=${ETHOARENA_SCENARIO:-/opt/ethoarena/scenes/sst/standard.scenario}"
+      - --param
+      - "room=${ETHOARENA_ROOM:-/opt/ethoarena/scenes/sst/room.scene}"
   toy:
     <<: *component
     command: [ethoarena-cyberdevice, --name, toy, --role, toy, --id, toy]
@@ -93,6 +99,8 @@ services:
       - --param
       - "scenario=${ETHOARENA_SCENARIO:-/opt/ethoarena/scenes/sst/standard.scenario}"
       - --param
+      - "room=${ETHOARENA_ROOM:-/opt/ethoarena/scenes/sst/room.scene}"
+      - --param
       - out=/out/sst
   arena:
     <<: *component
@@ -104,6 +112,8 @@ services:
       - "seed=${ETHOARENA_SEED:-1}"
       - --param
       - "scenario=${ETHOARENA_SCENARIO:-/opt/ethoarena/scenes/sst/standard.scenario}"
+      - --param
+      - "room=${ETHOARENA_ROOM:-/opt/ethoarena/scenes/sst/room.scene}"
       - --param
       - "sync=${ETHOARENA_CLOCK:-lockstep}"
       - --param

@@ -23,6 +23,9 @@ void add_inputs(CLI::App& cmd, sst::SceneInputs& in) {
   cmd.add_option("--profile", in.profile,
                  "Dog profile (default: <scenes>/sst/profiles/typical.profile)");
   cmd.add_option("--model", in.model, "Dog model file (default: <scenes>/sst/dog.model)");
+  cmd.add_option("--room", in.room,
+                 "Room geometry: size, door, chairs, start places (default: "
+                 "<scenes>/sst/room.scene)");
   cmd.add_option("--seed", in.seed, "Random seed (same seed = same run)")->capture_default_str();
 }
 

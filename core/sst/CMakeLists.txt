@@ -9,6 +9,7 @@ add_library(ethoarena_sst
   src/report.cpp
   src/in_process_run.cpp
   src/scene_inputs.cpp
+  src/room.cpp
 )
 add_library(ethoarena::sst ALIAS ethoarena_sst)
 target_include_directories(ethoarena_sst PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,6 +1,6 @@
 # The standard Strange Situation Test, distributed: `ethoarena sst run` (without --inprocess) and
 # deploy/run.sh start these components with the launcher of `ethoarena launch` (docs/launch.md) on a
-# private DDS domain. ${…} are filled in by `ethoarena sst run`: seed, scenario, profile, model, out,
+# private DDS domain. ${…} are filled in by `ethoarena sst run`: seed, scenario, profile, model, room, out,
 # frames_out, frame_rate, clock (lockstep|realtime), sync (the same, for the arena). By hand:
 #   ethoarena launch deploy/launch/sst.yaml --domain 42 --set seed=1 --set clock=lockstep …
 # In lock-step mode the arena is the clock master; the others answer every tick.
@@ -15,19 +15,19 @@ components:
     executable: ethoarena-dog-brain
     clock: ${clock}
     required: false
-    params: {seed: "${seed}", profile: "${profile}", model: "${model}"}
+    params: {seed: "${seed}", profile: "${profile}", model: "${model}", room: "${room}"}
   - name: owner
     executable: ethoarena-cyberdevice
     args: [--role, owner, --id, owner]
     clock: ${clock}
     required: false
-    params: {scenario: "${scenario}"}
+    params: {scenario: "${scenario}", room: "${room}"}
   - name: stranger
     executable: ethoarena-cyberdevice
     args: [--role, stranger, --id, stranger]
     clock: ${clock}
     required: false
-    params: {scenario: "${scenario}"}
+    params: {scenario: "${scenario}", room: "${room}"}
   - name: toy
     executable: ethoarena-cyberdevice
     args: [--role, toy, --id, toy]
@@ -40,13 +40,14 @@ components:
     executable: ethoarena-observer
     clock: ${clock}
     wait: true
-    params: {seed: "${seed}", scenario: "${scenario}", out: "${out}"}
+    params: {seed: "${seed}", scenario: "${scenario}", room: "${room}", out: "${out}"}
   - name: arena
     executable: ethoarena-arena
     wait: true
     params:
       seed: "${seed}"
       scenario: "${scenario}"
+      room: "${room}"
       sync: "${sync}"
       frames_out: "${frames_out}"
       frame_rate: "${frame_rate}"

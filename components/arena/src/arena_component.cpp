@@ -108,6 +108,7 @@ ArenaComponent::~ArenaComponent() = default;
 
 void ArenaComponent::declare(runtime::Parameters& p) {
   p.declare("scenario", "", "scenario file (default: scenes/sst/standard.scenario)");
+  p.declare("room", "", "room geometry file (default: scenes/sst/room.scene)");
   p.declare("seed", 1, "seed of the World and the humans (as `ethoarena sst run --seed`)");
   p.declare("dt", 0.1, "control period [s]");
   p.declare("sync", "lockstep", "lockstep (clock master, deterministic) or realtime (wall clock)");
@@ -146,7 +147,11 @@ void ArenaComponent::declare(runtime::Parameters& p) {
 
 void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
   const auto& p = ctx.params();
-  scenario_path_ = sst::SceneInputs{.scenario = p.get_string("scenario")}.with_defaults().scenario;
+  const sst::SceneInputs scene =
+      sst::SceneInputs{.scenario = p.get_string("scenario"), .room = p.get_string("room")}
+          .with_defaults();
+  scenario_path_ = scene.scenario;
+  room_ = sst::Room::load(scene.room);
   seed_ = static_cast<std::uint64_t>(p.get_int("seed"));
   dt_ = p.get_double("dt");
   const std::string sync = p.get_string("sync");
@@ -192,11 +197,11 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
                                     .timeout_s = p.get_double("track_timeout_s")});
   }
 
-  const sst::Scenario scenario = sst::Scenario::load(scenario_path_);
+  const sst::Scenario scenario = sst::Scenario::load(scenario_path_, room_);
   for (std::size_t i = 0; i < scenario.actions().size(); ++i) {
     if (scenario.actions()[i].time <= 1e-9) first_actions_.push_back(static_cast<std::uint32_t>(i));
   }
-  sim_ = std::make_unique<ArenaSim>(seed_, dt_, scenario.duration());
+  sim_ = std::make_unique<ArenaSim>(seed_, dt_, scenario.duration(), room_);
   room_ = sim_->world().settings().room;
   topics_ = std::make_unique<Topics>(ctx.participant());
   if (tracking_) {

@@ -2,10 +2,10 @@
 
 namespace ethoarena::arena {
 
-ArenaSim::ArenaSim(std::uint64_t seed, double dt, double duration)
+ArenaSim::ArenaSim(std::uint64_t seed, double dt, double duration, const sst::Room& room)
     : dt_(dt),
       duration_(duration),
-      world_(sst::WorldSettings{}, seed),
+      world_(sst::WorldSettings{.room = room}, seed),
       actors_{sst::HumanActor(sst::Role::kOwner, world_.settings().room, seed),
               sst::HumanActor(sst::Role::kStranger, world_.settings().room, seed)} {}
 

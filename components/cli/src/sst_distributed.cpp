@@ -74,6 +74,7 @@ std::map<std::string, std::string> sst_launch_variables(const DistributedSstOpti
           {"scenario", options.scene.scenario},
           {"profile", options.scene.profile},
           {"model", options.scene.model},
+          {"room", options.scene.room},
           {"out", fs::absolute(options.out).string()},
           {"frames_out", options.frames ? frames_dir.string() : std::string()},
           {"frame_rate", fmt::format("{}", options.frame_rate)},

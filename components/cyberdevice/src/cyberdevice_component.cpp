@@ -75,6 +75,7 @@ void CyberdeviceComponent::declare(runtime::Parameters& p) {
   p.declare("mode", "script",
             "script (scenario actions and operator commands) or operator (only operator commands)");
   p.declare("scenario", "", "scenario file (default: scenes/sst/standard.scenario)");
+  p.declare("room", "", "room geometry file (default: scenes/sst/room.scene)");
   p.declare("lookahead_s", 0.25,
             "announce actions this long before they are due (at least the control period)");
 }
@@ -92,9 +93,12 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
   scripted_ = mode == "script" && role_ != DeviceRole::kToy;
   lookahead_ = p.get_double("lookahead_s");
   if (scripted_) {
-    const std::string path =
-        sst::SceneInputs{.scenario = p.get_string("scenario")}.with_defaults().scenario;
-    scenario_ = std::make_unique<sst::Scenario>(sst::Scenario::load(path));
+    const sst::SceneInputs scene =
+        sst::SceneInputs{.scenario = p.get_string("scenario"), .room = p.get_string("room")}
+            .with_defaults();
+    const std::string& path = scene.scenario;
+    scenario_ =
+        std::make_unique<sst::Scenario>(sst::Scenario::load(path, sst::Room::load(scene.room)));
     const auto& actions = scenario_->actions();
     for (std::size_t i = 0; i < actions.size(); ++i) {
       if (static_cast<std::uint8_t>(actions[i].who) == static_cast<std::uint8_t>(role_)) {

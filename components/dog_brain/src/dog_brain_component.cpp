@@ -62,6 +62,7 @@ void DogBrainComponent::declare(runtime::Parameters& p) {
   p.declare("profile", "", "profile file (default: scenes/sst/profiles/typical.profile)");
   p.declare("seed", 1, "seed of the dog model (as `ethoarena sst run --seed`)");
   p.declare("dt", 0.1, "control period [s]");
+  p.declare("room", "", "room geometry file (default: scenes/sst/room.scene)");
   p.declare("id", "dog", "device id of the dog");
 }
 
@@ -71,11 +72,13 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
   dt_ = p.get_double("dt");
   const sst::SceneInputs in = sst::SceneInputs{.profile = p.get_string("profile"),
                                                 .model = p.get_string("model"),
+                                                .room = p.get_string("room"),
                                                 .seed = static_cast<std::uint64_t>(p.get_int("seed"))}
                                    .with_defaults();
   const sst::Profile profile = sst::Profile::load(in.profile);
   profile.validate();
-  model_ = std::make_unique<sst::DogModel>(sst::DogModel::load(in.model, profile, in.seed));
+  model_ = std::make_unique<sst::DogModel>(
+      sst::DogModel::load(in.model, profile, in.seed, sst::Room::load(in.room)));
   model_->automaton().enable_trace(true);
   topics_ = std::make_unique<Topics>(ctx.participant(),
                                      ctx.clock_mode() == runtime::ClockMode::kLockstep);

@@ -69,6 +69,7 @@ void ObserverComponent::declare(runtime::Parameters& p) {
   p.declare("out", "", "report directory written at the end (empty: publish only)");
   p.declare("scenario", "",
             "scenario file (default: scenes/sst/standard.scenario), for the episodes");
+  p.declare("room", "", "room geometry file (default: scenes/sst/room.scene)");
   p.declare("seed", 1, "seed of the run (recorded in the report)");
   p.declare("dt", 0.1, "control period [s]");
 }
@@ -76,10 +77,15 @@ void ObserverComponent::declare(runtime::Parameters& p) {
 void ObserverComponent::on_configure(runtime::ComponentContext& ctx) {
   const auto& p = ctx.params();
   out_ = p.get_string("out");
-  scenario_path_ = sst::SceneInputs{.scenario = p.get_string("scenario")}.with_defaults().scenario;
+  const sst::SceneInputs scene =
+      sst::SceneInputs{.scenario = p.get_string("scenario"), .room = p.get_string("room")}
+          .with_defaults();
+  scenario_path_ = scene.scenario;
+  room_file_ = scene.room;
+  room_ = sst::Room::load(room_file_);
   seed_ = static_cast<std::uint64_t>(p.get_int("seed"));
   dt_ = p.get_double("dt");
-  scenario_ = std::make_unique<sst::Scenario>(sst::Scenario::load(scenario_path_));
+  scenario_ = std::make_unique<sst::Scenario>(sst::Scenario::load(scenario_path_, room_));
   observer_ = std::make_unique<sst::Observer>(room_, scenario_->episodes(), scenario_->duration());
   topics_ = std::make_unique<Topics>(ctx.participant());
   self_ = ctx.qualified_name();
@@ -226,6 +232,8 @@ void ObserverComponent::finish(runtime::ComponentContext& ctx) {
   }
   sst::RunResult r;
   r.scenario_file = scenario_->file();
+  r.room_file = room_file_;
+  r.room = room_;
   r.profile = profile_;
   r.seed = seed_;
   r.dt = dt_;

@@ -13,9 +13,9 @@ namespace ethoarena::sst {
 InProcessRun::InProcessRun(RunOptions options)
     : options_(std::move(options)),
       scenario_(std::make_unique<Scenario>(
-          Scenario::load(options_.scenario, {}, options_.scenario_options))),
-      world_(WorldSettings{}, options_.seed),
-      dog_(DogModel::load(options_.model, options_.profile, options_.seed)),
+          Scenario::load(options_.scenario, options_.room, options_.scenario_options))),
+      world_(WorldSettings{.room = options_.room}, options_.seed),
+      dog_(DogModel::load(options_.model, options_.profile, options_.seed, options_.room)),
       player_(*scenario_, world_.settings().room, options_.seed),
       observer_(world_.settings().room, scenario_->episodes(), scenario_->duration()) {
   if (!(options_.dt > 0) || options_.dt > 1.0) {
@@ -56,6 +56,8 @@ RunResult InProcessRun::run() {
 RunResult InProcessRun::result() const {
   RunResult r;
   r.scenario_file = scenario_->file();
+  r.room_file = options_.room_file;
+  r.room = options_.room;
   r.profile = dog_.profile();
   r.seed = options_.seed;
   r.dt = options_.dt;
@@ -78,6 +80,8 @@ RunOptions run_options(const SceneInputs& scene) {
   o.scenario = in.scenario;
   o.model = in.model;
   o.profile = Profile::load(in.profile);
+  o.room = Room::load(in.room);
+  o.room_file = in.room;
   o.seed = in.seed;
   return o;
 }

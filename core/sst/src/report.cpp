@@ -98,6 +98,10 @@ std::string report_json(const RunResult& r) {
   j["format"] = "ethoarena.sst.report/1";
   j["program"] = {{"name", "ethoarena"}, {"version", ETHOARENA_VERSION}};
   j["scenario"] = r.scenario_file;
+  j["room"] = {{"file", r.room_file},
+               {"width_m", r.room.width},
+               {"depth_m", r.room.depth},
+               {"door_x_m", r.room.door_x}};
   j["profile"] = {{"name", r.profile.name},
                   {"file", r.profile.file},
                   {"anxiety", r.profile.anxiety},
@@ -192,7 +196,8 @@ std::string timeline_csv(const RunResult& r) {
   return out;
 }
 
-std::string plan_view_svg(const RunResult& r, const Room& room) {
+std::string plan_view_svg(const RunResult& r) {
+  const Room& room = r.room;
   constexpr double kScale = 40;  // px per metre
   constexpr double kPad = 30;
   const double pw = room.width * kScale + 2 * kPad;

@@ -6,3 +6,7 @@ ethoarena_fuzz(sst_profile_fuzz
   SOURCES profile_fuzz.cpp
   LIBS ethoarena_sst
   CORPUS ${CMAKE_SOURCE_DIR}/tests/data/sst/fuzz_profile)
+ethoarena_fuzz(sst_room_fuzz
+  SOURCES room_fuzz.cpp
+  LIBS ethoarena_sst
+  CORPUS ${CMAKE_SOURCE_DIR}/tests/data/sst/fuzz_room)

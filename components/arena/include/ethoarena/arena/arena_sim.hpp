@@ -25,7 +25,7 @@ namespace ethoarena::arena {
 class ArenaSim {
  public:
   /// `duration`: the scenario's length; the run is finished once the World reaches it.
-  ArenaSim(std::uint64_t seed, double dt, double duration);
+  ArenaSim(std::uint64_t seed, double dt, double duration, const sst::Room& room = {});
 
   /// Queues an announced action. `index` is its position in the scenario (operator actions use
   /// indices above every scripted one); re-announcing an index replaces nothing and is ignored.

@@ -69,6 +69,7 @@ class ObserverComponent final : public runtime::Component {
   std::unique_ptr<sst::Scenario> scenario_;
   std::unique_ptr<sst::Observer> observer_;
   sst::Room room_;
+  std::string room_file_;
   sst::Tracks tracks_;
   std::uint64_t steps_ = 0;
   std::uint64_t last_step_ = 0;

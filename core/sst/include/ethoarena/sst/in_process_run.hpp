@@ -27,14 +27,16 @@ namespace ethoarena::sst {
 struct RunOptions {
   std::filesystem::path scenario;    ///< scenario file
   std::filesystem::path model;       ///< dog model file (scenes/sst/dog.model)
+  std::string room_file;             ///< where `room` was loaded from (reports name it)
   Profile profile;                   ///< already loaded (Profile::load) or built in code
+  Room room;                         ///< already loaded (Room::load); the default is the standard room
   ScenarioOptions scenario_options;  ///< limits the scenario must keep (max_duration, …)
   std::uint64_t seed = 1;
   double dt = 0.1;     ///< control period [s] (one automaton step)
   bool record = true;  ///< keep tracks, frames and the state trace
 };
 
-/// The options of an in-process run of `scene` (defaults filled in, the profile loaded).
+/// The options of an in-process run of `scene` (defaults filled in, the profile and room loaded).
 [[nodiscard]] RunOptions run_options(const SceneInputs& scene);
 
 /// Positions over time (one entry per control step), for the plan view.
@@ -48,6 +50,8 @@ struct Tracks {
 
 struct RunResult {
   std::string scenario_file;
+  std::string room_file;  ///< where the room came from (empty: the built-in standard room)
+  Room room;
   Profile profile;
   std::uint64_t seed = 0;
   double dt = 0.1;

@@ -17,7 +17,7 @@ namespace ethoarena::sst {
 [[nodiscard]] std::string report_json(const RunResult& r);
 [[nodiscard]] std::string report_text(const RunResult& r);
 [[nodiscard]] std::string timeline_csv(const RunResult& r);
-[[nodiscard]] std::string plan_view_svg(const RunResult& r, const Room& room = {});
+[[nodiscard]] std::string plan_view_svg(const RunResult& r);
 [[nodiscard]] std::string states_svg(const RunResult& r);
 
 /// Writes all five files into `dir` (staged: the directory appears complete or not at all).

@@ -4,8 +4,15 @@
 /// in the plan view, origin at the room's lower-left inner corner). One door in the top wall, two
 /// chairs (the owner's and the stranger's), a toy. Everything the World, the humans, the dog model
 /// and the observer agree on lives here.
+///
+/// A run takes its room from the scene (`scenes/sst/room.scene`, Room::load; docs/sst.md, "The
+/// room"); the member defaults below are the dissertation's room, which that file restates.
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
 
 namespace ethoarena::sst {
 
@@ -19,6 +26,22 @@ inline constexpr int kHumanCount = 2;
 }
 
 struct Room {
+  /// Reads a room file (`key value` lines: width, depth, door_x, door_width, owner_chair,
+  /// stranger_chair, toy_start, dog_start are required; wall, chair_size and the body radii are
+  /// optional). Throws ethoarena::Error naming file:line for a bad line and file for a room that
+  /// does not hold together (door outside the wall, furniture outside the room, …).
+  [[nodiscard]] static Room parse(std::string_view text, const std::string& file);
+  [[nodiscard]] static Room load(const std::filesystem::path& file);
+  /// Checks that the geometry holds together (see parse); throws ethoarena::Error (kValidation).
+  void validate(const std::string& file = {}) const;
+
+  static constexpr std::uintmax_t kMaxFileBytes = 64 * 1024;
+  /// Smallest room the people's and the dog's scripts fit into (they keep 1.8 m from the side
+  /// walls and 1.4–1.6 m from the front and back while walking about), and a sane largest one.
+  static constexpr double kMinWidth = 4.0;
+  static constexpr double kMinDepth = 3.5;
+  static constexpr double kMaxSize = 30.0;
+
   double width = 6.0;   ///< inner size along x [m]
   double depth = 5.0;   ///< inner size along y [m]
   double wall = 0.2;    ///< wall thickness [m]

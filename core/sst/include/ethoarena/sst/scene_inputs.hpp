@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The inputs of one Strange Situation Test — scenario, dog profile, dog model, seed — and their
+/// The inputs of one Strange Situation Test — room, scenario, dog profile, dog model, seed — and their
 /// defaults. The CLI, the in-process run, the distributed run and every component take their
 /// defaults from here, so the default scene is named in one place.
 
@@ -16,6 +16,7 @@ struct SceneInputs {
   std::string scenario;  ///< scenario script
   std::string profile;   ///< dog profile file
   std::string model;     ///< dog model file (lists the rule bases)
+  std::string room;      ///< room geometry (sst::Room::load)
   std::uint64_t seed = 1;
 
   /// A copy with every empty path replaced by its default (the scenes directory is only looked
@@ -23,7 +24,8 @@ struct SceneInputs {
   [[nodiscard]] SceneInputs with_defaults() const;
 };
 
-/// scenes/sst/standard.scenario, scenes/sst/profiles/typical.profile, scenes/sst/dog.model.
+/// scenes/sst/standard.scenario, scenes/sst/profiles/typical.profile, scenes/sst/dog.model,
+/// scenes/sst/room.scene.
 [[nodiscard]] SceneInputs default_scene_inputs();
 
 /// Locates the scenes/ directory: $ETHOARENA_SCENES if set, else the first `scenes/` that holds
