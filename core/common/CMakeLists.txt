@@ -4,7 +4,8 @@ add_library(ethoarena_common
   src/staged_output.cpp
   src/printable.cpp
   src/sha256.cpp
-  src/build_info.cpp)
+  src/build_info.cpp
+  src/key_value_text.cpp)
 add_library(ethoarena::common ALIAS ethoarena_common)
 target_include_directories(ethoarena_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ethoarena_common PUBLIC fmt::fmt)

@@ -1,6 +1,6 @@
 # The standard Strange Situation Test, distributed: `ethoarena sst run` (without --inprocess) and
 # deploy/run.sh start these components with the launcher of `ethoarena launch` (docs/launch.md) on a
-# private DDS domain. ${…} are filled in by `ethoarena sst run`: seed, scenario, profile, model, out,
+# private DDS domain. ${…} are filled in by `ethoarena sst run`: seed, scenario, profile, model, room, out,
 # frames_out, frame_rate, clock (lockstep|realtime), sync (the same, for the arena), console
 # (HOST:PORT of the operator console; `sst run` leaves that component out without --console) and
 # console_tokens (its token file, may be empty). By hand:
@@ -15,6 +15,7 @@ args:
   scenario: {default: "", description: "scenario file (empty: scenes/sst/standard.scenario)"}
   profile: {default: "", description: "dog profile (empty: scenes/sst/profiles/typical.profile)"}
   model: {default: "", description: "dog model file (empty: scenes/sst/dog.model)"}
+  room: {default: "", description: "room geometry file (empty: scenes/sst/room.scene)"}
   out: {default: "", description: "report directory the observer writes (empty: publish only)"}
   frames_out: {default: "", description: "directory for the arena's PNG frames (empty: none)"}
   frame_rate: {default: "1", description: "frames per simulated second"}
@@ -31,19 +32,19 @@ components:
     executable: ethoarena-dog-brain
     clock: ${clock}
     required: false
-    params: {seed: "${seed}", profile: "${profile}", model: "${model}"}
+    params: {seed: "${seed}", profile: "${profile}", model: "${model}", room: "${room}"}
   - name: owner
     executable: ethoarena-cyberdevice
     args: [--role, owner, --id, owner]
     clock: ${clock}
     required: false
-    params: {scenario: "${scenario}"}
+    params: {scenario: "${scenario}", room: "${room}"}
   - name: stranger
     executable: ethoarena-cyberdevice
     args: [--role, stranger, --id, stranger]
     clock: ${clock}
     required: false
-    params: {scenario: "${scenario}"}
+    params: {scenario: "${scenario}", room: "${room}"}
   - name: toy
     executable: ethoarena-cyberdevice
     args: [--role, toy, --id, toy]
@@ -56,13 +57,14 @@ components:
     executable: ethoarena-observer
     clock: ${clock}
     wait: true
-    params: {seed: "${seed}", scenario: "${scenario}", model: "${model}", out: "${out}"}
+    params: {seed: "${seed}", scenario: "${scenario}", model: "${model}", room: "${room}", out: "${out}"}
   - name: arena
     executable: ethoarena-arena
     wait: true
     params:
       seed: "${seed}"
       scenario: "${scenario}"
+      room: "${room}"
       sync: "${sync}"
       frames_out: "${frames_out}"
       frame_rate: "${frame_rate}"

@@ -18,7 +18,7 @@ namespace ethoarena::sst {
 [[nodiscard]] std::string report_json(const RunResult& r);
 [[nodiscard]] std::string report_text(const RunResult& r);
 [[nodiscard]] std::string timeline_csv(const RunResult& r);
-[[nodiscard]] std::string plan_view_svg(const RunResult& r, const Room& room = {});
+[[nodiscard]] std::string plan_view_svg(const RunResult& r);
 /// Every state of the trace over time, in panels, with the episodes as labelled bands.
 [[nodiscard]] std::string states_svg(const RunResult& r);
 /// The observer's coding per episode: stacked bars of the exclusive classes (playing, exploring,
