@@ -13,6 +13,7 @@
 #include "ethoarena/friq/reduction.hpp"
 #include "ethoarena/friq/registry.hpp"
 #include "ethoarena/friq/sarsa.hpp"
+#include "src/friq_export.hpp"
 
 namespace ethoarena::cli {
 
@@ -120,6 +121,7 @@ void add_friq_commands(CLI::App& app, Context& context) {
   CLI::App* friq =
       app.add_subcommand("friq", "FRIQ-learning: construct, reduce and evaluate rule bases");
   friq->require_subcommand(1);
+  add_friq_export_command(*friq, context);  // also registers the SST environments
   std::string known;
   for (const auto& n : problem_names())
     known += (known.empty() ? "" : ", ") + n;
@@ -182,13 +184,13 @@ void add_friq_commands(CLI::App& app, Context& context) {
 
   CLI::App* envs = friq->add_subcommand("envs", "List the registered environments");
   envs->callback([] {
-    fmt::print("{:<12} {:<14} {:<12} {:>9} {:>9}  {}\n", "id", "action_space", "observation",
+    fmt::print("{:<18} {:<14} {:<12} {:>9} {:>9}  {}\n", "id", "action_space", "observation",
                "max_steps", "threshold", "title");
     for (const EnvSpec& spec : registered_envs()) {
       const auto env = spec.entry_point();
       const Discrete a = env->action_space();
       fmt::print(
-          "{:<12} {:<14} {:<12} {:>9} {:>9}  {}\n", spec.id, fmt::format("Discrete({})", a.n),
+          "{:<18} {:<14} {:<12} {:>9} {:>9}  {}\n", spec.id, fmt::format("Discrete({})", a.n),
           fmt::format("Box({})", env->observation_space().size()),
           spec.max_episode_steps ? fmt::format("{}", *spec.max_episode_steps) : "-",
           spec.reward_threshold ? fmt::format("{:g}", *spec.reward_threshold) : "-", spec.title);

@@ -1,7 +1,9 @@
 #include "ethoarena/friq/registry.hpp"
 
 #include <array>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/friq/environments.hpp"
@@ -30,18 +32,40 @@ const std::array<EnvSpec, 4> kRegistry{{
      1000, 0.0, presets::acrobot},
 }};
 
+// The table gymnasium.register writes to: the built-ins, then what register_env added. It is the
+// process's one environment table (as Gymnasium's registry is); it only ever grows.
+std::vector<EnvSpec>& table() {
+  static std::vector<EnvSpec> specs(kRegistry.begin(), kRegistry.end());
+  return specs;
+}
+
 }  // namespace
 
 std::span<const EnvSpec> registered_envs() noexcept {
-  return kRegistry;
+  return table();
+}
+
+void register_env(const EnvSpec& spec) {
+  static std::mutex mutex;
+  const std::lock_guard lock(mutex);
+  if (spec.id.empty() || spec.entry_point == nullptr || spec.preset == nullptr) {
+    throw Error(ErrorCategory::kValidation, "register_env needs an id, an entry point and a preset");
+  }
+  for (const auto& known : table()) {
+    if (known.id != spec.id) continue;
+    if (known.entry_point == spec.entry_point && known.preset == spec.preset) return;
+    throw Error(ErrorCategory::kValidation,
+                "environment '" + std::string(spec.id) + "' is already registered differently");
+  }
+  table().push_back(spec);
 }
 
 const EnvSpec& env_spec(std::string_view id) {
-  for (const auto& spec : kRegistry) {
+  for (const auto& spec : table()) {
     if (spec.id == id) return spec;
   }
   std::string known;
-  for (const auto& spec : kRegistry)
+  for (const auto& spec : table())
     known += (known.empty() ? "" : ", ") + std::string(spec.id);
   throw Error(ErrorCategory::kValidation,
               "unknown environment '" + std::string(id) + "' (known: " + known + ")");
@@ -57,7 +81,7 @@ std::unique_ptr<Environment> make_env(std::string_view id) {
 
 std::vector<std::string> problem_names() {
   std::vector<std::string> names;
-  for (const auto& spec : kRegistry)
+  for (const auto& spec : table())
     names.emplace_back(spec.id);
   return names;
 }

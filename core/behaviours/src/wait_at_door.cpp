@@ -1,0 +1,130 @@
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "ethoarena/automaton/fusion.hpp"
+#include "ethoarena/behaviours/tasks.hpp"
+
+namespace ethoarena::behaviours {
+
+namespace {
+constexpr double kFar = 8.0;
+constexpr double kContact = 0.6;
+constexpr double kMaxSpeed = 1.8;
+constexpr double kEnteredWindow = 30;  // the dog model's "just entered" fade [s]
+constexpr double kSettle = 3.0;        // the dog has this long after the exit to reach the door
+constexpr double kGreetWithin = 10.0;  // contact within this after the entry [s]
+constexpr double kAfterEntry = 12.0;   // the episode ends this long after the entry [s]
+
+double angle_of(const sst::Vec2& v) {
+  return std::atan2(v.y(), v.x());
+}
+}  // namespace
+
+friq::Box WaitAtDoor::observation_space() const {
+  return friq::Box::of({0.0, 0.0, 0.0}, {1.0, 1.0, kFar});
+}
+
+EpisodeScript WaitAtDoor::draw(sst::Random& rng) {
+  const sst::Room& r = room();
+  EpisodeScript s;
+  ScriptText text("duration 60\nepisode 1 0 wait at the door\n");
+  const auto clear = [&](const sst::Vec2& p) {
+    return chair_distance(p, r.owner_chair, r) >= 0.6 &&
+           chair_distance(p, r.stranger_chair, r) >= 0.6;
+  };
+  sst::Vec2 owner;
+  do {
+    owner = random_place(rng, r, 1.0);
+  } while (!clear(owner) || (owner - r.door_inside()).norm() < 1.5);
+  text.add(0.0, fmt::format("owner appear {}", place_text(owner)));
+  leave_at_ = rng.uniform(1.0, 3.0);
+  enter_at_ = leave_at_ + rng.uniform(8.0, 12.0);
+  text.add(leave_at_, "owner leave");
+  text.add(enter_at_, "owner enter");
+  if (rng.uniform() < 0.5) {
+    text.add(enter_at_ + 3.0, "owner sit owner_chair");
+  } else {
+    sst::Vec2 next;
+    do {
+      next = random_place(rng, r, 1.0);
+    } while (!clear(next));
+    text.add(enter_at_ + 3.0, fmt::format("owner walk_to {}", place_text(next)));
+  }
+  for (int k = 0; k < 100; ++k) {
+    s.dog_start = random_place(rng, r, 0.6);
+    if (clear(s.dog_start) && (s.dog_start - owner).norm() >= 1.0) break;
+  }
+  s.toy_start = {0.4, 0.4};  // out of the way
+  s.scenario = text.str();
+  return s;
+}
+
+void WaitAtDoor::start_episode(const sst::Snapshot& view) {
+  gaze_ = view.dog.gaze;
+  was_in_ = view.human(sst::Role::kOwner).in_room;
+  entered_at_ = -1e9;
+  absent_s_ = absent_door_s_ = 0.0;
+  greeted_ = false;
+  observer_.emplace(room(), std::vector<sst::EpisodeMark>{{1, 0.0, "wait", {}}}, 1e6);
+}
+
+friq::Observation WaitAtDoor::observe(const sst::Snapshot& view) {
+  const sst::HumanView& owner = view.human(sst::Role::kOwner);
+  // The dog model's symptoms: in the room, "just entered" fading over 30 s, distance to the door.
+  if (owner.in_room && !was_in_) entered_at_ = view.time;
+  was_in_ = owner.in_room;
+  const double entered =
+      owner.in_room ? std::max(0.0, 1.0 - (view.time - entered_at_) / kEnteredWindow) : 0.0;
+  const double door = std::min(kFar, (room().door_inside() - view.dog.position).norm());
+  return {owner.in_room ? 1.0 : 0.0, entered, door};
+}
+
+sst::DogCommand WaitAtDoor::command(double level, const sst::Snapshot& view) {
+  const sst::Vec2 dog = view.dog.position;
+  const sst::HumanView& owner = view.human(sst::Role::kOwner);
+  std::vector<automaton::MovementProposal> proposals{
+      {arrive(dog, room().door_inside(), 0.1, 0.8), level, 0}};
+  std::vector<sst::Vec2> looks{room().door_outside()};
+  if (owner.in_room) {
+    proposals.push_back({arrive(dog, owner.position, kContact, 0.6), 1.0 - level, 0});
+    looks.push_back(owner.position);
+  }
+  const automaton::Fusion fusion({.sharpness = 2.0, .min_weight = 0.03, .max_speed = 1.0});
+  const auto w = fusion.resolved_weights(proposals);
+  double best = 0.05;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (w[i] > best) {
+      best = w[i];
+      gaze_ = angle_of(looks[i] - dog);
+    }
+  }
+  sst::DogCommand cmd;
+  cmd.velocity = kMaxSpeed * fusion.fuse_movement(proposals);
+  cmd.gaze = gaze_;
+  return cmd;
+}
+
+Judgement WaitAtDoor::judge(const sst::Snapshot& /*before*/, const sst::Snapshot& after,
+                            double /*level*/) {
+  // The reward is the observer's coding of what it sees, never the task's own geometry.
+  const sst::Frame& frame = observer_->observe(after, kControlPeriod);
+  const double t = time();
+  const bool owner_in = after.human(sst::Role::kOwner).in_room;
+  const bool door = frame.activity == sst::Activity::kDoor;
+  double reward = 0.0;
+  if (!owner_in && t >= leave_at_) {
+    reward = door ? 1.0 : -0.1;
+    if (t >= leave_at_ + kSettle) {
+      absent_s_ += kControlPeriod;
+      if (door) absent_door_s_ += kControlPeriod;
+    }
+  } else if (owner_in) {
+    reward = frame.contact_owner ? 0.5 : (door ? -0.2 : 0.0);
+    if (t > enter_at_ && t <= enter_at_ + kGreetWithin && frame.contact_owner) greeted_ = true;
+  }
+  success_ = absent_s_ > 0 && absent_door_s_ >= 0.5 * absent_s_ && greeted_;
+  return {reward, t >= enter_at_ + kAfterEntry};
+}
+
+}  // namespace ethoarena::behaviours
