@@ -92,6 +92,7 @@ struct ReduceArgs {
   std::string tolerance = "0";
   std::string out;
   bool force = false;
+  std::size_t episodes = 1;
 };
 
 void run_reduce(const ReduceArgs& args, Context& context) {
@@ -101,6 +102,7 @@ void run_reduce(const ReduceArgs& args, Context& context) {
   auto strategy = make_reduction_strategy(args.strategy);
   ReductionOptions options;
   options.tolerance = parse_tolerance(args.tolerance);
+  options.episodes = std::max<std::size_t>(1, args.episodes);
   const ReductionResult result =
       reduce_rule_base(problem, rules, *strategy, options, [&](const ReductionEvaluation& e) {
         if (context.verbose()) {
@@ -151,7 +153,9 @@ void add_friq_commands(CLI::App& app, Context& context) {
   reduce->add_option("--rulebase", reduce_args->rulebase, "Rule base file (csv or text)")
       ->required();
   reduce->add_option("--env", reduce_args->env, "Environment: " + known);
-  reduce->add_option("--strategy", reduce_args->strategy, "min-q, max-q or group");
+  reduce->add_option("--strategy", reduce_args->strategy, "min-q, max-q, group or cell");
+  reduce->add_option("--episodes", reduce_args->episodes,
+                     "Greedy episodes per evaluation (seeds 0, 1, ...; mean reward; default 1)");
   reduce->add_option("--tolerance", reduce_args->tolerance,
                      "Reward tolerance: 0 = strict (exact match), inf = lenient");
   reduce->add_option("--out", reduce_args->out, "Output directory (written atomically)")

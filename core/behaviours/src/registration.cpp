@@ -26,7 +26,7 @@ Dimension distance_dimension(std::string name, std::string description) {
 }
 
 Dimension flag_dimension(std::string name, std::string description) {
-  return {std::move(name), std::move(description), {0.0, 1.0}, 0.6, 2.0,
+  return {std::move(name), std::move(description), {0.0, 1.0}, 0.6, 6.0,
           five::colon(0.0, 0.01, 1.0), {"No", "Yes"}};
 }
 
@@ -55,9 +55,9 @@ friq::Quantiser sst_quantiser(std::vector<Dimension> dims) {
   };
 }
 
-friq::LearningParameters sst_parameters(std::size_t episodes) {
+friq::LearningParameters sst_parameters(std::size_t episodes, double alpha) {
   friq::LearningParameters p;
-  p.alpha = 0.3;
+  p.alpha = alpha;
   p.gamma = 0.9;
   p.epsilon = 0.0;
   p.qdiff_pos_boundary = 0.2;
@@ -86,7 +86,7 @@ friq::Problem approach_owner_preset() {
               distance_dimension("StrangerToDogDistance", "dog-stranger distance [m]")};
   p.action = level_dimension("DogGoesToOwner", "level of the go-to-owner component");
   p.quantise = sst_quantiser(p.states);
-  p.parameters = sst_parameters(300);
+  p.parameters = sst_parameters(300, 0.3);
   return p;
 }
 
@@ -97,7 +97,7 @@ friq::Problem fetch_toy_preset() {
               distance_dimension("OwnerToDogDistance", "dog-partner distance [m]")};
   p.action = level_dimension("DogGoesToToy", "level of the go-to-toy component");
   p.quantise = sst_quantiser(p.states);
-  p.parameters = sst_parameters(300);
+  p.parameters = sst_parameters(300, 0.1);
   return p;
 }
 
@@ -112,9 +112,15 @@ friq::Problem wait_at_door_preset() {
                five::colon(0.0, 0.01, 1.0),
                {"Long", "Recent", "Just"}},
               distance_dimension("DogToDoorDistance", "dog-door distance [m]")};
-  p.action = level_dimension("DogGoesToDoor", "level of the go-to-door component");
+  p.action = {"DogGoesToDoor",
+              "level of the go-to-door component",
+              {0.0, 1.0},
+              0.6,
+              1.0,
+              five::colon(0.0, 0.01, 1.0),
+              {"Zero", "Full"}};
   p.quantise = sst_quantiser(p.states);
-  p.parameters = sst_parameters(300);
+  p.parameters = sst_parameters(300, 0.1);
   return p;
 }
 

@@ -56,6 +56,7 @@ EpisodeScript WaitAtDoor::draw(sst::Random& rng) {
     if (clear(s.dog_start) && (s.dog_start - owner).norm() >= 1.0) break;
   }
   s.toy_start = {0.4, 0.4};  // out of the way
+  wander_seed_ = static_cast<std::uint64_t>(rng.uniform() * 0x1.0p53);
   s.scenario = text.str();
   return s;
 }
@@ -66,6 +67,9 @@ void WaitAtDoor::start_episode(const sst::Snapshot& view) {
   entered_at_ = -1e9;
   absent_s_ = absent_door_s_ = 0.0;
   greeted_ = false;
+  wander_rng_ = sst::Random(wander_seed_);
+  wander_ = random_place(wander_rng_, room(), 0.8);
+  wander_age_ = 0.0;
   observer_.emplace(room(), std::vector<sst::EpisodeMark>{{1, 0.0, "wait", {}}}, 1e6);
 }
 
@@ -86,9 +90,19 @@ sst::DogCommand WaitAtDoor::command(double level, const sst::Snapshot& view) {
   std::vector<automaton::MovementProposal> proposals{
       {arrive(dog, room().door_inside(), 0.1, 0.8), level, 0}};
   std::vector<sst::Vec2> looks{room().door_outside()};
-  if (owner.in_room) {
+  // The rest of the dog (1 - level): greeting the owner once they are back, otherwise exploring
+  // (wandering to random places, a new one every 3 s), as the dog model's other components would.
+  wander_age_ += kControlPeriod;
+  if (wander_age_ > 3.0 || (wander_ - dog).norm() < 0.4) {
+    wander_ = random_place(wander_rng_, room(), 0.8);
+    wander_age_ = 0.0;
+  }
+  if (owner.in_room && entered_at_ > -1e8) {
     proposals.push_back({arrive(dog, owner.position, kContact, 0.6), 1.0 - level, 0});
     looks.push_back(owner.position);
+  } else {
+    proposals.push_back({0.6 * arrive(dog, wander_, 0.0, 0.5), 1.0 - level, 0});
+    looks.push_back(wander_);
   }
   const automaton::Fusion fusion({.sharpness = 2.0, .min_weight = 0.03, .max_speed = 1.0});
   const auto w = fusion.resolved_weights(proposals);
@@ -120,8 +134,10 @@ Judgement WaitAtDoor::judge(const sst::Snapshot& /*before*/, const sst::Snapshot
       if (door) absent_door_s_ += kControlPeriod;
     }
   } else if (owner_in) {
-    reward = frame.contact_owner ? 0.5 : (door ? -0.2 : 0.0);
-    if (t > enter_at_ && t <= enter_at_ + kGreetWithin && frame.contact_owner) greeted_ = true;
+    // Greeting means leaving the door: contact counts when the observer does not code "door".
+    const bool greeting = frame.contact_owner && !door;
+    reward = greeting ? 1.0 : (door ? -0.5 : -0.1);
+    if (t > enter_at_ && t <= enter_at_ + kGreetWithin && greeting) greeted_ = true;
   }
   success_ = absent_s_ > 0 && absent_door_s_ >= 0.5 * absent_s_ && greeted_;
   return {reward, t >= enter_at_ + kAfterEntry};

@@ -206,12 +206,13 @@ ConstructionResult FriqLearner::construct(
   return result;
 }
 
-EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules, QOptions q) {
+EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules, QOptions q,
+                                 std::uint64_t seed) {
   const QModel model = make_q_model(problem, rules, q);
   const auto env = problem.environment();
   check_action_count(problem, *env);
   EvaluationResult result;
-  Observation s = env->reset(0).observation;
+  Observation s = env->reset(seed).observation;
   const std::int64_t first_action = env->action_space().start;
   std::size_t a = model.best_action(s);
   for (;;) {
@@ -224,6 +225,7 @@ EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules, 
     if (step.terminated || step.truncated) {
       result.terminated = step.terminated;
       result.truncated = step.truncated;
+      result.info = step.info;
       break;
     }
   }

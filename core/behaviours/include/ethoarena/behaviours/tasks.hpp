@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The three SST learning environments (docs/friq.md, "Learned behaviour components"). Each
-/// action is a behaviour component's level in {0, 0.5, 1}; the observation uses the dog model's
+/// action is a behaviour component's level in {0, 0.5, 1} ({0, 1} for WaitAtDoor); the observation uses the dog model's
 /// observation names (docs/sst.md, "Observations") so that a learned rule base reads the
 /// automaton's own inputs.
 /// - ApproachOwner ("sst-approach-owner"): observation [DogWantsOwner, OwnerToDogDistance,
@@ -14,9 +14,9 @@
 ///   the level is DogGoesToToy's, the rest (1 − level) the pull to the play partner (the owner,
 ///   walking about). Goal: pick the toy up where it lies and drop it at the partner's feet.
 /// - WaitAtDoor ("sst-wait-at-door"): observation [OwnerInTheRoom, OwnerJustEntered,
-///   DogToDoorDistance]; the level is DogGoesToDoor's, the rest the pull to the owner. Goal, on the
-///   observer's coding (sst::Observer): "door" while the owner is out, contact with the owner once
-///   they are back.
+///   DogToDoorDistance]; the level is DogGoesToDoor's, the rest (1 − level) the rest of the dog:
+///   exploring (random places), or greeting the owner once they are back. Goal, on the observer's
+///   coding (sst::Observer): "door" while the owner is out, contact with the owner once back.
 
 #include <cstdint>
 #include <optional>
@@ -72,7 +72,8 @@ class FetchToy final : public SstTask {
 
 class WaitAtDoor final : public SstTask {
  public:
-  [[nodiscard]] std::vector<double> levels() const override { return component_levels(); }
+  /// Two levels, Zero and Full (a state-level component: at the door or not).
+  [[nodiscard]] std::vector<double> levels() const override { return {0.0, 1.0}; }
   [[nodiscard]] friq::Box observation_space() const override;
   static constexpr std::size_t kMaxSteps = 300;  ///< 30 s (episodes end 12 s after the entry)
 
@@ -93,6 +94,10 @@ class WaitAtDoor final : public SstTask {
   double absent_door_s_ = 0.0;  ///< … of which the observer coded "door"
   bool greeted_ = false;        ///< contact within 10 s of the entry
   std::optional<sst::Observer> observer_;
+  std::uint64_t wander_seed_ = 0;
+  sst::Random wander_rng_{0};
+  sst::Vec2 wander_ = sst::Vec2::Zero();
+  double wander_age_ = 0.0;
 };
 
 }  // namespace ethoarena::behaviours

@@ -60,6 +60,7 @@ struct EvaluationResult {
   double reward = 0.0;
   bool terminated = false;
   bool truncated = false;
+  Info info;  ///< the last step's info (the environment's verdict, where it gives one)
 };
 
 /// The 2^(N+1) corner rules, q = 0, first antecedent the most significant bit (bit 0 = the min of
@@ -108,8 +109,8 @@ class FriqLearner {
   std::vector<double> point_;
 };
 
-/// One greedy episode (learning off) with a frozen rule base.
+/// One greedy episode (learning off) with a frozen rule base, the environment reset with `seed`.
 [[nodiscard]] EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules,
-                                               QOptions q = {});
+                                               QOptions q = {}, std::uint64_t seed = 0);
 
 }  // namespace ethoarena::friq

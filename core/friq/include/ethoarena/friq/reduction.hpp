@@ -68,7 +68,26 @@ class GroupRemovalStrategy final : public ReductionStrategy {
   std::size_t last_ = 0;
 };
 
-/// "min-q", "max-q" or "group"; throws ethoarena::Error (kValidation) otherwise.
+/// Cell removal (the dissertation's future work, our design): a cell is the set of rules that
+/// share their state antecedents (all the actions learned at one state point); removing it takes
+/// that state point out of the policy, which FIVE then interpolates from the neighbouring cells.
+/// Cells are tried whole, the one whose q values differ least between its actions first (it
+/// discriminates least between the actions), ties by the smaller max |q|, then by position; a cell
+/// that has to stay is not tried again. When every cell has been tried, the untested rules are
+/// tried one at a time, smallest |q| first (as min-q).
+class CellRemovalStrategy final : public ReductionStrategy {
+ public:
+  [[nodiscard]] std::string name() const override { return "cell"; }
+  std::vector<std::size_t> propose(const RuleBase& current,
+                                   const std::vector<bool>& tested) override;
+  void feedback(bool accepted) override;
+
+ private:
+  std::vector<std::vector<double>> kept_cells_;  // cells tried that had to stay
+  std::vector<double> last_cell_;                // the cell of the last proposal (empty: a rule)
+};
+
+/// "min-q", "max-q", "group" or "cell"; throws ethoarena::Error (kValidation) otherwise.
 [[nodiscard]] std::unique_ptr<ReductionStrategy> make_reduction_strategy(std::string_view name);
 
 struct ReductionOptions {
@@ -76,6 +95,9 @@ struct ReductionOptions {
   /// Step bound; default = the steps of the full base's evaluation.
   std::optional<std::size_t> reference_steps;
   QOptions q;
+  /// Greedy episodes per evaluation, with reset seeds 0, 1, …; reward = their mean, steps = their
+  /// largest count. 1 = the reference's single episode (evaluate_greedy).
+  std::size_t episodes = 1;
 };
 
 struct ReductionEvaluation {
