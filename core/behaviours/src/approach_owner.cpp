@@ -94,7 +94,7 @@ EpisodeScript ApproachOwner::draw(sst::Random& rng) {
              chair_distance(next, r.stranger_chair, r) < 1.0);
     text.add(rng.uniform(3.0, 10.0), fmt::format("owner walk_to {}", place_text(next)));
   }
-  wish_from_ = rng.uniform() < 0.6 ? 0.0 : rng.uniform(2.0, 6.0);
+  wish_from_ = rng.uniform() < 0.4 ? 0.0 : rng.uniform(3.0, 8.0);
   s.scenario = text.str();
   return s;
 }
@@ -104,6 +104,7 @@ void ApproachOwner::start_episode(const sst::Snapshot& view) {
   contact_s_ = 0.0;
   hit_stranger_ = false;
   last_velocity_ = sst::Vec2::Zero();
+  unwanted_m_ = 0.0;
 }
 
 friq::Observation ApproachOwner::observe(const sst::Snapshot& view) {
@@ -157,14 +158,16 @@ Judgement ApproachOwner::judge(const sst::Snapshot& before, const sst::Snapshot&
     hit_stranger_ = stranger.in_room &&
                     (stranger.position - dog).norm() < r.dog_radius + r.human_radius + 0.05;
     success_ = false;
-    return {-20.0, true};
+    return {-100.0, true};
   }
   const bool wanted = time() >= wish_from_ - 1e-9;
   const bool contact = owner.in_room && (owner.position - dog).norm() <= kContactZone &&
                        facing(after, owner.position, kContactDeg);
   if (contact) contact_s_ += kControlPeriod;
-  success_ = wanted && contact && contact_s_ >= 3.0;
-  if (!wanted) return {-0.2 * level, false};
+  // Unwanted, the dog keeps still: moving costs, and more than 0.3 m of it fails the episode.
+  if (!wanted) unwanted_m_ += last_velocity_.norm() * kControlPeriod;
+  success_ = wanted && contact && contact_s_ >= 3.0 && unwanted_m_ <= 0.3;
+  if (!wanted) return {-1.0 * level, false};
   // Progress towards contact distance counts (5 per metre), being in contact 1 per step.
   const auto gap = [&](const sst::Snapshot& v) {
     const sst::HumanView& o = v.human(sst::Role::kOwner);

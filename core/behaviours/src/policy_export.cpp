@@ -70,17 +70,81 @@ five::LinguisticRuleBase policy_rule_base(const friq::Problem& problem,
     rb.inputs.push_back(input_variable(dim));
   rb.outputs.push_back(output_variable(problem.action));
   const std::size_t n = problem.state_count();
-  std::vector<std::vector<double>> seen;
-  for (std::size_t k = 0; k < rules.size(); ++k) {
-    const auto a = rules.antecedents(k);
-    std::vector<double> state(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(n));
-    if (std::find(seen.begin(), seen.end(), state) != seen.end()) continue;
-    seen.push_back(state);
+  // Every point of the state grid with the greedy action of the learned Q there.
+  std::size_t points = 1;
+  for (const auto& dim : problem.states) {
+    points *= dim.values.size();
+    if (points > kMaxPolicyPoints) {
+      throw Error(ErrorCategory::kValidation,
+                  fmt::format("{}: the state grid has more than {} points", problem.name,
+                              kMaxPolicyPoints));
+    }
+  }
+  std::vector<std::vector<double>> grid;
+  std::vector<std::size_t> greedy;
+  for (std::size_t p = 0; p < points; ++p) {
+    std::vector<double> state(n);
     five::LinguisticRule rule;
+    for (std::size_t d = 0, rest = p; d < n; ++d) {
+      const auto& values = problem.states[n - 1 - d].values;
+      state[n - 1 - d] = values[rest % values.size()];
+      rest /= values.size();
+    }
     for (std::size_t d = 0; d < n; ++d)
       rule.antecedents.emplace_back(term_at(rb.inputs[d], state[d]));
-    rule.consequents.emplace_back(model.best_action(state));
+    greedy.push_back(model.best_action(state));
+    rule.consequents.emplace_back(greedy.back());
     rb.rules.push_back(std::move(rule));
+    grid.push_back(std::move(state));
+  }
+  // Drop every rule the others already imply: the compiled policy must still conclude, at every
+  // grid point, a level nearer to that point's greedy level than to any other.
+  const auto& levels = problem.action.values;
+  const auto faithful = [&](const five::LinguisticRuleBase& candidate) {
+    const five::Reasoner reasoner = candidate.compile(0);
+    for (std::size_t p = 0; p < grid.size(); ++p) {
+      const double y = reasoner.conclude(grid[p]);
+      if (!std::isfinite(y)) return false;
+      std::size_t nearest = 0;
+      for (std::size_t i = 1; i < levels.size(); ++i) {
+        if (std::abs(levels[i] - y) < std::abs(levels[nearest] - y)) nearest = i;
+      }
+      if (nearest != greedy[p]) return false;
+    }
+    return true;
+  };
+  // First widen rules: an antecedent the conclusion does not depend on becomes "don't care"
+  // (and rules that then say the same are merged); then drop rules the others imply.
+  for (std::size_t k = 0; k < rb.rules.size(); ++k) {
+    for (std::size_t d = 0; d < n; ++d) {
+      if (!rb.rules[k].antecedents[d]) continue;
+      const auto named = std::count_if(rb.rules[k].antecedents.begin(),
+                                       rb.rules[k].antecedents.end(),
+                                       [](const auto& a) { return a.has_value(); });
+      if (named == 1) break;  // a rule keeps at least one condition
+      five::LinguisticRuleBase candidate = rb;
+      candidate.rules[k].antecedents[d].reset();
+      const five::LinguisticRule wide = candidate.rules[k];
+      for (std::size_t j = candidate.rules.size(); j-- > 0;) {
+        if (j == k) continue;
+        const auto& r = candidate.rules[j];
+        bool covered = r.consequents == wide.consequents;
+        for (std::size_t i = 0; covered && i < n; ++i)
+          covered = !wide.antecedents[i] || wide.antecedents[i] == r.antecedents[i];
+        if (covered) candidate.rules.erase(candidate.rules.begin() + static_cast<std::ptrdiff_t>(j));
+      }
+      if (faithful(candidate)) {
+        const auto at = std::find(candidate.rules.begin(), candidate.rules.end(), wide);
+        k = static_cast<std::size_t>(at - candidate.rules.begin());
+        rb = std::move(candidate);
+      }
+    }
+  }
+  for (std::size_t k = rb.rules.size(); k-- > 0;) {
+    if (rb.rules.size() == 1) break;
+    five::LinguisticRuleBase candidate = rb;
+    candidate.rules.erase(candidate.rules.begin() + static_cast<std::ptrdiff_t>(k));
+    if (faithful(candidate)) rb = std::move(candidate);
   }
   return rb;
 }
@@ -124,7 +188,7 @@ std::string policy_svg(const five::LinguisticRuleBase& policy) {
   const five::Variable* pv = n == 3 ? &policy.inputs[0] : nullptr;
   const five::Variable& out = policy.outputs[0];
   const std::size_t panels = pv ? pv->terms.size() : 1;
-  constexpr double kW = 360, kH = 300, kMargin = 70, kCells = 60;
+  constexpr double kW = 360, kH = 300, kMargin = 70, kCells = 30;
   svg::Canvas canvas(panels * (kW + kMargin) + kMargin, kH + 2 * kMargin + 30);
   canvas.text(kMargin, 24, fmt::format("{}: learned level (dark = {}, light = {})", policy.name,
                                        out.terms.back().name, out.terms.front().name),

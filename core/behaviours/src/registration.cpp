@@ -86,7 +86,7 @@ friq::Problem approach_owner_preset() {
               distance_dimension("StrangerToDogDistance", "dog-stranger distance [m]")};
   p.action = level_dimension("DogGoesToOwner", "level of the go-to-owner component");
   p.quantise = sst_quantiser(p.states);
-  p.parameters = sst_parameters(300, 0.3);
+  p.parameters = sst_parameters(300, 0.2);
   return p;
 }
 

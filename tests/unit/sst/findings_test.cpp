@@ -1,6 +1,7 @@
 // The five real-dog findings of docs/sst.md for the typical profile on the standard scenario, judged on
 // the observer's figures only (never the automaton), for several seeds: a different seed changes
-// the tracks but not the findings.
+// the tracks but not the findings. The same findings hold for the dog whose DogGoesToOwner was
+// learned by FRIQ-learning (scenes/sst/learned.model, docs/sst.md).
 #include <gtest/gtest.h>
 
 #include "sst_test_support.hpp"
@@ -8,9 +9,12 @@
 namespace ethoarena::sst {
 namespace {
 
-class TypicalDogFindings : public ::testing::TestWithParam<std::uint64_t> {
+class TypicalDogFindings
+    : public ::testing::TestWithParam<std::tuple<std::string, std::uint64_t>> {
  protected:
-  const RunResult& run() const { return testing::standard_run("typical", GetParam()); }
+  const RunResult& run() const {
+    return testing::standard_run("typical", std::get<1>(GetParam()), std::get<0>(GetParam()));
+  }
   const EpisodeSummary& ep(int n) const { return testing::episode(run(), n); }
 };
 
@@ -91,7 +95,15 @@ TEST_P(TypicalDogFindings, PlaysWithStrangerMoreWhileOwnerPresentAndExploresLess
   EXPECT_GT(ep(1).exploring_s, ep(7).exploring_s);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, TypicalDogFindings, ::testing::Values(1u, 2u, 3u));
+INSTANTIATE_TEST_SUITE_P(Seeds, TypicalDogFindings,
+                         ::testing::Combine(::testing::Values("dog.model", "learned.model"),
+                                            ::testing::Values(1u, 2u, 3u)),
+                         [](const auto& info) {
+                           const std::string model = std::get<0>(info.param);
+                           return (model == "dog.model" ? std::string("HandWritten")
+                                                        : std::string("Learned")) +
+                                  "Seed" + std::to_string(std::get<1>(info.param));
+                         });
 
 }  // namespace
 }  // namespace ethoarena::sst

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <tuple>
 
 #include "ethoarena/sst/in_process_run.hpp"
 
@@ -16,24 +17,27 @@ inline std::filesystem::path data() {
   return std::filesystem::path(ETHOARENA_TEST_DATA_DIR) / "sst";
 }
 
-inline RunOptions options(const std::string& profile = "typical", std::uint64_t seed = 1) {
+inline RunOptions options(const std::string& profile = "typical", std::uint64_t seed = 1,
+                          const std::string& model = "dog.model") {
   RunOptions o;
   o.scenario = scenes() / "standard.scenario";
-  o.model = scenes() / "dog.model";
+  o.model = scenes() / model;
   o.profile = Profile::load(scenes() / "profiles" / (profile + ".profile"));
   o.seed = seed;
   return o;
 }
 
-/// The standard test with a profile and seed, run once per process.
+/// The standard test with a profile, seed and dog model (a file in scenes/sst), run once per
+/// process.
 inline const RunResult& standard_run(const std::string& profile = "typical",
-                                     std::uint64_t seed = 1) {
+                                     std::uint64_t seed = 1,
+                                     const std::string& model = "dog.model") {
   static std::mutex mutex;
-  static std::map<std::pair<std::string, std::uint64_t>, RunResult> cache;
+  static std::map<std::tuple<std::string, std::uint64_t, std::string>, RunResult> cache;
   const std::lock_guard lock(mutex);
-  const auto key = std::pair{profile, seed};
+  const auto key = std::tuple{profile, seed, model};
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  InProcessRun run(options(profile, seed));
+  InProcessRun run(options(profile, seed, model));
   return cache.emplace(key, run.run()).first->second;
 }
 

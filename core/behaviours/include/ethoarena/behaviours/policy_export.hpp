@@ -2,9 +2,13 @@
 /// @file
 /// A learned FRIQ rule base as a behaviour component the automaton loads (docs/friq.md, "Learned
 /// behaviour components"). FRIQ's rules are Q rules, "IF s1 is S1 … AND a is A THEN Q = q"; a
-/// behaviour component concludes a level from the state. The conversion keeps the learned
-/// positions: every distinct state point of the (reduced) rule base becomes one policy rule whose
-/// consequent is the greedy action of the rule base at that point. The FLL's inputs are the state
+/// behaviour component concludes a level from the state. The conversion: every point of the state
+/// grid (the product of the dimensions' grid values) gets a policy rule whose consequent is the
+/// greedy action of the (reduced) rule base there; then, rule by rule, an antecedent the policy does
+/// not depend on becomes "don't care" (rules it then covers are merged into it), and every rule
+/// the others already imply is dropped — each step kept only if the FIVE conclusion of the
+/// result still lies nearest to the greedy level at every grid point. What remains is short and
+/// agrees with the learned policy at every grid point. The FLL's inputs are the state
 /// dimensions (named as the automaton's variables), each grid value a Triangle term named by the
 /// grid's linguistic label (cores at the grid values, feet at the neighbours), with FRIQ's
 /// universe and constant scaling as `#five:` settings so that FIVE measures distances exactly as
@@ -21,8 +25,11 @@
 
 namespace ethoarena::behaviours {
 
+/// Largest state grid policy_rule_base converts (points = product of the grid sizes).
+inline constexpr std::size_t kMaxPolicyPoints = 4096;
+
 /// The policy rule base of `rules` for `problem` (see the file comment). Throws ethoarena::Error
-/// (kValidation) for an empty rule base.
+/// (kValidation) for an empty rule base or a grid of more than kMaxPolicyPoints points.
 [[nodiscard]] five::LinguisticRuleBase policy_rule_base(const friq::Problem& problem,
                                                         const friq::RuleBase& rules);
 /// The policy as readable rules, one a line:

@@ -9,7 +9,8 @@
 ///   looking at the owner). DogWantsOwner is the motivation (the hand-written DogGoesToOwner's
 ///   conclusion in scenes/sst/learned.model), 0 or 1 in an episode's script. Goal: when wanted,
 ///   reach contact (≤ 0.9 m, owner within ±40° of the head) and stay, never running into the
-///   stranger (who crosses the dog's path) or a chair; when not wanted, keep still.
+///   stranger (who crosses the dog's path) or a chair; when not wanted, keep still (more than
+///   0.3 m of commanded motion fails the episode).
 /// - FetchToy ("sst-fetch-toy"): observation [DogHoldsToy, DogToToyDistance, OwnerToDogDistance];
 ///   the level is DogGoesToToy's, the rest (1 − level) the pull to the play partner (the owner,
 ///   walking about). Goal: pick the toy up where it lies and drop it at the partner's feet.
@@ -50,6 +51,7 @@ class ApproachOwner final : public SstTask {
   double contact_s_ = 0.0;
   bool hit_stranger_ = false;
   sst::Vec2 last_velocity_ = sst::Vec2::Zero();  ///< the dog's last commanded velocity
+  double unwanted_m_ = 0.0;  ///< metres commanded while not wanted
 };
 
 class FetchToy final : public SstTask {
