@@ -228,12 +228,29 @@ std::string policy_svg(const five::LinguisticRuleBase& policy) {
     }
     canvas.text(x0 + kW / 2, y0 + kH + 36, xv.name, 12, "middle");
     canvas.text(x0 - 50, y0 + kH / 2, yv.name, 12, "middle", "black", -90);
+    // Rules as markers at their point; a "don't care" axis is drawn as a line across the panel.
     for (const auto& r : policy.rules) {
-      if (pv && r.antecedents[0] != p) continue;
-      const double x = xv.terms[*r.antecedents[n - 2]].core();
-      const double y = yv.terms[*r.antecedents[n - 1]].core();
-      canvas.circle(px(x), py(y), 4, {.stroke = "black", .fill = "#ffcc00"});
-      canvas.text(px(x) + 6, py(y) - 6, out.terms[*r.consequents[0]].name, 10);
+      if (pv && r.antecedents[0] && *r.antecedents[0] != p) continue;
+      const auto& ax = r.antecedents[n - 2];
+      const auto& ay = r.antecedents[n - 1];
+      const std::string label = out.terms[*r.consequents[0]].name;
+      const svg::Style mark{.stroke = "black", .fill = "#ffcc00"};
+      const svg::Style band{.stroke = "#ffcc00", .stroke_width = 3, .dash = "6,3"};
+      if (ax && ay) {
+        const double x = px(xv.terms[*ax].core()), y = py(yv.terms[*ay].core());
+        canvas.circle(x, y, 4, mark);
+        canvas.text(x + 6, y - 6, label, 10);
+      } else if (ax) {
+        const double x = px(xv.terms[*ax].core());
+        canvas.line(x, y0, x, y0 + kH, band);
+        canvas.text(x + 4, y0 + 12, label, 10);
+      } else if (ay) {
+        const double y = py(yv.terms[*ay].core());
+        canvas.line(x0, y, x0 + kW, y, band);
+        canvas.text(x0 + 4, y - 4, label, 10);
+      } else {
+        canvas.text(x0 + kW / 2, y0 + kH / 2, label + " everywhere", 12, "middle");
+      }
     }
   }
   return canvas.str();
