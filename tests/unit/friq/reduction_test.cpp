@@ -163,5 +163,44 @@ TEST(FriqReduction, UnknownStrategyIsAClearError) {
   EXPECT_THROW((void)reduce_rule_base(make_problem("cartpole"), base58(), *s, bad), Error);
 }
 
+// Cells (rules sharing their state antecedents) are proposed whole, the one whose actions' q
+// differ least first; a cell that had to stay is not proposed again; then single rules by |q|.
+TEST(FriqReduction, CellStrategyProposesWholeCellsLeastDiscriminatingFirst) {
+  RuleBase rules(2);  // one state dimension, then the action
+  const auto add = [&](double s, double a, double q) {
+    const std::vector<double> row{s, a};
+    rules.append(row, q);
+  };
+  add(0, -1, -5.0);  // cell s=0: spread 10
+  add(0, 1, 5.0);
+  add(1, -1, 2.0);  // cell s=1: spread 0.1
+  add(1, 1, 2.1);
+  add(2, -1, 0.5);  // cell s=2: one rule
+  CellRemovalStrategy cell;
+  EXPECT_EQ(cell.name(), "cell");
+  std::vector<bool> tested(rules.size(), false);
+  EXPECT_EQ(cell.propose(rules, tested), (std::vector<std::size_t>{4}));  // spread 0
+  cell.feedback(false);
+  EXPECT_EQ(cell.propose(rules, tested), (std::vector<std::size_t>{2, 3}));
+  cell.feedback(false);
+  EXPECT_EQ(cell.propose(rules, tested), (std::vector<std::size_t>{0, 1}));
+  cell.feedback(false);
+  // Every cell tried: single rules, smallest |q| first (as min-q).
+  EXPECT_EQ(cell.propose(rules, tested), (std::vector<std::size_t>{4}));
+  EXPECT_NE(make_reduction_strategy("cell"), nullptr);
+}
+
+// With episodes = 1 an evaluation is the reference's single greedy episode.
+TEST(FriqReduction, OneEpisodePerEvaluationIsTheReference) {
+  ReductionOptions one;
+  one.episodes = 1;
+  auto a = make_reduction_strategy("group");
+  auto b = make_reduction_strategy("group");
+  const ReductionResult x = reduce_rule_base(make_problem("cartpole"), base61(), *a);
+  const ReductionResult y = reduce_rule_base(make_problem("cartpole"), base61(), *b, one);
+  EXPECT_EQ(x.rules, y.rules);
+  EXPECT_EQ(x.evaluations.size(), y.evaluations.size());
+}
+
 }  // namespace
 }  // namespace ethoarena::friq

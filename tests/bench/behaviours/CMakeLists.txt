@@ -1,0 +1,1 @@
+ethoarena_benchmark(behaviours_bench SOURCES behaviours_bench.cpp LIBS ethoarena_behaviours ethoarena_friq)
