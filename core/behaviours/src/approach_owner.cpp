@@ -2,15 +2,11 @@
 
 #include <cmath>
 
-#include "ethoarena/automaton/fusion.hpp"
 #include "ethoarena/behaviours/tasks.hpp"
 
 namespace ethoarena::behaviours {
 
 namespace {
-constexpr double kFar = 8.0;          // the dog model's distance of a person not in the room
-constexpr double kContact = 0.6;      // the dog model's stop distance from a person
-constexpr double kMaxSpeed = 1.8;     // the dog model's full speed
 constexpr double kContactZone = 0.9;  // the observer's contact distance
 constexpr double kContactDeg = 40;    // … and angle
 }  // namespace
@@ -20,7 +16,7 @@ std::vector<double> component_levels() {
 }
 
 friq::Box ApproachOwner::observation_space() const {
-  return friq::Box::of({0.0, 0.0, 0.0}, {1.0, kFar, kFar});
+  return friq::Box::of({0.0, 0.0, 0.0}, {1.0, kFarDistance, kFarDistance});
 }
 
 EpisodeScript ApproachOwner::draw(sst::Random& rng) {
@@ -110,7 +106,7 @@ void ApproachOwner::start_episode(const sst::Snapshot& view) {
 friq::Observation ApproachOwner::observe(const sst::Snapshot& view) {
   const auto distance = [&](sst::Role role) {
     const sst::HumanView& h = view.human(role);
-    return h.in_room ? std::min(kFar, (h.position - view.dog.position).norm()) : kFar;
+    return h.in_room ? std::min(kFarDistance, (h.position - view.dog.position).norm()) : kFarDistance;
   };
   return {time() >= wish_from_ - 1e-9 ? 1.0 : 0.0, distance(sst::Role::kOwner),
           distance(sst::Role::kStranger)};
@@ -118,18 +114,13 @@ friq::Observation ApproachOwner::observe(const sst::Snapshot& view) {
 
 sst::DogCommand ApproachOwner::command(double level, const sst::Snapshot& view) {
   const sst::HumanView& owner = view.human(sst::Role::kOwner);
-  std::vector<automaton::MovementProposal> proposals;
+  std::vector<Proposal> proposals;
   if (owner.in_room) {
-    proposals.push_back({arrive(view.dog.position, owner.position, kContact, 0.6), level, 0});
-    if (level > 0.05) {
-      const sst::Vec2 d = owner.position - view.dog.position;
-      gaze_ = std::atan2(d.y(), d.x());
-    }
+    proposals.push_back(
+        {{arrive(view.dog.position, owner.position, kContactDistance, 0.6), level, 0},
+         owner.position});
   }
-  const automaton::Fusion fusion({.sharpness = 2.0, .min_weight = 0.03, .max_speed = 1.0});
-  sst::DogCommand cmd;
-  cmd.velocity = kMaxSpeed * fusion.fuse_movement(proposals);
-  cmd.gaze = gaze_;
+  const sst::DogCommand cmd = fuse(view, proposals, gaze_);
   last_velocity_ = cmd.velocity;
   return cmd;
 }
@@ -171,7 +162,7 @@ Judgement ApproachOwner::judge(const sst::Snapshot& before, const sst::Snapshot&
   // Progress towards contact distance counts (5 per metre), being in contact 1 per step.
   const auto gap = [&](const sst::Snapshot& v) {
     const sst::HumanView& o = v.human(sst::Role::kOwner);
-    return o.in_room ? std::max(0.0, (o.position - v.dog.position).norm() - kContact) : 0.0;
+    return o.in_room ? std::max(0.0, (o.position - v.dog.position).norm() - kContactDistance) : 0.0;
   };
   // Rushing at a stranger who is close costs (3 per m/s towards them within 1.2 m).
   double rush = 0.0;

@@ -2,26 +2,18 @@
 
 #include <cmath>
 
-#include "ethoarena/automaton/fusion.hpp"
 #include "ethoarena/behaviours/tasks.hpp"
 
 namespace ethoarena::behaviours {
 
 namespace {
-constexpr double kFar = 8.0;
-constexpr double kContact = 0.6;
-constexpr double kMaxSpeed = 1.8;
 constexpr double kPickDistance = 0.6;  // the dog model picks the toy up within this
 constexpr double kDropDistance = 0.95;  // … and drops it this close to the partner
 constexpr double kDelivered = 1.0;      // the toy counts as brought within this of the partner
-
-double angle_of(const sst::Vec2& v) {
-  return std::atan2(v.y(), v.x());
-}
 }  // namespace
 
 friq::Box FetchToy::observation_space() const {
-  return friq::Box::of({0.0, 0.0, 0.0}, {1.0, kFar, kFar});
+  return friq::Box::of({0.0, 0.0, 0.0}, {1.0, kFarDistance, kFarDistance});
 }
 
 EpisodeScript FetchToy::draw(sst::Random& rng) {
@@ -66,9 +58,9 @@ void FetchToy::start_episode(const sst::Snapshot& view) {
 friq::Observation FetchToy::observe(const sst::Snapshot& view) {
   const bool holding = view.toy.holder == sst::ToyHolder::kDog;
   const sst::HumanView& owner = view.human(sst::Role::kOwner);
-  const double toy = holding ? 0.0 : std::min(kFar, (view.toy.position - view.dog.position).norm());
+  const double toy = holding ? 0.0 : std::min(kFarDistance, (view.toy.position - view.dog.position).norm());
   const double partner =
-      owner.in_room ? std::min(kFar, (owner.position - view.dog.position).norm()) : kFar;
+      owner.in_room ? std::min(kFarDistance, (owner.position - view.dog.position).norm()) : kFarDistance;
   return {holding ? 1.0 : 0.0, toy, partner};
 }
 
@@ -77,29 +69,15 @@ sst::DogCommand FetchToy::command(double level, const sst::Snapshot& view) {
   const sst::HumanView& owner = view.human(sst::Role::kOwner);
   const bool holding = view.toy.holder == sst::ToyHolder::kDog;
   const bool toy_free = view.toy.holder == sst::ToyHolder::kNone;
-  std::vector<automaton::MovementProposal> proposals;
-  std::vector<sst::Vec2> looks;
+  std::vector<Proposal> proposals;
   if (toy_free && !holding) {
-    proposals.push_back({arrive(dog, view.toy.position, 0.0, 0.3), level, 0});
-    looks.push_back(view.toy.position);
+    proposals.push_back({{arrive(dog, view.toy.position, 0.0, 0.3), level, 0}, view.toy.position});
   }
   if (owner.in_room) {
-    proposals.push_back(
-        {arrive(dog, owner.position, holding ? kContact + 0.1 : kContact, 0.6), 1.0 - level, 0});
-    looks.push_back(owner.position);
+    const double stop = holding ? kContactDistance + 0.1 : kContactDistance;
+    proposals.push_back({{arrive(dog, owner.position, stop, 0.6), 1.0 - level, 0}, owner.position});
   }
-  const automaton::Fusion fusion({.sharpness = 2.0, .min_weight = 0.03, .max_speed = 1.0});
-  const auto w = fusion.resolved_weights(proposals);
-  double best = 0.05;
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (w[i] > best) {
-      best = w[i];
-      gaze_ = angle_of(looks[i] - dog);
-    }
-  }
-  sst::DogCommand cmd;
-  cmd.velocity = kMaxSpeed * fusion.fuse_movement(proposals);
-  cmd.gaze = gaze_;
+  sst::DogCommand cmd = fuse(view, proposals, gaze_);
   if (!holding && toy_free && level > 0.35 && (view.toy.position - dog).norm() < kPickDistance) {
     cmd.toy = sst::ToyAction::kPick;
   } else if (holding && owner.in_room && (owner.position - dog).norm() < kDropDistance) {

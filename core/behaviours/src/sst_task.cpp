@@ -108,6 +108,27 @@ sst::Vec2 arrive(const sst::Vec2& from, const sst::Vec2& to, double stop, double
   return d / n * std::min(1.0, (n - stop) / slow);
 }
 
+sst::DogCommand fuse(const sst::Snapshot& view, const std::vector<Proposal>& proposals,
+                     double& gaze) {
+  std::vector<automaton::MovementProposal> movements;
+  for (const auto& p : proposals)
+    movements.push_back(p.movement);
+  const automaton::Fusion fusion({.sharpness = 2.0, .min_weight = 0.03, .max_speed = 1.0});
+  const auto w = fusion.resolved_weights(movements);
+  double best = 0.05;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (w[i] > best) {
+      best = w[i];
+      const sst::Vec2 d = proposals[i].look_at - view.dog.position;
+      gaze = std::atan2(d.y(), d.x());
+    }
+  }
+  sst::DogCommand cmd;
+  cmd.velocity = kDogMaxSpeed * fusion.fuse_movement(movements);
+  cmd.gaze = gaze;
+  return cmd;
+}
+
 bool facing(const sst::Snapshot& view, const sst::Vec2& target, double degrees) {
   const sst::Vec2 d = target - view.dog.position;
   if (d.norm() < 1e-9) return true;

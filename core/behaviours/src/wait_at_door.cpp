@@ -2,27 +2,19 @@
 
 #include <cmath>
 
-#include "ethoarena/automaton/fusion.hpp"
 #include "ethoarena/behaviours/tasks.hpp"
 
 namespace ethoarena::behaviours {
 
 namespace {
-constexpr double kFar = 8.0;
-constexpr double kContact = 0.6;
-constexpr double kMaxSpeed = 1.8;
 constexpr double kEnteredWindow = 30;  // the dog model's "just entered" fade [s]
 constexpr double kSettle = 3.0;        // the dog has this long after the exit to reach the door
 constexpr double kGreetWithin = 10.0;  // contact within this after the entry [s]
 constexpr double kAfterEntry = 12.0;   // the episode ends this long after the entry [s]
-
-double angle_of(const sst::Vec2& v) {
-  return std::atan2(v.y(), v.x());
-}
 }  // namespace
 
 friq::Box WaitAtDoor::observation_space() const {
-  return friq::Box::of({0.0, 0.0, 0.0}, {1.0, 1.0, kFar});
+  return friq::Box::of({0.0, 0.0, 0.0}, {1.0, 1.0, kFarDistance});
 }
 
 EpisodeScript WaitAtDoor::draw(sst::Random& rng) {
@@ -80,16 +72,15 @@ friq::Observation WaitAtDoor::observe(const sst::Snapshot& view) {
   was_in_ = owner.in_room;
   const double entered =
       owner.in_room ? std::max(0.0, 1.0 - (view.time - entered_at_) / kEnteredWindow) : 0.0;
-  const double door = std::min(kFar, (room().door_inside() - view.dog.position).norm());
+  const double door = std::min(kFarDistance, (room().door_inside() - view.dog.position).norm());
   return {owner.in_room ? 1.0 : 0.0, entered, door};
 }
 
 sst::DogCommand WaitAtDoor::command(double level, const sst::Snapshot& view) {
   const sst::Vec2 dog = view.dog.position;
   const sst::HumanView& owner = view.human(sst::Role::kOwner);
-  std::vector<automaton::MovementProposal> proposals{
-      {arrive(dog, room().door_inside(), 0.1, 0.8), level, 0}};
-  std::vector<sst::Vec2> looks{room().door_outside()};
+  std::vector<Proposal> proposals{
+      {{arrive(dog, room().door_inside(), 0.1, 0.8), level, 0}, room().door_outside()}};
   // The rest of the dog (1 - level): greeting the owner once they are back, otherwise exploring
   // (wandering to random places, a new one every 3 s), as the dog model's other components would.
   wander_age_ += kControlPeriod;
@@ -98,24 +89,12 @@ sst::DogCommand WaitAtDoor::command(double level, const sst::Snapshot& view) {
     wander_age_ = 0.0;
   }
   if (owner.in_room && entered_at_ > -1e8) {
-    proposals.push_back({arrive(dog, owner.position, kContact, 0.6), 1.0 - level, 0});
-    looks.push_back(owner.position);
+    proposals.push_back(
+        {{arrive(dog, owner.position, kContactDistance, 0.6), 1.0 - level, 0}, owner.position});
   } else {
-    proposals.push_back({0.6 * arrive(dog, wander_, 0.0, 0.5), 1.0 - level, 0});
-    looks.push_back(wander_);
+    proposals.push_back({{0.6 * arrive(dog, wander_, 0.0, 0.5), 1.0 - level, 0}, wander_});
   }
-  const automaton::Fusion fusion({.sharpness = 2.0, .min_weight = 0.03, .max_speed = 1.0});
-  const auto w = fusion.resolved_weights(proposals);
-  double best = 0.05;
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (w[i] > best) {
-      best = w[i];
-      gaze_ = angle_of(looks[i] - dog);
-    }
-  }
-  sst::DogCommand cmd;
-  cmd.velocity = kMaxSpeed * fusion.fuse_movement(proposals);
-  cmd.gaze = gaze_;
+  const sst::DogCommand cmd = fuse(view, proposals, gaze_);
   return cmd;
 }
 

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "ethoarena/automaton/fusion.hpp"
 #include "ethoarena/friq/environment.hpp"
 #include "ethoarena/sst/humans.hpp"
 #include "ethoarena/sst/random.hpp"
@@ -113,6 +114,23 @@ class ScriptText {
 /// farther than `stop + slow`, slowing within `slow` metres, zero within `stop`.
 [[nodiscard]] sst::Vec2 arrive(const sst::Vec2& from, const sst::Vec2& to, double stop,
                                double slow);
+/// The dog model's numbers the tasks share: the distance reported for a person who is not in the
+/// room, the stop distance from a person, full speed.
+inline constexpr double kFarDistance = 8.0;
+inline constexpr double kContactDistance = 0.6;
+inline constexpr double kDogMaxSpeed = 1.8;
+
+/// One movement proposal with the place the head turns to while it leads.
+struct Proposal {
+  automaton::MovementProposal movement;
+  sst::Vec2 look_at = sst::Vec2::Zero();
+};
+/// The dog model's fusion of `proposals` into a command: velocity = full speed × the fused
+/// movement; the head turns to the look-at of the strongest proposal (resolved weight > 0.05),
+/// otherwise `gaze` stays. `gaze` is updated.
+[[nodiscard]] sst::DogCommand fuse(const sst::Snapshot& view,
+                                   const std::vector<Proposal>& proposals, double& gaze);
+
 /// True when `target` lies within ±`degrees` of the dog's head direction in `view`.
 [[nodiscard]] bool facing(const sst::Snapshot& view, const sst::Vec2& target, double degrees);
 
