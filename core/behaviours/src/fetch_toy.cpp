@@ -20,10 +20,7 @@ EpisodeScript FetchToy::draw(sst::Random& rng) {
   const sst::Room& r = room();
   EpisodeScript s;
   ScriptText text("duration 60\nepisode 1 0 fetch the toy\n");
-  const auto clear = [&](const sst::Vec2& p) {
-    return chair_distance(p, r.owner_chair, r) >= 0.6 &&
-           chair_distance(p, r.stranger_chair, r) >= 0.6;
-  };
+  const auto clear = [&](const sst::Vec2& p) { return clear_of_chairs(p, r, 0.6); };
   sst::Vec2 owner;
   do {
     owner = random_place(rng, r, 1.0);

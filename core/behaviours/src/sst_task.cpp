@@ -101,6 +101,11 @@ double chair_distance(const sst::Vec2& p, const sst::Vec2& centre, const sst::Ro
   return std::hypot(dx, dy);
 }
 
+bool clear_of_chairs(const sst::Vec2& p, const sst::Room& room, double gap) {
+  return chair_distance(p, room.owner_chair, room) >= gap &&
+         chair_distance(p, room.stranger_chair, room) >= gap;
+}
+
 sst::Vec2 arrive(const sst::Vec2& from, const sst::Vec2& to, double stop, double slow) {
   const sst::Vec2 d = to - from;
   const double n = d.norm();

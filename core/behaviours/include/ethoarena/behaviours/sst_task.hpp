@@ -110,6 +110,8 @@ class ScriptText {
 /// Distance from `p` to the square chair at `centre` (0 inside it).
 [[nodiscard]] double chair_distance(const sst::Vec2& p, const sst::Vec2& centre,
                                     const sst::Room& room);
+/// True when `p` is at least `gap` from both chairs.
+[[nodiscard]] bool clear_of_chairs(const sst::Vec2& p, const sst::Room& room, double gap);
 /// The dog model's arrive behaviour: direction to `to` scaled to a speed fraction, full speed
 /// farther than `stop + slow`, slowing within `slow` metres, zero within `stop`.
 [[nodiscard]] sst::Vec2 arrive(const sst::Vec2& from, const sst::Vec2& to, double stop,
