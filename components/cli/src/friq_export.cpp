@@ -31,8 +31,7 @@ void check_output_file(const std::string& file, bool force) {
     throw Error(ErrorCategory::kUsage, fmt::format("{} is a directory", file));
   }
   if (!force) {
-    throw Error(ErrorCategory::kUsage,
-                fmt::format("{} exists (--force replaces it)", file));
+    throw Error(ErrorCategory::kUsage, fmt::format("{} exists (--force replaces it)", file));
   }
 }
 
@@ -100,10 +99,11 @@ void add_friq_export_command(CLI::App& friq, Context& context) {
     const friq::Problem problem = problem_of(sargs->env, sargs->rulebase);
     const friq::RuleBase rules = friq::load_rule_base(sargs->rulebase, problem);
     const auto r = behaviours::evaluate_success(problem, rules, sargs->episodes, sargs->seed);
-    fmt::print("{}: {} rules, success {}/{} ({:.1f} %), collisions {}, mean reward {:.3f}, mean "
-               "steps {:.1f}\n",
-               problem.name, rules.size(), r.successes, r.episodes, 100 * r.rate(), r.collisions,
-               r.mean_reward, r.mean_steps);
+    fmt::print(
+        "{}: {} rules, success {}/{} ({:.1f} %), collisions {}, mean reward {:.3f}, mean "
+        "steps {:.1f}\n",
+        problem.name, rules.size(), r.successes, r.episodes, 100 * r.rate(), r.collisions,
+        r.mean_reward, r.mean_steps);
     if (context.verbose()) fmt::print("{}", friq::format_rule_base_human(rules, problem));
   });
 }

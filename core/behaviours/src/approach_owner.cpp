@@ -64,7 +64,8 @@ EpisodeScript ApproachOwner::draw(sst::Random& rng) {
     sst::Vec2 p;
     for (int k = 0; k < 100; ++k) {
       p = random_place(g, r, 0.8);
-      const double along = std::clamp((p - s.dog_start).dot(way), 0.0, (owner - s.dog_start).norm());
+      const double along =
+          std::clamp((p - s.dog_start).dot(way), 0.0, (owner - s.dog_start).norm());
       if ((p - (s.dog_start + along * way)).norm() >= 1.5 && (p - owner).norm() >= 1.5) break;
     }
     return p;
@@ -106,7 +107,8 @@ void ApproachOwner::start_episode(const sst::Snapshot& view) {
 friq::Observation ApproachOwner::observe(const sst::Snapshot& view) {
   const auto distance = [&](sst::Role role) {
     const sst::HumanView& h = view.human(role);
-    return h.in_room ? std::min(kFarDistance, (h.position - view.dog.position).norm()) : kFarDistance;
+    return h.in_room ? std::min(kFarDistance, (h.position - view.dog.position).norm())
+                     : kFarDistance;
   };
   return {time() >= wish_from_ - 1e-9 ? 1.0 : 0.0, distance(sst::Role::kOwner),
           distance(sst::Role::kStranger)};
@@ -142,12 +144,12 @@ Judgement ApproachOwner::judge(const sst::Snapshot& before, const sst::Snapshot&
              runs_into(stranger.position);
   const double touch = r.dog_radius + 0.02;
   hit = hit || (chair_distance(dog, r.stranger_chair, r) < touch && runs_into(r.stranger_chair));
-  hit = hit || (!owner_sits_ && chair_distance(dog, r.owner_chair, r) < touch &&
-                runs_into(r.owner_chair));
+  hit = hit ||
+        (!owner_sits_ && chair_distance(dog, r.owner_chair, r) < touch && runs_into(r.owner_chair));
   if (hit) {
     collision_ = true;
-    hit_stranger_ = stranger.in_room &&
-                    (stranger.position - dog).norm() < r.dog_radius + r.human_radius + 0.05;
+    hit_stranger_ =
+        stranger.in_room && (stranger.position - dog).norm() < r.dog_radius + r.human_radius + 0.05;
     success_ = false;
     return {-100.0, true};
   }

@@ -7,7 +7,7 @@
 namespace ethoarena::behaviours {
 
 namespace {
-constexpr double kPickDistance = 0.6;  // the dog model picks the toy up within this
+constexpr double kPickDistance = 0.6;   // the dog model picks the toy up within this
 constexpr double kDropDistance = 0.95;  // … and drops it this close to the partner
 constexpr double kDelivered = 1.0;      // the toy counts as brought within this of the partner
 }  // namespace
@@ -55,9 +55,11 @@ void FetchToy::start_episode(const sst::Snapshot& view) {
 friq::Observation FetchToy::observe(const sst::Snapshot& view) {
   const bool holding = view.toy.holder == sst::ToyHolder::kDog;
   const sst::HumanView& owner = view.human(sst::Role::kOwner);
-  const double toy = holding ? 0.0 : std::min(kFarDistance, (view.toy.position - view.dog.position).norm());
-  const double partner =
-      owner.in_room ? std::min(kFarDistance, (owner.position - view.dog.position).norm()) : kFarDistance;
+  const double toy =
+      holding ? 0.0 : std::min(kFarDistance, (view.toy.position - view.dog.position).norm());
+  const double partner = owner.in_room
+                             ? std::min(kFarDistance, (owner.position - view.dog.position).norm())
+                             : kFarDistance;
   return {holding ? 1.0 : 0.0, toy, partner};
 }
 

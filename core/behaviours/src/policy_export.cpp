@@ -118,9 +118,9 @@ five::LinguisticRuleBase policy_rule_base(const friq::Problem& problem,
   for (std::size_t k = 0; k < rb.rules.size(); ++k) {
     for (std::size_t d = 0; d < n; ++d) {
       if (!rb.rules[k].antecedents[d]) continue;
-      const auto named = std::count_if(rb.rules[k].antecedents.begin(),
-                                       rb.rules[k].antecedents.end(),
-                                       [](const auto& a) { return a.has_value(); });
+      const auto named =
+          std::count_if(rb.rules[k].antecedents.begin(), rb.rules[k].antecedents.end(),
+                        [](const auto& a) { return a.has_value(); });
       if (named == 1) break;  // a rule keeps at least one condition
       five::LinguisticRuleBase candidate = rb;
       candidate.rules[k].antecedents[d].reset();
@@ -131,7 +131,8 @@ five::LinguisticRuleBase policy_rule_base(const friq::Problem& problem,
         bool covered = r.consequents == wide.consequents;
         for (std::size_t i = 0; covered && i < n; ++i)
           covered = !wide.antecedents[i] || wide.antecedents[i] == r.antecedents[i];
-        if (covered) candidate.rules.erase(candidate.rules.begin() + static_cast<std::ptrdiff_t>(j));
+        if (covered)
+          candidate.rules.erase(candidate.rules.begin() + static_cast<std::ptrdiff_t>(j));
       }
       if (faithful(candidate)) {
         const auto at = std::find(candidate.rules.begin(), candidate.rules.end(), wide);
@@ -167,12 +168,14 @@ std::string readable_rules(const five::LinguisticRuleBase& policy) {
 
 std::string policy_fll(const five::LinguisticRuleBase& policy, const std::string& source) {
   return fmt::format(
-      "# {}: a behaviour component learned by FRIQ-learning (ethoarena friq export).\n"
-      "# Source: {}\n"
-      "# Each rule is one state point of the learned rule base; its level is the greedy action of\n"
-      "# the learned Q there. FIVE interpolates between them (docs/friq.md, \"Learned behaviour\n"
-      "# components\").\n",
-      policy.name, source) +
+             "# {}: a behaviour component learned by FRIQ-learning (ethoarena friq export).\n"
+             "# Source: {}\n"
+             "# Each rule is one state point of the learned rule base; its level is the greedy "
+             "action of\n"
+             "# the learned Q there. FIVE interpolates between them (docs/friq.md, \"Learned "
+             "behaviour\n"
+             "# components\").\n",
+             policy.name, source) +
          five::to_fll(policy);
 }
 
@@ -190,8 +193,9 @@ std::string policy_svg(const five::LinguisticRuleBase& policy) {
   const std::size_t panels = pv ? pv->terms.size() : 1;
   constexpr double kW = 360, kH = 300, kMargin = 70, kCells = 30;
   svg::Canvas canvas(panels * (kW + kMargin) + kMargin, kH + 2 * kMargin + 30);
-  canvas.text(kMargin, 24, fmt::format("{}: learned level (dark = {}, light = {})", policy.name,
-                                       out.terms.back().name, out.terms.front().name),
+  canvas.text(kMargin, 24,
+              fmt::format("{}: learned level (dark = {}, light = {})", policy.name,
+                          out.terms.back().name, out.terms.front().name),
               15);
   const double lo = out.min, hi = out.max;
   for (std::size_t p = 0; p < panels; ++p) {

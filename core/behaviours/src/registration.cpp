@@ -26,8 +26,9 @@ Dimension distance_dimension(std::string name, std::string description) {
 }
 
 Dimension flag_dimension(std::string name, std::string description) {
-  return {std::move(name), std::move(description), {0.0, 1.0}, 0.6, 6.0,
-          five::colon(0.0, 0.01, 1.0), {"No", "Yes"}};
+  return {
+      std::move(name), std::move(description), {0.0, 1.0}, 0.6, 6.0, five::colon(0.0, 0.01, 1.0),
+      {"No", "Yes"}};
 }
 
 Dimension level_dimension(std::string name, std::string description) {
@@ -128,8 +129,7 @@ void register_sst_environments() {
   friq::register_env({"sst-approach-owner",
                       "SST: reach and keep contact with the owner when wanted, no collision",
                       make<ApproachOwner>, ApproachOwner::kMaxSteps, 0.0, approach_owner_preset});
-  friq::register_env({"sst-fetch-toy",
-                      "SST: pick the toy up and bring it to the walking partner",
+  friq::register_env({"sst-fetch-toy", "SST: pick the toy up and bring it to the walking partner",
                       make<FetchToy>, FetchToy::kMaxSteps, 0.0, fetch_toy_preset});
   friq::register_env({"sst-wait-at-door",
                       "SST: wait at the door while the owner is out, greet them when back",

@@ -44,9 +44,8 @@ friq::StepResult SstTask::step(std::int64_t action) {
   if (!world_) throw Error(ErrorCategory::kValidation, "step() before reset()");
   const friq::Discrete space = action_space();
   if (!space.contains(action)) {
-    throw Error(ErrorCategory::kValidation,
-                fmt::format("action {} not in Discrete({}, start={})", action, space.n,
-                            space.start));
+    throw Error(ErrorCategory::kValidation, fmt::format("action {} not in Discrete({}, start={})",
+                                                        action, space.n, space.start));
   }
   const double level = levels()[static_cast<std::size_t>(action - space.start)];
   const sst::Snapshot before = world_->snapshot();

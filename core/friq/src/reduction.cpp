@@ -55,7 +55,8 @@ std::vector<std::size_t> CellRemovalStrategy::propose(const RuleBase& current,
   for (std::size_t k = 0; k < current.size(); ++k) {
     const auto a = current.antecedents(k);
     std::vector<double> state(a.begin(), a.end() - 1);
-    auto it = std::find_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.state == state; });
+    auto it =
+        std::find_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.state == state; });
     const double q = current.q(k);
     if (it == cells.end()) {
       cells.push_back({std::move(state), {k}, q, q, std::abs(q)});

@@ -49,7 +49,8 @@ void register_env(const EnvSpec& spec) {
   static std::mutex mutex;
   const std::lock_guard lock(mutex);
   if (spec.id.empty() || spec.entry_point == nullptr || spec.preset == nullptr) {
-    throw Error(ErrorCategory::kValidation, "register_env needs an id, an entry point and a preset");
+    throw Error(ErrorCategory::kValidation,
+                "register_env needs an id, an entry point and a preset");
   }
   for (const auto& known : table()) {
     if (known.id != spec.id) continue;

@@ -49,7 +49,13 @@ void BM_Success200(benchmark::State& state, const char* id) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Learn, approach_owner, "sst-approach-owner")->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Learn, approach_owner, "sst-approach-owner")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(3);
 BENCHMARK_CAPTURE(BM_Learn, fetch_toy, "sst-fetch-toy")->Unit(benchmark::kSecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_Learn, wait_at_door, "sst-wait-at-door")->Unit(benchmark::kSecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_Success200, approach_owner, "sst-approach-owner")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Learn, wait_at_door, "sst-wait-at-door")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_Success200, approach_owner, "sst-approach-owner")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);

@@ -1,13 +1,14 @@
 // `friq export`'s conversion: the policy FLL loads as an automaton transition, agrees with the
 // learned greedy policy at every grid point, reads as rules with the grid's names, and is what the
 // committed scenes/sst/rulebases/learned/*.fll hold.
+#include "ethoarena/behaviours/policy_export.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "behaviours_test_support.hpp"
 #include "ethoarena/automaton/five_transition.hpp"
-#include "ethoarena/behaviours/policy_export.hpp"
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/friq/q_function.hpp"
@@ -24,8 +25,8 @@ class PolicyExport : public ::testing::TestWithParam<Component> {
  protected:
   friq::Problem problem() const { return testing::problem(GetParam().env); }
   friq::RuleBase reduced() const {
-    return friq::load_rule_base(
-        (testing::learned_dir() / GetParam().env / "reduced.csv").string(), problem());
+    return friq::load_rule_base((testing::learned_dir() / GetParam().env / "reduced.csv").string(),
+                                problem());
   }
 };
 
@@ -67,8 +68,7 @@ TEST_P(PolicyExport, TheAutomatonLoadsItAndItAgreesWithTheGreedyPolicyOnTheGrid)
 
 TEST_P(PolicyExport, TheCommittedComponentIsWhatExportWrites) {
   const auto policy = policy_rule_base(problem(), reduced());
-  const std::string committed =
-      read_file(testing::learned_dir() / (GetParam().fll + ".fll"));
+  const std::string committed = read_file(testing::learned_dir() / (GetParam().fll + ".fll"));
   const std::string body = five::to_fll(policy);
   ASSERT_GE(committed.size(), body.size());
   EXPECT_EQ(committed.substr(committed.size() - body.size()), body);
@@ -89,8 +89,8 @@ INSTANTIATE_TEST_SUITE_P(Sst, PolicyExport,
 TEST(PolicyExportRules, TheFetchPrincipleReadsAsTwoRules) {
   // The ethologist's goal implies it: without the toy go for it, with it go to the partner.
   const friq::Problem p = testing::problem("sst-fetch-toy");
-  const auto rules = friq::load_rule_base(
-      (testing::learned_dir() / "sst-fetch-toy" / "reduced.csv").string(), p);
+  const auto rules =
+      friq::load_rule_base((testing::learned_dir() / "sst-fetch-toy" / "reduced.csv").string(), p);
   EXPECT_EQ(readable_rules(policy_rule_base(p, rules)),
             "IF DogHoldsToy is No THEN DogGoesToToy is Full\n"
             "IF DogHoldsToy is Yes THEN DogGoesToToy is Zero\n");
@@ -98,9 +98,9 @@ TEST(PolicyExportRules, TheFetchPrincipleReadsAsTwoRules) {
 
 TEST(PolicyExportColumns, TheHeaderNamesTheEnvironment) {
   testing::problem("sst-fetch-toy");
-  EXPECT_EQ(problem_for_columns("DogHoldsToy,DogToToyDistance,OwnerToDogDistance,DogGoesToToy,q")
-                .name,
-            "sst-fetch-toy");
+  EXPECT_EQ(
+      problem_for_columns("DogHoldsToy,DogToToyDistance,OwnerToDogDistance,DogGoesToToy,q").name,
+      "sst-fetch-toy");
   EXPECT_THROW((void)problem_for_columns("s1,s2,s3,s4,a,q"), Error);  // cartpole and cartpole-v1
   EXPECT_THROW((void)problem_for_columns("x,y,q"), Error);
   EXPECT_THROW((void)problem_for_columns(""), Error);

@@ -1,7 +1,7 @@
-// The five real-dog findings of docs/sst.md for the typical profile on the standard scenario, judged on
-// the observer's figures only (never the automaton), for several seeds: a different seed changes
-// the tracks but not the findings. The same findings hold for the dog whose DogGoesToOwner was
-// learned by FRIQ-learning (scenes/sst/learned.model, docs/sst.md).
+// The five real-dog findings of docs/sst.md for the typical profile on the standard scenario,
+// judged on the observer's figures only (never the automaton), for several seeds: a different seed
+// changes the tracks but not the findings. The same findings hold for the dog whose DogGoesToOwner
+// was learned by FRIQ-learning (scenes/sst/learned.model, docs/sst.md).
 #include <gtest/gtest.h>
 
 #include "sst_test_support.hpp"
@@ -9,8 +9,7 @@
 namespace ethoarena::sst {
 namespace {
 
-class TypicalDogFindings
-    : public ::testing::TestWithParam<std::tuple<std::string, std::uint64_t>> {
+class TypicalDogFindings : public ::testing::TestWithParam<std::tuple<std::string, std::uint64_t>> {
  protected:
   const RunResult& run() const {
     return testing::standard_run("typical", std::get<1>(GetParam()), std::get<0>(GetParam()));

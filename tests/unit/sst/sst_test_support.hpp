@@ -29,8 +29,7 @@ inline RunOptions options(const std::string& profile = "typical", std::uint64_t 
 
 /// The standard test with a profile, seed and dog model (a file in scenes/sst), run once per
 /// process.
-inline const RunResult& standard_run(const std::string& profile = "typical",
-                                     std::uint64_t seed = 1,
+inline const RunResult& standard_run(const std::string& profile = "typical", std::uint64_t seed = 1,
                                      const std::string& model = "dog.model") {
   static std::mutex mutex;
   static std::map<std::tuple<std::string, std::uint64_t, std::string>, RunResult> cache;

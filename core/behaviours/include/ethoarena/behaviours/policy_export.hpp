@@ -4,9 +4,9 @@
 /// behaviour components"). FRIQ's rules are Q rules, "IF s1 is S1 … AND a is A THEN Q = q"; a
 /// behaviour component concludes a level from the state. The conversion: every point of the state
 /// grid (the product of the dimensions' grid values) gets a policy rule whose consequent is the
-/// greedy action of the (reduced) rule base there; then, rule by rule, an antecedent the policy does
-/// not depend on becomes "don't care" (rules it then covers are merged into it), and every rule
-/// the others already imply is dropped — each step kept only if the FIVE conclusion of the
+/// greedy action of the (reduced) rule base there; then, rule by rule, an antecedent the policy
+/// does not depend on becomes "don't care" (rules it then covers are merged into it), and every
+/// rule the others already imply is dropped — each step kept only if the FIVE conclusion of the
 /// result still lies nearest to the greedy level at every grid point. What remains is short and
 /// agrees with the learned policy at every grid point. The FLL's inputs are the state
 /// dimensions (named as the automaton's variables), each grid value a Triangle term named by the

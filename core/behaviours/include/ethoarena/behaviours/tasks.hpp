@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// The three SST learning environments (docs/friq.md, "Learned behaviour components"). Each
-/// action is a behaviour component's level in {0, 0.5, 1} ({0, 1} for WaitAtDoor); the observation uses the dog model's
-/// observation names (docs/sst.md, "Observations") so that a learned rule base reads the
-/// automaton's own inputs.
+/// action is a behaviour component's level in {0, 0.5, 1} ({0, 1} for WaitAtDoor); the observation
+/// uses the dog model's observation names (docs/sst.md, "Observations") so that a learned rule base
+/// reads the automaton's own inputs.
 /// - ApproachOwner ("sst-approach-owner"): observation [DogWantsOwner, OwnerToDogDistance,
 ///   StrangerToDogDistance]; the level drives the dog model's owner proposal (arrive at 0.6 m,
 ///   looking at the owner). DogWantsOwner is the motivation (the hand-written DogGoesToOwner's
@@ -51,7 +51,7 @@ class ApproachOwner final : public SstTask {
   double contact_s_ = 0.0;
   bool hit_stranger_ = false;
   sst::Vec2 last_velocity_ = sst::Vec2::Zero();  ///< the dog's last commanded velocity
-  double unwanted_m_ = 0.0;  ///< metres commanded while not wanted
+  double unwanted_m_ = 0.0;                      ///< metres commanded while not wanted
 };
 
 class FetchToy final : public SstTask {
