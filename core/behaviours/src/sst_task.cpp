@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "ethoarena/common/error.hpp"
 
@@ -137,8 +138,8 @@ bool facing(const sst::Snapshot& view, const sst::Vec2& target, double degrees) 
   const sst::Vec2 d = target - view.dog.position;
   if (d.norm() < 1e-9) return true;
   const double a = std::atan2(d.y(), d.x()) - view.dog.gaze;
-  const double wrapped = std::remainder(a, 2 * M_PI);
-  return std::abs(wrapped) <= degrees * M_PI / 180.0;
+  const double wrapped = std::remainder(a, 2 * std::numbers::pi);
+  return std::abs(wrapped) <= degrees * std::numbers::pi / 180.0;
 }
 
 }  // namespace ethoarena::behaviours
