@@ -13,6 +13,7 @@
 #include "ethoarena/friq/reduction.hpp"
 #include "ethoarena/friq/registry.hpp"
 #include "ethoarena/friq/sarsa.hpp"
+#include "src/friq_export.hpp"
 
 namespace ethoarena::cli {
 
@@ -91,6 +92,7 @@ struct ReduceArgs {
   std::string tolerance = "0";
   std::string out;
   bool force = false;
+  std::size_t episodes = 1;
 };
 
 void run_reduce(const ReduceArgs& args, Context& context) {
@@ -100,6 +102,7 @@ void run_reduce(const ReduceArgs& args, Context& context) {
   auto strategy = make_reduction_strategy(args.strategy);
   ReductionOptions options;
   options.tolerance = parse_tolerance(args.tolerance);
+  options.episodes = std::max<std::size_t>(1, args.episodes);
   const ReductionResult result =
       reduce_rule_base(problem, rules, *strategy, options, [&](const ReductionEvaluation& e) {
         if (context.verbose()) {
@@ -120,6 +123,7 @@ void add_friq_commands(CLI::App& app, Context& context) {
   CLI::App* friq =
       app.add_subcommand("friq", "FRIQ-learning: construct, reduce and evaluate rule bases");
   friq->require_subcommand(1);
+  add_friq_export_command(*friq, context);  // also registers the SST environments
   std::string known;
   for (const auto& n : problem_names())
     known += (known.empty() ? "" : ", ") + n;
@@ -149,7 +153,9 @@ void add_friq_commands(CLI::App& app, Context& context) {
   reduce->add_option("--rulebase", reduce_args->rulebase, "Rule base file (csv or text)")
       ->required();
   reduce->add_option("--env", reduce_args->env, "Environment: " + known);
-  reduce->add_option("--strategy", reduce_args->strategy, "min-q, max-q or group");
+  reduce->add_option("--strategy", reduce_args->strategy, "min-q, max-q, group or cell");
+  reduce->add_option("--episodes", reduce_args->episodes,
+                     "Greedy episodes per evaluation (seeds 0, 1, ...; mean reward; default 1)");
   reduce->add_option("--tolerance", reduce_args->tolerance,
                      "Reward tolerance: 0 = strict (exact match), inf = lenient");
   reduce->add_option("--out", reduce_args->out, "Output directory (written atomically)")
@@ -182,13 +188,13 @@ void add_friq_commands(CLI::App& app, Context& context) {
 
   CLI::App* envs = friq->add_subcommand("envs", "List the registered environments");
   envs->callback([] {
-    fmt::print("{:<12} {:<14} {:<12} {:>9} {:>9}  {}\n", "id", "action_space", "observation",
+    fmt::print("{:<18} {:<14} {:<12} {:>9} {:>9}  {}\n", "id", "action_space", "observation",
                "max_steps", "threshold", "title");
     for (const EnvSpec& spec : registered_envs()) {
       const auto env = spec.entry_point();
       const Discrete a = env->action_space();
       fmt::print(
-          "{:<12} {:<14} {:<12} {:>9} {:>9}  {}\n", spec.id, fmt::format("Discrete({})", a.n),
+          "{:<18} {:<14} {:<12} {:>9} {:>9}  {}\n", spec.id, fmt::format("Discrete({})", a.n),
           fmt::format("Box({})", env->observation_space().size()),
           spec.max_episode_steps ? fmt::format("{}", *spec.max_episode_steps) : "-",
           spec.reward_threshold ? fmt::format("{:g}", *spec.reward_threshold) : "-", spec.title);
