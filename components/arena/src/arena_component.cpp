@@ -57,7 +57,9 @@ sst::DogCommand stop_command(const std::optional<sst::Snapshot>& view) {
 }  // namespace
 
 struct ArenaComponent::Topics {
-  Topics(const runtime::Participant& p)
+  // `dog_colour`: frames are rendered, so the dog's state (its colour) is read. Without frames the
+  // arena does not subscribe to it: one datagram and one wake-up less per tick.
+  Topics(const runtime::Participant& p, bool dog_colour)
       : world(p, sst_dds::topics::world),
         pose(p, sst_dds::topics::pose),
         command(p, sst_dds::topics::dog_command),
@@ -69,9 +71,12 @@ struct ArenaComponent::Topics {
         pose_writer(pose),
         frame_writer(frame),
         command_reader(command),
-        intent_reader(intent),
-        dog_state_reader(dog_state),
-        dog_info_reader(dog_info) {}
+        intent_reader(intent) {
+    if (dog_colour) {
+      dog_state_reader.emplace(dog_state);
+      dog_info_reader.emplace(dog_info);
+    }
+  }
 
   Topic<sst_dds::WorldUpdate> world;
   Topic<sst_dds::DevicePose> pose;
@@ -85,8 +90,8 @@ struct ArenaComponent::Topics {
   Writer<sst_dds::Frame> frame_writer;
   Reader<sst_dds::DogCommand> command_reader;
   Reader<sst_dds::DeviceIntent> intent_reader;
-  Reader<sst_dds::DogState> dog_state_reader;
-  Reader<sst_dds::DogInfo> dog_info_reader;
+  std::optional<Reader<sst_dds::DogState>> dog_state_reader;
+  std::optional<Reader<sst_dds::DogInfo>> dog_info_reader;
 
   // Intelligent Space mode only: observed poses in, the tracked bodies' state out.
   struct Tracking {
@@ -198,7 +203,8 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
   }
   sim_ = std::make_unique<ArenaSim>(seed_, dt_, scenario.duration());
   room_ = sim_->world().settings().room;
-  topics_ = std::make_unique<Topics>(ctx.participant());
+  const bool frames = frame_rate_ > 0 || !frames_out_.empty();
+  topics_ = std::make_unique<Topics>(ctx.participant(), frames);
   if (tracking_) {
     component_name_ = ctx.qualified_name();
     tracking_->attach(sim_->world());
@@ -210,7 +216,7 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
                         fmt::join(ids, ", "), observed_topic_));
   }
   if (lockstep_) master_.emplace(ctx.participant(), seconds(dt_));
-  if (frame_rate_ > 0 || !frames_out_.empty()) {
+  if (frames) {
     gl_ = render::make_osmesa_context(frame_width_, frame_height_);
     renderer_ = std::make_unique<render::SceneRenderer>(*gl_);
     jpeg_ = std::make_unique<render::JpegEncoder>(static_cast<int>(p.get_int("jpeg_quality")));
@@ -368,14 +374,15 @@ sst::DogCommand ArenaComponent::latest_command(runtime::ComponentContext& ctx) {
 }
 
 void ArenaComponent::take_dog_state() {
-  for (const auto& s : topics_->dog_info_reader.take(4)) {
+  if (!topics_->dog_state_reader) return;  // no frames: the colour is never shown
+  for (const auto& s : topics_->dog_info_reader->take(4)) {
     if (!s.valid()) continue;
     anxiety_index_.reset();
     for (std::uint32_t i = 0; i < s->state_names._length; ++i) {
       if (anxiety_state_ == s->state_names._buffer[i]) anxiety_index_ = i;
     }
   }
-  for (const auto& s : topics_->dog_state_reader.take(16)) {
+  for (const auto& s : topics_->dog_state_reader->take(16)) {
     if (s.valid() && anxiety_index_ && *anxiety_index_ < s->states._length) {
       anxiety_ = s->states._buffer[*anxiety_index_];
     }

@@ -6,6 +6,7 @@
 
 #include <dds/dds.h>
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "ethoarena/runtime/entity.hpp"
 #include "ethoarena/runtime/sample.hpp"
 #include "ethoarena/runtime/topic.hpp"
+#include "ethoarena/runtime/waitset.hpp"
 
 namespace ethoarena::runtime {
 
@@ -119,26 +121,39 @@ class Reader {
     reader_ = Entity(dds_check(dds_create_reader(topic.participant(), topic.handle(), q.get(),
                                                  binding_ ? binding_->get() : nullptr),
                                "dds_create_reader(" + topic_name_ + ")"));
+    waiter_ = DataWaiter(reader_.get());
   }
+
+  /// Buffers handed to one dds_take. A lock-step loop asks for up to 16–256 samples and mostly gets
+  /// 0 or 1: only the buffers DDS fills become Samples (a zeroed buffer owns nothing and needs no
+  /// dds_sample_free), and take() goes on in batches only while batches come back full.
+  static constexpr std::size_t kBatch = 8;
 
   std::vector<Sample<T>> fetch(std::size_t max, bool take) const {
     std::vector<Sample<T>> samples;
-    samples.reserve(max);
-    std::vector<void*> buffers;
-    std::vector<dds_sample_info_t> infos(max);
-    buffers.reserve(max);
-    for (std::size_t i = 0; i < max; ++i) {
-      samples.emplace_back(*descriptor_);
-      buffers.push_back(samples.back().raw_data());
+    // read() returns read samples again, so it cannot go on in batches: one call of `max`.
+    const std::size_t batch = take ? std::min(max, kBatch) : max;
+    std::vector<T> raw(batch);  // value-initialised: zero, as DDS expects of an empty sample
+    std::vector<void*> buffers(batch);
+    std::vector<dds_sample_info_t> infos(batch);
+    samples.reserve(batch);
+    while (samples.size() < max) {
+      const std::size_t want = std::min(batch, max - samples.size());
+      for (std::size_t i = 0; i < want; ++i)
+        buffers[i] = &raw[i];
+      const dds_return_t n =
+          take ? dds_take(reader_.get(), buffers.data(), infos.data(), want,
+                          static_cast<uint32_t>(want))
+               : dds_read(reader_.get(), buffers.data(), infos.data(), want,
+                          static_cast<uint32_t>(want));
+      dds_check(n, (take ? "dds_take(" : "dds_read(") + topic_name_ + ")");
+      for (dds_return_t i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        samples.emplace_back(*descriptor_, raw[k], infos[k]);  // adopts the contents
+        raw[k] = T{};
+      }
+      if (!take || static_cast<std::size_t>(n) < want) break;
     }
-    const dds_return_t n = take ? dds_take(reader_.get(), buffers.data(), infos.data(), max,
-                                           static_cast<uint32_t>(max))
-                                : dds_read(reader_.get(), buffers.data(), infos.data(), max,
-                                           static_cast<uint32_t>(max));
-    dds_check(n, (take ? "dds_take(" : "dds_read(") + topic_name_ + ")");
-    for (dds_return_t i = 0; i < n; ++i)
-      *samples[static_cast<std::size_t>(i)].raw_info() = infos[i];
-    samples.erase(samples.begin() + n, samples.end());
     return samples;
   }
 
@@ -147,6 +162,7 @@ class Reader {
   std::optional<Topic<T>> own_topic_;  // declared before reader_: deleted after it
   std::unique_ptr<detail::ListenerBinding> binding_;
   Entity reader_;
+  DataWaiter waiter_;  // after reader_: its read condition goes first
 };
 
 /// Waits on a DDS waitset for data on `reader` (implementation shared by all Reader<T>).
@@ -154,7 +170,7 @@ bool wait_for_data_on(dds_entity_t reader, std::chrono::nanoseconds timeout);
 
 template <class T>
 bool Reader<T>::wait_for_data(std::chrono::nanoseconds timeout) const {
-  return wait_for_data_on(reader_.get(), timeout);
+  return waiter_.wait(timeout);
 }
 
 }  // namespace ethoarena::runtime

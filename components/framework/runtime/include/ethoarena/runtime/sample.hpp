@@ -28,6 +28,11 @@ class Sample {
     std::memset(static_cast<void*>(&data_), 0, sizeof data_);
     std::memset(&info_, 0, sizeof info_);
   }
+  /// Adopts `contents`, which DDS filled (strings and sequences it allocated now belong to this
+  /// sample; the caller zeroes its copy), with its sample info.
+  Sample(const dds_topic_descriptor_t& descriptor, const T& contents,
+         const dds_sample_info_t& info) noexcept
+      : descriptor_(&descriptor), data_(contents), info_(info) {}
   ~Sample() { free_contents(); }
   Sample(const Sample&) = delete;
   Sample& operator=(const Sample&) = delete;

@@ -13,6 +13,22 @@
 
 namespace ethoarena::runtime {
 
+/// Waits for data on one reader. Owns its waitset and read condition for as long as the reader lives,
+/// so a wait costs one dds_waitset_wait, not the creation and deletion of two entities (a lock-step
+/// loop waits several times per tick). Several threads may wait at once.
+class DataWaiter {
+ public:
+  DataWaiter() = default;
+  /// Any-state read condition on `reader`, on a waitset of the reader's participant.
+  explicit DataWaiter(dds_entity_t reader);
+  /// True when the reader has samples (read or not), false when `timeout` passed first.
+  [[nodiscard]] bool wait(std::chrono::nanoseconds timeout) const;
+
+ private:
+  Entity waitset_;
+  Entity condition_;
+};
+
 class WaitSet {
  public:
   explicit WaitSet(const Participant& participant);
