@@ -10,6 +10,7 @@
 #include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
+#include "ethoarena/sst_dds/world_tick.hpp"
 
 namespace ethoarena::cyberdevice {
 namespace {
@@ -105,6 +106,7 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
   }
   topics_ = std::make_unique<Topics>(ctx.participant());
   publish_state(0);
+  sst_dds::tick_on_world_updates(ctx, topics_->world_reader);  // lock-step: one datagram per tick
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
     ctx.on_data(topics_->world_reader, [this, &ctx] {
       take_operator_commands(ctx);

@@ -10,6 +10,7 @@
 #include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
+#include "ethoarena/sst_dds/world_tick.hpp"
 
 namespace ethoarena::dog_brain {
 namespace {
@@ -80,6 +81,7 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
   topics_ = std::make_unique<Topics>(ctx.participant(),
                                      ctx.clock_mode() == runtime::ClockMode::kLockstep);
   publish_info();
+  sst_dds::tick_on_world_updates(ctx, topics_->world_reader);  // lock-step: one datagram per tick
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
     ctx.on_data(topics_->world_reader, [this, &ctx] {
       take_profile_changes(ctx);

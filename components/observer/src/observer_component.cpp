@@ -13,6 +13,7 @@
 #include "ethoarena/sst/report.hpp"
 #include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
+#include "ethoarena/sst_dds/world_tick.hpp"
 
 namespace ethoarena::observer {
 namespace {
@@ -84,6 +85,7 @@ void ObserverComponent::on_configure(runtime::ComponentContext& ctx) {
   topics_ = std::make_unique<Topics>(ctx.participant());
   self_ = ctx.qualified_name();
   monitor_.emplace(ctx.participant());
+  sst_dds::tick_on_world_updates(ctx, topics_->world_reader);  // lock-step: one datagram per tick
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
     ctx.on_data(topics_->world_reader, [this, &ctx] { (void)take_updates(ctx, 0); });
   }

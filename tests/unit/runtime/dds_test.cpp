@@ -2,6 +2,7 @@
 // string) with its own id in the runtime range 1–49, so they run in parallel with anything else.
 #include <gtest/gtest.h>
 
+#include <set>
 #include <thread>
 
 #include "ethoarena/demo_dds/topics.hpp"
@@ -204,6 +205,70 @@ TEST(Dds, LockstepMasterWaitsForEveryParticipant) {
   EXPECT_EQ(a, expected);
   EXPECT_EQ(b, expected);
   EXPECT_EQ(master.ticks_done(), static_cast<std::uint64_t>(kTicks));
+}
+
+// Reader::take hands DDS its buffers in batches and keeps only the ones DDS filled: every sample
+// comes back exactly once, in order, with its sequence contents, whatever `max` asks for. Domain 224.
+TEST(Dds, TakeReturnsEverySampleOnceAcrossBatches) {
+  const Participant p = MakeParticipant(224);
+  const Topic<Ping> topic(p, "test/ping", TopicKind::kFrame);
+  const Writer<Ping> writer(topic);
+  const Reader<Ping> reader(topic, {}, [] {
+    auto q = preset(TopicKind::kFrame);
+    q.depth = 0;  // keep all
+    return q;
+  }());
+  unsigned char payload[3] = {7, 8, 9};
+  constexpr std::uint64_t kCount = 21;  // more than two batches
+  for (std::uint64_t i = 1; i <= kCount; ++i) {
+    Ping ping{};
+    ping.seq = i;
+    ping.payload._buffer = payload;
+    ping.payload._length = ping.payload._maximum = 3;
+    writer.write(ping);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (reader.read(64).size() < kCount && std::chrono::steady_clock::now() < deadline)
+    (void)reader.wait_for_data(100ms);
+  std::vector<std::uint64_t> seqs;
+  const auto check = [&](const std::vector<Sample<Ping>>& samples) {
+    for (const auto& s : samples) {
+      seqs.push_back(s->seq);
+      ASSERT_EQ(s->payload._length, 3u);
+      EXPECT_EQ(s->payload._buffer[2], 9);
+    }
+  };
+  const auto first = reader.take(5);
+  EXPECT_EQ(first.size(), 5u);
+  check(first);
+  const auto rest = reader.take(64);
+  EXPECT_EQ(rest.size(), kCount - 5);
+  check(rest);
+  EXPECT_TRUE(reader.take(64).empty());
+  std::vector<std::uint64_t> expected;
+  for (std::uint64_t i = 1; i <= kCount; ++i)
+    expected.push_back(i);
+  EXPECT_EQ(seqs, expected);
+}
+
+// A lock-step client that learns of ticks from a topic of its own has no tick reader, so the
+// master sends it nothing, yet it registers and every tick waits for its ack. Domain 225.
+TEST(Dds, LockstepClientWithoutTickReaderIsWaitedForAndGetsNoTick) {
+  const Participant p = MakeParticipant(225);
+  LockstepMaster master(p, 10ms);
+  LockstepClient quiet(p, "quiet", /*read_ticks=*/false);
+  master.wait_for_participants({"quiet"}, 10s);
+  EXPECT_EQ(master.tick_readers(), 0);
+  ClockTick t{};
+  t.seq = 1;
+  const auto expected = master.publish(t);
+  EXPECT_EQ(expected, std::set<std::string>{"quiet"});
+  EXPECT_FALSE(quiet.poll());
+  EXPECT_THROW(master.await_acks(1, expected, 300ms), Error);  // waited for: it has not acked
+  quiet.ack(Tick{.seq = 1});
+  EXPECT_NO_THROW(master.await_acks(1, expected, 10s));
+  const LockstepClient reading(p, "reading");  // the default: a tick reader, matched at once
+  EXPECT_EQ(master.tick_readers(), 1);
 }
 
 TEST(Dds, LockstepMasterNamesMissingParticipants) {

@@ -149,10 +149,12 @@ ReplayStats Replayer::Impl::run_lockstep(const ReplayOptions& options) const {
   // Bounded: until every writer is matched, so the first samples are not only latched.
   (void)runtime::wait_for_readers(
       writers, std::min<std::chrono::milliseconds>(options.start_timeout, std::chrono::seconds(5)));
+  // The tick topic may rightly have no reader: a client can take its ticks from a data topic
+  // (runtime ComponentContext::lockstep_ticks_from; the SST's clients tick on the world update).
+  // Its acks are what the replay waits for either way.
   for (std::uint32_t t = 0; t < pubs.size(); ++t) {
-    if (t == *ack_topic) continue;
-    const int readers = t == *tick_topic ? master.tick_readers() : pubs[t]->writer.matched();
-    if (readers == 0) stats.unmatched.push_back(pubs[t]->name);
+    if (t == *ack_topic || t == *tick_topic) continue;
+    if (pubs[t]->writer.matched() == 0) stats.unmatched.push_back(pubs[t]->name);
   }
 
   bool pending = false;  // a tick whose acks are still to come

@@ -168,18 +168,19 @@ void LockstepMaster::await_acks(std::uint64_t seq, const std::set<std::string>& 
   }
 }
 
-LockstepClient::LockstepClient(const Participant& participant, std::string name)
+LockstepClient::LockstepClient(const Participant& participant, std::string name, bool read_ticks)
     : name_(std::move(name)),
       tick_topic_(participant, topics::clock_tick),
       ack_topic_(participant, topics::clock_ack),
-      tick_reader_(tick_topic_),
       ack_writer_(ack_topic_) {
+  if (read_ticks) tick_reader_.emplace(tick_topic_);
   ack(Tick{});  // seq 0: registration
 }
 
 std::optional<Tick> LockstepClient::poll() {
   std::optional<Tick> next;
-  for (const auto& s : tick_reader_.take(16)) {
+  if (!tick_reader_) return next;
+  for (const auto& s : tick_reader_->take(16)) {
     if (!s.valid() || s->seq <= last_seen_) continue;
     if (!next || s->seq > next->seq) next = to_tick(s.data());
   }
@@ -192,8 +193,8 @@ std::optional<Tick> LockstepClient::wait_tick(std::chrono::nanoseconds timeout) 
   for (;;) {
     if (auto t = poll()) return t;
     const auto left = deadline - std::chrono::steady_clock::now();
-    if (left <= std::chrono::nanoseconds::zero()) return std::nullopt;
-    (void)tick_reader_.wait_for_data(left);
+    if (left <= std::chrono::nanoseconds::zero() || !tick_reader_) return std::nullopt;
+    (void)tick_reader_->wait_for_data(left);
   }
 }
 

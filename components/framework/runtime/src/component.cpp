@@ -89,6 +89,11 @@ class Runner final : public ComponentContext {
     waitset_.attach_reader(reader, static_cast<dds_attach_t>(callbacks_.size()));
     callbacks_.push_back(std::move(fn));
   }
+  void lockstep_ticks_from(dds_entity_t reader,
+                           std::function<std::optional<Tick>()> newest) override {
+    tick_source_reader_ = reader;
+    tick_source_ = std::move(newest);
+  }
   void request_stop(int exit_code) override {
     {
       const std::lock_guard lock(mutex_);
@@ -114,8 +119,12 @@ class Runner final : public ComponentContext {
     transition(Transition::kConfigure);
     if (!guarded([&] { component_.on_activate(*this); })) return finish();
     if (mode_ == ClockMode::kLockstep) {
-      lockstep_.emplace(participant_, qualified_);
-      waitset_.attach_reader(lockstep_->tick_reader(), kLockstepToken);
+      lockstep_.emplace(participant_, qualified_, /*read_ticks=*/!tick_source_);
+      if (tick_source_) {
+        waitset_.attach_reader(tick_source_reader_, kLockstepToken, DDS_NOT_READ_SAMPLE_STATE);
+      } else {
+        waitset_.attach_reader(lockstep_->tick_reader(), kLockstepToken);
+      }
     }
     start_ = SteadyClock::now();
     transition(Transition::kActivate);
@@ -262,7 +271,7 @@ class Runner final : public ComponentContext {
         if (token >= 0 && static_cast<std::size_t>(token) < callbacks_.size()) {
           if (!guarded(callbacks_[static_cast<std::size_t>(token)])) return;
         } else if (token == kLockstepToken) {
-          while (auto tick = lockstep_->poll()) {
+          while (auto tick = next_tick()) {
             sim_now_ = tick->sim_time;
             if (!execute(*tick)) return;
             lockstep_->ack(*tick);
@@ -278,6 +287,15 @@ class Runner final : public ComponentContext {
       }
       if (now >= end) request_stop(0);
     }
+  }
+
+  // The next lock-step tick not executed yet, from the tick topic or the component's own source.
+  std::optional<Tick> next_tick() {
+    if (!tick_source_) return lockstep_->poll();
+    auto tick = tick_source_();
+    if (!tick || tick->seq <= last_source_tick_) return std::nullopt;
+    last_source_tick_ = tick->seq;
+    return tick;
   }
 
   bool drain_async_errors() {
@@ -322,6 +340,9 @@ class Runner final : public ComponentContext {
   WaitSet waitset_;
   HeartbeatPublisher heartbeat_;
   std::optional<LockstepClient> lockstep_;
+  dds_entity_t tick_source_reader_ = 0;
+  std::function<std::optional<Tick>()> tick_source_;
+  std::uint64_t last_source_tick_ = 0;
   std::vector<std::function<void()>> callbacks_;
   Lifecycle lifecycle_;
   SteadyClock::time_point start_ = SteadyClock::now();

@@ -34,9 +34,8 @@ void WaitSet::trigger() const {
   dds_check(dds_set_guardcondition(guard_.get(), true), "dds_set_guardcondition");
 }
 
-void WaitSet::attach_reader(dds_entity_t reader, dds_attach_t token) {
-  Entity condition(
-      dds_check(dds_create_readcondition(reader, DDS_ANY_STATE), "dds_create_readcondition"));
+void WaitSet::attach_reader(dds_entity_t reader, dds_attach_t token, uint32_t mask) {
+  Entity condition(dds_check(dds_create_readcondition(reader, mask), "dds_create_readcondition"));
   dds_check(dds_waitset_attach(waitset_.get(), condition.get(), token), "dds_waitset_attach");
   conditions_.push_back(std::move(condition));
 }

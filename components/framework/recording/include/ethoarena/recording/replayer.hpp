@@ -42,7 +42,7 @@ struct ReplayStats {
   std::uint64_t ticks = 0;         ///< lock-step ticks issued and acknowledged
   std::uint64_t skipped = 0;       ///< key-only state changes that could not be replayed
   std::uint64_t clamped_gaps = 0;  ///< real time: gaps longer than max_gap, shortened to it
-  /// Lock-step: topics no reader had matched when the first tick went out (their samples only
+  /// Lock-step: data topics no reader had matched when the first tick went out (their samples only
   /// reach readers that match later, and only as far as the topic's history keeps them).
   std::vector<std::string> unmatched;
 };

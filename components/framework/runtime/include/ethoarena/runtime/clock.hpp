@@ -104,8 +104,10 @@ class LockstepMaster {
 
 class LockstepClient {
  public:
-  /// Registers `name` with the master (ack 0).
-  LockstepClient(const Participant& participant, std::string name);
+  /// Registers `name` with the master (ack 0). Without `read_ticks` the client only acks: it
+  /// learns of ticks from a topic of its own (ComponentContext::lockstep_ticks_from), and the
+  /// master's tick reaches it not at all (no reader, no datagram). poll() then finds nothing.
+  LockstepClient(const Participant& participant, std::string name, bool read_ticks = true);
 
   /// The next tick not yet seen, without blocking.
   [[nodiscard]] std::optional<Tick> poll();
@@ -114,14 +116,16 @@ class LockstepClient {
   /// Tells the master that `tick` is done.
   void ack(const Tick& tick);
   /// The tick reader, to attach to a waitset.
-  [[nodiscard]] dds_entity_t tick_reader() const noexcept { return tick_reader_.handle(); }
+  [[nodiscard]] dds_entity_t tick_reader() const noexcept {
+    return tick_reader_ ? tick_reader_->handle() : 0;
+  }
   [[nodiscard]] const std::string& name() const noexcept { return name_; }
 
  private:
   std::string name_;
   Topic<ClockTick> tick_topic_;
   Topic<ClockAck> ack_topic_;
-  Reader<ClockTick> tick_reader_;
+  std::optional<Reader<ClockTick>> tick_reader_;
   Writer<ClockAck> ack_writer_;
   std::uint64_t last_seen_ = 0;
 };

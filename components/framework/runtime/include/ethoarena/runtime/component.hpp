@@ -89,6 +89,16 @@ class ComponentContext {
   void on_data(const Reader<T>& reader, std::function<void()> fn) {
     on_data(reader.handle(), std::move(fn));
   }
+  /// Lock-step: take the ticks from `reader` instead of the master's tick topic. For a component
+  /// whose every tick begins with one sample it reads anyway that names the tick (the SST's world
+  /// update): the master then sends it one datagram per tick instead of two. `newest` is called on
+  /// the main thread when `reader` has unread samples; it returns the newest tick they name (the
+  /// samples read, not taken: on_execute takes them) or nothing. Each tick is executed and acked
+  /// once, in order, as with the tick topic; a tick the master issues with `last` must be marked
+  /// `last` here too. Call it in on_configure. The default (a context that is no component
+  /// runner) ignores it.
+  virtual void lockstep_ticks_from(dds_entity_t /*reader*/,
+                                   std::function<std::optional<Tick>()> /*newest*/) {}
   /// Ends the run after the current step; `exit_code` becomes the process exit code. Thread-safe.
   virtual void request_stop(int exit_code = 0) = 0;
   /// Sets the exit code the process will return (e.g. from on_shutdown when a result is negative).

@@ -35,9 +35,10 @@ class WaitSet {
 
   /// Wake-up source any thread may trigger; `wait` reports it as kGuard.
   void trigger() const;
-  /// Attaches a read condition (any sample state) on `reader`; `wait` reports `token` when it has
-  /// data.
-  void attach_reader(dds_entity_t reader, dds_attach_t token);
+  /// Attaches a read condition on `reader`; `wait` reports `token` while it holds samples in one of
+  /// the `mask` states (default: any, i.e. until they are taken; DDS_NOT_READ_SAMPLE_STATE: until
+  /// they are read or taken).
+  void attach_reader(dds_entity_t reader, dds_attach_t token, uint32_t mask = DDS_ANY_STATE);
 
   static constexpr dds_attach_t kGuard = -1;
   /// Waits until something triggers or `timeout` passes; returns the tokens that triggered (the

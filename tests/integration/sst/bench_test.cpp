@@ -1,0 +1,47 @@
+// `ethoarena sst bench --distributed` (docs/perf.md): it runs the in-process and the distributed
+// lock-step test as child processes, prints their ratio and whether the reports are byte-identical,
+// and fails when they are not. DDS domain 223 (the bench's lock-step runs).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <regex>
+#include <string>
+
+#include "ethoarena/testing/process.hpp"
+
+namespace ethoarena {
+namespace {
+using namespace std::chrono_literals;
+using testing::Bin;
+using testing::Process;
+using testing::TempDir;
+
+TEST(SstBench, OnePairPrintsTheRatioAndIdenticalReports) {
+  const TempDir dir;
+  Process bench({Bin("ethoarena"), "sst", "bench", "--distributed", "--pairs", "1", "--frame-runs",
+                 "0", "--realtime-seconds", "0", "--domain", "223", "--work-dir",
+                 (dir.path() / "work").string()},
+                {}, dir.path(), "bench");
+  const auto st = bench.wait(300s);
+  ASSERT_TRUE(st) << bench.err();
+  EXPECT_TRUE(st->exited);
+  EXPECT_EQ(st->code, 0) << bench.out() << bench.err();
+  const std::string out = bench.out();
+  // One row: pair 1, both walls, the ratio, 8400 ticks (the 14-minute test at 0.1 s), CPU per tick,
+  // and the byte-for-byte comparison of the five report files.
+  const std::regex row(R"(\| 1 \| [0-9.]+ s \| [0-9.]+ s \| [0-9.]+x \| 8400 \| [0-9]+ \| [0-9]+ us \| [0-9]+ us \| identical \|)");
+  EXPECT_TRUE(std::regex_search(out, row)) << out;
+  EXPECT_NE(out.find("median: in-process"), std::string::npos) << out;
+}
+
+TEST(SstBench, WithoutDistributedIsAUsageError) {
+  const TempDir dir;
+  Process bench({Bin("ethoarena"), "sst", "bench"}, {}, dir.path(), "bench");
+  const auto st = bench.wait(30s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 2) << bench.err();
+  EXPECT_NE(bench.err().find("--distributed"), std::string::npos) << bench.err();
+}
+
+}  // namespace
+}  // namespace ethoarena
