@@ -574,6 +574,16 @@ void ArenaComponent::maybe_render(const sst::Snapshot& view, bool force) {
   if (!force && (frame_rate_ <= 0 || view.time + 1e-9 < next_frame_time_)) return;
   if (frame_rate_ > 0) next_frame_time_ = view.time + 1.0 / frame_rate_ - 1e-9;
   const render::Image& image = renderer_->render(to_scene(room_, view, anxiety_));
+  // The JPEG is made only for a subscriber (the topic is volatile: a frame nobody reads is gone).
+  if (topics_->frame_writer.matched() > 0) publish_frame(view, image);
+  if (!frames_out_.empty()) {
+    render::write_png(
+        std::filesystem::path(frames_out_) / fmt::format("frame_{:06d}.png", frame_seq_), image);
+  }
+  ++frame_seq_;
+}
+
+void ArenaComponent::publish_frame(const sst::Snapshot& view, const render::Image& image) {
   const auto jpeg = jpeg_->encode(image);
   sst_dds::Frame f{};
   runtime::copy_bounded(f.camera, "overview");
@@ -591,11 +601,6 @@ void ArenaComponent::maybe_render(const sst::Snapshot& view, bool force) {
   f.data._maximum = f.data._length;
   f.data._release = false;
   topics_->frame_writer.write(f);
-  if (!frames_out_.empty()) {
-    render::write_png(
-        std::filesystem::path(frames_out_) / fmt::format("frame_{:06d}.png", frame_seq_), image);
-  }
-  ++frame_seq_;
 }
 
 void ArenaComponent::on_shutdown(runtime::ComponentContext& ctx) {

@@ -64,6 +64,7 @@ class Child {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    posix_spawn_file_actions_addclosefrom_np(&actions, 3);  // not this process's DDS sockets
     // The child starts with no signal blocked and SIGINT/SIGTERM at their defaults, whatever
     // this process (or a DDS thread of it) had.
     posix_spawnattr_t attr;
@@ -312,7 +313,7 @@ std::pair<std::vector<double>, std::vector<double>> ddsperf_round_trips(const Ss
   const std::string uri =
       "CYCLONEDDS_URI=" + runtime::effective_dds_config(runtime::DomainOptions{}).value_or("");
   const std::string domain = std::to_string(o.domain + 2);
-  const int secs = std::max(2, static_cast<int>(o.realtime_seconds));
+  const int secs = std::max(3, static_cast<int>(o.realtime_seconds));  // one line per second
   Child pong({"/usr/bin/ddsperf", "-i", domain, "-D", std::to_string(secs + 10), "pong", "waitset"},
              dir / "ddsperf-pong.log", {uri});
   const ChildResult ping = run_to_end({"/usr/bin/ddsperf", "-i", domain, "-D", std::to_string(secs),

@@ -83,7 +83,8 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
   publish_info();
   sst_dds::tick_on_world_updates(ctx, topics_->world_reader);  // lock-step: one datagram per tick
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
-    ctx.on_data(topics_->world_reader, [this, &ctx] {
+    // On the receive thread: the view's answer is the sense → act path (docs/perf.md).
+    ctx.on_data_now(topics_->world_reader, [this, &ctx] {
       take_profile_changes(ctx);
       for (const auto& s : topics_->world_reader.take(16)) {
         if (s.valid()) handle_update(s.data());

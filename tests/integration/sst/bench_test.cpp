@@ -1,6 +1,8 @@
 // `ethoarena sst bench --distributed` (docs/perf.md): it runs the in-process and the distributed
 // lock-step test as child processes, prints their ratio and whether the reports are byte-identical,
-// and fails when they are not. DDS domain 223 (the bench's lock-step runs).
+// and fails when they are not; in real time it times sense -> decide -> act (the dog brain answers
+// each view on its receive thread) next to ddsperf. DDS domains 223-225 (lock-step, real time,
+// ddsperf).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -16,10 +18,10 @@ using testing::Bin;
 using testing::Process;
 using testing::TempDir;
 
-TEST(SstBench, OnePairPrintsTheRatioAndIdenticalReports) {
+TEST(SstBench, OnePairPrintsTheRatioIdenticalReportsAndRealTimeLatency) {
   const TempDir dir;
   Process bench({Bin("ethoarena"), "sst", "bench", "--distributed", "--pairs", "1", "--frame-runs",
-                 "0", "--realtime-seconds", "0", "--domain", "223", "--work-dir",
+                 "0", "--realtime-seconds", "2", "--domain", "223", "--work-dir",
                  (dir.path() / "work").string()},
                 {}, dir.path(), "bench");
   const auto st = bench.wait(300s);
@@ -32,6 +34,12 @@ TEST(SstBench, OnePairPrintsTheRatioAndIdenticalReports) {
   const std::regex row(R"(\| 1 \| [0-9.]+ s \| [0-9.]+ s \| [0-9.]+x \| 8400 \| [0-9]+ \| [0-9]+ us \| [0-9]+ us \| identical \|)");
   EXPECT_TRUE(std::regex_search(out, row)) << out;
   EXPECT_NE(out.find("median: in-process"), std::string::npos) << out;
+  // Real time: the dog brain answered decision views (2 s at 10 Hz: about 20), and ddsperf ran.
+  const std::regex sense_act(R"(\| sense -> decide -> act \| ([0-9]+) \| [0-9]+ us \| [0-9]+ us \|)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, sense_act)) << out;
+  EXPECT_GE(std::stoi(m[1]), 10) << out;
+  EXPECT_NE(out.find("ratio sense->act / ddsperf round trip: median"), std::string::npos) << out;
 }
 
 TEST(SstBench, WithoutDistributedIsAUsageError) {

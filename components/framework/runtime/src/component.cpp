@@ -69,7 +69,10 @@ class Runner final : public ComponentContext {
     if (signals.received() != 0) request_stop(0);
     start_heartbeat_thread();
   }
-  ~Runner() override { stop_heartbeat_thread(); }
+  ~Runner() override {
+    detach_now_callbacks();
+    stop_heartbeat_thread();
+  }
   Runner(const Runner&) = delete;
   Runner& operator=(const Runner&) = delete;
 
@@ -88,6 +91,9 @@ class Runner final : public ComponentContext {
   void on_data(dds_entity_t reader, std::function<void()> fn) override {
     waitset_.attach_reader(reader, static_cast<dds_attach_t>(callbacks_.size()));
     callbacks_.push_back(std::move(fn));
+  }
+  void on_data_now(dds_entity_t reader, std::function<void()> fn) override {
+    now_callbacks_.push_back(std::make_unique<NowCallback>(NowCallback{reader, std::move(fn), this}));
   }
   void lockstep_ticks_from(dds_entity_t reader,
                            std::function<std::optional<Tick>()> newest) override {
@@ -128,6 +134,7 @@ class Runner final : public ComponentContext {
     }
     start_ = SteadyClock::now();
     transition(Transition::kActivate);
+    attach_now_callbacks();
     loop();
     return finish();
   }
@@ -310,7 +317,37 @@ class Runner final : public ComponentContext {
     return true;
   }
 
+  // on_data_now: a data-available listener per reader, on Cyclone's receive thread.
+  struct NowCallback {
+    dds_entity_t reader;
+    std::function<void()> fn;
+    Runner* runner;
+  };
+  static void run_now_callback(dds_entity_t /*reader*/, void* arg) {
+    auto* cb = static_cast<NowCallback*>(arg);
+    try {
+      cb->fn();
+    } catch (const std::exception& e) {
+      cb->runner->report_error(e.what());
+    }
+  }
+  void attach_now_callbacks() {
+    for (const auto& cb : now_callbacks_) {
+      dds_listener_t* listener = dds_create_listener(cb.get());
+      dds_lset_data_available(listener, &Runner::run_now_callback);
+      const dds_return_t rc = dds_set_listener(cb->reader, listener);  // copies it
+      dds_delete_listener(listener);
+      if (rc < 0) report_error(fmt::format("dds_set_listener failed: {}", dds_strretcode(rc)));
+    }
+  }
+  // Waits for a call in progress (dds_set_listener does); a reader already deleted is fine.
+  void detach_now_callbacks() noexcept {
+    for (const auto& cb : now_callbacks_)
+      (void)dds_set_listener(cb->reader, nullptr);
+  }
+
   int finish() {
+    detach_now_callbacks();
     if (lifecycle_.state() == LifecycleState::kActive) {
       (void)guarded([&] { component_.on_deactivate(*this); });
       if (lifecycle_.state() == LifecycleState::kActive) transition(Transition::kDeactivate);
@@ -344,6 +381,7 @@ class Runner final : public ComponentContext {
   std::function<std::optional<Tick>()> tick_source_;
   std::uint64_t last_source_tick_ = 0;
   std::vector<std::function<void()>> callbacks_;
+  std::vector<std::unique_ptr<NowCallback>> now_callbacks_;
   Lifecycle lifecycle_;
   SteadyClock::time_point start_ = SteadyClock::now();
   nanoseconds sim_now_{};

@@ -71,6 +71,8 @@ class ArenaComponent final : public runtime::Component {
   [[nodiscard]] sst::DogCommand latest_command(runtime::ComponentContext& ctx);
   void take_dog_state();
   void maybe_render(const sst::Snapshot& view, bool force);
+  /// The frame as JPEG on the frame topic.
+  void publish_frame(const sst::Snapshot& view, const render::Image& image);
   [[nodiscard]] double since_start_s() const;
   void take_observations(runtime::ComponentContext& ctx);
   [[nodiscard]] bool realtime_ready(runtime::ComponentContext& ctx);

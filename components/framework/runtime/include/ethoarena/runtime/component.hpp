@@ -89,6 +89,19 @@ class ComponentContext {
   void on_data(const Reader<T>& reader, std::function<void()> fn) {
     on_data(reader.handle(), std::move(fn));
   }
+  /// Like on_data, but `fn` runs on Cyclone's receive thread as soon as the data is there: one
+  /// thread switch less, for an answer on the critical path (the dog brain in real time). While
+  /// the component is active `fn` is the only code touching what it touches (the main thread
+  /// runs no hooks of a component that only reacts to data); an exception from it is handled as
+  /// report_error's. Attached when the component becomes active, removed (waiting for a running
+  /// call) before on_deactivate. The default (a context that is no component runner) is on_data.
+  virtual void on_data_now(dds_entity_t reader, std::function<void()> fn) {
+    on_data(reader, std::move(fn));
+  }
+  template <class T>
+  void on_data_now(const Reader<T>& reader, std::function<void()> fn) {
+    on_data_now(reader.handle(), std::move(fn));
+  }
   /// Lock-step: take the ticks from `reader` instead of the master's tick topic. For a component
   /// whose every tick begins with one sample it reads anyway that names the tick (the SST's world
   /// update): the master then sends it one datagram per tick instead of two. `newest` is called on
