@@ -150,8 +150,24 @@ void ObserverComponent::take_dog_topics() {
       trace_ = automaton::Trace(state_names_);
     }
   }
+  if (have_info_ && !early_states_.empty()) {
+    for (const auto& [time, values] : early_states_) {
+      if (values.size() != state_names_.size()) continue;
+      ++states_seen_;
+      trace_.append(time, values);
+    }
+    early_states_.clear();
+  }
   for (const auto& s : topics_->state_reader.take(256)) {
-    if (!s.valid() || s->states._length != state_names_.size()) continue;
+    if (!s.valid()) continue;
+    if (!have_info_) {
+      if (early_states_.size() < kMaxEarlyStates) {
+        early_states_.emplace_back(
+            s->time, std::vector<double>(s->states._buffer, s->states._buffer + s->states._length));
+      }
+      continue;
+    }
+    if (s->states._length != state_names_.size()) continue;
     ++states_seen_;
     trace_.append(s->time, std::span<const double>(s->states._buffer, s->states._length));
   }

@@ -80,6 +80,11 @@ class ObserverComponent final : public runtime::Component {
   std::uint64_t last_state_step_ = 0;
   std::size_t states_seen_ = 0;
   bool have_info_ = false;
+  /// Dog states that came before the DogInfo naming their entries (the two writers are matched
+  /// one after the other, so under load the first states can arrive first); appended to the trace
+  /// when the info comes. Bounded by kMaxEarlyStates.
+  std::vector<std::pair<double, std::vector<double>>> early_states_;
+  static constexpr std::size_t kMaxEarlyStates = 100000;
   bool finished_ = false;
   std::string self_;
   std::optional<runtime::HeartbeatMonitor> monitor_;
