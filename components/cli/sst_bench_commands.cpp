@@ -11,26 +11,30 @@ void add_sst_bench_command(CLI::App& app, Context& context) {
   auto options = std::make_shared<SstBenchOptions>();
   auto distributed = std::make_shared<bool>(false);
   auto* bench = sst->add_subcommand(
-      "bench",
-      "Benchmark the distributed run against the in-process one and raw DDS, in one run");
-  bench->add_flag("--distributed", *distributed,
-                  "Lock-step and real-time distributed runs next to their baselines (required)")
+      "bench", "Benchmark the distributed run against the in-process one and raw DDS, in one run");
+  bench
+      ->add_flag("--distributed", *distributed,
+                 "Lock-step and real-time distributed runs next to their baselines (required)")
       ->required();
-  bench->add_option("--pairs", options->pairs,
-                    "In-process / distributed lock-step pairs, frames off (0: none)")
+  bench
+      ->add_option("--pairs", options->pairs,
+                   "In-process / distributed lock-step pairs, frames off (0: none)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100));
-  bench->add_option("--frame-runs", options->frame_pairs,
-                    "Distributed lock-step runs with 1 frame per simulated second (0: none)")
+  bench
+      ->add_option("--frame-runs", options->frame_pairs,
+                   "Distributed lock-step runs with 1 frame per simulated second (0: none)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100));
-  bench->add_option("--realtime-seconds", options->realtime_seconds,
-                    "Real-time window for sense -> decide -> act and ddsperf (0: skip)")
+  bench
+      ->add_option("--realtime-seconds", options->realtime_seconds,
+                   "Real-time window for sense -> decide -> act and ddsperf (0: skip)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 3600.0));
   bench->add_option("--seed", options->seed, "Seed of every run")->capture_default_str();
-  bench->add_option("--domain", options->domain,
-                    "DDS domain of the lock-step runs; real time uses +1, ddsperf +2")
+  bench
+      ->add_option("--domain", options->domain,
+                   "DDS domain of the lock-step runs; real time uses +1, ddsperf +2")
       ->capture_default_str()
       ->check(CLI::Range(0, 230));
   bench->add_option("--work-dir", options->work_dir,

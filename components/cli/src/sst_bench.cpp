@@ -1,7 +1,7 @@
 #include "ethoarena/cli/sst_bench.hpp"
 
-#include <fmt/format.h>
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <poll.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -125,8 +125,9 @@ ChildResult run_to_end(const std::vector<std::string>& argv, const fs::path& log
                        std::chrono::seconds limit, const std::vector<std::string>& env = {}) {
   Child child(argv, log, env);
   auto r = child.wait(limit);
-  if (!r) throw Error(ErrorCategory::kRuntime, fmt::format("{} ran past {} s (log: {})", argv[1],
-                                                          limit.count(), log.string()));
+  if (!r)
+    throw Error(ErrorCategory::kRuntime,
+                fmt::format("{} ran past {} s (log: {})", argv[1], limit.count(), log.string()));
   if (!WIFEXITED(r->status) || WEXITSTATUS(r->status) != 0) {
     throw Error(ErrorCategory::kRuntime,
                 fmt::format("`{}` failed (status {}); log: {}", fmt::join(argv, " "), r->status,
@@ -150,7 +151,8 @@ std::string load_average() {
 
 // The files of a report directory that must be equal byte for byte (as the tests compare them).
 bool same_report(const fs::path& a, const fs::path& b, std::string* which) {
-  for (const char* f : {"report.json", "report.txt", "timeline.csv", "plan_view.svg", "states.svg"}) {
+  for (const char* f :
+       {"report.json", "report.txt", "timeline.csv", "plan_view.svg", "states.svg"}) {
     if (slurp(a / f) != slurp(b / f) || !fs::exists(a / f)) {
       *which = f;
       return false;
@@ -194,8 +196,8 @@ struct Run {
 
 std::vector<std::string> sst_run(const std::string& self, const SstBenchOptions& o,
                                  const fs::path& out, std::vector<std::string> extra) {
-  std::vector<std::string> a = {self,        "-q",   "sst", "run", "--seed", std::to_string(o.seed),
-                                "--out",     out.string(), "--force"};
+  std::vector<std::string> a = {
+      self, "-q", "sst", "run", "--seed", std::to_string(o.seed), "--out", out.string(), "--force"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
@@ -203,12 +205,13 @@ std::vector<std::string> sst_run(const std::string& self, const SstBenchOptions&
 int lockstep_part(const std::string& self, const SstBenchOptions& o, const fs::path& dir) {
   int failures = 0;
   std::vector<double> in_wall, dist_wall, ratios;
-  std::printf("\nLock-step, 14-minute standard test, frames off: `ethoarena sst run --inprocess --seed "
-              "%llu` vs `ethoarena sst run --seed %llu --frame-rate 0 --domain %d`, alternating\n",
-              static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.seed),
-              o.domain);
-  std::printf("| pair | in-process wall | distributed wall | ratio | ticks | arena us/tick | "
-              "CPU/tick user | CPU/tick sys | reports |\n|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+  std::printf(
+      "\nLock-step, 14-minute standard test, frames off: `ethoarena sst run --inprocess --seed "
+      "%llu` vs `ethoarena sst run --seed %llu --frame-rate 0 --domain %d`, alternating\n",
+      static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.seed), o.domain);
+  std::printf(
+      "| pair | in-process wall | distributed wall | ratio | ticks | arena us/tick | "
+      "CPU/tick user | CPU/tick sys | reports |\n|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
   for (int i = 1; i <= o.pairs; ++i) {
     const fs::path in = dir / fmt::format("inprocess-{}", i);
     const fs::path dist = dir / fmt::format("lockstep-{}", i);
@@ -232,13 +235,15 @@ int lockstep_part(const std::string& self, const SstBenchOptions& o, const fs::p
                 same ? "identical" : ("DIFFER: " + which).c_str());
     std::fflush(stdout);
   }
-  std::printf("median: in-process %.3f s, distributed %.3f s, ratio %.1fx (target: distributed <= "
-              "1.0 s and <= 6x)\n",
-              median(in_wall), median(dist_wall), median(ratios));
+  std::printf(
+      "median: in-process %.3f s, distributed %.3f s, ratio %.1fx (target: distributed <= "
+      "1.0 s and <= 6x)\n",
+      median(in_wall), median(dist_wall), median(ratios));
   if (o.frame_pairs > 0) {
     std::printf("\nLock-step with one PNG frame per simulated second (`--frame-rate 1`)\n");
-    std::printf("| run | distributed wall | frames | arena us/tick | CPU/tick user | CPU/tick sys | "
-                "report |\n|---:|---:|---:|---:|---:|---:|---|\n");
+    std::printf(
+        "| run | distributed wall | frames | arena us/tick | CPU/tick user | CPU/tick sys | "
+        "report |\n|---:|---:|---:|---:|---:|---:|---|\n");
     for (int i = 1; i <= o.frame_pairs; ++i) {
       const fs::path dist = dir / fmt::format("frames-{}", i);
       const ChildResult b = run_to_end(
@@ -284,8 +289,8 @@ Latencies probe_realtime(int domain, double seconds, Child& run) {
       if (!s.valid() || !s->has_decision) continue;
       if (!started) {
         started = true;
-        end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double>(seconds));
+        end = Clock::now() +
+              std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
       }
       written[s->decision.step] = s.info().source_timestamp;
       out.view_hop.push_back(double(dds_time() - s.info().source_timestamp) / 1000.0);
@@ -303,7 +308,8 @@ Latencies probe_realtime(int domain, double seconds, Child& run) {
                   fmt::format("the real-time run ended early (status {})", r->status));
     }
   }
-  if (!started) throw Error(ErrorCategory::kRuntime, "the real-time run sent no decision view in 90 s");
+  if (!started)
+    throw Error(ErrorCategory::kRuntime, "the real-time run sent no decision view in 90 s");
   return out;
 }
 
@@ -316,10 +322,10 @@ std::pair<std::vector<double>, std::vector<double>> ddsperf_round_trips(const Ss
   const int secs = std::max(3, static_cast<int>(o.realtime_seconds));  // one line per second
   Child pong({"/usr/bin/ddsperf", "-i", domain, "-D", std::to_string(secs + 10), "pong", "waitset"},
              dir / "ddsperf-pong.log", {uri});
-  const ChildResult ping = run_to_end({"/usr/bin/ddsperf", "-i", domain, "-D", std::to_string(secs),
-                                       "ping", "10Hz", "size", "400", "waitset"},
-                                      dir / "ddsperf-ping.log", std::chrono::seconds(secs + 60),
-                                      {uri});
+  const ChildResult ping =
+      run_to_end({"/usr/bin/ddsperf", "-i", domain, "-D", std::to_string(secs), "ping", "10Hz",
+                  "size", "400", "waitset"},
+                 dir / "ddsperf-ping.log", std::chrono::seconds(secs + 60), {uri});
   (void)ping;
   pong.signal(SIGTERM);
   (void)pong.wait(std::chrono::seconds(5));
@@ -337,15 +343,17 @@ std::pair<std::vector<double>, std::vector<double>> ddsperf_round_trips(const Ss
 }
 
 int realtime_part(const std::string& self, const SstBenchOptions& o, const fs::path& dir) {
-  std::printf("\nReal time (10 Hz), %.0f s: sense -> decide -> act = the arena's write of decision "
-              "view k -> the dog brain's command for step k, taken by a probe participant in this "
-              "process; ddsperf ping/pong 10 Hz, 400 B, waitset, same DDS config, right after\n",
-              o.realtime_seconds);
+  std::printf(
+      "\nReal time (10 Hz), %.0f s: sense -> decide -> act = the arena's write of decision "
+      "view k -> the dog brain's command for step k, taken by a probe participant in this "
+      "process; ddsperf ping/pong 10 Hz, 400 B, waitset, same DDS config, right after\n",
+      o.realtime_seconds);
   Latencies lat;
   {
-    Child run(sst_run(self, o, dir / "realtime",
-                      {"--realtime", "--frame-rate", "0", "--domain", std::to_string(o.domain + 1)}),
-              dir / "realtime.log");
+    Child run(
+        sst_run(self, o, dir / "realtime",
+                {"--realtime", "--frame-rate", "0", "--domain", std::to_string(o.domain + 1)}),
+        dir / "realtime.log");
     lat = probe_realtime(o.domain + 1, o.realtime_seconds, run);
     run.signal(SIGINT);  // the launcher stops every component
     (void)run.wait(std::chrono::seconds(30));
@@ -361,12 +369,14 @@ int realtime_part(const std::string& self, const SstBenchOptions& o, const fs::p
   std::printf("| sense -> decide -> act | %zu | %.0f us | %.0f us |\n", lat.total.size(), m, p);
   std::printf("| of which the view hop (arena -> probe) | %zu | %.0f us | %.0f us |\n",
               lat.view_hop.size(), quantile(lat.view_hop, 0.5), quantile(lat.view_hop, 0.99));
-  std::printf("| ddsperf round trip (2 x its one-way figure; per-second medians / 99%%) | %zu s | "
-              "%.0f us | %.0f us |\n",
-              rt_med.size(), dm, dp);
-  std::printf("ratio sense->act / ddsperf round trip: median %.2f (target <= 1.5), p99 %.2f (target "
-              "<= 3)\n",
-              m / dm, p / dp);
+  std::printf(
+      "| ddsperf round trip (2 x its one-way figure; per-second medians / 99%%) | %zu s | "
+      "%.0f us | %.0f us |\n",
+      rt_med.size(), dm, dp);
+  std::printf(
+      "ratio sense->act / ddsperf round trip: median %.2f (target <= 1.5), p99 %.2f (target "
+      "<= 3)\n",
+      m / dm, p / dp);
   return 0;
 }
 
@@ -376,17 +386,20 @@ int run_sst_bench(const SstBenchOptions& options) {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw Error(ErrorCategory::kIo, "cannot read /proc/self/exe");
-  const fs::path dir = options.work_dir.empty()
-                           ? fs::temp_directory_path() / fmt::format("ethoarena-sst-bench-{}", ::getpid())
-                           : options.work_dir;
+  const fs::path dir =
+      options.work_dir.empty()
+          ? fs::temp_directory_path() / fmt::format("ethoarena-sst-bench-{}", ::getpid())
+          : options.work_dir;
   fs::create_directories(dir);
-  std::printf("sst bench: %u cores, load average %s (1/5/15 min) at the start, seed %llu, "
-              "work dir %s\n",
-              std::thread::hardware_concurrency(), load_average().c_str(),
-              static_cast<unsigned long long>(options.seed), dir.string().c_str());
-  std::printf("wall = whole process, start to exit (the in-process run includes loading the rule "
-              "bases); CPU/tick = user and system time of the distributed run's whole process tree "
-              "(launcher + 6 components) / ticks\n");
+  std::printf(
+      "sst bench: %u cores, load average %s (1/5/15 min) at the start, seed %llu, "
+      "work dir %s\n",
+      std::thread::hardware_concurrency(), load_average().c_str(),
+      static_cast<unsigned long long>(options.seed), dir.string().c_str());
+  std::printf(
+      "wall = whole process, start to exit (the in-process run includes loading the rule "
+      "bases); CPU/tick = user and system time of the distributed run's whole process tree "
+      "(launcher + 6 components) / ticks\n");
   int failures = 0;
   try {
     if (options.pairs > 0) failures += lockstep_part(self.string(), options, dir);

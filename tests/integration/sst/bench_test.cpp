@@ -20,10 +20,10 @@ using testing::TempDir;
 
 TEST(SstBench, OnePairPrintsTheRatioIdenticalReportsAndRealTimeLatency) {
   const TempDir dir;
-  Process bench({Bin("ethoarena"), "sst", "bench", "--distributed", "--pairs", "1", "--frame-runs",
-                 "0", "--realtime-seconds", "2", "--domain", "223", "--work-dir",
-                 (dir.path() / "work").string()},
-                {}, dir.path(), "bench");
+  Process bench(
+      {Bin("ethoarena"), "sst", "bench", "--distributed", "--pairs", "1", "--frame-runs", "0",
+       "--realtime-seconds", "2", "--domain", "223", "--work-dir", (dir.path() / "work").string()},
+      {}, dir.path(), "bench");
   const auto st = bench.wait(300s);
   ASSERT_TRUE(st) << bench.err();
   EXPECT_TRUE(st->exited);
@@ -31,11 +31,13 @@ TEST(SstBench, OnePairPrintsTheRatioIdenticalReportsAndRealTimeLatency) {
   const std::string out = bench.out();
   // One row: pair 1, both walls, the ratio, 8400 ticks (the 14-minute test at 0.1 s), CPU per tick,
   // and the byte-for-byte comparison of the five report files.
-  const std::regex row(R"(\| 1 \| [0-9.]+ s \| [0-9.]+ s \| [0-9.]+x \| 8400 \| [0-9]+ \| [0-9]+ us \| [0-9]+ us \| identical \|)");
+  const std::regex row(
+      R"(\| 1 \| [0-9.]+ s \| [0-9.]+ s \| [0-9.]+x \| 8400 \| [0-9]+ \| [0-9]+ us \| [0-9]+ us \| identical \|)");
   EXPECT_TRUE(std::regex_search(out, row)) << out;
   EXPECT_NE(out.find("median: in-process"), std::string::npos) << out;
   // Real time: the dog brain answered decision views (2 s at 10 Hz: about 20), and ddsperf ran.
-  const std::regex sense_act(R"(\| sense -> decide -> act \| ([0-9]+) \| [0-9]+ us \| [0-9]+ us \|)");
+  const std::regex sense_act(
+      R"(\| sense -> decide -> act \| ([0-9]+) \| [0-9]+ us \| [0-9]+ us \|)");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(out, m, sense_act)) << out;
   EXPECT_GE(std::stoi(m[1]), 10) << out;

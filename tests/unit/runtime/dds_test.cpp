@@ -208,7 +208,8 @@ TEST(Dds, LockstepMasterWaitsForEveryParticipant) {
 }
 
 // Reader::take hands DDS its buffers in batches and keeps only the ones DDS filled: every sample
-// comes back exactly once, in order, with its sequence contents, whatever `max` asks for. Domain 224.
+// comes back exactly once, in order, with its sequence contents, whatever `max` asks for.
+// Domain 224.
 TEST(Dds, TakeReturnsEverySampleOnceAcrossBatches) {
   const Participant p = MakeParticipant(224);
   const Topic<Ping> topic(p, "test/ping", TopicKind::kFrame);

@@ -10,7 +10,8 @@ std::optional<runtime::Tick> newest_world_tick(const runtime::Reader<WorldUpdate
     newest = runtime::Tick{
         s->tick,
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(time)),
-        {}, s->phase == ethoarena_sst_PHASE_FINAL};
+        {},
+        s->phase == ethoarena_sst_PHASE_FINAL};
   }
   return newest;
 }

@@ -93,7 +93,8 @@ class Runner final : public ComponentContext {
     callbacks_.push_back(std::move(fn));
   }
   void on_data_now(dds_entity_t reader, std::function<void()> fn) override {
-    now_callbacks_.push_back(std::make_unique<NowCallback>(NowCallback{reader, std::move(fn), this}));
+    now_callbacks_.push_back(
+        std::make_unique<NowCallback>(NowCallback{reader, std::move(fn), this}));
   }
   void lockstep_ticks_from(dds_entity_t reader,
                            std::function<std::optional<Tick>()> newest) override {

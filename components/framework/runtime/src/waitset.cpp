@@ -7,19 +7,18 @@
 namespace ethoarena::runtime {
 
 DataWaiter::DataWaiter(dds_entity_t reader)
-    : waitset_(dds_check(dds_create_waitset(dds_check(dds_get_participant(reader),
-                                                       "dds_get_participant")),
-                         "dds_create_waitset")),
+    : waitset_(dds_check(
+          dds_create_waitset(dds_check(dds_get_participant(reader), "dds_get_participant")),
+          "dds_create_waitset")),
       condition_(
           dds_check(dds_create_readcondition(reader, DDS_ANY_STATE), "dds_create_readcondition")) {
   dds_check(dds_waitset_attach(waitset_.get(), condition_.get(), 0), "dds_waitset_attach");
 }
 
 bool DataWaiter::wait(std::chrono::nanoseconds timeout) const {
-  const dds_return_t n =
-      dds_check(dds_waitset_wait(waitset_.get(), nullptr, 0,
-                                 timeout.count() < 0 ? 0 : timeout.count()),
-                "dds_waitset_wait");
+  const dds_return_t n = dds_check(
+      dds_waitset_wait(waitset_.get(), nullptr, 0, timeout.count() < 0 ? 0 : timeout.count()),
+      "dds_waitset_wait");
   return n > 0;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
 /// @file
-/// `ethoarena sst bench --distributed`: the distributed Strange Situation Test next to its baselines,
-/// all measured in one run of one process tree, so the ratios hold on a loaded machine too.
+/// `ethoarena sst bench --distributed`: the distributed Strange Situation Test next to its
+/// baselines, all measured in one run of one process tree, so the ratios hold on a loaded machine
+/// too.
 ///
-/// - Lock-step: `sst run --inprocess` and `sst run --frame-rate 0` (distributed, lock-step) as child
-///   processes of this one, in alternation, `pairs` times; wall time of each and the CPU time of the
-///   distributed one's whole tree (the launcher and the six components it reaps), per tick; the
+/// - Lock-step: `sst run --inprocess` and `sst run --frame-rate 0` (distributed, lock-step) as
+/// child
+///   processes of this one, in alternation, `pairs` times; wall time of each and the CPU time of
+///   the distributed one's whole tree (the launcher and the six components it reaps), per tick; the
 ///   two report directories compared byte for byte. Then `frame_pairs` distributed runs with one
 ///   PNG frame per simulated second.
 /// - Real time: a distributed `sst run --realtime` on its own domain; this process listens as one

@@ -141,11 +141,10 @@ class Reader {
       const std::size_t want = std::min(batch, max - samples.size());
       for (std::size_t i = 0; i < want; ++i)
         buffers[i] = &raw[i];
-      const dds_return_t n =
-          take ? dds_take(reader_.get(), buffers.data(), infos.data(), want,
-                          static_cast<uint32_t>(want))
-               : dds_read(reader_.get(), buffers.data(), infos.data(), want,
-                          static_cast<uint32_t>(want));
+      const dds_return_t n = take ? dds_take(reader_.get(), buffers.data(), infos.data(), want,
+                                             static_cast<uint32_t>(want))
+                                  : dds_read(reader_.get(), buffers.data(), infos.data(), want,
+                                             static_cast<uint32_t>(want));
       dds_check(n, (take ? "dds_take(" : "dds_read(") + topic_name_ + ")");
       for (dds_return_t i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);

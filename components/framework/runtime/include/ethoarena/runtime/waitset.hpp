@@ -13,9 +13,9 @@
 
 namespace ethoarena::runtime {
 
-/// Waits for data on one reader. Owns its waitset and read condition for as long as the reader lives,
-/// so a wait costs one dds_waitset_wait, not the creation and deletion of two entities (a lock-step
-/// loop waits several times per tick). Several threads may wait at once.
+/// Waits for data on one reader. Owns its waitset and read condition for as long as the reader
+/// lives, so a wait costs one dds_waitset_wait, not the creation and deletion of two entities (a
+/// lock-step loop waits several times per tick). Several threads may wait at once.
 class DataWaiter {
  public:
   DataWaiter() = default;
