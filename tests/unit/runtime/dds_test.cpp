@@ -209,9 +209,9 @@ TEST(Dds, LockstepMasterWaitsForEveryParticipant) {
 
 // Reader::take hands DDS its buffers in batches and keeps only the ones DDS filled: every sample
 // comes back exactly once, in order, with its sequence contents, whatever `max` asks for.
-// Domain 224.
+// Domain 226.
 TEST(Dds, TakeReturnsEverySampleOnceAcrossBatches) {
-  const Participant p = MakeParticipant(224);
+  const Participant p = MakeParticipant(226);
   const Topic<Ping> topic(p, "test/ping", TopicKind::kFrame);
   const Writer<Ping> writer(topic);
   const Reader<Ping> reader(topic, {}, [] {
@@ -253,9 +253,9 @@ TEST(Dds, TakeReturnsEverySampleOnceAcrossBatches) {
 }
 
 // A lock-step client that learns of ticks from a topic of its own has no tick reader, so the
-// master sends it nothing, yet it registers and every tick waits for its ack. Domain 225.
+// master sends it nothing, yet it registers and every tick waits for its ack. Domain 227.
 TEST(Dds, LockstepClientWithoutTickReaderIsWaitedForAndGetsNoTick) {
-  const Participant p = MakeParticipant(225);
+  const Participant p = MakeParticipant(227);
   LockstepMaster master(p, 10ms);
   LockstepClient quiet(p, "quiet", /*read_ticks=*/false);
   master.wait_for_participants({"quiet"}, 10s);
