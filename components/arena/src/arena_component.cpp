@@ -58,7 +58,9 @@ sst::DogCommand stop_command(const std::optional<sst::Snapshot>& view) {
 }  // namespace
 
 struct ArenaComponent::Topics {
-  Topics(const runtime::Participant& p)
+  // `dog_colour`: frames are rendered, so the dog's state (its colour) is read. Without frames the
+  // arena does not subscribe to it: one datagram and one wake-up less per tick.
+  Topics(const runtime::Participant& p, bool dog_colour)
       : world(p, sst_dds::topics::world),
         pose(p, sst_dds::topics::pose),
         command(p, sst_dds::topics::dog_command),
@@ -72,9 +74,12 @@ struct ArenaComponent::Topics {
         frame_writer(frame),
         command_reader(command),
         intent_reader(intent),
-        dog_state_reader(dog_state),
-        dog_info_reader(dog_info),
-        clock_reader(clock) {}
+        clock_reader(clock) {
+    if (dog_colour) {
+      dog_state_reader.emplace(dog_state);
+      dog_info_reader.emplace(dog_info);
+    }
+  }
 
   Topic<sst_dds::WorldUpdate> world;
   Topic<sst_dds::DevicePose> pose;
@@ -83,14 +88,14 @@ struct ArenaComponent::Topics {
   Topic<sst_dds::DogState> dog_state;
   Topic<sst_dds::DogInfo> dog_info;
   Topic<sst_dds::Frame> frame;
+  Topic<sst_dds::ClockControl> clock;  // the console's pause / step / speed (real time)
   Writer<sst_dds::WorldUpdate> world_writer;
   Writer<sst_dds::DevicePose> pose_writer;
   Writer<sst_dds::Frame> frame_writer;
   Reader<sst_dds::DogCommand> command_reader;
   Reader<sst_dds::DeviceIntent> intent_reader;
-  Reader<sst_dds::DogState> dog_state_reader;
-  Reader<sst_dds::DogInfo> dog_info_reader;
-  Topic<sst_dds::ClockControl> clock;  // the console's pause / step / speed (real time)
+  std::optional<Reader<sst_dds::DogState>> dog_state_reader;
+  std::optional<Reader<sst_dds::DogInfo>> dog_info_reader;
   Reader<sst_dds::ClockControl> clock_reader;
 
   // Intelligent Space mode only: observed poses in, the tracked bodies' state out.
@@ -209,7 +214,8 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
   sim_ = std::make_unique<ArenaSim>(seed_, dt_, scenario.duration(), room_);
   episode_marks_ = scenario.episodes();
   room_ = sim_->world().settings().room;
-  topics_ = std::make_unique<Topics>(ctx.participant());
+  const bool frames = frame_rate_ > 0 || !frames_out_.empty();
+  topics_ = std::make_unique<Topics>(ctx.participant(), frames);
   if (tracking_) {
     component_name_ = ctx.qualified_name();
     tracking_->attach(sim_->world());
@@ -221,7 +227,7 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
                         fmt::join(ids, ", "), observed_topic_));
   }
   if (lockstep_) master_.emplace(ctx.participant(), seconds(dt_));
-  if (frame_rate_ > 0 || !frames_out_.empty()) {
+  if (frames) {
     gl_ = render::make_osmesa_context(frame_width_, frame_height_);
     renderer_ = std::make_unique<render::SceneRenderer>(*gl_);
     jpeg_ = std::make_unique<render::JpegEncoder>(static_cast<int>(p.get_int("jpeg_quality")));
@@ -379,14 +385,15 @@ sst::DogCommand ArenaComponent::latest_command(runtime::ComponentContext& ctx) {
 }
 
 void ArenaComponent::take_dog_state() {
-  for (const auto& s : topics_->dog_info_reader.take(4)) {
+  if (!topics_->dog_state_reader) return;  // no frames: the colour is never shown
+  for (const auto& s : topics_->dog_info_reader->take(4)) {
     if (!s.valid()) continue;
     anxiety_index_.reset();
     for (std::uint32_t i = 0; i < s->state_names._length; ++i) {
       if (anxiety_state_ == s->state_names._buffer[i]) anxiety_index_ = i;
     }
   }
-  for (const auto& s : topics_->dog_state_reader.take(16)) {
+  for (const auto& s : topics_->dog_state_reader->take(16)) {
     if (s.valid() && anxiety_index_ && *anxiety_index_ < s->states._length) {
       anxiety_ = s->states._buffer[*anxiety_index_];
     }
@@ -602,23 +609,8 @@ void ArenaComponent::maybe_render(const sst::Snapshot& view, bool force) {
   if (!force && (frame_rate_ <= 0 || view.time + 1e-9 < next_frame_time_)) return;
   if (frame_rate_ > 0) next_frame_time_ = view.time + 1.0 / frame_rate_ - 1e-9;
   const render::Image& image = renderer_->render(to_scene(room_, view, anxiety_));
-  const auto jpeg = jpeg_->encode(image);
-  sst_dds::Frame f{};
-  runtime::copy_bounded(f.camera, "overview");
-  f.seq = frame_seq_;
-  f.step = view.step;
-  f.time = view.time;
-  f.width = static_cast<std::uint32_t>(image.width);
-  f.height = static_cast<std::uint32_t>(image.height);
-  runtime::copy_bounded(f.encoding, "jpeg");
-  f.rendered_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch())
-                      .count();
-  f.data._buffer = const_cast<std::uint8_t*>(jpeg.data());  // borrowed for the write, never freed
-  f.data._length = static_cast<std::uint32_t>(jpeg.size());
-  f.data._maximum = f.data._length;
-  f.data._release = false;
-  topics_->frame_writer.write(f);
+  // The JPEG is made only for a subscriber (the topic is volatile: a frame nobody reads is gone).
+  if (topics_->frame_writer.matched() > 0) publish_frame(view, image);
   if (!frames_out_.empty()) {
     // Each frame carries what it shows (tEXt chunks) and index.csv maps frames to simulated time
     // and episode (docs/sst.md, "Frames").
@@ -638,6 +630,26 @@ void ArenaComponent::maybe_render(const sst::Snapshot& view, bool force) {
     index << fmt::format("{},{},{},{:.3f},{}\n", frame_seq_, name, view.step, view.time, episode);
   }
   ++frame_seq_;
+}
+
+void ArenaComponent::publish_frame(const sst::Snapshot& view, const render::Image& image) {
+  const auto jpeg = jpeg_->encode(image);
+  sst_dds::Frame f{};
+  runtime::copy_bounded(f.camera, "overview");
+  f.seq = frame_seq_;
+  f.step = view.step;
+  f.time = view.time;
+  f.width = static_cast<std::uint32_t>(image.width);
+  f.height = static_cast<std::uint32_t>(image.height);
+  runtime::copy_bounded(f.encoding, "jpeg");
+  f.rendered_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
+  f.data._buffer = const_cast<std::uint8_t*>(jpeg.data());  // borrowed for the write, never freed
+  f.data._length = static_cast<std::uint32_t>(jpeg.size());
+  f.data._maximum = f.data._length;
+  f.data._release = false;
+  topics_->frame_writer.write(f);
 }
 
 void ArenaComponent::on_shutdown(runtime::ComponentContext& ctx) {

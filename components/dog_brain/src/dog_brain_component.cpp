@@ -1,5 +1,7 @@
 #include "ethoarena/dog_brain/dog_brain_component.hpp"
 
+#include <mutex>
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -10,6 +12,7 @@
 #include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
+#include "ethoarena/sst_dds/world_tick.hpp"
 
 namespace ethoarena::dog_brain {
 namespace {
@@ -83,10 +86,17 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
   topics_ = std::make_unique<Topics>(ctx.participant(),
                                      ctx.clock_mode() == runtime::ClockMode::kLockstep);
   publish_info();
+  sst_dds::tick_on_world_updates(ctx, topics_->world_reader);  // lock-step: one datagram per tick
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
-    // A profile change applies at once, also while the arena is paused (the console's sliders).
-    ctx.on_data(topics_->profile_reader, [this, &ctx] { take_profile_changes(ctx); });
-    ctx.on_data(topics_->world_reader, [this, &ctx] {
+    // On the receive thread: the view's answer is the sense → act path (docs/perf.md). A profile
+    // change applies at once, also while the arena is paused (the console's sliders). The two
+    // callbacks may come from different receive threads: one lock keeps the model whole.
+    ctx.on_data_now(topics_->profile_reader, [this, &ctx] {
+      const std::lock_guard lock(model_mutex_);
+      take_profile_changes(ctx);
+    });
+    ctx.on_data_now(topics_->world_reader, [this, &ctx] {
+      const std::lock_guard lock(model_mutex_);
       take_profile_changes(ctx);
       for (const auto& s : topics_->world_reader.take(16)) {
         if (s.valid()) handle_update(s.data());

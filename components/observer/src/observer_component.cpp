@@ -14,6 +14,7 @@
 #include "ethoarena/sst/report.hpp"
 #include "ethoarena/sst/scene_inputs.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
+#include "ethoarena/sst_dds/world_tick.hpp"
 
 namespace ethoarena::observer {
 namespace {
@@ -95,6 +96,7 @@ void ObserverComponent::on_configure(runtime::ComponentContext& ctx) {
   topics_ = std::make_unique<Topics>(ctx.participant());
   self_ = ctx.qualified_name();
   monitor_.emplace(ctx.participant());
+  sst_dds::tick_on_world_updates(ctx, topics_->world_reader);  // lock-step: one datagram per tick
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
     ctx.on_data(topics_->world_reader, [this, &ctx] { (void)take_updates(ctx, 0); });
   }
@@ -159,8 +161,24 @@ void ObserverComponent::take_dog_topics() {
       trace_ = automaton::Trace(state_names_);
     }
   }
+  if (have_info_ && !early_states_.empty()) {
+    for (const auto& [time, values] : early_states_) {
+      if (values.size() != state_names_.size()) continue;
+      ++states_seen_;
+      trace_.append(time, values);
+    }
+    early_states_.clear();
+  }
   for (const auto& s : topics_->state_reader.take(256)) {
-    if (!s.valid() || s->states._length != state_names_.size()) continue;
+    if (!s.valid()) continue;
+    if (!have_info_) {
+      if (early_states_.size() < kMaxEarlyStates) {
+        early_states_.emplace_back(
+            s->time, std::vector<double>(s->states._buffer, s->states._buffer + s->states._length));
+      }
+      continue;
+    }
+    if (s->states._length != state_names_.size()) continue;
     ++states_seen_;
     trace_.append(s->time, std::span<const double>(s->states._buffer, s->states._length));
   }

@@ -88,7 +88,10 @@ class Runner final : public ComponentContext {
     if (signals.received() != 0) request_stop(0);
     start_heartbeat_thread();
   }
-  ~Runner() override { stop_heartbeat_thread(); }
+  ~Runner() override {
+    detach_now_callbacks();
+    stop_heartbeat_thread();
+  }
   Runner(const Runner&) = delete;
   Runner& operator=(const Runner&) = delete;
 
@@ -108,6 +111,15 @@ class Runner final : public ComponentContext {
   void on_data(dds_entity_t reader, std::function<void()> fn) override {
     waitset_.attach_reader(reader, static_cast<dds_attach_t>(callbacks_.size()));
     callbacks_.push_back(std::move(fn));
+  }
+  void on_data_now(dds_entity_t reader, std::function<void()> fn) override {
+    now_callbacks_.push_back(
+        std::make_unique<NowCallback>(NowCallback{reader, std::move(fn), this}));
+  }
+  void lockstep_ticks_from(dds_entity_t reader,
+                           std::function<std::optional<Tick>()> newest) override {
+    tick_source_reader_ = reader;
+    tick_source_ = std::move(newest);
   }
   void request_stop(int exit_code) override {
     {
@@ -134,11 +146,16 @@ class Runner final : public ComponentContext {
     transition(Transition::kConfigure);
     if (!guarded([&] { component_.on_activate(*this); })) return finish();
     if (mode_ == ClockMode::kLockstep) {
-      lockstep_.emplace(participant_, qualified_);
-      waitset_.attach_reader(lockstep_->tick_reader(), kLockstepToken);
+      lockstep_.emplace(participant_, qualified_, /*read_ticks=*/!tick_source_);
+      if (tick_source_) {
+        waitset_.attach_reader(tick_source_reader_, kLockstepToken, DDS_NOT_READ_SAMPLE_STATE);
+      } else {
+        waitset_.attach_reader(lockstep_->tick_reader(), kLockstepToken);
+      }
     }
     start_ = SteadyClock::now();
     transition(Transition::kActivate);
+    attach_now_callbacks();
     loop();
     return finish();
   }
@@ -283,7 +300,7 @@ class Runner final : public ComponentContext {
         if (token >= 0 && static_cast<std::size_t>(token) < callbacks_.size()) {
           if (!guarded(callbacks_[static_cast<std::size_t>(token)])) return;
         } else if (token == kLockstepToken) {
-          while (auto tick = lockstep_->poll()) {
+          while (auto tick = next_tick()) {
             sim_now_ = tick->sim_time;
             if (!execute(*tick)) return;
             lockstep_->ack(*tick);
@@ -301,6 +318,15 @@ class Runner final : public ComponentContext {
     }
   }
 
+  // The next lock-step tick not executed yet, from the tick topic or the component's own source.
+  std::optional<Tick> next_tick() {
+    if (!tick_source_) return lockstep_->poll();
+    auto tick = tick_source_();
+    if (!tick || tick->seq <= last_source_tick_) return std::nullopt;
+    last_source_tick_ = tick->seq;
+    return tick;
+  }
+
   bool drain_async_errors() {
     std::vector<std::string> errors;
     {
@@ -313,7 +339,37 @@ class Runner final : public ComponentContext {
     return true;
   }
 
+  // on_data_now: a data-available listener per reader, on Cyclone's receive thread.
+  struct NowCallback {
+    dds_entity_t reader;
+    std::function<void()> fn;
+    Runner* runner;
+  };
+  static void run_now_callback(dds_entity_t /*reader*/, void* arg) {
+    auto* cb = static_cast<NowCallback*>(arg);
+    try {
+      cb->fn();
+    } catch (const std::exception& e) {
+      cb->runner->report_error(e.what());
+    }
+  }
+  void attach_now_callbacks() {
+    for (const auto& cb : now_callbacks_) {
+      dds_listener_t* listener = dds_create_listener(cb.get());
+      dds_lset_data_available(listener, &Runner::run_now_callback);
+      const dds_return_t rc = dds_set_listener(cb->reader, listener);  // copies it
+      dds_delete_listener(listener);
+      if (rc < 0) report_error(fmt::format("dds_set_listener failed: {}", dds_strretcode(rc)));
+    }
+  }
+  // Waits for a call in progress (dds_set_listener does); a reader already deleted is fine.
+  void detach_now_callbacks() noexcept {
+    for (const auto& cb : now_callbacks_)
+      (void)dds_set_listener(cb->reader, nullptr);
+  }
+
   int finish() {
+    detach_now_callbacks();
     if (lifecycle_.state() == LifecycleState::kActive) {
       (void)guarded([&] { component_.on_deactivate(*this); });
       if (lifecycle_.state() == LifecycleState::kActive) transition(Transition::kDeactivate);
@@ -344,7 +400,11 @@ class Runner final : public ComponentContext {
   WaitSet waitset_;
   HeartbeatPublisher heartbeat_;
   std::optional<LockstepClient> lockstep_;
+  dds_entity_t tick_source_reader_ = 0;
+  std::function<std::optional<Tick>()> tick_source_;
+  std::uint64_t last_source_tick_ = 0;
   std::vector<std::function<void()>> callbacks_;
+  std::vector<std::unique_ptr<NowCallback>> now_callbacks_;
   Lifecycle lifecycle_;
   SteadyClock::time_point start_ = SteadyClock::now();
   nanoseconds sim_now_{};

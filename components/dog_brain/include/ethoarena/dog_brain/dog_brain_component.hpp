@@ -6,6 +6,7 @@
 /// and the 12 secondary parameters). A DogProfile sample changes the dog type live.
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -40,6 +41,9 @@ class DogBrainComponent final : public runtime::Component {
   std::unique_ptr<sst::DogModel> model_;
   std::uint64_t decisions_ = 0;
   bool finished_ = false;
+  /// Held by the real-time callbacks (Cyclone's receive threads): the model is stepped and
+  /// given new profiles under it.
+  std::mutex model_mutex_;
 };
 
 }  // namespace ethoarena::dog_brain

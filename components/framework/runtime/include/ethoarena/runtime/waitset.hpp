@@ -13,15 +13,32 @@
 
 namespace ethoarena::runtime {
 
+/// Waits for data on one reader. Owns its waitset and read condition for as long as the reader
+/// lives, so a wait costs one dds_waitset_wait, not the creation and deletion of two entities (a
+/// lock-step loop waits several times per tick). Several threads may wait at once.
+class DataWaiter {
+ public:
+  DataWaiter() = default;
+  /// Any-state read condition on `reader`, on a waitset of the reader's participant.
+  explicit DataWaiter(dds_entity_t reader);
+  /// True when the reader has samples (read or not), false when `timeout` passed first.
+  [[nodiscard]] bool wait(std::chrono::nanoseconds timeout) const;
+
+ private:
+  Entity waitset_;
+  Entity condition_;
+};
+
 class WaitSet {
  public:
   explicit WaitSet(const Participant& participant);
 
   /// Wake-up source any thread may trigger; `wait` reports it as kGuard.
   void trigger() const;
-  /// Attaches a read condition (any sample state) on `reader`; `wait` reports `token` when it has
-  /// data.
-  void attach_reader(dds_entity_t reader, dds_attach_t token);
+  /// Attaches a read condition on `reader`; `wait` reports `token` while it holds samples in one of
+  /// the `mask` states (default: any, i.e. until they are taken; DDS_NOT_READ_SAMPLE_STATE: until
+  /// they are read or taken).
+  void attach_reader(dds_entity_t reader, dds_attach_t token, uint32_t mask = DDS_ANY_STATE);
 
   static constexpr dds_attach_t kGuard = -1;
   /// Waits until something triggers or `timeout` passes; returns the tokens that triggered (the
