@@ -2,3 +2,4 @@
 # scratch directories, the loopback DDS config.
 add_library(ethoarena_test_support INTERFACE)
 target_include_directories(ethoarena_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_subdirectory(wan_router)
