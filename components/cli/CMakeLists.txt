@@ -12,4 +12,5 @@ add_executable(ethoarena main.cpp ${command_sources})
 target_include_directories(ethoarena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ethoarena PRIVATE ethoarena_cli_sst ethoarena_recording ethoarena_interfaces
   ethoarena_launch ethoarena_runtime ethoarena_five ethoarena_friq ethoarena_automaton ethoarena_sst
-  ethoarena_common CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+  ethoarena_common CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+  ethoarena_security)

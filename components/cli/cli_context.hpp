@@ -48,6 +48,8 @@ void add_friq_commands(CLI::App& app, Context& context);
 void add_sst_commands(CLI::App& app, Context& context);
 /// `ethoarena launch|record|replay` (distributed system)
 void add_system_commands(CLI::App& app, Context& context);
+/// `ethoarena security …` (components/framework/security; labs)
+void add_security_commands(CLI::App& app, Context& context);
 
 /// What `ethoarena sst run` without --inprocess asks of the distributed system (system_commands.cpp).
 struct DistributedSstRequest {

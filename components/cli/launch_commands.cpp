@@ -8,6 +8,7 @@
 #include "cli_context.hpp"
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/launch/launcher.hpp"
+#include "labs_commands.hpp"
 
 namespace ethoarena::cli {
 namespace {
@@ -25,10 +26,12 @@ void add_launch_commands(CLI::App& app, Context& context) {
   auto check_only = std::make_shared<bool>(false);
   auto domain = std::make_shared<std::optional<int>>();
   auto vars = std::make_shared<std::vector<std::string>>();
+  auto lab = std::make_shared<std::string>();
   cmd->add_option("file", *file, "Launch file (see docs/launch.md)")->required();
   cmd->add_flag("--check", *check_only, "Validate the file (binaries, parameters) and exit");
   cmd->add_option("--domain", *domain, "Override the file's DDS domain id");
   cmd->add_option("--set", *vars, "Value for ${NAME} in the file: NAME=VALUE (repeatable)");
+  cmd->add_option("--lab", *lab, "Start only this lab's components (the file's labs: section)");
   cmd->footer(
       "Exit code: 0 when done or stopped by SIGINT/SIGTERM, 1 when a component failed, "
       "65 for an invalid launch file.");
@@ -48,8 +51,13 @@ void add_launch_commands(CLI::App& app, Context& context) {
     auto spec = launch::parse_launch_file(*file, options);
     if (*domain) spec.domain = **domain;
     if (*check_only) {
+      check_deployment(spec, context);
       if (!context.quiet())
         std::printf("%s: %zu components OK\n", file->c_str(), spec.components.size());
+      return;
+    }
+    if (!lab->empty()) {
+      context.exit_code = run_lab_launch(spec, *lab, context);
       return;
     }
     const auto result = launch::run_launch(spec);

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cli::add_friq_commands(app, context);
   cli::add_sst_commands(app, context);
   cli::add_system_commands(app, context);
+  cli::add_security_commands(app, context);
 
   // An unknown verb is a usage error even when --help follows it (CLI11 would print the main help
   // and exit 0 for `ethoarena security --help`).

@@ -21,6 +21,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "labs_parse.hpp"
+
 extern char** environ;
 
 namespace ethoarena::launch {
@@ -450,10 +452,10 @@ LaunchSpec read_spec(const YAML::Node& root, const fs::path& file, const ParseOp
   if (!root.IsMap())
     throw Error(ErrorCategory::kParse, at(file, root),
                 "a launch file is a mapping with 'components'");
-  check_keys(
-      file, root,
-      {"launch", "domain", "dds_config", "grace_period", "startup_timeout", "main", "components"},
-      "the launch file");
+  std::set<std::string> top_keys{"launch",          "domain", "dds_config", "grace_period",
+                                 "startup_timeout", "main",   "components"};
+  top_keys.insert(std::begin(detail::kLabKeys), std::end(detail::kLabKeys));
+  check_keys(file, root, top_keys, "the launch file");
   LaunchSpec spec;
   spec.file = file;
   if (const auto n = root["launch"]) spec.name = scalar(file, n, "launch");
@@ -506,6 +508,9 @@ LaunchSpec read_spec(const YAML::Node& root, const fs::path& file, const ParseOp
       fail(file, m, fmt::format("main component '{}' is not in components", main));
     it->wait = true;
   }
+  detail::read_labs(root, file, spec, [&](const YAML::Node& n, const std::string& what) {
+    return substitute(file, n, scalar(file, n, what), options.variables);
+  });
   return spec;
 }
 

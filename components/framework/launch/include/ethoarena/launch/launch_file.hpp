@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/launch/labs.hpp"
 
 namespace ethoarena::launch {
 
@@ -60,6 +61,7 @@ struct LaunchSpec {
   double grace_period_s = 3.0;            ///< SIGTERM → SIGKILL
   double startup_timeout_s = 10.0;        ///< first heartbeat after start
   std::vector<ComponentSpec> components;
+  std::optional<Deployment> deployment;  ///< the `labs:` section (labs.hpp), if any
 };
 
 /// Bounds on what a launch file may hold (docs/launch.md, "Limits"). Real launch files are a few
