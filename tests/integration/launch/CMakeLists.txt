@@ -31,3 +31,12 @@ ethoarena_gtest(dds_defaults_tests
   LABELS integration
   PROPERTIES TIMEOUT 120)
 add_dependencies(dds_defaults_tests ethoarena ethoarena-pong)
+
+# Labs in a launch file and the DDS Security tooling (docs/labs.md): parser, unicast configs,
+# ports, --lab/--check, certificates that check and ones that do not. No DDS traffic.
+ethoarena_gtest(launch_labs_tests
+  SOURCES labs_test.cpp
+  LIBS ethoarena_launch_file ethoarena_security ethoarena_test_support
+  LABELS integration
+  PROPERTIES TIMEOUT 60)
+add_dependencies(launch_labs_tests ethoarena ethoarena-ping ethoarena-pong)
