@@ -8,3 +8,21 @@ ethoarena_gtest(wan_router_tests
   LABELS system
   PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
 add_dependencies(wan_router_tests ethoarena-wan-router)
+
+# The distributed SST over three secured labs through the router (40 ms RTT, 2 % loss), lock-step
+# (in-process report) and real time (within tolerances); brief.scenario (21 s).
+ethoarena_gtest(sst_labs_tests
+  SOURCES sst_labs_test.cpp
+  LIBS ethoarena_cli_sst ethoarena_security ethoarena_launch_file ethoarena_wan_router
+    ethoarena_recording ethoarena_sst ethoarena_test_support nlohmann_json::nlohmann_json
+  LABELS system
+  PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+target_include_directories(sst_labs_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/sst)
+add_dependencies(sst_labs_tests ethoarena-arena ethoarena-dog-brain ethoarena-cyberdevice
+  ethoarena-observer ethoarena-wan-router)
+
+# A test participant (writes poses/dog commands with an id, counts what it reads) for the labs
+# security tests; not installed.
+add_executable(ethoarena-lab-agent lab_agent.cpp)
+target_link_libraries(ethoarena-lab-agent PRIVATE ethoarena_interfaces ethoarena_runtime
+  ethoarena_common nlohmann_json::nlohmann_json)

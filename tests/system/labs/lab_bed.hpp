@@ -64,6 +64,8 @@ class LabBed {
     for (std::size_t i = 0; i < labs.size(); ++i)
       labs_.push_back({labs[i], prefix_ + "-" + labs[i], "10.78.0." + std::to_string(i + 1)});
     teardown();
+    std::error_code ec;
+    std::filesystem::create_directories(log_dir, ec);
     if (::geteuid() != 0) {
       error_ = "needs root (CAP_NET_ADMIN) to create network namespaces";
       return;

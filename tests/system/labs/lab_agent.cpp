@@ -1,0 +1,108 @@
+// ethoarena-lab-agent: a test participant for the labs security tests (lab_security_test.cpp).
+// Joins a domain on $CYCLONEDDS_URI (a lab's configuration, secured or not) and for --seconds
+// writes device poses and/or dog commands with a given id and counts what it reads, then prints
+// one JSON line: {"poses": {id: n}, "commands": {id: n}, "command_writer": "ok"|"refused: …"}.
+// Exit 0; 4 when the participant cannot be created (e.g. an expired certificate), with the reason.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/runtime/participant.hpp"
+#include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/runtime/writer.hpp"
+#include "ethoarena/sst_dds/topics.hpp"
+
+namespace {
+using namespace ethoarena;
+using Clock = std::chrono::steady_clock;
+
+template <std::size_t N>
+void set(char (&field)[N], const std::string& s) {
+  std::strncpy(field, s.c_str(), N - 1);
+  field[N - 1] = '\0';
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  int domain = 0;
+  double seconds = 5.0;
+  std::string pose_id;
+  std::string command_id;
+  bool read_poses = false;
+  bool read_commands = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (a == "--domain") domain = std::stoi(next());
+    else if (a == "--seconds") seconds = std::stod(next());
+    else if (a == "--write-pose") pose_id = next();
+    else if (a == "--write-command") command_id = next();
+    else if (a == "--read-poses") read_poses = true;
+    else if (a == "--read-commands") read_commands = true;
+    else {
+      std::fprintf(stderr, "lab-agent: unknown argument %s\n", a.c_str());
+      return 2;
+    }
+  }
+  std::optional<runtime::Participant> participant;
+  try {
+    participant.emplace(runtime::DomainOptions{.domain_id = domain});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lab-agent: no participant: %s\n", e.what());
+    return 4;
+  }
+  nlohmann::json out{{"poses", nlohmann::json::object()}, {"commands", nlohmann::json::object()}};
+  std::optional<runtime::Writer<sst_dds::DevicePose>> poses_out;
+  std::optional<runtime::Writer<sst_dds::DogCommand>> commands_out;
+  std::optional<runtime::Reader<sst_dds::DevicePose>> poses_in;
+  std::optional<runtime::Reader<sst_dds::DogCommand>> commands_in;
+  try {
+    if (!pose_id.empty()) poses_out.emplace(*participant, sst_dds::topics::pose);
+  } catch (const std::exception& e) {
+    out["pose_writer"] = std::string("refused: ") + e.what();
+  }
+  if (!command_id.empty()) {
+    try {
+      commands_out.emplace(*participant, sst_dds::topics::dog_command);
+      out["command_writer"] = "ok";
+    } catch (const std::exception& e) {
+      out["command_writer"] = std::string("refused: ") + e.what();
+    }
+  }
+  if (read_poses) poses_in.emplace(*participant, sst_dds::topics::pose);
+  if (read_commands) commands_in.emplace(*participant, sst_dds::topics::dog_command);
+  const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+  std::uint64_t k = 0;
+  while (Clock::now() < end) {
+    ++k;
+    if (poses_out) {
+      sst_dds::DevicePose p{};
+      set(p.id, pose_id);
+      p.step = k;
+      poses_out->write(p);
+    }
+    if (commands_out) {
+      sst_dds::DogCommand c{};
+      set(c.id, command_id);
+      c.tick = k;
+      commands_out->write(c);
+    }
+    if (poses_in)
+      for (const auto& s : poses_in->take(64))
+        if (s.valid()) out["poses"][std::string(sst_dds::view(s->id))] =
+                           out["poses"].value(std::string(sst_dds::view(s->id)), 0) + 1;
+    if (commands_in)
+      for (const auto& s : commands_in->take(64))
+        if (s.valid()) out["commands"][std::string(sst_dds::view(s->id))] =
+                           out["commands"].value(std::string(sst_dds::view(s->id)), 0) + 1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the 20 Hz publishing pace
+  }
+  std::printf("%s\n", out.dump().c_str());
+  return 0;
+}
