@@ -26,3 +26,14 @@ add_dependencies(sst_labs_tests ethoarena-arena ethoarena-dog-brain ethoarena-cy
 add_executable(ethoarena-lab-agent lab_agent.cpp)
 target_link_libraries(ethoarena-lab-agent PRIVATE ethoarena_interfaces ethoarena_runtime
   ethoarena_common nlohmann_json::nlohmann_json)
+
+# DDS Security between labs: certified labs talk, a device lab cannot drive the dog, participants
+# without our CA see and inject nothing, an expired certificate is refused, no plaintext on the link.
+ethoarena_gtest(lab_security_tests
+  SOURCES lab_security_test.cpp
+  LIBS ethoarena_cli_sst ethoarena_security ethoarena_launch_file ethoarena_wan_router
+    ethoarena_sst ethoarena_test_support nlohmann_json::nlohmann_json
+  LABELS system
+  PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+target_include_directories(lab_security_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/sst)
+add_dependencies(lab_security_tests ethoarena-lab-agent ethoarena-wan-router)

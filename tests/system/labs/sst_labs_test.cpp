@@ -48,7 +48,7 @@ TEST(SstLabs, SecuredRealtimeOverTheWanStaysWithinTolerance) {
   const auto ref = nlohmann::json::parse(in_process_report(o, dir / "inprocess"));
   EXPECT_FALSE(wan.contains("degraded"));
   ASSERT_EQ(wan["episodes"].size(), ref["episodes"].size());
-  // docs/labs.md, "Tolerances": per episode, every activity class within 1.5 s of the in-process
+  // docs/labs.md, "Tolerances": per episode, every activity class within 0.5 s of the in-process
   // run (episodes of 3 s), the classes summing to the episode; the same people present.
   for (std::size_t e = 0; e < ref["episodes"].size(); ++e) {
     const auto& a = wan["episodes"][e];
@@ -58,7 +58,7 @@ TEST(SstLabs, SecuredRealtimeOverTheWanStaysWithinTolerance) {
     for (const auto& [name, seconds] : b["seconds"].items()) {
       const double got = a["seconds"][name].get<double>();
       sum += got;
-      EXPECT_NEAR(got, seconds.get<double>(), 1.5) << "episode " << e + 1 << " " << name;
+      EXPECT_NEAR(got, seconds.get<double>(), 0.5) << "episode " << e + 1 << " " << name;
       std::printf("episode %zu %-9s in-process %.1f s, over the WAN %.1f s\n", e + 1,
                   name.c_str(), seconds.get<double>(), got);
     }
