@@ -10,16 +10,17 @@ ethoarena_gtest(wan_router_tests
 add_dependencies(wan_router_tests ethoarena-wan-router)
 
 # The distributed SST over three secured labs through the router (40 ms RTT, 2 % loss), lock-step
-# (in-process report) and real time (within tolerances); brief.scenario (21 s).
+# (in-process report), real time (within tolerances; a remote lab's recorder misses no world
+# update) and a 6 s partition of the device lab (report marks the outage); brief.scenario (21 s).
 ethoarena_gtest(sst_labs_tests
   SOURCES sst_labs_test.cpp
   LIBS ethoarena_cli_sst ethoarena_security ethoarena_launch_file ethoarena_wan_router
-    ethoarena_recording ethoarena_sst ethoarena_test_support nlohmann_json::nlohmann_json
+    ethoarena_recording ethoarena_sst ethoarena_interfaces ethoarena_test_support nlohmann_json::nlohmann_json
   LABELS system
   PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 target_include_directories(sst_labs_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/sst)
 add_dependencies(sst_labs_tests ethoarena-arena ethoarena-dog-brain ethoarena-cyberdevice
-  ethoarena-observer ethoarena-wan-router)
+  ethoarena-observer ethoarena-wan-router ethoarena-lab-agent)
 
 # A test participant (writes poses/dog commands with an id, counts what it reads) for the labs
 # security tests; not installed.
@@ -37,3 +38,11 @@ ethoarena_gtest(lab_security_tests
   PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 target_include_directories(lab_security_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/sst)
 add_dependencies(lab_security_tests ethoarena-lab-agent ethoarena-wan-router)
+
+# deploy/docker-compose.labs.yml (one network per lab, the labs meeting on `wan`) is valid compose.
+find_program(ETHOARENA_DOCKER_COMPOSE docker-compose)
+if(ETHOARENA_DOCKER_COMPOSE)
+  add_test(NAME labs.DockerComposeLabsConfig
+    COMMAND ${ETHOARENA_DOCKER_COMPOSE} -f ${CMAKE_SOURCE_DIR}/deploy/docker-compose.labs.yml config -q)
+  set_tests_properties(labs.DockerComposeLabsConfig PROPERTIES LABELS system TIMEOUT 60)
+endif()

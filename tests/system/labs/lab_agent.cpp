@@ -2,7 +2,13 @@
 // Joins a domain on $CYCLONEDDS_URI (a lab's configuration, secured or not) and for --seconds
 // writes device poses and/or dog commands with a given id and counts what it reads, then prints
 // one JSON line: {"poses": {id: n}, "commands": {id: n}, "command_writer": "ok"|"refused: …"}.
-// Exit 0; 4 when the participant cannot be created (e.g. an expired certificate), with the reason.
+// With --read-world it also reports the world updates' steps (of the decision view, else of the
+// state after): first, last, count and how many steps between first and last never arrived ("world": {...}). SIGTERM/SIGINT end it early (the
+// JSON line is still printed). Exit 0; 4 when the participant cannot be created (e.g. an expired
+// certificate), with the reason.
+#include <signal.h>
+
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -11,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/runtime/participant.hpp"
@@ -21,6 +28,9 @@
 namespace {
 using namespace ethoarena;
 using Clock = std::chrono::steady_clock;
+
+std::atomic<bool> g_stop{false};  // set by SIGTERM/SIGINT (a test helper's only global)
+extern "C" void on_signal(int) { g_stop = true; }
 
 template <std::size_t N>
 void set(char (&field)[N], const std::string& s) {
@@ -36,6 +46,9 @@ int main(int argc, char** argv) {
   std::string command_id;
   bool read_poses = false;
   bool read_commands = false;
+  bool read_world = false;
+  ::signal(SIGTERM, on_signal);
+  ::signal(SIGINT, on_signal);
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -45,6 +58,7 @@ int main(int argc, char** argv) {
     else if (a == "--write-command") command_id = next();
     else if (a == "--read-poses") read_poses = true;
     else if (a == "--read-commands") read_commands = true;
+    else if (a == "--read-world") read_world = true;
     else {
       std::fprintf(stderr, "lab-agent: unknown argument %s\n", a.c_str());
       return 2;
@@ -77,9 +91,15 @@ int main(int argc, char** argv) {
   }
   if (read_poses) poses_in.emplace(*participant, sst_dds::topics::pose);
   if (read_commands) commands_in.emplace(*participant, sst_dds::topics::dog_command);
+  std::optional<runtime::Reader<sst_dds::WorldUpdate>> world_in;
+  if (read_world) world_in.emplace(*participant, sst_dds::topics::world);
+  std::uint64_t first = 0;
+  std::uint64_t last = 0;
+  std::uint64_t count = 0;
+  std::map<std::uint64_t, int> ticks;
   const auto end = Clock::now() + std::chrono::duration<double>(seconds);
   std::uint64_t k = 0;
-  while (Clock::now() < end) {
+  while (Clock::now() < end && !g_stop) {
     ++k;
     if (poses_out) {
       sst_dds::DevicePose p{};
@@ -101,7 +121,25 @@ int main(int argc, char** argv) {
       for (const auto& s : commands_in->take(64))
         if (s.valid()) out["commands"][std::string(sst_dds::view(s->id))] =
                            out["commands"].value(std::string(sst_dds::view(s->id)), 0) + 1;
+    if (world_in)
+      for (const auto& s : world_in->take(256))
+        if (s.valid()) ++ticks[s->has_decision ? s->decision.step : s->after.step];
     std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the 20 Hz publishing pace
+  }
+  if (read_world && !ticks.empty()) {
+    first = ticks.begin()->first;
+    last = ticks.rbegin()->first;
+    for (const auto& [t, n] : ticks)
+      count += static_cast<std::uint64_t>(n);
+    out["world"] = {{"first", first},
+                    {"last", last},
+                    {"count", count},
+                    {"distinct", ticks.size()},
+                    {"missing", last - first + 1 - ticks.size()}};
+    std::vector<std::uint64_t> gaps;
+    for (std::uint64_t t = first; t <= last && gaps.size() < 20; ++t)
+      if (ticks.count(t) == 0) gaps.push_back(t);
+    out["world"]["missing_steps"] = gaps;
   }
   std::printf("%s\n", out.dump().c_str());
   return 0;

@@ -71,6 +71,11 @@ inline cli::DistributedSstOptions labs_options(const LabBed& bed, int domain,
   p.check_parameters = false;
   p.variables = cli::sst_launch_variables(o, work / "frames");
   const launch::LaunchSpec spec = launch::parse_launch_file(file, p);
+  // Every lab of the bed is a peer (a lab without components of this file, e.g. a remote
+  // recorder's, belongs in the labs section too: the others must know its address).
+  launch::Deployment peers = *spec.deployment;
+  for (const auto& l : bed.labs())
+    if (peers.lab(l.name) == nullptr) peers.labs.push_back({.name = l.name, .address = l.address});
   for (const auto& lab : spec.deployment->labs) {
     const std::string security_xml =
         pki.empty() ? std::string() : security::cyclone_security_xml(pki, lab.name);
@@ -78,7 +83,7 @@ inline cli::DistributedSstOptions labs_options(const LabBed& bed, int domain,
     launch::LabSpec pinned = lab;
     pinned.interface = "wan0";
     const fs::path config = work / (lab.name + ".xml");
-    std::ofstream(config) << launch::cyclone_lab_config(*spec.deployment, pinned, security_xml);
+    std::ofstream(config) << launch::cyclone_lab_config(peers, pinned, security_xml);
     for (const auto& c : lab.components) {
       o.netns[c] = bed.lab(lab.name).netns;
       o.dds_config[c] = config;

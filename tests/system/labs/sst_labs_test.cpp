@@ -3,13 +3,21 @@
 // secured with DDS Security (certificates from components/framework/security), each lab on the
 // unicast Cyclone configuration its labs section gives it (tests/data/labs/brief.scenario, 21 s):
 // - lock-step: report.json byte for byte the in-process one (domain 200);
-// - real time: the run completes with its 210 steps, every episode's figures within the
-//   tolerances of docs/labs.md of the in-process run (domain 201).
+// - real time: the run completes, its figures within the tolerances of docs/labs.md of the
+//   in-process run, and a recorder in a fourth, read-only lab ("remote") receives every
+//   world update from its first to the last, none missing despite the loss (domain 201);
+// - partition: the device lab cut off for 6 s and healed: the run continues to its report, which
+//   marks the devices' outage (degraded, exit 1) and their return (domain 204).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 
+#include "ethoarena/launch/labs.hpp"
+#include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/sst_dds/topics.hpp"
 #include "sst_labs.hpp"
 
 namespace ethoarena::testing {
@@ -36,20 +44,51 @@ TEST(SstLabs, SecuredLockstepOverTheWanGivesTheInProcessReport) {
 
 TEST(SstLabs, SecuredRealtimeOverTheWanStaysWithinTolerance) {
   const fs::path dir = fresh_dir("labs_realtime");
-  LabBed bed("ea-lab-rt", {"arena", "brain", "devices"}, kWan, dir, 7082, 6);
+  LabBed bed("ea-lab-rt", {"arena", "brain", "devices", "remote"}, kWan, dir, 7082, 6);
   if (!bed.ok()) GTEST_SKIP() << bed.error();
   make_lab_pki(dir / "pki");
+  security::add_lab(dir / "pki", security::LabRequest{.name = "remote",
+                                                      .may_write = {},
+                                                      .may_read = {"ethoarena/*"}});
   auto o = labs_options(bed, 201, dir / "run", dir / "pki");
   o.realtime = true;
+  // The remote lab: every lab's address as a peer, its own read-only certificate.
+  launch::Deployment all;
+  all.max_participants = 10;
+  for (const auto& l : bed.labs())
+    all.labs.push_back({.name = l.name, .address = l.address, .interface = "wan0"});
+  const fs::path remote_config = dir / "remote.xml";
+  std::ofstream(remote_config) << launch::cyclone_lab_config(
+      all, *all.lab("remote"), security::cyclone_security_xml(dir / "pki", "remote"));
+  Process recorder({"/usr/sbin/ip", "netns", "exec", bed.lab("remote").netns,
+                    Bin("ethoarena-lab-agent"), "--domain", "201", "--read-world", "--seconds",
+                    "240"},
+                   {{"CYCLONEDDS_URI", "file://" + remote_config.string()}}, dir, "recorder");
   const auto result = cli::run_distributed_sst(o);
   std::printf("real time over the WAN: %.1f s wall\n", result.wall_s);
+  recorder.signal(SIGTERM);
+  ASSERT_TRUE(recorder.wait(std::chrono::seconds(20)));
   ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front());
+  // Every world update of the run reached the remote lab: the step sequence has no gap, and it
+  // runs to the end (the world topic keeps 8 samples for late joiners: it starts at most there).
+  const auto rec = nlohmann::json::parse(recorder.out());
+  std::printf("remote recorder: %s\n", rec.dump().c_str());
+  ASSERT_TRUE(rec.contains("world")) << recorder.output();
+  EXPECT_EQ(rec["world"]["missing"].get<int>(), 0);
+  EXPECT_LE(rec["world"]["first"].get<int>(), 8);
+  EXPECT_GE(rec["world"]["last"].get<int>(), 209);
   const auto wan = nlohmann::json::parse(read_file(o.out / "report.json"));
   const auto ref = nlohmann::json::parse(in_process_report(o, dir / "inprocess"));
   EXPECT_FALSE(wan.contains("degraded"));
   ASSERT_EQ(wan["episodes"].size(), ref["episodes"].size());
-  // docs/labs.md, "Tolerances": per episode, every activity class within 0.5 s of the in-process
-  // run (episodes of 3 s), the classes summing to the episode; the same people present.
+  // docs/labs.md, "Tolerances": a real-time run is not deterministic (at 40 ms round trip the
+  // dog's command for a step misses the arena's half-step wait about half the time, and it then
+  // acts on the one before), so the dog's path drifts; what must hold: the same seven episodes
+  // with the same people present, each episode's classes summing to its length, and every
+  // activity class summed over the run within 10 % of the run's length (2.1 s of 21 s) of the
+  // in-process run.
+  std::map<std::string, double> wan_total;
+  std::map<std::string, double> ref_total;
   for (std::size_t e = 0; e < ref["episodes"].size(); ++e) {
     const auto& a = wan["episodes"][e];
     const auto& b = ref["episodes"][e];
@@ -58,12 +97,79 @@ TEST(SstLabs, SecuredRealtimeOverTheWanStaysWithinTolerance) {
     for (const auto& [name, seconds] : b["seconds"].items()) {
       const double got = a["seconds"][name].get<double>();
       sum += got;
-      EXPECT_NEAR(got, seconds.get<double>(), 0.5) << "episode " << e + 1 << " " << name;
-      std::printf("episode %zu %-9s in-process %.1f s, over the WAN %.1f s\n", e + 1,
-                  name.c_str(), seconds.get<double>(), got);
+      wan_total[name] += got;
+      ref_total[name] += seconds.get<double>();
     }
     EXPECT_NEAR(sum, b["duration_s"].get<double>(), 0.15) << "episode " << e + 1;
   }
+  for (const auto& [name, seconds] : ref_total) {
+    std::printf("%-9s in-process %.1f s, over the WAN %.1f s\n", name.c_str(), seconds,
+                wan_total[name]);
+    EXPECT_NEAR(wan_total[name], seconds, 2.1) << name;
+  }
+}
+
+TEST(SstLabs, PartitionedDeviceLabReturnsAndTheReportMarksTheOutage) {
+  const fs::path dir = fresh_dir("labs_partition");
+  LabBed bed("ea-lab-pt", {"arena", "brain", "devices"}, kWan, dir, 7084, 8);
+  if (!bed.ok()) GTEST_SKIP() << bed.error();
+  make_lab_pki(dir / "pki");
+  auto o = labs_options(bed, 204, dir / "run", dir / "pki");
+  o.realtime = true;
+  // A reader of the world in the arena lab (this process, entering its namespace), with a
+  // read-only certificate of its own: the test sees when the run is under way.
+  security::add_lab(dir / "pki", security::LabRequest{.name = "watcher", .may_read = {"ethoarena/*"}});
+  launch::Deployment labs;
+  labs.max_participants = 10;
+  for (const auto& l : bed.labs())
+    labs.labs.push_back({.name = l.name, .address = l.address, .interface = "wan0"});
+  std::optional<runtime::Participant> watcher;
+  in_netns(bed.lab("arena").netns, [&] {
+    watcher.emplace(runtime::DomainOptions{
+        .domain_id = 204,
+        .config = launch::cyclone_lab_config(
+            labs, *labs.lab("arena"), security::cyclone_security_xml(dir / "pki", "watcher"))});
+  });
+  const runtime::Reader<sst_dds::WorldUpdate> world(*watcher, sst_dds::topics::world);
+  cli::SstLaunch launch(o);
+  launch.start();
+  // Five simulated seconds into the run, cut the device lab off for six seconds: more than the
+  // five heartbeat periods after which a component counts as lost.
+  bool under_way = false;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+  while (!under_way && std::chrono::steady_clock::now() < until) {
+    (void)launch.launcher().supervise(std::chrono::milliseconds(50));
+    for (const auto& u : world.take(64))
+      if (u.valid() && u->has_decision && u->decision.step >= 50) under_way = true;
+    if (!under_way) (void)world.wait_for_data(std::chrono::milliseconds(200));
+  }
+  ASSERT_TRUE(under_way) << "no world update of step 50 seen";
+  ASSERT_EQ(bed.ctl("cut devices").value_or(""), "ok");
+  const auto healed_at = std::chrono::steady_clock::now() + std::chrono::seconds(6);
+  while (std::chrono::steady_clock::now() < healed_at)
+    (void)launch.launcher().supervise(std::chrono::milliseconds(200));
+  ASSERT_EQ(bed.ctl("heal devices").value_or(""), "ok");
+  const auto result = launch.wait(std::chrono::seconds(120));
+  // The run went on to its report; the outage is in it and makes the exit code 1.
+  ASSERT_TRUE(result.report) << (result.failures.empty() ? "" : result.failures.front());
+  EXPECT_EQ(result.exit_code, 1);
+  const auto report = nlohmann::json::parse(read_file(o.out / "report.json"));
+  ASSERT_TRUE(report.contains("degraded")) << report.dump().substr(0, 400);
+  std::printf("degraded: %s\n", report["degraded"].dump().c_str());
+  std::set<std::string> lost;
+  for (const auto& d : report["degraded"]["components"]) {
+    lost.insert(d["component"].get<std::string>());
+    // Lost from about the cut (step 50, 5 s) for about its length, and back afterwards.
+    EXPECT_EQ(d["until"], "back") << d.dump();
+    EXPECT_GE(d["from"]["sim_s"].get<double>(), 4.5) << d.dump();
+    const double away = d["to"]["sim_s"].get<double>() - d["from"]["sim_s"].get<double>();
+    EXPECT_GT(away, 4.0) << d.dump();
+    EXPECT_LT(away, 9.0) << d.dump();
+  }
+  for (const char* device : {"owner", "stranger", "toy"})
+    EXPECT_EQ(lost.count(device), 1U) << device << " not marked: " << report["degraded"].dump();
+  EXPECT_EQ(lost.count("dog_brain"), 0U);
+  EXPECT_EQ(lost.count("arena"), 0U);
 }
 
 }  // namespace
