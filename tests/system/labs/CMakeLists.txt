@@ -46,3 +46,14 @@ if(ETHOARENA_DOCKER_COMPOSE)
     COMMAND ${ETHOARENA_DOCKER_COMPOSE} -f ${CMAKE_SOURCE_DIR}/deploy/docker-compose.labs.yml config -q)
   set_tests_properties(labs.DockerComposeLabsConfig PROPERTIES LABELS system TIMEOUT 60)
 endif()
+
+# The labs' benchmark (docs/perf.md, "Labs across a WAN"): not a test.
+if(ETHOARENA_BENCH)
+  add_executable(labs_wan_bench labs_wan_bench.cpp)
+  target_link_libraries(labs_wan_bench PRIVATE ethoarena_cli_sst ethoarena_security
+    ethoarena_launch_file ethoarena_wan_router ethoarena_sst ethoarena_test_support GTest::gtest)
+  target_compile_definitions(labs_wan_bench PRIVATE ETHOARENA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    ETHOARENA_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  target_include_directories(labs_wan_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/sst)
+  add_dependencies(labs_wan_bench ethoarena-ping ethoarena-pong ethoarena-wan-router)
+endif()

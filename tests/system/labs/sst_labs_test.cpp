@@ -159,9 +159,10 @@ TEST(SstLabs, PartitionedDeviceLabReturnsAndTheReportMarksTheOutage) {
   std::set<std::string> lost;
   for (const auto& d : report["degraded"]["components"]) {
     lost.insert(d["component"].get<std::string>());
-    // Lost from about the cut (step 50, 5 s) for about its length, and back afterwards.
+    // Lost from its last heartbeat before the cut (at step 50, 5 s; heartbeats come once a
+    // second) for about the cut's length, and back afterwards.
     EXPECT_EQ(d["until"], "back") << d.dump();
-    EXPECT_GE(d["from"]["sim_s"].get<double>(), 4.5) << d.dump();
+    EXPECT_GE(d["from"]["sim_s"].get<double>(), 3.5) << d.dump();
     const double away = d["to"]["sim_s"].get<double>() - d["from"]["sim_s"].get<double>();
     EXPECT_GT(away, 4.0) << d.dump();
     EXPECT_LT(away, 9.0) << d.dump();
