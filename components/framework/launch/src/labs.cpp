@@ -14,14 +14,7 @@ namespace ethoarena::launch {
 namespace {
 namespace fs = std::filesystem;
 
-SourceLocation at(const fs::path& file, const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return SourceLocation{file.string(), m.line + 1, m.column + 1};
-}
-
-[[noreturn]] void fail(const fs::path& file, const YAML::Node& node, const std::string& message) {
-  throw Error(ErrorCategory::kValidation, at(file, node), message);
-}
+using detail::fail;
 
 bool plain_name(const std::string& s) {
   return !s.empty() && s.size() <= 64 &&
@@ -148,7 +141,7 @@ void read_labs(const YAML::Node& root, const fs::path& file, LaunchSpec& spec,
   if (labs.size() > kMaxLabs)
     fail(file, labs, fmt::format("at most {} labs, got {}", kMaxLabs, labs.size()));
   Deployment d;
-  d.where = SourceLocation{file.string(), labs.Mark().line + 1, labs.Mark().column + 1};
+  d.where = detail::at(file, labs);
   std::set<std::string> known;
   for (const auto& c : spec.components)
     known.insert(c.qualified_name());
@@ -158,7 +151,7 @@ void read_labs(const YAML::Node& root, const fs::path& file, LaunchSpec& spec,
   for (const auto& kv : labs) {
     LabSpec lab;
     lab.name = value(kv.first, "a lab name");
-    lab.where = SourceLocation{file.string(), kv.first.Mark().line + 1, kv.first.Mark().column + 1};
+    lab.where = detail::at(file, kv.first);
     if (!plain_name(lab.name))
       fail(file, kv.first,
            fmt::format("lab name '{}' must be 1..64 letters, digits, '_' or '-'", lab.name));

@@ -29,14 +29,8 @@ namespace ethoarena::launch {
 namespace {
 namespace fs = std::filesystem;
 
-SourceLocation at(const fs::path& file, const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return SourceLocation{file.string(), m.line + 1, m.column + 1};
-}
-
-[[noreturn]] void fail(const fs::path& file, const YAML::Node& node, const std::string& message) {
-  throw Error(ErrorCategory::kValidation, at(file, node), message);
-}
+using detail::at;
+using detail::fail;
 
 [[noreturn]] void too_big(const fs::path& file, const YAML::Mark& m, const std::string& message) {
   throw Error(ErrorCategory::kParse, SourceLocation{file.string(), m.line + 1, m.column + 1},
