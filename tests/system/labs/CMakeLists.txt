@@ -37,7 +37,8 @@ ethoarena_gtest(lab_security_tests
   LABELS system
   PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 target_include_directories(lab_security_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/integration/sst)
-add_dependencies(lab_security_tests ethoarena-lab-agent ethoarena-wan-router)
+add_dependencies(lab_security_tests ethoarena-lab-agent ethoarena-wan-router ethoarena
+  ethoarena-ping ethoarena-pong)
 
 # deploy/docker-compose.labs.yml (one network per lab, the labs meeting on `wan`) is valid compose.
 find_program(ETHOARENA_DOCKER_COMPOSE docker-compose)

@@ -7,6 +7,7 @@
 // - a lab with an expired certificate cannot even create its participant;
 // - a capture on the router link of the brain lab holds no plaintext of the poses' id, while the
 //   same capture does show the id of an unsecured pair on another domain (so it would see it).
+// And `ethoarena launch FILE --lab NAME` across two secured labs (LabLaunch.*).
 // Domains 202 (secured) and 203 (the unsecured pair).
 #include <gtest/gtest.h>
 
@@ -150,6 +151,51 @@ TEST_F(LabSecurity, ExpiredCertificateIsRefused) {
   ASSERT_TRUE(late->wait(30s));
   EXPECT_EQ(late->exit_code(), 4) << late->output();
   EXPECT_NE(late->err().find("expired"), std::string::npos) << late->err();
+}
+
+}  // namespace
+}  // namespace ethoarena::testing
+
+namespace ethoarena::testing {
+namespace {
+
+// `ethoarena launch FILE --lab NAME` on each of two lab hosts: each starts only its own
+// component, on the lab's secured unicast configuration, and says when the other lab is there;
+// ping (lab b) measures its 20 samples from pong (lab a) across the router. Domain 202.
+TEST(LabLaunch, EachLabStartsItsOwnComponentsAndHearsTheOther) {
+  const TempDir dir;
+  LabBed bed("ea-lab-ll", {"a", "b"}, "delay=5ms,jitter=1ms,loss=2%", dir.path(), 7085, 9);
+  if (!bed.ok()) GTEST_SKIP() << bed.error();
+  security::init_authority(dir.path() / "security");
+  for (const char* lab : {"a", "b"})
+    security::add_lab(dir.path() / "security",
+                      security::LabRequest{.name = lab,
+                                           .may_write = {"ethoarena/heartbeat", "ethoarena/demo/*"},
+                                           .may_read = {"ethoarena/*"}});
+  const auto file = dir.path() / "pingpong.yaml";
+  std::ofstream(file) << "domain: 202\ncomponents:\n"
+                         "  - {name: pong, binary: ethoarena-pong}\n"
+                         "  - {name: ping, binary: ethoarena-ping, params: {count: 20}, wait: true}\n"
+                         "labs:\n"
+                         "  a: {address: 10.78.0.1, interface: wan0, components: [pong]}\n"
+                         "  b: {address: 10.78.0.2, interface: wan0, components: [ping]}\n"
+                         "security: true\n";
+  const auto lab = [&](const std::string& name) {
+    return std::make_unique<Process>(
+        std::vector<std::string>{"/usr/sbin/ip", "netns", "exec", bed.lab(name).netns,
+                                 Bin("ethoarena"), "launch", file.string(), "--lab", name},
+        std::map<std::string, std::string>{}, dir.path(), "lab-" + name);
+  };
+  auto a = lab("a");
+  auto b = lab("b");
+  ASSERT_TRUE(b->wait(std::chrono::seconds(60))) << b->output();
+  EXPECT_EQ(b->exit_code(), 0) << b->output();
+  EXPECT_NE(b->err().find("launch: lab 'a' is here"), std::string::npos) << b->err();
+  EXPECT_NE(b->output().find("ping: 20 samples"), std::string::npos) << b->output();
+  EXPECT_EQ(b->output().find("started 'pong'"), std::string::npos);  // only its own component
+  (void)a->stop(std::chrono::seconds(10));
+  EXPECT_NE(a->err().find("launch: lab 'b' is here"), std::string::npos) << a->err();
+  EXPECT_EQ(a->output().find("started 'ping'"), std::string::npos);
 }
 
 }  // namespace
