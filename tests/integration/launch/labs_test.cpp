@@ -90,6 +90,27 @@ TEST(LaunchLabs, ParsesLabsAndGivesEachAUnicastConfig) {
   }
 }
 
+TEST(LaunchLabs, DeployFilePutsEverySstComponentInALab) {
+  ParseOptions o = Unresolved();
+  for (const char* v : {"seed", "scenario", "profile", "model", "out", "frames_out", "frame_rate",
+                        "security_dir"})
+    o.variables[v] = "1";
+  o.variables["clock"] = o.variables["sync"] = "lockstep";
+  o.variables["arena_address"] = "192.0.2.1";
+  o.variables["brain_address"] = "198.51.100.2";
+  o.variables["devices_address"] = "203.0.113.3";
+  const LaunchSpec spec = parse_launch_file(
+      fs::path(ETHOARENA_SOURCE_DIR) / "deploy" / "launch" / "sst-labs.yaml", o);
+  ASSERT_TRUE(spec.deployment);
+  EXPECT_TRUE(spec.deployment->security);
+  ASSERT_EQ(spec.deployment->labs.size(), 3U);
+  EXPECT_EQ(spec.deployment->lab_of("dog_brain")->address, "198.51.100.2");
+  EXPECT_EQ(spec.deployment->lab_of("observer")->name, "arena");
+  EXPECT_EQ(spec.deployment->lab("devices")->components,
+            (std::vector<std::string>{"owner", "stranger", "toy"}));
+  EXPECT_EQ(spec.components.size(), 6U);
+}
+
 TEST(LaunchLabs, SecurityDirIsRelativeToTheFile) {
   const LaunchSpec spec = parse_launch_text(
       std::string(kComponents) + kThreeLabs + "security: true\nsecurity_dir: ../pki\n",
