@@ -161,7 +161,8 @@ namespace {
 
 // `ethoarena launch FILE --lab NAME` on each of two lab hosts: each starts only its own
 // component, on the lab's secured unicast configuration, and says when the other lab is there;
-// ping (lab b) measures its 20 samples from pong (lab a) across the router. Domain 202.
+// ping (lab b) measures 100 samples (5 s: heartbeats come once a second) from pong (lab a)
+// across the router. Domain 202.
 TEST(LabLaunch, EachLabStartsItsOwnComponentsAndHearsTheOther) {
   const TempDir dir;
   LabBed bed("ea-lab-ll", {"a", "b"}, "delay=5ms,jitter=1ms,loss=2%", dir.path(), 7085, 9);
@@ -175,7 +176,7 @@ TEST(LabLaunch, EachLabStartsItsOwnComponentsAndHearsTheOther) {
   const auto file = dir.path() / "pingpong.yaml";
   std::ofstream(file) << "domain: 202\ncomponents:\n"
                          "  - {name: pong, binary: ethoarena-pong}\n"
-                         "  - {name: ping, binary: ethoarena-ping, params: {count: 20}, wait: true}\n"
+                         "  - {name: ping, binary: ethoarena-ping, params: {count: 100}, wait: true}\n"
                          "labs:\n"
                          "  a: {address: 10.78.0.1, interface: wan0, components: [pong]}\n"
                          "  b: {address: 10.78.0.2, interface: wan0, components: [ping]}\n"
@@ -191,7 +192,7 @@ TEST(LabLaunch, EachLabStartsItsOwnComponentsAndHearsTheOther) {
   ASSERT_TRUE(b->wait(std::chrono::seconds(60))) << b->output();
   EXPECT_EQ(b->exit_code(), 0) << b->output();
   EXPECT_NE(b->err().find("launch: lab 'a' is here"), std::string::npos) << b->err();
-  EXPECT_NE(b->output().find("ping: 20 samples"), std::string::npos) << b->output();
+  EXPECT_NE(b->output().find("ping: 100 samples"), std::string::npos) << b->output();
   EXPECT_EQ(b->output().find("started 'pong'"), std::string::npos);  // only its own component
   (void)a->stop(std::chrono::seconds(10));
   EXPECT_NE(a->err().find("launch: lab 'b' is here"), std::string::npos) << a->err();
