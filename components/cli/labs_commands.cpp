@@ -28,7 +28,8 @@ void check_deployment(const launch::LaunchSpec& spec, const Context& context) {
       for (const auto r : lab.roles)
         roles.push_back(launch::to_string(r));
       std::printf("lab %s at %s (%s): %s; open UDP %d-%d from the other labs (domain %d)\n",
-                  lab.name.c_str(), lab.address.c_str(), fmt::format("{}", fmt::join(roles, "+")).c_str(),
+                  lab.name.c_str(), lab.address.c_str(),
+                  fmt::format("{}", fmt::join(roles, "+")).c_str(),
                   fmt::format("{}", fmt::join(lab.components, ", ")).c_str(), ports.first,
                   ports.last, domain);
     }
@@ -36,6 +37,10 @@ void check_deployment(const launch::LaunchSpec& spec, const Context& context) {
       for (auto& p : security::check_lab(d.security_dir, lab.name))
         problems.push_back(fmt::format("lab '{}': {}", lab.name, p));
     }
+  }
+  if (d.security && domain > 230) {
+    problems.push_back(fmt::format(
+        "domain {}: a secured deployment uses domains 0..230 (Cyclone's access control)", domain));
   }
   if (d.security) {
     try {
@@ -55,9 +60,9 @@ launch::LaunchSpec lab_spec(const launch::LaunchSpec& spec, const std::string& l
   if (spec.deployment && spec.deployment->security && spec.deployment->lab(lab) != nullptr) {
     if (const auto problems = security::check_lab(spec.deployment->security_dir, lab);
         !problems.empty()) {
-      throw Error(ErrorCategory::kValidation, SourceLocation{spec.file.string()},
-                  fmt::format("lab '{}' cannot join securely:\n  {}", lab,
-                              fmt::join(problems, "\n  ")));
+      throw Error(
+          ErrorCategory::kValidation, SourceLocation{spec.file.string()},
+          fmt::format("lab '{}' cannot join securely:\n  {}", lab, fmt::join(problems, "\n  ")));
     }
     security_xml = security::cyclone_security_xml(spec.deployment->security_dir, lab);
   }
@@ -106,7 +111,13 @@ int run_lab_launch(const launch::LaunchSpec& whole, const std::string& lab, cons
       next_reminder += remind;
     }
   }
-  if (missing.empty()) log("launch: every lab is here");
+  if (missing.empty()) {
+    log("launch: every lab is here");
+  } else {
+    for (const auto& [name, components] : missing)
+      log(fmt::format("launch: the launch ended before lab '{}' was heard ({})", name,
+                      fmt::join(components, ", ")));
+  }
   return launcher.run().exit_code;
 }
 

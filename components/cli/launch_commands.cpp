@@ -27,11 +27,14 @@ void add_launch_commands(CLI::App& app, Context& context) {
   auto domain = std::make_shared<std::optional<int>>();
   auto vars = std::make_shared<std::vector<std::string>>();
   auto lab = std::make_shared<std::string>();
+  auto print_config = std::make_shared<bool>(false);
   cmd->add_option("file", *file, "Launch file (see docs/launch.md)")->required();
   cmd->add_flag("--check", *check_only, "Validate the file (binaries, parameters) and exit");
   cmd->add_option("--domain", *domain, "Override the file's DDS domain id");
   cmd->add_option("--set", *vars, "Value for ${NAME} in the file: NAME=VALUE (repeatable)");
   cmd->add_option("--lab", *lab, "Start only this lab's components (the file's labs: section)");
+  cmd->add_flag("--print-dds-config", *print_config,
+                "With --lab: print the lab's Cyclone DDS configuration (for CYCLONEDDS_URI) and exit");
   cmd->footer(
       "Exit code: 0 when done or stopped by SIGINT/SIGTERM, 1 when a component failed, "
       "65 for an invalid launch file.");
@@ -54,6 +57,11 @@ void add_launch_commands(CLI::App& app, Context& context) {
       check_deployment(spec, context);
       if (!context.quiet())
         std::printf("%s: %zu components OK\n", file->c_str(), spec.components.size());
+      return;
+    }
+    if (*print_config) {
+      if (lab->empty()) throw Error(ErrorCategory::kUsage, "--print-dds-config needs --lab NAME");
+      std::printf("%s\n", lab_spec(spec, *lab).dds_config.value_or("").c_str());
       return;
     }
     if (!lab->empty()) {

@@ -16,7 +16,9 @@
 namespace ethoarena::cli {
 namespace {
 
-std::chrono::seconds days(int n) { return std::chrono::hours(24) * n; }
+std::chrono::seconds days(int n) {
+  return std::chrono::hours(24) * n;
+}
 
 }  // namespace
 
@@ -62,15 +64,18 @@ void add_security_commands(CLI::App& app, Context& context) {
     auto valid = std::make_shared<int>(365);
     auto force = std::make_shared<bool>(false);
     add->add_option("name", *name, "Lab name (letters, digits, _ and -)")->required();
-    add->add_option("--dir", *dir, "Security directory made by `security init` (default ./security)");
+    add->add_option("--dir", *dir,
+                    "Security directory made by `security init` (default ./security)");
     add->add_option("--role", *roles,
                     "Default permissions: arena, brain, device, observer, reader (repeatable)")
         ->delimiter(',');
     add->add_option("--may-write", *writes, "Topic patterns it may publish (comma-separated)")
         ->delimiter(',');
-    add->add_option("--may-read", *reads, "Topic patterns it may subscribe to (default ethoarena/*)")
+    add->add_option("--may-read", *reads,
+                    "Topic patterns it may subscribe to (default ethoarena/*)")
         ->delimiter(',');
-    add->add_option("--days", *valid, "Validity in days (default 365)")->check(CLI::Range(1, 36500));
+    add->add_option("--days", *valid, "Validity in days (default 365)")
+        ->check(CLI::Range(1, 36500));
     add_force_flag(*add, *force);
     add->callback([=, &context] {
       security::LabRequest r;
@@ -94,10 +99,11 @@ void add_security_commands(CLI::App& app, Context& context) {
       r.output = checked_output(lab_dir, "security add-lab", *force);
       security::add_lab(*dir, r);
       if (!context.quiet())
-        std::printf("security: lab '%s' (%s) may write [%s], read [%s]: %s\n", name->c_str(),
-                    security::certificate_subject(security::lab_files(*dir, *name).identity).c_str(),
-                    fmt::format("{}", fmt::join(r.may_write, ", ")).c_str(),
-                    fmt::format("{}", fmt::join(r.may_read, ", ")).c_str(), lab_dir.c_str());
+        std::printf(
+            "security: lab '%s' (%s) may write [%s], read [%s]: %s\n", name->c_str(),
+            security::certificate_subject(security::lab_files(*dir, *name).identity).c_str(),
+            fmt::format("{}", fmt::join(r.may_write, ", ")).c_str(),
+            fmt::format("{}", fmt::join(r.may_read, ", ")).c_str(), lab_dir.c_str());
     });
   }
 
@@ -126,7 +132,8 @@ void add_security_commands(CLI::App& app, Context& context) {
     auto dir = std::make_shared<std::string>("security");
     config->add_option("name", *name, "Lab name")->required();
     config->add_option("--dir", *dir, "Security directory (default ./security)");
-    config->callback([=] { std::printf("%s\n", security::cyclone_security_xml(*dir, *name).c_str()); });
+    config->callback(
+        [=] { std::printf("%s\n", security::cyclone_security_xml(*dir, *name).c_str()); });
   }
 }
 

@@ -92,15 +92,15 @@ TEST(LaunchLabs, ParsesLabsAndGivesEachAUnicastConfig) {
 
 TEST(LaunchLabs, DeployFilePutsEverySstComponentInALab) {
   ParseOptions o = Unresolved();
-  for (const char* v : {"seed", "scenario", "profile", "model", "out", "frames_out", "frame_rate",
-                        "security_dir"})
+  for (const char* v :
+       {"seed", "scenario", "profile", "model", "out", "frames_out", "frame_rate", "security_dir"})
     o.variables[v] = "1";
   o.variables["clock"] = o.variables["sync"] = "lockstep";
   o.variables["arena_address"] = "192.0.2.1";
   o.variables["brain_address"] = "198.51.100.2";
   o.variables["devices_address"] = "203.0.113.3";
-  const LaunchSpec spec = parse_launch_file(
-      fs::path(ETHOARENA_SOURCE_DIR) / "deploy" / "launch" / "sst-labs.yaml", o);
+  const LaunchSpec spec =
+      parse_launch_file(fs::path(ETHOARENA_SOURCE_DIR) / "deploy" / "launch" / "sst-labs.yaml", o);
   ASSERT_TRUE(spec.deployment);
   EXPECT_TRUE(spec.deployment->security);
   ASSERT_EQ(spec.deployment->labs.size(), 3U);
@@ -149,8 +149,8 @@ TEST(LaunchLabs, MistakesAreLocatedErrors) {
        "a role is arena, brain, device, observer or reader"},
       {"labs:\n  \"a/b\": {address: 10.0.0.1, components: [arena]}\n", 8, 3,
        "lab name 'a/b' must be"},
-      {"labs:\n  a: {address: 10.0.0.1, interface: \"a name far too long\", components: []}\n",
-       8, 37, "interface must be a network interface name"},
+      {"labs:\n  a: {address: 10.0.0.1, interface: \"a name far too long\", components: []}\n", 8,
+       37, "interface must be a network interface name"},
       {"labs:\n  a: {address: 10.0.0.1}\n", 8, 6, "lab 'a' needs 'components'"},
       {"security: true\n", 7, 11, "'security' needs a 'labs' section"},
   };
@@ -159,9 +159,8 @@ TEST(LaunchLabs, MistakesAreLocatedErrors) {
       (void)Parse(c.labs);
       ADD_FAILURE() << "no error for:\n" << c.labs;
     } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
-          << e.what() << "\nfor:\n"
-          << c.labs;
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what() << "\nfor:\n"
+                                                                          << c.labs;
       const auto where = e.where().value_or(SourceLocation{});
       EXPECT_EQ(where.line, c.line) << e.what();
       EXPECT_EQ(where.column, c.column) << e.what();
@@ -296,8 +295,8 @@ TEST(LaunchLabsCli, CheckPrintsPortsAndRefusesMissingCertificates) {
   ASSERT_EQ(init.exit_code(), 0) << init.output();
   for (const char* lab : {"a", "b"}) {
     Process add(Bin("ethoarena"),
-                {"security", "add-lab", lab, "--dir", (dir.path() / "security").string(),
-                 "--role", "reader", "--may-write", "ethoarena/heartbeat,ethoarena/demo/*"},
+                {"security", "add-lab", lab, "--dir", (dir.path() / "security").string(), "--role",
+                 "reader", "--may-write", "ethoarena/heartbeat,ethoarena/demo/*"},
                 dir.path() / (std::string("add-") + lab));
     ASSERT_TRUE(add.wait(std::chrono::seconds(30)));
     ASSERT_EQ(add.exit_code(), 0) << add.output();

@@ -3,9 +3,9 @@
 // writes device poses and/or dog commands with a given id and counts what it reads, then prints
 // one JSON line: {"poses": {id: n}, "commands": {id: n}, "command_writer": "ok"|"refused: …"}.
 // With --read-world it also reports the world updates' steps (of the decision view, else of the
-// state after): first, last, count and how many steps between first and last never arrived ("world": {...}). SIGTERM/SIGINT end it early (the
-// JSON line is still printed). Exit 0; 4 when the participant cannot be created (e.g. an expired
-// certificate), with the reason.
+// state after): first, last, count and how many steps between first and last never arrived
+// ("world": {...}). SIGTERM/SIGINT end it early (the JSON line is still printed). Exit 0; 4 when
+// the participant cannot be created (e.g. an expired certificate), with the reason.
 #include <signal.h>
 
 #include <atomic>
@@ -30,7 +30,9 @@ using namespace ethoarena;
 using Clock = std::chrono::steady_clock;
 
 std::atomic<bool> g_stop{false};  // set by SIGTERM/SIGINT (a test helper's only global)
-extern "C" void on_signal(int) { g_stop = true; }
+extern "C" void on_signal(int) {
+  g_stop = true;
+}
 
 template <std::size_t N>
 void set(char (&field)[N], const std::string& s) {
@@ -52,13 +54,20 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-    if (a == "--domain") domain = std::stoi(next());
-    else if (a == "--seconds") seconds = std::stod(next());
-    else if (a == "--write-pose") pose_id = next();
-    else if (a == "--write-command") command_id = next();
-    else if (a == "--read-poses") read_poses = true;
-    else if (a == "--read-commands") read_commands = true;
-    else if (a == "--read-world") read_world = true;
+    if (a == "--domain")
+      domain = std::stoi(next());
+    else if (a == "--seconds")
+      seconds = std::stod(next());
+    else if (a == "--write-pose")
+      pose_id = next();
+    else if (a == "--write-command")
+      command_id = next();
+    else if (a == "--read-poses")
+      read_poses = true;
+    else if (a == "--read-commands")
+      read_commands = true;
+    else if (a == "--read-world")
+      read_world = true;
     else {
       std::fprintf(stderr, "lab-agent: unknown argument %s\n", a.c_str());
       return 2;
@@ -115,12 +124,14 @@ int main(int argc, char** argv) {
     }
     if (poses_in)
       for (const auto& s : poses_in->take(64))
-        if (s.valid()) out["poses"][std::string(sst_dds::view(s->id))] =
-                           out["poses"].value(std::string(sst_dds::view(s->id)), 0) + 1;
+        if (s.valid())
+          out["poses"][std::string(sst_dds::view(s->id))] =
+              out["poses"].value(std::string(sst_dds::view(s->id)), 0) + 1;
     if (commands_in)
       for (const auto& s : commands_in->take(64))
-        if (s.valid()) out["commands"][std::string(sst_dds::view(s->id))] =
-                           out["commands"].value(std::string(sst_dds::view(s->id)), 0) + 1;
+        if (s.valid())
+          out["commands"][std::string(sst_dds::view(s->id))] =
+              out["commands"].value(std::string(sst_dds::view(s->id)), 0) + 1;
     if (world_in)
       for (const auto& s : world_in->take(256))
         if (s.valid()) ++ticks[s->has_decision ? s->decision.step : s->after.step];

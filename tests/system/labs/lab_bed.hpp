@@ -76,9 +76,15 @@ class LabBed {
         return;
       }
     }
-    std::vector<std::string> argv{"/usr/sbin/ip", "netns", "exec", prefix_ + "-router",
-                                  Bin("ethoarena-wan-router"), "--control-port",
-                                  std::to_string(port_), "--seed", std::to_string(seed)};
+    std::vector<std::string> argv{"/usr/sbin/ip",
+                                  "netns",
+                                  "exec",
+                                  prefix_ + "-router",
+                                  Bin("ethoarena-wan-router"),
+                                  "--control-port",
+                                  std::to_string(port_),
+                                  "--seed",
+                                  std::to_string(seed)};
     if (!impairment.empty()) argv.insert(argv.end(), {"--impair", impairment});
     for (const auto& lab : labs_)
       argv.insert(argv.end(), {"--link", lab.name + ":" + lab.netns + ":" + lab.address + "/24"});

@@ -34,15 +34,19 @@ class LabSecurity : public ::testing::Test {
     make_lab_pki(dir_.path() / "pki");
     deployment_.max_participants = 10;
     for (const auto& l : bed_->labs())
-      deployment_.labs.push_back(launch::LabSpec{.name = l.name, .address = l.address,
-                                                 .interface = "wan0", .roles = {}, .components = {},
+      deployment_.labs.push_back(launch::LabSpec{.name = l.name,
+                                                 .address = l.address,
+                                                 .interface = "wan0",
+                                                 .roles = {},
+                                                 .components = {},
                                                  .where = {}});
   }
 
   // A Cyclone configuration file for a participant in `lab` with the certificates of `pki_lab`
   // in `pki` (empty: no security).
   fs::path config(const std::string& lab, const fs::path& pki, const std::string& pki_lab) {
-    const fs::path file = dir_.path() / (lab + "-" + pki_lab + "-" + std::to_string(++configs_) + ".xml");
+    const fs::path file =
+        dir_.path() / (lab + "-" + pki_lab + "-" + std::to_string(++configs_) + ".xml");
     std::ofstream(file) << launch::cyclone_lab_config(
         deployment_, *deployment_.lab(lab),
         pki.empty() ? std::string() : security::cyclone_security_xml(pki, pki_lab));
@@ -51,8 +55,13 @@ class LabSecurity : public ::testing::Test {
 
   std::unique_ptr<Process> agent(const std::string& lab, const fs::path& cfg, int domain,
                                  std::vector<std::string> args, const std::string& label) {
-    std::vector<std::string> argv{"/usr/sbin/ip", "netns", "exec", bed_->lab(lab).netns,
-                                  Bin("ethoarena-lab-agent"), "--domain", std::to_string(domain)};
+    std::vector<std::string> argv{"/usr/sbin/ip",
+                                  "netns",
+                                  "exec",
+                                  bed_->lab(lab).netns,
+                                  Bin("ethoarena-lab-agent"),
+                                  "--domain",
+                                  std::to_string(domain)};
     argv.insert(argv.end(), args.begin(), args.end());
     return std::make_unique<Process>(
         argv, std::map<std::string, std::string>{{"CYCLONEDDS_URI", "file://" + cfg.string()}},
@@ -81,8 +90,8 @@ TEST_F(LabSecurity, OnlyCertifiedAndPermittedLabsTakePart) {
   // A second authority, whose "devices" certificate and permissions may do everything.
   const fs::path other = dir_.path() / "other";
   security::init_authority(other);
-  security::add_lab(other, security::LabRequest{
-                               .name = "devices", .may_write = {"*"}, .may_read = {"*"}});
+  security::add_lab(other,
+                    security::LabRequest{.name = "devices", .may_write = {"*"}, .may_read = {"*"}});
   // Capture the brain lab's link for the whole exchange.
   const fs::path pcap = dir_.path() / "brain.pcap";
   Process capture({"/usr/sbin/ip", "netns", "exec", bed_->lab("brain").netns, "/usr/bin/tcpdump",
@@ -106,8 +115,8 @@ TEST_F(LabSecurity, OnlyCertifiedAndPermittedLabsTakePart) {
   // An unsecured pair on domain 203 between the same two labs: the capture's positive control.
   auto open_writer = agent("arena", config("arena", {}, ""), 203,
                            with({"--write-pose", "open-pose-77"}), "open_writer");
-  auto open_reader = agent("brain", config("brain", {}, ""), 203, with({"--read-poses"}),
-                           "open_reader");
+  auto open_reader =
+      agent("brain", config("brain", {}, ""), 203, with({"--read-poses"}), "open_reader");
 
   const auto a = result(*arena);
   const auto b = result(*brain);
@@ -140,12 +149,12 @@ TEST_F(LabSecurity, OnlyCertifiedAndPermittedLabsTakePart) {
 
 TEST_F(LabSecurity, ExpiredCertificateIsRefused) {
   const fs::path pki = dir_.path() / "pki";
-  security::add_lab(pki, security::LabRequest{
-                             .name = "late",
-                             .may_write = security::role_writes(launch::LabRole::kDevice),
-                             .may_read = {"ethoarena/*"},
-                             .validity = {.not_before = -std::chrono::hours(48),
-                                          .not_after = -std::chrono::hours(1)}});
+  security::add_lab(
+      pki, security::LabRequest{.name = "late",
+                                .may_write = security::role_writes(launch::LabRole::kDevice),
+                                .may_read = {"ethoarena/*"},
+                                .validity = {.not_before = -std::chrono::hours(48),
+                                             .not_after = -std::chrono::hours(1)}});
   auto late = agent("devices", config("devices", pki, "late"), 202,
                     {"--read-poses", "--seconds", "1"}, "late");
   ASSERT_TRUE(late->wait(30s));
@@ -174,13 +183,14 @@ TEST(LabLaunch, EachLabStartsItsOwnComponentsAndHearsTheOther) {
                                            .may_write = {"ethoarena/heartbeat", "ethoarena/demo/*"},
                                            .may_read = {"ethoarena/*"}});
   const auto file = dir.path() / "pingpong.yaml";
-  std::ofstream(file) << "domain: 202\ncomponents:\n"
-                         "  - {name: pong, binary: ethoarena-pong}\n"
-                         "  - {name: ping, binary: ethoarena-ping, params: {count: 100}, wait: true}\n"
-                         "labs:\n"
-                         "  a: {address: 10.78.0.1, interface: wan0, components: [pong]}\n"
-                         "  b: {address: 10.78.0.2, interface: wan0, components: [ping]}\n"
-                         "security: true\n";
+  std::ofstream(file)
+      << "domain: 202\ncomponents:\n"
+         "  - {name: pong, binary: ethoarena-pong}\n"
+         "  - {name: ping, binary: ethoarena-ping, params: {count: 100}, wait: true}\n"
+         "labs:\n"
+         "  a: {address: 10.78.0.1, interface: wan0, components: [pong]}\n"
+         "  b: {address: 10.78.0.2, interface: wan0, components: [ping]}\n"
+         "security: true\n";
   const auto lab = [&](const std::string& name) {
     return std::make_unique<Process>(
         std::vector<std::string>{"/usr/sbin/ip", "netns", "exec", bed.lab(name).netns,

@@ -1,6 +1,7 @@
 // labs_wan_bench: the labs' numbers of docs/perf.md ("Labs across a WAN"), on the WAN test bed
 // (needs root; run it in a private network namespace holding the netns lock):
-//   flock /tmp/ethoarena-netns.lock unshare -n sh -c 'ip link set lo up && build/bin/labs_wan_bench'
+//   flock /tmp/ethoarena-netns.lock unshare -n sh -c 'ip link set lo up &&
+//   build/bin/labs_wan_bench'
 // 1. one-way latency per hop across two labs (ethoarena-ping → ethoarena-pong, 20 Hz, 200 samples)
 //    at 40 ms RTT, unsecured then secured;
 // 2. real-time sense → decide → act of the distributed SST over three labs at 40 ms RTT, unsecured
@@ -26,8 +27,8 @@ std::string arena_line(const fs::path& out, const std::string& pattern) {
   return "(no line '" + pattern + "' in arena.log)";
 }
 
-void run_sst(const std::string& title, const std::string& wan, bool secured, bool realtime, int domain,
-         const fs::path& dir) {
+void run_sst(const std::string& title, const std::string& wan, bool secured, bool realtime,
+             int domain, const fs::path& dir) {
   LabBed bed("ea-lab-bench", {"arena", "brain", "devices"}, wan, dir / "bed", 7090, 1);
   if (!bed.ok()) {
     std::printf("%s: %s\n", title.c_str(), bed.error().c_str());
@@ -49,9 +50,9 @@ void hop(const std::string& title, bool secured, int domain, const fs::path& dir
   if (secured) {
     security::init_authority(dir / "pki");
     for (const char* lab : {"arena", "brain"})
-      security::add_lab(dir / "pki", security::LabRequest{
-                                         .name = lab, .may_write = {"ethoarena/*"},
-                                         .may_read = {"ethoarena/*"}});
+      security::add_lab(
+          dir / "pki", security::LabRequest{
+                           .name = lab, .may_write = {"ethoarena/*"}, .may_read = {"ethoarena/*"}});
   }
   launch::Deployment d;
   d.max_participants = 10;
@@ -86,12 +87,13 @@ int main() {
   std::printf("| what | result | figure |\n|---|---|---|\n");
   hop("one hop, ping -> pong, 20 ms each way, unsecured", false, domain++, tmp.path() / "h1");
   hop("one hop, ping -> pong, 20 ms each way, secured", true, domain++, tmp.path() / "h2");
-  run_sst("real time, 40 ms RTT, unsecured", "delay=20ms", false, true, domain++, tmp.path() / "r1");
+  run_sst("real time, 40 ms RTT, unsecured", "delay=20ms", false, true, domain++,
+          tmp.path() / "r1");
   run_sst("real time, 40 ms RTT, secured", "delay=20ms", true, true, domain++, tmp.path() / "r2");
   for (const int rtt : {10, 40, 100}) {
     run_sst("lock-step, " + std::to_string(rtt) + " ms RTT, secured",
-        "delay=" + std::to_string(rtt / 2) + "ms", true, false, 209,
-        tmp.path() / ("l" + std::to_string(rtt)));
+            "delay=" + std::to_string(rtt / 2) + "ms", true, false, 209,
+            tmp.path() / ("l" + std::to_string(rtt)));
   }
   return 0;
 }

@@ -60,9 +60,11 @@ class Echo {
       if (::poll(&p, 1, 50) <= 0) continue;
       sockaddr_in from{};
       socklen_t len = sizeof from;
-      const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &len);
-      if (n > 0) (void)::sendto(fd_, buf, static_cast<std::size_t>(n), 0,
-                                reinterpret_cast<sockaddr*>(&from), len);
+      const ssize_t n =
+          ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &len);
+      if (n > 0)
+        (void)::sendto(fd_, buf, static_cast<std::size_t>(n), 0, reinterpret_cast<sockaddr*>(&from),
+                       len);
     }
   }
   int fd_;
@@ -93,7 +95,8 @@ Probe probe(int fd, const std::string& to, int count, std::chrono::microseconds 
       std::uint32_t seq = 0;
       if (::recv(fd, &seq, sizeof seq, 0) != sizeof seq || seq >= sent.size()) continue;
       out.seq.push_back(seq);
-      out.rtt_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sent[seq]).count());
+      out.rtt_ms.push_back(
+          std::chrono::duration<double, std::milli>(Clock::now() - sent[seq]).count());
     }
   };
   for (std::uint32_t k = 0; k < static_cast<std::uint32_t>(count); ++k) {

@@ -3,6 +3,8 @@
 // observer in lab "arena", the dog brain in "brain", the owner, stranger and toy in "devices",
 // as deploy/launch/sst-labs.yaml says; each lab's components on the Cyclone configuration the
 // labs section gives them (unicast peers, no multicast; DDS Security with the lab's certificate).
+#include <gtest/gtest.h>  // sst_test_support.hpp uses ::testing::TempDir
+
 #include <filesystem>
 #include <fstream>
 #include <map>

@@ -8,17 +8,18 @@
 //   world update from its first to the last, none missing despite the loss (domain 201);
 // - partition: the device lab cut off for 6 s and healed: the run continues to its report, which
 //   marks the devices' outage (degraded, exit 1) and their return (domain 204).
+#include "sst_labs.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "ethoarena/launch/labs.hpp"
 #include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
-#include "sst_labs.hpp"
 
 namespace ethoarena::testing {
 namespace {
@@ -47,9 +48,9 @@ TEST(SstLabs, SecuredRealtimeOverTheWanStaysWithinTolerance) {
   LabBed bed("ea-lab-rt", {"arena", "brain", "devices", "remote"}, kWan, dir, 7082, 6);
   if (!bed.ok()) GTEST_SKIP() << bed.error();
   make_lab_pki(dir / "pki");
-  security::add_lab(dir / "pki", security::LabRequest{.name = "remote",
-                                                      .may_write = {},
-                                                      .may_read = {"ethoarena/*"}});
+  security::add_lab(
+      dir / "pki",
+      security::LabRequest{.name = "remote", .may_write = {}, .may_read = {"ethoarena/*"}});
   auto o = labs_options(bed, 201, dir / "run", dir / "pki");
   o.realtime = true;
   // The remote lab: every lab's address as a peer, its own read-only certificate.
@@ -60,10 +61,10 @@ TEST(SstLabs, SecuredRealtimeOverTheWanStaysWithinTolerance) {
   const fs::path remote_config = dir / "remote.xml";
   std::ofstream(remote_config) << launch::cyclone_lab_config(
       all, *all.lab("remote"), security::cyclone_security_xml(dir / "pki", "remote"));
-  Process recorder({"/usr/sbin/ip", "netns", "exec", bed.lab("remote").netns,
-                    Bin("ethoarena-lab-agent"), "--domain", "201", "--read-world", "--seconds",
-                    "240"},
-                   {{"CYCLONEDDS_URI", "file://" + remote_config.string()}}, dir, "recorder");
+  Process recorder(
+      {"/usr/sbin/ip", "netns", "exec", bed.lab("remote").netns, Bin("ethoarena-lab-agent"),
+       "--domain", "201", "--read-world", "--seconds", "240"},
+      {{"CYCLONEDDS_URI", "file://" + remote_config.string()}}, dir, "recorder");
   const auto result = cli::run_distributed_sst(o);
   std::printf("real time over the WAN: %.1f s wall\n", result.wall_s);
   recorder.signal(SIGTERM);
@@ -118,7 +119,8 @@ TEST(SstLabs, PartitionedDeviceLabReturnsAndTheReportMarksTheOutage) {
   o.realtime = true;
   // A reader of the world in the arena lab (this process, entering its namespace), with a
   // read-only certificate of its own: the test sees when the run is under way.
-  security::add_lab(dir / "pki", security::LabRequest{.name = "watcher", .may_read = {"ethoarena/*"}});
+  security::add_lab(dir / "pki",
+                    security::LabRequest{.name = "watcher", .may_read = {"ethoarena/*"}});
   launch::Deployment labs;
   labs.max_participants = 10;
   for (const auto& l : bed.labs())

@@ -133,8 +133,8 @@ TEST(WanImpairment, ParsesSpecs) {
   EXPECT_EQ(p.value->jitter, std::chrono::microseconds(2500));
   EXPECT_DOUBLE_EQ(p.value->loss, 0.02);
   EXPECT_DOUBLE_EQ(p.value->reorder, 0.01);
-  for (const char* bad : {"delay=20", "delay=-1ms", "loss=150%", "loss=nan", "speed=1",
-                          "delay", "delay=1e300s", "jitter=ms"}) {
+  for (const char* bad : {"delay=20", "delay=-1ms", "loss=150%", "loss=nan", "speed=1", "delay",
+                          "delay=1e300s", "jitter=ms"}) {
     const auto e = parse_impairment(bad);
     EXPECT_FALSE(e.value) << bad;
     EXPECT_FALSE(e.error.empty()) << bad;

@@ -17,19 +17,18 @@ namespace fs = std::filesystem;
 using detail::fail;
 
 bool plain_name(const std::string& s) {
-  return !s.empty() && s.size() <= 64 &&
-         std::all_of(s.begin(), s.end(), [](char c) {
-           return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                  c == '_' || c == '-';
-         });
+  return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  });
 }
 
 bool interface_name(const std::string& s) {
   // Linux: at most 15 bytes, no '/', no whitespace.
-  return !s.empty() && s.size() <= 15 &&
-         std::all_of(s.begin(), s.end(),
-                     [](char c) { return c > ' ' && c < 127 && c != '/' && c != '<' && c != '>' &&
-                                         c != '&' && c != '"' && c != '\''; });
+  return !s.empty() && s.size() <= 15 && std::all_of(s.begin(), s.end(), [](char c) {
+    return c > ' ' && c < 127 && c != '/' && c != '<' && c != '>' && c != '&' && c != '"' &&
+           c != '\'';
+  });
 }
 
 bool ipv4(const std::string& s) {
@@ -156,7 +155,8 @@ void read_labs(const YAML::Node& root, const fs::path& file, LaunchSpec& spec,
       fail(file, kv.first,
            fmt::format("lab name '{}' must be 1..64 letters, digits, '_' or '-'", lab.name));
     const YAML::Node& n = kv.second;
-    if (!n.IsMap()) fail(file, n, fmt::format("lab '{}' must be a mapping ({})", lab.name, kLabFields));
+    if (!n.IsMap())
+      fail(file, n, fmt::format("lab '{}' must be a mapping ({})", lab.name, kLabFields));
     for (const auto& field : n) {
       const std::string key = field.first.Scalar();
       if (key != "address" && key != "interface" && key != "role" && key != "components")
@@ -174,9 +174,10 @@ void read_labs(const YAML::Node& root, const fs::path& file, LaunchSpec& spec,
     if (const auto i = n["interface"]) {
       lab.interface = value(i, "interface");
       if (!interface_name(lab.interface))
-        fail(file, i, fmt::format("lab '{}': interface must be a network interface name (1..15 "
-                                  "characters), got '{}'",
-                                  lab.name, lab.interface));
+        fail(file, i,
+             fmt::format("lab '{}': interface must be a network interface name (1..15 "
+                         "characters), got '{}'",
+                         lab.name, lab.interface));
     }
     if (const auto r = n["role"]) {
       std::vector<YAML::Node> items;
@@ -190,7 +191,8 @@ void read_labs(const YAML::Node& root, const fs::path& file, LaunchSpec& spec,
         const auto role = lab_role(value(i, "role"));
         if (!role)
           fail(file, i,
-               fmt::format("lab '{}': a role is arena, brain, device, observer or reader", lab.name));
+               fmt::format("lab '{}': a role is arena, brain, device, observer or reader",
+                           lab.name));
         if (std::find(lab.roles.begin(), lab.roles.end(), *role) == lab.roles.end())
           lab.roles.push_back(*role);
       }
@@ -205,8 +207,9 @@ void read_labs(const YAML::Node& root, const fs::path& file, LaunchSpec& spec,
       if (known.count(name) == 0)
         fail(file, c, fmt::format("lab '{}': no component '{}' in components", lab.name, name));
       if (const auto [it, fresh] = owner.emplace(name, lab.name); !fresh)
-        fail(file, c, fmt::format("component '{}' is in two labs ('{}' and '{}')", name,
-                                  it->second, lab.name));
+        fail(file, c,
+             fmt::format("component '{}' is in two labs ('{}' and '{}')", name, it->second,
+                         lab.name));
       lab.components.push_back(name);
     }
     most = std::max(most, lab.components.size());

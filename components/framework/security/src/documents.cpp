@@ -19,7 +19,8 @@ std::string topics(const std::vector<std::string>& patterns) {
 bool valid_topic_pattern(const std::string& s) {
   if (s.empty() || s.size() > 256) return false;
   for (const char c : s)
-    if (c < ' ' || c == '<' || c == '>' || c == '&' || c == '"' || c == '\'' || c == 127) return false;
+    if (c < ' ' || c == '<' || c == '>' || c == '&' || c == '"' || c == '\'' || c == 127)
+      return false;
   return true;
 }
 
@@ -64,13 +65,15 @@ std::string governance_xml() {
 std::string permissions_xml(const Grant& g) {
   std::string rule;
   if (!g.publish.empty())
-    rule += fmt::format("<publish><topics>{}</topics><partitions><partition>*</partition>"
-                        "</partitions></publish>",
-                        topics(g.publish));
+    rule += fmt::format(
+        "<publish><topics>{}</topics><partitions><partition>*</partition>"
+        "</partitions></publish>",
+        topics(g.publish));
   if (!g.subscribe.empty())
-    rule += fmt::format("<subscribe><topics>{}</topics><partitions><partition>*</partition>"
-                        "</partitions></subscribe>",
-                        topics(g.subscribe));
+    rule += fmt::format(
+        "<subscribe><topics>{}</topics><partitions><partition>*</partition>"
+        "</partitions></subscribe>",
+        topics(g.subscribe));
   return fmt::format(
       R"(<?xml version="1.0" encoding="utf-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="https://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
@@ -117,6 +120,8 @@ std::vector<std::string> role_writes(launch::LabRole role) {
   return w;
 }
 
-std::vector<std::string> role_reads(launch::LabRole) { return {"ethoarena/*"}; }
+std::vector<std::string> role_reads(launch::LabRole) {
+  return {"ethoarena/*"};
+}
 
 }  // namespace ethoarena::security

@@ -74,8 +74,7 @@ Cert read_cert(const fs::path& file) {
   Cert cert(PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr));
   if (!cert) {
     ERR_clear_error();
-    throw Error(ErrorCategory::kValidation, SourceLocation{file.string()},
-                "not a PEM certificate");
+    throw Error(ErrorCategory::kValidation, SourceLocation{file.string()}, "not a PEM certificate");
   }
   return cert;
 }
@@ -86,8 +85,7 @@ Key read_key(const fs::path& file) {
   Key key(PEM_read_bio_PrivateKey(bio.get(), nullptr, nullptr, nullptr));
   if (!key) {
     ERR_clear_error();
-    throw Error(ErrorCategory::kValidation, SourceLocation{file.string()},
-                "not a PEM private key");
+    throw Error(ErrorCategory::kValidation, SourceLocation{file.string()}, "not a PEM private key");
   }
   return key;
 }
@@ -118,9 +116,11 @@ Cert make_cert(EVP_PKEY* key, const std::string& organisation, const std::string
   X509_set_pubkey(cert.get(), key);
   X509_NAME* name = X509_get_subject_name(cert.get());
   X509_NAME_add_entry_by_txt(name, "O", MBSTRING_UTF8,
-                             reinterpret_cast<const unsigned char*>(organisation.c_str()), -1, -1, 0);
+                             reinterpret_cast<const unsigned char*>(organisation.c_str()), -1, -1,
+                             0);
   X509_NAME_add_entry_by_txt(name, "CN", MBSTRING_UTF8,
-                             reinterpret_cast<const unsigned char*>(common_name.c_str()), -1, -1, 0);
+                             reinterpret_cast<const unsigned char*>(common_name.c_str()), -1, -1,
+                             0);
   X509* signer = issuer != nullptr ? issuer : cert.get();
   X509_set_issuer_name(cert.get(), X509_get_subject_name(signer));
   add_extension(cert.get(), signer, NID_basic_constraints, ca ? "critical,CA:TRUE" : "CA:FALSE");
@@ -140,8 +140,7 @@ std::string smime_sign(const std::string& document, X509* signer, EVP_PKEY* key)
   Pkcs7 p7(PKCS7_sign(signer, key, nullptr, in.get(), flags));
   if (!p7) openssl_fail("signing a document");
   Bio out(BIO_new(BIO_s_mem()));
-  if (SMIME_write_PKCS7(out.get(), p7.get(), in.get(), flags) != 1)
-    openssl_fail("writing S/MIME");
+  if (SMIME_write_PKCS7(out.get(), p7.get(), in.get(), flags) != 1) openssl_fail("writing S/MIME");
   return bio_text(out.get());
 }
 
@@ -182,8 +181,8 @@ void write_secret(const fs::path& file, const std::string& content) {
 
 bool plain_name(const std::string& s) {
   return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
   });
 }
 
@@ -207,8 +206,8 @@ void init_authority(const fs::path& dir, const InitOptions& o) {
   fs::create_directories(out.path("ca"), ec);
   if (ec) throw Error(ErrorCategory::kIo, SourceLocation{out.path("ca").string()}, ec.message());
   const Key id_key = new_key();
-  const Cert id_ca =
-      make_cert(id_key.get(), o.organisation, "ethoarena identity CA", o.validity, true, nullptr, nullptr);
+  const Cert id_ca = make_cert(id_key.get(), o.organisation, "ethoarena identity CA", o.validity,
+                               true, nullptr, nullptr);
   const Key perm_key = new_key();
   const Cert perm_ca = make_cert(perm_key.get(), o.organisation, "ethoarena permissions CA",
                                  o.validity, true, nullptr, nullptr);
@@ -226,7 +225,7 @@ void init_authority(const fs::path& dir, const InitOptions& o) {
 LabFiles lab_files(const fs::path& dir, const std::string& lab) {
   const fs::path d = fs::absolute(dir).lexically_normal();
   const fs::path l = d / "labs" / lab;
-  return {d / "ca" / "identity_ca.pem", l / "identity.pem",   l / "identity_key.pem",
+  return {d / "ca" / "identity_ca.pem",    l / "identity.pem",   l / "identity_key.pem",
           d / "ca" / "permissions_ca.pem", d / "governance.p7s", l / "permissions.p7s"};
 }
 
@@ -240,8 +239,8 @@ void add_lab(const fs::path& dir, const LabRequest& r) {
         throw Error(ErrorCategory::kUsage,
                     fmt::format("'{}' is not a topic pattern (1..256 characters, no <>&\"')", t));
   const fs::path ca = dir / "ca";
-  for (const char* f : {"identity_ca.pem", "identity_ca_key.pem", "permissions_ca.pem",
-                        "permissions_ca_key.pem"}) {
+  for (const char* f :
+       {"identity_ca.pem", "identity_ca_key.pem", "permissions_ca.pem", "permissions_ca_key.pem"}) {
     if (!is_file(ca / f))
       throw Error(ErrorCategory::kIo, SourceLocation{(ca / f).string()},
                   "missing: not a security directory (run `ethoarena security init --out DIR`)");
@@ -264,8 +263,8 @@ void add_lab(const fs::path& dir, const LabRequest& r) {
   if (ec) throw Error(ErrorCategory::kIo, SourceLocation{labs.string()}, ec.message());
   StagedOutputDir out(labs / r.name, r.output);
   const Key key = new_key();
-  const Cert cert = make_cert(key.get(), organisation, r.name, r.validity, false, id_ca.get(),
-                              id_ca_key.get());
+  const Cert cert =
+      make_cert(key.get(), organisation, r.name, r.validity, false, id_ca.get(), id_ca_key.get());
   write_file_atomically(out.path("identity.pem"), cert_pem(cert.get()));
   write_secret(out.path("identity_key.pem"), key_pem(key.get()));
   Grant g;
@@ -299,15 +298,15 @@ std::vector<std::string> check_lab(const fs::path& dir, const std::string& lab) 
     StoreCtx ctx(X509_STORE_CTX_new());
     X509_STORE_CTX_init(ctx.get(), store.get(), cert.get(), nullptr);
     if (X509_verify_cert(ctx.get()) != 1) {
-      problems.push_back(fmt::format(
-          "{}: {}", f.identity.string(),
-          X509_verify_cert_error_string(X509_STORE_CTX_get_error(ctx.get()))));
+      problems.push_back(
+          fmt::format("{}: {}", f.identity.string(),
+                      X509_verify_cert_error_string(X509_STORE_CTX_get_error(ctx.get()))));
     }
     const Key key = read_key(f.identity_key);
     if (X509_check_private_key(cert.get(), key.get()) != 1) {
       ERR_clear_error();
-      problems.push_back(fmt::format("{}: does not belong to {}", f.identity_key.string(),
-                                     f.identity.string()));
+      problems.push_back(
+          fmt::format("{}: does not belong to {}", f.identity_key.string(), f.identity.string()));
     }
     const Cert perm_ca = read_cert(f.permissions_ca);
     for (const auto* doc : {&f.governance, &f.permissions}) {

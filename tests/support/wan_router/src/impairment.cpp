@@ -54,15 +54,15 @@ ParsedImpairment parse_impairment(const std::string& text, Impairment base) {
   for (std::string item; std::getline(in, item, ',');) {
     if (item.empty()) continue;
     const auto eq = item.find('=');
-    if (eq == std::string::npos)
-      return {std::nullopt, "expected NAME=VALUE, got '" + item + "'"};
+    if (eq == std::string::npos) return {std::nullopt, "expected NAME=VALUE, got '" + item + "'"};
     const std::string name = item.substr(0, eq);
     const std::string value = item.substr(eq + 1);
     if (name == "delay" || name == "jitter" || name == "duplicate_gap") {
       const auto d = duration(value);
       if (!d)
-        return {std::nullopt, name + " must be a duration 0..1h with a unit (ns, us, ms, s), got '" +
-                                  value + "'"};
+        return {
+            std::nullopt,
+            name + " must be a duration 0..1h with a unit (ns, us, ms, s), got '" + value + "'"};
       (name == "delay" ? base.delay : name == "jitter" ? base.jitter : base.duplicate_gap) = *d;
     } else if (name == "loss" || name == "reorder" || name == "duplicate") {
       const auto p = probability(value);
@@ -71,8 +71,9 @@ ParsedImpairment parse_impairment(const std::string& text, Impairment base) {
                 name + " must be a probability 0..1 or a percentage 0..100%, got '" + value + "'"};
       (name == "loss" ? base.loss : name == "reorder" ? base.reorder : base.duplicate) = *p;
     } else {
-      return {std::nullopt, "unknown impairment '" + name +
-                                "' (known: delay, jitter, loss, reorder, duplicate, duplicate_gap)"};
+      return {std::nullopt,
+              "unknown impairment '" + name +
+                  "' (known: delay, jitter, loss, reorder, duplicate, duplicate_gap)"};
     }
   }
   return {base, {}};
@@ -109,8 +110,8 @@ std::vector<Nanos> ImpairedDirection::offer(Nanos arrival) {
     ++counters_.lost;
     return {};
   }
-  const auto jitter = Nanos(static_cast<std::int64_t>(
-      std::llround(u * static_cast<double>(impairment_.jitter.count()))));
+  const auto jitter = Nanos(
+      static_cast<std::int64_t>(std::llround(u * static_cast<double>(impairment_.jitter.count()))));
   Nanos release = std::max(arrival, arrival + impairment_.delay + jitter);
   if (!reorder) {
     release = std::max(release, last_release_);

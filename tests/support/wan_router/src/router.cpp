@@ -50,8 +50,7 @@ class Fd {
 };
 
 Nanos now() {
-  return std::chrono::duration_cast<Nanos>(
-      std::chrono::steady_clock::now().time_since_epoch());
+  return std::chrono::duration_cast<Nanos>(std::chrono::steady_clock::now().time_since_epoch());
 }
 
 // Enters `netns` for the lifetime of the object (this thread only), then returns.
@@ -64,7 +63,8 @@ class InNetns {
     const std::string path = "/var/run/netns/" + netns;
     const Fd target(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
     if (target.get() < 0) sys_fail("cannot open " + path);
-    if (::setns(target.get(), CLONE_NEWNET) != 0) sys_fail("cannot enter network namespace " + netns);
+    if (::setns(target.get(), CLONE_NEWNET) != 0)
+      sys_fail("cannot enter network namespace " + netns);
   }
   ~InNetns() {
     if (own_.get() >= 0) (void)::setns(own_.get(), CLONE_NEWNET);
@@ -222,8 +222,7 @@ Router::Router(RouterOptions options) : state_(std::make_unique<State>()) {
   }
   for (std::size_t from = 0; from < s.n(); ++from)
     for (std::size_t to = 0; to < s.n(); ++to)
-      s.pairs.emplace_back(s.options.impairment,
-                           s.options.seed * 1000003ULL + from * 1009ULL + to);
+      s.pairs.emplace_back(s.options.impairment, s.options.seed * 1000003ULL + from * 1009ULL + to);
   if (s.options.control_port > 0) {
     s.control = Fd(::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
     if (s.control.get() < 0) sys_fail("socket");
@@ -250,9 +249,9 @@ std::string Router::stats() const {
       const auto& c = s.pair(from, to).counters();
       if (out.tellp() > 10) out << ',';
       out << "{\"from\":\"" << s.options.links[from].name << "\",\"to\":\""
-          << s.options.links[to].name << "\",\"received\":" << c.received
-          << ",\"sent\":" << c.sent << ",\"lost\":" << c.lost << ",\"cut\":" << c.cut
-          << ",\"duplicated\":" << c.duplicated << ",\"reordered\":" << c.reordered
+          << s.options.links[to].name << "\",\"received\":" << c.received << ",\"sent\":" << c.sent
+          << ",\"lost\":" << c.lost << ",\"cut\":" << c.cut << ",\"duplicated\":" << c.duplicated
+          << ",\"reordered\":" << c.reordered
           << ",\"is_cut\":" << (s.pair(from, to).is_cut() ? "true" : "false") << "}";
       total.received += c.received;
       total.sent += c.sent;
@@ -348,9 +347,8 @@ void Router::run(int signal_fd) {
       const ssize_t got = ::recvfrom(s.control.get(), buffer.data(), 4096, 0,
                                      reinterpret_cast<sockaddr*>(&from), &len);
       if (got > 0) {
-        const std::string reply =
-            command(std::string(reinterpret_cast<const char*>(buffer.data()),
-                                static_cast<std::size_t>(got)));
+        const std::string reply = command(std::string(reinterpret_cast<const char*>(buffer.data()),
+                                                      static_cast<std::size_t>(got)));
         (void)::sendto(s.control.get(), reply.data(), reply.size(), 0,
                        reinterpret_cast<const sockaddr*>(&from), len);
       }

@@ -12,15 +12,16 @@
 
 namespace ethoarena::security {
 
-/// Domains 0..230 (the most Cyclone 0.10's access-control parser accepts): no unauthenticated participants, join access control, discovery and liveliness
-/// encrypted, and for every topic read and write access control with metadata and data encrypted.
+/// Domains 0..230 (the most Cyclone 0.10's access-control parser accepts): no unauthenticated
+/// participants, join access control, discovery and liveliness encrypted, and for every topic read
+/// and write access control with metadata and data encrypted.
 [[nodiscard]] std::string governance_xml();
 
 struct Grant {
-  std::string name;          ///< the lab
-  std::string subject;       ///< RFC 2253 subject of its identity certificate
-  std::string not_before;    ///< CCYY-MM-DDThh:mm:ss (UTC)
-  std::string not_after;     ///< likewise
+  std::string name;                    ///< the lab
+  std::string subject;                 ///< RFC 2253 subject of its identity certificate
+  std::string not_before;              ///< CCYY-MM-DDThh:mm:ss (UTC)
+  std::string not_after;               ///< likewise
   std::vector<std::string> publish;    ///< topic patterns
   std::vector<std::string> subscribe;  ///< topic patterns
 };

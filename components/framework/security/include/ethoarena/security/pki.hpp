@@ -8,8 +8,8 @@
 ///
 /// A security directory holds:
 /// @code
-///   ca/identity_ca.pem  ca/identity_ca_key.pem        the identity CA (key: keep it with the admin)
-///   ca/permissions_ca.pem  ca/permissions_ca_key.pem  the permissions CA (key: likewise)
+///   ca/identity_ca.pem  ca/identity_ca_key.pem        the identity CA (key: keep it with the
+///   admin) ca/permissions_ca.pem  ca/permissions_ca_key.pem  the permissions CA (key: likewise)
 ///   governance.xml  governance.p7s                    the domain rules, signed (S/MIME)
 ///   labs/NAME/identity.pem  labs/NAME/identity_key.pem   the lab's identity (ECDSA P-256)
 ///   labs/NAME/permissions.xml  labs/NAME/permissions.p7s the lab's grant, signed
@@ -27,7 +27,8 @@
 namespace ethoarena::security {
 
 struct Validity {
-  /// Relative to now: the certificate (and grant) is valid from now + not_before to now + not_after.
+  /// Relative to now: the certificate (and grant) is valid from now + not_before to now +
+  /// not_after.
   std::chrono::seconds not_before{-std::chrono::hours(1)};
   std::chrono::seconds not_after{std::chrono::hours(24 * 365)};
 };

@@ -28,11 +28,11 @@ namespace ethoarena::wan {
 using Nanos = std::chrono::nanoseconds;
 
 struct Impairment {
-  Nanos delay{0};                              ///< one-way delay
-  Nanos jitter{0};                             ///< half-width of the uniform jitter
-  double loss = 0.0;                           ///< probability 0..1 that a packet is dropped
-  double reorder = 0.0;                        ///< probability 0..1 that it may overtake
-  double duplicate = 0.0;                      ///< probability 0..1 that it is sent twice
+  Nanos delay{0};          ///< one-way delay
+  Nanos jitter{0};         ///< half-width of the uniform jitter
+  double loss = 0.0;       ///< probability 0..1 that a packet is dropped
+  double reorder = 0.0;    ///< probability 0..1 that it may overtake
+  double duplicate = 0.0;  ///< probability 0..1 that it is sent twice
   Nanos duplicate_gap{std::chrono::microseconds(100)};  ///< the copy's lag behind the original
 };
 
