@@ -2,7 +2,10 @@
 // "Certificates"), on components/framework/security. Owned by the labs area.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
