@@ -8,6 +8,7 @@
 #include "cli_context.hpp"
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/launch/launcher.hpp"
+#include "labs_commands.hpp"
 
 namespace ethoarena::cli {
 namespace {
@@ -27,6 +28,8 @@ void add_launch_commands(CLI::App& app, Context& context) {
   auto vars = std::make_shared<std::vector<std::string>>();
   auto assignments = std::make_shared<std::vector<std::string>>();
   auto show_args = std::make_shared<bool>(false);
+  auto lab = std::make_shared<std::string>();
+  auto print_config = std::make_shared<bool>(false);
   cmd->add_option("file", *file, "Launch file (see docs/launch.md)")->required();
   cmd->add_option("assignments", *assignments,
                   "Argument values as ROS 2 launch takes them: NAME:=VALUE (same as --set)");
@@ -36,6 +39,9 @@ void add_launch_commands(CLI::App& app, Context& context) {
                 "List the file's arguments (args:) with their defaults and descriptions, and exit");
   cmd->add_option("--domain", *domain, "Override the file's DDS domain id");
   cmd->add_option("--set", *vars, "Value for ${NAME} in the file: NAME=VALUE (repeatable)");
+  cmd->add_option("--lab", *lab, "Start only this lab's components (the file's labs: section)");
+  cmd->add_flag("--print-dds-config", *print_config,
+                "With --lab: print the lab's Cyclone DDS configuration (for CYCLONEDDS_URI) and exit");
   cmd->footer(
       "A file's `args:` section declares its ${NAME} arguments with defaults (--show-args lists "
       "them). Exit code: 0 when done or stopped by SIGINT/SIGTERM, 1 when a component failed, "
@@ -68,8 +74,18 @@ void add_launch_commands(CLI::App& app, Context& context) {
     auto spec = launch::parse_launch_file(*file, options);
     if (*domain) spec.domain = **domain;
     if (*check_only) {
+      check_deployment(spec, context);
       if (!context.quiet())
         std::printf("%s: %zu components OK\n", file->c_str(), spec.components.size());
+      return;
+    }
+    if (*print_config) {
+      if (lab->empty()) throw Error(ErrorCategory::kUsage, "--print-dds-config needs --lab NAME");
+      std::printf("%s\n", lab_spec(spec, *lab).dds_config.value_or("").c_str());
+      return;
+    }
+    if (!lab->empty()) {
+      context.exit_code = run_lab_launch(spec, *lab, context);
       return;
     }
     launch::LaunchOptions run;

@@ -40,3 +40,11 @@ ethoarena_gtest(launch_args_tests
   PROPERTIES TIMEOUT 60)
 add_dependencies(launch_args_tests ethoarena ethoarena-ping ethoarena-pong ethoarena-arena
   ethoarena-dog-brain ethoarena-cyberdevice ethoarena-observer)
+# Labs in a launch file and the DDS Security tooling (docs/labs.md): parser, unicast configs,
+# ports, --lab/--check, certificates that check and ones that do not. No DDS traffic.
+ethoarena_gtest(launch_labs_tests
+  SOURCES labs_test.cpp
+  LIBS ethoarena_launch_file ethoarena_security ethoarena_test_support
+  LABELS integration
+  PROPERTIES TIMEOUT 60)
+add_dependencies(launch_labs_tests ethoarena ethoarena-ping ethoarena-pong)

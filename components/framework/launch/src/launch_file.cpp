@@ -23,6 +23,7 @@
 #include <system_error>
 
 #include "ethoarena/common/printable.hpp"
+#include "labs_parse.hpp"
 
 extern char** environ;
 
@@ -37,14 +38,8 @@ fs::path absolute_path(const fs::path& p) {
   return ec ? p : a;
 }
 
-SourceLocation at(const fs::path& file, const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return SourceLocation{file.string(), m.line + 1, m.column + 1};
-}
-
-[[noreturn]] void fail(const fs::path& file, const YAML::Node& node, const std::string& message) {
-  throw Error(ErrorCategory::kValidation, at(file, node), message);
-}
+using detail::at;
+using detail::fail;
 
 [[noreturn]] void too_big(const fs::path& file, const YAML::Mark& m, const std::string& message) {
   throw Error(ErrorCategory::kParse, SourceLocation{file.string(), m.line + 1, m.column + 1},
@@ -553,10 +548,10 @@ LaunchSpec read_spec(const YAML::Node& root, const fs::path& file, const ParseOp
   if (!root.IsMap())
     throw Error(ErrorCategory::kParse, at(file, root),
                 "a launch file is a mapping with 'components'");
-  check_keys(file, root,
-             {"launch", "args", "domain", "dds_config", "grace_period", "startup_timeout", "main",
-              "components"},
-             "the launch file");
+  std::set<std::string> top_keys{"launch", "args", "domain", "dds_config", "grace_period",
+                                 "startup_timeout", "main",   "components"};
+  top_keys.insert(std::begin(detail::kLabKeys), std::end(detail::kLabKeys));
+  check_keys(file, root, top_keys, "the launch file");
   LaunchSpec spec;
   spec.file = file;
   spec.args = read_arguments(root, file);
@@ -618,6 +613,9 @@ LaunchSpec read_body(const YAML::Node& root, const fs::path& file, const ParseOp
       fail(file, m, fmt::format("main component '{}' is not in components", main));
     it->wait = true;
   }
+  detail::read_labs(root, file, spec, [&](const YAML::Node& n, const std::string& what) {
+    return substitute(file, n, scalar(file, n, what), options.variables);
+  });
   return spec;
 }
 
