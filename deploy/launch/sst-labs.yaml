@@ -14,19 +14,19 @@ components:
     executable: ethoarena-dog-brain
     clock: ${clock}
     required: false
-    params: {seed: "${seed}", profile: "${profile}", model: "${model}"}
+    params: {seed: "${seed}", profile: "${profile}", model: "${model}", room: "${room}"}
   - name: owner
     executable: ethoarena-cyberdevice
     args: [--role, owner, --id, owner]
     clock: ${clock}
     required: false
-    params: {scenario: "${scenario}"}
+    params: {scenario: "${scenario}", room: "${room}"}
   - name: stranger
     executable: ethoarena-cyberdevice
     args: [--role, stranger, --id, stranger]
     clock: ${clock}
     required: false
-    params: {scenario: "${scenario}"}
+    params: {scenario: "${scenario}", room: "${room}"}
   - name: toy
     executable: ethoarena-cyberdevice
     args: [--role, toy, --id, toy]
@@ -39,13 +39,14 @@ components:
     executable: ethoarena-observer
     clock: ${clock}
     wait: true
-    params: {seed: "${seed}", scenario: "${scenario}", out: "${out}"}
+    params: {seed: "${seed}", scenario: "${scenario}", model: "${model}", room: "${room}", out: "${out}"}
   - name: arena
     executable: ethoarena-arena
     wait: true
     params:
       seed: "${seed}"
       scenario: "${scenario}"
+      room: "${room}"
       sync: "${sync}"
       frames_out: "${frames_out}"
       frame_rate: "${frame_rate}"

@@ -93,7 +93,8 @@ TEST(LaunchLabs, ParsesLabsAndGivesEachAUnicastConfig) {
 TEST(LaunchLabs, DeployFilePutsEverySstComponentInALab) {
   ParseOptions o = Unresolved();
   for (const char* v :
-       {"seed", "scenario", "profile", "model", "out", "frames_out", "frame_rate", "security_dir"})
+       {"seed", "scenario", "profile", "model", "room", "out", "frames_out", "frame_rate",
+        "security_dir"})
     o.variables[v] = "1";
   o.variables["clock"] = o.variables["sync"] = "lockstep";
   o.variables["arena_address"] = "192.0.2.1";
