@@ -12,13 +12,24 @@
 # follow its own bodies back. With real people, list them in `tracked` (and the toy once it wears a
 # tag) and replace the simulators by the real positioning system and robot.
 #
-# Run it with `ethoarena launch` (every variable must be set; `out` is the report directory, the
-# robot's pty is linked next to it as ${out}.robot.pty while the run lasts):
-#   ethoarena launch deploy/launch/ispace.yaml --set seed=1 --set scenario=scenes/sst/short.scenario \
-#     --set profile=scenes/sst/profiles/typical.profile --set model=scenes/sst/dog.model --set out=DIR
+# Run it with `ethoarena launch` (`out` is required: the report directory; the robot's pty is linked
+# next to it as ${out}.robot.pty while the run lasts; `--show-args` lists the rest and their defaults):
+#   ethoarena launch deploy/launch/ispace.yaml --set out=DIR --set scenario=scenes/sst/short.scenario
+# The positioning system sends to UDP ${vision_address}:${vision_port} (7600 by default): a real lab sets
+# the port its cameras send to, and its calibration file (docs/ispace.md, "Calibration").
 # Everything runs in real time (a robot cannot wait for lock-step ticks); the standard scenario takes
 # 14 minutes, scenes/sst/short.scenario 70 s. The launch is done when the observer wrote its report.
 launch: ispace
+args:
+  out: {description: "report directory the observer writes (required)"}
+  seed: {default: "1", description: "random seed"}
+  scenario: {default: "", description: "scenario file (empty: scenes/sst/standard.scenario)"}
+  profile: {default: "", description: "dog profile (empty: scenes/sst/profiles/typical.profile)"}
+  model: {default: "", description: "dog model file (empty: scenes/sst/dog.model)"}
+  vision_address: {default: "127.0.0.1", description: "address the vision adapter listens on (and the simulator sends to)"}
+  vision_port: {default: "7600", description: "UDP port of the positioning system's datagrams"}
+  vision_allow: {default: "127.0.0.1/32", description: "senders the vision adapter accepts (IPv4 CIDR)"}
+  calibration: {default: "", description: "positioning-system frame -> room frame file (empty: identity)"}
 dds_config: ../cyclonedds/loopback.xml
 main: observer
 components:
@@ -57,14 +68,14 @@ components:
              toy_x: 3.0, toy_y: 2.2, max_speed: 1.8, failsafe_timeout: 2.0}
   - name: vision_sim
     executable: ethoarena-vision-sim
-    args: [--send-to, "127.0.0.1:7600", --map, "{tags: {1: owner, 2: stranger, 3: toy, 4: robot_toy, 10: dog}, min_confidence: 0.5}"]
+    args: [--send-to, "${vision_address}:${vision_port}", --map, "{tags: {1: owner, 2: stranger, 3: toy, 4: robot_toy, 10: dog}, min_confidence: 0.5}"]
     params: {extra_topic: ethoarena/sst/pose, noise_m: 0.01, noise_rad: 0.02, drop_rate: 0.02,
              occlusion_rate: 0.05, occlusion_s: 0.5, seed: "${seed}"}
   - name: vision_adapter
     executable: ethoarena-vision-adapter
     # Only the positioning system may send (here the vision simulator on this host).
-    args: [--listen, "127.0.0.1:7600", --allow, "127.0.0.1/32", --map, "{tags: {1: owner, 2: stranger, 3: toy, 4: robot_toy, 10: dog}, min_confidence: 0.5}"]
-    params: {pose_topic: ethoarena/ispace/observed_pose}
+    args: [--listen, "${vision_address}:${vision_port}", --allow, "${vision_allow}", --map, "{tags: {1: owner, 2: stranger, 3: toy, 4: robot_toy, 10: dog}, min_confidence: 0.5}"]
+    params: {pose_topic: ethoarena/ispace/observed_pose, calibration: "${calibration}"}
   # The bridge fetches the arena's toy as the cameras see it: that is the toy the dog brain means.
   - name: robot_bridge
     executable: ethoarena-robot-bridge

@@ -50,19 +50,28 @@ class IspaceLaunchFile : public ::testing::Test {
   std::map<std::string, Component> components_;
 };
 
-TEST_F(IspaceLaunchFile, UsesOnlyTheLaunchersVariables) {
-  // The variables the SST launcher fills in (components/cli/src/sst_distributed.cpp).
-  const std::set<std::string> known{"seed",       "scenario",   "profile", "model", "out",
-                                    "frames_out", "frame_rate", "clock",   "sync"};
+TEST_F(IspaceLaunchFile, UsesOnlyItsDeclaredArguments) {
+  // Every ${NAME} is declared in `args:` (a port, an address, a file a lab changes), and every
+  // declared argument is used: the launcher refuses undeclared values, so a typo cannot hide.
+  std::set<std::string> declared;
+  for (const auto& kv : root_["args"])
+    declared.insert(kv.first.as<std::string>());
+  for (const char* a : {"out", "seed", "scenario", "profile", "model", "vision_port"})
+    EXPECT_TRUE(declared.count(a)) << a;
+  std::set<std::string> used;
   std::ifstream in(file_);
   std::string line;
   const std::regex var(R"(\$\{([a-z_]+)\})");
   while (std::getline(in, line)) {
     if (line.find('#') != std::string::npos) line = line.substr(0, line.find('#'));
     for (std::sregex_iterator it(line.begin(), line.end(), var), end; it != end; ++it) {
-      EXPECT_TRUE(known.count((*it)[1])) << "unknown variable " << (*it)[1];
+      EXPECT_TRUE(declared.count((*it)[1])) << "undeclared variable " << (*it)[1];
+      used.insert((*it)[1]);
     }
   }
+  EXPECT_EQ(used, declared);
+  // The default vision port is the one docs/ispace.md names; a lab sets its own.
+  EXPECT_EQ(root_["args"]["vision_port"]["default"].as<std::string>(), "7600");
   EXPECT_EQ(root_["launch"].as<std::string>(), "ispace");
   EXPECT_TRUE(std::filesystem::exists(file_.parent_path() / root_["dds_config"].as<std::string>()));
 }

@@ -227,7 +227,13 @@ TEST(DeployLaunchFiles, SstAndIspaceLaunchFilesPassTheLaunchersCheck) {
     SCOPED_TRACE(file);
     std::vector<std::string> args{Bin("ethoarena"), "launch", "--check",
                                   (kDeploy / "launch" / file).string()};
-    args.insert(args.end(), sets.begin(), sets.end());
+    // sst.yaml gets every variable `ethoarena sst run` fills in; ispace.yaml declares its own
+    // arguments with defaults and needs only `out`.
+    if (file == "sst.yaml") {
+      args.insert(args.end(), sets.begin(), sets.end());
+    } else {
+      args.insert(args.end(), {"--set", "out=" + (dir.path() / "out").string()});
+    }
     Process check(args, {}, dir.path(), "check");
     const auto st = check.wait(60s);
     ASSERT_TRUE(st);
