@@ -1,5 +1,6 @@
 #include "ethoarena/five/colon.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -44,14 +45,34 @@ std::vector<double> colon(double a, double d, double b) {
   return v;
 }
 
-std::vector<double> linspace(double first, double last, std::size_t n) {
+// MATLAB's linspace.m: n1 = n - 1, y = d1 + ((0:n1) .* (d2 - d1)) ./ n1 (evaluated left to right,
+// so k * (d2 - d1) is rounded before the division), with the two overflow branches of linspace.m,
+// then y(1) = d1 and y(end) = d2 (all d1 when d1 == d2). n = 1 gives d2.
+std::vector<double> linspace(double d1, double d2, std::size_t n) {
   if (n == 0) return {};
-  if (n == 1) return {last};
+  if (n == 1) return {d2};
   std::vector<double> v(n);
-  const double step = (last - first) / double(n - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    v[i] = first + double(i) * step;
-  v.back() = last;
+  const double n1 = double(n - 1);
+  const double span = d2 - d1;
+  if (std::isinf(span * (n1 - 1))) {
+    if (std::isinf(span)) {  // opposite signs overflow
+      for (std::size_t k = 0; k < n; ++k)
+        v[k] = d1 + (d2 / n1) * double(k) - (d1 / n1) * double(k);
+    } else {
+      const double step = span / n1;
+      for (std::size_t k = 0; k < n; ++k)
+        v[k] = d1 + double(k) * step;
+    }
+  } else {
+    for (std::size_t k = 0; k < n; ++k)
+      v[k] = d1 + (double(k) * span) / n1;
+  }
+  if (d1 == d2) {
+    std::fill(v.begin(), v.end(), d1);
+  } else {
+    v.front() = d1;
+    v.back() = d2;
+  }
   return v;
 }
 

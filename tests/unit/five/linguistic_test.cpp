@@ -265,5 +265,20 @@ TEST(FiveCli, DirectoryRuleBaseIsAnIoErrorAndEmptyEngineIsBadData) {
   std::filesystem::remove_all(dir);
 }
 
+
+// example.fll's distance universe is linspace(0, 10, 501), a 0.02 grid. 3.33 lies halfway between
+// 3.32 and 3.34 in decimal; in MATLAB's doubles |3.34 - 3.33| < |3.32 - 3.33|, so MATLAB's argmin
+// (and every alignment here) picks 3.34, index 167.
+TEST(FiveFll, HalfwayObservationAlignsAsMatlab) {
+  const auto rb = load_fll(kExample);
+  const Universe u = rb.inputs[0].universe();
+  ASSERT_EQ(u.size(), 501U);
+  for (const Alignment a : {Alignment::kArgmin, Alignment::kBisect, Alignment::kFixedResolution,
+                            Alignment::kAuto}) {
+    EXPECT_EQ(u.align(3.33, a), 167U);
+    EXPECT_EQ(u[u.align(3.33, a)], 3.34);
+  }
+}
+
 }  // namespace
 }  // namespace ethoarena::five

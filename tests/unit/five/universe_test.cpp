@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/five/colon.hpp"
@@ -121,6 +125,58 @@ TEST(FiveUniverse, RejectsBadGridsAndValues) {
     EXPECT_EQ(e.category(), ErrorCategory::kNumeric);
     EXPECT_NE(std::string(e.what()).find("outside the universe"), std::string::npos);
   }
+}
+
+
+// tests/data/five/matlab_linspace.txt holds MATLAB's linspace computed by an independent Python
+// script (tests/data/five/matlab_linspace.py, linspace.m operation for operation, no ethoarena
+// code); five::linspace and Universe::linspace must reproduce every value bit for bit.
+TEST(FiveLinspace, MatchesMatlabBitForBit) {
+  std::ifstream in(std::string(ETHOARENA_TEST_DATA_DIR) + "/five/matlab_linspace.txt");
+  ASSERT_TRUE(in) << "tests/data/five/matlab_linspace.txt missing";
+  std::string line;
+  int grids = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    std::string name, d1s, d2s;
+    std::size_t n = 0;
+    ASSERT_TRUE(row >> name >> d1s >> d2s >> n) << line.substr(0, 60);
+    const double d1 = std::strtod(d1s.c_str(), nullptr);
+    const double d2 = std::strtod(d2s.c_str(), nullptr);
+    const auto got = linspace(d1, d2, n);
+    ASSERT_EQ(got.size(), n) << name;
+    std::size_t mismatches = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      std::string hex;
+      ASSERT_TRUE(row >> hex) << name << " value " << k;
+      const double want = std::strtod(hex.c_str(), nullptr);
+      if (got[k] != want) {
+        ++mismatches;
+        ADD_FAILURE() << name << "[" << k << "] = " << got[k] << ", MATLAB " << hex;
+      }
+    }
+    EXPECT_EQ(mismatches, 0U) << name;
+    if (std::isfinite(d2 - d1) && d1 < d2) {  // the Universe is the same grid
+      const Universe u = Universe::linspace(d1, d2, n);
+      for (std::size_t k = 0; k < n; ++k)
+        EXPECT_EQ(u[k], got[k]) << name << "[" << k << "]";
+    }
+    ++grids;
+  }
+  EXPECT_EQ(grids, 11);
+}
+
+// The naive step formula first + k*((last-first)/(n-1)) differs from MATLAB by one ulp at
+// 3.32 = linspace(0, 10, 501)(167): MATLAB's 3.32 is exact, so 3.33 (exactly halfway in decimal)
+// is nearer 3.34 in doubles.
+TEST(FiveLinspace, UsesTheProductBeforeTheDivision) {
+  const auto v = linspace(0.0, 10.0, 501);
+  EXPECT_EQ(v[166], 3.32);
+  EXPECT_NE(v[166], 0.0 + 166.0 * (10.0 / 500.0));
+  EXPECT_EQ(v[167], 3.34);
+  EXPECT_EQ(linspace(2.0, 5.0, 1), std::vector<double>{5.0});
+  EXPECT_EQ(linspace(1.5, 1.5, 3), (std::vector<double>{1.5, 1.5, 1.5}));
 }
 
 }  // namespace

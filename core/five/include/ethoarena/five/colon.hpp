@@ -19,7 +19,10 @@ namespace ethoarena::five {
 /// non-finite arguments, a step that is not > 0, or more than 1e8 values.
 [[nodiscard]] std::vector<double> colon(double first, double step, double last);
 
-/// MATLAB's `linspace(first, last, n)`: first + k*(last-first)/(n-1) with the last value exactly
+/// MATLAB's `linspace(first, last, n)`, operation for operation as linspace.m computes it:
+/// `first + (k*(last-first))/(n-1)` (the product is rounded before the division; this differs by
+/// one ulp from `first + k*((last-first)/(n-1))` on about 14 % of a 1001-point [0, 1] grid), the
+/// overflow branches of linspace.m, then the first value exactly `first` and the last exactly
 /// `last`; n = 1 gives {last}, n = 0 an empty vector.
 [[nodiscard]] std::vector<double> linspace(double first, double last, std::size_t n);
 
