@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/five/vague_environment.hpp"
 
 namespace ethoarena::five {
 namespace {
@@ -113,6 +114,52 @@ TEST(FiveScaling, RejectsBadPoints) {
   EXPECT_THROW((void)scaling_function(u, neg), Error);
   const std::vector<ScalingPoint> nan = {{NAN, 1, 1}};
   EXPECT_THROW((void)scaling_function(u, nan), Error);
+}
+
+
+// A vertical flank between two cores, in both orientations (docs/five.md, "Vertical flanks").
+// The reference evaluates s1 + (s2 - s1)*(u - P1)/(P2 - P1) literally; matlab_linear() is that
+// expression, so the EXPECT_TRUE(isnan(...)) lines record what MATLAB yields where this code
+// deliberately does not follow it.
+double matlab_linear(double u, double p1, double p2, double s1, double s2) {
+  return s1 + (s2 - s1) * (u - p1) / (p2 - p1);
+}
+
+TEST(FiveScaling, VerticalLeftFlankOfTheRightCoreIsInfOnTheOpenInterval) {
+  // s1 = 0.5 (right slope at core 2), s2 = Inf (vertical left flank at core 6).
+  const Universe u = Universe::colon(0, 1, 8);
+  const std::vector<ScalingPoint> psc{{2, 0.5, 0.5}, {6, kInf, 0.25}};
+  const auto s = scaling_function(u, psc);
+  const std::vector<double> want{0.5, 0.5, 0.5, kInf, kInf, kInf, 0.25, 0.25, 0.25};
+  EXPECT_EQ(s, want);
+  // MATLAB: NaN at the finite core (Inf * 0), Inf on the open interval as here.
+  EXPECT_TRUE(std::isnan(matlab_linear(2, 2, 6, 0.5, kInf)));
+  EXPECT_EQ(matlab_linear(3, 2, 6, 0.5, kInf), kInf);
+  const VagueEnvironment ve(u, s);
+  ASSERT_TRUE(ve.is_infinite());
+  EXPECT_EQ(ve.distance(0.0, 2.0), 1.0);  // finite left of the flank
+  EXPECT_EQ(ve.distance(6.0, 8.0), 0.5);  // and right of it
+  EXPECT_LT(ve.distance(2.0, 6.0), 0.0);  // infinitely far across it
+}
+
+TEST(FiveScaling, VerticalRightFlankOfTheLeftCoreIsInfOnlyAtItsCore) {
+  // s1 = Inf (vertical right flank at core 2), s2 = 0.25 (left slope at core 6).
+  const Universe u = Universe::colon(0, 1, 8);
+  const std::vector<ScalingPoint> psc{{2, 0.5, kInf}, {6, 0.25, 0.25}};
+  const auto s = scaling_function(u, psc);
+  const std::vector<double> want{0.5, 0.5, kInf, 0.25, 0.25, 0.25, 0.25, 0.25, 0.25};
+  EXPECT_EQ(s, want);
+  // MATLAB: Inf + (-Inf)*t is NaN on the whole half-open interval [2, 6).
+  for (const double x : {2.0, 3.0, 4.0, 5.0})
+    EXPECT_TRUE(std::isnan(matlab_linear(x, 2, 6, kInf, 0.25))) << x;
+  const VagueEnvironment ve(u, s);
+  ASSERT_TRUE(ve.is_infinite());
+  EXPECT_EQ(ve.distance(0.0, 1.0), 0.5);
+  EXPECT_EQ(ve.distance(3.0, 8.0), 1.25);  // finite right of the flank
+  EXPECT_LT(ve.distance(1.0, 3.0), 0.0);   // infinitely far across it
+  // Non-linear mode treats both orientations as this one: Inf only at the Inf core.
+  const auto nls = scaling_function(u, psc, 2.0);
+  EXPECT_EQ(nls, want);
 }
 
 }  // namespace
