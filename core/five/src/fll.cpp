@@ -119,6 +119,24 @@ RuleBase LinguisticRuleBase::to_rule_base(std::size_t output) const {
   return rb;
 }
 
+std::string LinguisticRuleBase::ignored_settings_warning() const {
+  if (ignored_settings.empty()) return {};
+  std::string file = ignored_settings.front().where.file;
+  std::string out = fmt::format(
+      "{}: FIVE does not use these fuzzylite settings (fuzzylite computes a different result "
+      "from this file): ",
+      file);
+  constexpr std::size_t kShown = 12;
+  for (std::size_t i = 0; i < ignored_settings.size() && i < kShown; ++i) {
+    const auto& g = ignored_settings[i];
+    out += fmt::format("{}{} {} ({}line {})", i ? ", " : "", g.key, g.value,
+                       g.owner.empty() ? "" : g.owner + ", ", g.where.line);
+  }
+  if (ignored_settings.size() > kShown)
+    out += fmt::format(" and {} more", ignored_settings.size() - kShown);
+  return out;
+}
+
 Reasoner LinguisticRuleBase::compile(std::size_t output, ReasonerOptions options) const {
   return Reasoner(to_rule_base(output), options);
 }
@@ -299,7 +317,11 @@ class Parser {
       section_ = Section::kRules;
       return;
     }
-    if (key == "description" || key == "enabled") return;
+    if (key == "description") return;
+    if (key == "enabled") {
+      if (value_text(tok) != "true") ignored(key, tok, kcol);
+      return;
+    }
     switch (section_) {
       case Section::kNone:
         fail(kcol, fmt::format("expected 'Engine:', 'InputVariable:', 'OutputVariable:' or "
@@ -368,7 +390,13 @@ class Parser {
     }
     static constexpr std::string_view kIgnored[] = {"lock-range", "aggregation",   "defuzzifier",
                                                     "default",    "lock-previous", "lock-valid"};
-    if (std::find(std::begin(kIgnored), std::end(kIgnored), key) != std::end(kIgnored)) return;
+    if (std::find(std::begin(kIgnored), std::end(kIgnored), key) != std::end(kIgnored)) {
+      const std::string value = value_text(tok);
+      // Settings whose value changes nothing in fuzzylite either are not worth a warning.
+      const bool neutral = value == "none" || value == "false" || (key == "default" && value == "nan");
+      if (!neutral) ignored(key, tok, kcol);
+      return;
+    }
     fail(kcol, fmt::format("unknown variable setting '{}' (expected range, term, enabled, "
                            "description, lock-range, aggregation, defuzzifier, default or "
                            "lock-previous)",
@@ -379,7 +407,10 @@ class Parser {
                 int vcol) {
     static constexpr std::string_view kIgnored[] = {"conjunction", "disjunction", "implication",
                                                     "activation"};
-    if (std::find(std::begin(kIgnored), std::end(kIgnored), key) != std::end(kIgnored)) return;
+    if (std::find(std::begin(kIgnored), std::end(kIgnored), key) != std::end(kIgnored)) {
+      if (value_text(tok) != "none") ignored(key, tok, kcol);
+      return;
+    }
     if (key != "rule") {
       fail(kcol, fmt::format("unknown RuleBlock setting '{}' (expected rule, conjunction, "
                              "disjunction, implication or activation)",
@@ -461,6 +492,26 @@ class Parser {
     }
     if (!any_consequent) fail(vcol, "expected a consequent");
     rb_.rules.push_back(std::move(r));
+  }
+
+  // The value tokens of a `key: value` line joined by one space.
+  static std::string value_text(const std::vector<Token>& tok) {
+    std::string v;
+    for (std::size_t i = 0; i < tok.size(); ++i)
+      v += (i > 0 ? " " : "") + std::string(tok[i].text);
+    return v;
+  }
+
+  void ignored(std::string_view key, const std::vector<Token>& tok, int kcol) {
+    if (rb_.ignored_settings.size() >= 1000) return;  // bounded: a warning, not a record
+    std::string where;
+    if (section_ == Section::kInput || section_ == Section::kOutput) {
+      where = (section_ == Section::kInput ? rb_.inputs : rb_.outputs).back().name;
+    } else if (section_ == Section::kRules) {
+      where = "RuleBlock";
+    }
+    rb_.ignored_settings.push_back({std::string(key), value_text(tok).substr(0, 200), where,
+                                    SourceLocation{std::string(file_), line_no_, kcol}});
   }
 
   std::string_view text_;

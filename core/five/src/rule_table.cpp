@@ -82,10 +82,10 @@ bool is_name(std::string_view s) {
   return parse_number(s, ignored) == Number::kNotANumber;
 }
 
-}  // namespace
-
-RuleTable parse_rule_table(std::string_view text, std::string_view file,
-                           std::size_t expected_columns) {
+// Rule tables (last column a consequent, at least two columns) and observation tables (every
+// column an input, NaN allowed everywhere, at least one column) share this reader.
+RuleTable parse_table(std::string_view text, std::string_view file, std::size_t expected_columns,
+                      bool has_consequent) {
   RuleTable t;
   t.file = std::string(file);
   int line_no = 0;
@@ -109,10 +109,14 @@ RuleTable parse_rule_table(std::string_view text, std::string_view file,
     const auto check_count = [&](std::size_t count, int column) {
       if (expected_columns != 0 && count != expected_columns) {
         throw Error(ErrorCategory::kValidation, at(column),
-                    fmt::format("expected {} columns ({} antecedents and the consequent), found {}",
-                                expected_columns, expected_columns - 1, count));
+                    has_consequent
+                        ? fmt::format("expected {} columns ({} antecedents and the consequent), "
+                                      "found {}",
+                                      expected_columns, expected_columns - 1, count)
+                        : fmt::format("expected {} columns (one per input), found {}",
+                                      expected_columns, count));
       }
-      if (count < 2) {
+      if (has_consequent && count < 2) {
         throw Error(ErrorCategory::kParse, at(1),
                     "expected at least two columns (antecedents and a consequent)");
       }
@@ -141,7 +145,7 @@ RuleTable parse_rule_table(std::string_view text, std::string_view file,
                   fmt::format("expected {} values, found {}", t.columns, f.size()));
     }
     for (std::size_t i = 0; i < f.size(); ++i) {
-      const bool consequent = i + 1 == f.size();
+      const bool consequent = has_consequent && i + 1 == f.size();
       double v = 0;
       switch (parse_number(f[i].text, v)) {
         case Number::kOk:
@@ -168,6 +172,22 @@ RuleTable parse_rule_table(std::string_view text, std::string_view file,
     if (end == text.size()) break;
   }
   return t;
+}
+
+}  // namespace
+
+RuleTable parse_rule_table(std::string_view text, std::string_view file,
+                           std::size_t expected_columns) {
+  return parse_table(text, file, expected_columns, true);
+}
+
+RuleTable parse_observation_table(std::string_view text, std::string_view file,
+                                  std::size_t expected_columns) {
+  return parse_table(text, file, expected_columns, false);
+}
+
+RuleTable load_observation_table(const std::filesystem::path& file, std::size_t expected_columns) {
+  return parse_observation_table(detail::read_input(file), file.string(), expected_columns);
 }
 
 RuleTable load_rule_table(const std::filesystem::path& file, std::size_t expected_columns) {

@@ -8,3 +8,10 @@ ethoarena_gtest(cli_tests
 # replay of ethoarena-pong's heartbeat.
 add_dependencies(cli_tests ethoarena ethoarena-arena ethoarena-pong ethoarena-robot-sim ethoarena-vision-sim
   ethoarena-vision-adapter ethoarena-robot-bridge)
+# `ethoarena five eval` (several observations, CSV, settings warning) and `ethoarena friq`
+# (hyperparameters, environment metadata): needs only the ethoarena binary.
+ethoarena_gtest(five_friq_cli_tests
+  SOURCES five_friq_cli_test.cpp
+  LIBS ethoarena_test_support nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(five_friq_cli_tests ethoarena)

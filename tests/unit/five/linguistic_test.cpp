@@ -280,5 +280,33 @@ TEST(FiveFll, HalfwayObservationAlignsAsMatlab) {
   }
 }
 
+
+// fuzzylite uses these settings and FIVE does not; the parser names each with its line so the
+// CLI can warn. Neutral values (`none`, `enabled: true`, `default: nan`, `false`) are not named.
+TEST(FiveFll, RecordsTheSettingsFiveDoesNotUse) {
+  const auto rb = load_fll(kExample);
+  std::vector<std::string> got;
+  for (const auto& g : rb.ignored_settings)
+    got.push_back(g.key + "=" + g.value + "@" + g.owner + ":" + std::to_string(g.where.line));
+  EXPECT_EQ(got, (std::vector<std::string>{"defuzzifier=WeightedAverage Automatic@turn:28",
+                                           "aggregation=Maximum@throttle:38",
+                                           "defuzzifier=Centroid 200@throttle:39",
+                                           "conjunction=AlgebraicProduct@RuleBlock:47",
+                                           "implication=AlgebraicProduct@RuleBlock:49",
+                                           "activation=General@RuleBlock:50"}));
+  const std::string warning = rb.ignored_settings_warning();
+  EXPECT_NE(warning.find("implication AlgebraicProduct (RuleBlock, line 49)"), std::string::npos)
+      << warning;
+  const auto disabled = parse_fll(
+      "Engine: e\nInputVariable: x\n  enabled: false\n  range: 0 1\n  term: a Triangle 0 0 1\n",
+      "d.fll");
+  ASSERT_EQ(disabled.ignored_settings.size(), 1U);
+  EXPECT_EQ(disabled.ignored_settings[0].key, "enabled");
+  EXPECT_EQ(disabled.ignored_settings[0].where.str(), "d.fll:3:3");
+  EXPECT_TRUE(parse_fll("Engine: e\nInputVariable: x\n  range: 0 1\n  term: a Triangle 0 0 1\n")
+                  .ignored_settings_warning()
+                  .empty());
+}
+
 }  // namespace
 }  // namespace ethoarena::five

@@ -71,6 +71,17 @@ struct LinguisticRule {
   }
 };
 
+/// An FLL setting that fuzzylite uses and FIVE does not (implication, aggregation, activation,
+/// defuzzifier, conjunction, disjunction, default, lock-*, `enabled: false`): fuzzylite and FIVE
+/// compute different things from such a file. Values that change nothing (`none`, `false`,
+/// `default: nan`, `enabled: true`) are not recorded.
+struct IgnoredSetting {
+  std::string key;    ///< e.g. "implication"
+  std::string value;  ///< e.g. "AlgebraicProduct"
+  std::string owner;  ///< the variable's name, "RuleBlock", or empty (engine level)
+  SourceLocation where;
+};
+
 class LinguisticRuleBase {
  public:
   std::string name;
@@ -78,6 +89,8 @@ class LinguisticRuleBase {
   std::vector<Variable> outputs;
   std::vector<LinguisticRule> rules;
   std::optional<double> lambda;
+  /// Settings read but not used by FIVE, in file order (not compared by ==).
+  std::vector<IgnoredSetting> ignored_settings;
 
   [[nodiscard]] std::optional<std::size_t> input_index(std::string_view name) const;
   [[nodiscard]] std::optional<std::size_t> output_index(std::string_view name) const;
@@ -86,7 +99,13 @@ class LinguisticRuleBase {
   [[nodiscard]] RuleBase to_rule_base(std::size_t output = 0) const;
   /// to_rule_base() wrapped in the optimised reasoner.
   [[nodiscard]] Reasoner compile(std::size_t output = 0, ReasonerOptions options = {}) const;
-  friend bool operator==(const LinguisticRuleBase& a, const LinguisticRuleBase& b) = default;
+  /// One line naming every ignored setting ("FIVE ignores these fuzzylite settings: …"), or
+  /// empty when there are none.
+  [[nodiscard]] std::string ignored_settings_warning() const;
+  friend bool operator==(const LinguisticRuleBase& a, const LinguisticRuleBase& b) {
+    return a.name == b.name && a.inputs == b.inputs && a.outputs == b.outputs &&
+           a.rules == b.rules && a.lambda == b.lambda;
+  }
 };
 
 /// Parses FLL text; `file` names the source in error messages.

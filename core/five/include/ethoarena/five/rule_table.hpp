@@ -42,6 +42,15 @@ struct RuleTable {
 /// Reads and parses a file (kIo if it cannot be read, e.g. a directory).
 [[nodiscard]] RuleTable load_rule_table(const std::filesystem::path& file,
                                         std::size_t expected_columns = 0);
+/// The same format for observations (`ethoarena five eval --obs-file`): every column is an input,
+/// NaN or an empty field is a don't care in any column, one column is enough. The table's
+/// `columns` is the number of inputs; errors as above.
+[[nodiscard]] RuleTable parse_observation_table(std::string_view text,
+                                                std::string_view file = "<csv>",
+                                                std::size_t expected_columns = 0);
+/// Reads and parses an observation file (kIo if it cannot be read, e.g. a directory).
+[[nodiscard]] RuleTable load_observation_table(const std::filesystem::path& file,
+                                               std::size_t expected_columns = 0);
 /// CSV with a header line when names are present; values with 17 significant digits (round-trips).
 [[nodiscard]] std::string to_csv(const RuleTable& table);
 /// The rules of a rule base as a table.

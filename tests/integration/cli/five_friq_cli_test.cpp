@@ -1,0 +1,138 @@
+// `ethoarena five eval` with several observations and CSV output, the warning about fuzzylite
+// settings FIVE does not use, and the `ethoarena friq` hyperparameter and environment options, as a
+// user runs them (real processes). Expected values come from the FIVE formula (two_rules.fll:
+// y = x / 10) or from a separate single-observation run of the same binary.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ethoarena/testing/process.hpp"
+
+namespace ethoarena::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+class FiveFriqCli : public ::testing::Test {
+ protected:
+  Result Run(std::vector<std::string> args, const std::string& label = "cli") {
+    args.insert(args.begin(), Bin("ethoarena"));
+    Process p(args, {}, dir_.path(), label);
+    const auto status = p.wait(std::chrono::seconds(240));
+    EXPECT_TRUE(status.has_value()) << "ethoarena did not finish";
+    Result r;
+    if (status && status->exited) r.code = status->code;
+    r.out = p.out();
+    r.err = p.err();
+    return r;
+  }
+  static std::string Data(const std::string& relative) {
+    return std::string(ETHOARENA_TEST_DATA_DIR) + "/" + relative;
+  }
+  static std::vector<std::string> Lines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty()) lines.push_back(line);
+    return lines;
+  }
+  // CSV rows after the header as numbers ("nan" parses to NaN).
+  static std::vector<std::vector<double>> Rows(const std::string& text) {
+    std::vector<std::vector<double>> rows;
+    const auto lines = Lines(text);
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      std::vector<double> row;
+      std::istringstream in(lines[i]);
+      for (std::string f; std::getline(in, f, ',');)
+        row.push_back(std::stod(f));
+      rows.push_back(row);
+    }
+    return rows;
+  }
+  fs::path Out(const std::string& name) const { return dir_.path() / name; }
+  TempDir dir_;
+};
+
+TEST_F(FiveFriqCli, RepeatedObsGivesOneCsvRowEach) {
+  const Result r = Run({"five", "eval", "--rulebase", Data("cli/two_rules.fll"), "--obs", "2.5",
+                        "--obs", "5", "--obs", "7.5"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(Lines(r.out).at(0), "x,y");
+  const auto rows = Rows(r.out);
+  ASSERT_EQ(rows.size(), 3U);
+  for (std::size_t i = 0; i < 3; ++i) {
+    ASSERT_EQ(rows[i].size(), 2U);
+    EXPECT_EQ(rows[i][0], 2.5 * double(i + 1));
+    EXPECT_NEAR(rows[i][1], rows[i][0] / 10, 1e-12);
+  }
+}
+
+TEST_F(FiveFriqCli, ObsFileGivesCsvAndDontCares) {
+  const Result r = Run({"-q", "five", "eval", "--rulebase", Data("cli/two_rules.fll"),
+                        "--obs-file", Data("five/eval/two_rules_obs.csv")});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(Lines(r.out).at(0), "x,y");
+  const auto rows = Rows(r.out);
+  ASSERT_EQ(rows.size(), 3U);
+  EXPECT_NEAR(rows[0][1], 0.25, 1e-12);
+  EXPECT_NEAR(rows[1][1], 0.5, 1e-12);
+  // nan: no antecedent known, both rules hit exactly, the mean of 0 and 1.
+  EXPECT_TRUE(std::isnan(rows[2][0]));
+  EXPECT_EQ(rows[2][1], 0.5);
+  EXPECT_TRUE(r.err.empty()) << r.err;  // -q silences the settings warning
+}
+
+TEST_F(FiveFriqCli, ObsFileHeaderMayReorderTheInputs) {
+  const Result file = Run({"-q", "five", "eval", "--rulebase", Data("five/example.fll"),
+                           "--obs-file", Data("five/eval/example_obs_reordered.txt")});
+  ASSERT_EQ(file.code, 0) << file.err;
+  const Result obs = Run({"-q", "five", "eval", "--rulebase", Data("five/example.fll"), "--csv",
+                          "--obs", "3.3,0.25,1.2", "--obs", "0,0,nan"});
+  ASSERT_EQ(obs.code, 0) << obs.err;
+  ASSERT_EQ(Lines(obs.out).size(), 3U);
+  EXPECT_EQ(Lines(obs.out)[0], "distance,angle,speed,turn,throttle");
+  EXPECT_EQ(file.out, obs.out);
+}
+
+TEST_F(FiveFriqCli, BadObsFileNamesFileAndLine) {
+  const Result r = Run({"five", "eval", "--rulebase", Data("cli/two_rules.fll"), "--obs-file",
+                        Data("five/eval/bad_obs.csv")});
+  EXPECT_EQ(r.code, 65) << r.err;
+  EXPECT_NE(r.err.find("bad_obs.csv:3:1"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_F(FiveFriqCli, WrongObservationLengthIsAUsageError) {
+  const Result r = Run({"five", "eval", "--rulebase", Data("five/example.fll"), "--obs", "0.1",
+                        "--obs", "0.3"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("3 inputs"), std::string::npos) << r.err;
+}
+
+TEST_F(FiveFriqCli, WarnsAboutFuzzyliteSettingsFiveDoesNotUse) {
+  const Result r = Run({"five", "eval", "--rulebase", Data("five/example.fll"), "--obs",
+                        "3.3,0.25,nan"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* key : {"implication AlgebraicProduct", "activation General",
+                          "aggregation Maximum", "defuzzifier Centroid 200",
+                          "conjunction AlgebraicProduct"}) {
+    EXPECT_NE(r.err.find(key), std::string::npos) << key << " in " << r.err;
+  }
+  EXPECT_EQ(r.err.find("disjunction"), std::string::npos) << "'disjunction: none' is neutral";
+  EXPECT_NE(r.out.find("turn = "), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace ethoarena::testing
