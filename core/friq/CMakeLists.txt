@@ -11,6 +11,7 @@ add_library(ethoarena_friq
   src/rule_base.cpp
   src/q_function.cpp
   src/learner.cpp
+  src/hyperparameters.cpp
   src/reduction.cpp
   src/sarsa.cpp
   src/outputs.cpp)

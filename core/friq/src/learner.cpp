@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -116,10 +117,11 @@ void FriqLearner::weighted_update(std::span<const double> s, std::size_t a, doub
 }
 
 void FriqLearner::update(std::span<const double> s, std::size_t a, double r,
-                         std::span<const double> sp, std::size_t ap) {
+                         std::span<const double> sp, std::size_t ap, bool terminated) {
   const LearningParameters& p = problem_.parameters;
   const double q_now = model_.evaluate(s, problem_.action.values[a]);
-  const double q_p = model_.evaluate(sp, problem_.action.values[ap]);
+  const bool bootstrap = p.bootstrap_terminal || !terminated;
+  const double q_p = bootstrap ? model_.evaluate(sp, problem_.action.values[ap]) : 0.0;
   const double qdiff = p.alpha * (r + p.gamma * q_p - q_now);
   if (std::isnan(qdiff)) throw Error(ErrorCategory::kNumeric, "Q update is NaN (empty rule base?)");
   if (qdiff > p.qdiff_pos_boundary || qdiff < p.qdiff_neg_boundary) {
@@ -161,7 +163,7 @@ EpisodeRecord FriqLearner::run_episode(bool learn) {
     record.reward += step.reward;
     Observation sp = problem_.quantise(step.observation);
     const std::size_t ap = select_action(sp);
-    if (learn) update(s, a, step.reward, sp, ap);
+    if (learn) update(s, a, step.reward, sp, ap, step.terminated);
     s = std::move(sp);
     a = ap;
     if (step.terminated || step.truncated) break;
@@ -175,7 +177,10 @@ EpisodeRecord FriqLearner::run_episode(bool learn) {
   } else {
     record.max_q_change = std::nan("");
   }
-  if (learn && epsilon_ > 0) epsilon_ *= problem_.parameters.epsilon_decay;
+  if (learn && epsilon_ > 0) {
+    epsilon_ = std::max(epsilon_ * problem_.parameters.epsilon_decay,
+                        std::min(epsilon_, problem_.parameters.epsilon_min));
+  }
   return record;
 }
 
@@ -206,16 +211,16 @@ ConstructionResult FriqLearner::construct(
   return result;
 }
 
-EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules, QOptions q) {
-  const QModel model = make_q_model(problem, rules, q);
-  const auto env = problem.environment();
-  check_action_count(problem, *env);
+namespace {
+
+EvaluationResult greedy_episode(const Problem& problem, const QModel& model, Environment& env,
+                                std::uint64_t seed) {
   EvaluationResult result;
-  Observation s = env->reset(0).observation;
-  const std::int64_t first_action = env->action_space().start;
+  Observation s = env.reset(seed).observation;
+  const std::int64_t first_action = env.action_space().start;
   std::size_t a = model.best_action(s);
   for (;;) {
-    const StepResult step = env->step(first_action + static_cast<std::int64_t>(a));
+    const StepResult step = env.step(first_action + static_cast<std::int64_t>(a));
     ++result.steps;
     check_reward(step.reward, result.steps);
     result.reward += step.reward;
@@ -228,6 +233,40 @@ EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules, 
     }
   }
   return result;
+}
+
+}  // namespace
+
+EvaluationSummary evaluate_episodes(const Problem& problem, const RuleBase& rules,
+                                    std::size_t episodes, std::uint64_t first_seed, QOptions q) {
+  const QModel model = make_q_model(problem, rules, q);
+  const auto env = problem.environment();
+  check_action_count(problem, *env);
+  EvaluationSummary summary;
+  double sum = 0;
+  for (std::size_t e = 0; e < episodes; ++e) {
+    summary.episodes.push_back(greedy_episode(problem, model, *env, first_seed + e));
+    sum += summary.episodes.back().reward;
+  }
+  if (episodes == 0) return summary;
+  summary.mean_return = sum / double(episodes);
+  double ss = 0;
+  summary.min_return = summary.max_return = summary.episodes.front().reward;
+  for (const auto& r : summary.episodes) {
+    ss += (r.reward - summary.mean_return) * (r.reward - summary.mean_return);
+    summary.min_return = std::min(summary.min_return, r.reward);
+    summary.max_return = std::max(summary.max_return, r.reward);
+  }
+  summary.std_return = std::sqrt(ss / double(episodes));
+  return summary;
+}
+
+EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules, QOptions q,
+                                 std::uint64_t seed) {
+  const QModel model = make_q_model(problem, rules, q);
+  const auto env = problem.environment();
+  check_action_count(problem, *env);
+  return greedy_episode(problem, model, *env, seed);
 }
 
 }  // namespace ethoarena::friq

@@ -20,12 +20,25 @@ nlohmann::ordered_json parameters_json(const LearningParameters& p) {
   nlohmann::ordered_json j;
   j["alpha"] = p.alpha;
   j["gamma"] = p.gamma;
+  j["epsilon_decay"] = p.epsilon_decay;
+  j["epsilon_min"] = p.epsilon_min;
   j["qdiff_pos_boundary"] = p.qdiff_pos_boundary;
   j["qdiff_neg_boundary"] = p.qdiff_neg_boundary;
   j["qdiff_final_tolerance"] = p.qdiff_final_tolerance;
   j["reward_good_above"] = p.reward_good_above;
   j["max_steps"] = p.max_steps;
+  j["max_episodes"] = p.max_episodes;
+  j["bootstrap_terminal"] = p.bootstrap_terminal;
   return j;
+}
+
+// Legends sit in a fixed right margin of the chart (about 20 characters at 11 px), so series
+// labels are short; the panel titles say the rest.
+constexpr std::size_t kLegendChars = 20;
+
+std::string legend(std::string label) {
+  if (label.size() > kLegendChars) label.resize(kLegendChars);
+  return label;
 }
 
 svg::Panel panel(std::string title, std::string y_label, std::vector<double> x,
@@ -35,7 +48,7 @@ svg::Panel panel(std::string title, std::string y_label, std::vector<double> x,
   p.x_label = "episode";
   p.y_label = std::move(y_label);
   svg::Series s;
-  s.label = p.title;
+  s.label = legend(p.y_label);
   s.x = std::move(x);
   s.y = std::move(y);
   s.color = std::move(color);
@@ -44,8 +57,16 @@ svg::Panel panel(std::string title, std::string y_label, std::vector<double> x,
   return p;
 }
 
-svg::Chart learning_chart(const std::string& title, const std::vector<EpisodeRecord>& episodes,
-                          bool with_rules) {
+}  // namespace
+
+std::string steps_axis_label(const Problem& problem) {
+  return problem.success == Success::kReachGoal ? "steps to the goal" : "steps survived";
+}
+
+namespace {
+
+svg::Chart learning_chart(const std::string& title, const Problem& problem,
+                          const std::vector<EpisodeRecord>& episodes, bool with_rules) {
   std::vector<double> x, steps, reward, rules, added;
   std::size_t prev = episodes.empty() ? 0 : episodes.front().rules;
   for (const auto& e : episodes) {
@@ -58,12 +79,18 @@ svg::Chart learning_chart(const std::string& title, const std::vector<EpisodeRec
   }
   svg::Chart chart;
   chart.title = title;
-  chart.panels.push_back(panel("steps survived per episode", "steps", x, steps, "#2ca02c"));
+  const std::string steps_title =
+      problem.success == Success::kReachGoal
+          ? fmt::format("steps to reach the goal per episode ({} = time-out, goal not reached)",
+                        problem.parameters.max_steps)
+          : fmt::format("steps survived per episode (time limit {})", problem.parameters.max_steps);
+  chart.panels.push_back(panel(steps_title, steps_axis_label(problem), x, steps, "#2ca02c"));
   chart.panels.push_back(panel("cumulative reward per episode", "reward", x, reward, "#d62728"));
   if (with_rules) {
-    svg::Panel p = panel("number of rules", "rules", x, rules, "#1f77b4", true);
+    svg::Panel p = panel("number of rules, and rules added in each episode", "rules", x, rules,
+                         "#1f77b4", true);
     svg::Series s;
-    s.label = "rules added in the episode";
+    s.label = "rules added";
     s.x = x;
     s.y = added;
     s.color = "magenta";
@@ -94,7 +121,8 @@ std::string format_evaluations_csv(const std::vector<ReductionEvaluation>& evalu
 
 void write_training_outputs(const std::filesystem::path& dir, const Problem& problem,
                             const LearnerOptions& options, const ConstructionResult& result,
-                            const EvaluationResult& evaluation, const OutputPolicy& policy) {
+                            const EvaluationResult& evaluation, const OutputPolicy& policy,
+                            const TrainingRecord& record) {
   StagedOutputDir out(dir, policy);
   write_file_atomically(out.path("episodes.csv"), format_episodes_csv(result.episodes));
   write_file_atomically(out.path("rulebase.csv"), format_rule_base_csv(result.rules, problem));
@@ -120,9 +148,22 @@ void write_training_outputs(const std::filesystem::path& dir, const Problem& pro
   j["update"] = options.update == UpdateForm::kReference ? "reference" : "gradient";
   j["weight_threshold"] = options.weight_threshold;
   j["exclude_newest_rule"] = options.exclude_newest_rule;
+  j["max_episodes"] = options.max_episodes.value_or(problem.parameters.max_episodes);
+  j["stop_on_convergence"] = options.stop_on_convergence;
   j["parameters"] = parameters_json(problem.parameters);
+  j["problem_file"] = record.problem_file.empty() ? nlohmann::ordered_json(nullptr)
+                                                  : nlohmann::ordered_json(record.problem_file);
+  if (record.evaluation) {
+    const EvaluationSummary& e = *record.evaluation;
+    j["evaluation"] = {{"episodes", e.episodes.size()},
+                       {"first_seed", record.evaluation_first_seed},
+                       {"mean_return", number_or_null(e.mean_return)},
+                       {"std_return", number_or_null(e.std_return)},
+                       {"min_return", number_or_null(e.min_return)},
+                       {"max_return", number_or_null(e.max_return)}};
+  }
   write_file_atomically(out.path("summary.json"), j.dump(2) + "\n");
-  svg::write_chart(learning_chart("FRIQ-learning: " + problem.title, result.episodes, true),
+  svg::write_chart(learning_chart("FRIQ-learning: " + problem.title, problem, result.episodes, true),
                    out.path("learning.svg"));
   out.commit();
 }
@@ -156,7 +197,8 @@ void write_reduction_outputs(const std::filesystem::path& dir, const Problem& pr
   }
   svg::Chart chart;
   chart.title = "Decremental reduction (" + strategy + "): " + problem.title;
-  chart.panels.push_back(panel("steps survived per evaluation", "steps", x, steps, "#2ca02c"));
+  chart.panels.push_back(panel(steps_axis_label(problem) + " per evaluation",
+                               steps_axis_label(problem), x, steps, "#2ca02c"));
   chart.panels.push_back(panel("cumulative reward per evaluation", "reward", x, reward, "#d62728"));
   chart.panels.push_back(panel("rules kept", "rules", x, rules, "#1f77b4", true));
   for (auto& p : chart.panels)
@@ -178,13 +220,17 @@ void write_baseline_outputs(const std::filesystem::path& dir, const Problem& pro
   j["episodes"] = result.episodes.size();
   j["first_success"] = result.first_success ? nlohmann::ordered_json(*result.first_success)
                                             : nlohmann::ordered_json(nullptr);
+  j["success"] = problem.success == Success::kReachGoal
+                     ? "goal reached (an episode that lasts max_steps timed out)"
+                     : "lasted max_steps";
   j["alpha"] = options.alpha;
   j["gamma"] = options.gamma;
   j["epsilon"] = options.epsilon;
   j["seed"] = options.seed;
   write_file_atomically(out.path("summary.json"), j.dump(2) + "\n");
-  svg::write_chart(learning_chart("Discrete SARSA: " + problem.title, result.episodes, false),
-                   out.path("learning.svg"));
+  svg::write_chart(
+      learning_chart("Discrete SARSA: " + problem.title, problem, result.episodes, false),
+      out.path("learning.svg"));
   out.commit();
 }
 

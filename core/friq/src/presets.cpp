@@ -214,6 +214,9 @@ Problem cartpole_v1() {
   p.parameters.qdiff_pos_boundary = 0.5;
   p.parameters.qdiff_neg_boundary = -0.5;
   p.parameters.qdiff_final_tolerance = 5.0;
+  // Gymnasium's +1 on every step, the failing one included, gives no failure signal unless the
+  // target of a terminating step is r alone (docs/friq.md, "CartPole-v1").
+  p.parameters.bootstrap_terminal = false;
   return p;
 }
 
@@ -240,6 +243,7 @@ Problem mountaincar() {
   };
   p.action = framework_actions("force to apply", {"LEFT", "STOPPED", "RIGHT"});
   p.quantise = nearest_grid_quantiser(p.states);
+  p.success = Success::kReachGoal;
   p.parameters = {.alpha = 0.5,
                   .gamma = 1.0,
                   .epsilon = 0.01,
@@ -268,6 +272,7 @@ Problem acrobot() {
   };
   p.action = framework_actions("torque", {"NEG", "ZERO", "POS"});
   p.quantise = nearest_grid_quantiser(p.states);
+  p.success = Success::kReachGoal;
   p.parameters = {.alpha = 0.5,
                   .gamma = 1.0,
                   .epsilon = 0.001,

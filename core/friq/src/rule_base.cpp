@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/five/rule_table.hpp"
 #include "ethoarena/friq/problem.hpp"
 
@@ -93,7 +94,7 @@ RuleBase load_rule_base(const std::string& path, const Problem& problem) {
 }
 
 std::string format_rule_base_csv(const RuleBase& rules, const Problem& problem) {
-  std::string out;
+  std::string out = "# environment: " + problem.name + "\n";
   for (std::size_t d = 0; d < problem.antecedent_count(); ++d)
     out += problem.dimension(d).name + ",";
   out += "q\n";
@@ -138,6 +139,31 @@ std::string format_rule_base_human(const RuleBase& rules, const Problem& problem
     out += fmt::format(" {:>12.2f}\n", rules.q(k));
   }
   return out;
+}
+
+std::optional<std::string> rule_base_environment(std::string_view text) {
+  constexpr std::string_view kKey = "# environment:";
+  std::size_t pos = 0;
+  for (int line = 0; line < 100 && pos < text.size(); ++line) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    std::string_view l = text.substr(pos, end - pos);
+    pos = end + 1;
+    while (!l.empty() && (l.back() == '\r' || l.back() == ' ' || l.back() == '\t'))
+      l.remove_suffix(1);
+    if (l.empty()) continue;
+    if (l.front() != '#') break;  // only the leading comment block
+    if (l.substr(0, kKey.size()) == kKey) {
+      std::string_view id = l.substr(kKey.size());
+      while (!id.empty() && (id.front() == ' ' || id.front() == '\t'))
+        id.remove_prefix(1);
+      if (!id.empty() && id.size() <= 128) return std::string(id);
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> rule_base_environment_of(const std::string& path) {
+  return rule_base_environment(read_file(path, std::uintmax_t{1} << 30));
 }
 
 }  // namespace ethoarena::friq

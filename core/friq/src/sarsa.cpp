@@ -115,6 +115,7 @@ SarsaResult run_discrete_sarsa(const Problem& problem, const SarsaOptions& optio
     std::size_t s = list.index(x);
     std::size_t a = select(s);
     bool truncated = false;
+    bool terminated = false;
     for (;;) {
       const StepResult step = env->step(first_action + static_cast<std::int64_t>(a));
       ++record.steps;
@@ -129,12 +130,15 @@ SarsaResult run_discrete_sarsa(const Problem& problem, const SarsaOptions& optio
       a = ap;
       if (step.terminated || step.truncated) {
         truncated = step.truncated;
+        terminated = step.terminated;
         break;
       }
     }
     result.episodes.push_back(record);
     if (epsilon > 0) epsilon *= problem.parameters.epsilon_decay;
-    if (truncated && !result.first_success) {
+    const bool success =
+        problem.success == Success::kReachGoal ? terminated : truncated;
+    if (success && !result.first_success) {
       result.first_success = episode;
       if (options.stop_at_first_success) break;
     }

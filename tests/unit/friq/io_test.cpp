@@ -28,8 +28,14 @@ TEST(FriqRuleBaseIo, CsvRoundTripsExactly) {
   const Problem problem = make_problem("cartpole");
   const RuleBase golden = load_rule_base(testing::data_path("cartpole_58ep_rulebase.txt"), 5);
   const std::string csv = format_rule_base_csv(golden, problem);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "s1,s2,s3,s4,a,q");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "# environment: cartpole");
+  const std::string second = csv.substr(csv.find('\n') + 1);
+  EXPECT_EQ(second.substr(0, second.find('\n')), "s1,s2,s3,s4,a,q");
   EXPECT_EQ(parse_rule_base(csv, 5), golden);
+  EXPECT_EQ(rule_base_environment(csv), "cartpole");
+  // The reference's text files record no environment.
+  EXPECT_EQ(rule_base_environment(format_rule_base_text(golden)), std::nullopt);
+  EXPECT_EQ(rule_base_environment("s1,q\n# environment: acrobot\n1,2\n"), std::nullopt);
   EXPECT_EQ(parse_rule_base(format_rule_base_text(golden), 5), golden);
 }
 
@@ -177,4 +183,42 @@ TEST(FriqQModel, BadArgumentsAreValidationErrors) {
 }
 
 }  // namespace
+
+// learning.svg: the axes say what the steps are (a time-out on goal tasks, not "survived"), and no
+// legend label is longer than the legend margin holds (about 20 characters at 11 px).
+TEST(FriqOutputs, LearningChartLabelsFitAndNameTheTask) {
+  for (const char* id : {"cartpole", "mountaincar"}) {
+    const Problem problem = make_problem(id);
+    LearnerOptions options;
+    options.max_episodes = 2;
+    options.stop_on_convergence = false;
+    FriqLearner learner(problem, options);
+    const ConstructionResult run = learner.construct();
+    const auto dir = std::filesystem::temp_directory_path() /
+                     (std::string("friq_svg_") + id + std::to_string(::getpid()));
+    write_training_outputs(dir, problem, options, run, evaluate_greedy(problem, run.rules));
+    const std::string svg = read_file(dir / "learning.svg");
+    const bool goal = std::string(id) == "mountaincar";
+    EXPECT_EQ(svg.find("steps survived") != std::string::npos, !goal) << id;
+    EXPECT_EQ(svg.find("steps to the goal") != std::string::npos, goal) << id;
+    if (goal) EXPECT_NE(svg.find("1000 = time-out"), std::string::npos);
+    // Legends and axis labels are the texts drawn at font-size 11; each must fit the margin.
+    std::size_t pos = 0;
+    int legends = 0;
+    while ((pos = svg.find("font-size=\"11\"", pos)) != std::string::npos) {
+      const auto open = svg.find('>', pos);
+      const auto close = svg.find("</text>", open);
+      const std::string text = svg.substr(open + 1, close - open - 1);
+      pos = close;
+      EXPECT_LE(text.size(), 20U) << id << ": '" << text << "'";
+      ++legends;
+    }
+    EXPECT_GE(legends, 4) << svg.substr(0, 400);
+    const std::string summary = read_file(dir / "summary.json");
+    EXPECT_NE(summary.find("\"bootstrap_terminal\": true"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"epsilon_decay\""), std::string::npos) << summary;
+    std::filesystem::remove_all(dir);
+  }
+}
+
 }  // namespace ethoarena::friq

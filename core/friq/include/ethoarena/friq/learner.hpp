@@ -91,7 +91,7 @@ class FriqLearner {
  private:
   std::size_t select_action(std::span<const double> state);
   void update(std::span<const double> s, std::size_t a, double r, std::span<const double> sp,
-              std::size_t ap);
+              std::size_t ap, bool terminated);
   void weighted_update(std::span<const double> s, std::size_t a, double q_now, double qdiff);
 
   Problem problem_;
@@ -108,8 +108,21 @@ class FriqLearner {
   std::vector<double> point_;
 };
 
-/// One greedy episode (learning off) with a frozen rule base.
+/// One greedy episode (learning off) with a frozen rule base, the environment reset with `seed`
+/// (the default 0 is the reference's single evaluation run).
 [[nodiscard]] EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules,
-                                               QOptions q = {});
+                                               QOptions q = {}, std::uint64_t seed = 0);
+
+/// Greedy episodes with seeds first_seed, first_seed + 1, … (Gymnasium-style evaluation).
+struct EvaluationSummary {
+  std::vector<EvaluationResult> episodes;
+  double mean_return = 0.0;
+  double std_return = 0.0;  ///< population standard deviation
+  double min_return = 0.0;
+  double max_return = 0.0;
+};
+[[nodiscard]] EvaluationSummary evaluate_episodes(const Problem& problem, const RuleBase& rules,
+                                                  std::size_t episodes, std::uint64_t first_seed,
+                                                  QOptions q = {});
 
 }  // namespace ethoarena::friq

@@ -10,7 +10,9 @@
 /// Every number is formatted deterministically (%.17g or fixed decimals), so the same run gives the
 /// same bytes.
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "ethoarena/common/staged_output.hpp"
@@ -24,11 +26,23 @@ namespace ethoarena::friq {
 [[nodiscard]] std::string format_evaluations_csv(
     const std::vector<ReductionEvaluation>& evaluations);
 
+/// What a training run records beyond the run itself (summary.json).
+struct TrainingRecord {
+  std::string problem_file;                   ///< --problem, empty if none
+  std::optional<EvaluationSummary> evaluation;  ///< --eval-episodes
+  std::uint64_t evaluation_first_seed = 0;
+};
+
+/// The y-axis wording of steps per episode: "steps survived" for balancing tasks, "steps to the
+/// goal" (a time-out at max_steps) for goal tasks (Problem::success).
+[[nodiscard]] std::string steps_axis_label(const Problem& problem);
+
 /// Writes a training run into `dir` (staged; replaces an existing directory on success where
 /// `policy` allows it: ethoarena/common/staged_output.hpp).
 void write_training_outputs(const std::filesystem::path& dir, const Problem& problem,
                             const LearnerOptions& options, const ConstructionResult& result,
-                            const EvaluationResult& evaluation, const OutputPolicy& policy = {});
+                            const EvaluationResult& evaluation, const OutputPolicy& policy = {},
+                            const TrainingRecord& record = {});
 void write_reduction_outputs(const std::filesystem::path& dir, const Problem& problem,
                              const std::string& strategy, const ReductionOptions& options,
                              const ReductionResult& result, const OutputPolicy& policy = {});

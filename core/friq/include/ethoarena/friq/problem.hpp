@@ -33,8 +33,10 @@ struct Dimension {
 struct LearningParameters {
   double alpha = 0.3;
   double gamma = 1.0;
-  double epsilon = 0.001;              ///< exploration probability (when exploration is on)
+  double epsilon = 0.001;              ///< the preset's suggested exploration probability
+                                       ///< (informative; LearnerOptions::epsilon is what runs)
   double epsilon_decay = 0.99;         ///< multiplied into epsilon after each construction episode
+  double epsilon_min = 0.0;            ///< the decay stops at this exploration probability
   double qdiff_pos_boundary = 1.0;     ///< insert a rule when Qdiff > this …
   double qdiff_neg_boundary = -200.0;  ///< … or Qdiff < this
   double qdiff_final_tolerance = 250.0;  ///< stop needs max |q change| in an episode below this
@@ -42,6 +44,10 @@ struct LearningParameters {
                                          ///< registry's reward_threshold)
   std::size_t max_steps = 1000;          ///< the registry's max_episode_steps
   std::size_t max_episodes = 2000;
+  /// On a terminating step (not a time-limit truncation) the reference still adds
+  /// gamma * Q(s', a') of the failure state (true). false uses the Q-learning target r alone,
+  /// which a +1-per-step reward such as Gymnasium's CartPole-v1 needs (docs/friq.md).
+  bool bootstrap_terminal = true;
 };
 
 /// A problem's own state table for the discrete SARSA baseline (sarsa.hpp), when it has one.
@@ -55,6 +61,13 @@ struct TableBaseline {
 /// Maps a raw observation to the point the rule base sees.
 using Quantiser = std::function<Observation(const Observation&)>;
 
+/// What a successful episode is, for reports and the SARSA baseline's "first success".
+enum class Success {
+  kSurviveTimeLimit,  ///< balancing tasks: the episode lasts until the time limit (truncated)
+  kReachGoal,         ///< goal tasks (mountain car, acrobot): the episode terminates at the goal;
+                      ///< reaching the time limit is a time-out, a failure
+};
+
 struct Problem {
   std::string name;
   std::string title;
@@ -63,6 +76,7 @@ struct Problem {
   Dimension action;  ///< values = the environment's action values
   Quantiser quantise;
   LearningParameters parameters;
+  Success success = Success::kSurviveTimeLimit;
   /// Empty: the baseline uses the FRIQ grids and make_environment.
   std::optional<TableBaseline> table_baseline;
 

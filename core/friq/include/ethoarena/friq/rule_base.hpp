@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <span>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -60,8 +61,14 @@ class RuleBase {
                                        const std::string& file_name = "<rule base>");
 [[nodiscard]] RuleBase load_rule_base(const std::string& path, const Problem& problem);
 
-/// CSV with a header of column names (`s1,s2,…,q`), full precision (%.17g): parses back exactly.
+/// CSV with a first comment line `# environment: ID` (the problem's registry id; readers skip
+/// comments), a header of column names (`s1,s2,…,q`), full precision (%.17g): parses back exactly.
 [[nodiscard]] std::string format_rule_base_csv(const RuleBase& rules, const Problem& problem);
+/// The environment id a rule-base file records (`# environment: ID` among its leading comment
+/// lines), or empty when it records none (e.g. the reference's text files).
+[[nodiscard]] std::optional<std::string> rule_base_environment(std::string_view text);
+/// The same for a file (kIo if it cannot be read).
+[[nodiscard]] std::optional<std::string> rule_base_environment_of(const std::string& path);
 /// Space-separated, 18 decimals, like the reference's golden file.
 [[nodiscard]] std::string format_rule_base_text(const RuleBase& rules);
 /// Human-readable table with linguistic labels, as dissertation Tables 1-5:

@@ -23,7 +23,7 @@ struct SarsaOptions {
   double epsilon = 0.0;  ///< Martin's demo uses 0.001 (decaying by 0.99); 0 = greedy
   std::size_t max_episodes = 2000;
   std::uint64_t seed = 0;
-  bool stop_at_first_success = true;  ///< stop after the first episode reaching max_steps
+  bool stop_at_first_success = true;  ///< stop after the first successful episode (below)
   /// Problems with a TableBaseline: Martin's start (cart-pole [0, 0, 0, 0.01]) or FRIQ's
   /// ([1, 0, 0, 0]).
   bool martin_start = true;
@@ -31,7 +31,9 @@ struct SarsaOptions {
 
 struct SarsaResult {
   std::vector<EpisodeRecord> episodes;       ///< `rules` holds the table size (states x actions)
-  std::optional<std::size_t> first_success;  ///< 1-based episode of the first max_steps episode
+  /// 1-based episode of the first success: for Success::kSurviveTimeLimit the first episode that
+  /// lasts max_steps, for Success::kReachGoal the first that reaches the goal (terminates).
+  std::optional<std::size_t> first_success;
   std::size_t states = 0;
   std::size_t actions = 0;
   std::vector<double> q;  ///< states x actions, row-major
