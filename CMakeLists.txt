@@ -20,6 +20,14 @@ option(ETHOARENA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(ETHOARENA_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(ETHOARENA_BENCH "Build benchmarks" ON)
 option(ETHOARENA_TESTS "Build tests" ON)
+# The Python package (python/, docs/python.md); off in sanitizer builds (an ASan extension module
+# would need the runtime preloaded into python3) and core-only builds.
+if(ETHOARENA_SANITIZE OR ETHOARENA_CORE_ONLY)
+  set(ETHOARENA_PYTHON_DEFAULT OFF)
+else()
+  set(ETHOARENA_PYTHON_DEFAULT ON)
+endif()
+option(ETHOARENA_PYTHON "Build the Python package (pybind11)" ${ETHOARENA_PYTHON_DEFAULT})
 set(ETHOARENA_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs under ctest")
 
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>
@@ -46,6 +54,9 @@ endif()
 add_subdirectory(idl)
 add_subdirectory(core)
 add_subdirectory(components)  # core-only: just its DDS-free libraries (components/CMakeLists.txt)
+if(ETHOARENA_PYTHON)
+  add_subdirectory(python)
+endif()
 if(ETHOARENA_TESTS)
   add_subdirectory(tests)
 endif()

@@ -61,7 +61,7 @@ const std::vector<std::string>& hyperparameter_names() {
       "alpha",           "gamma",          "epsilon",       "epsilon_decay",
       "epsilon_min",     "pos_boundary",   "neg_boundary",  "final_tolerance",
       "reward_threshold", "max_steps",     "max_episodes",  "bootstrap_terminal",
-      "seed",            "weight_threshold", "update"};
+      "seed",            "weight_threshold", "update",       "initial_q"};
   return names;
 }
 
@@ -93,6 +93,8 @@ void set_hyperparameter(LearningParameters& p, LearnerOptions& o, std::string_vi
     o.max_episodes.reset();
   } else if (key == "bootstrap_terminal") {
     p.bootstrap_terminal = boolean(key, value);
+  } else if (key == "initial_q") {
+    p.initial_q = number(key, value);
   } else if (key == "seed") {
     std::uint64_t v = 0;
     const auto* end = value.data() + value.size();

@@ -47,7 +47,7 @@ RuleBase initial_rule_base(const Problem& problem) {
       const bool high = ((code >> (dims - 1 - d)) & 1U) != 0;
       row[d] = high ? values.back() : values.front();
     }
-    rules.append(row, 0.0);
+    rules.append(row, problem.parameters.initial_q);
   }
   return rules;
 }

@@ -29,6 +29,7 @@ nlohmann::ordered_json parameters_json(const LearningParameters& p) {
   j["max_steps"] = p.max_steps;
   j["max_episodes"] = p.max_episodes;
   j["bootstrap_terminal"] = p.bootstrap_terminal;
+  j["initial_q"] = p.initial_q;
   return j;
 }
 

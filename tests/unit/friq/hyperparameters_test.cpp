@@ -34,7 +34,8 @@ TEST(FriqHyperparameters, EveryKeyReachesItsField) {
       "bootstrap_terminal false\n"
       "seed 42\n"
       "weight_threshold 0.02\n"
-      "update gradient\n",
+      "update gradient\n"
+      "initial_q 100\n",
       "p.txt", p, o);
   EXPECT_EQ(p.alpha, 0.25);
   EXPECT_EQ(p.gamma, 0.95);
@@ -51,7 +52,8 @@ TEST(FriqHyperparameters, EveryKeyReachesItsField) {
   EXPECT_EQ(o.seed, 42U);
   EXPECT_EQ(o.weight_threshold, 0.02);
   EXPECT_EQ(o.update, UpdateForm::kGradient);
-  EXPECT_EQ(hyperparameter_names().size(), 15U);
+  EXPECT_EQ(p.initial_q, 100.0);
+  EXPECT_EQ(hyperparameter_names().size(), 16U);
 }
 
 TEST(FriqHyperparameters, BadValuesAndUnknownKeysAreNamed) {

@@ -11,6 +11,7 @@
 ///   max_steps                         episode limit (TimeLimit)
 ///   max_episodes                      episode cap of a construction run
 ///   bootstrap_terminal                true (the reference) or false (target r on termination)
+///   initial_q                         q of the initial corner rules (the reference: 0)
 ///   seed, weight_threshold, update (reference | gradient)
 /// Errors throw ethoarena::Error: kValidation naming the key and the accepted values; from a file
 /// kParse/kValidation with file:line:col.

@@ -62,7 +62,7 @@ struct EvaluationResult {
   bool truncated = false;
 };
 
-/// The 2^(N+1) corner rules, q = 0, first antecedent the most significant bit (bit 0 = the min of
+/// The 2^(N+1) corner rules, q = parameters.initial_q (0 in the reference), first antecedent the most significant bit (bit 0 = the min of
 /// that dimension's grid, bit 1 = the max), as dissertation Table 3.
 [[nodiscard]] RuleBase initial_rule_base(const Problem& problem);
 

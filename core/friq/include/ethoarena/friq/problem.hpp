@@ -48,6 +48,10 @@ struct LearningParameters {
   /// gamma * Q(s', a') of the failure state (true). false uses the Q-learning target r alone,
   /// which a +1-per-step reward such as Gymnasium's CartPole-v1 needs (docs/friq.md).
   bool bootstrap_terminal = true;
+  /// q of the 2^(N+1) corner rules the construction starts from (the reference: 0). An
+  /// optimistic value (e.g. the largest return, 1/(1 - gamma) for +1 per step) makes greedy
+  /// action selection try every action (docs/friq.md, "CartPole-v1").
+  double initial_q = 0.0;
 };
 
 /// A problem's own state table for the discrete SARSA baseline (sarsa.hpp), when it has one.
