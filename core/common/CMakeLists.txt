@@ -4,6 +4,7 @@ add_library(ethoarena_common
   src/staged_output.cpp
   src/printable.cpp)
 add_library(ethoarena::common ALIAS ethoarena_common)
-target_include_directories(ethoarena_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ethoarena_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ethoarena_common PUBLIC fmt::fmt)
 target_compile_definitions(ethoarena_common PUBLIC ETHOARENA_VERSION="${PROJECT_VERSION}")

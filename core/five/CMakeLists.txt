@@ -15,7 +15,8 @@ add_library(ethoarena_five
   src/plot.cpp
   src/bench.cpp)
 add_library(ethoarena::five ALIAS ethoarena_five)
-target_include_directories(ethoarena_five PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ethoarena_five PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ethoarena_five PUBLIC ethoarena_common)
 # sqrt without errno lets the compiler vectorise the distance kernels; results are unchanged for the
 # non-negative arguments the kernels pass. The hot kernels (include/ethoarena/five/kernels.hpp) are

@@ -16,7 +16,8 @@ add_library(ethoarena_friq
   src/sarsa.cpp
   src/outputs.cpp)
 add_library(ethoarena::friq ALIAS ethoarena_friq)
-target_include_directories(ethoarena_friq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ethoarena_friq PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # friq::QModel (src/q_model.cpp) is built on FIVE's public kernels and compiled with their flags so
 # its sums stay bit-identical to FIVE's reference path.
 set_source_files_properties(src/q_model.cpp PROPERTIES COMPILE_OPTIONS "${ETHOARENA_FIVE_KERNEL_FLAGS}")
