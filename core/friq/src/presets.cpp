@@ -210,13 +210,23 @@ Problem cartpole_v1() {
               0.5,
               five::colon(-4.0, 0.008, 4.0),
               {"LEFT", "RIGHT"}};
+  // The angular velocity as five values (-1, -0.5, 0, 0.5, 1 rad/s) instead of its sign: with the
+  // sign alone the greedy policies of the set-up below lasted 500 steps in at most 88 % of the
+  // evaluation episodes (docs/friq.md, "CartPole-v1").
+  Dimension& s4 = p.states[3];
+  s4.values = {-1.0, -0.5, 0.0, 0.5, 1.0};
+  s4.insertion_epsilon = 0.5;  // above half the gap: new rules sit on the grid
+  s4.labels = {"N2", "N1", "Z", "P1", "P2"};
+  p.quantise = quantise_cartpole_v1;
   p.parameters.gamma = 0.99;
   p.parameters.qdiff_pos_boundary = 0.5;
   p.parameters.qdiff_neg_boundary = -0.5;
   p.parameters.qdiff_final_tolerance = 5.0;
   // Gymnasium's +1 on every step, the failing one included, gives no failure signal unless the
-  // target of a terminating step is r alone (docs/friq.md, "CartPole-v1").
+  // target of a terminating step is r alone; and with q = 0 everywhere the greedy learner repeats
+  // its first action (its Q only grows), so the corners start at the largest return 1/(1 - gamma).
   p.parameters.bootstrap_terminal = false;
+  p.parameters.initial_q = 100.0;
   return p;
 }
 
@@ -295,6 +305,12 @@ Observation quantise_cartpole_friq(const Observation& raw) {
   if (s[2] > twelve) s[2] = twelve;
   if (s[2] < -twelve) s[2] = -twelve;
   s[3] = std::clamp(sign(raw[3]), -1.0, 1.0);
+  return s;
+}
+
+Observation quantise_cartpole_v1(const Observation& raw) {
+  Observation s = quantise_cartpole_friq(raw);
+  s[3] = std::clamp(std::round(raw[3] / 0.5) * 0.5, -1.0, 1.0);
   return s;
 }
 

@@ -57,5 +57,8 @@ namespace ethoarena::friq::presets {
 /// FRIQ's cart-pole quantiser (docs/friq.md): sign(x), round(x_dot) clipped to [-1, 1],
 /// floor(theta / 3 deg) * 3 deg clipped to +-12 deg, sign(theta_dot).
 [[nodiscard]] Observation quantise_cartpole_friq(const Observation& raw);
+/// The CartPole-v1 quantiser (docs/friq.md, "CartPole-v1"): FRIQ's, except theta_dot rounded to
+/// a multiple of 0.5 rad/s clipped to [-1, 1] (five values instead of its sign).
+[[nodiscard]] Observation quantise_cartpole_v1(const Observation& raw);
 
 }  // namespace ethoarena::friq::presets
