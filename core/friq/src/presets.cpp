@@ -211,8 +211,8 @@ Problem cartpole_v1() {
               five::colon(-4.0, 0.008, 4.0),
               {"LEFT", "RIGHT"}};
   // The angular velocity as five values (-1, -0.5, 0, 0.5, 1 rad/s) instead of its sign: with the
-  // sign alone the greedy policies of the set-up below lasted 500 steps in at most 88 % of the
-  // evaluation episodes (docs/friq.md, "CartPole-v1").
+  // sign alone the best base of the set-up below reached a mean return of 456 over 100 evaluation
+  // episodes, below Gymnasium's 475 (docs/friq.md, "CartPole-v1").
   Dimension& s4 = p.states[3];
   s4.values = {-1.0, -0.5, 0.0, 0.5, 1.0};
   s4.insertion_epsilon = 0.5;  // above half the gap: new rules sit on the grid

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -132,6 +133,88 @@ TEST_F(FiveFriqCli, WarnsAboutFuzzyliteSettingsFiveDoesNotUse) {
   }
   EXPECT_EQ(r.err.find("disjunction"), std::string::npos) << "'disjunction: none' is neutral";
   EXPECT_NE(r.out.find("turn = "), std::string::npos) << r.out;
+}
+
+
+TEST_F(FiveFriqCli, FriqTrainRecordsEveryHyperparameter) {
+  // The command line wins over the problem file (alpha), the file sets what the line does not.
+  const Result r = Run({"-q", "friq", "train", "cartpole", "--out", Out("cp").string(),
+                        "--episodes", "2", "--no-stop", "--problem",
+                        Data("friq/problem_example.txt"), "--alpha", "0.2", "--gamma", "0.9",
+                        "--epsilon", "0.1", "--epsilon-decay", "0.5", "--bootstrap-terminal",
+                        "false", "--max-steps", "300", "--eval-episodes", "3"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(Out("cp") / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  const auto& p = j.at("parameters");
+  EXPECT_EQ(p.at("alpha"), 0.2);
+  EXPECT_EQ(p.at("gamma"), 0.9);
+  EXPECT_EQ(p.at("qdiff_pos_boundary"), 2.0);
+  EXPECT_EQ(p.at("epsilon_decay"), 0.5);
+  EXPECT_EQ(p.at("bootstrap_terminal"), false);
+  EXPECT_EQ(p.at("max_steps"), 300);
+  EXPECT_EQ(j.at("epsilon"), 0.1);
+  EXPECT_EQ(j.at("problem_file"), Data("friq/problem_example.txt"));
+  EXPECT_EQ(j.at("evaluation").at("episodes"), 3);
+}
+
+TEST_F(FiveFriqCli, FriqProblemFileErrorNamesFileAndLine) {
+  const Result r = Run({"friq", "train", "cartpole", "--out", Out("bad").string(), "--problem",
+                        Data("friq/problem_bad.txt")});
+  EXPECT_EQ(r.code, 65) << r.err;
+  EXPECT_NE(r.err.find("problem_bad.txt:2:1"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Out("bad")));
+}
+
+TEST_F(FiveFriqCli, FriqReduceNeedsTheEnvironment) {
+  // The reference's text file records no environment: reduce must not guess cart-pole.
+  const Result r = Run({"friq", "reduce", "--rulebase", Data("friq/cartpole_58ep_rulebase.txt"),
+                        "--out", Out("red").string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--env"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Out("red")));
+  // A base that records another environment than --env is bad input.
+  const Result other = Run({"friq", "reduce", "--rulebase",
+                            Data("friq/cartpole_v1_311ep_rulebase.csv"), "--env", "cartpole",
+                            "--out", Out("red").string()});
+  EXPECT_EQ(other.code, 65) << other.err;
+  EXPECT_NE(other.err.find("records environment 'cartpole-v1'"), std::string::npos) << other.err;
+}
+
+TEST_F(FiveFriqCli, FriqTakesTheEnvironmentFromTheRuleBase) {
+  // rulebase.csv of `friq train` starts with '# environment: ID'; eval and reduce read it.
+  const Result train = Run({"-q", "friq", "train", "cartpole", "--out", Out("cp").string()});
+  ASSERT_EQ(train.code, 0) << train.err;
+  const Result reduce = Run({"-q", "friq", "reduce", "--rulebase",
+                             (Out("cp") / "rulebase.csv").string(), "--out",
+                             Out("strict").string()});
+  ASSERT_EQ(reduce.code, 0) << reduce.err;
+  std::ifstream in(Out("strict") / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("environment"), "cartpole");
+  EXPECT_EQ(j.at("rules"), 7);  // the reference reduction of the 58-episode base (docs/friq.md)
+  const Result eval = Run({"friq", "eval", "--rulebase",
+                           Data("friq/cartpole_v1_311ep_rulebase.csv"), "--episodes", "100"});
+  ASSERT_EQ(eval.code, 0) << eval.err;
+  EXPECT_NE(eval.out.find("cartpole-v1: 298 rules, 100 episodes"), std::string::npos) << eval.out;
+  EXPECT_NE(eval.out.find("mean return 500.00"), std::string::npos) << eval.out;
+}
+
+TEST_F(FiveFriqCli, SarsaBaselineOnAGoalTaskSpeaksOfTheGoal) {
+  const Result timeout = Run({"friq", "baseline", "sarsa", "mountaincar", "--episodes", "2"});
+  EXPECT_EQ(timeout.code, 1) << timeout.err;
+  EXPECT_NE(timeout.out.find("never reached the goal in 2 episodes"), std::string::npos)
+      << timeout.out;
+  EXPECT_NE(timeout.out.find("time out at 1000 steps"), std::string::npos) << timeout.out;
+  const Result goal = Run({"friq", "baseline", "sarsa", "mountaincar", "--out",
+                           Out("sarsa").string()});
+  ASSERT_EQ(goal.code, 0) << goal.err;
+  EXPECT_NE(goal.out.find("first reached the goal at episode"), std::string::npos) << goal.out;
+  EXPECT_EQ(goal.out.find("1000 steps"), std::string::npos) << goal.out;
+  std::ifstream svg(Out("sarsa") / "learning.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("steps to the goal"), std::string::npos);
+  EXPECT_EQ(text.find("steps survived"), std::string::npos);
 }
 
 }  // namespace
