@@ -84,8 +84,8 @@ void run_train(const TrainArgs& args, Context& context) {
   TrainingRecord record;
   record.problem_file = args.problem_file;
   if (args.eval_episodes > 0) {
-    record.evaluation = evaluate_episodes(problem, result.rules, args.eval_episodes,
-                                          kEvaluationSeed, options.q);
+    record.evaluation =
+        evaluate_episodes(problem, result.rules, args.eval_episodes, kEvaluationSeed, options.q);
     record.evaluation_first_seed = kEvaluationSeed;
   }
   write_training_outputs(args.out, problem, options, result, eval, policy, record);
@@ -238,10 +238,12 @@ void add_friq_commands(CLI::App& app, Context& context) {
                    "Environment (default: the rule base's '# environment:' line): " + known);
   auto eval_episodes = std::make_shared<std::size_t>(1);
   auto eval_seed = std::make_shared<std::optional<std::uint64_t>>();
-  eval->add_option("--episodes", *eval_episodes,
-                   "Greedy episodes with seeds --seed, --seed+1, … (default 1: the reference's run)");
-  eval->add_option("--seed", *eval_seed, "First reset seed (default 0; with --episodes > 1: " +
-                                             std::to_string(kEvaluationSeed) + ")");
+  eval->add_option(
+      "--episodes", *eval_episodes,
+      "Greedy episodes with seeds --seed, --seed+1, … (default 1: the reference's run)");
+  eval->add_option(
+      "--seed", *eval_seed,
+      "First reset seed (default 0; with --episodes > 1: " + std::to_string(kEvaluationSeed) + ")");
   eval->callback([eval_args, eval_episodes, eval_seed, &context] {
     const Problem problem = make_problem(environment_of(*eval_args, "eval"));
     const RuleBase rules = load_rule_base(eval_args->rulebase, problem);
@@ -249,18 +251,19 @@ void add_friq_commands(CLI::App& app, Context& context) {
     if (*eval_episodes == 0) throw Error(ErrorCategory::kUsage, "--episodes must be at least 1");
     if (*eval_episodes == 1) {
       const EvaluationResult r = evaluate_greedy(problem, rules, {}, eval_seed->value_or(0));
-      fmt::print("{}: {} rules, {} steps, reward {:.4f}, {}\n", problem.name, rules.size(),
-                 r.steps, r.reward,
-                 r.terminated ? (problem.success == Success::kReachGoal ? "goal reached"
-                                                                        : "terminated")
-                              : (r.truncated ? "time limit reached" : "running"));
+      fmt::print("{}: {} rules, {} steps, reward {:.4f}, {}\n", problem.name, rules.size(), r.steps,
+                 r.reward,
+                 r.terminated
+                     ? (problem.success == Success::kReachGoal ? "goal reached" : "terminated")
+                     : (r.truncated ? "time limit reached" : "running"));
       return;
     }
     const std::uint64_t first = eval_seed->value_or(kEvaluationSeed);
     const EvaluationSummary e = evaluate_episodes(problem, rules, *eval_episodes, first);
-    fmt::print("{}: {} rules, {} episodes (seeds {}…{}): mean return {:.2f} ± {:.2f}, min {}, max {}\n",
-               problem.name, rules.size(), *eval_episodes, first, first + *eval_episodes - 1,
-               e.mean_return, e.std_return, e.min_return, e.max_return);
+    fmt::print(
+        "{}: {} rules, {} episodes (seeds {}…{}): mean return {:.2f} ± {:.2f}, min {}, max {}\n",
+        problem.name, rules.size(), *eval_episodes, first, first + *eval_episodes - 1,
+        e.mean_return, e.std_return, e.min_return, e.max_return);
   });
 
   auto show_args = std::make_shared<ReduceArgs>();
@@ -331,20 +334,21 @@ void add_friq_commands(CLI::App& app, Context& context) {
     if (r.first_success) {
       const std::size_t steps = r.episodes[*r.first_success - 1].steps;
       if (goal) {
-        fmt::print("{}: discrete SARSA ({} x {} table) first reached the goal at episode {} "
-                   "(in {} steps)\n",
-                   problem.name, r.states, r.actions, *r.first_success, steps);
+        fmt::print(
+            "{}: discrete SARSA ({} x {} table) first reached the goal at episode {} "
+            "(in {} steps)\n",
+            problem.name, r.states, r.actions, *r.first_success, steps);
       } else {
-        fmt::print("{}: discrete SARSA ({} x {} table) first lasted the full {} steps at episode "
-                   "{}\n",
-                   problem.name, r.states, r.actions, problem.parameters.max_steps,
-                   *r.first_success);
+        fmt::print(
+            "{}: discrete SARSA ({} x {} table) first lasted the full {} steps at episode "
+            "{}\n",
+            problem.name, r.states, r.actions, problem.parameters.max_steps, *r.first_success);
       }
     } else if (goal) {
-      fmt::print("{}: discrete SARSA ({} x {} table) never reached the goal in {} episodes "
-                 "(episodes without the goal time out at {} steps)\n",
-                 problem.name, r.states, r.actions, r.episodes.size(),
-                 problem.parameters.max_steps);
+      fmt::print(
+          "{}: discrete SARSA ({} x {} table) never reached the goal in {} episodes "
+          "(episodes without the goal time out at {} steps)\n",
+          problem.name, r.states, r.actions, r.episodes.size(), problem.parameters.max_steps);
       context.exit_code = exit_code::kFailure;
     } else {
       fmt::print("{}: discrete SARSA ({} x {} table) never lasted {} steps in {} episodes\n",

@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -84,14 +85,27 @@ py::array_t<double> rules_array(const RuleBase& rules) {
 RuleBase rule_base_of(const Array& a, const Problem& problem) {
   const std::size_t cols = problem.antecedent_count() + 1;
   if (a.ndim() != 2 || static_cast<std::size_t>(a.shape(1)) != cols) {
-    throw Error(ErrorCategory::kValidation,
-                "a " + problem.name + " rule base is an array of shape (rules, " +
-                    std::to_string(cols) + "): antecedents then q");
+    throw Error(ErrorCategory::kValidation, "a " + problem.name +
+                                                " rule base is an array of shape (rules, " +
+                                                std::to_string(cols) + "): antecedents then q");
   }
   RuleBase rules(cols - 1);
   for (py::ssize_t k = 0; k < a.shape(0); ++k)
     rules.append(std::span<const double>(a.data(k, 0), cols - 1), *a.data(k, cols - 1));
   return rules;
+}
+
+// One row of N numbers per record: the episode and evaluation logs as 2-D arrays.
+template <std::size_t N, class Record, class Fields>
+py::array_t<double> table(const std::vector<Record>& records, Fields fields) {
+  py::array_t<double> a({static_cast<py::ssize_t>(records.size()), static_cast<py::ssize_t>(N)});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const std::array<double, N> row = fields(records[i]);
+    for (std::size_t c = 0; c < N; ++c)
+      m(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(c)) = row[c];
+  }
+  return a;
 }
 
 std::vector<std::string> columns(const Problem& problem) {
@@ -116,16 +130,9 @@ py::dict train(const std::string& env, std::optional<std::size_t> episodes, bool
     FriqLearner learner(problem, options);
     result = learner.construct();
   }
-  py::array_t<double> log({static_cast<py::ssize_t>(result.episodes.size()), py::ssize_t{4}});
-  auto m = log.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < result.episodes.size(); ++i) {
-    const auto& e = result.episodes[i];
-    const auto r = static_cast<py::ssize_t>(i);
-    m(r, 0) = double(e.episode);
-    m(r, 1) = double(e.steps);
-    m(r, 2) = e.reward;
-    m(r, 3) = double(e.rules);
-  }
+  auto log = table<4>(result.episodes, [](const EpisodeRecord& e) {
+    return std::array<double, 4>{double(e.episode), double(e.steps), e.reward, double(e.rules)};
+  });
   py::dict d;
   d["rules"] = rules_array(result.rules);
   d["columns"] = columns(problem);
@@ -149,19 +156,11 @@ py::dict reduce(const std::string& env, const Array& rules, const std::string& s
     py::gil_scoped_release release;
     result = reduce_rule_base(problem, base, *s, options);
   }
-  py::array_t<double> log({static_cast<py::ssize_t>(result.evaluations.size()), py::ssize_t{7}});
-  auto m = log.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < result.evaluations.size(); ++i) {
-    const auto& e = result.evaluations[i];
-    const auto r = static_cast<py::ssize_t>(i);
-    m(r, 0) = double(e.evaluation);
-    m(r, 1) = double(e.rules);
-    m(r, 2) = double(e.steps);
-    m(r, 3) = e.reward;
-    m(r, 4) = double(e.removed);
-    m(r, 5) = e.removed_q;
-    m(r, 6) = e.accepted ? 1.0 : 0.0;
-  }
+  auto log = table<7>(result.evaluations, [](const ReductionEvaluation& e) {
+    return std::array<double, 7>{
+        double(e.evaluation), double(e.rules), double(e.steps),       e.reward,
+        double(e.removed),    e.removed_q,     e.accepted ? 1.0 : 0.0};
+  });
   py::dict d;
   d["rules"] = rules_array(result.rules);
   d["columns"] = columns(problem);

@@ -32,8 +32,7 @@ void bind_sst(py::module_& m) {
         }
         return json;
       },
-      py::arg("seed") = 1, py::arg("scenario") = "", py::arg("profile") = "",
-      py::arg("model") = "",
+      py::arg("seed") = 1, py::arg("scenario") = "", py::arg("profile") = "", py::arg("model") = "",
       "Runs the SST in process (empty paths: the defaults) and returns report.json's text");
 }
 

@@ -393,7 +393,8 @@ class Parser {
     if (std::find(std::begin(kIgnored), std::end(kIgnored), key) != std::end(kIgnored)) {
       const std::string value = value_text(tok);
       // Settings whose value changes nothing in fuzzylite either are not worth a warning.
-      const bool neutral = value == "none" || value == "false" || (key == "default" && value == "nan");
+      const bool neutral =
+          value == "none" || value == "false" || (key == "default" && value == "nan");
       if (!neutral) ignored(key, tok, kcol);
       return;
     }

@@ -57,11 +57,22 @@ std::string_view trim(std::string_view s) {
 }  // namespace
 
 const std::vector<std::string>& hyperparameter_names() {
-  static const std::vector<std::string> names{
-      "alpha",           "gamma",          "epsilon",       "epsilon_decay",
-      "epsilon_min",     "pos_boundary",   "neg_boundary",  "final_tolerance",
-      "reward_threshold", "max_steps",     "max_episodes",  "bootstrap_terminal",
-      "seed",            "weight_threshold", "update",       "initial_q"};
+  static const std::vector<std::string> names{"alpha",
+                                              "gamma",
+                                              "epsilon",
+                                              "epsilon_decay",
+                                              "epsilon_min",
+                                              "pos_boundary",
+                                              "neg_boundary",
+                                              "final_tolerance",
+                                              "reward_threshold",
+                                              "max_steps",
+                                              "max_episodes",
+                                              "bootstrap_terminal",
+                                              "seed",
+                                              "weight_threshold",
+                                              "update",
+                                              "initial_q"};
   return names;
 }
 
@@ -127,8 +138,8 @@ void parse_hyperparameters(std::string_view text, std::string_view file, Learnin
   while (pos <= text.size()) {
     const std::size_t line_start = pos;
     const auto nl = text.find('\n', pos);
-    std::string_view line = text.substr(pos, nl == std::string_view::npos ? text.size() - pos
-                                                                          : nl - pos);
+    std::string_view line =
+        text.substr(pos, nl == std::string_view::npos ? text.size() - pos : nl - pos);
     pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
     ++line_no;
     const auto hash = line.find('#');
@@ -139,15 +150,16 @@ void parse_hyperparameters(std::string_view text, std::string_view file, Learnin
     const SourceLocation where{std::string(file), line_no, col};
     auto split = body.find_first_of(" \t=");
     if (split == std::string_view::npos) {
-      throw Error(ErrorCategory::kParse, where,
-                  fmt::format("expected 'key value' or 'key = value', got '{}'",
-                              body.substr(0, 64)));
+      throw Error(
+          ErrorCategory::kParse, where,
+          fmt::format("expected 'key value' or 'key = value', got '{}'", body.substr(0, 64)));
     }
     const std::string_view key = body.substr(0, split);
     std::string_view value = trim(body.substr(split));
     if (!value.empty() && value.front() == '=') value = trim(value.substr(1));
     if (value.empty()) {
-      throw Error(ErrorCategory::kParse, where, fmt::format("'{}' has no value", key.substr(0, 64)));
+      throw Error(ErrorCategory::kParse, where,
+                  fmt::format("'{}' has no value", key.substr(0, 64)));
     }
     try {
       set_hyperparameter(p, o, key, value);

@@ -164,8 +164,9 @@ void write_training_outputs(const std::filesystem::path& dir, const Problem& pro
                        {"max_return", number_or_null(e.max_return)}};
   }
   write_file_atomically(out.path("summary.json"), j.dump(2) + "\n");
-  svg::write_chart(learning_chart("FRIQ-learning: " + problem.title, problem, result.episodes, true),
-                   out.path("learning.svg"));
+  svg::write_chart(
+      learning_chart("FRIQ-learning: " + problem.title, problem, result.episodes, true),
+      out.path("learning.svg"));
   out.commit();
 }
 

@@ -136,8 +136,7 @@ SarsaResult run_discrete_sarsa(const Problem& problem, const SarsaOptions& optio
     }
     result.episodes.push_back(record);
     if (epsilon > 0) epsilon *= problem.parameters.epsilon_decay;
-    const bool success =
-        problem.success == Success::kReachGoal ? terminated : truncated;
+    const bool success = problem.success == Success::kReachGoal ? terminated : truncated;
     if (success && !result.first_success) {
       result.first_success = episode;
       if (options.stop_at_first_success) break;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "ethoarena/testing/cli_run.hpp"
 #include "ethoarena/testing/process.hpp"
 
 namespace ethoarena::testing {
@@ -24,28 +25,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using Result = CliResult;
 
 class CliTest : public ::testing::Test {
  protected:
   Result Run(std::vector<std::string> args, const std::string& label = "cli") {
-    args.insert(args.begin(), Bin("ethoarena"));
-    Process p(args, {{"ETHOARENA_DOMAIN", "190"}}, dir_.path(), label);
-    const auto status = p.wait(std::chrono::seconds(240));
-    EXPECT_TRUE(status.has_value()) << "ethoarena did not finish";
-    Result r;
-    if (status && status->exited) r.code = status->code;
-    r.out = p.out();
-    r.err = p.err();
-    return r;
+    return RunEthoarena(std::move(args), dir_.path(), label, {{"ETHOARENA_DOMAIN", "190"}});
   }
-  static std::string Data(const std::string& relative) {
-    return std::string(ETHOARENA_TEST_DATA_DIR) + "/" + relative;
-  }
+  static std::string Data(const std::string& relative) { return TestData(relative); }
   static std::vector<std::string> Lines(const fs::path& file) {
     std::ifstream in(file);
     std::vector<std::string> lines;

@@ -13,35 +13,21 @@
 #include <string>
 #include <vector>
 
-#include "ethoarena/testing/process.hpp"
+#include "ethoarena/testing/cli_run.hpp"
 
 namespace ethoarena::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using Result = CliResult;
 
 class FiveFriqCli : public ::testing::Test {
  protected:
   Result Run(std::vector<std::string> args, const std::string& label = "cli") {
-    args.insert(args.begin(), Bin("ethoarena"));
-    Process p(args, {}, dir_.path(), label);
-    const auto status = p.wait(std::chrono::seconds(240));
-    EXPECT_TRUE(status.has_value()) << "ethoarena did not finish";
-    Result r;
-    if (status && status->exited) r.code = status->code;
-    r.out = p.out();
-    r.err = p.err();
-    return r;
+    return RunEthoarena(std::move(args), dir_.path(), label);
   }
-  static std::string Data(const std::string& relative) {
-    return std::string(ETHOARENA_TEST_DATA_DIR) + "/" + relative;
-  }
+  static std::string Data(const std::string& relative) { return TestData(relative); }
   static std::vector<std::string> Lines(const std::string& text) {
     std::vector<std::string> lines;
     std::istringstream in(text);
@@ -81,8 +67,8 @@ TEST_F(FiveFriqCli, RepeatedObsGivesOneCsvRowEach) {
 }
 
 TEST_F(FiveFriqCli, ObsFileGivesCsvAndDontCares) {
-  const Result r = Run({"-q", "five", "eval", "--rulebase", Data("cli/two_rules.fll"),
-                        "--obs-file", Data("five/eval/two_rules_obs.csv")});
+  const Result r = Run({"-q", "five", "eval", "--rulebase", Data("cli/two_rules.fll"), "--obs-file",
+                        Data("five/eval/two_rules_obs.csv")});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(Lines(r.out).at(0), "x,y");
   const auto rows = Rows(r.out);
@@ -116,33 +102,52 @@ TEST_F(FiveFriqCli, BadObsFileNamesFileAndLine) {
 }
 
 TEST_F(FiveFriqCli, WrongObservationLengthIsAUsageError) {
-  const Result r = Run({"five", "eval", "--rulebase", Data("five/example.fll"), "--obs", "0.1",
-                        "--obs", "0.3"});
+  const Result r =
+      Run({"five", "eval", "--rulebase", Data("five/example.fll"), "--obs", "0.1", "--obs", "0.3"});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("3 inputs"), std::string::npos) << r.err;
 }
 
 TEST_F(FiveFriqCli, WarnsAboutFuzzyliteSettingsFiveDoesNotUse) {
-  const Result r = Run({"five", "eval", "--rulebase", Data("five/example.fll"), "--obs",
-                        "3.3,0.25,nan"});
+  const Result r =
+      Run({"five", "eval", "--rulebase", Data("five/example.fll"), "--obs", "3.3,0.25,nan"});
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* key : {"implication AlgebraicProduct", "activation General",
-                          "aggregation Maximum", "defuzzifier Centroid 200",
-                          "conjunction AlgebraicProduct"}) {
+  for (const char* key :
+       {"implication AlgebraicProduct", "activation General", "aggregation Maximum",
+        "defuzzifier Centroid 200", "conjunction AlgebraicProduct"}) {
     EXPECT_NE(r.err.find(key), std::string::npos) << key << " in " << r.err;
   }
   EXPECT_EQ(r.err.find("disjunction"), std::string::npos) << "'disjunction: none' is neutral";
   EXPECT_NE(r.out.find("turn = "), std::string::npos) << r.out;
 }
 
-
 TEST_F(FiveFriqCli, FriqTrainRecordsEveryHyperparameter) {
   // The command line wins over the problem file (alpha), the file sets what the line does not.
-  const Result r = Run({"-q", "friq", "train", "cartpole", "--out", Out("cp").string(),
-                        "--episodes", "2", "--no-stop", "--problem",
-                        Data("friq/problem_example.txt"), "--alpha", "0.2", "--gamma", "0.9",
-                        "--epsilon", "0.1", "--epsilon-decay", "0.5", "--bootstrap-terminal",
-                        "false", "--max-steps", "300", "--eval-episodes", "3"});
+  const Result r = Run({"-q",
+                        "friq",
+                        "train",
+                        "cartpole",
+                        "--out",
+                        Out("cp").string(),
+                        "--episodes",
+                        "2",
+                        "--no-stop",
+                        "--problem",
+                        Data("friq/problem_example.txt"),
+                        "--alpha",
+                        "0.2",
+                        "--gamma",
+                        "0.9",
+                        "--epsilon",
+                        "0.1",
+                        "--epsilon-decay",
+                        "0.5",
+                        "--bootstrap-terminal",
+                        "false",
+                        "--max-steps",
+                        "300",
+                        "--eval-episodes",
+                        "3"});
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(Out("cp") / "summary.json");
   const auto j = nlohmann::json::parse(in);
@@ -174,9 +179,9 @@ TEST_F(FiveFriqCli, FriqReduceNeedsTheEnvironment) {
   EXPECT_NE(r.err.find("--env"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(Out("red")));
   // A base that records another environment than --env is bad input.
-  const Result other = Run({"friq", "reduce", "--rulebase",
-                            Data("friq/cartpole_v1_311ep_rulebase.csv"), "--env", "cartpole",
-                            "--out", Out("red").string()});
+  const Result other =
+      Run({"friq", "reduce", "--rulebase", Data("friq/cartpole_v1_311ep_rulebase.csv"), "--env",
+           "cartpole", "--out", Out("red").string()});
   EXPECT_EQ(other.code, 65) << other.err;
   EXPECT_NE(other.err.find("records environment 'cartpole-v1'"), std::string::npos) << other.err;
 }
@@ -185,9 +190,9 @@ TEST_F(FiveFriqCli, FriqTakesTheEnvironmentFromTheRuleBase) {
   // rulebase.csv of `friq train` starts with '# environment: ID'; eval and reduce read it.
   const Result train = Run({"-q", "friq", "train", "cartpole", "--out", Out("cp").string()});
   ASSERT_EQ(train.code, 0) << train.err;
-  const Result reduce = Run({"-q", "friq", "reduce", "--rulebase",
-                             (Out("cp") / "rulebase.csv").string(), "--out",
-                             Out("strict").string()});
+  const Result reduce =
+      Run({"-q", "friq", "reduce", "--rulebase", (Out("cp") / "rulebase.csv").string(), "--out",
+           Out("strict").string()});
   ASSERT_EQ(reduce.code, 0) << reduce.err;
   std::ifstream in(Out("strict") / "summary.json");
   const auto j = nlohmann::json::parse(in);
@@ -206,8 +211,8 @@ TEST_F(FiveFriqCli, SarsaBaselineOnAGoalTaskSpeaksOfTheGoal) {
   EXPECT_NE(timeout.out.find("never reached the goal in 2 episodes"), std::string::npos)
       << timeout.out;
   EXPECT_NE(timeout.out.find("time out at 1000 steps"), std::string::npos) << timeout.out;
-  const Result goal = Run({"friq", "baseline", "sarsa", "mountaincar", "--out",
-                           Out("sarsa").string()});
+  const Result goal =
+      Run({"friq", "baseline", "sarsa", "mountaincar", "--out", Out("sarsa").string()});
   ASSERT_EQ(goal.code, 0) << goal.err;
   EXPECT_NE(goal.out.find("first reached the goal at episode"), std::string::npos) << goal.out;
   EXPECT_EQ(goal.out.find("1000 steps"), std::string::npos) << goal.out;

@@ -265,7 +265,6 @@ TEST(FiveCli, DirectoryRuleBaseIsAnIoErrorAndEmptyEngineIsBadData) {
   std::filesystem::remove_all(dir);
 }
 
-
 // example.fll's distance universe is linspace(0, 10, 501), a 0.02 grid. 3.33 lies halfway between
 // 3.32 and 3.34 in decimal; in MATLAB's doubles |3.34 - 3.33| < |3.32 - 3.33|, so MATLAB's argmin
 // (and every alignment here) picks 3.34, index 167.
@@ -273,13 +272,12 @@ TEST(FiveFll, HalfwayObservationAlignsAsMatlab) {
   const auto rb = load_fll(kExample);
   const Universe u = rb.inputs[0].universe();
   ASSERT_EQ(u.size(), 501U);
-  for (const Alignment a : {Alignment::kArgmin, Alignment::kBisect, Alignment::kFixedResolution,
-                            Alignment::kAuto}) {
+  for (const Alignment a :
+       {Alignment::kArgmin, Alignment::kBisect, Alignment::kFixedResolution, Alignment::kAuto}) {
     EXPECT_EQ(u.align(3.33, a), 167U);
     EXPECT_EQ(u[u.align(3.33, a)], 3.34);
   }
 }
-
 
 // fuzzylite uses these settings and FIVE does not; the parser names each with its line so the
 // CLI can warn. Neutral values (`none`, `enabled: true`, `default: nan`, `false`) are not named.
@@ -288,12 +286,11 @@ TEST(FiveFll, RecordsTheSettingsFiveDoesNotUse) {
   std::vector<std::string> got;
   for (const auto& g : rb.ignored_settings)
     got.push_back(g.key + "=" + g.value + "@" + g.owner + ":" + std::to_string(g.where.line));
-  EXPECT_EQ(got, (std::vector<std::string>{"defuzzifier=WeightedAverage Automatic@turn:28",
-                                           "aggregation=Maximum@throttle:38",
-                                           "defuzzifier=Centroid 200@throttle:39",
-                                           "conjunction=AlgebraicProduct@RuleBlock:47",
-                                           "implication=AlgebraicProduct@RuleBlock:49",
-                                           "activation=General@RuleBlock:50"}));
+  EXPECT_EQ(got,
+            (std::vector<std::string>{
+                "defuzzifier=WeightedAverage Automatic@turn:28", "aggregation=Maximum@throttle:38",
+                "defuzzifier=Centroid 200@throttle:39", "conjunction=AlgebraicProduct@RuleBlock:47",
+                "implication=AlgebraicProduct@RuleBlock:49", "activation=General@RuleBlock:50"}));
   const std::string warning = rb.ignored_settings_warning();
   EXPECT_NE(warning.find("implication AlgebraicProduct (RuleBlock, line 49)"), std::string::npos)
       << warning;

@@ -116,7 +116,6 @@ TEST(FiveScaling, RejectsBadPoints) {
   EXPECT_THROW((void)scaling_function(u, nan), Error);
 }
 
-
 // A vertical flank between two cores, in both orientations (docs/five.md, "Vertical flanks").
 // The reference evaluates s1 + (s2 - s1)*(u - P1)/(P2 - P1) literally; matlab_linear() is that
 // expression, so the EXPECT_TRUE(isnan(...)) lines record what MATLAB yields where this code

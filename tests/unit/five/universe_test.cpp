@@ -127,7 +127,6 @@ TEST(FiveUniverse, RejectsBadGridsAndValues) {
   }
 }
 
-
 // tests/data/five/matlab_linspace.txt holds MATLAB's linspace computed by an independent Python
 // script (tests/data/five/matlab_linspace.py, linspace.m operation for operation, no ethoarena
 // code); five::linspace and Universe::linspace must reproduce every value bit for bit.

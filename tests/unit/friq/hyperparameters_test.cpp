@@ -121,7 +121,9 @@ class TwoSteps final : public Environment {
 RuleBase learn(bool bootstrap, double terminal_position) {
   Problem p = make_problem("mountaincar");
   p.parameters.bootstrap_terminal = bootstrap;
-  p.make_environment = [terminal_position] { return std::make_unique<TwoSteps>(terminal_position); };
+  p.make_environment = [terminal_position] {
+    return std::make_unique<TwoSteps>(terminal_position);
+  };
   LearnerOptions o;
   o.max_episodes = 5;
   o.stop_on_convergence = false;

@@ -62,8 +62,9 @@ struct EvaluationResult {
   bool truncated = false;
 };
 
-/// The 2^(N+1) corner rules, q = parameters.initial_q (0 in the reference), first antecedent the most significant bit (bit 0 = the min of
-/// that dimension's grid, bit 1 = the max), as dissertation Table 3.
+/// The 2^(N+1) corner rules, q = parameters.initial_q (0 in the reference), first antecedent the
+/// most significant bit (bit 0 = the min of that dimension's grid, bit 1 = the max), as
+/// dissertation Table 3.
 [[nodiscard]] RuleBase initial_rule_base(const Problem& problem);
 
 /// FRIQ_check_possible_states: the position a new rule takes in one dimension for observation

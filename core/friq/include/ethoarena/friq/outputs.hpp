@@ -28,7 +28,7 @@ namespace ethoarena::friq {
 
 /// What a training run records beyond the run itself (summary.json).
 struct TrainingRecord {
-  std::string problem_file;                   ///< --problem, empty if none
+  std::string problem_file;                     ///< --problem, empty if none
   std::optional<EvaluationSummary> evaluation;  ///< --eval-episodes
   std::uint64_t evaluation_first_seed = 0;
 };

@@ -6,8 +6,8 @@
 /// antecedents then q. Parse errors name file, line and column.
 
 #include <cstddef>
-#include <span>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
