@@ -32,9 +32,10 @@ install(FILES ${CMAKE_BINARY_DIR}/cmake/ethoarenaConfig.cmake
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ethoarena/scenes
         COMPONENT devel)
 
-if(ETHOARENA_TESTS)
+if(ETHOARENA_TESTS AND NOT ETHOARENA_SANITIZE AND NOT ETHOARENA_FUZZ)
   # Install the devel component into a fresh stage, then configure, build and run
-  # examples/consumer against it (tests/install/consumer_test.cmake).
+  # examples/consumer against it (tests/install/consumer_test.cmake). Not in sanitizer or fuzz
+  # builds: their libraries need the sanitizer runtime a plain consumer does not link.
   add_test(NAME install.consumer
            COMMAND ${CMAKE_COMMAND}
              -DBUILD_DIR=${CMAKE_BINARY_DIR}

@@ -1,6 +1,7 @@
 // libFuzzer target for the rule-table (rule-base CSV) reader: any input either parses or throws
 // ethoarena::Error with a file:line location; what parses writes back (to_csv) and reads again
-// to the same names and the same doubles bit for bit.
+// to the same names and the same doubles bit for bit. The observation-table variant of the same
+// reader gets the same input.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -30,6 +31,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   } catch (const ethoarena::Error& e) {
     if (!e.where() || e.where()->file != "fuzz.csv" || e.where()->line < 1) __builtin_trap();
+  }
+  // The same reader for observations (`five eval --obs-file`): parse or a located error.
+  try {
+    const auto table = ethoarena::five::parse_observation_table(text, "obs.csv");
+    if (table.lines.size() != table.rows()) __builtin_trap();
+    if (table.columns == 0 && table.rows() != 0) __builtin_trap();
+  } catch (const ethoarena::Error& e) {
+    if (!e.where() || e.where()->file != "obs.csv" || e.where()->line < 1) __builtin_trap();
   }
   return 0;
 }
