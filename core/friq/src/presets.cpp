@@ -210,10 +210,23 @@ Problem cartpole_v1() {
               0.5,
               five::colon(-4.0, 0.008, 4.0),
               {"LEFT", "RIGHT"}};
+  // The angular velocity as five values (-1, -0.5, 0, 0.5, 1 rad/s) instead of its sign: with the
+  // sign alone the best base of the set-up below reached a mean return of 456 over 100 evaluation
+  // episodes, below Gymnasium's 475 (docs/friq.md, "CartPole-v1").
+  Dimension& s4 = p.states[3];
+  s4.values = {-1.0, -0.5, 0.0, 0.5, 1.0};
+  s4.insertion_epsilon = 0.5;  // above half the gap: new rules sit on the grid
+  s4.labels = {"N2", "N1", "Z", "P1", "P2"};
+  p.quantise = quantise_cartpole_v1;
   p.parameters.gamma = 0.99;
   p.parameters.qdiff_pos_boundary = 0.5;
   p.parameters.qdiff_neg_boundary = -0.5;
   p.parameters.qdiff_final_tolerance = 5.0;
+  // Gymnasium's +1 on every step, the failing one included, gives no failure signal unless the
+  // target of a terminating step is r alone; and with q = 0 everywhere the greedy learner repeats
+  // its first action (its Q only grows), so the corners start at the largest return 1/(1 - gamma).
+  p.parameters.bootstrap_terminal = false;
+  p.parameters.initial_q = 100.0;
   return p;
 }
 
@@ -240,6 +253,7 @@ Problem mountaincar() {
   };
   p.action = framework_actions("force to apply", {"LEFT", "STOPPED", "RIGHT"});
   p.quantise = nearest_grid_quantiser(p.states);
+  p.success = Success::kReachGoal;
   p.parameters = {.alpha = 0.5,
                   .gamma = 1.0,
                   .epsilon = 0.01,
@@ -268,6 +282,7 @@ Problem acrobot() {
   };
   p.action = framework_actions("torque", {"NEG", "ZERO", "POS"});
   p.quantise = nearest_grid_quantiser(p.states);
+  p.success = Success::kReachGoal;
   p.parameters = {.alpha = 0.5,
                   .gamma = 1.0,
                   .epsilon = 0.001,
@@ -290,6 +305,12 @@ Observation quantise_cartpole_friq(const Observation& raw) {
   if (s[2] > twelve) s[2] = twelve;
   if (s[2] < -twelve) s[2] = -twelve;
   s[3] = std::clamp(sign(raw[3]), -1.0, 1.0);
+  return s;
+}
+
+Observation quantise_cartpole_v1(const Observation& raw) {
+  Observation s = quantise_cartpole_friq(raw);
+  s[3] = std::clamp(std::round(raw[3] / 0.5) * 0.5, -1.0, 1.0);
   return s;
 }
 

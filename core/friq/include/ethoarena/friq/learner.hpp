@@ -63,8 +63,9 @@ struct EvaluationResult {
   Info info;  ///< the last step's info (the environment's verdict, where it gives one)
 };
 
-/// The 2^(N+1) corner rules, q = 0, first antecedent the most significant bit (bit 0 = the min of
-/// that dimension's grid, bit 1 = the max), as dissertation Table 3.
+/// The 2^(N+1) corner rules, q = parameters.initial_q (0 in the reference), first antecedent the
+/// most significant bit (bit 0 = the min of that dimension's grid, bit 1 = the max), as
+/// dissertation Table 3.
 [[nodiscard]] RuleBase initial_rule_base(const Problem& problem);
 
 /// FRIQ_check_possible_states: the position a new rule takes in one dimension for observation
@@ -92,7 +93,7 @@ class FriqLearner {
  private:
   std::size_t select_action(std::span<const double> state);
   void update(std::span<const double> s, std::size_t a, double r, std::span<const double> sp,
-              std::size_t ap);
+              std::size_t ap, bool terminated);
   void weighted_update(std::span<const double> s, std::size_t a, double q_now, double qdiff);
 
   Problem problem_;
@@ -109,8 +110,21 @@ class FriqLearner {
   std::vector<double> point_;
 };
 
-/// One greedy episode (learning off) with a frozen rule base, the environment reset with `seed`.
+/// One greedy episode (learning off) with a frozen rule base, the environment reset with `seed`
+/// (the default 0 is the reference's single evaluation run).
 [[nodiscard]] EvaluationResult evaluate_greedy(const Problem& problem, const RuleBase& rules,
                                                QOptions q = {}, std::uint64_t seed = 0);
+
+/// Greedy episodes with seeds first_seed, first_seed + 1, … (Gymnasium-style evaluation).
+struct EvaluationSummary {
+  std::vector<EvaluationResult> episodes;
+  double mean_return = 0.0;
+  double std_return = 0.0;  ///< population standard deviation
+  double min_return = 0.0;
+  double max_return = 0.0;
+};
+[[nodiscard]] EvaluationSummary evaluate_episodes(const Problem& problem, const RuleBase& rules,
+                                                  std::size_t episodes, std::uint64_t first_seed,
+                                                  QOptions q = {});
 
 }  // namespace ethoarena::friq
