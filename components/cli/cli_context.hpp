@@ -46,6 +46,8 @@ void add_five_commands(CLI::App& app, Context& context);
 void add_friq_commands(CLI::App& app, Context& context);
 /// `ethoarena sst …` (core/sst in process, and the distributed run)
 void add_sst_commands(CLI::App& app, Context& context);
+/// `ethoarena homecare …` (core/homecare in process; src/homecare_commands.cpp)
+void add_homecare_commands(CLI::App& app, Context& context);
 /// `ethoarena launch|record|replay` (distributed system)
 void add_system_commands(CLI::App& app, Context& context);
 

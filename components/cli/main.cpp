@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cli::add_five_commands(app, context);
   cli::add_friq_commands(app, context);
   cli::add_sst_commands(app, context);
+  cli::add_homecare_commands(app, context);
   cli::add_system_commands(app, context);
 
   // An unknown verb is a usage error even when --help follows it (CLI11 would print the main help

@@ -11,6 +11,7 @@
 
 #include "ethoarena/automaton/five_transition.hpp"
 #include "ethoarena/automaton/fusion.hpp"
+#include "ethoarena/automaton/model_file.hpp"
 #include "ethoarena/common/staged_output.hpp"
 
 namespace ethoarena::sst {
@@ -106,7 +107,6 @@ DogModel DogModel::load(const std::filesystem::path& model_file, const Profile& 
   profile.validate();
   DogModel m(room, seed);
   m.profile_ = profile;
-  const std::string text = read_file(model_file);
   const std::string file = model_file.string();
   const auto dir = model_file.parent_path();
   auto& a = m.automaton_;
@@ -116,87 +116,26 @@ DogModel DogModel::load(const std::filesystem::path& model_file, const Profile& 
   for (const auto& n : factor_names())
     factor_inputs.push_back(a.add_input(n));
 
-  struct PendingState {
-    automaton::StateSpec spec;
-    std::shared_ptr<const automaton::TransitionFunction> rule;
-  };
-  std::vector<PendingState> states;
-  std::vector<std::pair<std::string, std::string>> aliases;
-  std::istringstream in(text);
-  int line_no = 0;
-  for (std::string raw; std::getline(in, raw);) {
-    ++line_no;
-    if (const auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
-    std::istringstream ws(raw);
-    std::vector<std::string> w;
-    for (std::string s; ws >> s;)
-      w.push_back(s);
-    if (w.empty()) continue;
-    const SourceLocation where{file, line_no, 0};
-    auto fail = [&](const std::string& msg) { return Error(ErrorCategory::kParse, where, msg); };
-    auto number = [&](const std::string& s) {
-      double v = 0;
-      const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (ec != std::errc() || p != s.data() + s.size())
-        throw fail(fmt::format("expected a number, got '{}'", s));
-      return v;
-    };
-    if (w[0] == "secondary") {
-      if (w.size() != 3) throw fail("expected 'secondary <Name> <rule base file>'");
-      auto rule = automaton::load_five_transition(dir / w[2]);
-      for (const auto& ref : rule->inputs()) {
-        if (std::find(factor_names().begin(), factor_names().end(), ref.name) ==
-            factor_names().end()) {
-          throw Error(ErrorCategory::kValidation, ref.where,
-                      fmt::format("secondary rule base refers to unknown variable '{}' (expected "
-                                  "Anxiety, Acceptance or Attachment)",
-                                  ref.name));
-        }
+  automaton::ModelFile model = automaton::read_model_file(model_file, {"secondary"});
+  for (const auto& st : model.extra) {
+    const auto& w = st.words;
+    if (w.size() != 3)
+      throw Error(ErrorCategory::kParse, st.where, "expected 'secondary <Name> <rule base file>'");
+    auto rule = automaton::load_five_transition(dir / w[2]);
+    for (const auto& ref : rule->inputs()) {
+      if (std::find(factor_names().begin(), factor_names().end(), ref.name) ==
+          factor_names().end()) {
+        throw Error(ErrorCategory::kValidation, ref.where,
+                    fmt::format("secondary rule base refers to unknown variable '{}' (expected "
+                                "Anxiety, Acceptance or Attachment)",
+                                ref.name));
       }
-      m.secondary_names_.push_back(w[1]);
-      m.secondary_rules_.push_back(std::move(rule));
-      m.secondary_inputs_.push_back(a.add_input(w[1]));
-    } else if (w[0] == "state") {
-      if (w.size() != 5 && w.size() != 7) {
-        throw fail("expected 'state <Name> <rule base file> level|rate <speed> [initial <v>]'");
-      }
-      automaton::StateSpec spec;
-      spec.name = w[1];
-      spec.where = where;
-      if (w[3] == "level")
-        spec.mode = automaton::UpdateMode::kLevel;
-      else if (w[3] == "rate")
-        spec.mode = automaton::UpdateMode::kRate;
-      else
-        throw fail(fmt::format("expected level or rate, got '{}'", w[3]));
-      spec.speed = number(w[4]);
-      if (w.size() == 7) {
-        if (w[5] != "initial") throw fail(fmt::format("expected 'initial', got '{}'", w[5]));
-        spec.initial = number(w[6]);
-      }
-      states.push_back({std::move(spec), automaton::load_five_transition(dir / w[2])});
-    } else if (w[0] == "alias") {
-      if (w.size() != 3) throw fail("expected 'alias <name> <variable>'");
-      a.add_alias(w[1], w[2], where);
-      aliases.emplace_back(w[1], w[2]);
-    } else {
-      throw fail(fmt::format("unknown statement '{}' (expected secondary, state or alias)", w[0]));
     }
+    m.secondary_names_.push_back(w[1]);
+    m.secondary_rules_.push_back(std::move(rule));
+    m.secondary_inputs_.push_back(a.add_input(w[1]));
   }
-  for (auto& s : states) {
-    // The output variable must be the state itself (or an alias of it), so a file cannot silently
-    // drive the wrong state.
-    const std::string out = automaton::output_name(*s.rule);
-    const bool aliased = std::any_of(aliases.begin(), aliases.end(), [&](const auto& p) {
-      return p.first == out && p.second == s.spec.name;
-    });
-    if (out != s.spec.name && !aliased) {
-      throw Error(ErrorCategory::kValidation, automaton::output_location(*s.rule),
-                  fmt::format("output variable '{}' is not state '{}' (nor an alias of it)", out,
-                              s.spec.name));
-    }
-    a.add_state(std::move(s.spec), std::move(s.rule));
-  }
+  automaton::install(std::move(model), a);
   for (const auto& n : required_states()) {
     const auto& names = a.state_names();
     if (std::find(names.begin(), names.end(), n) == names.end()) {

@@ -1,30 +1,12 @@
 #pragma once
 /// @file
-/// A seeded random source whose numbers are the same on every standard library (std::mt19937_64 is
-/// specified exactly; the std distributions are not), so a seed reproduces a run anywhere.
+/// The SST's names for the project's seeded random source (its home is ethoarena/common/random.hpp).
 
-#include <cstdint>
-#include <random>
+#include "ethoarena/common/random.hpp"
 
 namespace ethoarena::sst {
 
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  /// Uniform in [0, 1).
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-
- private:
-  std::mt19937_64 engine_;
-};
-
-/// A derived, independent seed for a sub-system ("salt" names it).
-[[nodiscard]] constexpr std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t salt) noexcept {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (salt + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
+using ethoarena::derive_seed;
+using ethoarena::Random;
 
 }  // namespace ethoarena::sst

@@ -1,0 +1,72 @@
+// `ethoarena homecare run`: the home-care monitoring system (core/homecare) in process, faster
+// than real time. The run and the report live in core/homecare; this file maps the command line.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli_context.hpp"
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/homecare/incident.hpp"
+#include "ethoarena/homecare/monitoring_run.hpp"
+#include "ethoarena/homecare/report.hpp"
+
+namespace ethoarena::cli {
+
+void add_homecare_commands(CLI::App& app, Context& context) {
+  auto* hc = app.add_subcommand("homecare", "Home-care monitoring: resident, ultrasonic positioning, robot, caregiver");
+  hc->require_subcommand(1);
+  struct Args {
+    std::string scene, model, out;
+    std::uint64_t seed = 1;
+    int days = 1;
+    std::vector<std::string> incidents;
+    bool no_script = false;
+    std::vector<std::string> failed;
+    double outliers = -1;
+    bool force = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* run = hc->add_subcommand("run", "Run N simulated days in process and write a report directory");
+  run->add_option("--scene", args->scene, "Scene file (default: <scenes>/homecare/apartment.home)");
+  run->add_option("--model", args->model, "Robot model file (default: <scenes>/homecare/robot.model)");
+  run->add_option("--days", args->days, "Simulated days")->capture_default_str()->check(
+      CLI::Range(1, homecare::kMaxDays));
+  run->add_option("--seed", args->seed, "Random seed (same seed = same run)")->capture_default_str();
+  run->add_option("--incident", args->incidents,
+                  "Add an incident KIND@DAY:HH:MM[:SS][/ZONE], KIND fall|wander|inactive "
+                  "(repeatable), e.g. fall@1:10:30");
+  run->add_flag("--no-scripted-incidents", args->no_script,
+                "Only the --incident ones (default: also one scripted incident per day)");
+  run->add_option("--fail-beacon", args->failed, "A beacon id that is silent all run (repeatable)");
+  run->add_option("--outliers", args->outliers, "Share of multipath outlier ranges (default 0.05)")
+      ->check(CLI::Range(0.0, 0.5));
+  run->add_option("--out", args->out, "Output directory (report.json, report.txt, *.svg)")->required();
+  add_force_flag(*run, args->force);
+  run->callback([args, &context] {
+    const OutputPolicy policy = checked_output(args->out, "homecare run", args->force);
+    homecare::RunOptions o;
+    o.scene_file = args->scene;
+    o.model_file = args->model;
+    o.seed = args->seed;
+    o.days = args->days;
+    o.scripted = !args->no_script;
+    for (const auto& s : args->incidents)
+      o.incidents.push_back(homecare::parse_incident(s));
+    o.ultrasonic.failed = args->failed;
+    if (args->outliers >= 0) o.ultrasonic.outlier = args->outliers;
+    homecare::MonitoringRun runner(std::move(o));
+    const homecare::RunResult result = runner.run();
+    homecare::write_report(result, args->out, policy);
+    if (!context.quiet()) {
+      std::fputs(homecare::report_text(result).c_str(), stdout);
+      std::printf("\nwrote %s/{report.json,report.txt,latency.svg,positioning.svg,day1.svg,plan.svg}\n",
+                  args->out.c_str());
+    }
+    context.exit_code = exit_code::kOk;
+  });
+}
+
+}  // namespace ethoarena::cli

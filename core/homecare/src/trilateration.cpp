@@ -1,0 +1,182 @@
+#include "ethoarena/homecare/trilateration.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace ethoarena::homecare {
+namespace {
+constexpr std::size_t kMaxReadings = 12;  ///< a frame with more is cut (bounded work)
+}
+
+Trilaterator::Trilaterator(std::vector<Vec3> beacons, TrilaterationSettings settings)
+    : beacons_(std::move(beacons)), settings_(settings) {}
+
+bool Trilaterator::linear(const std::vector<Obs>& obs, Vec3& x) {
+  if (obs.size() < 3) return false;
+  double zmin = obs[0].beacon.z(), zmax = zmin;
+  for (const auto& o : obs) {
+    zmin = std::min(zmin, o.beacon.z());
+    zmax = std::max(zmax, o.beacon.z());
+  }
+  const Vec3& b0 = obs[0].beacon;
+  const double r0 = obs[0].range;
+  const bool planar = zmax - zmin < 0.1;
+  const int dims = planar ? 2 : 3;
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(obs.size() - 1), dims);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(obs.size() - 1));
+  for (std::size_t i = 1; i < obs.size(); ++i) {
+    const Vec3& b = obs[i].beacon;
+    const auto row = static_cast<Eigen::Index>(i - 1);
+    for (int d = 0; d < dims; ++d)
+      A(row, d) = 2 * (b(d) - b0(d));
+    y(row) = r0 * r0 - obs[i].range * obs[i].range + b.squaredNorm() - b0.squaredNorm();
+  }
+  const Eigen::VectorXd s = A.colPivHouseholderQr().solve(y);
+  if (!s.allFinite()) return false;
+  x.x() = s(0);
+  x.y() = s(1);
+  if (planar) {
+    // z from the spheres: the root below the beacons.
+    double h = 0;
+    for (const auto& o : obs) {
+      const double dxy2 = (o.beacon.head<2>() - x.head<2>()).squaredNorm();
+      h += o.beacon.z() - std::sqrt(std::max(0.0, o.range * o.range - dxy2));
+    }
+    x.z() = h / static_cast<double>(obs.size());
+  } else {
+    x.z() = s(2);
+  }
+  return x.allFinite();
+}
+
+bool Trilaterator::refine(const std::vector<Obs>& obs, Vec3& x, double& rms) {
+  for (int it = 0; it < 8; ++it) {
+    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+    Vec3 Jtr = Vec3::Zero();
+    for (const auto& o : obs) {
+      const Vec3 d = x - o.beacon;
+      const double n = d.norm();
+      if (n < 1e-6) return false;
+      const Vec3 j = d / n;
+      const double r = n - o.range;
+      JtJ += j * j.transpose();
+      Jtr += j * r;
+    }
+    const Vec3 step = JtJ.ldlt().solve(-Jtr);
+    if (!step.allFinite()) return false;
+    x += step;
+    if (step.squaredNorm() < 1e-10) break;
+  }
+  double ss = 0;
+  for (const auto& o : obs) {
+    const double r = (x - o.beacon).norm() - o.range;
+    ss += r * r;
+  }
+  rms = std::sqrt(ss / static_cast<double>(obs.size()));
+  return x.allFinite() && std::isfinite(rms);
+}
+
+std::optional<Fix> Trilaterator::acquire(const std::vector<Obs>& obs, double t) {
+  if (obs.size() < 3) return std::nullopt;
+  const double inlier = 2 * settings_.max_rms;
+  if (obs.size() == 3) {
+    Vec3 x;
+    double rms = 0;
+    if (!linear(obs, x) || !refine(obs, x, rms)) return std::nullopt;
+    const Fix f{t, x, 3, rms};
+    if (pending_ && t - pending_->time <= 0.5 &&
+        (pending_->position - x).norm() <= settings_.confirm_m) {
+      pending_.reset();
+      return f;
+    }
+    pending_ = f;
+    return std::nullopt;
+  }
+  // Every triple; the one with the most inliers (then the lowest RMS over them) wins.
+  std::size_t best_inliers = 0;
+  double best_rms = 1e9;
+  Vec3 best = Vec3::Zero();
+  std::vector<Obs> triple(3), agree;
+  for (std::size_t a = 0; a < obs.size(); ++a)
+    for (std::size_t b = a + 1; b < obs.size(); ++b)
+      for (std::size_t c = b + 1; c < obs.size(); ++c) {
+        triple = {obs[a], obs[b], obs[c]};
+        Vec3 x;
+        double rms = 0;
+        if (!linear(triple, x) || !refine(triple, x, rms)) continue;
+        agree.clear();
+        for (const auto& o : obs)
+          if (std::abs((x - o.beacon).norm() - o.range) <= inlier) agree.push_back(o);
+        if (agree.size() < 4) continue;
+        if (!refine(agree, x, rms)) continue;
+        if (agree.size() > best_inliers || (agree.size() == best_inliers && rms < best_rms)) {
+          best_inliers = agree.size();
+          best_rms = rms;
+          best = x;
+        }
+      }
+  if (best_inliers < 4 || best_rms > settings_.max_rms) return std::nullopt;
+  counters_.rejected += obs.size() - best_inliers;
+  return Fix{t, best, static_cast<int>(best_inliers), best_rms};
+}
+
+std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
+  ++counters_.frames;
+  std::vector<Obs> obs;
+  for (const auto& r : frame.readings) {
+    ++counters_.readings;
+    if (r.beacon >= beacons_.size() || obs.size() >= kMaxReadings) {
+      ++counters_.rejected;
+      continue;
+    }
+    const double range = r.range(settings_.speed_of_sound);
+    if (!(range > 0.05 && range < 30)) {
+      ++counters_.rejected;
+      continue;
+    }
+    obs.push_back({beacons_[r.beacon], range});
+  }
+  std::optional<Fix> fix;
+  const double t = frame.time;
+  if (last_ && t - last_->time <= settings_.track_timeout && t >= last_->time) {
+    const double gate = settings_.gate_m + settings_.gate_speed * (t - last_->time);
+    std::vector<Obs> kept;
+    for (const auto& o : obs)
+      if (std::abs((last_->position - o.beacon).norm() - o.range) <= gate) kept.push_back(o);
+    const std::size_t dropped = obs.size() - kept.size();
+    if (kept.size() >= 3) {
+      Vec3 x = last_->position;
+      double rms = 0;
+      bool ok = refine(kept, x, rms);
+      std::size_t removed = 0;
+      while (ok && rms > settings_.max_rms && kept.size() > 3) {
+        std::size_t worst = 0;
+        double worst_r = -1;
+        for (std::size_t i = 0; i < kept.size(); ++i) {
+          const double r = std::abs((x - kept[i].beacon).norm() - kept[i].range);
+          if (r > worst_r) worst_r = r, worst = i;
+        }
+        kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(worst));
+        ++removed;
+        x = last_->position;
+        ok = refine(kept, x, rms);
+      }
+      if (ok && rms <= settings_.max_rms && (x - last_->position).norm() <= settings_.gate_m + settings_.max_speed * (t - last_->time)) {
+        fix = Fix{t, x, static_cast<int>(kept.size()), rms};
+        counters_.rejected += dropped + removed;
+      }
+    }
+  }
+  if (!fix && (!last_ || t - last_->time > settings_.track_timeout)) fix = acquire(obs, t);
+  if (fix) {
+    last_ = fix;
+    pending_.reset();
+    ++counters_.fixes;
+  } else {
+    ++counters_.no_fix;
+  }
+  return fix;
+}
+
+}  // namespace ethoarena::homecare
