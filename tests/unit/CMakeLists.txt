@@ -1,5 +1,5 @@
 # Unit tests of core/ (also in the core-only sanitizer build) and of the framework libraries.
-foreach(area common five friq automaton sst wire recording)
+foreach(area common five friq automaton sst homecare wire recording)
   add_subdirectory(${area})
 endforeach()
 if(NOT ETHOARENA_CORE_ONLY)

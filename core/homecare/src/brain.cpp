@@ -198,9 +198,13 @@ DriveCommand Brain::fuse(double t, const Pose2& robot) {
 
 BrainOutput Brain::step(double t, const std::optional<Fix>& fix, const Pose2& robot, double dt) {
   evaluate_symptoms(t, fix);
-  automaton_.step(dt);
   BrainOutput out;
-  update_alert(t, out.alert_changed);
+  const double period = 1.0 / settings_.think_hz;
+  if (t >= next_think_ - 1e-6) {
+    automaton_.step(std::max(dt, period));
+    update_alert(t, out.alert_changed);
+    next_think_ = std::max(next_think_ + period, t + period * 0.5);
+  }
   out.alert = alert_;
   out.drive = fuse(t, robot);
   out.device = express(alert_, t, automaton_.input(obs_[kNight]) > 0.5);

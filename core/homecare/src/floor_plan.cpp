@@ -111,13 +111,17 @@ Vec2 FloorPlan::nearest_free(const Vec2& p) const {
 
 bool FloorPlan::line_free(const Vec2& a, const Vec2& b) const {
   const double len = (b - a).norm();
-  const int steps = std::max(1, static_cast<int>(std::ceil(len / (cell_ * 0.5))));
+  const int steps = std::max(1, static_cast<int>(std::ceil(len / cell_)));
   for (int i = 0; i <= steps; ++i)
     if (!free(a + (b - a) * (static_cast<double>(i) / steps))) return false;
   return true;
 }
 
 FloorPlan::Field FloorPlan::field_to(const Vec2& goal) const {
+  return field_until(goal, -1);
+}
+
+FloorPlan::Field FloorPlan::field_until(const Vec2& goal, int stop) const {
   Field f;
   f.plan_ = this;
   f.goal_ = goal;
@@ -132,6 +136,7 @@ FloorPlan::Field FloorPlan::field_to(const Vec2& goal) const {
     const auto [d, i] = queue.top();
     queue.pop();
     if (d > f.dist_[static_cast<std::size_t>(i)]) continue;
+    if (i == stop) break;  // the cells on the way from stop to the goal are final now
     const int x = i % cols_, y = i / cols_;
     for (int k = 0; k < 8; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
@@ -164,6 +169,16 @@ double FloorPlan::Field::distance(const Vec2& p) const {
 
 Vec2 FloorPlan::Field::direction(const Vec2& p) const {
   const FloorPlan& fp = *plan_;
+  if ((p - goal_).norm() < 1.0) return compute_direction(p);  // the last metre: exact
+  const auto i = static_cast<std::size_t>(fp.index(p));
+  if (memo_.empty()) memo_.assign(dist_.size(), Eigen::Vector2f(NAN, NAN));
+  if (std::isnan(memo_[i].x())) memo_[i] = compute_direction(fp.centre(static_cast<int>(i))).cast<float>();
+  if (memo_[i].squaredNorm() == 0.f) return compute_direction(p);  // off the free cells
+  return memo_[i].cast<double>();
+}
+
+Vec2 FloorPlan::Field::compute_direction(const Vec2& p) const {
+  const FloorPlan& fp = *plan_;
   int i = fp.index(p);
   if (std::isinf(dist_[static_cast<std::size_t>(i)])) {
     // Off the free cells (brushing a wall): head for the nearest free cell first.
@@ -171,11 +186,14 @@ Vec2 FloorPlan::Field::direction(const Vec2& p) const {
     const Vec2 d = q - p;
     return d.norm() > 1e-9 ? Vec2(d / d.norm()) : Vec2::Zero();
   }
-  // Look ahead: follow the steepest descent a few cells and aim at the farthest point still in a
-  // straight free line (smooth motion instead of 45° zig-zags).
-  Vec2 target = fp.centre(i);
+  // Look ahead: follow the steepest descent up to 12 cells and aim at the farthest of a few points
+  // on it still in a straight free line (smooth motion instead of 45° zig-zags).
+  constexpr int kLook = 12;
+  int chain[kLook + 1];
+  int n = 0;
+  chain[n++] = i;
   int cur = i;
-  for (int step = 0; step < 12; ++step) {
+  for (int step = 0; step < kLook; ++step) {
     const int x = cur % fp.cols_, y = cur / fp.cols_;
     int best = cur;
     float best_d = dist_[static_cast<std::size_t>(cur)];
@@ -187,17 +205,26 @@ Vec2 FloorPlan::Field::direction(const Vec2& p) const {
     }
     if (best == cur) break;
     cur = best;
-    const Vec2 c = fp.centre(cur);
-    if (fp.line_free(p, c)) target = c;
+    chain[n++] = cur;
   }
-  if (dist_[static_cast<std::size_t>(cur)] == 0.f && fp.line_free(p, goal_)) target = goal_;
+  Vec2 target = fp.centre(chain[std::min(n - 1, 1)]);
+  if (dist_[static_cast<std::size_t>(cur)] == 0.f && fp.line_free(p, goal_)) {
+    target = goal_;
+  } else {
+    for (const int k : {kLook, kLook / 2, kLook / 4}) {
+      if (k < n && fp.line_free(p, fp.centre(chain[k]))) {
+        target = fp.centre(chain[k]);
+        break;
+      }
+    }
+  }
   const Vec2 d = target - p;
   return d.norm() > 1e-6 ? Vec2(d / d.norm()) : Vec2::Zero();
 }
 
 std::vector<Vec2> FloorPlan::path(const Vec2& from, const Vec2& to) const {
-  const Field f = field_to(to);
   const Vec2 start = nearest_free(from);
+  const Field f = field_until(to, index(start));
   if (std::isinf(f.dist_[static_cast<std::size_t>(index(start))])) return {};
   std::vector<Vec2> cells{start};
   int cur = index(start);

@@ -63,10 +63,12 @@ bool Trilaterator::refine(const std::vector<Obs>& obs, Vec3& x, double& rms) {
       JtJ += j * j.transpose();
       Jtr += j * r;
     }
-    const Vec3 step = JtJ.ldlt().solve(-Jtr);
+    const double det = JtJ.determinant();
+    if (!(std::abs(det) > 1e-12)) return false;
+    const Vec3 step = -(JtJ.inverse() * Jtr);
     if (!step.allFinite()) return false;
     x += step;
-    if (step.squaredNorm() < 1e-10) break;
+    if (step.squaredNorm() < 1e-8) break;  // 0.1 mm
   }
   double ss = 0;
   for (const auto& o : obs) {
@@ -144,7 +146,7 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
     std::vector<Obs> kept;
     for (const auto& o : obs)
       if (std::abs((last_->position - o.beacon).norm() - o.range) <= gate) kept.push_back(o);
-    const std::size_t dropped = obs.size() - kept.size();
+    counters_.rejected += obs.size() - kept.size();
     if (kept.size() >= 3) {
       Vec3 x = last_->position;
       double rms = 0;
@@ -164,7 +166,7 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
       }
       if (ok && rms <= settings_.max_rms && (x - last_->position).norm() <= settings_.gate_m + settings_.max_speed * (t - last_->time)) {
         fix = Fix{t, x, static_cast<int>(kept.size()), rms};
-        counters_.rejected += dropped + removed;
+        counters_.rejected += removed;
       }
     }
   }

@@ -42,6 +42,7 @@ struct BrainSettings {
   double sound_urgency = 0.35;   ///< AlertUrgency ≥ this: the robot speaks
   double deliver_urgency = 0.7;  ///< … ≥ this: the robot goes to the caregiver
   double fix_hold = 10;          ///< without fixes, observations hold this long [s]
+  double think_hz = 2;           ///< automaton steps per second (the drive control runs every step)
 };
 
 struct BrainOutput {
@@ -56,7 +57,9 @@ class Brain {
   [[nodiscard]] static Brain load(const std::filesystem::path& model_file, const Apartment& apartment,
                                   BrainSettings settings = {});
 
-  /// One step at time t: `fix` is the newest fix if one arrived since the last step.
+  /// One step at time t: `fix` is the newest fix if one arrived since the last step. The symptom
+  /// evaluation and the drive control run every step; the automaton and the alert logic every
+  /// 1/think_hz seconds (its states change over seconds; the rule bases are the costly part).
   [[nodiscard]] BrainOutput step(double t, const std::optional<Fix>& fix, const Pose2& robot,
                                  double dt);
   /// The caregiver acknowledged alert `id` (ignored unless it is the current one).
@@ -104,6 +107,7 @@ class Brain {
 
   Alert alert_;
   std::uint32_t next_id_ = 1;
+  double next_think_ = 0;
 };
 
 }  // namespace ethoarena::homecare

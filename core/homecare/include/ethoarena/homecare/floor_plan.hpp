@@ -23,7 +23,8 @@ class FloorPlan {
   /// Distances along free cells to one goal [m]; +inf where the goal cannot be reached.
   class Field {
    public:
-    /// The direction (unit, or zero at the goal / unreachable) to move from p towards the goal.
+    /// The direction (unit, or zero at the goal / unreachable) to move from p towards the goal;
+    /// the same for every point of one cell (remembered per cell), except near the goal.
     [[nodiscard]] Vec2 direction(const Vec2& p) const;
     /// Remaining path length from p [m] (+inf unreachable).
     [[nodiscard]] double distance(const Vec2& p) const;
@@ -31,9 +32,12 @@ class FloorPlan {
 
    private:
     friend class FloorPlan;
+    [[nodiscard]] Vec2 compute_direction(const Vec2& p) const;
     const FloorPlan* plan_ = nullptr;
     Vec2 goal_ = Vec2::Zero();
     std::vector<float> dist_;
+    /// Direction per cell, computed at the cell's centre on first use (NaN: not yet).
+    mutable std::vector<Eigen::Vector2f> memo_;
   };
 
   /// The distance field to `goal` (snapped to the nearest free cell).
@@ -53,6 +57,8 @@ class FloorPlan {
   [[nodiscard]] double cell() const noexcept { return cell_; }
 
  private:
+  /// Dijkstra from the goal, stopping once cell `stop` is final (-1: the whole plan).
+  [[nodiscard]] Field field_until(const Vec2& goal, int stop) const;
   [[nodiscard]] int index(const Vec2& p) const;
   [[nodiscard]] Vec2 centre(int idx) const;
   double cell_;

@@ -1,0 +1,151 @@
+// The in-process run: reproducible, the report as documented, the normal routine alarm-free, the
+// resident's normal events really happen (so the false-alert figure means something), and bad
+// input fails before anything runs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/homecare/monitoring_run.hpp"
+#include "ethoarena/homecare/report.hpp"
+#include "homecare_test_support.hpp"
+
+namespace ethoarena::homecare {
+namespace {
+
+RunOptions options(int days, std::uint64_t seed) {
+  RunOptions o;
+  o.scene_file = testing::scene_file();
+  o.model_file = testing::model_file();
+  o.days = days;
+  o.seed = seed;
+  return o;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Run, SameSeedSameReportOtherSeedOtherDay) {
+  const RunResult a = MonitoringRun(options(1, 4)).run();
+  const RunResult b = MonitoringRun(options(1, 4)).run();
+  const RunResult c = MonitoringRun(options(1, 5)).run();
+  EXPECT_EQ(report_json(a), report_json(b));
+  EXPECT_NE(report_json(a), report_json(c));
+}
+
+TEST(Run, ReportDirectoryHoldsTheDocumentedFiles) {
+  RunOptions o = options(1, 2);
+  o.incidents.push_back(parse_incident("fall@1:10:00"));
+  const RunResult r = MonitoringRun(o).run();
+  const auto dir = std::filesystem::temp_directory_path() / "homecare_run_test_out";
+  std::filesystem::remove_all(dir);
+  write_report(r, dir, {});
+  for (const char* f : {"report.json", "report.txt", "latency.svg", "positioning.svg", "day1.svg",
+                        "plan.svg", "timeline.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  const auto j = nlohmann::json::parse(slurp(dir / "report.json"));
+  EXPECT_EQ(j["format"], "ethoarena.homecare.report/1");
+  ASSERT_EQ(j["incidents"].size(), 2u);  // the scripted one of day 1 and ours
+  for (const auto& i : j["incidents"]) {
+    EXPECT_TRUE(i["happened"].get<bool>());
+    EXPECT_TRUE(i["detected"].get<bool>());
+    EXPECT_TRUE(i["within_target"].get<bool>());
+    EXPECT_GT(i["detection_latency_s"].get<double>(), 0);
+  }
+  EXPECT_EQ(j["summary"]["missed"], 0);
+  EXPECT_LE(j["positioning"]["rms_error_m"].get<double>(), 0.05);
+  EXPECT_NE(slurp(dir / "report.txt").find("missed incidents: 0"), std::string::npos);
+  // A second write replaces our own output (it carries the marker) …
+  EXPECT_NO_THROW(write_report(r, dir, {}));
+  // … but never a user's directory.
+  const auto user = std::filesystem::temp_directory_path() / "homecare_run_test_user";
+  std::filesystem::create_directories(user);
+  std::ofstream(user / "thesis.tex") << "precious";
+  EXPECT_THROW(write_report(r, user, {}), Error);
+  EXPECT_EQ(slurp(user / "thesis.tex"), "precious");
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(user);
+}
+
+TEST(Run, NormalRoutineWithItsNormalEventsRaisesNoAlert) {
+  RunOptions o = options(3, 7);
+  o.scripted = false;
+  o.trace = true;
+  const RunResult r = MonitoringRun(o).run();
+  EXPECT_TRUE(r.alerts.empty()) << report_text(r);
+  // The normal events the rule bases must tolerate did happen on day 1 (trace every 2 s):
+  int in_bed_night = 0, bending = 0, sofa = 0, bathroom_night = 0;
+  const Apartment& a = r.apartment;
+  for (const auto& row : r.trace) {
+    const double tod = time_of_day(row.time);
+    const Vec2 xy = row.truth.head<2>();
+    const auto* f = a.rest_furniture_at(xy);
+    if (f && f->name == "bed" && (tod < 6 * 3600 || tod > 22.5 * 3600)) ++in_bed_night;
+    if (row.truth.z() > 0.6 && row.truth.z() < 0.8 && !f) ++bending;
+    if (f && f->name == "sofa") ++sofa;
+    if (a.room_name(xy) == "bathroom" && tod < 6 * 3600) ++bathroom_night;
+  }
+  EXPECT_GT(in_bed_night * 2, 6 * 3600);  // hours lying in bed
+  EXPECT_GT(sofa * 2, 2 * 3600);           // hours sitting on the sofa
+  EXPECT_GT(bending, 0);                   // bent down at least once
+  (void)bathroom_night;                    // seeded: may or may not happen on day 1
+}
+
+TEST(Run, BadInputFailsBeforeAnythingRuns) {
+  RunOptions o = options(1, 1);
+  o.days = 0;
+  EXPECT_THROW(MonitoringRun{o}, Error);
+  o = options(1, 1);
+  o.ultrasonic.failed = {"X9"};
+  EXPECT_THROW((void)MonitoringRun(o).run(), Error);
+  o = options(1, 1);
+  o.incidents.push_back(parse_incident("fall@2:10:00"));  // after the last day
+  EXPECT_THROW((void)MonitoringRun(o).run(), Error);
+  o = options(1, 1);
+  o.incidents.push_back(parse_incident("wander@1:23:00/garden"));
+  EXPECT_THROW((void)MonitoringRun(o).run(), Error);
+}
+
+TEST(Evaluate, MatchesAlertsToIncidentsAndCountsTheRestAsFalse) {
+  RunResult r;
+  r.days = 2;
+  const auto record = [](IncidentKind kind, double start, double end) {
+    IncidentRecord rec;
+    rec.spec.kind = kind;
+    rec.spec.time = start < 0 ? 5000 : start;
+    rec.start = start;
+    rec.end = end;
+    return rec;
+  };
+  const IncidentRecord fall = record(IncidentKind::kFall, 100, 400);
+  const IncidentRecord never = record(IncidentKind::kWander, -1, 5900);
+  const IncidentRecord missed = record(IncidentKind::kInactive, 9000, 12000);
+  AlertRecord a1;
+  a1.first.id = 1;
+  a1.first.raised = 118;
+  a1.acknowledged = 160;
+  AlertRecord a2;
+  a2.first.id = 2;
+  a2.first.raised = 3000;  // nothing going on
+  r.alerts = {a1, a2};
+  evaluate(r, {fall, never, missed});
+  ASSERT_EQ(r.incidents.size(), 3u);
+  EXPECT_TRUE(r.incidents[0].detected);
+  EXPECT_DOUBLE_EQ(r.incidents[0].detection_latency, 18);
+  EXPECT_DOUBLE_EQ(r.incidents[0].delivery_latency, 42);
+  EXPECT_FALSE(r.incidents[1].happened);
+  EXPECT_FALSE(r.incidents[2].detected);
+  EXPECT_EQ(r.missed, 1);
+  EXPECT_EQ(r.false_alerts, 1);
+  EXPECT_EQ(r.alerts[1].incident, -1);
+}
+
+}  // namespace
+}  // namespace ethoarena::homecare

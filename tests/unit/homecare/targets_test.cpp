@@ -1,0 +1,70 @@
+// The functional targets of the home-care system (docs/homecare.md): over 30 simulated days with
+// one scripted incident a day and 10 seeds, every fall is alerted within 60 s, every forbidden-zone
+// entry within 30 s, no incident is missed, and the normal routine gives at most 0.1 false alerts
+// per day; positioning RMS stays within 5 cm. One test per seed (CTest runs them in parallel).
+// Under the sanitizers (several times slower) each seed runs 3 days instead of 30.
+#include <gtest/gtest.h>
+
+#include "ethoarena/homecare/monitoring_run.hpp"
+#include "ethoarena/homecare/report.hpp"
+#include "homecare_test_support.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define ETHOARENA_HC_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ETHOARENA_HC_SANITIZED 1
+#endif
+#endif
+
+namespace ethoarena::homecare {
+namespace {
+
+#ifdef ETHOARENA_HC_SANITIZED
+constexpr int kDays = 3;
+#else
+constexpr int kDays = 30;
+#endif
+
+class Targets : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(Targets, EveryFallWithin60sEveryZoneEntryWithin30sNoneMissedFewFalseAlerts) {
+  RunOptions o;
+  o.scene_file = testing::scene_file();
+  o.model_file = testing::model_file();
+  o.days = kDays;
+  o.seed = GetParam();
+  o.trace = false;
+  const RunResult r = MonitoringRun(o).run();
+  int falls = 0, wanders = 0, inactive = 0;
+  for (const auto& i : r.incidents) {
+    if (!i.happened) continue;
+    ASSERT_TRUE(i.detected) << to_string(i.record.spec.kind) << " at " << clock_text(i.record.start);
+    switch (i.record.spec.kind) {
+      case IncidentKind::kFall:
+        ++falls;
+        EXPECT_LE(i.detection_latency, kFallTarget) << clock_text(i.record.start);
+        break;
+      case IncidentKind::kWander:
+        ++wanders;
+        EXPECT_LE(i.detection_latency, kWanderTarget) << clock_text(i.record.start);
+        break;
+      case IncidentKind::kInactive:
+        ++inactive;
+        break;
+    }
+  }
+  // The script really produced the incidents (one per day, kinds in turn).
+  EXPECT_EQ(falls, (kDays + 2) / 3);
+  EXPECT_EQ(wanders, (kDays + 1) / 3);
+  EXPECT_EQ(inactive, kDays / 3);
+  EXPECT_EQ(r.missed, 0);
+  EXPECT_LE(r.false_alerts, 0.1 * kDays) << report_text(r);
+  EXPECT_LE(r.positioning.rms, 0.05);
+  RecordProperty("false_alerts", r.false_alerts);
+}
+
+INSTANTIATE_TEST_SUITE_P(TenSeeds, Targets, ::testing::Range<std::uint64_t>(1, 11));
+
+}  // namespace
+}  // namespace ethoarena::homecare
