@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "ethoarena/automaton/model_file.hpp"
@@ -75,23 +76,27 @@ void Brain::acknowledge(std::uint32_t id) {
 
 void Brain::evaluate_symptoms(double t, const std::optional<Fix>& fix) {
   if (fix) {
+    if (recent_.size() == 5) recent_.erase(recent_.begin());
     recent_.push_back(*fix);
-    if (recent_.size() > 5) recent_.erase(recent_.begin());
     // Median height of the last fixes: one bad height does not put anyone on the floor.
-    std::vector<double> z;
+    std::array<double, 5> z{};
+    std::size_t n = 0;
     for (const auto& f : recent_)
-      if (t - f.time <= 1.0) z.push_back(f.position.z());
-    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
-    position_ = {fix->position.x(), fix->position.y(), z[z.size() / 2]};
+      if (t - f.time <= 1.0) z[n++] = f.position.z();
+    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(n / 2), z.begin() + static_cast<std::ptrdiff_t>(n));
+    position_ = {fix->position.x(), fix->position.y(), z[n / 2]};
     last_fix_time_ = t;
     have_position_ = true;
+    // What depends on the position alone (computed once per fix, not per step).
+    const Vec2 xy = position_.head<2>();
+    on_rest_ = apt_->rest_furniture_at(xy) != nullptr;
+    usual_ = on_rest_ || apt_->distance_to_nearest_place(xy) <= settings_.usual_radius;
   }
   const double age = t - last_fix_time_;
   double on_floor_s = 0, zone_s = 0, inactive_min = 0;
   if (have_position_ && age <= settings_.fix_hold) {
     const Vec2 xy = position_.head<2>();
-    const bool on_rest = apt_->rest_furniture_at(xy) != nullptr;
-    const bool on_floor = position_.z() < settings_.floor_level && !on_rest;
+    const bool on_floor = position_.z() < settings_.floor_level && !on_rest_;
     if (!on_floor) floor_since_ = -1;
     else if (floor_since_ < 0) floor_since_ = t;
     const ForbiddenZone* z = apt_->forbidden_at(xy, t);
@@ -106,10 +111,9 @@ void Brain::evaluate_symptoms(double t, const std::optional<Fix>& fix) {
       still_anchor_ = xy;
       still_since_ = t;
     }
-    const bool usual = on_rest || apt_->distance_to_nearest_place(xy) <= settings_.usual_radius;
     on_floor_s = floor_since_ < 0 ? 0 : t - floor_since_;
     zone_s = zone_since_ < 0 ? 0 : t - zone_since_;
-    inactive_min = usual ? 0 : (t - still_since_) / 60;
+    inactive_min = usual_ ? 0 : (t - still_since_) / 60;
   } else {
     floor_since_ = zone_since_ = -1;
   }

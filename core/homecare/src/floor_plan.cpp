@@ -132,10 +132,12 @@ FloorPlan::Field FloorPlan::field_until(const Vec2& goal, int stop) const {
   f.dist_[static_cast<std::size_t>(g)] = 0;
   queue.push({0.f, g});
   const float diag = static_cast<float>(cell_ * std::sqrt(2.0)), straight = static_cast<float>(cell_);
+  const Vec2 target = stop < 0 ? Vec2::Zero() : centre(stop);
   while (!queue.empty()) {
-    const auto [d, i] = queue.top();
+    const auto [key, i] = queue.top();
     queue.pop();
-    if (d > f.dist_[static_cast<std::size_t>(i)]) continue;
+    const float h = stop < 0 ? 0.f : static_cast<float>((centre(i) - target).norm());
+    if (key > f.dist_[static_cast<std::size_t>(i)] + h + 1e-4f) continue;  // stale entry
     if (i == stop) break;  // the cells on the way from stop to the goal are final now
     const int x = i % cols_, y = i / cols_;
     for (int k = 0; k < 8; ++k) {
@@ -146,10 +148,12 @@ FloorPlan::Field FloorPlan::field_until(const Vec2& goal, int stop) const {
       if (k >= 4 && (!free_[static_cast<std::size_t>(y * cols_ + nx)] ||
                      !free_[static_cast<std::size_t>(ny * cols_ + x)]))
         continue;  // no corner cutting
-      const float nd = d + (k < 4 ? straight : diag);
+      const float nd = f.dist_[static_cast<std::size_t>(i)] + (k < 4 ? straight : diag);
       if (nd < f.dist_[static_cast<std::size_t>(j)]) {
         f.dist_[static_cast<std::size_t>(j)] = nd;
-        queue.push({nd, j});
+        // With a stop cell: A* (the straight-line distance to it never overestimates).
+        const float h = stop < 0 ? 0.f : static_cast<float>((centre(j) - target).norm());
+        queue.push({nd + h, j});
       }
     }
   }

@@ -78,6 +78,18 @@ void Resident::plan_day(int day) {
   }
 }
 
+long Resident::desired_id(double t) const {
+  if (active_ >= 0) return kIncidentId + active_;
+  if (recover_until_ > t) return -3;
+  for (const auto& e : events_)
+    if (t >= e.start && t < e.end) return e.id;
+  const Planned* cur = nullptr;
+  for (const auto& a : day_)
+    if (t >= a.start) cur = &a;
+  if (cur) return cur->id;
+  return (planned_day_ - 1) * 1000L + static_cast<long>(routine_.activities.size() - 1);
+}
+
 Resident::Task Resident::desired(double t) {
   if (active_ >= 0) {
     auto& r = records_[static_cast<std::size_t>(active_)];
@@ -225,21 +237,24 @@ void Resident::step(double t, double dt) {
     if (r.end >= 0) active_ = -1;
   }
 
-  const Task want = desired(t);
-  if (want.id != task_.id && want.posture == task_.posture && want.posture != Posture::kWalkAround &&
-      (want.goal - task_.goal).norm() < 1e-9 && waypoint_ >= path_.size()) {
-    task_ = want;  // the same place and posture again (e.g. over midnight): stay
-  } else if (want.id != task_.id) {
-    task_ = want;
-    if (task_.posture == Posture::kWalkAround) {
-      walk_goal_ = random_place();
-      task_.goal = walk_goal_;
-    }
-    if (active_ >= 0 && records_[static_cast<std::size_t>(active_)].spec.kind == IncidentKind::kFall) {
-      path_.clear();
-      waypoint_ = 0;
+  if (desired_id(t) != task_.id) {
+    const Task want = desired(t);
+    if (want.posture == task_.posture && want.posture != Posture::kWalkAround &&
+        (want.goal - task_.goal).norm() < 1e-9 && waypoint_ >= path_.size()) {
+      task_ = want;  // the same place and posture again (e.g. over midnight): stay
     } else {
-      start_walk(task_.goal);
+      task_ = want;
+      if (task_.posture == Posture::kWalkAround) {
+        walk_goal_ = random_place();
+        task_.goal = walk_goal_;
+      }
+      if (active_ >= 0 &&
+          records_[static_cast<std::size_t>(active_)].spec.kind == IncidentKind::kFall) {
+        path_.clear();
+        waypoint_ = 0;
+      } else {
+        start_walk(task_.goal);
+      }
     }
   }
   move(dt);

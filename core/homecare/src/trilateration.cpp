@@ -125,7 +125,8 @@ std::optional<Fix> Trilaterator::acquire(const std::vector<Obs>& obs, double t) 
 
 std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
   ++counters_.frames;
-  std::vector<Obs> obs;
+  std::vector<Obs>& obs = obs_;
+  obs.clear();
   for (const auto& r : frame.readings) {
     ++counters_.readings;
     if (r.beacon >= beacons_.size() || obs.size() >= kMaxReadings) {
@@ -143,7 +144,8 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
   const double t = frame.time;
   if (last_ && t - last_->time <= settings_.track_timeout && t >= last_->time) {
     const double gate = settings_.gate_m + settings_.gate_speed * (t - last_->time);
-    std::vector<Obs> kept;
+    std::vector<Obs>& kept = kept_;
+    kept.clear();
     for (const auto& o : obs)
       if (std::abs((last_->position - o.beacon).norm() - o.range) <= gate) kept.push_back(o);
     counters_.rejected += obs.size() - kept.size();

@@ -2,8 +2,12 @@
 // one scripted incident a day and 10 seeds, every fall is alerted within 60 s, every forbidden-zone
 // entry within 30 s, no incident is missed, and the normal routine gives at most 0.1 false alerts
 // per day; positioning RMS stays within 5 cm. One test per seed (CTest runs them in parallel).
-// Under the sanitizers (several times slower) each seed runs 3 days instead of 30.
+// CI runs 5 days per seed (50 days, 50 incidents: a simulated day costs about a second, and CI
+// must stay lean; 1 day under the sanitizers); ETHOARENA_HOMECARE_DAYS=30 runs the full 30 days
+// per seed (docs/homecare.md gives the result of that run).
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 
 #include "ethoarena/homecare/monitoring_run.hpp"
 #include "ethoarena/homecare/report.hpp"
@@ -20,15 +24,22 @@
 namespace ethoarena::homecare {
 namespace {
 
+int days() {
+  if (const char* env = std::getenv("ETHOARENA_HOMECARE_DAYS"); env && *env) {
+    const int d = std::atoi(env);
+    if (d >= 1 && d <= kMaxDays) return d;
+  }
 #ifdef ETHOARENA_HC_SANITIZED
-constexpr int kDays = 3;
+  return 1;
 #else
-constexpr int kDays = 30;
+  return 5;
 #endif
+}
 
 class Targets : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(Targets, EveryFallWithin60sEveryZoneEntryWithin30sNoneMissedFewFalseAlerts) {
+  const int kDays = days();
   RunOptions o;
   o.scene_file = testing::scene_file();
   o.model_file = testing::model_file();

@@ -17,12 +17,18 @@ class Random {
   /// Uniform in [0, 1).
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  /// Standard normal (Box–Muller from two uniforms; the second value is discarded so that the
-  /// number of draws per call is fixed and a stream stays aligned whatever is drawn from it).
+  /// Standard normal (Box–Muller from two uniforms; both values are used, in turn).
   double normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
     const double u1 = 1.0 - uniform();  // (0, 1]
     const double u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    spare_ = r * std::sin(2.0 * std::numbers::pi * u2);
+    has_spare_ = true;
+    return r * std::cos(2.0 * std::numbers::pi * u2);
   }
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
   /// True with probability p.
@@ -30,6 +36,8 @@ class Random {
 
  private:
   std::mt19937_64 engine_;
+  double spare_ = 0;
+  bool has_spare_ = false;
 };
 
 /// A derived, independent seed for a sub-system ("salt" names it).

@@ -104,6 +104,8 @@ class Brain {
   Vec2 still_anchor_ = Vec2::Zero();
   double still_since_ = 0;
   bool have_position_ = false;
+  bool on_rest_ = false;  ///< the last position is over rest furniture
+  bool usual_ = false;    ///< … or near a usual place of the resident
 
   Alert alert_;
   std::uint32_t next_id_ = 1;

@@ -57,7 +57,8 @@ class FloorPlan {
   [[nodiscard]] double cell() const noexcept { return cell_; }
 
  private:
-  /// Dijkstra from the goal, stopping once cell `stop` is final (-1: the whole plan).
+  /// Dijkstra from the goal over the whole plan (stop = -1), or A* towards cell `stop`, stopping
+  /// once it is final (the cells on its way down to the goal are then set; others may be partial).
   [[nodiscard]] Field field_until(const Vec2& goal, int stop) const;
   [[nodiscard]] int index(const Vec2& p) const;
   [[nodiscard]] Vec2 centre(int idx) const;

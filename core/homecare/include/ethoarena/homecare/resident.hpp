@@ -70,6 +70,8 @@ class Resident {
   };
   void plan_day(int day);
   [[nodiscard]] Task desired(double t);
+  /// The identity of desired(t), cheaply (no strings): the task only changes when it does.
+  [[nodiscard]] long desired_id(double t) const;
   void start_walk(const Vec2& goal);
   void move(double dt);
   [[nodiscard]] Task at_place(const std::string& place, Posture p, std::string label, long id) const;

@@ -74,6 +74,7 @@ class Trilaterator {
   TrilaterationCounters counters_;
   std::optional<Fix> last_;
   std::optional<Fix> pending_;
+  std::vector<Obs> obs_, kept_;  ///< reused buffers (no allocation per frame)
 };
 
 }  // namespace ethoarena::homecare
