@@ -12,8 +12,9 @@ set(core_allowed_five common five)
 set(core_allowed_friq common five friq)
 set(core_allowed_automaton common five automaton)
 set(core_allowed_sst common five automaton sst)
+set(core_allowed_homecare common five automaton homecare)
 set(core_allowed_wire common wire)
-set(core_areas common five friq automaton sst wire)
+set(core_areas common five friq automaton sst homecare wire)
 # Framework libraries own the include areas under components/framework/*/include/ethoarena/.
 file(GLOB framework_area_dirs LIST_DIRECTORIES true
      ${SOURCE_DIR}/components/framework/*/include/ethoarena/*)

@@ -2,7 +2,7 @@
 if(NOT ETHOARENA_BENCH)
   return()
 endif()
-foreach(area five friq sst ispace)
+foreach(area five friq sst homecare ispace)
   add_subdirectory(${area})
 endforeach()
 if(NOT ETHOARENA_CORE_ONLY)

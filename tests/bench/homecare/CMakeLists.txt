@@ -1,0 +1,1 @@
+ethoarena_benchmark(homecare_bench SOURCES homecare_bench.cpp LIBS ethoarena_homecare)

@@ -1,0 +1,4 @@
+ethoarena_fuzz(homecare_scene_fuzz
+  SOURCES scene_fuzz.cpp
+  LIBS ethoarena_homecare
+  CORPUS ${CMAKE_SOURCE_DIR}/tests/data/homecare/fuzz_scene)
