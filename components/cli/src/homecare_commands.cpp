@@ -16,7 +16,8 @@
 namespace ethoarena::cli {
 
 void add_homecare_commands(CLI::App& app, Context& context) {
-  auto* hc = app.add_subcommand("homecare", "Home-care monitoring: resident, ultrasonic positioning, robot, caregiver");
+  auto* hc = app.add_subcommand(
+      "homecare", "Home-care monitoring: resident, ultrasonic positioning, robot, caregiver");
   hc->require_subcommand(1);
   struct Args {
     std::string scene, model, out;
@@ -29,12 +30,16 @@ void add_homecare_commands(CLI::App& app, Context& context) {
     bool force = false;
   };
   auto args = std::make_shared<Args>();
-  auto* run = hc->add_subcommand("run", "Run N simulated days in process and write a report directory");
+  auto* run =
+      hc->add_subcommand("run", "Run N simulated days in process and write a report directory");
   run->add_option("--scene", args->scene, "Scene file (default: <scenes>/homecare/apartment.home)");
-  run->add_option("--model", args->model, "Robot model file (default: <scenes>/homecare/robot.model)");
-  run->add_option("--days", args->days, "Simulated days")->capture_default_str()->check(
-      CLI::Range(1, homecare::kMaxDays));
-  run->add_option("--seed", args->seed, "Random seed (same seed = same run)")->capture_default_str();
+  run->add_option("--model", args->model,
+                  "Robot model file (default: <scenes>/homecare/robot.model)");
+  run->add_option("--days", args->days, "Simulated days")
+      ->capture_default_str()
+      ->check(CLI::Range(1, homecare::kMaxDays));
+  run->add_option("--seed", args->seed, "Random seed (same seed = same run)")
+      ->capture_default_str();
   run->add_option("--incident", args->incidents,
                   "Add an incident KIND@DAY:HH:MM[:SS][/ZONE], KIND fall|wander|inactive "
                   "(repeatable), e.g. fall@1:10:30");
@@ -43,7 +48,8 @@ void add_homecare_commands(CLI::App& app, Context& context) {
   run->add_option("--fail-beacon", args->failed, "A beacon id that is silent all run (repeatable)");
   run->add_option("--outliers", args->outliers, "Share of multipath outlier ranges (default 0.05)")
       ->check(CLI::Range(0.0, 0.5));
-  run->add_option("--out", args->out, "Output directory (report.json, report.txt, *.svg)")->required();
+  run->add_option("--out", args->out, "Output directory (report.json, report.txt, *.svg)")
+      ->required();
   add_force_flag(*run, args->force);
   run->callback([args, &context] {
     const OutputPolicy policy = checked_output(args->out, "homecare run", args->force);
@@ -62,8 +68,9 @@ void add_homecare_commands(CLI::App& app, Context& context) {
     homecare::write_report(result, args->out, policy);
     if (!context.quiet()) {
       std::fputs(homecare::report_text(result).c_str(), stdout);
-      std::printf("\nwrote %s/{report.json,report.txt,latency.svg,positioning.svg,day1.svg,plan.svg}\n",
-                  args->out.c_str());
+      std::printf(
+          "\nwrote %s/{report.json,report.txt,latency.svg,positioning.svg,day1.svg,plan.svg}\n",
+          args->out.c_str());
     }
     context.exit_code = exit_code::kOk;
   });

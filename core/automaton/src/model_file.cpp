@@ -3,11 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <sstream>
 
 #include "ethoarena/automaton/five_transition.hpp"
+#include "ethoarena/common/parse_number.hpp"
 #include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
 
@@ -37,11 +36,9 @@ ModelFile read_model_file(const std::filesystem::path& file,
     const SourceLocation where{name, line_no, 0};
     auto fail = [&](const std::string& msg) { return Error(ErrorCategory::kParse, where, msg); };
     auto number = [&](const std::string& s) {
-      double v = 0;
-      const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v))
-        throw fail(fmt::format("expected a number, got '{}'", printable(s)));
-      return v;
+      const auto v = parse_finite(s);
+      if (!v) throw fail(fmt::format("expected a number, got '{}'", printable(s)));
+      return *v;
     };
     if (std::find(extra_keywords.begin(), extra_keywords.end(), w[0]) != extra_keywords.end()) {
       m.extra.push_back({std::move(w), where});
@@ -60,7 +57,8 @@ ModelFile read_model_file(const std::filesystem::path& file,
         throw fail(fmt::format("expected level or rate, got '{}'", printable(w[3])));
       spec.speed = number(w[4]);
       if (w.size() == 7) {
-        if (w[5] != "initial") throw fail(fmt::format("expected 'initial', got '{}'", printable(w[5])));
+        if (w[5] != "initial")
+          throw fail(fmt::format("expected 'initial', got '{}'", printable(w[5])));
         spec.initial = number(w[6]);
       }
       m.states.push_back({std::move(spec), load_five_transition(dir / w[2])});
@@ -79,9 +77,9 @@ void install(ModelFile model, Automaton& a) {
     a.add_alias(al.alias, al.target, al.where);
   for (auto& s : model.states) {
     const std::string out = output_name(*s.rule);
-    const bool aliased = std::any_of(model.aliases.begin(), model.aliases.end(), [&](const auto& p) {
-      return p.alias == out && p.target == s.spec.name;
-    });
+    const bool aliased =
+        std::any_of(model.aliases.begin(), model.aliases.end(),
+                    [&](const auto& p) { return p.alias == out && p.target == s.spec.name; });
     if (out != s.spec.name && !aliased) {
       throw Error(ErrorCategory::kValidation, output_location(*s.rule),
                   fmt::format("output variable '{}' is not state '{}' (nor an alias of it)", out,

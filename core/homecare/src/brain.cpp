@@ -14,12 +14,12 @@ namespace {
 enum Obs : std::size_t { kTimeOnFloor, kTimeInZone, kInactivity, kNight, kAck, kFixAge, kObsCount };
 enum St : std::size_t { kNeed, kUrgency, kGoResident, kGoCaregiver, kPatrol, kRest, kStCount };
 
-constexpr double kNavRadius = 0.30;      ///< the robot's planning clearance [m]
-constexpr double kResidentStop = 1.0;    ///< the robot stays this far from the resident [m]
+constexpr double kNavRadius = 0.30;    ///< the robot's planning clearance [m]
+constexpr double kResidentStop = 1.0;  ///< the robot stays this far from the resident [m]
 constexpr double kCaregiverStop = 0.7;
 constexpr double kPatrolReached = 0.5;
-constexpr double kSlow = 0.8;            ///< slows down within this of a stop [m]
-constexpr double kTurnGain = 2.5;        ///< ω = gain · heading error
+constexpr double kSlow = 0.8;      ///< slows down within this of a stop [m]
+constexpr double kTurnGain = 2.5;  ///< ω = gain · heading error
 
 double arrive(double dist, double stop) {
   if (!std::isfinite(dist)) return 0;
@@ -29,15 +29,14 @@ double arrive(double dist, double stop) {
 }  // namespace
 
 const std::vector<std::string>& observation_names() {
-  static const std::vector<std::string> names = {"TimeOnFloor", "TimeInForbiddenZone",
-                                                 "UnusualInactivity", "Night",
-                                                 "Acknowledged", "FixAge"};
+  static const std::vector<std::string> names = {
+      "TimeOnFloor", "TimeInForbiddenZone", "UnusualInactivity", "Night", "Acknowledged", "FixAge"};
   return names;
 }
 
 const std::vector<std::string>& required_states() {
-  static const std::vector<std::string> names = {"ResidentNeedsHelp", "AlertUrgency", "GoToResident",
-                                                 "GoToCaregiver",     "Patrol",       "Rest"};
+  static const std::vector<std::string> names = {
+      "ResidentNeedsHelp", "AlertUrgency", "GoToResident", "GoToCaregiver", "Patrol", "Rest"};
   return names;
 }
 
@@ -83,7 +82,8 @@ void Brain::evaluate_symptoms(double t, const std::optional<Fix>& fix) {
     std::size_t n = 0;
     for (const auto& f : recent_)
       if (t - f.time <= 1.0) z[n++] = f.position.z();
-    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(n / 2), z.begin() + static_cast<std::ptrdiff_t>(n));
+    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(n / 2),
+                     z.begin() + static_cast<std::ptrdiff_t>(n));
     position_ = {fix->position.x(), fix->position.y(), z[n / 2]};
     last_fix_time_ = t;
     have_position_ = true;
@@ -97,8 +97,10 @@ void Brain::evaluate_symptoms(double t, const std::optional<Fix>& fix) {
   if (have_position_ && age <= settings_.fix_hold) {
     const Vec2 xy = position_.head<2>();
     const bool on_floor = position_.z() < settings_.floor_level && !on_rest_;
-    if (!on_floor) floor_since_ = -1;
-    else if (floor_since_ < 0) floor_since_ = t;
+    if (!on_floor)
+      floor_since_ = -1;
+    else if (floor_since_ < 0)
+      floor_since_ = t;
     const ForbiddenZone* z = apt_->forbidden_at(xy, t);
     if (!z) {
       zone_since_ = -1;
@@ -140,7 +142,7 @@ void Brain::update_alert(double t, bool& changed) {
     a.level = AlertLevel::kNotify;
     const double floor_s = automaton_.input(obs_[kTimeOnFloor]);
     const double zone_s = automaton_.input(obs_[kTimeInZone]);
-    a.reason = floor_s > 0 ? AlertReason::kLyingOnFloor
+    a.reason = floor_s > 0  ? AlertReason::kLyingOnFloor
                : zone_s > 0 ? AlertReason::kForbiddenZone
                             : AlertReason::kInactivity;
     a.zone = a.reason == AlertReason::kForbiddenZone ? zone_ : std::string();
@@ -177,7 +179,8 @@ DriveCommand Brain::fuse(double t, const Pose2& robot) {
   const double go_res = automaton_.state(states_[kGoResident]);
   if (have_position_ && go_res >= fusion_.settings().min_weight) {
     const Vec2 r = position_.head<2>();
-    if (!to_resident_ || ((to_resident_->goal() - r).norm() > 0.5 && t - resident_field_time_ >= 2)) {
+    if (!to_resident_ ||
+        ((to_resident_->goal() - r).norm() > 0.5 && t - resident_field_time_ >= 2)) {
       to_resident_ = nav_.field_to(r);
       resident_field_time_ = t;
     }

@@ -131,7 +131,8 @@ FloorPlan::Field FloorPlan::field_until(const Vec2& goal, int stop) const {
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   f.dist_[static_cast<std::size_t>(g)] = 0;
   queue.push({0.f, g});
-  const float diag = static_cast<float>(cell_ * std::sqrt(2.0)), straight = static_cast<float>(cell_);
+  const float diag = static_cast<float>(cell_ * std::sqrt(2.0)),
+              straight = static_cast<float>(cell_);
   const Vec2 target = stop < 0 ? Vec2::Zero() : centre(stop);
   while (!queue.empty()) {
     const auto [key, i] = queue.top();
@@ -176,7 +177,8 @@ Vec2 FloorPlan::Field::direction(const Vec2& p) const {
   if ((p - goal_).norm() < 1.0) return compute_direction(p);  // the last metre: exact
   const auto i = static_cast<std::size_t>(fp.index(p));
   if (memo_.empty()) memo_.assign(dist_.size(), Eigen::Vector2f(NAN, NAN));
-  if (std::isnan(memo_[i].x())) memo_[i] = compute_direction(fp.centre(static_cast<int>(i))).cast<float>();
+  if (std::isnan(memo_[i].x()))
+    memo_[i] = compute_direction(fp.centre(static_cast<int>(i))).cast<float>();
   if (memo_[i].squaredNorm() == 0.f) return compute_direction(p);  // off the free cells
   return memo_[i].cast<double>();
 }
@@ -205,7 +207,8 @@ Vec2 FloorPlan::Field::compute_direction(const Vec2& p) const {
       const int nx = x + kDx[k], ny = y + kDy[k];
       if (nx < 0 || ny < 0 || nx >= fp.cols_ || ny >= fp.rows_) continue;
       const int j = ny * fp.cols_ + nx;
-      if (dist_[static_cast<std::size_t>(j)] < best_d) best_d = dist_[static_cast<std::size_t>(j)], best = j;
+      if (dist_[static_cast<std::size_t>(j)] < best_d)
+        best_d = dist_[static_cast<std::size_t>(j)], best = j;
     }
     if (best == cur) break;
     cur = best;
@@ -240,7 +243,8 @@ std::vector<Vec2> FloorPlan::path(const Vec2& from, const Vec2& to) const {
       const int nx = x + kDx[k], ny = y + kDy[k];
       if (nx < 0 || ny < 0 || nx >= cols_ || ny >= rows_) continue;
       const int j = ny * cols_ + nx;
-      if (f.dist_[static_cast<std::size_t>(j)] < best_d) best_d = f.dist_[static_cast<std::size_t>(j)], best = j;
+      if (f.dist_[static_cast<std::size_t>(j)] < best_d)
+        best_d = f.dist_[static_cast<std::size_t>(j)], best = j;
     }
     if (best == cur) break;
     cur = best;

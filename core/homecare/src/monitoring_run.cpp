@@ -10,10 +10,10 @@
 namespace ethoarena::homecare {
 namespace {
 
-constexpr double kTraceEvery = 2.0;      ///< timeline sample period [s]
-constexpr double kMatchBefore = 5.0;      ///< an alert this early still belongs to an incident [s]
-constexpr double kMatchAfter = 120.0;     ///< … and this long after it ended [s]
-constexpr double kBin = 0.005;            ///< positioning error histogram bin [m]
+constexpr double kTraceEvery = 2.0;    ///< timeline sample period [s]
+constexpr double kMatchBefore = 5.0;   ///< an alert this early still belongs to an incident [s]
+constexpr double kMatchAfter = 120.0;  ///< … and this long after it ended [s]
+constexpr double kBin = 0.005;         ///< positioning error histogram bin [m]
 constexpr std::size_t kBins = 100;
 
 std::filesystem::path scenes() {
@@ -75,7 +75,8 @@ RunResult MonitoringRun::run() {
   for (const auto& i : incidents) {
     if (i.kind == IncidentKind::kWander && !i.target.empty() &&
         std::find(zones.begin(), zones.end(), i.target) == zones.end())
-      throw Error(ErrorCategory::kUsage, fmt::format("no forbidden zone '{}' in the scene", i.target));
+      throw Error(ErrorCategory::kUsage,
+                  fmt::format("no forbidden zone '{}' in the scene", i.target));
     if (i.time >= options_.days * kDay)
       throw Error(ErrorCategory::kUsage,
                   fmt::format("incident at {} is after the last day", clock_text(i.time)));

@@ -16,7 +16,8 @@ double DiffDrive::wrap(double a) {
 }
 
 WheelSpeeds DiffDrive::wheels() const {
-  return {velocity_.v - velocity_.w * limits_.track / 2, velocity_.v + velocity_.w * limits_.track / 2};
+  return {velocity_.v - velocity_.w * limits_.track / 2,
+          velocity_.v + velocity_.w * limits_.track / 2};
 }
 
 DriveCommand DiffDrive::from_wheels(const WheelSpeeds& w, double track) {
@@ -41,9 +42,10 @@ DriveCommand DiffDrive::limit(DriveCommand cmd) const {
 
 void DiffDrive::advance(DriveCommand cmd, double dt) {
   cmd = limit(cmd);
-  const double dv = std::clamp(cmd.v - velocity_.v, -limits_.max_accel * dt, limits_.max_accel * dt);
-  const double dw = std::clamp(cmd.w - velocity_.w, -limits_.max_turn_accel * dt,
-                               limits_.max_turn_accel * dt);
+  const double dv =
+      std::clamp(cmd.v - velocity_.v, -limits_.max_accel * dt, limits_.max_accel * dt);
+  const double dw =
+      std::clamp(cmd.w - velocity_.w, -limits_.max_turn_accel * dt, limits_.max_turn_accel * dt);
   velocity_ = limit({velocity_.v + dv, velocity_.w + dw});
   const double v = velocity_.v, w = velocity_.w;
   const double th = pose_.theta;

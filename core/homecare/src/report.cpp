@@ -142,8 +142,7 @@ std::string report_text(const RunResult& r) {
     s += fmt::format("{:<9} {:<13} {:<9} {:>9} {:>7.1f}s {:>9.1f}s {:>8}  {}\n",
                      to_string(i.record.spec.kind), clock_text(i.record.start), i.record.room,
                      i.detected ? "yes" : "MISSED", i.detection_latency, i.delivery_latency,
-                     to_string(i.max_level),
-                     ok ? "" : (i.detected ? "late" : "missed"));
+                     to_string(i.max_level), ok ? "" : (i.detected ? "late" : "missed"));
   }
   s += fmt::format("\nmissed incidents: {}   false alerts: {} ({:.3f} per day)\n", r.missed,
                    r.false_alerts, static_cast<double>(r.false_alerts) / r.days);
@@ -185,8 +184,14 @@ void write_latency_svg(const RunResult& r, const std::filesystem::path& file) {
     if (!d.x.empty()) del.series.push_back(d);
   }
   const double n = static_cast<double>(std::max<std::size_t>(1, r.incidents.size()));
-  det.series.push_back({"fall target 60 s", {0.5, n + 0.5}, {kFallTarget, kFallTarget}, "red", false, false});
-  det.series.push_back({"wander target 30 s", {0.5, n + 0.5}, {kWanderTarget, kWanderTarget}, "orange", false, false});
+  det.series.push_back(
+      {"fall target 60 s", {0.5, n + 0.5}, {kFallTarget, kFallTarget}, "red", false, false});
+  det.series.push_back({"wander target 30 s",
+                        {0.5, n + 0.5},
+                        {kWanderTarget, kWanderTarget},
+                        "orange",
+                        false,
+                        false});
   chart.panels = {det, del};
   svg::write_chart(chart, file);
 }
@@ -220,21 +225,24 @@ void write_day_svg(const RunResult& r, const std::filesystem::path& file) {
       s.y.push_back(f(row));
     return s;
   };
-  svg::Panel height{"Neck-tag height", "hour", "m",
+  svg::Panel height{"Neck-tag height",
+                    "hour",
+                    "m",
                     {series("true", [](const TraceRow& x) { return x.truth.z(); }),
                      series("fix", [](const TraceRow& x) { return x.fix.z(); })},
                     std::pair{0.0, 2.0}};
   svg::Panel obs{"Observations", "hour", "", {}, {}};
   for (std::size_t i = 0; i < r.observation_names.size(); ++i) {
     if (r.observation_names[i] == "FixAge") continue;
-    obs.series.push_back(series(r.observation_names[i], [i](const TraceRow& x) {
-      return x.observations[i];
-    }));
+    obs.series.push_back(
+        series(r.observation_names[i], [i](const TraceRow& x) { return x.observations[i]; }));
   }
   svg::Panel states{"Automaton states", "hour", "", {}, std::pair{0.0, 1.0}};
   for (std::size_t i = 0; i < r.state_names.size(); ++i)
-    states.series.push_back(series(r.state_names[i], [i](const TraceRow& x) { return x.states[i]; }));
-  svg::Panel level{"Alert level (0 none, 1 notify, 2 sound, 3 deliver)", "hour", "", {}, std::pair{0.0, 3.0}};
+    states.series.push_back(
+        series(r.state_names[i], [i](const TraceRow& x) { return x.states[i]; }));
+  svg::Panel level{
+      "Alert level (0 none, 1 notify, 2 sound, 3 deliver)", "hour", "", {}, std::pair{0.0, 3.0}};
   auto lv = series("level", [](const TraceRow& x) { return static_cast<double>(x.level); });
   lv.step = true;
   level.series.push_back(lv);
@@ -280,10 +288,11 @@ void write_plan_svg(const RunResult& r, const std::filesystem::path& file) {
     const std::string colour = i.detected ? "#d62728" : "black";
     c.circle(X(i.record.at.x()), Y(i.record.at.y()), 6, {colour, "none", 2, 1, ""});
   }
-  c.text(pad, a.depth * scale + 2 * pad + 12,
-         "blue: resident day 1 · green dashed: robot day 1 · dots: beacons · red circles: incidents "
-         "(black: missed) · red zones: forbidden at night",
-         11);
+  c.text(
+      pad, a.depth * scale + 2 * pad + 12,
+      "blue: resident day 1 · green dashed: robot day 1 · dots: beacons · red circles: incidents "
+      "(black: missed) · red zones: forbidden at night",
+      11);
   c.write(file);
 }
 

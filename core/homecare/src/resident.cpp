@@ -29,9 +29,10 @@ Resident::Resident(const Apartment& apartment, const Routine& routine,
     records_.push_back({std::move(s)});
   // Start where the last activity of the day is (asleep in bed, in the standard scene).
   const auto& last = routine_.activities.back();
-  const Task start = last.posture == Posture::kWalkAround
-                         ? at_place(apt_.resident_places().front()->name, Posture::kStand, "start", -2)
-                         : at_place(last.place, last.posture, "start", -2);
+  const Task start =
+      last.posture == Posture::kWalkAround
+          ? at_place(apt_.resident_places().front()->name, Posture::kStand, "start", -2)
+          : at_place(last.place, last.posture, "start", -2);
   pos_ = start.goal;
   z_ = heights_.stand;
   plan_day(0);
@@ -73,8 +74,8 @@ void Resident::plan_day(int day) {
     const double len = e.from <= e.to ? e.to - e.from : e.to + kDay - e.from;
     const double s = base + e.from + rng_.uniform(0, std::max(0.0, len - e.duration));
     if (!happens) continue;
-    events_.push_back({s, s + e.duration, e.place, e.posture,
-                       day * 1000L + kEventId + static_cast<long>(k)});
+    events_.push_back(
+        {s, s + e.duration, e.place, e.posture, day * 1000L + kEventId + static_cast<long>(k)});
   }
 }
 
@@ -173,8 +174,7 @@ void Resident::step(double t, double dt) {
   if (day != planned_day_) plan_day(day);
 
   // Incidents: begin, progress, end.
-  if (active_ < 0 && next_incident_ < records_.size() &&
-      records_[next_incident_].spec.time <= t) {
+  if (active_ < 0 && next_incident_ < records_.size() && records_[next_incident_].spec.time <= t) {
     active_ = static_cast<int>(next_incident_++);
     auto& r = records_[static_cast<std::size_t>(active_)];
     incident_phase_start_ = t;
@@ -207,32 +207,28 @@ void Resident::step(double t, double dt) {
   if (active_ >= 0) {
     auto& r = records_[static_cast<std::size_t>(active_)];
     const bool arrived = waypoint_ >= path_.size();
+    // Wander and inactivity: begin when the condition holds, last `stay`, or give up unreached.
+    const auto stay_phase = [&](bool condition, double stay) {
+      if (r.start < 0 && condition) {
+        r.start = t;
+        r.at = pos_;
+        r.room = apt_.room_name(pos_);
+      }
+      if (r.start >= 0 && t - r.start >= stay) r.end = t;
+      if (r.start < 0 && t - incident_phase_start_ > kGiveUpReaching) r.end = t;
+    };
+    const double stay = r.spec.duration;
     switch (r.spec.kind) {
       case IncidentKind::kFall:
         if (t - r.start >= kFallDefaultMax) r.end = t;
         break;
-      case IncidentKind::kWander: {
-        const double stay = r.spec.duration > 0 ? r.spec.duration : kWanderDefault;
-        if (r.start < 0 && apt_.forbidden_at(pos_, t)) {
-          r.start = t;
-          r.at = pos_;
-          r.room = apt_.room_name(pos_);
-        }
-        if (r.start >= 0 && t - r.start >= stay) r.end = t;
-        if (r.start < 0 && t - incident_phase_start_ > kGiveUpReaching) r.end = t;
+      case IncidentKind::kWander:
+        stay_phase(apt_.forbidden_at(pos_, t) != nullptr, stay > 0 ? stay : kWanderDefault);
         break;
-      }
-      case IncidentKind::kInactive: {
-        const double stay = r.spec.duration > 0 ? r.spec.duration : kInactiveDefault;
-        if (r.start < 0 && arrived && task_.id == kIncidentId + active_) {
-          r.start = t;
-          r.at = pos_;
-          r.room = apt_.room_name(pos_);
-        }
-        if (r.start >= 0 && t - r.start >= stay) r.end = t;
-        if (r.start < 0 && t - incident_phase_start_ > kGiveUpReaching) r.end = t;
+      case IncidentKind::kInactive:
+        stay_phase(arrived && task_.id == kIncidentId + active_,
+                   stay > 0 ? stay : kInactiveDefault);
         break;
-      }
     }
     if (r.end >= 0) active_ = -1;
   }
@@ -266,8 +262,8 @@ void Resident::step(double t, double dt) {
 }
 
 void Resident::move(double dt) {
-  const bool fallen = active_ >= 0 &&
-                      records_[static_cast<std::size_t>(active_)].spec.kind == IncidentKind::kFall;
+  const bool fallen =
+      active_ >= 0 && records_[static_cast<std::size_t>(active_)].spec.kind == IncidentKind::kFall;
   const double tod = time_of_day(time_);
   double z_target;
   double z_rate = 1.0;
@@ -295,7 +291,8 @@ void Resident::move(double dt) {
       // Now and then, in the day, the resident bends down to pick something up (normal).
       if (time_ >= next_bend_check_) {
         next_bend_check_ = time_ + 30;
-        if (!apt_.night.contains(tod) && rng_.chance(0.08)) bend_until_ = time_ + rng_.uniform(3, 8);
+        if (!apt_.night.contains(tod) && rng_.chance(0.08))
+          bend_until_ = time_ + rng_.uniform(3, 8);
       }
     }
     fidget_ = Vec2::Zero();

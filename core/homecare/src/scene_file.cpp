@@ -9,6 +9,7 @@
 #include <system_error>
 #include <vector>
 
+#include "ethoarena/common/parse_number.hpp"
 #include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
 
@@ -17,13 +18,6 @@ namespace {
 
 constexpr double kMaxExtent = 100.0;  ///< the largest plan accepted [m]
 constexpr std::size_t kMaxWords = 64;
-
-std::optional<double> parse_number(std::string_view s) {
-  double v = 0;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
 
 std::optional<Posture> parse_posture(std::string_view s) {
   if (s == "stand") return Posture::kStand;
@@ -52,7 +46,7 @@ struct LineParser {
     if (w.size() < lo || w.size() > hi) throw fail(fmt::format("expected '{}'", usage));
   }
   [[nodiscard]] double number(std::size_t i, double lo, double hi, std::string_view what) const {
-    const auto v = parse_number(w.at(i));
+    const auto v = parse_finite(w.at(i));
     if (!v) throw fail(fmt::format("expected a number for {}, got '{}'", what, printable(w[i])));
     if (*v < lo || *v > hi) {
       throw Error(ErrorCategory::kValidation, where,
@@ -62,7 +56,9 @@ struct LineParser {
   }
   [[nodiscard]] double clock(std::size_t i, std::string_view what) const {
     const auto v = parse_clock(w.at(i));
-    if (!v) throw fail(fmt::format("expected a clock time hh:mm for {}, got '{}'", what, printable(w[i])));
+    if (!v)
+      throw fail(
+          fmt::format("expected a clock time hh:mm for {}, got '{}'", what, printable(w[i])));
     return *v;
   }
   [[nodiscard]] std::string name(std::size_t i, std::string_view what) const {
@@ -75,7 +71,8 @@ struct LineParser {
   [[nodiscard]] Posture posture(std::size_t i) const {
     const auto p = parse_posture(w.at(i));
     if (!p) {
-      throw fail(fmt::format("expected a posture stand, sit, lie or walk, got '{}'", printable(w[i])));
+      throw fail(
+          fmt::format("expected a posture stand, sit, lie or walk, got '{}'", printable(w[i])));
     }
     return *p;
   }
@@ -145,15 +142,19 @@ Scene parse_scene(std::string_view text, const std::string& file) {
         text.substr(pos, nl == std::string_view::npos ? text.size() - pos : nl - pos);
     pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
     ++line_no;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    if (const auto hash = line.find('#'); hash != std::string_view::npos)
+      line = line.substr(0, hash);
     std::vector<std::string_view> w;
     const SourceLocation where{file, line_no, 0};
     for (std::size_t i = 0; i < line.size();) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+        ++i;
       const std::size_t b = i;
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
+        ++i;
       if (i > b) w.push_back(line.substr(b, i - b));
-      if (w.size() > kMaxWords) throw Error(ErrorCategory::kParse, where, "too many words on one line");
+      if (w.size() > kMaxWords)
+        throw Error(ErrorCategory::kParse, where, "too many words on one line");
     }
     if (w.empty()) continue;
     if (++statements > kMaxStatements) {
@@ -162,7 +163,8 @@ Scene parse_scene(std::string_view text, const std::string& file) {
     }
     const LineParser p{w, where};
     const std::string_view k = w[0];
-    if (k != "size" && !have_size) throw p.fail("expected 'size <width> <depth>' before anything else");
+    if (k != "size" && !have_size)
+      throw p.fail("expected 'size <width> <depth>' before anything else");
     if (k == "size") {
       p.count(3, 3, "size <width> <depth>");
       if (have_size) throw p.fail("second 'size' line");
@@ -179,7 +181,8 @@ Scene parse_scene(std::string_view text, const std::string& file) {
       p.count(6, 6, "room <name> <x0> <y0> <x1> <y1>");
       const std::string n = p.name(1, "room");
       const Rect r = p.rect(2, a.width, a.depth);
-      auto it = std::find_if(a.rooms.begin(), a.rooms.end(), [&](const Room& x) { return x.name == n; });
+      auto it =
+          std::find_if(a.rooms.begin(), a.rooms.end(), [&](const Room& x) { return x.name == n; });
       if (it == a.rooms.end()) {
         a.rooms.push_back({n, {r}});
       } else {
@@ -206,8 +209,10 @@ Scene parse_scene(std::string_view text, const std::string& file) {
       const std::string n = p.name(1, "place");
       if (a.find_place(n)) throw p.fail(fmt::format("place '{}' is defined twice", n));
       if (w.size() == 5 && w[4] != "robot")
-        throw p.fail(fmt::format("expected 'robot' or nothing after the place, got '{}'", printable(w[4])));
-      a.places.push_back({n, {p.number(2, 0, a.width, "x"), p.number(3, 0, a.depth, "y")}, w.size() == 5});
+        throw p.fail(
+            fmt::format("expected 'robot' or nothing after the place, got '{}'", printable(w[4])));
+      a.places.push_back(
+          {n, {p.number(2, 0, a.width, "x"), p.number(3, 0, a.depth, "y")}, w.size() == 5});
       place_where.push_back(where);
     } else if (k == "beacon") {
       p.count(4, 5, "beacon <id> <x> <y> [z]");
@@ -218,8 +223,8 @@ Scene parse_scene(std::string_view text, const std::string& file) {
       a.beacons.push_back({id, {p.number(2, 0, a.width, "x"), p.number(3, 0, a.depth, "y"), z}});
     } else if (k == "forbidden") {
       p.count(8, 8, "forbidden <name> <x0> <y0> <x1> <y1> <from hh:mm> <to hh:mm>");
-      a.zones.push_back({p.name(1, "zone"), p.rect(2, a.width, a.depth),
-                         {p.clock(6, "from"), p.clock(7, "to")}});
+      a.zones.push_back(
+          {p.name(1, "zone"), p.rect(2, a.width, a.depth), {p.clock(6, "from"), p.clock(7, "to")}});
     } else if (k == "caregiver" || k == "dock") {
       p.count(2, 2, fmt::format("{} <place>", k));
       (k == "caregiver" ? a.caregiver_place : a.dock_place) = p.name(1, "place");
@@ -232,7 +237,9 @@ Scene parse_scene(std::string_view text, const std::string& file) {
         refer(a.patrol.back(), where);
       }
     } else if (k == "routine") {
-      p.count(4, 5, "routine <hh:mm> <jitter minutes> <place> <stand|sit|lie> | routine <hh:mm> <jitter minutes> walk");
+      p.count(4, 5,
+              "routine <hh:mm> <jitter minutes> <place> <stand|sit|lie> | routine <hh:mm> <jitter "
+              "minutes> walk");
       Activity act;
       act.start = p.clock(1, "start");
       act.jitter = p.number(2, 0, 120, "jitter (minutes)") * 60;
@@ -251,7 +258,8 @@ Scene parse_scene(std::string_view text, const std::string& file) {
       }
       scene.routine.activities.push_back(std::move(act));
     } else if (k == "event") {
-      p.count(7, 7, "event <probability> <from hh:mm> <to hh:mm> <place> <stand|sit|lie> <minutes>");
+      p.count(7, 7,
+              "event <probability> <from hh:mm> <to hh:mm> <place> <stand|sit|lie> <minutes>");
       OccasionalEvent e;
       e.probability = p.number(1, 0, 1, "probability");
       e.from = p.clock(2, "from");

@@ -166,7 +166,9 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
         x = last_->position;
         ok = refine(kept, x, rms);
       }
-      if (ok && rms <= settings_.max_rms && (x - last_->position).norm() <= settings_.gate_m + settings_.max_speed * (t - last_->time)) {
+      if (ok && rms <= settings_.max_rms &&
+          (x - last_->position).norm() <=
+              settings_.gate_m + settings_.max_speed * (t - last_->time)) {
         fix = Fix{t, x, static_cast<int>(kept.size()), rms};
         counters_.rejected += removed;
       }

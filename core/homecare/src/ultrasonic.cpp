@@ -35,7 +35,8 @@ RangeFrame UltrasonicSimulator::measure(const Vec3& tag, double t) {
     r += noise;
     if (multi < settings_.outlier) r += extra;
     const double tof = std::max(0.0, r / kSpeedOfSound * 1e6);
-    f.readings.push_back({static_cast<std::uint16_t>(i), static_cast<std::uint32_t>(std::lround(tof))});
+    f.readings.push_back(
+        {static_cast<std::uint16_t>(i), static_cast<std::uint32_t>(std::lround(tof))});
   }
   return f;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "ethoarena/common/parse_number.hpp"
 #include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
 
@@ -21,10 +22,7 @@ std::vector<std::string> split_words(std::string_view line) {
 }
 
 std::optional<double> parse_number(std::string_view s) {
-  double v = 0;
-  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
+  return parse_finite(s);
 }
 
 std::optional<double> parse_time(std::string_view s) {

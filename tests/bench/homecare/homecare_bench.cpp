@@ -25,8 +25,8 @@ void BM_OneSimulatedDay(benchmark::State& state) {
     MonitoringRun run(o);
     benchmark::DoNotOptimize(run.run());
   }
-  state.counters["sim_s_per_wall_s"] =
-      benchmark::Counter(kDay * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      kDay * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OneSimulatedDay)->Unit(benchmark::kMillisecond)->Iterations(3);
 

@@ -1,6 +1,8 @@
 // The robot's brain (FRI automaton + home-care rule bases) on scripted positioning fixes: the three
 // incident kinds raise alerts, the normal events do not, alerts escalate and an acknowledgement
 // calls the delivery off.
+#include "ethoarena/homecare/brain.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +10,6 @@
 #include <functional>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/homecare/brain.hpp"
 #include "homecare_test_support.hpp"
 
 namespace ethoarena::homecare {
@@ -94,7 +95,8 @@ TEST(Brain, NormalEventsDoNotAlarm) {
     return Vec3(3.0, 2.5, t > kNoon + 20 && t < kNoon + 28 ? 0.72 : 1.42);
   });
   EXPECT_LT(o.first_alert, 0) << "bending down";
-  o = drive(b, 11 * 3600.0, 2400, [&](double) { return Vec3(a.place("stove").at.x(), a.place("stove").at.y(), 1.42); });
+  o = drive(b, 11 * 3600.0, 2400,
+            [&](double) { return Vec3(a.place("stove").at.x(), a.place("stove").at.y(), 1.42); });
   EXPECT_LT(o.first_alert, 0) << "cooking";
   o = drive(b, 10 * 3600.0, 300, [&](double) { return Vec3(8.8, 7.4, 1.42); });
   EXPECT_LT(o.first_alert, 0) << "front door by day";
@@ -130,7 +132,9 @@ TEST(Brain, AcknowledgementCallsTheDeliveryOffAndTheAlertClosesWhenTheResidentIs
   double acked = -1;
   const Outcome o = drive(
       b, kNoon, 400,
-      [&](double t) { return t < fall || t > fall + 200 ? Vec3(8, 2.2, 1.42) : Vec3(8, 2.2, 0.12); },
+      [&](double t) {
+        return t < fall || t > fall + 200 ? Vec3(8, 2.2, 1.42) : Vec3(8, 2.2, 0.12);
+      },
       [&](double t, Brain& br) {
         if (acked < 0 && br.alert().id != 0 && t > br.alert().raised + 5) {
           br.acknowledge(br.alert().id);
@@ -152,7 +156,8 @@ TEST(Brain, ModelWithoutARequiredStateIsRejectedNamingTheFile) {
   const auto dir = std::filesystem::temp_directory_path() / "homecare_brain_test";
   std::filesystem::create_directories(dir);
   const auto model = dir / "partial.model";
-  std::ofstream(model) << "state ResidentNeedsHelp " << (testing::scenes() / "rulebases" / "ResidentNeedsHelp.fll").string()
+  std::ofstream(model) << "state ResidentNeedsHelp "
+                       << (testing::scenes() / "rulebases" / "ResidentNeedsHelp.fll").string()
                        << " level 1\n";
   try {
     (void)Brain::load(model, testing::scene().apartment);

@@ -1,8 +1,9 @@
 // The floor plan: the robot (Pioneer radius) reaches every room of the apartment through the
 // doorways, never through a wall, and the front door stays closed.
+#include "ethoarena/homecare/floor_plan.hpp"
+
 #include <gtest/gtest.h>
 
-#include "ethoarena/homecare/floor_plan.hpp"
 #include "homecare_test_support.hpp"
 
 namespace ethoarena::homecare {

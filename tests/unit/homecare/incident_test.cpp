@@ -1,9 +1,10 @@
 // Incident specs from the command line and the scripted plan.
+#include "ethoarena/homecare/incident.hpp"
+
 #include <gtest/gtest.h>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/homecare/geometry.hpp"
-#include "ethoarena/homecare/incident.hpp"
 
 namespace ethoarena::homecare {
 namespace {
@@ -20,9 +21,9 @@ TEST(Incident, ParsesKindDayAndClock) {
 }
 
 TEST(Incident, RejectsMalformedSpecsAsUsageErrors) {
-  for (const char* bad : {"fall", "fall@", "fly@1:10:00", "fall@0:10:00", "fall@1:24:00",
-                          "fall@1:10:60", "fall@1:10", "fall@1:10:00:00:00", "fall@1:10:00/",
-                          "fall@x:10:00", "fall@1:10:00:"}) {
+  for (const char* bad :
+       {"fall", "fall@", "fly@1:10:00", "fall@0:10:00", "fall@1:24:00", "fall@1:10:60", "fall@1:10",
+        "fall@1:10:00:00:00", "fall@1:10:00/", "fall@x:10:00", "fall@1:10:00:"}) {
     try {
       (void)parse_incident(bad);
       ADD_FAILURE() << "accepted " << bad;

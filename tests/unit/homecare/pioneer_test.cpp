@@ -1,11 +1,11 @@
 // The Pioneer3-DX base: differential-drive kinematics (references: circle geometry), no sideways
 // motion, the limits, and a wall stops it.
+#include "ethoarena/homecare/pioneer.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "ethoarena/homecare/pioneer.hpp"
 
 namespace ethoarena::homecare {
 namespace {

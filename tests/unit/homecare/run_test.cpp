@@ -93,9 +93,9 @@ TEST(Run, NormalRoutineWithItsNormalEventsRaisesNoAlert) {
     if (a.room_name(xy) == "bathroom" && tod < 6 * 3600) ++bathroom_night;
   }
   EXPECT_GT(in_bed_night * 2, 6 * 3600);  // hours lying in bed
-  EXPECT_GT(sofa * 2, 2 * 3600);           // hours sitting on the sofa
-  EXPECT_GT(bending, 0);                   // bent down at least once
-  (void)bathroom_night;                    // seeded: may or may not happen on day 1
+  EXPECT_GT(sofa * 2, 2 * 3600);          // hours sitting on the sofa
+  EXPECT_GT(bending, 0);                  // bent down at least once
+  (void)bathroom_night;                   // seeded: may or may not happen on day 1
 }
 
 TEST(Run, BadInputFailsBeforeAnythingRuns) {

@@ -1,11 +1,12 @@
 // The scene file: the shipped apartment as docs/homecare.md describes it, and bad input reported
 // with file:line and what was expected.
+#include "ethoarena/homecare/scene_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/homecare/scene_file.hpp"
 #include "homecare_test_support.hpp"
 
 namespace ethoarena::homecare {
@@ -87,16 +88,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"place p 2 2\n", 11, "defined twice"},
         BadScene{"event 1.5 00:00 01:00 p sit 5\n", 11, "probability 1.5 is outside [0, 1]"},
         BadScene{"furniture f 0 0 1 1 soft\n", 11, "expected 'height <h>' or 'rest'"},
-        BadScene{"place q 7 7\n", 11, "is in no room"},
-        BadScene{"size 5 5\n", 11, "second 'size'"},
+        BadScene{"place q 7 7\n", 11, "is in no room"}, BadScene{"size 5 5\n", 11, "second 'size'"},
         BadScene{"routine 08:00 10 dock stand\n", 11, "a robot's place"}));
 
 TEST(SceneFile, MissingSizeAndTooFewBeaconsAreErrors) {
   EXPECT_THROW((void)parse_scene("room a 0 0 1 1\n", "t.home"), Error);
   try {
-    (void)parse_scene("size 5 5\nroom a 0 0 5 5\nplace p 1 1\nbeacon A 1 1\npatrol p\n"
-                      "routine 07:00 0 p stand\n",
-                      "t.home");
+    (void)parse_scene(
+        "size 5 5\nroom a 0 0 5 5\nplace p 1 1\nbeacon A 1 1\npatrol p\n"
+        "routine 07:00 0 p stand\n",
+        "t.home");
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("at least 3 beacons"), std::string::npos) << e.what();

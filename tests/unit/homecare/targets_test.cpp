@@ -50,7 +50,8 @@ TEST_P(Targets, EveryFallWithin60sEveryZoneEntryWithin30sNoneMissedFewFalseAlert
   int falls = 0, wanders = 0, inactive = 0;
   for (const auto& i : r.incidents) {
     if (!i.happened) continue;
-    ASSERT_TRUE(i.detected) << to_string(i.record.spec.kind) << " at " << clock_text(i.record.start);
+    ASSERT_TRUE(i.detected) << to_string(i.record.spec.kind) << " at "
+                            << clock_text(i.record.start);
     switch (i.record.spec.kind) {
       case IncidentKind::kFall:
         ++falls;

@@ -20,13 +20,13 @@ enum class AlertReason : std::uint8_t { kLyingOnFloor = 0, kForbiddenZone = 1, k
 [[nodiscard]] const char* to_string(AlertReason r) noexcept;
 
 struct Alert {
-  std::uint32_t id = 0;     ///< 1, 2, … per run; 0 = no alert
-  double raised = 0;        ///< when it was raised [s]
-  double time = 0;          ///< time of this update [s]
+  std::uint32_t id = 0;                  ///< 1, 2, … per run; 0 = no alert
+  double raised = 0;                     ///< when it was raised [s]
+  double time = 0;                       ///< time of this update [s]
   AlertLevel level = AlertLevel::kNone;  ///< kNone: the alert is closed (situation over)
   AlertReason reason = AlertReason::kLyingOnFloor;
   std::string room;
-  std::string zone;         ///< kForbiddenZone: which
+  std::string zone;  ///< kForbiddenZone: which
   Vec2 where = Vec2::Zero();
   bool acknowledged = false;
   /// The sentence the robot speaks and the message shows, e.g. "The resident may have fallen in

@@ -19,11 +19,11 @@ enum class LedColour : std::uint8_t { kOff = 0, kGreen = 1, kYellow = 2, kOrange
 [[nodiscard]] const char* to_string(LedColour c) noexcept;
 
 struct AlertDeviceState {
-  double left_ear_deg = 60;   ///< 0 = down, 90 = up
+  double left_ear_deg = 60;  ///< 0 = down, 90 = up
   double right_ear_deg = 60;
   LedColour led = LedColour::kGreen;
-  bool led_on = true;         ///< false in the dark half of a blink
-  std::string speech;         ///< what it is saying now (empty = silent)
+  bool led_on = true;  ///< false in the dark half of a blink
+  std::string speech;  ///< what it is saying now (empty = silent)
   friend bool operator==(const AlertDeviceState&, const AlertDeviceState&) = default;
 };
 

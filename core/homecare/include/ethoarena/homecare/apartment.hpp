@@ -39,7 +39,8 @@ struct Furniture {
 struct Place {
   std::string name;
   Vec2 at;
-  bool robot_only = false;  ///< a robot's place (dock, patrol point): not a usual place of the resident
+  bool robot_only =
+      false;  ///< a robot's place (dock, patrol point): not a usual place of the resident
 };
 
 struct Beacon {
@@ -55,7 +56,7 @@ struct ForbiddenZone {
 };
 
 struct Apartment {
-  double width = 10;   ///< plan extent [m]
+  double width = 10;  ///< plan extent [m]
   double depth = 8;
   double ceiling = 2.5;
   DailyWindow night{22 * 3600.0, 6 * 3600.0};

@@ -1,14 +1,15 @@
 #pragma once
 /// @file
 /// The monitoring robot's brain: the FRI fuzzy automaton of core/automaton, reused as it is, with
-/// the home-care rule bases (scenes/homecare/rulebases/*.fll, listed in scenes/homecare/robot.model).
+/// the home-care rule bases (scenes/homecare/rulebases/*.fll, listed in
+/// scenes/homecare/robot.model).
 ///
 /// Each step: the symptom evaluation turns the positioning fixes into observations (how long the
-/// tag has been at floor level, in a forbidden zone, still at a place where nobody stays, whether it
-/// is night, whether the caregiver has acknowledged); the automaton concludes its states; the alert
-/// logic turns ResidentNeedsHelp and AlertUrgency into an escalating alert; the behaviour fusion
-/// (automaton::Fusion) merges GoToResident, GoToCaregiver, Patrol and Rest into one drive command
-/// for the differential-drive base. It never sees the ground truth — only fixes.
+/// tag has been at floor level, in a forbidden zone, still at a place where nobody stays, whether
+/// it is night, whether the caregiver has acknowledged); the automaton concludes its states; the
+/// alert logic turns ResidentNeedsHelp and AlertUrgency into an escalating alert; the behaviour
+/// fusion (automaton::Fusion) merges GoToResident, GoToCaregiver, Patrol and Rest into one drive
+/// command for the differential-drive base. It never sees the ground truth — only fixes.
 
 #include <cstdint>
 #include <filesystem>
@@ -47,15 +48,15 @@ struct BrainSettings {
 
 struct BrainOutput {
   DriveCommand drive;
-  Alert alert;               ///< the current alert (id 0: none yet; level kNone: closed)
+  Alert alert;                 ///< the current alert (id 0: none yet; level kNone: closed)
   bool alert_changed = false;  ///< raised, escalated, acknowledged or closed in this step
   AlertDeviceState device;
 };
 
 class Brain {
  public:
-  [[nodiscard]] static Brain load(const std::filesystem::path& model_file, const Apartment& apartment,
-                                  BrainSettings settings = {});
+  [[nodiscard]] static Brain load(const std::filesystem::path& model_file,
+                                  const Apartment& apartment, BrainSettings settings = {});
 
   /// One step at time t: `fix` is the newest fix if one arrived since the last step. The symptom
   /// evaluation and the drive control run every step; the automaton and the alert logic every

@@ -17,15 +17,15 @@
 namespace ethoarena::homecare {
 
 struct CaregiverSettings {
-  double notice_message = 0.5;     ///< probability that a message alone is noticed
-  double message_delay_min = 20;   ///< [s]
+  double notice_message = 0.5;    ///< probability that a message alone is noticed
+  double message_delay_min = 20;  ///< [s]
   double message_delay_max = 120;
-  double hearing_range = 4.0;      ///< the robot's voice is heard this close [m]
+  double hearing_range = 4.0;  ///< the robot's voice is heard this close [m]
   double heard_delay_min = 3, heard_delay_max = 10;
-  double robot_range = 1.5;        ///< the robot has reached them this close [m]
+  double robot_range = 1.5;  ///< the robot has reached them this close [m]
   double robot_delay_min = 2, robot_delay_max = 6;
-  double walk_speed = 1.0;         ///< [m/s]
-  double check_time = 20;          ///< at the resident before it is over [s]
+  double walk_speed = 1.0;  ///< [m/s]
+  double check_time = 20;   ///< at the resident before it is over [s]
 };
 
 /// What the caregiver did in one step.
@@ -52,10 +52,10 @@ class Caregiver {
   FloorPlan plan_;
   Vec2 station_;
   std::uint32_t alert_id_ = 0;
-  double ack_at_ = -1;       ///< planned acknowledgement time (-1: none yet)
+  double ack_at_ = -1;  ///< planned acknowledgement time (-1: none yet)
   bool acknowledged_ = false;
   bool robot_reached_ = false;
-  double arrive_at_ = -1;    ///< at the resident (after acknowledging)
+  double arrive_at_ = -1;  ///< at the resident (after acknowledging)
 };
 
 }  // namespace ethoarena::homecare

@@ -23,9 +23,9 @@ inline constexpr int kIncidentKinds = 3;
 
 struct IncidentSpec {
   IncidentKind kind = IncidentKind::kFall;
-  double time = 0;       ///< simulation time it begins [s] (day 1 starts at 0 = midnight)
-  std::string target;    ///< kWander: the zone (empty: the first zone); otherwise unused
-  double duration = 0;   ///< kWander: stay in the zone; kInactive: stand still [s]; 0 = default
+  double time = 0;      ///< simulation time it begins [s] (day 1 starts at 0 = midnight)
+  std::string target;   ///< kWander: the zone (empty: the first zone); otherwise unused
+  double duration = 0;  ///< kWander: stay in the zone; kInactive: stand still [s]; 0 = default
 };
 
 /// `KIND@DAY:HH:MM[:SS][/TARGET]`, e.g. `fall@2:14:30`, `wander@3:02:10/front_door`. Throws

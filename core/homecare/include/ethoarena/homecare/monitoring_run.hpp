@@ -72,23 +72,23 @@ struct Bus {
 };
 
 struct AlertRecord {
-  Alert first;           ///< as raised
+  Alert first;  ///< as raised
   AlertLevel max_level = AlertLevel::kNone;
-  double cleared = -1;   ///< -1: still open at the end
+  double cleared = -1;  ///< -1: still open at the end
   double acknowledged = -1;
   double robot_reached = -1;
-  int incident = -1;     ///< index into RunResult::incidents; -1 = a false alert
+  int incident = -1;  ///< index into RunResult::incidents; -1 = a false alert
 };
 
 struct IncidentResult {
   IncidentRecord record;
-  bool happened = false;      ///< the condition occurred (a wander reached an active zone, …)
+  bool happened = false;  ///< the condition occurred (a wander reached an active zone, …)
   bool detected = false;
   double detection_latency = -1;  ///< first alert − start [s]
   int alert = -1;                 ///< index into RunResult::alerts
   AlertLevel max_level = AlertLevel::kNone;
   bool delivered = false;
-  double delivery_latency = -1;   ///< acknowledgement − first alert [s]
+  double delivery_latency = -1;         ///< acknowledgement − first alert [s]
   [[nodiscard]] double target() const;  ///< kFallTarget, kWanderTarget or 0 (none)
 };
 

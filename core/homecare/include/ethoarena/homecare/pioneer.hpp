@@ -14,14 +14,14 @@ namespace ethoarena::homecare {
 
 /// Pioneer3-DX figures (the manufacturer's; the speeds capped for indoor use).
 struct PioneerLimits {
-  double track = 0.33;        ///< axle track L [m] (wheel centres)
-  double radius = 0.26;       ///< circumscribed radius of the body [m] (455 × 381 mm)
-  double max_speed = 0.7;     ///< forward, indoors [m/s] (hardware 1.2)
-  double max_reverse = 0.2;   ///< [m/s]
-  double max_turn = 1.75;     ///< [rad/s] (hardware 5.2)
-  double max_accel = 0.5;     ///< [m/s²]
+  double track = 0.33;          ///< axle track L [m] (wheel centres)
+  double radius = 0.26;         ///< circumscribed radius of the body [m] (455 × 381 mm)
+  double max_speed = 0.7;       ///< forward, indoors [m/s] (hardware 1.2)
+  double max_reverse = 0.2;     ///< [m/s]
+  double max_turn = 1.75;       ///< [rad/s] (hardware 5.2)
+  double max_accel = 0.5;       ///< [m/s²]
   double max_turn_accel = 2.0;  ///< [rad/s²]
-  double max_wheel = 0.8;     ///< per wheel [m/s]
+  double max_wheel = 0.8;       ///< per wheel [m/s]
 };
 
 struct Pose2 {
@@ -43,7 +43,8 @@ class DiffDrive {
   explicit DiffDrive(Pose2 start = {}, PioneerLimits limits = {});
 
   /// Applies the command for dt under the limits. `blocked(p)` true means the body cannot be at p
-  /// (a wall): the base then stops where it is (a bumper), and `bumped()` turns true until it moves.
+  /// (a wall): the base then stops where it is (a bumper), and `bumped()` turns true until it
+  /// moves.
   template <class Blocked>
   void step(DriveCommand cmd, double dt, const Blocked& blocked) {
     const Pose2 before = pose_;

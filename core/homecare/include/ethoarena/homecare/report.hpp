@@ -5,7 +5,8 @@
 /// as a table), and SVG plots: latency.svg (detection and delivery latency per incident against the
 /// targets), positioning.svg (error distribution), day1.svg (tag height, observations, automaton
 /// states and alert level over day 1), plan.svg (the apartment with zones, beacons, day 1's tracks
-/// and the incidents), timeline.csv (day 1 every 10 s). The directory appears complete or not at all (StagedOutputDir).
+/// and the incidents), timeline.csv (day 1 every 10 s). The directory appears complete or not at
+/// all (StagedOutputDir).
 
 #include <filesystem>
 #include <string>

@@ -22,16 +22,18 @@ namespace ethoarena::homecare {
 /// Neck-tag heights above the floor [m] per posture (furniture tops are added for sit / lie).
 struct TagHeights {
   double stand = 1.42;
-  double sit = 0.58;     ///< above the seat
-  double lie = 0.12;     ///< above the surface lain on
-  double bend = 0.72;    ///< bending down to pick something up (absolute)
+  double sit = 0.58;   ///< above the seat
+  double lie = 0.12;   ///< above the surface lain on
+  double bend = 0.72;  ///< bending down to pick something up (absolute)
 };
 
 /// What happened to one scripted incident (ground truth).
 struct IncidentRecord {
   IncidentSpec spec;
-  double start = -1;  ///< when the condition began (the fall, the zone entry, standing still); -1 = never
-  double end = -1;    ///< when it was over (helped, or it ended by itself); -1 = still going at the end
+  double start =
+      -1;  ///< when the condition began (the fall, the zone entry, standing still); -1 = never
+  double end =
+      -1;  ///< when it was over (helped, or it ended by itself); -1 = still going at the end
   bool helped = false;
   std::string room;
   std::string zone;  ///< kWander: the zone entered
@@ -42,8 +44,8 @@ struct ResidentState {
   Vec3 tag = Vec3::Zero();  ///< true neck-tag position
   bool walking = false;
   Posture posture = Posture::kStand;
-  int incident = -1;        ///< index into incidents() while one is going on
-  std::string doing;        ///< a short label ("sofa sit", "walk", "fall", …)
+  int incident = -1;  ///< index into incidents() while one is going on
+  std::string doing;  ///< a short label ("sofa sit", "walk", "fall", …)
 };
 
 class Resident {
@@ -66,7 +68,7 @@ class Resident {
     Posture posture = Posture::kStand;
     double surface = 0;  ///< furniture height under the goal (for sit / lie)
     std::string label;
-    long id = -1;        ///< identity: a new id starts a new walk
+    long id = -1;  ///< identity: a new id starts a new walk
   };
   void plan_day(int day);
   [[nodiscard]] Task desired(double t);
@@ -74,7 +76,8 @@ class Resident {
   [[nodiscard]] long desired_id(double t) const;
   void start_walk(const Vec2& goal);
   void move(double dt);
-  [[nodiscard]] Task at_place(const std::string& place, Posture p, std::string label, long id) const;
+  [[nodiscard]] Task at_place(const std::string& place, Posture p, std::string label,
+                              long id) const;
   [[nodiscard]] Vec2 unusual_spot();
   [[nodiscard]] Vec2 random_place();
 
@@ -90,8 +93,8 @@ class Resident {
     Posture posture;
     long id;
   };
-  std::vector<Planned> day_;      ///< today's activities (end = next start) and events
-  std::vector<Planned> events_;   ///< today's occasional events
+  std::vector<Planned> day_;     ///< today's activities (end = next start) and events
+  std::vector<Planned> events_;  ///< today's occasional events
   int planned_day_ = -1;
   std::vector<IncidentRecord> records_;
   std::size_t next_incident_ = 0;

@@ -25,7 +25,8 @@ struct Scene {
 };
 
 /// Parses and validates a scene (places named by routine, caregiver, dock and patrol exist; rooms,
-/// beacons and zones inside the plan). Throws ethoarena::Error (kParse / kValidation) with file:line.
+/// beacons and zones inside the plan). Throws ethoarena::Error (kParse / kValidation) with
+/// file:line.
 [[nodiscard]] Scene parse_scene(std::string_view text, const std::string& file);
 /// Reads `file` (at most kMaxSceneBytes) and parses it.
 [[nodiscard]] Scene load_scene(const std::filesystem::path& file);

@@ -3,17 +3,17 @@
 /// 3-D trilateration of the neck tag from the beacons' ranges, with outlier rejection, so that the
 /// tag's *height* is observable (standing ≈ 1.4 m, sitting ≈ 1 m, lying on the floor ≈ 0.1 m).
 ///
-/// Each range r_i says the tag lies on a sphere of radius r_i around beacon b_i. The position is the
-/// least-squares point: minimise Σ (|x − b_i| − r_i)² by Gauss–Newton, started from the previous
-/// fix (or, with no track, from the linear solution: subtracting the sphere equations pairwise
-/// cancels |x|², leaving a linear system in x; with all beacons at one height it fixes x and y, and
-/// z follows from any sphere, taking the root below the ceiling). Outliers (multipath echoes, always
-/// too long) are rejected in two ways: while tracking, a range farther than a gate from what the last
-/// fix predicts is dropped (the gate grows with the time since that fix);
-/// with four or more ranges left, the worst residual is dropped while the fit is poor. Without a
-/// track (start, or after a second without a fix) every triple of ranges is tried and the one
-/// most other ranges agree with wins; with only three ranges, two consecutive solutions must agree
-/// before a track starts. docs/homecare.md explains the choice of thresholds.
+/// Each range r_i says the tag lies on a sphere of radius r_i around beacon b_i. The position is
+/// the least-squares point: minimise Σ (|x − b_i| − r_i)² by Gauss–Newton, started from the
+/// previous fix (or, with no track, from the linear solution: subtracting the sphere equations
+/// pairwise cancels |x|², leaving a linear system in x; with all beacons at one height it fixes x
+/// and y, and z follows from any sphere, taking the root below the ceiling). Outliers (multipath
+/// echoes, always too long) are rejected in two ways: while tracking, a range farther than a gate
+/// from what the last fix predicts is dropped (the gate grows with the time since that fix); with
+/// four or more ranges left, the worst residual is dropped while the fit is poor. Without a track
+/// (start, or after a second without a fix) every triple of ranges is tried and the one most other
+/// ranges agree with wins; with only three ranges, two consecutive solutions must agree before a
+/// track starts. docs/homecare.md explains the choice of thresholds.
 
 #include <cstdint>
 #include <optional>
@@ -27,17 +27,18 @@ namespace ethoarena::homecare {
 struct Fix {
   double time = 0;
   Vec3 position = Vec3::Zero();
-  int used = 0;      ///< ranges in the solution
-  double rms = 0;    ///< residual RMS of the used ranges [m]
+  int used = 0;    ///< ranges in the solution
+  double rms = 0;  ///< residual RMS of the used ranges [m]
 };
 
 struct TrilaterationSettings {
-  double gate_m = 0.08;       ///< gate at zero age [m]
-  double gate_speed = 0.8;    ///< growth of the gate per second since the last fix [m/s]
-  double max_speed = 2.5;     ///< a fix implying a faster move than this from the last is refused [m/s]
-  double max_rms = 0.05;      ///< a fit with a larger residual RMS is not accepted [m]
-  double track_timeout = 1.0; ///< without a fix for this long, the track is lost [s]
-  double confirm_m = 0.15;    ///< two three-range solutions this close start a track [m]
+  double gate_m = 0.08;     ///< gate at zero age [m]
+  double gate_speed = 0.8;  ///< growth of the gate per second since the last fix [m/s]
+  double max_speed =
+      2.5;                ///< a fix implying a faster move than this from the last is refused [m/s]
+  double max_rms = 0.05;  ///< a fit with a larger residual RMS is not accepted [m]
+  double track_timeout = 1.0;  ///< without a fix for this long, the track is lost [s]
+  double confirm_m = 0.15;     ///< two three-range solutions this close start a track [m]
   double speed_of_sound = kSpeedOfSound;
 };
 
@@ -45,8 +46,8 @@ struct TrilaterationCounters {
   std::uint64_t frames = 0;
   std::uint64_t fixes = 0;
   std::uint64_t readings = 0;
-  std::uint64_t rejected = 0;   ///< readings dropped as outliers
-  std::uint64_t no_fix = 0;     ///< frames without a fix
+  std::uint64_t rejected = 0;  ///< readings dropped as outliers
+  std::uint64_t no_fix = 0;    ///< frames without a fix
 };
 
 class Trilaterator {

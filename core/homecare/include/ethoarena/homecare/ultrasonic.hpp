@@ -20,8 +20,8 @@ inline constexpr double kSpeedOfSound = 343.2;  ///< m/s in air at 20 °C
 
 /// One beacon's reading in a cycle.
 struct RangeReading {
-  std::uint16_t beacon = 0;   ///< index into Apartment::beacons
-  std::uint32_t tof_us = 0;   ///< time of flight [µs]
+  std::uint16_t beacon = 0;  ///< index into Apartment::beacons
+  std::uint32_t tof_us = 0;  ///< time of flight [µs]
   [[nodiscard]] double range(double c = kSpeedOfSound) const { return tof_us * 1e-6 * c; }
 };
 
@@ -34,9 +34,9 @@ struct RangeFrame {
 
 struct UltrasonicSettings {
   double rate_hz = 10;
-  double sigma_m = 0.01;     ///< range noise (1 σ) [m]
-  double dropout = 0.05;     ///< probability that a beacon in range hears nothing
-  double outlier = 0.05;     ///< probability that a reading is a multipath echo
+  double sigma_m = 0.01;  ///< range noise (1 σ) [m]
+  double dropout = 0.05;  ///< probability that a beacon in range hears nothing
+  double outlier = 0.05;  ///< probability that a reading is a multipath echo
   double outlier_min_m = 0.3;
   double outlier_max_m = 2.0;
   double max_range_m = 8.0;

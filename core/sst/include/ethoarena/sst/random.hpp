@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The SST's names for the project's seeded random source (its home is ethoarena/common/random.hpp).
+/// The SST's names for the project's seeded random source (its home is
+/// ethoarena/common/random.hpp).
 
 #include "ethoarena/common/random.hpp"
 
