@@ -48,6 +48,8 @@ void add_friq_commands(CLI::App& app, Context& context);
 void add_sst_commands(CLI::App& app, Context& context);
 /// `ethoarena sst bench --distributed` (after add_sst_commands: it joins `sst`)
 void add_sst_bench_command(CLI::App& app, Context& context);
+/// `ethoarena homecare …` (core/homecare in process; src/homecare_commands.cpp)
+void add_homecare_commands(CLI::App& app, Context& context);
 /// `ethoarena launch|record|replay` (distributed system)
 void add_system_commands(CLI::App& app, Context& context);
 /// `ethoarena security …` (components/framework/security; labs)

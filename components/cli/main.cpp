@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cli::add_friq_commands(app, context);
   cli::add_sst_commands(app, context);
   cli::add_sst_bench_command(app, context);
+  cli::add_homecare_commands(app, context);
   cli::add_system_commands(app, context);
   cli::add_security_commands(app, context);
 
