@@ -63,7 +63,7 @@ struct TrainArgs {
 void run_train(const TrainArgs& args, Context& context) {
   const OutputPolicy policy = checked_output(args.out, "friq train", args.force);
   Problem problem = make_problem(args.env);
-  LearnerOptions options;
+  LearnerOptions options = default_learner_options(problem);
   if (!args.problem_file.empty())
     load_hyperparameters(args.problem_file, problem.parameters, options);
   for (const auto& [key, value] : args.set)

@@ -65,6 +65,10 @@ friq::LearningParameters sst_parameters(std::size_t episodes, double alpha) {
   p.qdiff_neg_boundary = -0.2;
   p.qdiff_final_tolerance = 0.05;
   p.max_episodes = episodes;
+  // Tuned with the gradient update and the newest rule updated too (docs/friq.md, "Learned
+  // behaviour components"): plain `friq train sst-…` runs with these.
+  p.gradient_update = true;
+  p.exclude_newest_rule = false;
   return p;
 }
 

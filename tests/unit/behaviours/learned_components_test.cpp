@@ -63,9 +63,13 @@ TEST(LearnedComponentsAreNeeded, ConstantLevelsFailTheGoals) {
 }
 
 TEST(Learning, TheDocumentedCommandReproducesTheCommittedRuleBaseBitForBit) {
-  // `ethoarena friq train sst-fetch-toy --out DIR --keep-newest --update gradient` (seed 0).
+  // `ethoarena friq train sst-fetch-toy --out DIR` (seed 0): the preset's own learner settings
+  // are the ones the committed base was learned with.
   const friq::Problem p = testing::problem("sst-fetch-toy");
-  friq::FriqLearner learner(p, testing::learner_options());
+  const friq::LearnerOptions defaults = friq::default_learner_options(p);
+  EXPECT_EQ(defaults.update, testing::learner_options().update);
+  EXPECT_EQ(defaults.exclude_newest_rule, testing::learner_options().exclude_newest_rule);
+  friq::FriqLearner learner(p, defaults);
   const friq::ConstructionResult result = learner.construct();
   const auto file = testing::learned_dir() / "sst-fetch-toy" / "learned.csv";
   EXPECT_EQ(friq::format_rule_base_csv(result.rules, p), read_file(file));

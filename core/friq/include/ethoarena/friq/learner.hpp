@@ -37,6 +37,15 @@ struct LearnerOptions {
   QOptions q;
 };
 
+/// LearnerOptions{} with the update form and newest-rule rule the problem suggests
+/// (LearningParameters::gradient_update, exclude_newest_rule): what `friq train ENV` runs.
+[[nodiscard]] inline LearnerOptions default_learner_options(const Problem& problem) {
+  LearnerOptions o;
+  o.update = problem.parameters.gradient_update ? UpdateForm::kGradient : UpdateForm::kReference;
+  o.exclude_newest_rule = problem.parameters.exclude_newest_rule;
+  return o;
+}
+
 struct EpisodeRecord {
   std::size_t episode = 0;  ///< 1-based
   std::size_t steps = 0;

@@ -52,6 +52,11 @@ struct LearningParameters {
   /// optimistic value (e.g. the largest return, 1/(1 - gamma) for +1 per step) makes greedy
   /// action selection try every action (docs/friq.md, "CartPole-v1").
   double initial_q = 0.0;
+  /// The learner settings the problem was tuned with (default_learner_options): the dissertation's
+  /// gradient update (eq. 18) instead of the reference's overwrite, and whether the newest rule is
+  /// left out of the update (the reference quirk). Command-line and problem-file values win.
+  bool gradient_update = false;
+  bool exclude_newest_rule = true;
 };
 
 /// A problem's own state table for the discrete SARSA baseline (sarsa.hpp), when it has one.
