@@ -8,6 +8,9 @@ add_library(ethoarena_sst
   src/observer.cpp
   src/report.cpp
   src/in_process_run.cpp
+  src/individual.cpp
+  src/statistics.cpp
+  src/population.cpp
   src/scene_inputs.cpp
 )
 add_library(ethoarena::sst ALIAS ethoarena_sst)

@@ -61,7 +61,6 @@ enum St : std::size_t {
 constexpr double kFar = 8.0;           ///< distance reported for a person who is not in the room
 constexpr double kEnteredWindow = 30;  ///< "just entered" fades out over this many seconds
 constexpr double kCell = 0.5;          ///< exploration memory grid [m]
-constexpr double kContact = 0.6;       ///< the dog stops this far from a person's centre [m]
 
 double angle_of(const Vec2& v) {
   return std::atan2(v.y(), v.x());
@@ -102,10 +101,11 @@ const std::vector<std::string>& required_states() {
 }
 
 DogModel DogModel::load(const std::filesystem::path& model_file, const Profile& profile,
-                        std::uint64_t seed, const Room& room) {
+                        std::uint64_t seed, const Room& room, const Individual& individual) {
   profile.validate();
   DogModel m(room, seed);
   m.profile_ = profile;
+  m.individual_ = individual;
   const std::string text = read_file(model_file);
   const std::string file = model_file.string();
   const auto dir = model_file.parent_path();
@@ -184,6 +184,13 @@ DogModel DogModel::load(const std::filesystem::path& model_file, const Profile& 
     }
   }
   for (auto& s : states) {
+    // The individual: satiety states (DogSatedWith…) fill more slowly for a longer interest span;
+    // every behaviour component reacts faster or slower; the hidden moods keep the model's pace.
+    if (s.spec.name.starts_with("DogSatedWith")) {
+      s.spec.speed /= individual.interest_span;
+    } else if (s.spec.name != "DogMissTheOwner" && s.spec.name != "DogAnxietyLevel") {
+      s.spec.speed *= individual.reaction;
+    }
     // The output variable must be the state itself (or an alias of it), so a file cannot silently
     // drive the wrong state.
     const std::string out = automaton::output_name(*s.rule);
@@ -226,7 +233,8 @@ void DogModel::set_profile(const Profile& profile) {
       x.push_back(ref.name == "Anxiety" ? f[0] : ref.name == "Acceptance" ? f[1] : f[2]);
     }
     const double y = rule.evaluate(x);
-    automaton_.set_input(secondary_inputs_[k], std::isfinite(y) ? std::clamp(y, 0.0, 1.0) : 0.0);
+    const double v = std::isfinite(y) ? y * individual_.base_rate_of(k) : 0.0;
+    automaton_.set_input(secondary_inputs_[k], std::clamp(v, 0.0, 1.0));
   }
 }
 
@@ -291,8 +299,23 @@ void DogModel::evaluate_symptoms(const Snapshot& view, double dt) {
 Vec2 DogModel::wander_target(const Snapshot& view, double dt) {
   wander_age_ += dt;
   const Vec2 dog = view.dog.position;
-  if (wander_age_ > 8.0 || (wander_ - dog).norm() < 0.4) {
-    // Prefer places not yet visited: best of a few random candidates.
+  const bool arrived = (wander_ - dog).norm() < 0.4;
+  if (door_visit_ && arrived) door_dwell_ += dt;
+  const bool done = door_visit_ ? door_dwell_ >= individual_.door_dwell_s ||
+                                      wander_age_ > individual_.door_dwell_s + 12.0
+                                : wander_age_ > individual_.wander_s || arrived;
+  if (done) {
+    wander_age_ = 0;
+    door_dwell_ = 0;
+    // Now and then the dog checks the door, where people come and go (sounds and smells from
+    // outside), the more often the more uneasy it is (the door is the way out); else it prefers
+    // places not yet visited: best of a few random candidates.
+    const double uneasy = automaton_.state(states_[kAnx]);
+    door_visit_ = !door_visit_ && rng_.uniform() < individual_.door_interest * (0.4 + 2.0 * uneasy);
+    if (door_visit_) {
+      wander_ = room_.door_inside();
+      return wander_;
+    }
     const int cols = static_cast<int>(std::ceil(room_.width / kCell));
     double best = -1;
     for (int k = 0; k < 6; ++k) {
@@ -307,7 +330,6 @@ Vec2 DogModel::wander_target(const Snapshot& view, double dt) {
         wander_ = c;
       }
     }
-    wander_age_ = 0;
   }
   return wander_;
 }
@@ -319,6 +341,7 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
   const HumanView& stranger = view.human(Role::kStranger);
   const bool holding = view.toy.holder == ToyHolder::kDog;
   const bool toy_free = view.toy.holder == ToyHolder::kNone;
+  const double contact = individual_.personal_distance;  // where the dog stops before a person
 
   struct Named {
     automaton::MovementProposal p;
@@ -329,24 +352,26 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
     props.push_back({{dir, w, group}, look});
   };
   const Vec2 wander = wander_target(view, dt);
-  propose(0.6 * arrive(dog, wander, 0.0, 0.5), s(kExplore), 0, std::nullopt);
+  propose(0.6 * arrive(dog, wander, 0.0, 0.5), s(kExplore), 0,
+          door_visit_ && (wander - dog).norm() < 0.8 ? std::optional(room_.door_outside())
+                                                     : std::nullopt);
   propose(arrive(dog, room_.door_inside(), 0.1, 0.8), s(kDoor), 0, room_.door_outside());
   if (owner.in_room) {
-    propose(arrive(dog, owner.position, kContact, 0.6), s(kGoO), 0, owner.position);
+    propose(arrive(dog, owner.position, contact, 0.6), s(kGoO), 0, owner.position);
   }
   if (stranger.in_room) {
-    propose(arrive(dog, stranger.position, kContact, 0.6), std::max(s(kGoS), s(kFollowS)), 0,
+    propose(arrive(dog, stranger.position, contact, 0.6), std::max(s(kGoS), s(kFollowS)), 0,
             stranger.position);
   }
   if (toy_free && !holding) {
     propose(arrive(dog, view.toy.position, 0.0, 0.3), s(kToy), 0, view.toy.position);
   }
+  // Bring the toy to the preferred play partner.
+  const bool to_owner = owner.in_room && (s(kPlayO) >= s(kPlayS) || !stranger.in_room);
+  const HumanView& partner = to_owner ? owner : stranger;
   if (holding) {
-    // Bring the toy to the preferred play partner.
-    const bool to_owner = owner.in_room && (s(kPlayO) >= s(kPlayS) || !stranger.in_room);
-    const HumanView& partner = to_owner ? owner : stranger;
     if (partner.in_room) {
-      propose(arrive(dog, partner.position, kContact + 0.1, 0.6), to_owner ? s(kPlayO) : s(kPlayS),
+      propose(arrive(dog, partner.position, contact + 0.1, 0.6), to_owner ? s(kPlayO) : s(kPlayS),
               0, partner.position);
     }
   }
@@ -372,8 +397,8 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
   for (const HumanView* h : {&owner, &stranger}) {
     if (h->in_room && h->activity == HumanActivity::kPetting) {
       const double d = (h->position - dog).norm();
-      const bool reached = d <= kContact + 0.15;
-      propose(reached ? Vec2::Zero() : arrive(dog, h->position, kContact, 0.6), s(kPetting),
+      const bool reached = d <= contact + 0.15;
+      propose(reached ? Vec2::Zero() : arrive(dog, h->position, contact, 0.6), s(kPetting),
               reached ? -1 : 0, h->position);
     }
   }
@@ -393,7 +418,7 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
 
   DogCommand cmd;
   constexpr double kMaxSpeed = 1.8;
-  cmd.velocity = kMaxSpeed * v;
+  cmd.velocity = kMaxSpeed * individual_.speed * v;
   // Head: towards the target of the strongest component that has one, else along the motion.
   double best = 0.05;
   std::optional<Vec2> look;
@@ -410,7 +435,7 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
   cmd.gaze = gaze_;
   // Tail: wagging with greeting, play and being petted; tucked with anxiety.
   const double wag =
-      std::max({s(kGreetO), s(kGreetS), 0.7 * s(kPlayO), 0.7 * s(kPlayS), 0.6 * s(kPetting)});
+      std::max({s(kGreetO), s(kGreetS), 0.7 * s(kPlayO), 0.7 * s(kPlayS), 0.45 * s(kPetting)});
   cmd.tail_rate = 3.5 * wag;
   cmd.tail_length = std::clamp(0.9 - 0.7 * s(kAnx), 0.1, 1.0);
   // Toy: pick up when going for it and within reach, drop when with the partner or bored.
@@ -421,9 +446,9 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
     cmd.toy = ToyAction::kPick;
   } else if (holding) {
     const double play = std::max(s(kPlayO), s(kPlayS));
-    const bool at_partner =
-        (owner.in_room && (owner.position - dog).norm() < kContact + 0.35) ||
-        (stranger.in_room && (stranger.position - dog).norm() < kContact + 0.35);
+    // Dropped at the partner it was brought to (not at whoever happens to be close: a dog playing
+    // with the stranger does not hand the toy to the owner it passes).
+    const bool at_partner = partner.in_room && (partner.position - dog).norm() < contact + 0.35;
     if (at_partner || play < 0.2) {
       cmd.toy = ToyAction::kDrop;
       drop_cooldown_ = 4.0;

@@ -15,7 +15,8 @@ InProcessRun::InProcessRun(RunOptions options)
       scenario_(std::make_unique<Scenario>(
           Scenario::load(options_.scenario, {}, options_.scenario_options))),
       world_(WorldSettings{}, options_.seed),
-      dog_(DogModel::load(options_.model, options_.profile, options_.seed)),
+      dog_(DogModel::load(options_.model, options_.profile, options_.seed, WorldSettings{}.room,
+                          options_.individual)),
       player_(*scenario_, world_.settings().room, options_.seed),
       observer_(world_.settings().room, scenario_->episodes(), scenario_->duration()) {
   if (!(options_.dt > 0) || options_.dt > 1.0) {
@@ -57,6 +58,7 @@ RunResult InProcessRun::result() const {
   RunResult r;
   r.scenario_file = scenario_->file();
   r.profile = dog_.profile();
+  r.individual = dog_.individual();
   r.seed = options_.seed;
   r.dt = options_.dt;
   r.episodes_marks = scenario_->episodes();

@@ -28,6 +28,8 @@ const char* to_string(Activity a) noexcept {
       return "exploring";
     case Activity::kPassive:
       return "passive";
+    case Activity::kCircling:
+      return "circling";
   }
   return "?";
 }
@@ -138,16 +140,32 @@ const Frame& Observer::observe(const Snapshot& view, double dt) {
   const bool toy_moves = view.toy.holder == ToyHolder::kNone && view.toy.velocity.norm() > 0.2;
   const bool near_anyone = std::min(distance[0], distance[1]) <= cfg.near_distance;
 
-  if (holding || (toy_distance <= cfg.near_toy && (someone_invites || toy_moves))) {
+  // Circling is judged on the motion history whatever the class, so a bout is seen as soon as it
+  // is one; it then takes the step from exploring and passive (the classes are exclusive).
+  const bool circling = circling_now(view);
+  // Running after the toy in a game (moving towards it and looking at it, both within ±30°, while
+  // it rolls or someone invites play) is play too, not exploration.
+  const Vec2 to_toy = view.toy.position - dog.position;
+  const bool game = someone_invites || toy_moves;
+  const bool looks_at_toy =
+      toy_distance < 0.3 ||
+      std::abs(wrap(std::atan2(to_toy.y(), to_toy.x()) - dog.gaze)) <= deg(30);
+  const bool chasing_toy = game && looks_at_toy && speed > cfg.moving_speed &&
+                           dog.velocity.dot(to_toy) >= std::cos(deg(30)) * speed * toy_distance;
+  // At the toy in a game means at it and attending to it (a dog lying by its owner while the
+  // stranger picks the toy up beside it is not playing).
+  if (holding || (toy_distance <= cfg.near_toy && game && looks_at_toy) || chasing_toy) {
     f.activity = Activity::kPlaying;
   } else if (in_door_zone && speed < cfg.moving_speed && facing_door) {
     f.activity = Activity::kDoor;
+  } else if (circling) {
+    f.activity = Activity::kCircling;
   } else if (speed > cfg.moving_speed && !near_anyone && !in_door_zone) {
     f.activity = Activity::kExploring;
   } else {
     f.activity = Activity::kPassive;
   }
-  f.circling = circling_now(view);
+  f.circling = f.activity == Activity::kCircling;
 
   switch (f.activity) {
     case Activity::kPlaying: {
@@ -176,12 +194,14 @@ const Frame& Observer::observe(const Snapshot& view, double dt) {
     case Activity::kPassive:
       sum.passive_s += dt;
       break;
+    case Activity::kCircling:
+      sum.circling_s += dt;
+      break;
   }
   if (distance[0] <= cfg.near_distance) sum.near_owner_s += dt;
   if (distance[1] <= cfg.near_distance) sum.near_stranger_s += dt;
   if ((dog.position - door).norm() <= cfg.near_distance) sum.near_door_s += dt;
   if (toy_distance <= cfg.near_toy || holding) sum.near_toy_s += dt;
-  if (f.circling) sum.circling_s += dt;
 
   // Entries open greeting windows; exits open separation records.
   for (int h = 0; h < kHumanCount; ++h) {

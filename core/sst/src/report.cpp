@@ -26,7 +26,8 @@ nlohmann::ordered_json episode_json(const EpisodeSummary& e) {
   j["seconds"] = {{"playing", r3(e.playing_s)},
                   {"exploring", r3(e.exploring_s)},
                   {"door", r3(e.door_s)},
-                  {"passive", r3(e.passive_s)}};
+                  {"passive", r3(e.passive_s)},
+                  {"circling", r3(e.circling_s)}};
   j["contact_s"] = {{"owner", r3(e.contact_owner_s)}, {"stranger", r3(e.contact_stranger_s)}};
   j["near_s"] = {{"owner", r3(e.near_owner_s)},
                  {"stranger", r3(e.near_stranger_s)},
@@ -109,6 +110,10 @@ std::string report_json(const RunResult& r) {
   for (std::size_t i = 0; i < r.secondary_names.size(); ++i)
     sec[r.secondary_names[i]] = r3(r.secondary_values[i]);
   j["secondary_parameters"] = sec;
+  J ind = {{"drawn", r.individual.drawn}, {"seed", r.individual.seed}};
+  for (const auto& [k, v] : r.individual.values())
+    ind[k] = r3(v);
+  j["individual"] = ind;
   J eps = J::array();
   for (const auto& e : r.episodes)
     eps.push_back(episode_json(e));

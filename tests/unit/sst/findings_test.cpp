@@ -1,6 +1,6 @@
-// The five real-dog findings of docs/sst.md for the typical profile on the standard scenario, judged on
-// the observer's figures only (never the automaton), for several seeds: a different seed changes
-// the tracks but not the findings.
+// The five real-dog findings of docs/sst.md for the typical profile on the standard scenario,
+// judged on the observer's figures only (never the automaton), for several seeds: a different seed
+// changes the tracks but not the findings.
 #include <gtest/gtest.h>
 
 #include "sst_test_support.hpp"
@@ -27,6 +27,27 @@ TEST_P(TypicalDogFindings, MoreContactAndProximityWithOwnerThanStranger) {
   EXPECT_GT(contact_o, contact_s);
   EXPECT_GT(near_o, near_s);
   EXPECT_GT(near_o / present_o, near_s / present_s);  // also per minute of presence
+  // Contact per minute of presence (the fair measure): clearly more with the owner.
+  EXPECT_GT(contact_o / present_o, 1.3 * contact_s / present_s)
+      << "owner " << 60 * contact_o / present_o << " s/min, stranger " << 60 * contact_s / present_s
+      << " s/min";
+}
+
+TEST_P(TypicalDogFindings, SpendsPartOfTheReunionsAndStrangerEpisodesAwayFromPeople) {
+  // Real dogs spend much of these episodes elsewhere (door, exploring): near the owner for less
+  // than three quarters of the reunions (eps 4, 7), near the stranger for less than a third of
+  // the episodes alone with the stranger (eps 3, 6).
+  EXPECT_LT(ep(4).near_owner_s + ep(7).near_owner_s, 0.75 * (ep(4).duration_s + ep(7).duration_s));
+  EXPECT_LT(ep(3).near_stranger_s + ep(6).near_stranger_s,
+            (ep(3).duration_s + ep(6).duration_s) / 3);
+}
+
+TEST_P(TypicalDogFindings, SomeTimeAtTheDoorWithTheOwnerPresent) {
+  // Real dogs do stand at the door now and then with the owner in the room (eps 1, 2, 4, 7) —
+  // much less than without the owner (the next finding).
+  const double with_owner = ep(1).door_s + ep(2).door_s + ep(4).door_s + ep(7).door_s;
+  EXPECT_GT(with_owner, 2.0);
+  EXPECT_LT(with_owner / 4, (ep(3).door_s + ep(6).door_s) / 2);
 }
 
 TEST_P(TypicalDogFindings, MoreDoorStandingWhenOwnerAbsent) {
@@ -91,7 +112,23 @@ TEST_P(TypicalDogFindings, PlaysWithStrangerMoreWhileOwnerPresentAndExploresLess
   EXPECT_GT(ep(1).exploring_s, ep(7).exploring_s);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, TypicalDogFindings, ::testing::Values(1u, 2u, 3u));
+TEST(ObserverClasses, AnxiousDogsCirclingIsNotAlsoCountedAsExploring) {
+  // Issue: the anxious profile's episode 6 had explore 76.9 s and circling 120 s in a 120 s
+  // episode. The classes are exclusive: in every episode they add up to its duration.
+  const RunResult& r = testing::standard_run("anxious", 1);
+  double circling = 0;
+  for (const auto& e : r.episodes) {
+    EXPECT_NEAR(e.playing_s + e.exploring_s + e.door_s + e.passive_s + e.circling_s, e.duration_s,
+                0.051)
+        << "episode " << e.episode;
+    circling += e.circling_s;
+  }
+  EXPECT_GT(circling, 10.0);  // the anxious dog does run in circles (eps 5, 6)
+  for (const auto& f : r.frames)
+    EXPECT_EQ(f.circling, f.activity == Activity::kCircling);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, TypicalDogFindings, ::testing::Values(1u, 2u, 3u, 4u));
 
 }  // namespace
 }  // namespace ethoarena::sst

@@ -115,5 +115,44 @@ TEST(Observer, DetectsRunningInCircles) {
   EXPECT_GT(o.summary()[0].circling_s, 1.0);
 }
 
+TEST(Observer, ClassesAreExclusiveCirclingIsNotAlsoExploring) {
+  // A dog running in circles away from everyone moves fast enough to be "exploring"; the classes
+  // are exclusive, so once the circling is seen its steps are coded circling and nothing else, and
+  // the five classes add up to the time observed.
+  Observer o = make();
+  Snapshot s = base_view(0);
+  int circling_frames = 0;
+  for (int i = 1; i <= 80; ++i) {
+    const double a = 0.25 * i;
+    s.time = 0.1 * i;
+    s.dog.position = Vec2(3, 2.5) + 0.6 * Vec2(std::cos(a), std::sin(a));
+    s.dog.velocity = 1.5 * Vec2(-std::sin(a), std::cos(a));
+    const Frame& f = o.observe(s, 0.1);
+    EXPECT_EQ(f.circling, f.activity == Activity::kCircling);
+    circling_frames += f.activity == Activity::kCircling;
+  }
+  EXPECT_GT(circling_frames, 10);
+  const EpisodeSummary e = o.summary()[0];
+  EXPECT_NEAR(e.circling_s, 0.1 * circling_frames, 1e-9);
+  EXPECT_NEAR(e.exploring_s, 0.1 * (80 - circling_frames), 1e-9);  // before it was seen
+  EXPECT_NEAR(e.playing_s + e.door_s + e.exploring_s + e.passive_s + e.circling_s, 8.0, 1e-9);
+}
+
+TEST(Observer, RunningAfterTheToyInAGameIsPlay) {
+  Observer o = make();
+  Snapshot s = base_view(0.1);
+  s.humans[0].activity = HumanActivity::kInvitePlay;
+  s.dog.velocity = {1.0, 0.75};  // towards the toy at (5, 4)
+  s.dog.gaze = std::atan2(0.75, 1.0);
+  EXPECT_EQ(o.observe(s, 0.1).activity, Activity::kPlaying);
+  s.time = 0.2;
+  s.dog.gaze = std::atan2(0.75, 1.0) + std::numbers::pi / 2;  // not looking at it
+  EXPECT_EQ(o.observe(s, 0.1).activity, Activity::kExploring);
+  s.time = 0.3;
+  s.humans[0].activity = HumanActivity::kPassive;  // no game: running towards it is exploring
+  s.dog.gaze = std::atan2(0.75, 1.0);
+  EXPECT_EQ(o.observe(s, 0.1).activity, Activity::kExploring);
+}
+
 }  // namespace
 }  // namespace ethoarena::sst

@@ -36,8 +36,9 @@ TEST(InProcessRun, CoversTheFourteenMinutesInFixedSteps) {
   ASSERT_EQ(r.episodes.size(), 7u);
   double total = 0;
   for (const auto& e : r.episodes) {
-    total += e.playing_s + e.exploring_s + e.door_s + e.passive_s;
-    EXPECT_NEAR(e.playing_s + e.exploring_s + e.door_s + e.passive_s, e.duration_s, 0.11);
+    total += e.playing_s + e.exploring_s + e.door_s + e.passive_s + e.circling_s;
+    EXPECT_NEAR(e.playing_s + e.exploring_s + e.door_s + e.passive_s + e.circling_s, e.duration_s,
+                0.11);
   }
   EXPECT_NEAR(total, 840.0, 0.5);
 }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "ethoarena/automaton/automaton.hpp"
+#include "ethoarena/sst/individual.hpp"
 #include "ethoarena/sst/profile.hpp"
 #include "ethoarena/sst/random.hpp"
 #include "ethoarena/sst/world.hpp"
@@ -35,15 +36,19 @@ namespace ethoarena::sst {
 
 class DogModel {
  public:
+  /// `individual` scales the model's speeds, distances and interests (Individual; the nominal dog
+  /// runs the model file as written).
   [[nodiscard]] static DogModel load(const std::filesystem::path& model_file,
                                      const Profile& profile, std::uint64_t seed,
-                                     const Room& room = {});
+                                     const Room& room = {},
+                                     const Individual& individual = Individual::nominal());
 
   /// Symptom evaluation, one automaton step and behaviour fusion.
   [[nodiscard]] DogCommand step(const Snapshot& view, double dt);
   /// Switches the dog type while running: recomputes the 12 secondary parameters.
   void set_profile(const Profile& profile);
   [[nodiscard]] const Profile& profile() const noexcept { return profile_; }
+  [[nodiscard]] const Individual& individual() const noexcept { return individual_; }
 
   [[nodiscard]] const automaton::Automaton& automaton() const noexcept { return automaton_; }
   [[nodiscard]] automaton::Automaton& automaton() noexcept { return automaton_; }
@@ -63,11 +68,13 @@ class DogModel {
   DogModel(Room room, std::uint64_t seed) : room_(std::move(room)), rng_(derive_seed(seed, 3)) {}
   void evaluate_symptoms(const Snapshot& view, double dt);
   [[nodiscard]] DogCommand fuse(const Snapshot& view, double dt);
+  /// The exploration target; sets door_visit_ when it is a visit to the door.
   [[nodiscard]] Vec2 wander_target(const Snapshot& view, double dt);
 
   Room room_;
   Random rng_;
   Profile profile_;
+  Individual individual_;
   automaton::Automaton automaton_;
   std::vector<std::string> secondary_names_;
   std::vector<std::shared_ptr<const automaton::TransitionFunction>> secondary_rules_;
@@ -83,6 +90,8 @@ class DogModel {
   ToyHolder last_holder_ = ToyHolder::kNone;
   Vec2 wander_ = Vec2::Zero();
   double wander_age_ = 1e9;
+  bool door_visit_ = false;  ///< the exploration target is the door
+  double door_dwell_ = 0.0;  ///< seconds spent at the door on this visit
   Vec2 circle_centre_ = Vec2::Zero();
   bool circling_ = false;
   double gaze_ = -1.5707963267948966;

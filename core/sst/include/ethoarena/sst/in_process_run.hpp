@@ -28,6 +28,7 @@ struct RunOptions {
   std::filesystem::path scenario;    ///< scenario file
   std::filesystem::path model;       ///< dog model file (scenes/sst/dog.model)
   Profile profile;                   ///< already loaded (Profile::load) or built in code
+  Individual individual;             ///< the dog's individual variation (default: nominal)
   ScenarioOptions scenario_options;  ///< limits the scenario must keep (max_duration, …)
   std::uint64_t seed = 1;
   double dt = 0.1;     ///< control period [s] (one automaton step)
@@ -49,6 +50,7 @@ struct Tracks {
 struct RunResult {
   std::string scenario_file;
   Profile profile;
+  Individual individual;
   std::uint64_t seed = 0;
   double dt = 0.1;
   std::vector<EpisodeMark> episodes_marks;

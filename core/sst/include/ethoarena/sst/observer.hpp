@@ -3,10 +3,10 @@
 /// The observer of dissertation 5.4: it sees only the World's outside view (positions, headings,
 /// head, tail, toy, who is in the room) — never the automaton — and codes the dog's behaviour as an
 /// ethologist would (definitions and thresholds in docs/sst.md):
-///  - one activity class per step, by priority playing > standing at the door > exploring >
-///  passive;
+///  - one activity class per step, exclusive, by priority playing > standing at the door >
+///    running in circles > exploring > passive;
 ///  - contact with the owner / the stranger (close and looking at the person, bouts ≥ 1 s);
-///  - proximity (near owner, stranger, door, toy) and running in circles;
+///  - proximity (near owner, stranger, door, toy);
 ///  - separation scores after each exit and greeting scores after each entry;
 ///  - a per-episode summary.
 
@@ -19,7 +19,7 @@
 
 namespace ethoarena::sst {
 
-enum class Activity { kPlaying = 0, kDoor, kExploring, kPassive };
+enum class Activity { kPlaying = 0, kDoor, kExploring, kPassive, kCircling };
 [[nodiscard]] const char* to_string(Activity a) noexcept;
 
 struct ObserverSettings {
@@ -42,7 +42,7 @@ struct Frame {
   Activity activity = Activity::kPassive;
   bool contact_owner = false;
   bool contact_stranger = false;
-  bool circling = false;
+  bool circling = false;  ///< the class is kCircling
 };
 
 /// Greeting after a person enters (reunion with the owner, or the stranger's entry).
@@ -66,7 +66,7 @@ struct SeparationScore {
   double follow_latency_s = -1;
   double door_s = 0.0;  ///< from the exit to the end of the episode
   double passive_s = 0.0;
-  double circling_s = 0.0;
+  double circling_s = 0.0;          ///< coded running in circles (class), from the exit on
   double near_door_window_s = 0.0;  ///< time near the door within the follow window
 };
 
@@ -79,7 +79,7 @@ struct EpisodeSummary {
   double playing_s = 0, exploring_s = 0, door_s = 0, passive_s = 0;
   double contact_owner_s = 0, contact_stranger_s = 0;
   double near_owner_s = 0, near_stranger_s = 0, near_door_s = 0, near_toy_s = 0;
-  double circling_s = 0;
+  double circling_s = 0;  ///< the class running in circles (exclusive with the four above)
   double play_with_owner_s = 0, play_with_stranger_s = 0;
   std::vector<GreetingScore> greetings;
   std::vector<SeparationScore> separations;
