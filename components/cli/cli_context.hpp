@@ -46,6 +46,8 @@ void add_five_commands(CLI::App& app, Context& context);
 void add_friq_commands(CLI::App& app, Context& context);
 /// `ethoarena sst …` (core/sst in process, and the distributed run)
 void add_sst_commands(CLI::App& app, Context& context);
+/// `ethoarena sst population` (core/sst population.hpp; src/sst_population.cpp)
+void add_sst_population_command(CLI::App& sst, Context& context);
 /// `ethoarena launch|record|replay` (distributed system)
 void add_system_commands(CLI::App& app, Context& context);
 
