@@ -8,7 +8,8 @@ target_link_libraries(ethoarena_cli_sst PUBLIC ethoarena_common ethoarena_runtim
 target_compile_definitions(ethoarena_cli_sst PRIVATE ETHOARENA_LAUNCH_DIR="${CMAKE_SOURCE_DIR}/deploy/launch")
 
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_commands.cpp)
-add_executable(ethoarena main.cpp ${command_sources} src/sst_population.cpp)
+add_executable(ethoarena main.cpp ${command_sources} src/sst_population.cpp
+  src/sst_fit.cpp)
 target_include_directories(ethoarena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ethoarena PRIVATE ethoarena_cli_sst ethoarena_recording ethoarena_interfaces
   ethoarena_launch ethoarena_runtime ethoarena_five ethoarena_friq ethoarena_automaton ethoarena_sst

@@ -48,6 +48,8 @@ void add_friq_commands(CLI::App& app, Context& context);
 void add_sst_commands(CLI::App& app, Context& context);
 /// `ethoarena sst population` (core/sst population.hpp; src/sst_population.cpp)
 void add_sst_population_command(CLI::App& sst, Context& context);
+/// `ethoarena sst fit` (core/sst fit.hpp; src/sst_fit.cpp)
+void add_sst_fit_command(CLI::App& sst, Context& context);
 /// `ethoarena launch|record|replay` (distributed system)
 void add_system_commands(CLI::App& app, Context& context);
 

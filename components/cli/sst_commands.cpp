@@ -33,6 +33,7 @@ void add_sst_commands(CLI::App& app, Context& context) {
   auto* sst = app.add_subcommand("sst", "Strange Situation Test: the FRI fuzzy automaton dog");
   sst->require_subcommand(1);
   add_sst_population_command(*sst, context);
+  add_sst_fit_command(*sst, context);
 
   struct RunArgs {
     sst::SceneInputs in;

@@ -11,6 +11,8 @@ add_library(ethoarena_sst
   src/individual.cpp
   src/statistics.cpp
   src/population.cpp
+  src/nelder_mead.cpp
+  src/fit.cpp
   src/scene_inputs.cpp
 )
 add_library(ethoarena::sst ALIAS ethoarena_sst)

@@ -351,6 +351,12 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
   auto propose = [&](Vec2 dir, double w, int group, std::optional<Vec2> look) {
     props.push_back({{dir, w, group}, look});
   };
+  // A door visit belongs to exploring: when something else takes over (a game, a person), it ends.
+  if (door_visit_ && s(kExplore) < 0.1) {
+    door_visit_ = false;
+    door_dwell_ = 0;
+    wander_age_ = 1e9;
+  }
   const Vec2 wander = wander_target(view, dt);
   propose(0.6 * arrive(dog, wander, 0.0, 0.5), s(kExplore), 0,
           door_visit_ && (wander - dog).norm() < 0.8 ? std::optional(room_.door_outside())
@@ -432,6 +438,10 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
     gaze_ = angle_of(*look - dog);
   else if (v.norm() > 0.1)
     gaze_ = angle_of(v);
+  else if (owner.in_room)
+    gaze_ = angle_of(owner.position - dog);  // idle: a dog keeps an eye on its owner
+  else if (stranger.in_room)
+    gaze_ = angle_of(stranger.position - dog);
   cmd.gaze = gaze_;
   // Tail: wagging with greeting, play and being petted; tucked with anxiety.
   const double wag =

@@ -117,13 +117,15 @@ std::map<std::string, double> key_figures(const std::vector<EpisodeSummary>& epi
       f[fmt::format("exploring_ep{}_s", n)] = e->exploring_s;
     }
   }
-  double follow_o = 0, follow_s = 0, greet_o = 0, greet_s = 0, greet_contact_o = 0,
-         greet_contact_s = 0;
+  double follow_o = 0, follow_s = 0, follow_window_o = 0, greet_o = 0, greet_s = 0,
+         greet_contact_o = 0, greet_contact_s = 0;
   int n_go = 0, n_gs = 0;
   double play_s = 0;
   for (const auto& e : episodes) {
-    for (const auto& s : e.separations)
+    for (const auto& s : e.separations) {
       (s.who == Role::kOwner ? follow_o : follow_s) += s.follows;
+      if (s.who == Role::kOwner) follow_window_o += s.near_door_window_s;
+    }
     for (const auto& g : e.greetings) {
       if (g.who == Role::kOwner) {
         greet_o += g.total();
@@ -139,6 +141,7 @@ std::map<std::string, double> key_figures(const std::vector<EpisodeSummary>& epi
   }
   f["follow_owner"] = follow_o;
   f["follow_stranger"] = follow_s;
+  f["follow_owner_door_s"] = follow_window_o;
   f["greeting_owner"] = n_go ? greet_o / n_go : 0;
   f["greeting_stranger"] = n_gs ? greet_s / n_gs : 0;
   f["greeting_contact_owner_s"] = n_go ? greet_contact_o / n_go : 0;

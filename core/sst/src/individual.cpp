@@ -31,7 +31,7 @@ Individual Individual::draw(std::uint64_t seed) {
   d.reaction = lognormal(rng, 0.25, 0.5, 2.0);
   d.interest_span = lognormal(rng, 0.4, 0.4, 2.5);
   d.personal_distance = std::clamp(0.6 + 0.08 * normal(rng), 0.45, 0.8);
-  d.door_interest = std::clamp(0.2 * lognormal(rng, 0.6, 0.2, 5.0), 0.0, 0.6);
+  d.door_interest = std::clamp(0.3 * lognormal(rng, 0.6, 0.2, 5.0), 0.0, 0.6);
   d.door_dwell_s = 6.0 * lognormal(rng, 0.5, 0.3, 3.0);
   d.speed = lognormal(rng, 0.2, 0.6, 1.5);
   d.wander_s = 8.0 * lognormal(rng, 0.3, 0.5, 2.0);

@@ -21,7 +21,7 @@ struct Individual {
   double reaction = 1.0;           ///< multiplies the update speed of every behaviour state
   double interest_span = 1.0;      ///< divides the speed of the satiety states (longer bouts)
   double personal_distance = 0.6;  ///< where the dog stops in front of a person [m]
-  double door_interest = 0.2;      ///< share of exploration targets that are the door
+  double door_interest = 0.3;      ///< share of exploration targets that are the door
   double door_dwell_s = 6.0;       ///< how long a door visit while exploring lasts [s]
   double speed = 1.0;              ///< multiplies the dog's top speed (1.8 m/s)
   double wander_s = 8.0;           ///< how long the dog keeps one exploration target [s]

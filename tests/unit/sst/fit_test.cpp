@@ -1,0 +1,121 @@
+// Fitting (core/sst fit.hpp, nelder_mead.hpp): the optimiser on functions with known minima, the
+// observed-figures CSV, and recovery of a synthetic dog's profile.
+#include "ethoarena/sst/fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ethoarena/sst/nelder_mead.hpp"
+#include "sst_test_support.hpp"
+
+namespace ethoarena::sst {
+namespace {
+
+TEST(NelderMead, FindsTheMinimumOfAQuadraticAndOfRosenbrock) {
+  const auto q = [](const std::vector<double>& x) {
+    return (x[0] - 0.3) * (x[0] - 0.3) + 2 * (x[1] - 0.7) * (x[1] - 0.7) +
+           (x[2] - 0.1) * (x[2] - 0.1);
+  };
+  const auto r = nelder_mead(
+      q, {0.5, 0.5, 0.5},
+      {.lower = {0, 0, 0}, .upper = {1, 1, 1}, .max_evaluations = 400, .tolerance = 1e-8});
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.x[0], 0.3, 1e-3);
+  EXPECT_NEAR(r.x[1], 0.7, 1e-3);
+  EXPECT_NEAR(r.x[2], 0.1, 1e-3);
+  const auto rosen = [](const std::vector<double>& x) {
+    return 100 * (x[1] - x[0] * x[0]) * (x[1] - x[0] * x[0]) + (1 - x[0]) * (1 - x[0]);
+  };
+  const auto b = nelder_mead(rosen, {-1.2, 1.0},
+                             {.lower = {-5, -5},
+                              .upper = {5, 5},
+                              .initial_step = 0.5,
+                              .max_evaluations = 2000,
+                              .tolerance = 1e-10});
+  EXPECT_NEAR(b.x[0], 1.0, 1e-3);
+  EXPECT_NEAR(b.x[1], 1.0, 1e-3);
+  EXPECT_LE(b.evaluations, 2000u);
+}
+
+TEST(NelderMead, StaysInTheBoxAndRespectsTheBudget) {
+  // The unconstrained minimum (2, −1) lies outside: the best point in the box is its corner.
+  const auto f = [](const std::vector<double>& x) {
+    EXPECT_GE(x[0], 0.0);
+    EXPECT_LE(x[0], 1.0);
+    EXPECT_GE(x[1], 0.0);
+    EXPECT_LE(x[1], 1.0);
+    return (x[0] - 2) * (x[0] - 2) + (x[1] + 1) * (x[1] + 1);
+  };
+  const auto r = nelder_mead(
+      f, {0.5, 0.5}, {.lower = {0, 0}, .upper = {1, 1}, .max_evaluations = 300, .tolerance = 1e-9});
+  EXPECT_NEAR(r.x[0], 1.0, 1e-3);
+  EXPECT_NEAR(r.x[1], 0.0, 1e-3);
+  const auto few =
+      nelder_mead(f, {0.5, 0.5}, {.lower = {0, 0}, .upper = {1, 1}, .max_evaluations = 10});
+  EXPECT_LE(few.evaluations, 10u + 2u);  // the last iteration may finish its shrink
+}
+
+TEST(ObservedDog, ReadsMissingValuesAndNamesBadCells) {
+  const auto o = ObservedDog::parse(
+      "episode,door_s,near_owner,contact_stranger\n1,0,30.5,\n3,61,NA,12\n", "dog.csv");
+  EXPECT_EQ(o.cells(), 4u);
+  EXPECT_DOUBLE_EQ(o.seconds.at(1).at("near_owner"), 30.5);
+  EXPECT_FALSE(o.seconds.at(1).contains("contact_stranger"));
+  EXPECT_DOUBLE_EQ(o.seconds.at(3).at("door"), 61);
+  auto fails_at = [](const std::string& text, int line, int column) {
+    try {
+      (void)ObservedDog::parse(text, "dog.csv");
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const Error& e) {
+      ASSERT_TRUE(e.where().has_value()) << e.what();
+      EXPECT_EQ(e.where()->line, line) << e.what();
+      EXPECT_EQ(e.where()->column, column) << e.what();
+    }
+  };
+  fails_at("ep,door\n1,3\n", 1, 1);
+  fails_at("episode,door,barking\n1,3,4\n", 1, 3);
+  fails_at("episode,door\n1,x\n", 2, 2);
+  fails_at("episode,door\n1,-3\n", 2, 2);
+  fails_at("episode,door\n0,3\n", 2, 1);
+  fails_at("episode,door\n1,3\n1,4\n", 3, 1);
+  fails_at("episode,door\n1,3,4\n", 2, 0);
+  fails_at("episode,door\n1,\n2,NA\n", 3, 0);  // nothing observed at all
+}
+
+TEST(Fit, RecoversTheProfileOfASyntheticDog) {
+  // A synthetic dog: known profile, its own individual variation (a seed the fit does not use),
+  // coded from one run. The fit (4 simulated dogs per profile) must land near the truth on the
+  // factors the figures identify best (docs/sst.md, "Identifiability"). Kept lean for CI: three
+  // simulated dogs per profile, 30 profiles.
+  RunOptions dog = testing::options();
+  dog.profile.anxiety = 0.2;
+  dog.profile.acceptance = 0.8;
+  dog.profile.attachment = 0.7;
+  dog.seed = 4242;
+  dog.individual = Individual::draw(4242);
+  dog.record = false;
+  InProcessRun run(dog);
+  const ObservedDog observed = ObservedDog::from(run.run().episodes);
+  FitOptions o;
+  o.seeds = 3;
+  o.max_evaluations = 30;
+  o.jobs = 2;
+  const FitResult fit = fit_profile(testing::options(), observed, o);
+  EXPECT_NEAR(fit.profile.anxiety, 0.2, 0.2);
+  EXPECT_NEAR(fit.profile.attachment, 0.7, 0.25);
+  EXPECT_LE(fit.range[0].first, fit.profile.anxiety);
+  EXPECT_GE(fit.range[0].second, fit.profile.anxiety);
+  EXPECT_GT(fit.noise, 0.0);
+  EXPECT_LT(fit.loss, fit_loss(
+                          testing::options(), observed,
+                          [] {
+                            Profile p;
+                            p.anxiety = 0.9;
+                            p.acceptance = 0.1;
+                            p.attachment = 0.1;
+                            return p;
+                          }(),
+                          o));
+}
+
+}  // namespace
+}  // namespace ethoarena::sst
