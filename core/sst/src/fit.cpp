@@ -183,7 +183,7 @@ FitResult fit_profile(const RunOptions& base, const ObservedDog& observed,
   const double limit = r.loss + 2 * r.noise;
   for (std::size_t i = 0; i < 3; ++i) {
     double lo = nm.x[i], hi = nm.x[i];
-    for (const double d : {0.1, 0.2, 0.35}) {
+    for (const double d : {0.1, 0.25}) {
       for (const int side : {-1, +1}) {
         std::vector<double> x = nm.x;
         x[i] = std::clamp(x[i] + side * d, 0.0, 1.0);
@@ -193,7 +193,7 @@ FitResult fit_profile(const RunOptions& base, const ObservedDog& observed,
     }
     r.range[i] = {lo, hi};
   }
-  r.evaluations += 3 + 18;
+  r.evaluations += 1 + 3 + 12;
   return r;
 }
 

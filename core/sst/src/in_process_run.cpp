@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <cmath>
-#include <thread>
+
+#include "ethoarena/sst/parallel.hpp"
 
 namespace ethoarena::sst {
 
@@ -159,30 +159,13 @@ std::map<std::string, double> key_figures(const std::vector<EpisodeSummary>& epi
 std::vector<SweepPoint> run_sweep(const RunOptions& base, const std::vector<Profile>& profiles,
                                   unsigned jobs) {
   std::vector<SweepPoint> out(profiles.size());
-  std::vector<std::exception_ptr> errors(profiles.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < profiles.size(); i = next++) {
-      try {
-        RunOptions o = base;
-        o.profile = profiles[i];
-        o.record = false;
-        InProcessRun run(std::move(o));
-        out[i] = {profiles[i], key_figures(run.run().episodes)};
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const unsigned n = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(profiles.size())));
-  {
-    std::vector<std::jthread> threads;
-    for (unsigned t = 0; t < n; ++t)
-      threads.emplace_back(worker);
-  }
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  parallel_for(profiles.size(), jobs, [&](std::size_t i) {
+    RunOptions o = base;
+    o.profile = profiles[i];
+    o.record = false;
+    InProcessRun run(std::move(o));
+    out[i] = {profiles[i], key_figures(run.run().episodes)};
+  });
   return out;
 }
 

@@ -3,17 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <cmath>
-#include <exception>
 #include <numbers>
 #include <sstream>
-#include <thread>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/common/svg.hpp"
+#include "ethoarena/sst/parallel.hpp"
 #include "ethoarena/sst/random.hpp"
 #include "ethoarena/sst/statistics.hpp"
 
@@ -205,38 +203,21 @@ std::vector<PopulationDog> run_population(const RunOptions& base, const ProfileS
                 fmt::format("--dogs must lie in 1..{} (got {})", kMaxPopulationDogs, dogs));
   }
   std::vector<PopulationDog> out(dogs);
-  std::vector<std::exception_ptr> errors(dogs);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < dogs; i = next++) {
-      try {
-        PopulationDog& d = out[i];
-        d.index = i;
-        d.seed = derive_seed(seed, 1000 + i);
-        d.profile = source.profile_of(i, d.seed);
-        d.individual = Individual::draw(d.seed);
-        RunOptions o = base;
-        o.profile = d.profile;
-        o.individual = d.individual;
-        o.seed = d.seed;
-        o.record = false;
-        InProcessRun run(std::move(o));
-        d.episodes = run.run().episodes;
-        d.figures = key_figures(d.episodes);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const unsigned n = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(dogs)));
-  {
-    std::vector<std::jthread> threads;
-    for (unsigned t = 0; t < n; ++t)
-      threads.emplace_back(worker);
-  }
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  parallel_for(dogs, jobs, [&](std::size_t i) {
+    PopulationDog& d = out[i];
+    d.index = i;
+    d.seed = derive_seed(seed, 1000 + i);
+    d.profile = source.profile_of(i, d.seed);
+    d.individual = Individual::draw(d.seed);
+    RunOptions o = base;
+    o.profile = d.profile;
+    o.individual = d.individual;
+    o.seed = d.seed;
+    o.record = false;
+    InProcessRun run(std::move(o));
+    d.episodes = run.run().episodes;
+    d.figures = key_figures(d.episodes);
+  });
   return out;
 }
 

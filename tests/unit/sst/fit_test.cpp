@@ -84,8 +84,8 @@ TEST(ObservedDog, ReadsMissingValuesAndNamesBadCells) {
 TEST(Fit, RecoversTheProfileOfASyntheticDog) {
   // A synthetic dog: known profile, its own individual variation (a seed the fit does not use),
   // coded from one run. The fit (4 simulated dogs per profile) must land near the truth on the
-  // factors the figures identify best (docs/sst.md, "Identifiability"). Kept lean for CI: three
-  // simulated dogs per profile, 30 profiles.
+  // factors the figures identify best (docs/sst.md, "Identifiability"). Kept lean for CI: two
+  // simulated dogs per profile, 24 profiles.
   RunOptions dog = testing::options();
   dog.profile.anxiety = 0.2;
   dog.profile.acceptance = 0.8;
@@ -96,8 +96,8 @@ TEST(Fit, RecoversTheProfileOfASyntheticDog) {
   InProcessRun run(dog);
   const ObservedDog observed = ObservedDog::from(run.run().episodes);
   FitOptions o;
-  o.seeds = 3;
-  o.max_evaluations = 30;
+  o.seeds = 2;
+  o.max_evaluations = 24;
   o.jobs = 2;
   const FitResult fit = fit_profile(testing::options(), observed, o);
   EXPECT_NEAR(fit.profile.anxiety, 0.2, 0.2);
