@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/sst/nelder_mead.hpp"
 #include "ethoarena/sst/population.hpp"
@@ -63,7 +64,7 @@ ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
         const auto& names = episode_figure_names();
         if (std::find(names.begin(), names.end(), name) == names.end()) {
           throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, static_cast<int>(c + 1)},
-                      fmt::format("unknown figure '{}' (expected one of: {})", header[c],
+                      fmt::format("unknown figure '{}' (expected one of: {})", printable(header[c]),
                                   fmt::join(names, ", ")));
         }
         header[c] = name;
@@ -80,7 +81,7 @@ ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
     if (ec != std::errc() || p != cells[0].data() + cells[0].size() || episode < 1 ||
         episode > 1000) {
       throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, 1},
-                  fmt::format("expected an episode number, got '{}'", cells[0]));
+                  fmt::format("expected an episode number, got '{}'", printable(cells[0])));
     }
     if (o.seconds.contains(episode)) {
       throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, 1},
@@ -92,15 +93,15 @@ ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
       double v = 0;
       const auto [q, e2] = std::from_chars(cells[c].data(), cells[c].data() + cells[c].size(), v);
       if (e2 != std::errc() || q != cells[c].data() + cells[c].size() || !(v >= 0 && v <= 1e5)) {
-        throw Error(
-            ErrorCategory::kParse, SourceLocation{file, line_no, static_cast<int>(c + 1)},
-            fmt::format("expected seconds (a number ≥ 0), empty or NA, got '{}'", cells[c]));
+        throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, static_cast<int>(c + 1)},
+                    fmt::format("expected seconds (a number ≥ 0), empty or NA, got '{}'",
+                                printable(cells[c])));
       }
       row[header[c]] = v;
     }
   }
   if (o.cells() == 0) {
-    throw Error(ErrorCategory::kValidation, SourceLocation{file, line_no, 0},
+    throw Error(ErrorCategory::kValidation, SourceLocation{file, std::max(line_no, 1), 0},
                 "no observed figures (every cell missing)");
   }
   return o;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/common/svg.hpp"
 #include "ethoarena/sst/parallel.hpp"
@@ -49,7 +50,8 @@ double parse_number(std::string_view s, const SourceLocation& where) {
   double v = 0;
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) {
-    throw Error(ErrorCategory::kParse, where, fmt::format("expected a number, got '{}'", s));
+    throw Error(ErrorCategory::kParse, where,
+                fmt::format("expected a number, got '{}'", printable(s)));
   }
   return v;
 }
@@ -132,7 +134,7 @@ ProfileSource ProfileSource::parse(std::string_view text, const std::string& fil
                   "expected 'anxiety|acceptance|attachment beta A B' or '… fixed V'");
     }
     if (seen[static_cast<std::size_t>(f)]) {
-      throw Error(ErrorCategory::kParse, where, fmt::format("'{}' given twice", w[0]));
+      throw Error(ErrorCategory::kParse, where, fmt::format("'{}' given twice", printable(w[0])));
     }
     seen[static_cast<std::size_t>(f)] = true;
     FactorDistribution& d = src.factors[static_cast<std::size_t>(f)];
@@ -154,7 +156,7 @@ ProfileSource ProfileSource::parse(std::string_view text, const std::string& fil
   }
   if (csv) {
     if (src.profiles.empty()) {
-      throw Error(ErrorCategory::kValidation, SourceLocation{file, line_no, 0},
+      throw Error(ErrorCategory::kValidation, SourceLocation{file, std::max(line_no, 1), 0},
                   "the profile CSV has no rows");
     }
     src.factors.clear();
@@ -163,7 +165,7 @@ ProfileSource ProfileSource::parse(std::string_view text, const std::string& fil
   for (int k = 0; k < 3; ++k) {
     if (!seen[static_cast<std::size_t>(k)]) {
       throw Error(
-          ErrorCategory::kValidation, SourceLocation{file, line_no, 0},
+          ErrorCategory::kValidation, SourceLocation{file, std::max(line_no, 1), 0},
           fmt::format("missing '{}'", std::array{"anxiety", "acceptance", "attachment"}[k]));
     }
   }

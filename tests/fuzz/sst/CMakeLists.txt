@@ -6,3 +6,7 @@ ethoarena_fuzz(sst_profile_fuzz
   SOURCES profile_fuzz.cpp
   LIBS ethoarena_sst
   CORPUS ${CMAKE_SOURCE_DIR}/tests/data/sst/fuzz_profile)
+ethoarena_fuzz(sst_population_fuzz
+  SOURCES population_profiles_fuzz.cpp
+  LIBS ethoarena_sst
+  CORPUS ${CMAKE_SOURCE_DIR}/tests/data/sst/fuzz_population)

@@ -71,6 +71,7 @@ TEST(ObservedDog, ReadsMissingValuesAndNamesBadCells) {
       EXPECT_EQ(e.where()->column, column) << e.what();
     }
   };
+  fails_at("", 1, 0);
   fails_at("ep,door\n1,3\n", 1, 1);
   fails_at("episode,door,barking\n1,3,4\n", 1, 3);
   fails_at("episode,door\n1,x\n", 2, 2);

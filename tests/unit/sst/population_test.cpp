@@ -56,6 +56,7 @@ TEST(Population, ProfileDistributionAndCsvFiles) {
       EXPECT_EQ(e.where()->line, line) << e.what();
     }
   };
+  fails_at("", 1);  // empty: every factor missing, reported at line 1
   fails_at("anxiety beta 2\n", 1);
   fails_at("anxiety beta 2 5\nfear beta 1 1\n", 2);
   fails_at("anxiety beta 2 5\nanxiety beta 1 1\n", 2);
