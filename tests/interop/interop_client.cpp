@@ -357,7 +357,8 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
   client.subscribe<ea::ObserverEvent>(
       "ethoarena/sst/observer/event", presets::kState, [&](const ea::ObserverEvent& e) {
         checks.count("ethoarena/sst/observer/event");
-        static const std::set<std::string> kinds{"playing", "door", "exploring", "passive"};
+        static const std::set<std::string> kinds{"playing", "door", "exploring", "passive",
+                                                 "circling"};
         checks.expect(e.episode >= 0 && e.episode <= 7 && kinds.count(e.behaviour) == 1,
                       "observer event: episode and behaviour");
       });

@@ -1,5 +1,5 @@
 # The observer's classification of one step (ethoarena::sst::ObserverEvent, topic
-# /ethoarena/sst/observer/event). behaviour: playing, door, exploring or passive.
+# /ethoarena/sst/observer/event). behaviour: playing, door, circling, exploring or passive.
 uint64 step
 float64 time
 int32 episode

@@ -180,7 +180,7 @@ TEST_F(CliTest, SstRunInProcessWritesTheDocumentedReport) {
   EXPECT_EQ(report.at("seed").get<int>(), 3);
   double total = 0;
   for (const auto& episode : report.at("episodes")) {
-    for (const char* key : {"playing", "exploring", "door", "passive"}) {
+    for (const char* key : {"playing", "exploring", "door", "passive", "circling"}) {
       total += episode.at("seconds").at(key).get<double>();
     }
     EXPECT_TRUE(episode.at("contact_s").contains("owner"));

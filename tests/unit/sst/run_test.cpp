@@ -77,7 +77,7 @@ TEST(Report, JsonHasTheDocumentedFormat) {
   EXPECT_EQ(e["start_s"], 0);
   EXPECT_EQ(e["duration_s"], 120);
   EXPECT_EQ(e["present"], nlohmann::json::array({"owner"}));
-  for (const char* k : {"playing", "exploring", "door", "passive"})
+  for (const char* k : {"playing", "exploring", "door", "passive", "circling"})
     EXPECT_TRUE(e["seconds"].contains(k)) << k;
   for (const char* k : {"owner", "stranger"})
     EXPECT_TRUE(e["contact_s"].contains(k)) << k;
