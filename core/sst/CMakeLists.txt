@@ -8,6 +8,11 @@ add_library(ethoarena_sst
   src/observer.cpp
   src/report.cpp
   src/in_process_run.cpp
+  src/individual.cpp
+  src/statistics.cpp
+  src/population.cpp
+  src/nelder_mead.cpp
+  src/fit.cpp
   src/scene_inputs.cpp
   src/room.cpp
 )

@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <cmath>
-#include <thread>
+
+#include "ethoarena/sst/parallel.hpp"
 
 #include "ethoarena/common/sha256.hpp"
 
@@ -17,7 +17,8 @@ InProcessRun::InProcessRun(RunOptions options)
       scenario_(std::make_unique<Scenario>(
           Scenario::load(options_.scenario, options_.room, options_.scenario_options))),
       world_(WorldSettings{.room = options_.room}, options_.seed),
-      dog_(DogModel::load(options_.model, options_.profile, options_.seed, options_.room)),
+      dog_(DogModel::load(options_.model, options_.profile, options_.seed, options_.room,
+                          options_.individual)),
       player_(*scenario_, world_.settings().room, options_.seed),
       observer_(world_.settings().room, scenario_->episodes(), scenario_->duration()) {
   if (!(options_.dt > 0) || options_.dt > 1.0) {
@@ -81,6 +82,7 @@ RunResult InProcessRun::result() const {
   r.room_file = options_.room_file;
   r.room = options_.room;
   r.profile = dog_.profile();
+  r.individual = dog_.individual();
   r.seed = options_.seed;
   r.dt = options_.dt;
   r.episodes_marks = scenario_->episodes();
@@ -141,13 +143,15 @@ std::map<std::string, double> key_figures(const std::vector<EpisodeSummary>& epi
       f[fmt::format("exploring_ep{}_s", n)] = e->exploring_s;
     }
   }
-  double follow_o = 0, follow_s = 0, greet_o = 0, greet_s = 0, greet_contact_o = 0,
-         greet_contact_s = 0;
+  double follow_o = 0, follow_s = 0, follow_window_o = 0, greet_o = 0, greet_s = 0,
+         greet_contact_o = 0, greet_contact_s = 0;
   int n_go = 0, n_gs = 0;
   double play_s = 0;
   for (const auto& e : episodes) {
-    for (const auto& s : e.separations)
+    for (const auto& s : e.separations) {
       (s.who == Role::kOwner ? follow_o : follow_s) += s.follows;
+      if (s.who == Role::kOwner) follow_window_o += s.near_door_window_s;
+    }
     for (const auto& g : e.greetings) {
       if (g.who == Role::kOwner) {
         greet_o += g.total();
@@ -163,6 +167,7 @@ std::map<std::string, double> key_figures(const std::vector<EpisodeSummary>& epi
   }
   f["follow_owner"] = follow_o;
   f["follow_stranger"] = follow_s;
+  f["follow_owner_door_s"] = follow_window_o;
   f["greeting_owner"] = n_go ? greet_o / n_go : 0;
   f["greeting_stranger"] = n_gs ? greet_s / n_gs : 0;
   f["greeting_contact_owner_s"] = n_go ? greet_contact_o / n_go : 0;
@@ -180,30 +185,13 @@ std::map<std::string, double> key_figures(const std::vector<EpisodeSummary>& epi
 std::vector<SweepPoint> run_sweep(const RunOptions& base, const std::vector<Profile>& profiles,
                                   unsigned jobs) {
   std::vector<SweepPoint> out(profiles.size());
-  std::vector<std::exception_ptr> errors(profiles.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < profiles.size(); i = next++) {
-      try {
-        RunOptions o = base;
-        o.profile = profiles[i];
-        o.record = false;
-        InProcessRun run(std::move(o));
-        out[i] = {profiles[i], key_figures(run.run().episodes)};
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const unsigned n = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(profiles.size())));
-  {
-    std::vector<std::jthread> threads;
-    for (unsigned t = 0; t < n; ++t)
-      threads.emplace_back(worker);
-  }
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  parallel_for(profiles.size(), jobs, [&](std::size_t i) {
+    RunOptions o = base;
+    o.profile = profiles[i];
+    o.record = false;
+    InProcessRun run(std::move(o));
+    out[i] = {profiles[i], key_figures(run.run().episodes)};
+  });
   return out;
 }
 

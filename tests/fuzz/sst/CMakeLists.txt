@@ -10,3 +10,7 @@ ethoarena_fuzz(sst_room_fuzz
   SOURCES room_fuzz.cpp
   LIBS ethoarena_sst
   CORPUS ${CMAKE_SOURCE_DIR}/tests/data/sst/fuzz_room)
+ethoarena_fuzz(sst_population_fuzz
+  SOURCES population_profiles_fuzz.cpp
+  LIBS ethoarena_sst
+  CORPUS ${CMAKE_SOURCE_DIR}/tests/data/sst/fuzz_population)

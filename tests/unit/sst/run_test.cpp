@@ -36,8 +36,9 @@ TEST(InProcessRun, CoversTheFourteenMinutesInFixedSteps) {
   ASSERT_EQ(r.episodes.size(), 7u);
   double total = 0;
   for (const auto& e : r.episodes) {
-    total += e.playing_s + e.exploring_s + e.door_s + e.passive_s;
-    EXPECT_NEAR(e.playing_s + e.exploring_s + e.door_s + e.passive_s, e.duration_s, 0.11);
+    total += e.playing_s + e.exploring_s + e.door_s + e.passive_s + e.circling_s;
+    EXPECT_NEAR(e.playing_s + e.exploring_s + e.door_s + e.passive_s + e.circling_s, e.duration_s,
+                0.11);
   }
   EXPECT_NEAR(total, 840.0, 0.5);
 }
@@ -76,7 +77,7 @@ TEST(Report, JsonHasTheDocumentedFormat) {
   EXPECT_EQ(e["start_s"], 0);
   EXPECT_EQ(e["duration_s"], 120);
   EXPECT_EQ(e["present"], nlohmann::json::array({"owner"}));
-  for (const char* k : {"playing", "exploring", "door", "passive"})
+  for (const char* k : {"playing", "exploring", "door", "passive", "circling"})
     EXPECT_TRUE(e["seconds"].contains(k)) << k;
   for (const char* k : {"owner", "stranger"})
     EXPECT_TRUE(e["contact_s"].contains(k)) << k;

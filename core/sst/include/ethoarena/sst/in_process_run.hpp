@@ -30,6 +30,7 @@ struct RunOptions {
   std::string room_file;             ///< where `room` was loaded from (reports name it)
   Profile profile;                   ///< already loaded (Profile::load) or built in code
   Room room;                         ///< already loaded (Room::load); the default is the standard room
+  Individual individual;             ///< the dog's individual variation (default: nominal)
   ScenarioOptions scenario_options;  ///< limits the scenario must keep (max_duration, …)
   std::uint64_t seed = 1;
   double dt = 0.1;     ///< control period [s] (one automaton step)
@@ -69,6 +70,7 @@ struct RunResult {
   std::string room_file;  ///< where the room came from (empty: the built-in standard room)
   Room room;
   Profile profile;
+  Individual individual;
   std::uint64_t seed = 0;
   double dt = 0.1;
   std::vector<EpisodeMark> episodes_marks;
