@@ -416,7 +416,8 @@ std::string time_budget_svg(const RunResult& r) {
   static const std::vector<Part> classes = {{"playing", "#2ca02c", &EpisodeSummary::playing_s},
                                             {"exploring", "#1f77b4", &EpisodeSummary::exploring_s},
                                             {"at the door", "#ff7f0e", &EpisodeSummary::door_s},
-                                            {"passive", "#7f7f7f", &EpisodeSummary::passive_s}};
+                                            {"passive", "#7f7f7f", &EpisodeSummary::passive_s},
+                                            {"circling", "#9467bd", &EpisodeSummary::circling_s}};
   static const std::vector<Part> beside = {
       {"contact owner", "#08519c", &EpisodeSummary::contact_owner_s},
       {"contact stranger", "#a50f15", &EpisodeSummary::contact_stranger_s},

@@ -76,8 +76,8 @@ TEST(ReportFigures, StatesSvgShowsEveryStateOfTheTraceAndEveryEpisode) {
 TEST(ReportFigures, TimeBudgetHasAStackedBarPerEpisodeThatSumsToItsDuration) {
   const RunResult& r = testing::standard_run();
   const std::string svg = time_budget_svg(r);
-  for (const char* label : {"playing", "exploring", "at the door", "passive", "contact owner",
-                            "contact stranger", "near owner", "near stranger"})
+  for (const char* label : {"playing", "exploring", "at the door", "passive", "circling",
+                            "contact owner", "contact stranger", "near owner", "near stranger"})
     EXPECT_NE(svg.find(std::string(">") + label + "</text>"), std::string::npos) << label;
   // The class segments (their colours) of each episode, in order: heights sum to the duration on
   // the axis' scale (the plot is 300 px high from 0 to the top tick).
