@@ -11,6 +11,7 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
+#include "yaml_document.hpp"
 
 namespace ethoarena::wire {
 namespace {
@@ -113,13 +114,7 @@ Calibration Calibration::load(const std::filesystem::path& file) {
 }
 
 Calibration Calibration::parse(const std::string& yaml, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw Error(ErrorCategory::kParse, SourceLocation{name, e.mark.line + 1, e.mark.column + 1},
-                e.msg);
-  }
+  const YAML::Node root = detail::load_yaml_document(yaml, name);
   if (!root.IsMap()) {
     throw Error(ErrorCategory::kValidation, SourceLocation{name, 1, 1},
                 "expected a map with rotation_deg/translation/scale, or with pairs");

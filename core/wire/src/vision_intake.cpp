@@ -7,6 +7,7 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/staged_output.hpp"
+#include "yaml_document.hpp"
 
 namespace ethoarena::wire {
 
@@ -21,13 +22,7 @@ TagMap TagMap::from_argument(const std::string& file_or_yaml) {
 }
 
 TagMap TagMap::parse(const std::string& yaml, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw Error(ErrorCategory::kParse, SourceLocation{name, e.mark.line + 1, e.mark.column + 1},
-                e.msg);
-  }
+  const YAML::Node root = detail::load_yaml_document(yaml, name);
   // A document that is not a map (a bare word, a list) has no 'tags': yaml-cpp would throw a
   // BadSubscript for root["tags"] on it.
   const YAML::Node tags = root.IsMap() ? root["tags"] : YAML::Node{};
