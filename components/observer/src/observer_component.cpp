@@ -272,7 +272,8 @@ void ObserverComponent::finish(runtime::ComponentContext& ctx) {
   try {
     r.inputs =
         sst::input_files(r.scenario_file, profile_.file, model_path_,
-                         sst::DogModel::load(model_path_, profile_, seed_).rule_base_files());
+                         sst::DogModel::load(model_path_, profile_, seed_).rule_base_files(),
+                         room_file_);
   } catch (const std::exception& e) {
     ctx.log(fmt::format("warning: the report's inputs are not recorded: {}", e.what()));
   }

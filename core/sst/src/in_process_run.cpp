@@ -28,7 +28,7 @@ InProcessRun::InProcessRun(RunOptions options)
   dog_.automaton().enable_trace(options_.record);
   if (options_.record) {
     inputs_ = input_files(scenario_->file(), options_.profile.file, options_.model.string(),
-                          dog_.rule_base_files());
+                          dog_.rule_base_files(), options_.room_file);
   }
 }
 
@@ -56,12 +56,14 @@ bool InProcessRun::step() {
 
 std::vector<InputFile> input_files(const std::string& scenario, const std::string& profile_file,
                                    const std::string& model_file,
-                                   const std::vector<std::string>& rule_bases) {
+                                   const std::vector<std::string>& rule_bases,
+                                   const std::string& room_file) {
   std::vector<InputFile> out;
   const auto add = [&out](const char* role, const std::string& file) {
     if (!file.empty()) out.push_back({role, file, sha256_file(file)});
   };
   add("scenario", scenario);
+  add("room", room_file);
   add("profile", profile_file);
   add("model", model_file);
   for (const auto& f : rule_bases)

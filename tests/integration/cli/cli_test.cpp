@@ -67,7 +67,8 @@ TEST_F(CliTest, EveryCommandLineMistakeExitsTwo) {
       {"five", "eval", "--rulebase", Data("five/example.fll"), "--obs", "0.1", "--obs", "0.3"},
       {"five", "plot", "--bogus"},                          // an unknown option (was 109)
       {"no-such-verb"},
-      {"security", "--help"}};                            // an unknown verb, help or not (was 0)
+      {"securty", "--help"}};  // an unknown verb, help or not (was 0 for `security --help`, before
+                                // that verb existed)
   for (const auto& args : mistakes) {
     const Result r = Run(args);
     EXPECT_EQ(r.code, 2) << args[0] << " " << (args.size() > 1 ? args[1] : "") << ": " << r.err;

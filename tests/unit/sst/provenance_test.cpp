@@ -21,6 +21,8 @@ nlohmann::json short_report(const fs::path& scenes_dir) {
   o.scenario = scenes_dir / "short.scenario";
   o.model = scenes_dir / "dog.model";
   o.profile = Profile::load(scenes_dir / "profiles" / "typical.profile");
+  o.room_file = (scenes_dir / "room.scene").string();
+  o.room = Room::load(o.room_file);
   InProcessRun run(std::move(o));
   return nlohmann::json::parse(report_json(run.run()));
 }
@@ -48,10 +50,12 @@ TEST(Provenance, ReportNamesTheProgramCommitAndEveryInputFileWithItsHash) {
   EXPECT_EQ(roles["scenario"], 1);
   EXPECT_EQ(roles["profile"], 1);
   EXPECT_EQ(roles["model"], 1);
-  // Every `secondary` and `state` line of scenes/sst/dog.model (12 + 15).
-  EXPECT_EQ(roles["rule_base"], 27);
+  EXPECT_EQ(roles["room"], 1);
+  // Every `secondary` and `state` line of scenes/sst/dog.model (12 + 17).
+  EXPECT_EQ(roles["rule_base"], 29);
   const auto h = hashes(j);
-  for (const char* f : {"short.scenario", "typical.profile", "dog.model", "DogFollowsStranger.fll",
+  for (const char* f : {"short.scenario", "room.scene", "typical.profile", "dog.model",
+                        "DogFollowsStranger.fll",
                         "PlayWithoutOwner.fll"})
     EXPECT_EQ(h.count(f), 1U) << f;
 }

@@ -3,6 +3,10 @@
 #include "ethoarena/sst/room.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -91,10 +95,14 @@ TEST(Room, ARunHappensInTheRoomTheFileDescribes) {
   const Room lab = Room::parse(kLabRoom, "lab.scene");
   RunOptions o = testing::options();
   o.scenario = testing::scenes() / "short.scenario";
-  o.room = lab;
-  o.room_file = "lab.scene";
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("ethoarena-room-test-" + std::to_string(::getpid()) + ".scene");
+  std::ofstream(file) << kLabRoom;
+  o.room = Room::load(file);
+  o.room_file = file.string();
   InProcessRun run(o);
   const RunResult r = run.run();
+  std::filesystem::remove(file);
   // The toy lies where the file puts it (1.1 m from the standard room's place; the first track
   // point is after one step), and the owner sits on the file's chair in episode 1.
   ASSERT_FALSE(r.tracks.toy.empty());
@@ -120,7 +128,7 @@ TEST(Room, ARunHappensInTheRoomTheFileDescribes) {
   // The report names the room and the plan view is drawn at its size: four episode panels a row,
   // each 8 m x 40 px/m + 2 x 30 px padding wide (the standard room's would be 4 x 300).
   const auto j = nlohmann::json::parse(report_json(r));
-  EXPECT_EQ(j["room"]["file"], "lab.scene");
+  EXPECT_EQ(j["room"]["file"], file.string());
   EXPECT_EQ(j["room"]["width_m"], 8.0);
   EXPECT_NE(plan_view_svg(r).find("width=\"1520\""), std::string::npos)
       << plan_view_svg(r).substr(0, 200);

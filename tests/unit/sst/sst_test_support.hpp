@@ -23,6 +23,8 @@ inline RunOptions options(const std::string& profile = "typical", std::uint64_t 
   o.scenario = scenes() / "standard.scenario";
   o.model = scenes() / model;
   o.profile = Profile::load(scenes() / "profiles" / (profile + ".profile"));
+  o.room_file = (scenes() / "room.scene").string();
+  o.room = Room::load(o.room_file);
   o.seed = seed;
   return o;
 }

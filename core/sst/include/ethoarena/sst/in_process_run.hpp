@@ -56,13 +56,14 @@ struct InputFile {
   std::string sha256;  ///< of its content when the run was set up
 };
 
-/// The files of a run, hashed now: the scenario, the profile (when it came from a file), the dog
-/// model and its rule bases (DogModel::rule_base_files). Throws ethoarena::Error (kIo) for a file
-/// that cannot be read.
+/// The files of a run, hashed now: the scenario, the room (when it came from a file), the profile
+/// (when it came from a file), the dog model and its rule bases (DogModel::rule_base_files).
+/// Throws ethoarena::Error (kIo) for a file that cannot be read.
 [[nodiscard]] std::vector<InputFile> input_files(const std::string& scenario,
                                                  const std::string& profile_file,
                                                  const std::string& model_file,
-                                                 const std::vector<std::string>& rule_bases);
+                                                 const std::vector<std::string>& rule_bases,
+                                                 const std::string& room_file = {});
 
 struct RunResult {
   std::vector<InputFile> inputs;  ///< provenance (empty: not recorded, e.g. sweep points)
