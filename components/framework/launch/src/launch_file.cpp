@@ -506,7 +506,8 @@ std::map<std::string, std::string> argument_values(const std::vector<LaunchArgum
     if (a.default_value) vars[a.name] = *a.default_value;
   }
   if (!args.empty()) {
-    for (const auto& [name, value] : set) {
+    for (const auto& entry : set) {
+      const std::string& name = entry.first;  // a plain reference: clang 14 cannot capture bindings
       const bool declared = std::any_of(args.begin(), args.end(),
                                         [&](const LaunchArgument& a) { return a.name == name; });
       if (!declared) {
