@@ -33,6 +33,7 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 TEST(Run, SameSeedSameReportOtherSeedOtherDay) {
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "three one-day runs: run in the Release build";
   const RunResult a = MonitoringRun(options(1, 4)).run();
   const RunResult b = MonitoringRun(options(1, 4)).run();
   const RunResult c = MonitoringRun(options(1, 5)).run();
@@ -75,6 +76,7 @@ TEST(Run, ReportDirectoryHoldsTheDocumentedFiles) {
 }
 
 TEST(Run, NormalRoutineWithItsNormalEventsRaisesNoAlert) {
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "three full days: run in the Release build";
   RunOptions o = options(3, 7);
   o.scripted = false;
   o.trace = true;

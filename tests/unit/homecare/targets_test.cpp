@@ -76,7 +76,13 @@ TEST_P(Targets, EveryFallWithin60sEveryZoneEntryWithin30sNoneMissedFewFalseAlert
   RecordProperty("false_alerts", r.false_alerts);
 }
 
+#ifdef ETHOARENA_HC_SANITIZED
+// Under the sanitizers a simulated day costs ~22 s: three seeds (1 day each) run the code paths
+// there; the Release build checks the targets on all ten.
+INSTANTIATE_TEST_SUITE_P(ThreeSeeds, Targets, ::testing::Range<std::uint64_t>(1, 4));
+#else
 INSTANTIATE_TEST_SUITE_P(TenSeeds, Targets, ::testing::Range<std::uint64_t>(1, 11));
+#endif
 
 }  // namespace
 }  // namespace ethoarena::homecare

@@ -83,6 +83,7 @@ TEST(ObservedDog, ReadsMissingValuesAndNamesBadCells) {
 }
 
 TEST(Fit, RecoversTheProfileOfASyntheticDog) {
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "a fit of hundreds of full tests: run in the Release build";
   // A synthetic dog: known profile, its own individual variation (a seed the fit does not use),
   // coded from one run. The fit (4 simulated dogs per profile) must land near the truth on the
   // factors the figures identify best (docs/sst.md, "Identifiability"). Kept lean for CI: two

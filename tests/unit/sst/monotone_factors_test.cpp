@@ -44,6 +44,7 @@ void expect_monotone(const std::vector<std::map<std::string, double>>& s, const 
 }
 
 TEST(MonotoneFactors, HigherAttachmentMoreOwnerContactGreetingFollowingAndDoorTime) {
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "40 full tests: run in the Release build";
   const auto s = sweep("attachment");
   expect_monotone(s, "contact_owner_s", +1);
   expect_monotone(s, "greeting_owner", +1);
@@ -56,6 +57,7 @@ TEST(MonotoneFactors, HigherAttachmentMoreOwnerContactGreetingFollowingAndDoorTi
 }
 
 TEST(MonotoneFactors, HigherAnxietyLessExplorationMorePassivityOrCircling) {
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "40 full tests: run in the Release build";
   const auto s = sweep("anxiety");
   expect_monotone(s, "exploring_s", -1);
   expect_monotone(s, "exploring_ep1_s", -1);
@@ -63,6 +65,7 @@ TEST(MonotoneFactors, HigherAnxietyLessExplorationMorePassivityOrCircling) {
 }
 
 TEST(MonotoneFactors, LowerAcceptanceLessPlayAndContactWithStranger) {
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "40 full tests: run in the Release build";
   const auto s = sweep("acceptance");
   expect_monotone(s, "contact_stranger_s", +1);
   expect_monotone(s, "stranger_play_and_contact_s", +1);
