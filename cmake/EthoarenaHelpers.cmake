@@ -17,8 +17,15 @@ endfunction()
 function(ethoarena_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} ethoarena_test_support GTest::gtest
+    GTest::gtest_main GTest::gmock)
+  if(ETHOARENA_SANITIZE)
+    set(sanitized 1)
+  else()
+    set(sanitized 0)
+  endif()
   target_compile_definitions(${name} PRIVATE
+    ETHOARENA_SANITIZED_BUILD=${sanitized}
     ETHOARENA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     ETHOARENA_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
     ETHOARENA_BIN_DIR="${CMAKE_BINARY_DIR}/bin")

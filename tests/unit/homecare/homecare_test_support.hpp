@@ -3,23 +3,11 @@
 #include <filesystem>
 
 #include "ethoarena/homecare/scene_file.hpp"
+#include "ethoarena/testing/sanitized.hpp"
 
 namespace ethoarena::homecare::testing {
 
-/// True in the AddressSanitizer build (deploy/test.sh, stage 2): a simulated day costs ~22 s there,
-/// so the multi-day runs skip themselves (the Release build runs them; the one-day target runs
-/// take the same code paths under the sanitizers).
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kSanitizedBuild = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-inline constexpr bool kSanitizedBuild = true;
-#else
-inline constexpr bool kSanitizedBuild = false;
-#endif
-#else
-inline constexpr bool kSanitizedBuild = false;
-#endif
+using ethoarena::testing::kSanitizedBuild;  // ethoarena/testing/sanitized.hpp
 
 inline std::filesystem::path scenes() {
   return std::filesystem::path(ETHOARENA_SOURCE_DIR) / "scenes" / "homecare";

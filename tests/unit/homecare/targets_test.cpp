@@ -13,14 +13,6 @@
 #include "ethoarena/homecare/report.hpp"
 #include "homecare_test_support.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define ETHOARENA_HC_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define ETHOARENA_HC_SANITIZED 1
-#endif
-#endif
-
 namespace ethoarena::homecare {
 namespace {
 
@@ -29,11 +21,7 @@ int days() {
     const int d = std::atoi(env);
     if (d >= 1 && d <= kMaxDays) return d;
   }
-#ifdef ETHOARENA_HC_SANITIZED
-  return 1;
-#else
-  return 5;
-#endif
+  return testing::kSanitizedBuild ? 1 : 5;
 }
 
 class Targets : public ::testing::TestWithParam<std::uint64_t> {};
@@ -76,7 +64,7 @@ TEST_P(Targets, EveryFallWithin60sEveryZoneEntryWithin30sNoneMissedFewFalseAlert
   RecordProperty("false_alerts", r.false_alerts);
 }
 
-#ifdef ETHOARENA_HC_SANITIZED
+#if ETHOARENA_SANITIZED_BUILD  // testing::kSanitizedBuild, as the preprocessor sees it
 // Under the sanitizers a simulated day costs ~22 s: three seeds (1 day each) run the code paths
 // there; the Release build checks the targets on all ten.
 INSTANTIATE_TEST_SUITE_P(ThreeSeeds, Targets, ::testing::Range<std::uint64_t>(1, 4));

@@ -7,23 +7,11 @@
 #include <tuple>
 
 #include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/testing/sanitized.hpp"
 
 namespace ethoarena::sst::testing {
 
-/// True in the AddressSanitizer build (deploy/test.sh, stage 2). The statistical runs that take
-/// minutes there (tens of full tests per case) skip themselves: the Release build runs them, and
-/// the sanitizers see the same code paths through the shorter tests.
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kSanitizedBuild = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-inline constexpr bool kSanitizedBuild = true;
-#else
-inline constexpr bool kSanitizedBuild = false;
-#endif
-#else
-inline constexpr bool kSanitizedBuild = false;
-#endif
+using ethoarena::testing::kSanitizedBuild;  // ethoarena/testing/sanitized.hpp
 
 inline std::filesystem::path scenes() {
   return std::filesystem::path(ETHOARENA_SOURCE_DIR) / "scenes" / "sst";
