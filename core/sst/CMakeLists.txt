@@ -13,6 +13,7 @@ add_library(ethoarena_sst
   src/population.cpp
   src/nelder_mead.cpp
   src/fit.cpp
+  src/profile_grid.cpp
   src/scene_inputs.cpp
   src/room.cpp
 )

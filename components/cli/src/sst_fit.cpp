@@ -2,6 +2,8 @@
 // this file only maps the command line onto it.
 #include <fmt/format.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,13 +14,81 @@
 #include "ethoarena/sst/fit.hpp"
 
 namespace ethoarena::cli {
+namespace {
+
+/// `ethoarena sst fit-bench`: profile recovery on synthetic dogs (docs/sst.md, "Identifiability").
+void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
+  struct Args {
+    sst::SceneInputs in;
+    sst::RecoveryOptions r;
+    bool nominal = false;
+    unsigned jobs = 0;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = sst.add_subcommand(
+      "fit-bench",
+      "Profile recovery: fit synthetic dogs of known profile and print the errors (a benchmark)");
+  cmd->add_option("--dogs", args->r.dogs, "Synthetic dogs")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--seeds", args->r.fit.seeds, "Individual dogs per grid profile")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--levels", args->r.fit.levels, "Grid levels per factor")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 11));
+  cmd->add_option("--tolerance", args->r.tolerance, "Error that counts as recovered")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->r.seed, "Seed of the synthetic dogs and the grid")
+      ->capture_default_str();
+  cmd->add_flag("--nominal", args->nominal,
+                "Every dog (and the grid) the nominal individual: no individual variation");
+  cmd->add_option("--scenario", args->in.scenario, "Scenario");
+  cmd->add_option("--model", args->in.model, "Dog model file");
+  cmd->add_option("--jobs", args->jobs, "Threads (default: hardware concurrency)");
+  cmd->callback([args, &context] {
+    const sst::RunOptions base = sst::run_options(args->in);
+    sst::RecoveryOptions r = args->r;
+    r.drawn = !args->nominal;
+    r.fit.uncertainty = false;
+    r.fit.jobs = args->jobs ? args->jobs : std::max(1u, std::thread::hardware_concurrency());
+    const auto t0 = std::chrono::steady_clock::now();
+    const sst::RecoveryResult res = sst::recover_synthetic_dogs(base, r);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const char* names[3] = {"anxiety", "acceptance", "attachment"};
+    if (context.verbose()) {
+      std::printf("dog  true (anx acc att)   fitted              |error|             loss\n");
+      for (std::size_t i = 0; i < res.dogs.size(); ++i) {
+        const auto& d = res.dogs[i];
+        std::printf("%3zu  %.2f %.2f %.2f     %.2f %.2f %.2f      %.2f %.2f %.2f      %.2f\n", i + 1,
+                    d.truth[0], d.truth[1], d.truth[2], d.fitted[0], d.fitted[1], d.fitted[2],
+                    std::abs(d.fitted[0] - d.truth[0]), std::abs(d.fitted[1] - d.truth[1]),
+                    std::abs(d.fitted[2] - d.truth[2]), d.loss);
+      }
+    }
+    std::printf("%zu synthetic dogs (%s individuals), grid %zu^3 x %zu dogs, %zu simulated tests, "
+                "%.1f s\n",
+                res.dogs.size(), r.drawn ? "drawn" : "nominal", r.fit.levels, r.fit.seeds, res.runs,
+                wall);
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::printf("%-10s  |error| <= %.2f: %5.1f %%   median %.3f   90th percentile %.3f\n",
+                  names[k], r.tolerance, 100 * res.share_within[k], res.median_error[k],
+                  res.p90_error[k]);
+    }
+    context.exit_code = exit_code::kOk;
+  });
+}
+
+}  // namespace
 
 void add_sst_fit_command(CLI::App& sst, Context& context) {
   struct Args {
     sst::SceneInputs in;
     std::string observed;
     std::size_t seeds = 4;
-    std::size_t evaluations = 60;
+    std::size_t levels = 5;
+    std::size_t evaluations = 400;
     unsigned jobs = 0;
     std::string out;
     bool force = false;
@@ -36,9 +106,13 @@ void add_sst_fit_command(CLI::App& sst, Context& context) {
   cmd->add_option("--seeds", args->seeds, "Individual dogs simulated per profile")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
-  cmd->add_option("--evaluations", args->evaluations, "Nelder–Mead budget (profiles tried)")
+  cmd->add_option("--levels", args->levels, "Grid levels per factor (levels³ profiles simulated)")
       ->capture_default_str()
-      ->check(CLI::Range(4, 10000));
+      ->check(CLI::Range(2, 11));
+  cmd->add_option("--evaluations", args->evaluations,
+                  "Nelder–Mead budget per start on the interpolated grid")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 100000));
   cmd->add_option("--jobs", args->jobs, "Threads (default: hardware concurrency)");
   cmd->add_option("--out", args->out, "Output directory (fit.json, fit.csv)")->required();
   add_force_flag(*cmd, args->force);
@@ -48,6 +122,7 @@ void add_sst_fit_command(CLI::App& sst, Context& context) {
     const sst::RunOptions base = sst::run_options(args->in);
     sst::FitOptions o;
     o.seeds = args->seeds;
+    o.levels = args->levels;
     o.max_evaluations = args->evaluations;
     o.seed = base.seed;
     o.jobs = args->jobs ? args->jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -66,7 +141,9 @@ void add_sst_fit_command(CLI::App& sst, Context& context) {
     j["loss"] = fit.loss;
     j["seed_noise"] = fit.noise;
     j["evaluations"] = fit.evaluations;
+    j["runs"] = fit.runs;
     j["seeds"] = o.seeds;
+    j["levels"] = o.levels;
     StagedOutputDir out(args->out, policy);
     write_file_atomically(out.path("fit.json"), j.dump(2) + "\n");
     write_file_atomically(out.path("fit.csv"), sst::fit_csv(observed, fit));
@@ -77,11 +154,12 @@ void add_sst_fit_command(CLI::App& sst, Context& context) {
                     fit.range[static_cast<std::size_t>(k)].first,
                     fit.range[static_cast<std::size_t>(k)].second);
       }
-      std::printf("loss %.3f (seed noise %.3f), %zu profiles tried\nwrote %s/{fit.json,fit.csv}\n",
-                  fit.loss, fit.noise, fit.evaluations, args->out.c_str());
+      std::printf("loss %.3f (seed noise %.3f), %zu simulated tests\nwrote %s/{fit.json,fit.csv}\n",
+                  fit.loss, fit.noise, fit.runs, args->out.c_str());
     }
     context.exit_code = exit_code::kOk;
   });
+  add_sst_fit_bench_command(sst, context);
 }
 
 }  // namespace ethoarena::cli

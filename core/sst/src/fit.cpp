@@ -12,7 +12,9 @@
 #include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/sst/nelder_mead.hpp"
+#include "ethoarena/sst/parallel.hpp"
 #include "ethoarena/sst/population.hpp"
+#include "ethoarena/sst/random.hpp"
 #include "ethoarena/sst/statistics.hpp"
 
 namespace ethoarena::sst {
@@ -24,16 +26,45 @@ std::string trim(std::string s) {
   return s;
 }
 
-ObservedDog mean_of(const std::vector<PopulationDog>& dogs) {
-  ObservedDog m;
-  for (const auto& d : dogs) {
-    const ObservedDog one = ObservedDog::from(d.episodes);
-    for (const auto& [ep, figs] : one.seconds) {
-      for (const auto& [k, v] : figs)
-        m.seconds[ep][k] += v / static_cast<double>(dogs.size());
+/// The observed cells as (grid cell index, value); cells the grid lacks are left out.
+std::vector<std::pair<std::size_t, double>> observed_cells(const ProfileGrid& grid,
+                                                           const ObservedDog& observed) {
+  std::vector<std::pair<std::size_t, double>> out;
+  for (const auto& [ep, figs] : observed.seconds) {
+    for (const auto& [k, v] : figs) {
+      if (const std::size_t c = grid.cell_index(ep, k); c < grid.cells().size())
+        out.emplace_back(c, v);
     }
   }
-  return m;
+  return out;
+}
+
+double weighted_loss(const ProfileGrid& grid, const std::vector<std::pair<std::size_t, double>>& obs,
+                     std::span<const double> sim, double floor_s) {
+  double loss = 0;
+  for (const auto& [c, v] : obs) {
+    const double sd = grid.individual_sd()[c];
+    loss += (sim[c] - v) * (sim[c] - v) / (sd * sd + floor_s * floor_s);
+  }
+  return obs.empty() ? 0.0 : loss / static_cast<double>(obs.size());
+}
+
+Profile profile_of(const ProfileGrid::Point& x) {
+  Profile p;
+  p.name = "fitted";
+  p.anxiety = x[0];
+  p.acceptance = x[1];
+  p.attachment = x[2];
+  return p;
+}
+
+ObservedDog surface_figures(const ProfileGrid& grid, const ProfileGrid::Point& x) {
+  std::vector<double> m(grid.cells().size());
+  grid.mean_at(x, m);
+  ObservedDog o;
+  for (std::size_t c = 0; c < m.size(); ++c)
+    o.seconds[grid.cells()[c].episode][grid.cells()[c].figure] = m[c];
+  return o;
 }
 
 }  // namespace
@@ -127,74 +158,162 @@ std::size_t ObservedDog::cells() const {
   return n;
 }
 
-double fit_loss(const RunOptions& base, const ObservedDog& observed, const Profile& profile,
-                const FitOptions& options, ObservedDog* simulated) {
-  ProfileSource one;
-  one.profiles = {profile};
-  const auto dogs = run_population(base, one, options.seeds, options.seed, options.jobs);
-  const ObservedDog sim = mean_of(dogs);
-  double loss = 0;
-  std::size_t n = 0;
-  for (const auto& [ep, figs] : observed.seconds) {
-    const auto it = sim.seconds.find(ep);
-    for (const auto& [k, v] : figs) {
-      const double s = it == sim.seconds.end() ? 0.0 : it->second.at(k);
-      loss += (s - v) * (s - v) / (options.scale_s * options.scale_s);
-      ++n;
+double fit_loss(const ProfileGrid& grid, const ObservedDog& observed, const ProfileGrid::Point& p,
+                double floor_s) {
+  std::vector<double> m(grid.cells().size());
+  grid.mean_at(p, m);
+  return weighted_loss(grid, observed_cells(grid, observed), m, floor_s);
+}
+
+double simulated_loss(const RunOptions& base, const ProfileGrid& grid, const ObservedDog& observed,
+                      const Profile& profile, const FitOptions& options) {
+  std::vector<double> m(grid.cells().size(), 0.0);
+  const std::size_t k = options.seeds;
+  std::vector<std::vector<EpisodeSummary>> runs(k);
+  parallel_for(k, options.jobs, [&](std::size_t j) {
+    RunOptions o = base;
+    o.profile = profile;
+    o.seed = derive_seed(options.seed, 2000 + j);  // the grid's dog j (ProfileGrid::simulate)
+    o.individual = Individual::draw(o.seed);
+    o.record = false;
+    InProcessRun run(std::move(o));
+    runs[j] = run.run().episodes;
+  });
+  for (const auto& r : runs) {
+    for (const auto& e : r) {
+      for (const auto& f : episode_figure_names()) {
+        if (const std::size_t c = grid.cell_index(e.episode, f); c < m.size())
+          m[c] += episode_figure(e, f) / static_cast<double>(k);
+      }
     }
   }
-  if (simulated) *simulated = sim;
-  return n ? loss / static_cast<double>(n) : 0.0;
+  return weighted_loss(grid, observed_cells(grid, observed), m, options.floor_s);
+}
+
+FitResult fit_on_grid(const ProfileGrid& grid, const ObservedDog& observed,
+                      const FitOptions& options) {
+  const auto obs = observed_cells(grid, observed);
+  if (obs.empty()) {
+    throw Error(ErrorCategory::kValidation,
+                "none of the observed cells is an episode and figure of the scenario");
+  }
+  std::vector<double> m(grid.cells().size());
+  FitResult r;
+  auto loss = [&](const ProfileGrid::Point& x) {
+    ++r.evaluations;
+    grid.mean_at(x, m);
+    return weighted_loss(grid, obs, m, options.floor_s);
+  };
+  // Starts: the three best grid nodes (the surface is piecewise trilinear; Nelder–Mead from one
+  // start can stall on a ridge of the seed-noise, three rarely all do).
+  std::vector<std::pair<double, std::size_t>> nodes;
+  for (std::size_t n = 0; n < grid.nodes(); ++n)
+    nodes.emplace_back(loss(grid.node(n)), n);
+  std::sort(nodes.begin(), nodes.end());
+  ProfileGrid::Point best = grid.node(nodes.front().second);
+  double best_loss = nodes.front().first;
+  const double step = 0.5 / static_cast<double>(grid.levels() - 1);
+  for (std::size_t s = 0; s < std::min<std::size_t>(3, nodes.size()); ++s) {
+    const auto x0 = grid.node(nodes[s].second);
+    const auto nm = nelder_mead(
+        [&](const std::vector<double>& x) { return loss({x[0], x[1], x[2]}); },
+        {x0[0], x0[1], x0[2]},
+        {.lower = {0, 0, 0},
+         .upper = {1, 1, 1},
+         .initial_step = step,
+         .max_evaluations = options.max_evaluations,
+         .tolerance = 1e-5});
+    if (nm.value < best_loss) {
+      best_loss = nm.value;
+      best = {nm.x[0], nm.x[1], nm.x[2]};
+    }
+  }
+  r.profile = profile_of(best);
+  r.loss = best_loss;
+  r.simulated = surface_figures(grid, best);
+  for (std::size_t i = 0; i < 3; ++i)
+    r.range[i] = {best[i], best[i]};
+  return r;
 }
 
 FitResult fit_profile(const RunOptions& base, const ObservedDog& observed,
                       const FitOptions& options) {
-  auto profile_at = [&](const std::vector<double>& x) {
-    Profile p = base.profile;
-    p.name = "fitted";
-    p.file.clear();
-    p.anxiety = x[0];
-    p.acceptance = x[1];
-    p.attachment = x[2];
-    return p;
-  };
-  const auto f = [&](const std::vector<double>& x) {
-    return fit_loss(base, observed, profile_at(x), options);
-  };
-  const auto nm = nelder_mead(f, {options.start[0], options.start[1], options.start[2]},
-                              {.lower = {0, 0, 0},
-                               .upper = {1, 1, 1},
-                               .initial_step = 0.3,
-                               .max_evaluations = options.max_evaluations,
-                               .tolerance = 0.01});
-  FitResult r;
-  r.profile = profile_at(nm.x);
-  r.evaluations = nm.evaluations;
-  r.loss = fit_loss(base, observed, r.profile, options, &r.simulated);
-  // Seed noise: the loss of the fitted profile with three other sets of individual dogs.
-  std::vector<double> others;
-  for (std::uint64_t k = 1; k <= 3; ++k) {
+  const ProfileGrid grid =
+      ProfileGrid::simulate(base, options.levels, options.seeds, options.seed, options.jobs);
+  FitResult r = fit_on_grid(grid, observed, options);
+  r.runs = grid.nodes() * grid.dogs();
+  r.profile.name = "fitted";
+  if (!options.uncertainty) return r;
+  // Seed noise: the simulated loss of the fitted profile with the grid's dogs and three other
+  // sets of dogs.
+  std::vector<double> losses;
+  for (std::uint64_t k = 0; k <= 3; ++k) {
     FitOptions o = options;
-    o.seed = derive_seed(options.seed, 77 + k);
-    others.push_back(fit_loss(base, observed, r.profile, o));
+    if (k > 0) o.seed = derive_seed(options.seed, 77 + k);
+    losses.push_back(simulated_loss(base, grid, observed, r.profile, o));
   }
-  others.push_back(r.loss);
-  r.noise = standard_deviation(others);
-  // Range per factor: a scan along each axis through the fit.
+  r.runs += 4 * options.seeds;
+  r.noise = standard_deviation(losses);
+  // Range per factor: a scan of the surface along each axis through the fit.
   const double limit = r.loss + 2 * r.noise;
+  const ProfileGrid::Point at = {r.profile.anxiety, r.profile.acceptance, r.profile.attachment};
   for (std::size_t i = 0; i < 3; ++i) {
-    double lo = nm.x[i], hi = nm.x[i];
-    for (const double d : {0.1, 0.25}) {
-      for (const int side : {-1, +1}) {
-        std::vector<double> x = nm.x;
-        x[i] = std::clamp(x[i] + side * d, 0.0, 1.0);
-        if (f(x) <= limit)
-          (side < 0 ? lo : hi) = side < 0 ? std::min(lo, x[i]) : std::max(hi, x[i]);
-      }
-    }
+    auto within = [&](double v) {
+      ProfileGrid::Point x = at;
+      x[i] = v;
+      ++r.evaluations;
+      return fit_loss(grid, observed, x, options.floor_s) <= limit;
+    };
+    double lo = at[i], hi = at[i];
+    while (lo > 0 && within(std::max(0.0, lo - 0.01)))
+      lo = std::max(0.0, lo - 0.01);
+    while (hi < 1 && within(std::min(1.0, hi + 0.01)))
+      hi = std::min(1.0, hi + 0.01);
     r.range[i] = {lo, hi};
   }
-  r.evaluations += 1 + 3 + 12;
+  return r;
+}
+
+RecoveryResult recover_synthetic_dogs(const RunOptions& base, const RecoveryOptions& options) {
+  FitOptions fo = options.fit;
+  fo.seed = derive_seed(options.seed, 1);
+  const ProfileGrid grid =
+      ProfileGrid::simulate(base, fo.levels, fo.seeds, fo.seed, fo.jobs, options.drawn);
+  RecoveryResult r;
+  r.dogs.resize(options.dogs);
+  std::vector<ObservedDog> observed(options.dogs);
+  parallel_for(options.dogs, fo.jobs, [&](std::size_t i) {
+    RecoveredDog& d = r.dogs[i];
+    d.seed = derive_seed(options.seed, 5000 + i);
+    Random rng(derive_seed(d.seed, 31));
+    for (double& t : d.truth)
+      t = rng.uniform();
+    RunOptions o = base;
+    o.profile = profile_of(d.truth);
+    o.profile.name = "synthetic";
+    o.seed = d.seed;
+    o.individual = options.drawn ? Individual::draw(d.seed) : Individual::nominal();
+    o.record = false;
+    InProcessRun run(std::move(o));
+    observed[i] = ObservedDog::from(run.run().episodes);
+  });
+  for (std::size_t i = 0; i < options.dogs; ++i) {
+    const FitResult f = fit_on_grid(grid, observed[i], fo);
+    r.dogs[i].fitted = {f.profile.anxiety, f.profile.acceptance, f.profile.attachment};
+    r.dogs[i].loss = f.loss;
+  }
+  r.runs = grid.nodes() * grid.dogs() + options.dogs;
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::vector<double> err;
+    double within = 0;
+    for (const auto& d : r.dogs) {
+      err.push_back(std::abs(d.fitted[k] - d.truth[k]));
+      if (err.back() <= options.tolerance) within += 1;
+    }
+    r.share_within[k] = err.empty() ? 0 : within / static_cast<double>(err.size());
+    r.median_error[k] = quantile(err, 0.5);
+    r.p90_error[k] = quantile(err, 0.9);
+  }
   return r;
 }
 

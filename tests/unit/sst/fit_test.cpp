@@ -83,11 +83,10 @@ TEST(ObservedDog, ReadsMissingValuesAndNamesBadCells) {
 }
 
 TEST(Fit, RecoversTheProfileOfASyntheticDog) {
-  if (testing::kSanitizedBuild) GTEST_SKIP() << "a fit of hundreds of full tests: run in the Release build";
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "a fit of a hundred full tests: run in the Release build";
   // A synthetic dog: known profile, its own individual variation (a seed the fit does not use),
-  // coded from one run. The fit (4 simulated dogs per profile) must land near the truth on the
-  // factors the figures identify best (docs/sst.md, "Identifiability"). Kept lean for CI: two
-  // simulated dogs per profile, 24 profiles.
+  // coded from one run. The fit must land near the truth on the factors the figures identify
+  // (docs/sst.md, "Identifiability"). Kept lean for CI: a 3³ grid of 3 dogs.
   RunOptions dog = testing::options();
   dog.profile.anxiety = 0.2;
   dog.profile.acceptance = 0.8;
@@ -98,25 +97,16 @@ TEST(Fit, RecoversTheProfileOfASyntheticDog) {
   InProcessRun run(dog);
   const ObservedDog observed = ObservedDog::from(run.run().episodes);
   FitOptions o;
-  o.seeds = 2;
-  o.max_evaluations = 24;
+  o.seeds = 3;
+  o.levels = 3;
   o.jobs = 2;
   const FitResult fit = fit_profile(testing::options(), observed, o);
   EXPECT_NEAR(fit.profile.anxiety, 0.2, 0.2);
-  EXPECT_NEAR(fit.profile.attachment, 0.7, 0.25);
+  EXPECT_NEAR(fit.profile.attachment, 0.7, 0.2);
   EXPECT_LE(fit.range[0].first, fit.profile.anxiety);
   EXPECT_GE(fit.range[0].second, fit.profile.anxiety);
   EXPECT_GT(fit.noise, 0.0);
-  EXPECT_LT(fit.loss, fit_loss(
-                          testing::options(), observed,
-                          [] {
-                            Profile p;
-                            p.anxiety = 0.9;
-                            p.acceptance = 0.1;
-                            p.attachment = 0.1;
-                            return p;
-                          }(),
-                          o));
+  EXPECT_EQ(fit.runs, 27u * 3u + 4u * 3u);
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
 #pragma once
 /// @file
 /// Fitting a profile to one real dog: find Anxiety / Acceptance / Attachment whose simulated
-/// figures match the dog's coded figures best. The objective simulates the profile with `seeds`
-/// individual dogs (the same seeds and individuals at every profile: common random numbers, so
-/// the objective is smooth enough for Nelder–Mead) and compares the seed-mean per-episode figures
-/// with the observed ones: mean over the observed cells of ((simulated − observed) / scale)².
-/// The uncertainty is the set of profiles whose loss is within the seed noise of the best one.
+/// figures match the dog's coded figures best. The simulated figures come from a ProfileGrid (K
+/// individual dogs at every profile of a grid, the same dogs everywhere: common random numbers)
+/// interpolated between its nodes; the loss weighs each observed cell by the individual noise it
+/// carries (docs/sst.md, "Fitting a profile to a dog"). The uncertainty is the set of profiles
+/// whose loss is within the seed noise of the best one.
 
 #include <array>
 #include <filesystem>
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "ethoarena/sst/in_process_run.hpp"
+#include "ethoarena/sst/profile_grid.hpp"
 
 namespace ethoarena::sst {
 
@@ -36,31 +37,69 @@ struct ObservedDog {
 };
 
 struct FitOptions {
-  std::size_t seeds = 4;             ///< individual dogs simulated per profile
-  std::size_t max_evaluations = 60;  ///< Nelder–Mead budget
-  double scale_s = 15.0;             ///< seconds that count as one unit of misfit
-  std::uint64_t seed = 1;            ///< the common random numbers
-  std::array<double, 3> start = {0.5, 0.5, 0.5};
+  std::size_t seeds = 4;              ///< individual dogs simulated per grid profile
+  std::size_t levels = 5;             ///< grid levels per factor (levels³ profiles)
+  std::size_t max_evaluations = 400;  ///< Nelder–Mead budget per start, on the grid's surface
+  double floor_s = 5.0;               ///< added (in quadrature) to a cell's individual SD
+  std::uint64_t seed = 1;             ///< the common random numbers (the grid's dogs)
   unsigned jobs = 1;
+  bool uncertainty = true;  ///< estimate the seed noise and the ranges (4 × seeds more runs)
 };
 
 struct FitResult {
   Profile profile;  ///< the fitted factors
-  double loss = 0;
-  double noise = 0;  ///< SD of the loss at the fit over other seed sets (the seed noise)
+  double loss = 0;  ///< on the grid's surface (≈ 1 + 1/seeds when only individuality differs)
+  double noise = 0;  ///< SD of the simulated loss at the fit over four sets of dogs (seed noise)
   /// Per factor, the range of values (others fixed at the fit) whose loss is within 2 × noise.
   std::array<std::pair<double, double>, 3> range{};
-  std::size_t evaluations = 0;
-  ObservedDog simulated;  ///< seed-mean figures at the fit
+  std::size_t evaluations = 0;  ///< loss evaluations on the surface
+  std::size_t runs = 0;         ///< simulated 14-minute tests
+  ObservedDog simulated;        ///< seed-mean figures at the fit (the surface)
 };
 
-/// The loss of `profile` against `observed` (what the fit minimises).
-[[nodiscard]] double fit_loss(const RunOptions& base, const ObservedDog& observed,
-                              const Profile& profile, const FitOptions& options,
-                              ObservedDog* simulated = nullptr);
+/// The loss of profile `p` on the grid's surface: the mean over the observed cells of
+/// ((simulated mean − observed) / √(sd² + floor²))², sd the cell's individual SD (individual_sd()).
+[[nodiscard]] double fit_loss(const ProfileGrid& grid, const ObservedDog& observed,
+                              const ProfileGrid::Point& p, double floor_s);
 
+/// The same loss with the grid's dogs (or, with another options.seed, other dogs) simulated at
+/// `profile` instead of interpolated.
+[[nodiscard]] double simulated_loss(const RunOptions& base, const ProfileGrid& grid,
+                                    const ObservedDog& observed, const Profile& profile,
+                                    const FitOptions& options);
+
+/// The best profile on the surface: Nelder–Mead from the three best grid nodes.
+[[nodiscard]] FitResult fit_on_grid(const ProfileGrid& grid, const ObservedDog& observed,
+                                    const FitOptions& options);
+
+/// Simulates the grid (options.levels, options.seeds), fits on it and, with options.uncertainty,
+/// estimates the seed noise by simulation and the ranges on the surface.
 [[nodiscard]] FitResult fit_profile(const RunOptions& base, const ObservedDog& observed,
                                     const FitOptions& options);
+
+/// Profile recovery on synthetic dogs (the fit bench): dog i has a profile uniform in [0, 1]³ and
+/// its own individual (seed derive_seed(seed, 5000 + i), never a grid dog), is run once and coded;
+/// its figures are fitted on one shared grid.
+struct RecoveryOptions {
+  std::size_t dogs = 50;
+  std::uint64_t seed = 1;
+  bool drawn = true;  ///< false: every dog (and the grid) is the nominal individual
+  double tolerance = 0.1;
+  FitOptions fit;
+};
+struct RecoveredDog {
+  std::uint64_t seed = 0;
+  ProfileGrid::Point truth{}, fitted{};
+  double loss = 0;
+};
+struct RecoveryResult {
+  std::vector<RecoveredDog> dogs;
+  std::array<double, 3> share_within{};  ///< per factor: share of dogs with |error| ≤ tolerance
+  std::array<double, 3> median_error{}, p90_error{};  ///< of |error|
+  std::size_t runs = 0;
+};
+[[nodiscard]] RecoveryResult recover_synthetic_dogs(const RunOptions& base,
+                                                    const RecoveryOptions& options);
 
 /// fit.csv: episode, figure, observed, fitted (seconds).
 [[nodiscard]] std::string fit_csv(const ObservedDog& observed, const FitResult& fit);
