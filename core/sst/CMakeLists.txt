@@ -14,6 +14,7 @@ add_library(ethoarena_sst
   src/nelder_mead.cpp
   src/fit.cpp
   src/profile_grid.cpp
+  src/population_fit.cpp
   src/scene_inputs.cpp
   src/room.cpp
 )

@@ -11,7 +11,9 @@
 
 #include "cli_context.hpp"
 #include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/common/error.hpp"
 #include "ethoarena/sst/fit.hpp"
+#include "ethoarena/sst/population_fit.hpp"
 
 namespace ethoarena::cli {
 namespace {
@@ -86,46 +88,93 @@ void add_sst_fit_command(CLI::App& sst, Context& context) {
   struct Args {
     sst::SceneInputs in;
     std::string observed;
-    std::size_t seeds = 4;
-    std::size_t levels = 5;
-    std::size_t evaluations = 400;
+    std::string observed_population;
+    std::size_t seeds = 0;   // 0: 4 for one dog, 8 for a population
+    std::size_t levels = 0;  // 0: 5 for one dog, 4 for a population
+    std::size_t evaluations = 0;
+    std::size_t simulated_dogs = 400;
     unsigned jobs = 0;
     std::string out;
     bool force = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = sst.add_subcommand(
-      "fit", "Fit Anxiety/Acceptance/Attachment to one dog's coded figures (CSV, docs/sst.md)");
-  cmd->add_option("--observed", args->observed,
-                  "CSV: episode,<figure>,… seconds per episode; empty or NA = missing")
-      ->required();
+      "fit",
+      "Fit Anxiety/Acceptance/Attachment to one dog's coded figures, or their Beta distributions "
+      "to many dogs' (CSV, docs/sst.md)");
+  auto* one = cmd->add_option("--observed", args->observed,
+                              "CSV: episode,<figure>,… seconds per episode; empty or NA = missing");
+  auto* many = cmd->add_option("--observed-population", args->observed_population,
+                               "CSV: one row per dog, columns ep<N>_<figure>[_s] (sst population's "
+                               "dogs.csv reads as one); fits each factor's Beta distribution");
+  one->excludes(many);
+  many->excludes(one);
+  cmd->add_option("--simulated-dogs", args->simulated_dogs,
+                  "Population fit: dogs of each candidate population")
+      ->capture_default_str()
+      ->check(CLI::Range(10, 100000));
   cmd->add_option("--scenario", args->in.scenario, "Scenario the dog was tested in");
   cmd->add_option("--model", args->in.model, "Dog model file");
   cmd->add_option("--seed", args->in.seed, "Seed of the simulated dogs (common random numbers)")
       ->capture_default_str();
-  cmd->add_option("--seeds", args->seeds, "Individual dogs simulated per profile")
-      ->capture_default_str()
+  cmd->add_option("--seeds", args->seeds,
+                  "Individual dogs simulated per grid profile (default 4; population: 8)")
       ->check(CLI::Range(1, 64));
-  cmd->add_option("--levels", args->levels, "Grid levels per factor (levels³ profiles simulated)")
-      ->capture_default_str()
+  cmd->add_option("--levels", args->levels,
+                  "Grid levels per factor, levels³ profiles simulated (default 5; population: 4)")
       ->check(CLI::Range(2, 11));
   cmd->add_option("--evaluations", args->evaluations,
-                  "Nelder–Mead budget per start on the interpolated grid")
-      ->capture_default_str()
+                  "Nelder–Mead budget (default 400 per start; population: 800 in all)")
       ->check(CLI::Range(4, 100000));
   cmd->add_option("--jobs", args->jobs, "Threads (default: hardware concurrency)");
-  cmd->add_option("--out", args->out, "Output directory (fit.json, fit.csv)")->required();
+  cmd->add_option("--out", args->out,
+                  "Output directory (fit.json, fit.csv; population: report.txt, report.json, "
+                  "distributions.svg)")
+      ->required();
   add_force_flag(*cmd, args->force);
+  cmd->footer("Results do not depend on --jobs. One of --observed, --observed-population.");
   cmd->callback([args, &context] {
+    if (args->observed.empty() && args->observed_population.empty()) {
+      throw Error(ErrorCategory::kUsage, "sst fit: give --observed or --observed-population");
+    }
     const OutputPolicy policy = checked_output(args->out, "sst fit", args->force);
+    const unsigned jobs =
+        args->jobs ? args->jobs : std::max(1u, std::thread::hardware_concurrency());
+    if (!args->observed_population.empty()) {
+      const auto observed = sst::ObservedPopulation::load(args->observed_population);
+      const sst::RunOptions base = sst::run_options(args->in);
+      sst::PopulationFitOptions o;
+      if (args->seeds) o.seeds = args->seeds;
+      if (args->levels) o.levels = args->levels;
+      if (args->evaluations) o.max_evaluations = args->evaluations;
+      o.simulated_dogs = args->simulated_dogs;
+      o.seed = base.seed;
+      o.jobs = jobs;
+      const sst::PopulationFitResult fit = sst::fit_population(base, observed, o);
+      const std::string text = sst::population_fit_text(fit);
+      StagedOutputDir out(args->out, policy);
+      write_file_atomically(out.path("report.txt"), text);
+      write_file_atomically(out.path("report.json"),
+                            sst::population_fit_json(fit, args->observed_population, o));
+      write_file_atomically(out.path("distributions.svg"),
+                            sst::population_box_svg(fit.observed, &fit.fitted, "observed dogs",
+                                                    "fitted population"));
+      out.commit();
+      if (!context.quiet()) {
+        std::fputs(text.c_str(), stdout);
+        std::printf("wrote %s/{report.txt,report.json,distributions.svg}\n", args->out.c_str());
+      }
+      context.exit_code = exit_code::kOk;
+      return;
+    }
     const sst::ObservedDog observed = sst::ObservedDog::load(args->observed);
     const sst::RunOptions base = sst::run_options(args->in);
     sst::FitOptions o;
-    o.seeds = args->seeds;
-    o.levels = args->levels;
-    o.max_evaluations = args->evaluations;
+    if (args->seeds) o.seeds = args->seeds;
+    if (args->levels) o.levels = args->levels;
+    if (args->evaluations) o.max_evaluations = args->evaluations;
     o.seed = base.seed;
-    o.jobs = args->jobs ? args->jobs : std::max(1u, std::thread::hardware_concurrency());
+    o.jobs = jobs;
     const sst::FitResult fit = sst::fit_profile(base, observed, o);
     nlohmann::ordered_json j;
     j["format"] = "ethoarena.sst.fit/1";

@@ -262,10 +262,8 @@ std::vector<FigureDistribution> summarize(const std::vector<PopulationDog>& dogs
   }
   for (const auto& t : types) {
     for (const auto& f : episode_figure_names()) {
-      FigureDistribution d;
-      d.type = t;
-      d.figure = f;
-      double above = 0;
+      std::vector<double> values;
+      double half = 0;  // half the mean episode of this type (the same episodes for every dog)
       for (const auto& dog : dogs) {
         double sum = 0, duration = 0;
         int n = 0;
@@ -276,19 +274,31 @@ std::vector<FigureDistribution> summarize(const std::vector<PopulationDog>& dogs
           ++n;
         }
         if (n == 0) continue;
-        d.values.push_back(sum / n);
-        if (sum > duration / 2) above += 1;
+        values.push_back(sum / n);
+        half = duration / (2.0 * n);
       }
-      d.mean = mean(d.values);
-      d.sd = standard_deviation(d.values);
-      d.q25 = quantile(d.values, 0.25);
-      d.median = quantile(d.values, 0.5);
-      d.q75 = quantile(d.values, 0.75);
-      d.share_above_half = d.values.empty() ? 0 : above / static_cast<double>(d.values.size());
-      out.push_back(std::move(d));
+      out.push_back(describe_figure(t, f, std::move(values), half));
     }
   }
   return out;
+}
+
+FigureDistribution describe_figure(std::string type, std::string figure, std::vector<double> values,
+                                   double half_episode_s) {
+  FigureDistribution d;
+  d.type = std::move(type);
+  d.figure = std::move(figure);
+  d.values = std::move(values);
+  d.mean = mean(d.values);
+  d.sd = standard_deviation(d.values);
+  d.q25 = quantile(d.values, 0.25);
+  d.median = quantile(d.values, 0.5);
+  d.q75 = quantile(d.values, 0.75);
+  const auto above = std::count_if(d.values.begin(), d.values.end(),
+                                   [&](double v) { return v > half_episode_s; });
+  d.share_above_half =
+      d.values.empty() ? 0 : static_cast<double>(above) / static_cast<double>(d.values.size());
+  return d;
 }
 
 std::string population_csv(const std::vector<PopulationDog>& dogs) {
@@ -328,16 +338,34 @@ std::string population_summary_csv(const std::vector<FigureDistribution>& s) {
   return out;
 }
 
-std::string population_box_svg(const std::vector<FigureDistribution>& s) {
+std::string population_box_svg(const std::vector<FigureDistribution>& s,
+                               const std::vector<FigureDistribution>* beside,
+                               const std::string& first_name, const std::string& beside_name) {
   std::vector<std::string> types;
   for (const auto& d : s) {
     if (std::find(types.begin(), types.end(), d.type) == types.end()) types.push_back(d.type);
   }
   const auto& figs = episode_figure_names();
-  const double panel_w = 60.0 * static_cast<double>(figs.size()) + 80, panel_h = 260;
-  svg::Canvas c(panel_w, panel_h * static_cast<double>(types.size()) + 20);
+  const double slot = beside ? 70.0 : 60.0;
+  const double panel_w = slot * static_cast<double>(figs.size()) + 80, panel_h = 260;
+  const double legend = beside ? 20 : 0;
+  svg::Canvas c(panel_w, panel_h * static_cast<double>(types.size()) + 20 + legend);
+  const char* fills[2] = {"#9ecae1", "#fdae6b"};
+  if (beside) {
+    c.rect(10, 8, 12, 10, {.stroke = "black", .fill = fills[0]});
+    c.text(26, 17, first_name, 11);
+    c.rect(160, 8, 12, 10, {.stroke = "black", .fill = fills[1]});
+    c.text(176, 17, beside_name, 11);
+  }
+  auto find = [](const std::vector<FigureDistribution>& in, const std::string& type,
+                 const std::string& fig) {
+    return std::find_if(in.begin(), in.end(), [&](const FigureDistribution& d) {
+      return d.type == type && d.figure == fig;
+    });
+  };
   for (std::size_t t = 0; t < types.size(); ++t) {
-    const double top = 20 + panel_h * static_cast<double>(t), plot_h = 170, y0 = top + 20;
+    const double top = legend + 20 + panel_h * static_cast<double>(t), plot_h = 170,
+                 y0 = top + 20;
     c.text(10, top + 8,
            fmt::format("episodes with {} (seconds per episode; box: quartiles, "
                        "line: median, whiskers: 5–95 %)",
@@ -350,17 +378,19 @@ std::string population_box_svg(const std::vector<FigureDistribution>& s) {
       c.text(55, y(v) + 4, fmt::format("{:.0f}", v), 10, "end");
     }
     for (std::size_t f = 0; f < figs.size(); ++f) {
-      const auto it = std::find_if(s.begin(), s.end(), [&](const FigureDistribution& d) {
-        return d.type == types[t] && d.figure == figs[f];
-      });
-      const double x = 80 + 60.0 * static_cast<double>(f);
-      c.text(x + 15, y0 + plot_h + 14, figs[f], 9, "end", "black", -35);
-      if (it == s.end() || it->values.empty()) continue;
-      const double lo = quantile(it->values, 0.05), hi = quantile(it->values, 0.95);
-      c.line(x + 15, y(lo), x + 15, y(hi));
-      c.rect(x, y(it->q75), 30, std::max(0.5, y(it->q25) - y(it->q75)),
-             {.stroke = "black", .fill = "#9ecae1"});
-      c.line(x, y(it->median), x + 30, y(it->median), {.stroke = "black", .stroke_width = 2});
+      const double x0 = 80 + slot * static_cast<double>(f);
+      c.text(x0 + 15, y0 + plot_h + 14, figs[f], 9, "end", "black", -35);
+      for (int set = 0; set < (beside ? 2 : 1); ++set) {
+        const auto& in = set == 0 ? s : *beside;
+        const auto it = find(in, types[t], figs[f]);
+        if (it == in.end() || it->values.empty()) continue;
+        const double w = beside ? 22 : 30, x = x0 + (set == 0 ? 0 : 24);
+        const double lo = quantile(it->values, 0.05), hi = quantile(it->values, 0.95);
+        c.line(x + w / 2, y(lo), x + w / 2, y(hi));
+        c.rect(x, y(it->q75), w, std::max(0.5, y(it->q25) - y(it->q75)),
+               {.stroke = "black", .fill = fills[set]});
+        c.line(x, y(it->median), x + w, y(it->median), {.stroke = "black", .stroke_width = 2});
+      }
     }
   }
   return c.str();

@@ -88,4 +88,72 @@ double wasserstein1(std::vector<double> a, std::vector<double> b) {
   return d;
 }
 
+namespace {
+
+/// Continued fraction of the incomplete beta function (modified Lentz).
+double beta_fraction(double x, double a, double b) {
+  constexpr double kTiny = 1e-300;
+  const double qab = a + b, qap = a + 1, qam = a - 1;
+  double c = 1, d = 1 - qab * x / qap;
+  if (std::abs(d) < kTiny) d = kTiny;
+  d = 1 / d;
+  double h = d;
+  for (int m = 1; m <= 300; ++m) {
+    const double m2 = 2.0 * m;
+    double aa = m * (b - m) * x / ((qam + m2) * (a + m2));
+    d = 1 + aa * d;
+    if (std::abs(d) < kTiny) d = kTiny;
+    c = 1 + aa / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    d = 1 / d;
+    h *= d * c;
+    aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
+    d = 1 + aa * d;
+    if (std::abs(d) < kTiny) d = kTiny;
+    c = 1 + aa / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    d = 1 / d;
+    const double del = d * c;
+    h *= del;
+    if (std::abs(del - 1) < 1e-12) break;
+  }
+  return h;
+}
+
+}  // namespace
+
+double beta_cdf(double x, double a, double b) {
+  if (!(a > 0 && b > 0)) return kNaN;
+  if (x <= 0) return 0;
+  if (x >= 1) return 1;
+  const double front =
+      std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
+               b * std::log1p(-x));
+  if (x < (a + 1) / (a + b + 2)) return front * beta_fraction(x, a, b) / a;
+  return 1 - front * beta_fraction(1 - x, b, a) / b;
+}
+
+double beta_quantile(double u, double a, double b) {
+  if (!(a > 0 && b > 0) || !(u >= 0 && u <= 1)) return kNaN;
+  if (u == 0) return 0;
+  if (u == 1) return 1;
+  // Newton steps on F(x) − u, kept inside a bisection bracket (so it always converges).
+  const double log_norm = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b);
+  double lo = 0, hi = 1, x = a / (a + b);
+  for (int i = 0; i < 100; ++i) {
+    const double f = beta_cdf(x, a, b) - u;
+    if (std::abs(f) < 1e-12) break;
+    (f < 0 ? lo : hi) = x;
+    const double pdf = std::exp(log_norm + (a - 1) * std::log(x) + (b - 1) * std::log1p(-x));
+    double next = pdf > 0 ? x - f / pdf : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - x) < 1e-12 || hi - lo < 1e-12) {
+      x = next;
+      break;
+    }
+    x = next;
+  }
+  return x;
+}
+
 }  // namespace ethoarena::sst

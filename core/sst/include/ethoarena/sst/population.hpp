@@ -76,6 +76,11 @@ struct FigureDistribution {
   double share_above_half = 0;  ///< share of dogs with the figure above half the episode
 };
 
+/// The distribution of one figure over dogs (values: one per dog; half_episode_s: half the
+/// episode, for share_above_half).
+[[nodiscard]] FigureDistribution describe_figure(std::string type, std::string figure,
+                                                 std::vector<double> values, double half_episode_s);
+
 /// Per episode type (in order of first appearance) and figure.
 [[nodiscard]] std::vector<FigureDistribution> summarize(const std::vector<PopulationDog>& dogs);
 
@@ -83,7 +88,12 @@ struct FigureDistribution {
 [[nodiscard]] std::string population_csv(const std::vector<PopulationDog>& dogs);
 /// summary.csv: one row per episode type and figure.
 [[nodiscard]] std::string population_summary_csv(const std::vector<FigureDistribution>& s);
-/// One box plot per episode type over the figures (SVG).
-[[nodiscard]] std::string population_box_svg(const std::vector<FigureDistribution>& s);
+/// One box plot per episode type over the figures (SVG). With `beside` (same types and figures),
+/// each figure gets a second box beside the first (e.g. observed in blue, fitted in orange), and
+/// the legend names both.
+[[nodiscard]] std::string population_box_svg(const std::vector<FigureDistribution>& s,
+                                             const std::vector<FigureDistribution>* beside = nullptr,
+                                             const std::string& first_name = {},
+                                             const std::string& beside_name = {});
 
 }  // namespace ethoarena::sst
