@@ -43,6 +43,12 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
       ->capture_default_str();
   cmd->add_option("--seed", args->r.seed, "Seed of the synthetic dogs and the grid")
       ->capture_default_str();
+  cmd->add_option("--tests", args->r.tests,
+                  "Tests of each synthetic dog (other run seeds, same individual), averaged")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  cmd->add_flag("--noise-free", args->r.noise_free,
+                "Observed figures = the grid's surface at the true profile (no run noise)");
   cmd->add_flag("--nominal", args->nominal,
                 "Every dog (and the grid) the nominal individual: no individual variation");
   cmd->add_option("--scenario", args->in.scenario, "Scenario");
@@ -69,10 +75,12 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
                     std::abs(d.fitted[2] - d.truth[2]), d.loss);
       }
     }
-    std::printf("%zu synthetic dogs (%s individuals), grid %zu^3 x %zu dogs, %zu simulated tests, "
-                "%.1f s\n",
-                res.dogs.size(), r.drawn ? "drawn" : "nominal", r.fit.levels, r.fit.seeds, res.runs,
-                wall);
+    std::printf("%zu synthetic dogs (%s individuals, %s), grid %zu^3 x %zu dogs, %zu simulated "
+                "tests, %.1f s\n",
+                res.dogs.size(), r.drawn ? "drawn" : "nominal",
+                r.noise_free ? "noise-free figures"
+                             : fmt::format("{} test(s) each", r.tests).c_str(),
+                r.fit.levels, r.fit.seeds, res.runs, wall);
     for (std::size_t k = 0; k < 3; ++k) {
       std::printf("%-10s  |error| <= %.2f: %5.1f %%   median %.3f   90th percentile %.3f\n",
                   names[k], r.tolerance, 100 * res.share_within[k], res.median_error[k],

@@ -282,27 +282,40 @@ RecoveryResult recover_synthetic_dogs(const RunOptions& base, const RecoveryOpti
   RecoveryResult r;
   r.dogs.resize(options.dogs);
   std::vector<ObservedDog> observed(options.dogs);
-  parallel_for(options.dogs, fo.jobs, [&](std::size_t i) {
+  for (std::size_t i = 0; i < options.dogs; ++i) {
     RecoveredDog& d = r.dogs[i];
     d.seed = derive_seed(options.seed, 5000 + i);
     Random rng(derive_seed(d.seed, 31));
     for (double& t : d.truth)
       t = rng.uniform();
+    if (options.noise_free) observed[i] = surface_figures(grid, d.truth);
+  }
+  const std::size_t tests = options.noise_free ? 0 : std::max<std::size_t>(1, options.tests);
+  std::vector<std::vector<EpisodeSummary>> runs(options.dogs * tests);
+  parallel_for(runs.size(), fo.jobs, [&](std::size_t k) {
+    const RecoveredDog& d = r.dogs[k / tests];
     RunOptions o = base;
     o.profile = profile_of(d.truth);
     o.profile.name = "synthetic";
-    o.seed = d.seed;
+    o.seed = k % tests == 0 ? d.seed : derive_seed(d.seed, 40 + k % tests);
     o.individual = options.drawn ? Individual::draw(d.seed) : Individual::nominal();
     o.record = false;
     InProcessRun run(std::move(o));
-    observed[i] = ObservedDog::from(run.run().episodes);
+    runs[k] = run.run().episodes;
   });
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const ObservedDog one = ObservedDog::from(runs[k]);
+    for (const auto& [ep, figs] : one.seconds) {
+      for (const auto& [f, v] : figs)
+        observed[k / tests].seconds[ep][f] += v / static_cast<double>(tests);
+    }
+  }
   for (std::size_t i = 0; i < options.dogs; ++i) {
     const FitResult f = fit_on_grid(grid, observed[i], fo);
     r.dogs[i].fitted = {f.profile.anxiety, f.profile.acceptance, f.profile.attachment};
     r.dogs[i].loss = f.loss;
   }
-  r.runs = grid.nodes() * grid.dogs() + options.dogs;
+  r.runs = grid.nodes() * grid.dogs() + runs.size();
   for (std::size_t k = 0; k < 3; ++k) {
     std::vector<double> err;
     double within = 0;

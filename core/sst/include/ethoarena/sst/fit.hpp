@@ -84,6 +84,10 @@ struct RecoveryOptions {
   std::size_t dogs = 50;
   std::uint64_t seed = 1;
   bool drawn = true;  ///< false: every dog (and the grid) is the nominal individual
+  std::size_t tests = 1;  ///< tests of each synthetic dog (run seeds differ), figures averaged
+  /// The dog's figures are the grid's own surface at its profile (no simulation, no noise): what
+  /// the fit recovers when only the optimiser and the surface's shape limit it.
+  bool noise_free = false;
   double tolerance = 0.1;
   FitOptions fit;
 };
