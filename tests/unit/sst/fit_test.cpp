@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "ethoarena/sst/nelder_mead.hpp"
+#include "ethoarena/sst/profile_grid.hpp"
+#include "ethoarena/sst/random.hpp"
 #include "sst_test_support.hpp"
 
 namespace ethoarena::sst {
@@ -80,6 +82,57 @@ TEST(ObservedDog, ReadsMissingValuesAndNamesBadCells) {
   fails_at("episode,door\n1,3\n1,4\n", 3, 1);
   fails_at("episode,door\n1,3,4\n", 2, 0);
   fails_at("episode,door\n1,\n2,NA\n", 3, 0);  // nothing observed at all
+}
+
+TEST(ProfileGrid, InterpolatesTrilinearlyAndPoolsTheIndividualSd) {
+  // A surface linear in the profile is reproduced exactly between the nodes; two dogs differing
+  // by ±3 s everywhere have an individual SD of √18 ≈ 4.24 s (n − 1 = 1 per node).
+  const std::size_t levels = 3;
+  std::vector<FigureCell> cells = {{1, "door", "owner", 120}, {1, "near_owner", "owner", 120}};
+  std::vector<double> values;
+  for (std::size_t n = 0; n < levels * levels * levels; ++n) {
+    const double a = static_cast<double>(n / 9) / 2, b = static_cast<double>(n / 3 % 3) / 2,
+                 c = static_cast<double>(n % 3) / 2;
+    for (const double offset : {-3.0, 3.0}) {
+      values.push_back(10 + 20 * a - 5 * b + 7 * c + offset);
+      values.push_back(60 * c + offset);
+    }
+  }
+  const ProfileGrid grid(levels, 2, cells, values);
+  std::vector<double> out(2);
+  grid.mean_at({0.3, 0.8, 0.45}, out);
+  EXPECT_NEAR(out[0], 10 + 20 * 0.3 - 5 * 0.8 + 7 * 0.45, 1e-12);
+  EXPECT_NEAR(out[1], 60 * 0.45, 1e-12);
+  grid.dog_at({1, 1, 1}, 1, out);  // the upper corner, dog 2
+  EXPECT_NEAR(out[0], 10 + 20 - 5 + 7 + 3, 1e-12);
+  EXPECT_NEAR(grid.individual_sd()[0], std::sqrt(18.0), 1e-12);
+  EXPECT_EQ(grid.cell_index(1, "near_owner"), 1u);
+  EXPECT_EQ(grid.cell_index(2, "door"), 2u);  // not in the grid
+  EXPECT_THROW(ProfileGrid(levels, 2, cells, {1.0, 2.0}), Error);
+}
+
+TEST(ProfileGrid, SimulatedNodesAreTheRunsThemselvesWhateverTheThreads) {
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "17 full tests: run in the Release build";
+  const auto one = ProfileGrid::simulate(testing::options(), 2, 1, 9, 1);
+  const auto two = ProfileGrid::simulate(testing::options(), 2, 1, 9, 2);
+  std::vector<double> a(one.cells().size()), b(two.cells().size());
+  one.dog_at({1, 0, 1}, 0, a);
+  two.dog_at({1, 0, 1}, 0, b);
+  EXPECT_EQ(a, b);
+  // Node (1, 0, 1) is grid dog 0 run at that profile: the same run done by hand.
+  RunOptions o = testing::options();
+  o.profile.anxiety = 1;
+  o.profile.acceptance = 0;
+  o.profile.attachment = 1;
+  o.seed = derive_seed(9, 2000);
+  o.individual = Individual::draw(o.seed);
+  o.record = false;
+  InProcessRun run(o);
+  const ObservedDog by_hand = ObservedDog::from(run.run().episodes);
+  const std::size_t c = one.cell_index(5, "door");
+  ASSERT_LT(c, one.cells().size());
+  EXPECT_DOUBLE_EQ(a[c], by_hand.seconds.at(5).at("door"));
+  EXPECT_EQ(one.cells()[c].type, "alone");
 }
 
 TEST(Fit, RecoversTheProfileOfASyntheticDog) {
