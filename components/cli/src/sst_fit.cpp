@@ -24,6 +24,7 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
     sst::SceneInputs in;
     sst::RecoveryOptions r;
     bool nominal = false;
+    bool compare = false;
     unsigned jobs = 0;
   };
   auto args = std::make_shared<Args>();
@@ -49,6 +50,8 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--noise-free", args->r.noise_free,
                 "Observed figures = the grid's surface at the true profile (no run noise)");
+  cmd->add_flag("--compare-weightings", args->compare,
+                "Fit every dog with each distance weighting (equal, individual-sd, covariance)");
   cmd->add_flag("--nominal", args->nominal,
                 "Every dog (and the grid) the nominal individual: no individual variation");
   cmd->add_option("--scenario", args->in.scenario, "Scenario");
@@ -61,30 +64,39 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
     r.fit.uncertainty = false;
     r.fit.jobs = args->jobs ? args->jobs : std::max(1u, std::thread::hardware_concurrency());
     const auto t0 = std::chrono::steady_clock::now();
-    const sst::RecoveryResult res = sst::recover_synthetic_dogs(base, r);
+    if (args->compare) {
+      r.weightings = {sst::FitOptions::Weighting::kEqual,
+                      sst::FitOptions::Weighting::kIndividualSd,
+                      sst::FitOptions::Weighting::kCovariance};
+    }
+    const auto results = sst::recover_synthetic_dogs(base, r);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const char* names[3] = {"anxiety", "acceptance", "attachment"};
-    if (context.verbose()) {
-      std::printf("dog  true (anx acc att)   fitted              |error|             loss\n");
-      for (std::size_t i = 0; i < res.dogs.size(); ++i) {
-        const auto& d = res.dogs[i];
-        std::printf("%3zu  %.2f %.2f %.2f     %.2f %.2f %.2f      %.2f %.2f %.2f      %.2f\n", i + 1,
-                    d.truth[0], d.truth[1], d.truth[2], d.fitted[0], d.fitted[1], d.fitted[2],
-                    std::abs(d.fitted[0] - d.truth[0]), std::abs(d.fitted[1] - d.truth[1]),
-                    std::abs(d.fitted[2] - d.truth[2]), d.loss);
-      }
-    }
     std::printf("%zu synthetic dogs (%s individuals, %s), grid %zu^3 x %zu dogs, %zu simulated "
                 "tests, %.1f s\n",
-                res.dogs.size(), r.drawn ? "drawn" : "nominal",
+                results.front().dogs.size(), r.drawn ? "drawn" : "nominal",
                 r.noise_free ? "noise-free figures"
                              : fmt::format("{} test(s) each", r.tests).c_str(),
-                r.fit.levels, r.fit.seeds, res.runs, wall);
-    for (std::size_t k = 0; k < 3; ++k) {
-      std::printf("%-10s  |error| <= %.2f: %5.1f %%   median %.3f   90th percentile %.3f\n",
-                  names[k], r.tolerance, 100 * res.share_within[k], res.median_error[k],
-                  res.p90_error[k]);
+                r.fit.levels, r.fit.seeds, results.front().runs, wall);
+    for (const auto& res : results) {
+      std::printf("weighting %s\n", sst::weighting_name(res.weighting).c_str());
+      if (context.verbose()) {
+        std::printf("dog  true (anx acc att)   fitted              |error|             loss\n");
+        for (std::size_t i = 0; i < res.dogs.size(); ++i) {
+          const auto& d = res.dogs[i];
+          std::printf("%3zu  %.2f %.2f %.2f     %.2f %.2f %.2f      %.2f %.2f %.2f      %.2f\n",
+                      i + 1, d.truth[0], d.truth[1], d.truth[2], d.fitted[0], d.fitted[1],
+                      d.fitted[2], std::abs(d.fitted[0] - d.truth[0]),
+                      std::abs(d.fitted[1] - d.truth[1]), std::abs(d.fitted[2] - d.truth[2]),
+                      d.loss);
+        }
+      }
+      for (std::size_t k = 0; k < 3; ++k) {
+        std::printf("  %-10s  |error| <= %.2f: %5.1f %%   median %.3f   90th percentile %.3f\n",
+                    names[k], r.tolerance, 100 * res.share_within[k], res.median_error[k],
+                    res.p90_error[k]);
+      }
     }
     context.exit_code = exit_code::kOk;
   });

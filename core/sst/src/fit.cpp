@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <Eigen/Dense>
 #include <sstream>
 
 #include "ethoarena/common/error.hpp"
@@ -39,15 +40,48 @@ std::vector<std::pair<std::size_t, double>> observed_cells(const ProfileGrid& gr
   return out;
 }
 
-double weighted_loss(const ProfileGrid& grid, const std::vector<std::pair<std::size_t, double>>& obs,
-                     std::span<const double> sim, double floor_s) {
-  double loss = 0;
-  for (const auto& [c, v] : obs) {
-    const double sd = grid.individual_sd()[c];
-    loss += (sim[c] - v) * (sim[c] - v) / (sd * sd + floor_s * floor_s);
+/// The loss's quadratic form over the observed cells: r' W r / n, r = simulated − observed.
+struct Distance {
+  std::vector<std::pair<std::size_t, double>> obs;
+  Eigen::MatrixXd w;
+
+  Distance(const ProfileGrid& grid, const ObservedDog& observed, const FitOptions& o)
+      : obs(observed_cells(grid, observed)) {
+    const auto n = static_cast<Eigen::Index>(obs.size());
+    const double floor2 = o.floor_s * o.floor_s;
+    w = Eigen::MatrixXd::Zero(n, n);
+    if (o.weighting == FitOptions::Weighting::kEqual) {
+      w.diagonal().setConstant(1.0 / (15.0 * 15.0));
+      return;
+    }
+    if (o.weighting == FitOptions::Weighting::kIndividualSd) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double sd = grid.individual_sd()[obs[static_cast<std::size_t>(i)].first];
+        w(i, i) = 1.0 / (sd * sd + floor2);
+      }
+      return;
+    }
+    // kCovariance: the inverse of the individual covariance, shrunk 30 % towards its diagonal
+    // (K dogs × the grid's nodes estimate it; shrinkage keeps it well conditioned), plus floor².
+    Eigen::MatrixXd c(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double v = grid.individual_covariance(obs[static_cast<std::size_t>(i)].first,
+                                                    obs[static_cast<std::size_t>(j)].first);
+        c(i, j) = i == j ? v + floor2 : 0.7 * v;
+      }
+    }
+    w = c.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
   }
-  return obs.empty() ? 0.0 : loss / static_cast<double>(obs.size());
-}
+
+  [[nodiscard]] double operator()(std::span<const double> sim) const {
+    if (obs.empty()) return 0.0;
+    Eigen::VectorXd r(static_cast<Eigen::Index>(obs.size()));
+    for (std::size_t i = 0; i < obs.size(); ++i)
+      r(static_cast<Eigen::Index>(i)) = sim[obs[i].first] - obs[i].second;
+    return r.dot(w * r) / static_cast<double>(obs.size());
+  }
+};
 
 Profile profile_of(const ProfileGrid::Point& x) {
   Profile p;
@@ -159,10 +193,10 @@ std::size_t ObservedDog::cells() const {
 }
 
 double fit_loss(const ProfileGrid& grid, const ObservedDog& observed, const ProfileGrid::Point& p,
-                double floor_s) {
+                const FitOptions& options) {
   std::vector<double> m(grid.cells().size());
   grid.mean_at(p, m);
-  return weighted_loss(grid, observed_cells(grid, observed), m, floor_s);
+  return Distance(grid, observed, options)(m);
 }
 
 double simulated_loss(const RunOptions& base, const ProfileGrid& grid, const ObservedDog& observed,
@@ -187,13 +221,13 @@ double simulated_loss(const RunOptions& base, const ProfileGrid& grid, const Obs
       }
     }
   }
-  return weighted_loss(grid, observed_cells(grid, observed), m, options.floor_s);
+  return Distance(grid, observed, options)(m);
 }
 
 FitResult fit_on_grid(const ProfileGrid& grid, const ObservedDog& observed,
                       const FitOptions& options) {
-  const auto obs = observed_cells(grid, observed);
-  if (obs.empty()) {
+  const Distance distance(grid, observed, options);
+  if (distance.obs.empty()) {
     throw Error(ErrorCategory::kValidation,
                 "none of the observed cells is an episode and figure of the scenario");
   }
@@ -202,7 +236,7 @@ FitResult fit_on_grid(const ProfileGrid& grid, const ObservedDog& observed,
   auto loss = [&](const ProfileGrid::Point& x) {
     ++r.evaluations;
     grid.mean_at(x, m);
-    return weighted_loss(grid, obs, m, options.floor_s);
+    return distance(m);
   };
   // Starts: the three best grid nodes (the surface is piecewise trilinear; Nelder–Mead from one
   // start can stall on a ridge of the seed-noise, three rarely all do).
@@ -240,8 +274,14 @@ FitResult fit_profile(const RunOptions& base, const ObservedDog& observed,
                       const FitOptions& options) {
   const ProfileGrid grid =
       ProfileGrid::simulate(base, options.levels, options.seeds, options.seed, options.jobs);
+  FitResult r = fit_profile(base, grid, observed, options);
+  r.runs += grid.nodes() * grid.dogs();
+  return r;
+}
+
+FitResult fit_profile(const RunOptions& base, const ProfileGrid& grid, const ObservedDog& observed,
+                      const FitOptions& options) {
   FitResult r = fit_on_grid(grid, observed, options);
-  r.runs = grid.nodes() * grid.dogs();
   r.profile.name = "fitted";
   if (!options.uncertainty) return r;
   // Seed noise: the simulated loss of the fitted profile with the grid's dogs and three other
@@ -256,13 +296,16 @@ FitResult fit_profile(const RunOptions& base, const ObservedDog& observed,
   r.noise = standard_deviation(losses);
   // Range per factor: a scan of the surface along each axis through the fit.
   const double limit = r.loss + 2 * r.noise;
+  const Distance distance(grid, observed, options);
+  std::vector<double> m(grid.cells().size());
   const ProfileGrid::Point at = {r.profile.anxiety, r.profile.acceptance, r.profile.attachment};
   for (std::size_t i = 0; i < 3; ++i) {
     auto within = [&](double v) {
       ProfileGrid::Point x = at;
       x[i] = v;
       ++r.evaluations;
-      return fit_loss(grid, observed, x, options.floor_s) <= limit;
+      grid.mean_at(x, m);
+      return distance(m) <= limit;
     };
     double lo = at[i], hi = at[i];
     while (lo > 0 && within(std::max(0.0, lo - 0.01)))
@@ -274,7 +317,8 @@ FitResult fit_profile(const RunOptions& base, const ObservedDog& observed,
   return r;
 }
 
-RecoveryResult recover_synthetic_dogs(const RunOptions& base, const RecoveryOptions& options) {
+std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
+                                                   const RecoveryOptions& options) {
   FitOptions fo = options.fit;
   fo.seed = derive_seed(options.seed, 1);
   const ProfileGrid grid =
@@ -310,24 +354,43 @@ RecoveryResult recover_synthetic_dogs(const RunOptions& base, const RecoveryOpti
         observed[k / tests].seconds[ep][f] += v / static_cast<double>(tests);
     }
   }
-  for (std::size_t i = 0; i < options.dogs; ++i) {
-    const FitResult f = fit_on_grid(grid, observed[i], fo);
-    r.dogs[i].fitted = {f.profile.anxiety, f.profile.acceptance, f.profile.attachment};
-    r.dogs[i].loss = f.loss;
-  }
-  r.runs = grid.nodes() * grid.dogs() + runs.size();
-  for (std::size_t k = 0; k < 3; ++k) {
-    std::vector<double> err;
-    double within = 0;
-    for (const auto& d : r.dogs) {
-      err.push_back(std::abs(d.fitted[k] - d.truth[k]));
-      if (err.back() <= options.tolerance) within += 1;
+  std::vector<RecoveryResult> out;
+  const std::vector<FitOptions::Weighting> weightings =
+      options.weightings.empty() ? std::vector{fo.weighting} : options.weightings;
+  for (const auto weighting : weightings) {
+    RecoveryResult w = r;
+    w.weighting = weighting;
+    FitOptions wo = fo;
+    wo.weighting = weighting;
+    parallel_for(options.dogs, fo.jobs, [&](std::size_t i) {
+      const FitResult f = fit_on_grid(grid, observed[i], wo);
+      w.dogs[i].fitted = {f.profile.anxiety, f.profile.acceptance, f.profile.attachment};
+      w.dogs[i].loss = f.loss;
+    });
+    w.runs = grid.nodes() * grid.dogs() + runs.size();
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::vector<double> err;
+      double within = 0;
+      for (const auto& d : w.dogs) {
+        err.push_back(std::abs(d.fitted[k] - d.truth[k]));
+        if (err.back() <= options.tolerance) within += 1;
+      }
+      w.share_within[k] = err.empty() ? 0 : within / static_cast<double>(err.size());
+      w.median_error[k] = quantile(err, 0.5);
+      w.p90_error[k] = quantile(err, 0.9);
     }
-    r.share_within[k] = err.empty() ? 0 : within / static_cast<double>(err.size());
-    r.median_error[k] = quantile(err, 0.5);
-    r.p90_error[k] = quantile(err, 0.9);
+    out.push_back(std::move(w));
   }
-  return r;
+  return out;
+}
+
+std::string weighting_name(FitOptions::Weighting w) {
+  switch (w) {
+    case FitOptions::Weighting::kEqual: return "equal";
+    case FitOptions::Weighting::kIndividualSd: return "individual-sd";
+    case FitOptions::Weighting::kCovariance: return "covariance";
+  }
+  return "?";
 }
 
 std::string fit_csv(const ObservedDog& observed, const FitResult& fit) {

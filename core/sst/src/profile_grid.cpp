@@ -21,23 +21,31 @@ ProfileGrid::ProfileGrid(std::size_t levels, std::size_t dogs, std::vector<Figur
                             "values (levels {}, dogs {}, cells {}, values {})",
                             levels_, dogs_, cells_.size(), values_.size()));
   }
-  // Pooled within-node variance across the dogs.
-  sd_.assign(cells_.size(), 0.0);
+  // Pooled within-node covariance across the dogs.
+  const std::size_t n = cells_.size();
+  cov_.assign(n * n, 0.0);
+  sd_.assign(n, 0.0);
   if (dogs_ > 1) {
-    for (std::size_t c = 0; c < cells_.size(); ++c) {
-      double ss = 0;
-      for (std::size_t n = 0; n < nodes(); ++n) {
-        double m = 0;
-        for (std::size_t d = 0; d < dogs_; ++d)
-          m += values_[(n * dogs_ + d) * cells_.size() + c];
-        m /= static_cast<double>(dogs_);
-        for (std::size_t d = 0; d < dogs_; ++d) {
-          const double r = values_[(n * dogs_ + d) * cells_.size() + c] - m;
-          ss += r * r;
+    std::vector<double> mean(n), dev(n);
+    for (std::size_t node = 0; node < nodes(); ++node) {
+      std::fill(mean.begin(), mean.end(), 0.0);
+      for (std::size_t d = 0; d < dogs_; ++d) {
+        for (std::size_t c = 0; c < n; ++c)
+          mean[c] += values_[(node * dogs_ + d) * n + c] / static_cast<double>(dogs_);
+      }
+      for (std::size_t d = 0; d < dogs_; ++d) {
+        for (std::size_t c = 0; c < n; ++c)
+          dev[c] = values_[(node * dogs_ + d) * n + c] - mean[c];
+        for (std::size_t a = 0; a < n; ++a) {
+          for (std::size_t b = 0; b < n; ++b)
+            cov_[a * n + b] += dev[a] * dev[b];
         }
       }
-      sd_[c] = std::sqrt(ss / static_cast<double>(nodes() * (dogs_ - 1)));
     }
+    for (double& v : cov_)
+      v /= static_cast<double>(nodes() * (dogs_ - 1));
+    for (std::size_t c = 0; c < n; ++c)
+      sd_[c] = std::sqrt(cov_[c * n + c]);
   }
 }
 

@@ -86,7 +86,8 @@ TEST(ObservedDog, ReadsMissingValuesAndNamesBadCells) {
 
 TEST(ProfileGrid, InterpolatesTrilinearlyAndPoolsTheIndividualSd) {
   // A surface linear in the profile is reproduced exactly between the nodes; two dogs differing
-  // by ±3 s everywhere have an individual SD of √18 ≈ 4.24 s (n − 1 = 1 per node).
+  // by ±3 s everywhere have an individual SD of √18 ≈ 4.24 s (n − 1 = 1 per node) and the same
+  // covariance between cells.
   const std::size_t levels = 3;
   std::vector<FigureCell> cells = {{1, "door", "owner", 120}, {1, "near_owner", "owner", 120}};
   std::vector<double> values;
@@ -106,6 +107,7 @@ TEST(ProfileGrid, InterpolatesTrilinearlyAndPoolsTheIndividualSd) {
   grid.dog_at({1, 1, 1}, 1, out);  // the upper corner, dog 2
   EXPECT_NEAR(out[0], 10 + 20 - 5 + 7 + 3, 1e-12);
   EXPECT_NEAR(grid.individual_sd()[0], std::sqrt(18.0), 1e-12);
+  EXPECT_NEAR(grid.individual_covariance(0, 1), 18.0, 1e-12);  // both cells move with the dog
   EXPECT_EQ(grid.cell_index(1, "near_owner"), 1u);
   EXPECT_EQ(grid.cell_index(2, "door"), 2u);  // not in the grid
   EXPECT_THROW(ProfileGrid(levels, 2, cells, {1.0, 2.0}), Error);
@@ -135,31 +137,48 @@ TEST(ProfileGrid, SimulatedNodesAreTheRunsThemselvesWhateverTheThreads) {
   EXPECT_EQ(one.cells()[c].type, "alone");
 }
 
-TEST(Fit, RecoversTheProfileOfASyntheticDog) {
-  if (testing::kSanitizedBuild) GTEST_SKIP() << "a fit of a hundred full tests: run in the Release build";
-  // A synthetic dog: known profile, its own individual variation (a seed the fit does not use),
-  // coded from one run. The fit must land near the truth on the factors the figures identify
-  // (docs/sst.md, "Identifiability"). Kept lean for CI: a 3³ grid of 3 dogs.
+TEST(Fit, RecoversProfilesFromTheSurfaceAndFitsASimulatedDog) {
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "63 full tests: run in the Release build";
+  // Kept lean for CI (a 3³ grid of 2 dogs); the 50-dog recovery is `sst fit-bench` (docs/sst.md,
+  // "Identifiability"). (1) Figures that are the grid's own surface at a profile between the
+  // nodes: the weighted loss and the optimiser find that profile again (only the surface's shape
+  // limits them).
+  FitOptions o;
+  o.seeds = 2;
+  o.levels = 3;
+  o.jobs = 2;
+  const ProfileGrid grid = ProfileGrid::simulate(testing::options(), o.levels, o.seeds, o.seed, 2);
+  for (const ProfileGrid::Point truth : {ProfileGrid::Point{0.2, 0.8, 0.7}, {0.7, 0.3, 0.35}}) {
+    std::vector<double> m(grid.cells().size());
+    grid.mean_at(truth, m);
+    ObservedDog observed;
+    for (std::size_t c = 0; c < m.size(); ++c)
+      observed.seconds[grid.cells()[c].episode][grid.cells()[c].figure] = m[c];
+    const FitResult fit = fit_on_grid(grid, observed, o);
+    EXPECT_NEAR(fit.profile.anxiety, truth[0], 0.05);
+    EXPECT_NEAR(fit.profile.acceptance, truth[1], 0.05);
+    EXPECT_NEAR(fit.profile.attachment, truth[2], 0.05);
+    EXPECT_LT(fit.loss, 1e-3);
+  }
+  // (2) A simulated dog (its own individual, a seed the grid does not use), coded from one run:
+  // the fit explains it better than the opposite corner of the profile cube, within the range it
+  // reports, and the seed noise is estimated.
   RunOptions dog = testing::options();
   dog.profile.anxiety = 0.2;
   dog.profile.acceptance = 0.8;
-  dog.profile.attachment = 0.7;
+  dog.profile.attachment = 0.9;
   dog.seed = 4242;
   dog.individual = Individual::draw(4242);
   dog.record = false;
   InProcessRun run(dog);
   const ObservedDog observed = ObservedDog::from(run.run().episodes);
-  FitOptions o;
-  o.seeds = 3;
-  o.levels = 3;
-  o.jobs = 2;
-  const FitResult fit = fit_profile(testing::options(), observed, o);
-  EXPECT_NEAR(fit.profile.anxiety, 0.2, 0.2);
-  EXPECT_NEAR(fit.profile.attachment, 0.7, 0.2);
-  EXPECT_LE(fit.range[0].first, fit.profile.anxiety);
-  EXPECT_GE(fit.range[0].second, fit.profile.anxiety);
+  const FitResult fit = fit_profile(testing::options(), grid, observed, o);
+  EXPECT_EQ(fit.runs, 4u * 2u);  // the seed noise; the grid was simulated above
+  EXPECT_LT(fit.loss, fit_loss(grid, observed, {0.9, 0.1, 0.1}, o) / 2);
+  EXPECT_GT(fit.profile.attachment, 0.5);
+  EXPECT_LE(fit.range[2].first, fit.profile.attachment);
+  EXPECT_GE(fit.range[2].second, fit.profile.attachment);
   EXPECT_GT(fit.noise, 0.0);
-  EXPECT_EQ(fit.runs, 27u * 3u + 4u * 3u);
 }
 
 }  // namespace

@@ -37,6 +37,13 @@ struct ObservedDog {
 };
 
 struct FitOptions {
+  /// How the observed cells are weighed (docs/sst.md, "The distance").
+  enum class Weighting {
+    kEqual,         ///< every cell alike, 15 s = one unit (the first fit's distance)
+    kIndividualSd,  ///< 1 / (individual SD² + floor²) per cell
+    kCovariance,    ///< the inverse of the (shrunk) individual covariance + floor²: Mahalanobis
+  };
+  Weighting weighting = Weighting::kCovariance;
   std::size_t seeds = 4;              ///< individual dogs simulated per grid profile
   std::size_t levels = 5;             ///< grid levels per factor (levels³ profiles)
   std::size_t max_evaluations = 400;  ///< Nelder–Mead budget per start, on the grid's surface
@@ -57,10 +64,11 @@ struct FitResult {
   ObservedDog simulated;        ///< seed-mean figures at the fit (the surface)
 };
 
-/// The loss of profile `p` on the grid's surface: the mean over the observed cells of
-/// ((simulated mean − observed) / √(sd² + floor²))², sd the cell's individual SD (individual_sd()).
+/// The loss of profile `p` on the grid's surface: r'Wr / n over the n observed cells, r = grid
+/// mean − observed, W as options.weighting says (kIndividualSd: the mean over the cells of
+/// ((simulated − observed) / √(sd² + floor²))²).
 [[nodiscard]] double fit_loss(const ProfileGrid& grid, const ObservedDog& observed,
-                              const ProfileGrid::Point& p, double floor_s);
+                              const ProfileGrid::Point& p, const FitOptions& options);
 
 /// The same loss with the grid's dogs (or, with another options.seed, other dogs) simulated at
 /// `profile` instead of interpolated.
@@ -76,6 +84,10 @@ struct FitResult {
 /// estimates the seed noise by simulation and the ranges on the surface.
 [[nodiscard]] FitResult fit_profile(const RunOptions& base, const ObservedDog& observed,
                                     const FitOptions& options);
+/// The same on a grid already simulated with options.seed and options.seeds (runs counts only
+/// the 4 × seeds tests of the seed noise).
+[[nodiscard]] FitResult fit_profile(const RunOptions& base, const ProfileGrid& grid,
+                                    const ObservedDog& observed, const FitOptions& options);
 
 /// Profile recovery on synthetic dogs (the fit bench): dog i has a profile uniform in [0, 1]³ and
 /// its own individual (seed derive_seed(seed, 5000 + i), never a grid dog), is run once and coded;
@@ -90,6 +102,8 @@ struct RecoveryOptions {
   bool noise_free = false;
   double tolerance = 0.1;
   FitOptions fit;
+  /// Fit every dog with each of these weightings (empty: fit.weighting only).
+  std::vector<FitOptions::Weighting> weightings;
 };
 struct RecoveredDog {
   std::uint64_t seed = 0;
@@ -97,13 +111,16 @@ struct RecoveredDog {
   double loss = 0;
 };
 struct RecoveryResult {
+  FitOptions::Weighting weighting{};
   std::vector<RecoveredDog> dogs;
   std::array<double, 3> share_within{};  ///< per factor: share of dogs with |error| ≤ tolerance
   std::array<double, 3> median_error{}, p90_error{};  ///< of |error|
   std::size_t runs = 0;
 };
-[[nodiscard]] RecoveryResult recover_synthetic_dogs(const RunOptions& base,
-                                                    const RecoveryOptions& options);
+/// One result per weighting (the same dogs and grid for each).
+[[nodiscard]] std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
+                                                                 const RecoveryOptions& options);
+[[nodiscard]] std::string weighting_name(FitOptions::Weighting w);
 
 /// fit.csv: episode, figure, observed, fitted (seconds).
 [[nodiscard]] std::string fit_csv(const ObservedDog& observed, const FitResult& fit);

@@ -59,12 +59,18 @@ class ProfileGrid {
   /// Per cell, the SD between individual dogs at one profile, pooled over the nodes (the noise a
   /// single dog's figure carries about its profile).
   [[nodiscard]] const std::vector<double>& individual_sd() const noexcept { return sd_; }
+  /// The pooled covariance between individual dogs of cells a and b (individual_sd² on the
+  /// diagonal): individuality moves figures together (more door time, less exploring).
+  [[nodiscard]] double individual_covariance(std::size_t a, std::size_t b) const {
+    return cov_[a * cells_.size() + b];
+  }
 
  private:
   std::size_t levels_ = 0, dogs_ = 0;
   std::vector<FigureCell> cells_;
   std::vector<double> values_;
   std::vector<double> sd_;
+  std::vector<double> cov_;
 };
 
 }  // namespace ethoarena::sst
