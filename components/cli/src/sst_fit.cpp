@@ -82,14 +82,14 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
     for (const auto& res : results) {
       std::printf("weighting %s\n", sst::weighting_name(res.weighting).c_str());
       if (context.verbose()) {
-        std::printf("dog  true (anx acc att)   fitted              |error|             loss\n");
+        std::printf("dog  true (anx acc att)   fitted              |error|             loss (at truth)\n");
         for (std::size_t i = 0; i < res.dogs.size(); ++i) {
           const auto& d = res.dogs[i];
-          std::printf("%3zu  %.2f %.2f %.2f     %.2f %.2f %.2f      %.2f %.2f %.2f      %.2f\n",
+          std::printf("%3zu  %.2f %.2f %.2f     %.2f %.2f %.2f      %.2f %.2f %.2f      %.2f (%.2f)\n",
                       i + 1, d.truth[0], d.truth[1], d.truth[2], d.fitted[0], d.fitted[1],
                       d.fitted[2], std::abs(d.fitted[0] - d.truth[0]),
                       std::abs(d.fitted[1] - d.truth[1]), std::abs(d.fitted[2] - d.truth[2]),
-                      d.loss);
+                      d.loss, d.truth_loss);
         }
       }
       for (std::size_t k = 0; k < 3; ++k) {
@@ -97,6 +97,8 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
                     names[k], r.tolerance, 100 * res.share_within[k], res.median_error[k],
                     res.p90_error[k]);
       }
+      std::printf("  fit explains the figures at least as well as the true profile: %.0f %% of dogs\n",
+                  100 * res.share_fit_at_least_as_good);
     }
     context.exit_code = exit_code::kOk;
   });

@@ -366,8 +366,15 @@ std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
       const FitResult f = fit_on_grid(grid, observed[i], wo);
       w.dogs[i].fitted = {f.profile.anxiety, f.profile.acceptance, f.profile.attachment};
       w.dogs[i].loss = f.loss;
+      w.dogs[i].truth_loss = fit_loss(grid, observed[i], w.dogs[i].truth, wo);
     });
     w.runs = grid.nodes() * grid.dogs() + runs.size();
+    w.share_fit_at_least_as_good =
+        static_cast<double>(std::count_if(w.dogs.begin(), w.dogs.end(),
+                                          [](const RecoveredDog& d) {
+                                            return d.loss <= d.truth_loss;
+                                          })) /
+        static_cast<double>(std::max<std::size_t>(1, w.dogs.size()));
     for (std::size_t k = 0; k < 3; ++k) {
       std::vector<double> err;
       double within = 0;

@@ -108,13 +108,17 @@ struct RecoveryOptions {
 struct RecoveredDog {
   std::uint64_t seed = 0;
   ProfileGrid::Point truth{}, fitted{};
-  double loss = 0;
+  double loss = 0;        ///< at the fit
+  double truth_loss = 0;  ///< at the true profile (on the same surface)
 };
 struct RecoveryResult {
   FitOptions::Weighting weighting{};
   std::vector<RecoveredDog> dogs;
   std::array<double, 3> share_within{};  ///< per factor: share of dogs with |error| ≤ tolerance
   std::array<double, 3> median_error{}, p90_error{};  ///< of |error|
+  /// Share of dogs whose fitted loss is at most the loss at their true profile: the figures are
+  /// explained as well by the fit as by the truth (no fit could find the truth from them).
+  double share_fit_at_least_as_good = 0;
   std::size_t runs = 0;
 };
 /// One result per weighting (the same dogs and grid for each).
