@@ -1,5 +1,7 @@
 #include "ethoarena/sst/fit.hpp"
 
+#include "figure_csv.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -21,11 +23,7 @@
 namespace ethoarena::sst {
 namespace {
 
-std::string trim(std::string s) {
-  s.erase(0, s.find_first_not_of(" \t"));
-  s.erase(s.find_last_not_of(" \t\r") + 1);
-  return s;
-}
+using detail::trim;
 
 /// The observed cells as (grid cell index, value); cells the grid lacks are left out.
 std::vector<std::pair<std::size_t, double>> observed_cells(const ProfileGrid& grid,
@@ -112,11 +110,7 @@ ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
     ++line_no;
     if (const auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
     if (trim(raw).empty()) continue;
-    std::vector<std::string> cells;
-    std::istringstream ls(raw);
-    for (std::string c; std::getline(ls, c, ',');)
-      cells.push_back(trim(c));
-    if (raw.back() == ',') cells.emplace_back();
+    const std::vector<std::string> cells = detail::split_cells(raw);
     if (header.empty()) {
       header = cells;
       if (header.empty() || header[0] != "episode") {
@@ -154,15 +148,8 @@ ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
     }
     auto& row = o.seconds[episode];
     for (std::size_t c = 1; c < cells.size(); ++c) {
-      if (cells[c].empty() || cells[c] == "NA") continue;
-      double v = 0;
-      const auto [q, e2] = std::from_chars(cells[c].data(), cells[c].data() + cells[c].size(), v);
-      if (e2 != std::errc() || q != cells[c].data() + cells[c].size() || !(v >= 0 && v <= 1e5)) {
-        throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, static_cast<int>(c + 1)},
-                    fmt::format("expected seconds (a number ≥ 0), empty or NA, got '{}'",
-                                printable(cells[c])));
-      }
-      row[header[c]] = v;
+      if (const auto v = detail::seconds_cell(cells[c], file, line_no, static_cast<int>(c + 1)))
+        row[header[c]] = *v;
     }
   }
   if (o.cells() == 0) {

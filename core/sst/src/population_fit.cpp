@@ -1,5 +1,7 @@
 #include "ethoarena/sst/population_fit.hpp"
 
+#include "figure_csv.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -19,11 +21,7 @@
 namespace ethoarena::sst {
 namespace {
 
-std::string trim(std::string s) {
-  s.erase(0, s.find_first_not_of(" \t"));
-  s.erase(s.find_last_not_of(" \t\r") + 1);
-  return s;
-}
+using detail::trim;
 
 /// `ep<N>_<figure>[_s]` → (N, figure); N = 0 when the column is not an episode figure.
 std::pair<int, std::string> episode_column(const std::string& name) {
@@ -40,15 +38,6 @@ std::pair<int, std::string> episode_column(const std::string& name) {
     if (std::find(names.begin(), names.end(), figure) == names.end()) return {0, {}};
   }
   return {std::stoi(name.substr(2, i - 2)), figure};
-}
-
-std::vector<std::string> split(const std::string& raw) {
-  std::vector<std::string> cells;
-  std::istringstream ls(raw);
-  for (std::string c; std::getline(ls, c, ',');)
-    cells.push_back(trim(c));
-  if (!raw.empty() && raw.back() == ',') cells.emplace_back();
-  return cells;
 }
 
 /// Per (type, figure) in the grid's order, the grid's cells of that type and figure.
@@ -104,7 +93,7 @@ ObservedPopulation ObservedPopulation::parse(std::string_view text, const std::s
     ++line_no;
     if (const auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
     if (trim(raw).empty()) continue;
-    const std::vector<std::string> cells = split(raw);
+    const std::vector<std::string> cells = detail::split_cells(raw);
     if (header.empty()) {
       header = cells;
       bool any = false;
@@ -130,15 +119,9 @@ ObservedPopulation ObservedPopulation::parse(std::string_view text, const std::s
     }
     ObservedDog dog;
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (columns[c].first == 0 || cells[c].empty() || cells[c] == "NA") continue;
-      double v = 0;
-      const auto [q, ec] = std::from_chars(cells[c].data(), cells[c].data() + cells[c].size(), v);
-      if (ec != std::errc() || q != cells[c].data() + cells[c].size() || !(v >= 0 && v <= 1e5)) {
-        throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, static_cast<int>(c + 1)},
-                    fmt::format("expected seconds (a number ≥ 0), empty or NA, got '{}'",
-                                printable(cells[c])));
-      }
-      dog.seconds[columns[c].first][columns[c].second] = v;
+      if (columns[c].first == 0) continue;
+      if (const auto v = detail::seconds_cell(cells[c], file, line_no, static_cast<int>(c + 1)))
+        dog.seconds[columns[c].first][columns[c].second] = *v;
     }
     pop.dogs.push_back(std::move(dog));
   }

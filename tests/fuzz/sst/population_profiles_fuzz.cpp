@@ -1,5 +1,5 @@
 // libFuzzer target for the population profile file (a distribution or a CSV of profiles) and the
-// observed-figures CSV of `sst fit`: any input either parses into values in range or throws
+// observed-figures CSVs of `sst fit` (one dog; many dogs, --observed-population): any input either parses into values in range or throws
 // ethoarena::Error with a line and a printable message.
 #include <cstddef>
 #include <cstdint>
@@ -8,6 +8,7 @@
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/sst/fit.hpp"
 #include "ethoarena/sst/population.hpp"
+#include "ethoarena/sst/population_fit.hpp"
 #include "message_check.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -29,6 +30,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& [ep, figs] : o.seconds) {
       for (const auto& [k, v] : figs) {
         if (!(v >= 0)) __builtin_trap();
+      }
+    }
+  } catch (const ethoarena::Error& e) {
+    if (!e.where() || e.where()->line <= 0) __builtin_trap();
+    ethoarena::fuzz::check_message(e.what());
+  }
+  try {
+    const ObservedPopulation pop = ObservedPopulation::parse(text, "fuzz-dogs.csv");
+    if (pop.dogs.empty()) __builtin_trap();  // "no dogs" is an error
+    for (const auto& dog : pop.dogs) {
+      for (const auto& [ep, figs] : dog.seconds) {
+        if (ep <= 0) __builtin_trap();
+        for (const auto& [k, v] : figs) {
+          if (!(v >= 0)) __builtin_trap();
+        }
       }
     }
   } catch (const ethoarena::Error& e) {

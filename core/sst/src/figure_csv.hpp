@@ -1,0 +1,48 @@
+#pragma once
+// Internal to core/sst: the cells of the observed-figures CSVs (one dog: fit.cpp, many dogs:
+// population_fit.cpp) — splitting a line, and a cell of seconds that may be missing.
+#include <fmt/format.h>
+
+#include <charconv>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/common/printable.hpp"
+
+namespace ethoarena::sst::detail {
+
+inline std::string trim(std::string s) {
+  s.erase(0, s.find_first_not_of(" \t"));
+  s.erase(s.find_last_not_of(" \t\r") + 1);
+  return s;
+}
+
+/// The comma-separated cells of a line, trimmed (a trailing comma is one more empty cell).
+inline std::vector<std::string> split_cells(const std::string& raw) {
+  std::vector<std::string> cells;
+  std::istringstream ls(raw);
+  for (std::string c; std::getline(ls, c, ',');)
+    cells.push_back(trim(c));
+  if (!raw.empty() && raw.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+/// Seconds in a cell: nullopt for an empty cell or NA; an error naming file:line:column for
+/// anything but a number in [0, 1e5].
+inline std::optional<double> seconds_cell(const std::string& cell, const std::string& file,
+                                          int line, int column) {
+  if (cell.empty() || cell == "NA") return std::nullopt;
+  double v = 0;
+  const auto [q, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (ec != std::errc() || q != cell.data() + cell.size() || !(v >= 0 && v <= 1e5)) {
+    throw Error(ErrorCategory::kParse, SourceLocation{file, line, column},
+                fmt::format("expected seconds (a number ≥ 0), empty or NA, got '{}'",
+                            printable(cell)));
+  }
+  return v;
+}
+
+}  // namespace ethoarena::sst::detail
