@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "cli_context.hpp"
-#include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/sst/fit.hpp"
 #include "ethoarena/sst/population_fit.hpp"
 
@@ -65,31 +65,31 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
     r.fit.jobs = args->jobs ? args->jobs : std::max(1u, std::thread::hardware_concurrency());
     const auto t0 = std::chrono::steady_clock::now();
     if (args->compare) {
-      r.weightings = {sst::FitOptions::Weighting::kEqual,
-                      sst::FitOptions::Weighting::kIndividualSd,
+      r.weightings = {sst::FitOptions::Weighting::kEqual, sst::FitOptions::Weighting::kIndividualSd,
                       sst::FitOptions::Weighting::kCovariance};
     }
     const auto results = sst::recover_synthetic_dogs(base, r);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const char* names[3] = {"anxiety", "acceptance", "attachment"};
-    std::printf("%zu synthetic dogs (%s individuals, %s), grid %zu^3 x %zu dogs, %zu simulated "
-                "tests, %.1f s\n",
-                results.front().dogs.size(), r.drawn ? "drawn" : "nominal",
-                r.noise_free ? "noise-free figures"
-                             : fmt::format("{} test(s) each", r.tests).c_str(),
-                r.fit.levels, r.fit.seeds, results.front().runs, wall);
+    std::printf(
+        "%zu synthetic dogs (%s individuals, %s), grid %zu^3 x %zu dogs, %zu simulated "
+        "tests, %.1f s\n",
+        results.front().dogs.size(), r.drawn ? "drawn" : "nominal",
+        r.noise_free ? "noise-free figures" : fmt::format("{} test(s) each", r.tests).c_str(),
+        r.fit.levels, r.fit.seeds, results.front().runs, wall);
     for (const auto& res : results) {
       std::printf("weighting %s\n", sst::weighting_name(res.weighting).c_str());
       if (context.verbose()) {
-        std::printf("dog  true (anx acc att)   fitted              |error|             loss (at truth)\n");
+        std::printf(
+            "dog  true (anx acc att)   fitted              |error|             loss (at truth)\n");
         for (std::size_t i = 0; i < res.dogs.size(); ++i) {
           const auto& d = res.dogs[i];
-          std::printf("%3zu  %.2f %.2f %.2f     %.2f %.2f %.2f      %.2f %.2f %.2f      %.2f (%.2f)\n",
-                      i + 1, d.truth[0], d.truth[1], d.truth[2], d.fitted[0], d.fitted[1],
-                      d.fitted[2], std::abs(d.fitted[0] - d.truth[0]),
-                      std::abs(d.fitted[1] - d.truth[1]), std::abs(d.fitted[2] - d.truth[2]),
-                      d.loss, d.truth_loss);
+          std::printf(
+              "%3zu  %.2f %.2f %.2f     %.2f %.2f %.2f      %.2f %.2f %.2f      %.2f (%.2f)\n",
+              i + 1, d.truth[0], d.truth[1], d.truth[2], d.fitted[0], d.fitted[1], d.fitted[2],
+              std::abs(d.fitted[0] - d.truth[0]), std::abs(d.fitted[1] - d.truth[1]),
+              std::abs(d.fitted[2] - d.truth[2]), d.loss, d.truth_loss);
         }
       }
       for (std::size_t k = 0; k < 3; ++k) {
@@ -97,8 +97,9 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
                     names[k], r.tolerance, 100 * res.share_within[k], res.median_error[k],
                     res.p90_error[k]);
       }
-      std::printf("  fit explains the figures at least as well as the true profile: %.0f %% of dogs\n",
-                  100 * res.share_fit_at_least_as_good);
+      std::printf(
+          "  fit explains the figures at least as well as the true profile: %.0f %% of dogs\n",
+          100 * res.share_fit_at_least_as_good);
     }
     context.exit_code = exit_code::kOk;
   });
@@ -178,9 +179,9 @@ void add_sst_fit_command(CLI::App& sst, Context& context) {
       write_file_atomically(out.path("report.txt"), text);
       write_file_atomically(out.path("report.json"),
                             sst::population_fit_json(fit, args->observed_population, o));
-      write_file_atomically(out.path("distributions.svg"),
-                            sst::population_box_svg(fit.observed, &fit.fitted, "observed dogs",
-                                                    "fitted population"));
+      write_file_atomically(
+          out.path("distributions.svg"),
+          sst::population_box_svg(fit.observed, &fit.fitted, "observed dogs", "fitted population"));
       out.commit();
       if (!context.quiet()) {
         std::fputs(text.c_str(), stdout);

@@ -38,9 +38,9 @@ inline std::optional<double> seconds_cell(const std::string& cell, const std::st
   double v = 0;
   const auto [q, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
   if (ec != std::errc() || q != cell.data() + cell.size() || !(v >= 0 && v <= 1e5)) {
-    throw Error(ErrorCategory::kParse, SourceLocation{file, line, column},
-                fmt::format("expected seconds (a number ≥ 0), empty or NA, got '{}'",
-                            printable(cell)));
+    throw Error(
+        ErrorCategory::kParse, SourceLocation{file, line, column},
+        fmt::format("expected seconds (a number ≥ 0), empty or NA, got '{}'", printable(cell)));
   }
   return v;
 }

@@ -1,14 +1,12 @@
 #include "ethoarena/sst/fit.hpp"
 
-#include "figure_csv.hpp"
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <Eigen/Dense>
 #include <sstream>
 
 #include "ethoarena/common/error.hpp"
@@ -19,6 +17,7 @@
 #include "ethoarena/sst/population.hpp"
 #include "ethoarena/sst/random.hpp"
 #include "ethoarena/sst/statistics.hpp"
+#include "figure_csv.hpp"
 
 namespace ethoarena::sst {
 namespace {
@@ -237,7 +236,9 @@ FitResult fit_on_grid(const ProfileGrid& grid, const ObservedDog& observed,
   for (std::size_t s = 0; s < std::min<std::size_t>(3, nodes.size()); ++s) {
     const auto x0 = grid.node(nodes[s].second);
     const auto nm = nelder_mead(
-        [&](const std::vector<double>& x) { return loss({x[0], x[1], x[2]}); },
+        [&](const std::vector<double>& x) {
+          return loss({x[0], x[1], x[2]});
+        },
         {x0[0], x0[1], x0[2]},
         {.lower = {0, 0, 0},
          .upper = {1, 1, 1},
@@ -357,10 +358,9 @@ std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
     });
     w.runs = grid.nodes() * grid.dogs() + runs.size();
     w.share_fit_at_least_as_good =
-        static_cast<double>(std::count_if(w.dogs.begin(), w.dogs.end(),
-                                          [](const RecoveredDog& d) {
-                                            return d.loss <= d.truth_loss;
-                                          })) /
+        static_cast<double>(
+            std::count_if(w.dogs.begin(), w.dogs.end(),
+                          [](const RecoveredDog& d) { return d.loss <= d.truth_loss; })) /
         static_cast<double>(std::max<std::size_t>(1, w.dogs.size()));
     for (std::size_t k = 0; k < 3; ++k) {
       std::vector<double> err;
@@ -380,9 +380,12 @@ std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
 
 std::string weighting_name(FitOptions::Weighting w) {
   switch (w) {
-    case FitOptions::Weighting::kEqual: return "equal";
-    case FitOptions::Weighting::kIndividualSd: return "individual-sd";
-    case FitOptions::Weighting::kCovariance: return "covariance";
+    case FitOptions::Weighting::kEqual:
+      return "equal";
+    case FitOptions::Weighting::kIndividualSd:
+      return "individual-sd";
+    case FitOptions::Weighting::kCovariance:
+      return "covariance";
   }
   return "?";
 }

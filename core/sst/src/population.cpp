@@ -294,8 +294,8 @@ FigureDistribution describe_figure(std::string type, std::string figure, std::ve
   d.q25 = quantile(d.values, 0.25);
   d.median = quantile(d.values, 0.5);
   d.q75 = quantile(d.values, 0.75);
-  const auto above = std::count_if(d.values.begin(), d.values.end(),
-                                   [&](double v) { return v > half_episode_s; });
+  const auto above =
+      std::count_if(d.values.begin(), d.values.end(), [&](double v) { return v > half_episode_s; });
   d.share_above_half =
       d.values.empty() ? 0 : static_cast<double>(above) / static_cast<double>(d.values.size());
   return d;
@@ -364,8 +364,7 @@ std::string population_box_svg(const std::vector<FigureDistribution>& s,
     });
   };
   for (std::size_t t = 0; t < types.size(); ++t) {
-    const double top = legend + 20 + panel_h * static_cast<double>(t), plot_h = 170,
-                 y0 = top + 20;
+    const double top = legend + 20 + panel_h * static_cast<double>(t), plot_h = 170, y0 = top + 20;
     c.text(10, top + 8,
            fmt::format("episodes with {} (seconds per episode; box: quartiles, "
                        "line: median, whiskers: 5–95 %)",

@@ -1,7 +1,5 @@
 #include "ethoarena/sst/population_fit.hpp"
 
-#include "figure_csv.hpp"
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -17,6 +15,7 @@
 #include "ethoarena/sst/nelder_mead.hpp"
 #include "ethoarena/sst/random.hpp"
 #include "ethoarena/sst/statistics.hpp"
+#include "figure_csv.hpp"
 
 namespace ethoarena::sst {
 namespace {
@@ -72,7 +71,9 @@ Layout layout_of(const ProfileGrid& grid) {
   return l;
 }
 
-double beta_mean(const FactorDistribution& d) { return d.fixed() ? d.a : d.a / (d.a + d.b); }
+double beta_mean(const FactorDistribution& d) {
+  return d.fixed() ? d.a : d.a / (d.a + d.b);
+}
 double beta_sd(const FactorDistribution& d) {
   if (d.fixed()) return 0;
   const double s = d.a + d.b;
@@ -155,7 +156,8 @@ std::vector<FigureDistribution> observed_distributions(const ProfileGrid& grid,
       }
       if (n > 0) values.push_back(sum / n);
     }
-    out.push_back(describe_figure(l.keys[k].first, l.keys[k].second, std::move(values), l.half_s[k]));
+    out.push_back(
+        describe_figure(l.keys[k].first, l.keys[k].second, std::move(values), l.half_s[k]));
   }
   return out;
 }
@@ -183,7 +185,8 @@ std::vector<FigureDistribution> simulated_distributions(
   }
   std::vector<FigureDistribution> out;
   for (std::size_t k = 0; k < l.keys.size(); ++k)
-    out.push_back(describe_figure(l.keys[k].first, l.keys[k].second, std::move(values[k]), l.half_s[k]));
+    out.push_back(
+        describe_figure(l.keys[k].first, l.keys[k].second, std::move(values[k]), l.half_s[k]));
   return out;
 }
 
@@ -299,9 +302,12 @@ std::string population_fit_json(const PopulationFitResult& fit, const std::strin
   j["evaluations"] = fit.evaluations;
   j["runs"] = fit.runs;
   auto describe = [&](const FigureDistribution& d) {
-    return nlohmann::ordered_json{{"dogs", d.values.size()}, {"mean", r3(d.mean)},
-                                  {"sd", r3(d.sd)},          {"q25", r3(d.q25)},
-                                  {"median", r3(d.median)},  {"q75", r3(d.q75)},
+    return nlohmann::ordered_json{{"dogs", d.values.size()},
+                                  {"mean", r3(d.mean)},
+                                  {"sd", r3(d.sd)},
+                                  {"q25", r3(d.q25)},
+                                  {"median", r3(d.median)},
+                                  {"q75", r3(d.q75)},
                                   {"share_above_half", r3(d.share_above_half)}};
   };
   j["distributions"] = nlohmann::ordered_json::array();

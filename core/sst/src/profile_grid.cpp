@@ -52,9 +52,9 @@ ProfileGrid::ProfileGrid(std::size_t levels, std::size_t dogs, std::vector<Figur
 ProfileGrid ProfileGrid::simulate(const RunOptions& base, std::size_t levels, std::size_t dogs,
                                   std::uint64_t seed, unsigned jobs, bool drawn) {
   if (levels < 2 || levels > 11 || dogs == 0 || dogs > 64) {
-    throw Error(ErrorCategory::kUsage,
-                fmt::format("a profile grid takes 2–11 levels and 1–64 dogs (got {}, {})", levels,
-                            dogs));
+    throw Error(
+        ErrorCategory::kUsage,
+        fmt::format("a profile grid takes 2–11 levels and 1–64 dogs (got {}, {})", levels, dogs));
   }
   const std::size_t nodes = levels * levels * levels;
   std::vector<std::vector<EpisodeSummary>> runs(nodes * dogs);

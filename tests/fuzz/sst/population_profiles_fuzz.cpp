@@ -1,6 +1,6 @@
 // libFuzzer target for the population profile file (a distribution or a CSV of profiles) and the
-// observed-figures CSVs of `sst fit` (one dog; many dogs, --observed-population): any input either parses into values in range or throws
-// ethoarena::Error with a line and a printable message.
+// observed-figures CSVs of `sst fit` (one dog; many dogs, --observed-population): any input either
+// parses into values in range or throws ethoarena::Error with a line and a printable message.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>

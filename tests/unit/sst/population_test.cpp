@@ -125,8 +125,7 @@ ProfileGrid synthetic_grid() {
     for (const char* f : {"door", "contact_owner", "contact_stranger"})
       cells.push_back({e, f, e == 1 ? "owner" : "stranger", 120});
   }
-  const std::array<std::array<double, 3>, 3> w = {
-      {{{1, 0, 0.3}}, {{-0.2, 0, 1}}, {{-0.3, 1, 0}}}};
+  const std::array<std::array<double, 3>, 3> w = {{{{1, 0, 0.3}}, {{-0.2, 0, 1}}, {{-0.3, 1, 0}}}};
   std::vector<double> values;
   Random rng(99);
   std::vector<double> offset(dogs * 3);
@@ -199,7 +198,7 @@ TEST(PopulationFit, ReadsADogsCsvAndNamesBadCells) {
   ASSERT_EQ(pop.dogs.size(), 2u);
   EXPECT_DOUBLE_EQ(pop.dogs[0].seconds.at(1).at("door"), 4.5);
   EXPECT_DOUBLE_EQ(pop.dogs[0].seconds.at(1).at("near_owner"), 30);
-  EXPECT_FALSE(pop.dogs[0].seconds.contains(3));     // empty cell
+  EXPECT_FALSE(pop.dogs[0].seconds.contains(3));             // empty cell
   EXPECT_FALSE(pop.dogs[1].seconds.at(1).contains("door"));  // NA
   EXPECT_DOUBLE_EQ(pop.dogs[1].seconds.at(3).at("contact_stranger"), 3);
   auto fails_at = [](const std::string& text, int line, int column) {

@@ -54,8 +54,8 @@ struct FitOptions {
 };
 
 struct FitResult {
-  Profile profile;  ///< the fitted factors
-  double loss = 0;  ///< on the grid's surface (≈ 1 + 1/seeds when only individuality differs)
+  Profile profile;   ///< the fitted factors
+  double loss = 0;   ///< on the grid's surface (≈ 1 + 1/seeds when only individuality differs)
   double noise = 0;  ///< SD of the simulated loss at the fit over four sets of dogs (seed noise)
   /// Per factor, the range of values (others fixed at the fit) whose loss is within 2 × noise.
   std::array<std::pair<double, double>, 3> range{};
@@ -95,7 +95,7 @@ struct FitResult {
 struct RecoveryOptions {
   std::size_t dogs = 50;
   std::uint64_t seed = 1;
-  bool drawn = true;  ///< false: every dog (and the grid) is the nominal individual
+  bool drawn = true;      ///< false: every dog (and the grid) is the nominal individual
   std::size_t tests = 1;  ///< tests of each synthetic dog (run seeds differ), figures averaged
   /// The dog's figures are the grid's own surface at its profile (no simulation, no noise): what
   /// the fit recovers when only the optimiser and the surface's shape limit it.

@@ -91,9 +91,9 @@ struct FigureDistribution {
 /// One box plot per episode type over the figures (SVG). With `beside` (same types and figures),
 /// each figure gets a second box beside the first (e.g. observed in blue, fitted in orange), and
 /// the legend names both.
-[[nodiscard]] std::string population_box_svg(const std::vector<FigureDistribution>& s,
-                                             const std::vector<FigureDistribution>* beside = nullptr,
-                                             const std::string& first_name = {},
-                                             const std::string& beside_name = {});
+[[nodiscard]] std::string population_box_svg(
+    const std::vector<FigureDistribution>& s,
+    const std::vector<FigureDistribution>* beside = nullptr, const std::string& first_name = {},
+    const std::string& beside_name = {});
 
 }  // namespace ethoarena::sst

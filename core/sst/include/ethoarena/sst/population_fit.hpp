@@ -46,7 +46,8 @@ struct PopulationFitOptions {
 };
 
 struct PopulationFitResult {
-  std::array<FactorDistribution, 3> factors{};  ///< fitted Beta(a, b) of anxiety, acceptance, attachment
+  std::array<FactorDistribution, 3>
+      factors{};  ///< fitted Beta(a, b) of anxiety, acceptance, attachment
   double distance = 0;
   std::vector<FigureDistribution> observed, fitted;  ///< per episode type and figure
   std::size_t evaluations = 0;

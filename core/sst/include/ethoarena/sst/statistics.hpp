@@ -2,7 +2,8 @@
 /// @file
 /// Small descriptive statistics for the observer's figures over many runs (sweeps, populations):
 /// mean, standard deviation, quantiles, Spearman's rank correlation, the 1-Wasserstein distance of
-/// two samples, the Beta distribution function and its inverse. Plain functions over std::vector<double>; empty input gives NaN.
+/// two samples, the Beta distribution function and its inverse. Plain functions over
+/// std::vector<double>; empty input gives NaN.
 
 #include <vector>
 
@@ -20,8 +21,9 @@ namespace ethoarena::sst {
 /// The Beta(a, b) distribution function at x (the regularised incomplete beta function, by its
 /// continued fraction; Numerical Recipes 6.4). a, b > 0.
 [[nodiscard]] double beta_cdf(double x, double a, double b);
-/// Its inverse: the x with beta_cdf(x, a, b) = u (Newton steps inside a bisection bracket). A population fit draws its
-/// dogs' factors as beta_quantile of fixed uniforms, so the same dogs move smoothly with a, b.
+/// Its inverse: the x with beta_cdf(x, a, b) = u (Newton steps inside a bisection bracket). A
+/// population fit draws its dogs' factors as beta_quantile of fixed uniforms, so the same dogs move
+/// smoothly with a, b.
 [[nodiscard]] double beta_quantile(double u, double a, double b);
 
 }  // namespace ethoarena::sst
