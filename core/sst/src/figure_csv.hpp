@@ -1,12 +1,13 @@
 #pragma once
 // Internal to core/sst: the cells of the observed-figures CSVs (one dog: fit.cpp, many dogs:
-// population_fit.cpp) — splitting a line, and a cell of seconds that may be missing.
+// population_fit.cpp) — rows, cells, and a cell of seconds that may be missing.
 #include <fmt/format.h>
 
 #include <charconv>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ethoarena/common/error.hpp"
@@ -28,6 +29,21 @@ inline std::vector<std::string> split_cells(const std::string& raw) {
     cells.push_back(trim(c));
   if (!raw.empty() && raw.back() == ',') cells.emplace_back();
   return cells;
+}
+
+/// Calls f(line_number, cells) for every line of `text` that is not blank once a `#` comment is
+/// cut off; returns the number of lines read (for errors about the end of the file).
+template <class F>
+int for_each_row(std::string_view text, F&& f) {
+  std::istringstream in{std::string(text)};
+  int line_no = 0;
+  for (std::string raw; std::getline(in, raw);) {
+    ++line_no;
+    if (const auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
+    if (trim(raw).empty()) continue;
+    f(line_no, split_cells(raw));
+  }
+  return line_no;
 }
 
 /// Seconds in a cell: nullopt for an empty cell or NA; an error naming file:line:column for

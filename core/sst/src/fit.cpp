@@ -102,14 +102,9 @@ ObservedDog surface_figures(const ProfileGrid& grid, const ProfileGrid::Point& x
 
 ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
   ObservedDog o;
-  std::istringstream in{std::string(text)};
   std::vector<std::string> header;
-  int line_no = 0;
-  for (std::string raw; std::getline(in, raw);) {
-    ++line_no;
-    if (const auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
-    if (trim(raw).empty()) continue;
-    const std::vector<std::string> cells = detail::split_cells(raw);
+  const int lines = detail::for_each_row(text, [&](int line_no,
+                                                   const std::vector<std::string>& cells) {
     if (header.empty()) {
       header = cells;
       if (header.empty() || header[0] != "episode") {
@@ -127,7 +122,7 @@ ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
         }
         header[c] = name;
       }
-      continue;
+      return;
     }
     if (cells.size() != header.size()) {
       throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, 0},
@@ -150,9 +145,9 @@ ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
       if (const auto v = detail::seconds_cell(cells[c], file, line_no, static_cast<int>(c + 1)))
         row[header[c]] = *v;
     }
-  }
+  });
   if (o.cells() == 0) {
-    throw Error(ErrorCategory::kValidation, SourceLocation{file, std::max(line_no, 1), 0},
+    throw Error(ErrorCategory::kValidation, SourceLocation{file, std::max(lines, 1), 0},
                 "no observed figures (every cell missing)");
   }
   return o;

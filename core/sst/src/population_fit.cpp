@@ -86,48 +86,43 @@ constexpr std::array<const char*, 3> kFactorNames = {"anxiety", "acceptance", "a
 
 ObservedPopulation ObservedPopulation::parse(std::string_view text, const std::string& file) {
   ObservedPopulation pop;
-  std::istringstream in{std::string(text)};
   std::vector<std::string> header;
   std::vector<std::pair<int, std::string>> columns;
-  int line_no = 0;
-  for (std::string raw; std::getline(in, raw);) {
-    ++line_no;
-    if (const auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
-    if (trim(raw).empty()) continue;
-    const std::vector<std::string> cells = detail::split_cells(raw);
-    if (header.empty()) {
-      header = cells;
-      bool any = false;
-      for (const auto& h : header) {
-        columns.push_back(episode_column(h));
-        any = any || columns.back().first > 0;
-      }
-      if (!any) {
-        throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, 1},
-                    fmt::format("the header names no episode figure (expected columns "
-                                "ep<N>_<figure>[_s], figures: {})",
-                                fmt::join(episode_figure_names(), ", ")));
-      }
-      continue;
-    }
-    if (cells.size() != header.size()) {
-      throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, 0},
-                  fmt::format("expected {} cells, got {}", header.size(), cells.size()));
-    }
-    if (pop.dogs.size() >= kMaxPopulationDogs) {
-      throw Error(ErrorCategory::kValidation, SourceLocation{file, line_no, 0},
-                  fmt::format("more than {} dogs", kMaxPopulationDogs));
-    }
-    ObservedDog dog;
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (columns[c].first == 0) continue;
-      if (const auto v = detail::seconds_cell(cells[c], file, line_no, static_cast<int>(c + 1)))
-        dog.seconds[columns[c].first][columns[c].second] = *v;
-    }
-    pop.dogs.push_back(std::move(dog));
-  }
+  const int lines =
+      detail::for_each_row(text, [&](int line_no, const std::vector<std::string>& cells) {
+        if (header.empty()) {
+          header = cells;
+          bool any = false;
+          for (const auto& h : header) {
+            columns.push_back(episode_column(h));
+            any = any || columns.back().first > 0;
+          }
+          if (!any) {
+            throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, 1},
+                        fmt::format("the header names no episode figure (expected columns "
+                                    "ep<N>_<figure>[_s], figures: {})",
+                                    fmt::join(episode_figure_names(), ", ")));
+          }
+          return;
+        }
+        if (cells.size() != header.size()) {
+          throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, 0},
+                      fmt::format("expected {} cells, got {}", header.size(), cells.size()));
+        }
+        if (pop.dogs.size() >= kMaxPopulationDogs) {
+          throw Error(ErrorCategory::kValidation, SourceLocation{file, line_no, 0},
+                      fmt::format("more than {} dogs", kMaxPopulationDogs));
+        }
+        ObservedDog dog;
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+          if (columns[c].first == 0) continue;
+          if (const auto v = detail::seconds_cell(cells[c], file, line_no, static_cast<int>(c + 1)))
+            dog.seconds[columns[c].first][columns[c].second] = *v;
+        }
+        pop.dogs.push_back(std::move(dog));
+      });
   if (pop.dogs.empty()) {
-    throw Error(ErrorCategory::kValidation, SourceLocation{file, std::max(line_no, 1), 0},
+    throw Error(ErrorCategory::kValidation, SourceLocation{file, std::max(lines, 1), 0},
                 "no dogs (a header and at least one row are needed)");
   }
   return pop;

@@ -64,14 +64,8 @@ TEST(ObservedDog, ReadsMissingValuesAndNamesBadCells) {
   EXPECT_FALSE(o.seconds.at(1).contains("contact_stranger"));
   EXPECT_DOUBLE_EQ(o.seconds.at(3).at("door"), 61);
   auto fails_at = [](const std::string& text, int line, int column) {
-    try {
-      (void)ObservedDog::parse(text, "dog.csv");
-      ADD_FAILURE() << "no error for: " << text;
-    } catch (const Error& e) {
-      ASSERT_TRUE(e.where().has_value()) << e.what();
-      EXPECT_EQ(e.where()->line, line) << e.what();
-      EXPECT_EQ(e.where()->column, column) << e.what();
-    }
+    testing::expect_error_at([](const std::string& t) { return ObservedDog::parse(t, "dog.csv"); },
+                             text, line, column);
   };
   fails_at("", 1, 0);
   fails_at("ep,door\n1,3\n", 1, 1);

@@ -202,14 +202,9 @@ TEST(PopulationFit, ReadsADogsCsvAndNamesBadCells) {
   EXPECT_FALSE(pop.dogs[1].seconds.at(1).contains("door"));  // NA
   EXPECT_DOUBLE_EQ(pop.dogs[1].seconds.at(3).at("contact_stranger"), 3);
   auto fails_at = [](const std::string& text, int line, int column) {
-    try {
-      (void)ObservedPopulation::parse(text, "dogs.csv");
-      ADD_FAILURE() << "no error for: " << text;
-    } catch (const Error& e) {
-      ASSERT_TRUE(e.where().has_value()) << e.what();
-      EXPECT_EQ(e.where()->line, line) << e.what();
-      EXPECT_EQ(e.where()->column, column) << e.what();
-    }
+    testing::expect_error_at(
+        [](const std::string& t) { return ObservedPopulation::parse(t, "dogs.csv"); }, text, line,
+        column);
   };
   fails_at("", 1, 0);
   fails_at("dog,seed,ep1_barking\n1,2,3\n", 1, 1);  // no episode figure column

@@ -1,11 +1,14 @@
 #pragma once
 // Shared by the sst tests: paths to the scenes and test data, and cached runs of the standard test
 // (a run takes a fraction of a second; the cache keeps the sanitizer build fast).
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <tuple>
 
+#include "ethoarena/common/error.hpp"
 #include "ethoarena/sst/in_process_run.hpp"
 
 namespace ethoarena::sst::testing {
@@ -55,6 +58,19 @@ inline const RunResult& standard_run(const std::string& profile = "typical", std
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   InProcessRun run(options(profile, seed, model));
   return cache.emplace(key, run.run()).first->second;
+}
+
+/// Expects parse(text) to throw an ethoarena::Error located at line:column (column 0: the line).
+template <class Parse>
+void expect_error_at(Parse&& parse, const std::string& text, int line, int column) {
+  try {
+    (void)parse(text);
+    ADD_FAILURE() << "no error for: " << text;
+  } catch (const Error& e) {
+    ASSERT_TRUE(e.where().has_value()) << e.what();
+    EXPECT_EQ(e.where()->line, line) << e.what();
+    EXPECT_EQ(e.where()->column, column) << e.what();
+  }
 }
 
 inline const EpisodeSummary& episode(const RunResult& r, int n) {
