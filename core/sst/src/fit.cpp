@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -12,46 +13,98 @@
 #include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
 #include "ethoarena/sst/nelder_mead.hpp"
+#include "ethoarena/sst/parallel.hpp"
 #include "ethoarena/sst/population.hpp"
+#include "ethoarena/sst/random.hpp"
 #include "ethoarena/sst/statistics.hpp"
+#include "figure_csv.hpp"
 
 namespace ethoarena::sst {
 namespace {
 
-std::string trim(std::string s) {
-  s.erase(0, s.find_first_not_of(" \t"));
-  s.erase(s.find_last_not_of(" \t\r") + 1);
-  return s;
-}
+using detail::trim;
 
-ObservedDog mean_of(const std::vector<PopulationDog>& dogs) {
-  ObservedDog m;
-  for (const auto& d : dogs) {
-    const ObservedDog one = ObservedDog::from(d.episodes);
-    for (const auto& [ep, figs] : one.seconds) {
-      for (const auto& [k, v] : figs)
-        m.seconds[ep][k] += v / static_cast<double>(dogs.size());
+/// The observed cells as (grid cell index, value); cells the grid lacks are left out.
+std::vector<std::pair<std::size_t, double>> observed_cells(const ProfileGrid& grid,
+                                                           const ObservedDog& observed) {
+  std::vector<std::pair<std::size_t, double>> out;
+  for (const auto& [ep, figs] : observed.seconds) {
+    for (const auto& [k, v] : figs) {
+      if (const std::size_t c = grid.cell_index(ep, k); c < grid.cells().size())
+        out.emplace_back(c, v);
     }
   }
-  return m;
+  return out;
+}
+
+/// The loss's quadratic form over the observed cells: r' W r / n, r = simulated − observed.
+struct Distance {
+  std::vector<std::pair<std::size_t, double>> obs;
+  Eigen::MatrixXd w;
+
+  Distance(const ProfileGrid& grid, const ObservedDog& observed, const FitOptions& o)
+      : obs(observed_cells(grid, observed)) {
+    const auto n = static_cast<Eigen::Index>(obs.size());
+    const double floor2 = o.floor_s * o.floor_s;
+    w = Eigen::MatrixXd::Zero(n, n);
+    if (o.weighting == FitOptions::Weighting::kEqual) {
+      w.diagonal().setConstant(1.0 / (15.0 * 15.0));
+      return;
+    }
+    if (o.weighting == FitOptions::Weighting::kIndividualSd) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double sd = grid.individual_sd()[obs[static_cast<std::size_t>(i)].first];
+        w(i, i) = 1.0 / (sd * sd + floor2);
+      }
+      return;
+    }
+    // kCovariance: the inverse of the individual covariance, shrunk 30 % towards its diagonal
+    // (K dogs × the grid's nodes estimate it; shrinkage keeps it well conditioned), plus floor².
+    Eigen::MatrixXd c(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double v = grid.individual_covariance(obs[static_cast<std::size_t>(i)].first,
+                                                    obs[static_cast<std::size_t>(j)].first);
+        c(i, j) = i == j ? v + floor2 : 0.7 * v;
+      }
+    }
+    w = c.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+  }
+
+  [[nodiscard]] double operator()(std::span<const double> sim) const {
+    if (obs.empty()) return 0.0;
+    Eigen::VectorXd r(static_cast<Eigen::Index>(obs.size()));
+    for (std::size_t i = 0; i < obs.size(); ++i)
+      r(static_cast<Eigen::Index>(i)) = sim[obs[i].first] - obs[i].second;
+    return r.dot(w * r) / static_cast<double>(obs.size());
+  }
+};
+
+Profile profile_of(const ProfileGrid::Point& x) {
+  Profile p;
+  p.name = "fitted";
+  p.anxiety = x[0];
+  p.acceptance = x[1];
+  p.attachment = x[2];
+  return p;
+}
+
+ObservedDog surface_figures(const ProfileGrid& grid, const ProfileGrid::Point& x) {
+  std::vector<double> m(grid.cells().size());
+  grid.mean_at(x, m);
+  ObservedDog o;
+  for (std::size_t c = 0; c < m.size(); ++c)
+    o.seconds[grid.cells()[c].episode][grid.cells()[c].figure] = m[c];
+  return o;
 }
 
 }  // namespace
 
 ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
   ObservedDog o;
-  std::istringstream in{std::string(text)};
   std::vector<std::string> header;
-  int line_no = 0;
-  for (std::string raw; std::getline(in, raw);) {
-    ++line_no;
-    if (const auto h = raw.find('#'); h != std::string::npos) raw.resize(h);
-    if (trim(raw).empty()) continue;
-    std::vector<std::string> cells;
-    std::istringstream ls(raw);
-    for (std::string c; std::getline(ls, c, ',');)
-      cells.push_back(trim(c));
-    if (raw.back() == ',') cells.emplace_back();
+  const int lines = detail::for_each_row(text, [&](int line_no,
+                                                   const std::vector<std::string>& cells) {
     if (header.empty()) {
       header = cells;
       if (header.empty() || header[0] != "episode") {
@@ -69,7 +122,7 @@ ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
         }
         header[c] = name;
       }
-      continue;
+      return;
     }
     if (cells.size() != header.size()) {
       throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, 0},
@@ -89,19 +142,12 @@ ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
     }
     auto& row = o.seconds[episode];
     for (std::size_t c = 1; c < cells.size(); ++c) {
-      if (cells[c].empty() || cells[c] == "NA") continue;
-      double v = 0;
-      const auto [q, e2] = std::from_chars(cells[c].data(), cells[c].data() + cells[c].size(), v);
-      if (e2 != std::errc() || q != cells[c].data() + cells[c].size() || !(v >= 0 && v <= 1e5)) {
-        throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, static_cast<int>(c + 1)},
-                    fmt::format("expected seconds (a number ≥ 0), empty or NA, got '{}'",
-                                printable(cells[c])));
-      }
-      row[header[c]] = v;
+      if (const auto v = detail::seconds_cell(cells[c], file, line_no, static_cast<int>(c + 1)))
+        row[header[c]] = *v;
     }
-  }
+  });
   if (o.cells() == 0) {
-    throw Error(ErrorCategory::kValidation, SourceLocation{file, std::max(line_no, 1), 0},
+    throw Error(ErrorCategory::kValidation, SourceLocation{file, std::max(lines, 1), 0},
                 "no observed figures (every cell missing)");
   }
   return o;
@@ -127,75 +173,216 @@ std::size_t ObservedDog::cells() const {
   return n;
 }
 
-double fit_loss(const RunOptions& base, const ObservedDog& observed, const Profile& profile,
-                const FitOptions& options, ObservedDog* simulated) {
-  ProfileSource one;
-  one.profiles = {profile};
-  const auto dogs = run_population(base, one, options.seeds, options.seed, options.jobs);
-  const ObservedDog sim = mean_of(dogs);
-  double loss = 0;
-  std::size_t n = 0;
-  for (const auto& [ep, figs] : observed.seconds) {
-    const auto it = sim.seconds.find(ep);
-    for (const auto& [k, v] : figs) {
-      const double s = it == sim.seconds.end() ? 0.0 : it->second.at(k);
-      loss += (s - v) * (s - v) / (options.scale_s * options.scale_s);
-      ++n;
+double fit_loss(const ProfileGrid& grid, const ObservedDog& observed, const ProfileGrid::Point& p,
+                const FitOptions& options) {
+  std::vector<double> m(grid.cells().size());
+  grid.mean_at(p, m);
+  return Distance(grid, observed, options)(m);
+}
+
+double simulated_loss(const RunOptions& base, const ProfileGrid& grid, const ObservedDog& observed,
+                      const Profile& profile, const FitOptions& options) {
+  std::vector<double> m(grid.cells().size(), 0.0);
+  const std::size_t k = options.seeds;
+  std::vector<std::vector<EpisodeSummary>> runs(k);
+  parallel_for(k, options.jobs, [&](std::size_t j) {
+    RunOptions o = base;
+    o.profile = profile;
+    o.seed = derive_seed(options.seed, 2000 + j);  // the grid's dog j (ProfileGrid::simulate)
+    o.individual = Individual::draw(o.seed);
+    o.record = false;
+    InProcessRun run(std::move(o));
+    runs[j] = run.run().episodes;
+  });
+  for (const auto& r : runs) {
+    for (const auto& e : r) {
+      for (const auto& f : episode_figure_names()) {
+        if (const std::size_t c = grid.cell_index(e.episode, f); c < m.size())
+          m[c] += episode_figure(e, f) / static_cast<double>(k);
+      }
     }
   }
-  if (simulated) *simulated = sim;
-  return n ? loss / static_cast<double>(n) : 0.0;
+  return Distance(grid, observed, options)(m);
+}
+
+FitResult fit_on_grid(const ProfileGrid& grid, const ObservedDog& observed,
+                      const FitOptions& options) {
+  const Distance distance(grid, observed, options);
+  if (distance.obs.empty()) {
+    throw Error(ErrorCategory::kValidation,
+                "none of the observed cells is an episode and figure of the scenario");
+  }
+  std::vector<double> m(grid.cells().size());
+  FitResult r;
+  auto loss = [&](const ProfileGrid::Point& x) {
+    ++r.evaluations;
+    grid.mean_at(x, m);
+    return distance(m);
+  };
+  // Starts: the three best grid nodes (the surface is piecewise trilinear; Nelder–Mead from one
+  // start can stall on a ridge of the seed-noise, three rarely all do).
+  std::vector<std::pair<double, std::size_t>> nodes;
+  for (std::size_t n = 0; n < grid.nodes(); ++n)
+    nodes.emplace_back(loss(grid.node(n)), n);
+  std::sort(nodes.begin(), nodes.end());
+  ProfileGrid::Point best = grid.node(nodes.front().second);
+  double best_loss = nodes.front().first;
+  const double step = 0.5 / static_cast<double>(grid.levels() - 1);
+  for (std::size_t s = 0; s < std::min<std::size_t>(3, nodes.size()); ++s) {
+    const auto x0 = grid.node(nodes[s].second);
+    const auto nm = nelder_mead(
+        [&](const std::vector<double>& x) {
+          return loss({x[0], x[1], x[2]});
+        },
+        {x0[0], x0[1], x0[2]},
+        {.lower = {0, 0, 0},
+         .upper = {1, 1, 1},
+         .initial_step = step,
+         .max_evaluations = options.max_evaluations,
+         .tolerance = 1e-5});
+    if (nm.value < best_loss) {
+      best_loss = nm.value;
+      best = {nm.x[0], nm.x[1], nm.x[2]};
+    }
+  }
+  r.profile = profile_of(best);
+  r.loss = best_loss;
+  r.simulated = surface_figures(grid, best);
+  for (std::size_t i = 0; i < 3; ++i)
+    r.range[i] = {best[i], best[i]};
+  return r;
 }
 
 FitResult fit_profile(const RunOptions& base, const ObservedDog& observed,
                       const FitOptions& options) {
-  auto profile_at = [&](const std::vector<double>& x) {
-    Profile p = base.profile;
-    p.name = "fitted";
-    p.file.clear();
-    p.anxiety = x[0];
-    p.acceptance = x[1];
-    p.attachment = x[2];
-    return p;
-  };
-  const auto f = [&](const std::vector<double>& x) {
-    return fit_loss(base, observed, profile_at(x), options);
-  };
-  const auto nm = nelder_mead(f, {options.start[0], options.start[1], options.start[2]},
-                              {.lower = {0, 0, 0},
-                               .upper = {1, 1, 1},
-                               .initial_step = 0.3,
-                               .max_evaluations = options.max_evaluations,
-                               .tolerance = 0.01});
-  FitResult r;
-  r.profile = profile_at(nm.x);
-  r.evaluations = nm.evaluations;
-  r.loss = fit_loss(base, observed, r.profile, options, &r.simulated);
-  // Seed noise: the loss of the fitted profile with three other sets of individual dogs.
-  std::vector<double> others;
-  for (std::uint64_t k = 1; k <= 3; ++k) {
+  const ProfileGrid grid =
+      ProfileGrid::simulate(base, options.levels, options.seeds, options.seed, options.jobs);
+  FitResult r = fit_profile(base, grid, observed, options);
+  r.runs += grid.nodes() * grid.dogs();
+  return r;
+}
+
+FitResult fit_profile(const RunOptions& base, const ProfileGrid& grid, const ObservedDog& observed,
+                      const FitOptions& options) {
+  FitResult r = fit_on_grid(grid, observed, options);
+  r.profile.name = "fitted";
+  if (!options.uncertainty) return r;
+  // Seed noise: the simulated loss of the fitted profile with the grid's dogs and three other
+  // sets of dogs.
+  std::vector<double> losses;
+  for (std::uint64_t k = 0; k <= 3; ++k) {
     FitOptions o = options;
-    o.seed = derive_seed(options.seed, 77 + k);
-    others.push_back(fit_loss(base, observed, r.profile, o));
+    if (k > 0) o.seed = derive_seed(options.seed, 77 + k);
+    losses.push_back(simulated_loss(base, grid, observed, r.profile, o));
   }
-  others.push_back(r.loss);
-  r.noise = standard_deviation(others);
-  // Range per factor: a scan along each axis through the fit.
+  r.runs += 4 * options.seeds;
+  r.noise = standard_deviation(losses);
+  // Range per factor: a scan of the surface along each axis through the fit.
   const double limit = r.loss + 2 * r.noise;
+  const Distance distance(grid, observed, options);
+  std::vector<double> m(grid.cells().size());
+  const ProfileGrid::Point at = {r.profile.anxiety, r.profile.acceptance, r.profile.attachment};
   for (std::size_t i = 0; i < 3; ++i) {
-    double lo = nm.x[i], hi = nm.x[i];
-    for (const double d : {0.1, 0.25}) {
-      for (const int side : {-1, +1}) {
-        std::vector<double> x = nm.x;
-        x[i] = std::clamp(x[i] + side * d, 0.0, 1.0);
-        if (f(x) <= limit)
-          (side < 0 ? lo : hi) = side < 0 ? std::min(lo, x[i]) : std::max(hi, x[i]);
-      }
-    }
+    auto within = [&](double v) {
+      ProfileGrid::Point x = at;
+      x[i] = v;
+      ++r.evaluations;
+      grid.mean_at(x, m);
+      return distance(m) <= limit;
+    };
+    double lo = at[i], hi = at[i];
+    while (lo > 0 && within(std::max(0.0, lo - 0.01)))
+      lo = std::max(0.0, lo - 0.01);
+    while (hi < 1 && within(std::min(1.0, hi + 0.01)))
+      hi = std::min(1.0, hi + 0.01);
     r.range[i] = {lo, hi};
   }
-  r.evaluations += 1 + 3 + 12;
   return r;
+}
+
+std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
+                                                   const RecoveryOptions& options) {
+  FitOptions fo = options.fit;
+  fo.seed = derive_seed(options.seed, 1);
+  const ProfileGrid grid =
+      ProfileGrid::simulate(base, fo.levels, fo.seeds, fo.seed, fo.jobs, options.drawn);
+  RecoveryResult r;
+  r.dogs.resize(options.dogs);
+  std::vector<ObservedDog> observed(options.dogs);
+  for (std::size_t i = 0; i < options.dogs; ++i) {
+    RecoveredDog& d = r.dogs[i];
+    d.seed = derive_seed(options.seed, 5000 + i);
+    Random rng(derive_seed(d.seed, 31));
+    for (double& t : d.truth)
+      t = rng.uniform();
+    if (options.noise_free) observed[i] = surface_figures(grid, d.truth);
+  }
+  const std::size_t tests = options.noise_free ? 0 : std::max<std::size_t>(1, options.tests);
+  std::vector<std::vector<EpisodeSummary>> runs(options.dogs * tests);
+  parallel_for(runs.size(), fo.jobs, [&](std::size_t k) {
+    const RecoveredDog& d = r.dogs[k / tests];
+    RunOptions o = base;
+    o.profile = profile_of(d.truth);
+    o.profile.name = "synthetic";
+    o.seed = k % tests == 0 ? d.seed : derive_seed(d.seed, 40 + k % tests);
+    o.individual = options.drawn ? Individual::draw(d.seed) : Individual::nominal();
+    o.record = false;
+    InProcessRun run(std::move(o));
+    runs[k] = run.run().episodes;
+  });
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const ObservedDog one = ObservedDog::from(runs[k]);
+    for (const auto& [ep, figs] : one.seconds) {
+      for (const auto& [f, v] : figs)
+        observed[k / tests].seconds[ep][f] += v / static_cast<double>(tests);
+    }
+  }
+  std::vector<RecoveryResult> out;
+  const std::vector<FitOptions::Weighting> weightings =
+      options.weightings.empty() ? std::vector{fo.weighting} : options.weightings;
+  for (const auto weighting : weightings) {
+    RecoveryResult w = r;
+    w.weighting = weighting;
+    FitOptions wo = fo;
+    wo.weighting = weighting;
+    parallel_for(options.dogs, fo.jobs, [&](std::size_t i) {
+      const FitResult f = fit_on_grid(grid, observed[i], wo);
+      w.dogs[i].fitted = {f.profile.anxiety, f.profile.acceptance, f.profile.attachment};
+      w.dogs[i].loss = f.loss;
+      w.dogs[i].truth_loss = fit_loss(grid, observed[i], w.dogs[i].truth, wo);
+    });
+    w.runs = grid.nodes() * grid.dogs() + runs.size();
+    w.share_fit_at_least_as_good =
+        static_cast<double>(
+            std::count_if(w.dogs.begin(), w.dogs.end(),
+                          [](const RecoveredDog& d) { return d.loss <= d.truth_loss; })) /
+        static_cast<double>(std::max<std::size_t>(1, w.dogs.size()));
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::vector<double> err;
+      double within = 0;
+      for (const auto& d : w.dogs) {
+        err.push_back(std::abs(d.fitted[k] - d.truth[k]));
+        if (err.back() <= options.tolerance) within += 1;
+      }
+      w.share_within[k] = err.empty() ? 0 : within / static_cast<double>(err.size());
+      w.median_error[k] = quantile(err, 0.5);
+      w.p90_error[k] = quantile(err, 0.9);
+    }
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+std::string weighting_name(FitOptions::Weighting w) {
+  switch (w) {
+    case FitOptions::Weighting::kEqual:
+      return "equal";
+    case FitOptions::Weighting::kIndividualSd:
+      return "individual-sd";
+    case FitOptions::Weighting::kCovariance:
+      return "covariance";
+  }
+  return "?";
 }
 
 std::string fit_csv(const ObservedDog& observed, const FitResult& fit) {

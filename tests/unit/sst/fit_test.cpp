@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "ethoarena/sst/nelder_mead.hpp"
+#include "ethoarena/sst/profile_grid.hpp"
+#include "ethoarena/sst/random.hpp"
 #include "sst_test_support.hpp"
 
 namespace ethoarena::sst {
@@ -62,14 +64,8 @@ TEST(ObservedDog, ReadsMissingValuesAndNamesBadCells) {
   EXPECT_FALSE(o.seconds.at(1).contains("contact_stranger"));
   EXPECT_DOUBLE_EQ(o.seconds.at(3).at("door"), 61);
   auto fails_at = [](const std::string& text, int line, int column) {
-    try {
-      (void)ObservedDog::parse(text, "dog.csv");
-      ADD_FAILURE() << "no error for: " << text;
-    } catch (const Error& e) {
-      ASSERT_TRUE(e.where().has_value()) << e.what();
-      EXPECT_EQ(e.where()->line, line) << e.what();
-      EXPECT_EQ(e.where()->column, column) << e.what();
-    }
+    testing::expect_error_at([](const std::string& t) { return ObservedDog::parse(t, "dog.csv"); },
+                             text, line, column);
   };
   fails_at("", 1, 0);
   fails_at("ep,door\n1,3\n", 1, 1);
@@ -82,41 +78,101 @@ TEST(ObservedDog, ReadsMissingValuesAndNamesBadCells) {
   fails_at("episode,door\n1,\n2,NA\n", 3, 0);  // nothing observed at all
 }
 
-TEST(Fit, RecoversTheProfileOfASyntheticDog) {
-  if (testing::kSanitizedBuild) GTEST_SKIP() << "a fit of hundreds of full tests: run in the Release build";
-  // A synthetic dog: known profile, its own individual variation (a seed the fit does not use),
-  // coded from one run. The fit (4 simulated dogs per profile) must land near the truth on the
-  // factors the figures identify best (docs/sst.md, "Identifiability"). Kept lean for CI: two
-  // simulated dogs per profile, 24 profiles.
+TEST(ProfileGrid, InterpolatesTrilinearlyAndPoolsTheIndividualSd) {
+  // A surface linear in the profile is reproduced exactly between the nodes; two dogs differing
+  // by ±3 s everywhere have an individual SD of √18 ≈ 4.24 s (n − 1 = 1 per node) and the same
+  // covariance between cells.
+  const std::size_t levels = 3;
+  std::vector<FigureCell> cells = {{1, "door", "owner", 120}, {1, "near_owner", "owner", 120}};
+  std::vector<double> values;
+  for (std::size_t n = 0; n < levels * levels * levels; ++n) {
+    const double a = static_cast<double>(n / 9) / 2, b = static_cast<double>(n / 3 % 3) / 2,
+                 c = static_cast<double>(n % 3) / 2;
+    for (const double offset : {-3.0, 3.0}) {
+      values.push_back(10 + 20 * a - 5 * b + 7 * c + offset);
+      values.push_back(60 * c + offset);
+    }
+  }
+  const ProfileGrid grid(levels, 2, cells, values);
+  std::vector<double> out(2);
+  grid.mean_at({0.3, 0.8, 0.45}, out);
+  EXPECT_NEAR(out[0], 10 + 20 * 0.3 - 5 * 0.8 + 7 * 0.45, 1e-12);
+  EXPECT_NEAR(out[1], 60 * 0.45, 1e-12);
+  grid.dog_at({1, 1, 1}, 1, out);  // the upper corner, dog 2
+  EXPECT_NEAR(out[0], 10 + 20 - 5 + 7 + 3, 1e-12);
+  EXPECT_NEAR(grid.individual_sd()[0], std::sqrt(18.0), 1e-12);
+  EXPECT_NEAR(grid.individual_covariance(0, 1), 18.0, 1e-12);  // both cells move with the dog
+  EXPECT_EQ(grid.cell_index(1, "near_owner"), 1u);
+  EXPECT_EQ(grid.cell_index(2, "door"), 2u);  // not in the grid
+  EXPECT_THROW(ProfileGrid(levels, 2, cells, {1.0, 2.0}), Error);
+}
+
+TEST(ProfileGrid, SimulatedNodesAreTheRunsThemselvesWhateverTheThreads) {
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "17 full tests: run in the Release build";
+  const auto one = ProfileGrid::simulate(testing::options(), 2, 1, 9, 1);
+  const auto two = ProfileGrid::simulate(testing::options(), 2, 1, 9, 2);
+  std::vector<double> a(one.cells().size()), b(two.cells().size());
+  one.dog_at({1, 0, 1}, 0, a);
+  two.dog_at({1, 0, 1}, 0, b);
+  EXPECT_EQ(a, b);
+  // Node (1, 0, 1) is grid dog 0 run at that profile: the same run done by hand.
+  RunOptions o = testing::options();
+  o.profile.anxiety = 1;
+  o.profile.acceptance = 0;
+  o.profile.attachment = 1;
+  o.seed = derive_seed(9, 2000);
+  o.individual = Individual::draw(o.seed);
+  o.record = false;
+  InProcessRun run(o);
+  const ObservedDog by_hand = ObservedDog::from(run.run().episodes);
+  const std::size_t c = one.cell_index(5, "door");
+  ASSERT_LT(c, one.cells().size());
+  EXPECT_DOUBLE_EQ(a[c], by_hand.seconds.at(5).at("door"));
+  EXPECT_EQ(one.cells()[c].type, "alone");
+}
+
+TEST(Fit, RecoversProfilesFromTheSurfaceAndFitsASimulatedDog) {
+  if (testing::kSanitizedBuild) GTEST_SKIP() << "63 full tests: run in the Release build";
+  // Kept lean for CI (a 3³ grid of 2 dogs); the 50-dog recovery is `sst fit-bench` (docs/sst.md,
+  // "Identifiability"). (1) Figures that are the grid's own surface at a profile between the
+  // nodes: the weighted loss and the optimiser find that profile again (only the surface's shape
+  // limits them).
+  FitOptions o;
+  o.seeds = 2;
+  o.levels = 3;
+  o.jobs = 2;
+  const ProfileGrid grid = ProfileGrid::simulate(testing::options(), o.levels, o.seeds, o.seed, 2);
+  for (const ProfileGrid::Point truth : {ProfileGrid::Point{0.2, 0.8, 0.7}, {0.7, 0.3, 0.35}}) {
+    std::vector<double> m(grid.cells().size());
+    grid.mean_at(truth, m);
+    ObservedDog observed;
+    for (std::size_t c = 0; c < m.size(); ++c)
+      observed.seconds[grid.cells()[c].episode][grid.cells()[c].figure] = m[c];
+    const FitResult fit = fit_on_grid(grid, observed, o);
+    EXPECT_NEAR(fit.profile.anxiety, truth[0], 0.05);
+    EXPECT_NEAR(fit.profile.acceptance, truth[1], 0.05);
+    EXPECT_NEAR(fit.profile.attachment, truth[2], 0.05);
+    EXPECT_LT(fit.loss, 1e-3);
+  }
+  // (2) A simulated dog (its own individual, a seed the grid does not use), coded from one run:
+  // the fit explains it better than the opposite corner of the profile cube, within the range it
+  // reports, and the seed noise is estimated.
   RunOptions dog = testing::options();
   dog.profile.anxiety = 0.2;
   dog.profile.acceptance = 0.8;
-  dog.profile.attachment = 0.7;
+  dog.profile.attachment = 0.9;
   dog.seed = 4242;
   dog.individual = Individual::draw(4242);
   dog.record = false;
   InProcessRun run(dog);
   const ObservedDog observed = ObservedDog::from(run.run().episodes);
-  FitOptions o;
-  o.seeds = 2;
-  o.max_evaluations = 24;
-  o.jobs = 2;
-  const FitResult fit = fit_profile(testing::options(), observed, o);
-  EXPECT_NEAR(fit.profile.anxiety, 0.2, 0.2);
-  EXPECT_NEAR(fit.profile.attachment, 0.7, 0.25);
-  EXPECT_LE(fit.range[0].first, fit.profile.anxiety);
-  EXPECT_GE(fit.range[0].second, fit.profile.anxiety);
+  const FitResult fit = fit_profile(testing::options(), grid, observed, o);
+  EXPECT_EQ(fit.runs, 4u * 2u);  // the seed noise; the grid was simulated above
+  EXPECT_LT(fit.loss, fit_loss(grid, observed, {0.9, 0.1, 0.1}, o) / 2);
+  EXPECT_GT(fit.profile.attachment, 0.5);
+  EXPECT_LE(fit.range[2].first, fit.profile.attachment);
+  EXPECT_GE(fit.range[2].second, fit.profile.attachment);
   EXPECT_GT(fit.noise, 0.0);
-  EXPECT_LT(fit.loss, fit_loss(
-                          testing::options(), observed,
-                          [] {
-                            Profile p;
-                            p.anxiety = 0.9;
-                            p.acceptance = 0.1;
-                            p.attachment = 0.1;
-                            return p;
-                          }(),
-                          o));
 }
 
 }  // namespace
