@@ -15,10 +15,12 @@ add_library(ethoarena_homecare
   src/brain.cpp
   src/monitoring_run.cpp
   src/report.cpp
+  src/ultrasonic_intake.cpp
+  src/pioneer_sim.cpp
 )
 add_library(ethoarena::homecare ALIAS ethoarena_homecare)
 target_include_directories(ethoarena_homecare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ethoarena_homecare PUBLIC ethoarena_automaton ethoarena_common Eigen3::Eigen
+target_link_libraries(ethoarena_homecare PUBLIC ethoarena_automaton ethoarena_common ethoarena_wire Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(ethoarena_homecare PRIVATE
   ETHOARENA_HOMECARE_SOURCE_SCENES="${CMAKE_SOURCE_DIR}/scenes")

@@ -45,25 +45,31 @@ double IncidentResult::target() const {
   return 0;
 }
 
-MonitoringRun::MonitoringRun(RunOptions options) : options_(std::move(options)) {
-  if (options_.scene_file.empty()) options_.scene_file = default_scene_file();
-  if (options_.model_file.empty()) options_.model_file = default_model_file();
-  if (options_.days < 1 || options_.days > kMaxDays) {
+RunOptions checked_options(RunOptions options) {
+  if (options.scene_file.empty()) options.scene_file = default_scene_file();
+  if (options.model_file.empty()) options.model_file = default_model_file();
+  if (options.days < 1 || options.days > kMaxDays) {
     throw Error(ErrorCategory::kUsage,
-                fmt::format("--days must be 1..{}, not {}", kMaxDays, options_.days));
+                fmt::format("--days must be 1..{}, not {}", kMaxDays, options.days));
   }
-  if (!(options_.dt > 0 && options_.dt <= 1)) {
+  if (!(options.duration_s >= 0 && options.duration_s <= options.days * kDay)) {
+    throw Error(ErrorCategory::kUsage,
+                fmt::format("--duration must be in (0, {}] s (the days asked for)",
+                            options.days * kDay));
+  }
+  if (!(options.dt > 0 && options.dt <= 1)) {
     throw Error(ErrorCategory::kUsage, "the tick must be in (0, 1] s");
   }
-  if (!(options_.ultrasonic.rate_hz > 0 && options_.ultrasonic.rate_hz <= 1 / options_.dt + 1e-9)) {
+  if (!(options.ultrasonic.rate_hz > 0 && options.ultrasonic.rate_hz <= 1 / options.dt + 1e-9)) {
     throw Error(ErrorCategory::kUsage, "the ultrasonic rate must be in (0, 1/tick] Hz");
   }
+  return options;
 }
 
-RunResult MonitoringRun::run() {
-  const Scene scene = load_scene(options_.scene_file);
-  const Apartment& apt = scene.apartment;
-  for (const auto& b : options_.ultrasonic.failed) {
+RunSetup prepare_run(const RunOptions& options) {
+  RunSetup setup{load_scene(options.scene_file), {}};
+  const Apartment& apt = setup.scene.apartment;
+  for (const auto& b : options.ultrasonic.failed) {
     if (std::none_of(apt.beacons.begin(), apt.beacons.end(),
                      [&](const Beacon& x) { return x.id == b; }))
       throw Error(ErrorCategory::kUsage, fmt::format("no beacon '{}' in the scene", b));
@@ -71,22 +77,105 @@ RunResult MonitoringRun::run() {
   std::vector<std::string> zones;
   for (const auto& z : apt.zones)
     zones.push_back(z.name);
-  std::vector<IncidentSpec> incidents = options_.incidents;
-  for (const auto& i : incidents) {
+  setup.incidents = options.incidents;
+  for (const auto& i : setup.incidents) {
     if (i.kind == IncidentKind::kWander && !i.target.empty() &&
         std::find(zones.begin(), zones.end(), i.target) == zones.end())
       throw Error(ErrorCategory::kUsage,
                   fmt::format("no forbidden zone '{}' in the scene", i.target));
-    if (i.time >= options_.days * kDay)
+    if (i.time >= options.days * kDay)
       throw Error(ErrorCategory::kUsage,
                   fmt::format("incident at {} is after the last day", clock_text(i.time)));
   }
-  if (options_.scripted) {
-    const auto plan = scripted_incidents(options_.days, options_.seed, zones);
-    incidents.insert(incidents.end(), plan.begin(), plan.end());
+  if (options.scripted) {
+    const auto plan = scripted_incidents(options.days, options.seed, zones);
+    setup.incidents.insert(setup.incidents.end(), plan.begin(), plan.end());
   }
+  return setup;
+}
+
+RunSchedule run_schedule(const RunOptions& options) {
+  const double dt = options.dt;
+  const double duration = options.duration_s > 0 ? options.duration_s : options.days * kDay;
+  RunSchedule s;
+  s.ticks = static_cast<long long>(std::llround(duration / dt));
+  s.frame_every = std::max(1LL, std::llround(1.0 / (options.ultrasonic.rate_hz * dt)));
+  s.trace_every = std::max(1LL, std::llround(kTraceEvery / dt));
+  s.trace_until = options.trace ? std::llround(kDay / dt) : 0;
+  return s;
+}
+
+RunRecorder::RunRecorder(const RunOptions& options, const Apartment& apartment,
+                         std::vector<std::string> state_names) {
+  result_.options = options;
+  result_.scene_name = options.scene_file.filename().string();
+  result_.days = options.days;
+  result_.apartment = apartment;
+  result_.observation_names = homecare::observation_names();
+  result_.state_names = std::move(state_names);
+  result_.positioning.histogram.assign(kBins + 1, 0);
+}
+
+void RunRecorder::fix(const Fix& fix, const Vec3& truth) {
+  const double e = (fix.position - truth).norm();
+  squared_ += e * e;
+  result_.positioning.max = std::max(result_.positioning.max, e);
+  ++result_.positioning.histogram[std::min(kBins, static_cast<std::size_t>(e / kBin))];
+}
+
+void RunRecorder::step(double t, const Alert& alert, const CaregiverEvents& ev,
+                       const Alert& previous) {
+  std::vector<AlertRecord>& alerts = result_.alerts;
+  if (alert.id != 0 && (alerts.empty() || alerts.back().first.id != alert.id)) {
+    AlertRecord r;
+    r.first = alert;
+    r.max_level = alert.level;
+    alerts.push_back(r);
+  }
+  if (!alerts.empty() && alerts.back().first.id == alert.id) {
+    auto& r = alerts.back();
+    r.max_level = std::max(r.max_level, alert.level);
+    if (alert.level == AlertLevel::kNone && r.cleared < 0) r.cleared = t;
+  }
+  if (ev.acknowledged) {
+    for (auto& r : alerts)
+      if (r.first.id == *ev.acknowledged && r.acknowledged < 0) r.acknowledged = t;
+  }
+  if (ev.robot_reached && !alerts.empty() && alerts.back().robot_reached < 0 &&
+      alerts.back().first.id == previous.id)
+    alerts.back().robot_reached = t;
+}
+
+RunResult RunRecorder::finish(const TrilaterationCounters& c,
+                              const std::vector<IncidentRecord>& incidents) {
+  auto& pos = result_.positioning;
+  pos.frames = c.frames;
+  pos.fixes = c.fixes;
+  pos.readings = c.readings;
+  pos.rejected = c.rejected;
+  std::uint64_t n = 0;
+  for (const auto h : pos.histogram)
+    n += h;
+  pos.rms = n ? std::sqrt(squared_ / static_cast<double>(n)) : 0;
+  std::uint64_t acc = 0;
+  for (std::size_t i = 0; i < pos.histogram.size(); ++i) {
+    acc += pos.histogram[i];
+    if (n && acc >= 0.95 * static_cast<double>(n)) {
+      pos.p95 = (static_cast<double>(i) + 1) * kBin;
+      break;
+    }
+  }
+  evaluate(result_, incidents);
+  return std::move(result_);
+}
+
+MonitoringRun::MonitoringRun(RunOptions options) : options_(checked_options(std::move(options))) {}
+
+RunResult MonitoringRun::run() {
+  const RunSetup setup = prepare_run(options_);
+  const Apartment& apt = setup.scene.apartment;
   Brain brain = Brain::load(options_.model_file, apt, options_.brain);
-  Resident resident(apt, scene.routine, incidents, options_.seed);
+  Resident resident(apt, setup.scene.routine, setup.incidents, options_.seed);
   UltrasonicSimulator sonar(apt, options_.ultrasonic, options_.seed);
   std::vector<Vec3> beacons;
   for (const auto& b : apt.beacons)
@@ -94,29 +183,16 @@ RunResult MonitoringRun::run() {
   Trilaterator trilaterator(beacons, options_.trilateration);
   const Place& dock = apt.place(apt.dock_place);
   DiffDrive robot(Pose2{dock.at.x(), dock.at.y(), 0});
-  const FloorPlan body(apt, robot.limits().radius - 0.04, true);
+  const FloorPlan body(apt, bumper_radius(robot.limits()), true);
   Caregiver caregiver(apt, options_.caregiver, options_.seed);
-
-  RunResult result;
-  result.options = options_;
-  result.scene_name = options_.scene_file.filename().string();
-  result.days = options_.days;
-  result.apartment = apt;
-  result.observation_names = observation_names();
-  result.state_names = brain.automaton().state_names();
-  result.positioning.histogram.assign(kBins + 1, 0);
-  double sq = 0;
+  RunRecorder recorder(options_, apt, brain.automaton().state_names());
 
   const double dt = options_.dt;
-  const auto ticks = static_cast<long long>(std::llround(options_.days * kDay / dt));
-  const long long every = std::max(1LL, std::llround(1.0 / (options_.ultrasonic.rate_hz * dt)));
-  const long long trace_every = std::max(1LL, std::llround(kTraceEvery / dt));
-  const long long trace_until = options_.trace ? std::llround(kDay / dt) : 0;
+  const RunSchedule schedule = run_schedule(options_);
   Bus prev;
   prev.robot = robot.pose();
   prev.resident = resident.state();
-  std::vector<AlertRecord>& alerts = result.alerts;
-  for (long long k = 1; k <= ticks; ++k) {
+  for (long long k = 1; k <= schedule.ticks; ++k) {
     const double t = static_cast<double>(k) * dt;
     Bus next;
     // Resident (ground truth), helped if the caregiver arrived in the last tick.
@@ -124,7 +200,7 @@ RunResult MonitoringRun::run() {
     resident.step(t, dt);
     next.resident = resident.state();
     // Ultrasonic cycle: the tag where it was at the end of the last tick.
-    if (k % every == 0) {
+    if (schedule.frame_due(k)) {
       next.frame = sonar.measure(prev.resident.tag, t);
       next.frame_truth = prev.resident.tag;
     }
@@ -132,12 +208,7 @@ RunResult MonitoringRun::run() {
     if (prev.frame) {
       next.fix = trilaterator.update(*prev.frame);
       next.fix_truth = prev.frame_truth;
-      if (next.fix) {
-        const double e = (next.fix->position - next.fix_truth).norm();
-        sq += e * e;
-        result.positioning.max = std::max(result.positioning.max, e);
-        ++result.positioning.histogram[std::min(kBins, static_cast<std::size_t>(e / kBin))];
-      }
+      if (next.fix) recorder.fix(*next.fix, next.fix_truth);
     }
     // Brain.
     if (prev.ack) brain.acknowledge(*prev.ack);
@@ -155,26 +226,8 @@ RunResult MonitoringRun::run() {
     next.robot_reached = ev.robot_reached;
     next.help = ev.helped;
 
-    // Records.
-    if (out.alert.id != 0 && (alerts.empty() || alerts.back().first.id != out.alert.id)) {
-      AlertRecord r;
-      r.first = out.alert;
-      r.max_level = out.alert.level;
-      alerts.push_back(r);
-    }
-    if (!alerts.empty() && alerts.back().first.id == out.alert.id) {
-      auto& r = alerts.back();
-      r.max_level = std::max(r.max_level, out.alert.level);
-      if (out.alert.level == AlertLevel::kNone && r.cleared < 0) r.cleared = t;
-    }
-    if (ev.acknowledged) {
-      for (auto& r : alerts)
-        if (r.first.id == *ev.acknowledged && r.acknowledged < 0) r.acknowledged = t;
-    }
-    if (ev.robot_reached && !alerts.empty() && alerts.back().robot_reached < 0 &&
-        alerts.back().first.id == prev.alert.id)
-      alerts.back().robot_reached = t;
-    if (k <= trace_until && k % trace_every == 0) {
+    recorder.step(t, out.alert, ev, prev.alert);
+    if (schedule.trace_due(k)) {
       TraceRow row{t,
                    next.resident.tag,
                    trilaterator.last() ? trilaterator.last()->position : Vec3::Zero(),
@@ -183,34 +236,15 @@ RunResult MonitoringRun::run() {
                    {},
                    out.alert.level,
                    next.robot};
-      for (const auto& n : result.observation_names)
+      for (const auto& n : recorder.observation_names())
         row.observations.push_back(brain.input(n));
-      const auto s = brain.automaton().states();
-      row.states.assign(s.begin(), s.end());
-      result.trace.push_back(std::move(row));
+      const auto st = brain.automaton().states();
+      row.states.assign(st.begin(), st.end());
+      recorder.trace(std::move(row));
     }
     prev = std::move(next);
   }
-  auto& pos = result.positioning;
-  const auto& c = trilaterator.counters();
-  pos.frames = c.frames;
-  pos.fixes = c.fixes;
-  pos.readings = c.readings;
-  pos.rejected = c.rejected;
-  std::uint64_t n = 0;
-  for (const auto h : pos.histogram)
-    n += h;
-  pos.rms = n ? std::sqrt(sq / static_cast<double>(n)) : 0;
-  std::uint64_t acc = 0;
-  for (std::size_t i = 0; i < pos.histogram.size(); ++i) {
-    acc += pos.histogram[i];
-    if (n && acc >= 0.95 * static_cast<double>(n)) {
-      pos.p95 = (static_cast<double>(i) + 1) * kBin;
-      break;
-    }
-  }
-  evaluate(result, resident.incidents());
-  return result;
+  return recorder.finish(trilaterator.counters(), resident.incidents());
 }
 
 void evaluate(RunResult& result, const std::vector<IncidentRecord>& incidents) {

@@ -45,6 +45,11 @@ struct KindSummary {
   double worst = 0, sum = 0;
 };
 
+/// The days simulated (a fraction with --duration).
+double simulated_days(const RunResult& r) {
+  return r.options.duration_s > 0 ? r.options.duration_s / kDay : r.days;
+}
+
 }  // namespace
 
 std::string report_json(const RunResult& r) {
@@ -54,6 +59,7 @@ std::string report_json(const RunResult& r) {
   j["scene"] = r.scene_name;
   j["seed"] = r.options.seed;
   j["days"] = r.days;
+  if (r.options.duration_s > 0) j["duration_s"] = r.options.duration_s;
   j["dt_s"] = r.options.dt;
   j["ultrasonic"] = {{"rate_hz", r.options.ultrasonic.rate_hz},
                      {"sigma_m", r.options.ultrasonic.sigma_m},
@@ -111,7 +117,7 @@ std::string report_json(const RunResult& r) {
   j["summary"] = {{"by_kind", summary},
                   {"missed", r.missed},
                   {"false_alerts", r.false_alerts},
-                  {"false_alerts_per_day", ms(static_cast<double>(r.false_alerts) / r.days)},
+                  {"false_alerts_per_day", ms(static_cast<double>(r.false_alerts) / simulated_days(r))},
                   {"delivered", delivered},
                   {"mean_delivery_latency_s", ms(delivered ? delivery_sum / delivered : 0)},
                   {"max_delivery_latency_s", ms(delivery_worst)}};
@@ -145,7 +151,7 @@ std::string report_text(const RunResult& r) {
                      to_string(i.max_level), ok ? "" : (i.detected ? "late" : "missed"));
   }
   s += fmt::format("\nmissed incidents: {}   false alerts: {} ({:.3f} per day)\n", r.missed,
-                   r.false_alerts, static_cast<double>(r.false_alerts) / r.days);
+                   r.false_alerts, static_cast<double>(r.false_alerts) / simulated_days(r));
   for (const auto& a : r.alerts) {
     if (a.incident >= 0) continue;
     s += fmt::format("  false alert {} at {}: {}\n", a.first.id, clock_text(a.first.raised),

@@ -5,7 +5,9 @@
 #include <string>
 
 #include "ethoarena/common/error.hpp"
+#include "pioneer.pb.h"
 #include "robot.pb.h"
+#include "ultrasonic.pb.h"
 #include "vision.pb.h"
 
 namespace ethoarena::wire {
@@ -331,6 +333,158 @@ Decoded<RobotStatus> decode_robot_status(std::span<const std::byte> packet) noex
                                .error_code = message.error_code(),
                                .error_text = message.error_text(),
                                .last_command_seq = message.last_command_seq()};
+  } catch (...) {
+    result.status = DecodeStatus::kMalformed;
+  }
+  return result;
+}
+
+std::vector<std::byte> encode(const UltrasonicFrame& frame) {
+  if (frame.readings.size() > kMaxUltrasonicReadings) refuse("too many ultrasonic readings");
+  pb::UltrasonicFrame message;
+  message.set_seq(frame.seq);
+  message.set_time_us(frame.time_us);
+  message.set_tag(frame.tag);
+  for (const UltrasonicReading& r : frame.readings) {
+    if (r.beacon > 0xFFFFU) refuse("beacon index above 65535");
+    pb::UltrasonicReading* out = message.add_readings();
+    out->set_beacon(r.beacon);
+    out->set_tof_us(r.tof_us);
+  }
+  return with_header(message, kUltrasonicMagic, PacketKind::kUltrasonic);
+}
+
+Decoded<UltrasonicFrame> decode_ultrasonic(std::span<const std::byte> packet) noexcept {
+  Decoded<UltrasonicFrame> result;
+  pb::UltrasonicFrame message;
+  result.status = parse(packet, kUltrasonicMagic, PacketKind::kUltrasonic, message);
+  if (result.status != DecodeStatus::kOk) return result;
+  if (static_cast<std::size_t>(message.readings_size()) > kMaxUltrasonicReadings) {
+    result.status = DecodeStatus::kOversized;
+    return result;
+  }
+  try {
+    UltrasonicFrame frame{
+        .seq = message.seq(), .time_us = message.time_us(), .tag = message.tag(), .readings = {}};
+    frame.readings.reserve(static_cast<std::size_t>(message.readings_size()));
+    for (const pb::UltrasonicReading& r : message.readings()) {
+      if (r.beacon() > 0xFFFFU) {
+        result.status = DecodeStatus::kMalformed;
+        return result;
+      }
+      frame.readings.push_back({.beacon = r.beacon(), .tof_us = r.tof_us()});
+    }
+    result.value = std::move(frame);
+  } catch (...) {
+    result.status = DecodeStatus::kMalformed;
+  }
+  return result;
+}
+
+namespace {
+
+bool valid(const AlertDevice& d) noexcept {
+  return finite(d.left_ear_deg) && finite(d.right_ear_deg) && d.led <= 4 &&
+         d.speech.size() <= kMaxSpeech;
+}
+void to_pb(const AlertDevice& d, pb::AlertDevice& out) {
+  out.set_left_ear_deg(d.left_ear_deg);
+  out.set_right_ear_deg(d.right_ear_deg);
+  out.set_led(d.led);
+  out.set_led_on(d.led_on);
+  out.set_speech(d.speech);
+}
+AlertDevice from_pb(const pb::AlertDevice& d) {
+  return {.left_ear_deg = d.left_ear_deg(),
+          .right_ear_deg = d.right_ear_deg(),
+          .led = d.led(),
+          .led_on = d.led_on(),
+          .speech = d.speech()};
+}
+
+}  // namespace
+
+std::vector<std::byte> encode(const PioneerCommand& command) {
+  if (!finite(command.v) || !finite(command.w) || !(command.step_s >= 0 && command.step_s <= 1) ||
+      !valid(command.device))
+    refuse("pioneer command with a non-finite speed, a step outside [0, 1] s or a bad device");
+  pb::PioneerCommand message;
+  message.set_seq(command.seq);
+  message.set_time_us(command.time_us);
+  message.set_v(command.v);
+  message.set_w(command.w);
+  message.set_step_s(command.step_s);
+  to_pb(command.device, *message.mutable_device());
+  message.set_stop(command.stop);
+  return with_header(message, kPioneerMagic, PacketKind::kPioneerCommand);
+}
+
+Decoded<PioneerCommand> decode_pioneer_command(std::span<const std::byte> packet) noexcept {
+  Decoded<PioneerCommand> result;
+  pb::PioneerCommand message;
+  result.status = parse(packet, kPioneerMagic, PacketKind::kPioneerCommand, message);
+  if (result.status != DecodeStatus::kOk) return result;
+  try {
+    PioneerCommand c{.seq = message.seq(),
+                     .time_us = message.time_us(),
+                     .v = message.v(),
+                     .w = message.w(),
+                     .step_s = message.step_s(),
+                     .device = from_pb(message.device()),
+                     .stop = message.stop()};
+    if (!finite(c.v) || !finite(c.w) || !(c.step_s >= 0 && c.step_s <= 1) || !valid(c.device)) {
+      result.status = DecodeStatus::kMalformed;
+      return result;
+    }
+    result.value = std::move(c);
+  } catch (...) {
+    result.status = DecodeStatus::kMalformed;
+  }
+  return result;
+}
+
+std::vector<std::byte> encode(const PioneerStatus& status) {
+  if (!finite(status.x) || !finite(status.y) || !finite(status.theta) || !finite(status.v) ||
+      !finite(status.w) || !valid(status.device))
+    refuse("non-finite pioneer status or a bad device");
+  pb::PioneerStatus message;
+  message.set_seq(status.seq);
+  message.set_time_us(status.time_us);
+  message.set_x(status.x);
+  message.set_y(status.y);
+  message.set_theta(status.theta);
+  message.set_v(status.v);
+  message.set_w(status.w);
+  message.set_bumped(status.bumped);
+  message.set_stopped_by_silence(status.stopped_by_silence);
+  message.set_last_command_seq(status.last_command_seq);
+  to_pb(status.device, *message.mutable_device());
+  return with_header(message, kPioneerMagic, PacketKind::kPioneerStatus);
+}
+
+Decoded<PioneerStatus> decode_pioneer_status(std::span<const std::byte> packet) noexcept {
+  Decoded<PioneerStatus> result;
+  pb::PioneerStatus message;
+  result.status = parse(packet, kPioneerMagic, PacketKind::kPioneerStatus, message);
+  if (result.status != DecodeStatus::kOk) return result;
+  try {
+    PioneerStatus s{.seq = message.seq(),
+                    .time_us = message.time_us(),
+                    .x = message.x(),
+                    .y = message.y(),
+                    .theta = message.theta(),
+                    .v = message.v(),
+                    .w = message.w(),
+                    .bumped = message.bumped(),
+                    .stopped_by_silence = message.stopped_by_silence(),
+                    .last_command_seq = message.last_command_seq(),
+                    .device = from_pb(message.device())};
+    if (!finite(s.x) || !finite(s.y) || !finite(s.theta) || !finite(s.v) || !finite(s.w) ||
+        !valid(s.device)) {
+      result.status = DecodeStatus::kMalformed;
+      return result;
+    }
+    result.value = std::move(s);
   } catch (...) {
     result.status = DecodeStatus::kMalformed;
   }

@@ -40,6 +40,9 @@ struct RunOptions {
   std::filesystem::path model_file;  ///< default: <scenes>/homecare/robot.model
   std::uint64_t seed = 1;
   int days = 1;
+  /// > 0: stop after this many simulated seconds (at most `days` days); 0: run the whole days.
+  /// The report then says `duration_s` and counts false alerts per day over that time.
+  double duration_s = 0;
   double dt = 0.1;  ///< tick [s]; the ultrasonic cycle runs every round(1 / (rate · dt)) ticks
   bool scripted = true;                 ///< add scripted_incidents(days, seed)
   std::vector<IncidentSpec> incidents;  ///< more (e.g. from --incident)
@@ -122,6 +125,56 @@ struct RunResult {
   std::vector<std::string> state_names;
   std::vector<TraceRow> trace;  ///< day 1, every 10 s
   Apartment apartment;
+};
+
+/// The options with the default scene and model filled in, checked (Error kUsage otherwise).
+[[nodiscard]] RunOptions checked_options(RunOptions options);
+
+/// What every part of a run (in process, or each distributed process) derives from the options in
+/// the same way: the scene, and the incident script (--incident ones checked against the scene,
+/// then the scripted plan).
+struct RunSetup {
+  Scene scene;
+  std::vector<IncidentSpec> incidents;
+};
+/// Loads the scene and builds the incident script; throws ethoarena::Error for bad inputs.
+[[nodiscard]] RunSetup prepare_run(const RunOptions& options);
+
+/// The schedule of a run in ticks of dt: step k (1 … ticks) is at time k · dt.
+struct RunSchedule {
+  long long ticks = 0;        ///< steps in the run
+  long long frame_every = 1;  ///< an ultrasonic cycle every this many steps
+  long long trace_every = 1;  ///< a timeline row every this many steps …
+  long long trace_until = 0;  ///< … up to this step (day 1)
+  [[nodiscard]] bool frame_due(long long k) const { return k % frame_every == 0; }
+  [[nodiscard]] bool trace_due(long long k) const { return k <= trace_until && k % trace_every == 0; }
+};
+[[nodiscard]] RunSchedule run_schedule(const RunOptions& options);
+
+/// The records of a run, step by step, and the evaluation at the end: shared by the in-process
+/// loop and the distributed run's monitor, so that both write the same report from the same
+/// sequence of published values.
+class RunRecorder {
+ public:
+  RunRecorder(const RunOptions& options, const Apartment& apartment,
+              std::vector<std::string> state_names);
+  /// A fix of step k and where the tag really was at its cycle.
+  void fix(const Fix& fix, const Vec3& truth);
+  /// Step k's alert (the brain's output), the caregiver's events, and the alert of step k − 1
+  /// (the one the caregiver reacted to).
+  void step(double t, const Alert& alert, const CaregiverEvents& events, const Alert& previous);
+  /// A timeline row (RunSchedule::trace_due).
+  void trace(TraceRow row) { result_.trace.push_back(std::move(row)); }
+  /// The evaluation (positioning statistics, matching, latencies).
+  [[nodiscard]] RunResult finish(const TrilaterationCounters& counters,
+                                 const std::vector<IncidentRecord>& incidents);
+  [[nodiscard]] const std::vector<std::string>& observation_names() const {
+    return result_.observation_names;
+  }
+
+ private:
+  RunResult result_;
+  double squared_ = 0;
 };
 
 class MonitoringRun {

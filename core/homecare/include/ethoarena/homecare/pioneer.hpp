@@ -24,6 +24,10 @@ struct PioneerLimits {
   double max_wheel = 0.8;       ///< per wheel [m/s]
 };
 
+/// The radius the base collides with (its bumpers): a little less than the circumscribed one,
+/// which the path planning keeps clear.
+[[nodiscard]] inline double bumper_radius(const PioneerLimits& l) { return l.radius - 0.04; }
+
 struct Pose2 {
   double x = 0, y = 0, theta = 0;
   [[nodiscard]] Vec2 position() const { return {x, y}; }

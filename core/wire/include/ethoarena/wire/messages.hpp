@@ -94,4 +94,54 @@ struct RobotStatus {
   friend bool operator==(const RobotStatus&, const RobotStatus&) = default;
 };
 
+/// One beacon's reading of the ultrasonic positioning system (idl/wire/ultrasonic.proto).
+struct UltrasonicReading {
+  std::uint32_t beacon = 0;  ///< index of the beacon in the scene's beacon list
+  std::uint32_t tof_us = 0;  ///< time of flight [µs]
+  friend bool operator==(const UltrasonicReading&, const UltrasonicReading&) = default;
+};
+
+/// One measurement cycle (one burst of one neck tag).
+struct UltrasonicFrame {
+  std::uint64_t seq = 0;
+  std::uint64_t time_us = 0;
+  std::uint32_t tag = 0;
+  std::vector<UltrasonicReading> readings;
+  friend bool operator==(const UltrasonicFrame&, const UltrasonicFrame&) = default;
+};
+
+/// The home-care robot's alert device (ears, LED, voice; idl/wire/pioneer.proto).
+struct AlertDevice {
+  double left_ear_deg = 0.0;
+  double right_ear_deg = 0.0;
+  std::uint32_t led = 0;  ///< 0 off, 1 green, 2 yellow, 3 orange, 4 red
+  bool led_on = false;
+  std::string speech;
+  friend bool operator==(const AlertDevice&, const AlertDevice&) = default;
+};
+
+/// A command to the Pioneer3-DX base: forward speed and turn rate (never sideways).
+struct PioneerCommand {
+  std::uint64_t seq = 0;
+  std::uint64_t time_us = 0;
+  double v = 0.0;
+  double w = 0.0;
+  double step_s = 0.0;  ///< > 0: lock-step, step this long and answer; 0: real time
+  AlertDevice device;
+  bool stop = false;
+  friend bool operator==(const PioneerCommand&, const PioneerCommand&) = default;
+};
+
+struct PioneerStatus {
+  std::uint64_t seq = 0;
+  std::uint64_t time_us = 0;
+  double x = 0.0, y = 0.0, theta = 0.0;
+  double v = 0.0, w = 0.0;
+  bool bumped = false;
+  bool stopped_by_silence = false;
+  std::uint64_t last_command_seq = 0;
+  AlertDevice device;
+  friend bool operator==(const PioneerStatus&, const PioneerStatus&) = default;
+};
+
 }  // namespace ethoarena::wire

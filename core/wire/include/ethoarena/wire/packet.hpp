@@ -2,7 +2,8 @@
 /// @file
 /// The ethoarena packet: a fixed 12-byte header followed by one protobuf payload.
 ///
-///   offset 0  magic    4 bytes  "EAVI" (vision system) or "EARB" (robot link)
+///   offset 0  magic    4 bytes  "EAVI" (vision system), "EARB" (robot link), "EAUS" (ultrasonic
+///                               positioning) or "EAPD" (the home-care Pioneer robot link)
 ///   offset 4  version  1 byte   kWireVersion
 ///   offset 5  kind     1 byte   PacketKind
 ///   offset 6  flags    2 bytes  0 (reserved, ignored)
@@ -31,7 +32,18 @@ inline constexpr std::size_t kMaxPacketSize = 4096;
 /// Most objects one vision packet may carry.
 inline constexpr std::size_t kMaxObjects = 64;
 
-enum class PacketKind : std::uint8_t { kVision = 1, kRobotCommand = 2, kRobotStatus = 3 };
+enum class PacketKind : std::uint8_t {
+  kVision = 1,
+  kRobotCommand = 2,
+  kRobotStatus = 3,
+  kUltrasonic = 4,
+  kPioneerCommand = 5,
+  kPioneerStatus = 6,
+};
+/// Most readings one ultrasonic frame may carry (beacons of one apartment).
+inline constexpr std::size_t kMaxUltrasonicReadings = 64;
+/// Longest spoken text of the alert device [bytes].
+inline constexpr std::size_t kMaxSpeech = 256;
 
 enum class DecodeStatus : std::uint8_t {
   kOk,
@@ -56,6 +68,8 @@ struct Decoded {
 /// The four magic bytes of each link.
 inline constexpr std::uint32_t kVisionMagic = 0x49564145;  // "EAVI" read little endian
 inline constexpr std::uint32_t kRobotMagic = 0x42524145;   // "EARB" read little endian
+inline constexpr std::uint32_t kUltrasonicMagic = 0x53554145;  // "EAUS" read little endian
+inline constexpr std::uint32_t kPioneerMagic = 0x44504145;     // "EAPD" read little endian
 
 struct PacketHeader {
   std::uint32_t magic = 0;
@@ -79,11 +93,21 @@ struct HeaderCheck {
 [[nodiscard]] std::vector<std::byte> encode(const VisionFrame& frame);
 [[nodiscard]] std::vector<std::byte> encode(const RobotCommand& command);
 [[nodiscard]] std::vector<std::byte> encode(const RobotStatus& status);
+[[nodiscard]] std::vector<std::byte> encode(const UltrasonicFrame& frame);
+[[nodiscard]] std::vector<std::byte> encode(const PioneerCommand& command);
+[[nodiscard]] std::vector<std::byte> encode(const PioneerStatus& status);
 
 [[nodiscard]] Decoded<VisionFrame> decode_vision(std::span<const std::byte> packet) noexcept;
 [[nodiscard]] Decoded<RobotCommand> decode_robot_command(
     std::span<const std::byte> packet) noexcept;
 [[nodiscard]] Decoded<RobotStatus> decode_robot_status(std::span<const std::byte> packet) noexcept;
+/// An ultrasonic frame: at most kMaxUltrasonicReadings readings, beacon indices below 65536.
+[[nodiscard]] Decoded<UltrasonicFrame> decode_ultrasonic(std::span<const std::byte> packet) noexcept;
+/// Pioneer packets: finite numbers, step_s in [0, 1], LED 0..4, speech at most kMaxSpeech bytes.
+[[nodiscard]] Decoded<PioneerCommand> decode_pioneer_command(
+    std::span<const std::byte> packet) noexcept;
+[[nodiscard]] Decoded<PioneerStatus> decode_pioneer_status(
+    std::span<const std::byte> packet) noexcept;
 
 /// Builds a header by hand (for tests and for senders of other versions).
 [[nodiscard]] std::vector<std::byte> encode_header(const PacketHeader& header);

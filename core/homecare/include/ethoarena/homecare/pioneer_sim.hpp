@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// The simulated home-care robot behind ethoarena-pioneer-sim: a Pioneer3-DX base (DiffDrive: it
+/// moves only along its heading, under the base's limits) in the apartment's floor plan (walls and
+/// furniture stop it: a bumper), carrying the alert device (ears, LED, voice), driven by
+/// PioneerCommand packets (idl/wire/pioneer.proto).
+///
+/// Two ways to be driven:
+///  - lock-step: a command with step_s > 0 steps the base exactly that long with that command and
+///    is answered at once (the distributed run steps it once per tick, as the in-process run does);
+///  - real time: the newest command holds while advance() integrates wall time in 10 ms steps; when
+///    no command came for `silence_s` the base is told to stop (speed 0, decelerating under its
+///    limits) and the status says so, until the next command.
+
+#include <cstdint>
+#include <optional>
+
+#include "ethoarena/homecare/apartment.hpp"
+#include "ethoarena/homecare/floor_plan.hpp"
+#include "ethoarena/homecare/pioneer.hpp"
+#include "ethoarena/wire/messages.hpp"
+
+namespace ethoarena::homecare {
+
+struct PioneerSimConfig {
+  Pose2 start;             ///< where the base starts (the scene's dock)
+  double silence_s = 0.5;  ///< real time: no command for this long → stop
+  PioneerLimits limits;
+};
+
+class PioneerSim {
+ public:
+  PioneerSim(const Apartment& apartment, PioneerSimConfig config);
+
+  /// A command arrived at `now` [s, the sim's clock]. Lock-step commands (step_s > 0) step the
+  /// base and return the status to answer with; real-time ones return nothing.
+  std::optional<wire::PioneerStatus> apply(const wire::PioneerCommand& command, double now);
+  /// Real time: integrates up to `now` with the newest command (or a stop after silence).
+  void advance(double now);
+  /// The status to send now (numbered).
+  [[nodiscard]] wire::PioneerStatus status(std::uint64_t time_us);
+
+  [[nodiscard]] const DiffDrive& base() const noexcept { return base_; }
+  [[nodiscard]] const wire::AlertDevice& device() const noexcept { return device_; }
+  [[nodiscard]] bool stopped_by_silence() const noexcept { return silent_; }
+  [[nodiscard]] std::uint64_t commands() const noexcept { return commands_; }
+
+ private:
+  void step(DriveCommand command, double dt);
+
+  PioneerSimConfig config_;
+  FloorPlan body_;
+  DiffDrive base_;
+  wire::AlertDevice device_;
+  DriveCommand wanted_;
+  double now_ = 0;
+  double last_command_ = 0;
+  bool silent_ = false;
+  std::uint64_t commands_ = 0;
+  std::uint64_t last_seq_ = 0;
+  std::uint64_t status_seq_ = 0;
+};
+
+}  // namespace ethoarena::homecare
