@@ -53,9 +53,9 @@ RunOptions checked_options(RunOptions options) {
                 fmt::format("--days must be 1..{}, not {}", kMaxDays, options.days));
   }
   if (!(options.duration_s >= 0 && options.duration_s <= options.days * kDay)) {
-    throw Error(ErrorCategory::kUsage,
-                fmt::format("--duration must be in (0, {}] s (the days asked for)",
-                            options.days * kDay));
+    throw Error(
+        ErrorCategory::kUsage,
+        fmt::format("--duration must be in (0, {}] s (the days asked for)", options.days * kDay));
   }
   if (!(options.dt > 0 && options.dt <= 1)) {
     throw Error(ErrorCategory::kUsage, "the tick must be in (0, 1] s");

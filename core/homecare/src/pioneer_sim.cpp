@@ -22,8 +22,8 @@ std::optional<wire::PioneerStatus> PioneerSim::apply(const wire::PioneerCommand&
   last_seq_ = command.seq;
   device_ = command.device;
   const DriveCommand drive = command.stop ? DriveCommand{} : DriveCommand{command.v, command.w};
-  if (command.step_s > 0) {
-    step(drive, command.step_s);
+  if (config_.lockstep) {
+    if (command.step_s > 0) step(drive, command.step_s);
     now_ = now;
     last_command_ = now;
     silent_ = false;
@@ -37,6 +37,7 @@ std::optional<wire::PioneerStatus> PioneerSim::apply(const wire::PioneerCommand&
 }
 
 void PioneerSim::advance(double now) {
+  if (config_.lockstep) return;
   while (now_ < now) {
     const double dt = std::min(kMaxStep, now - now_);
     if (!silent_ && now_ + dt - last_command_ > config_.silence_s) {

@@ -114,13 +114,14 @@ std::string report_json(const RunResult& r) {
         {"mean_detection_latency_s", ms(s.detected ? s.sum / s.detected : 0)},
         {"max_detection_latency_s", ms(s.worst)}};
   }
-  j["summary"] = {{"by_kind", summary},
-                  {"missed", r.missed},
-                  {"false_alerts", r.false_alerts},
-                  {"false_alerts_per_day", ms(static_cast<double>(r.false_alerts) / simulated_days(r))},
-                  {"delivered", delivered},
-                  {"mean_delivery_latency_s", ms(delivered ? delivery_sum / delivered : 0)},
-                  {"max_delivery_latency_s", ms(delivery_worst)}};
+  j["summary"] = {
+      {"by_kind", summary},
+      {"missed", r.missed},
+      {"false_alerts", r.false_alerts},
+      {"false_alerts_per_day", ms(static_cast<double>(r.false_alerts) / simulated_days(r))},
+      {"delivered", delivered},
+      {"mean_delivery_latency_s", ms(delivered ? delivery_sum / delivered : 0)},
+      {"max_delivery_latency_s", ms(delivery_worst)}};
   const auto& p = r.positioning;
   j["positioning"] = {{"frames", p.frames},
                       {"fixes", p.fixes},

@@ -147,7 +147,9 @@ struct RunSchedule {
   long long trace_every = 1;  ///< a timeline row every this many steps …
   long long trace_until = 0;  ///< … up to this step (day 1)
   [[nodiscard]] bool frame_due(long long k) const { return k % frame_every == 0; }
-  [[nodiscard]] bool trace_due(long long k) const { return k <= trace_until && k % trace_every == 0; }
+  [[nodiscard]] bool trace_due(long long k) const {
+    return k <= trace_until && k % trace_every == 0;
+  }
 };
 [[nodiscard]] RunSchedule run_schedule(const RunOptions& options);
 

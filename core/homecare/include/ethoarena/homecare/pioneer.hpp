@@ -26,7 +26,9 @@ struct PioneerLimits {
 
 /// The radius the base collides with (its bumpers): a little less than the circumscribed one,
 /// which the path planning keeps clear.
-[[nodiscard]] inline double bumper_radius(const PioneerLimits& l) { return l.radius - 0.04; }
+[[nodiscard]] inline double bumper_radius(const PioneerLimits& l) {
+  return l.radius - 0.04;
+}
 
 struct Pose2 {
   double x = 0, y = 0, theta = 0;

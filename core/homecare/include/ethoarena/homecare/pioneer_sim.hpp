@@ -5,9 +5,10 @@
 /// furniture stop it: a bumper), carrying the alert device (ears, LED, voice), driven by
 /// PioneerCommand packets (idl/wire/pioneer.proto).
 ///
-/// Two ways to be driven:
-///  - lock-step: a command with step_s > 0 steps the base exactly that long with that command and
-///    is answered at once (the distributed run steps it once per tick, as the in-process run does);
+/// Two ways to be driven (PioneerSimConfig::lockstep):
+///  - lock-step: every command is answered at once with a status; one with step_s > 0 first steps
+///    the base exactly that long with that command (the distributed run steps it once per tick, as
+///    the in-process run does); wall time does not move it;
 ///  - real time: the newest command holds while advance() integrates wall time in 10 ms steps; when
 ///    no command came for `silence_s` the base is told to stop (speed 0, decelerating under its
 ///    limits) and the status says so, until the next command.
@@ -23,7 +24,8 @@
 namespace ethoarena::homecare {
 
 struct PioneerSimConfig {
-  Pose2 start;             ///< where the base starts (the scene's dock)
+  Pose2 start;  ///< where the base starts (the scene's dock)
+  bool lockstep = false;
   double silence_s = 0.5;  ///< real time: no command for this long → stop
   PioneerLimits limits;
 };
@@ -32,8 +34,8 @@ class PioneerSim {
  public:
   PioneerSim(const Apartment& apartment, PioneerSimConfig config);
 
-  /// A command arrived at `now` [s, the sim's clock]. Lock-step commands (step_s > 0) step the
-  /// base and return the status to answer with; real-time ones return nothing.
+  /// A command arrived at `now` [s, the sim's clock]. Lock-step: returns the status to answer
+  /// with; real time: nothing (statuses go out at their own period).
   std::optional<wire::PioneerStatus> apply(const wire::PioneerCommand& command, double now);
   /// Real time: integrates up to `now` with the newest command (or a stop after silence).
   void advance(double now);

@@ -19,8 +19,8 @@
 namespace ethoarena::homecare {
 
 struct UltrasonicIntakeStats {
-  std::uint64_t received = 0;  ///< datagrams offered (refused sources included)
-  std::uint64_t accepted = 0;  ///< frames handed on
+  std::uint64_t received = 0;   ///< datagrams offered (refused sources included)
+  std::uint64_t accepted = 0;   ///< frames handed on
   std::uint64_t malformed = 0;  ///< every decode failure (the kinds below add up to it)
   std::uint64_t truncated = 0;
   std::uint64_t oversized = 0;

@@ -66,8 +66,8 @@ struct Decoded {
 };
 
 /// The four magic bytes of each link.
-inline constexpr std::uint32_t kVisionMagic = 0x49564145;  // "EAVI" read little endian
-inline constexpr std::uint32_t kRobotMagic = 0x42524145;   // "EARB" read little endian
+inline constexpr std::uint32_t kVisionMagic = 0x49564145;      // "EAVI" read little endian
+inline constexpr std::uint32_t kRobotMagic = 0x42524145;       // "EARB" read little endian
 inline constexpr std::uint32_t kUltrasonicMagic = 0x53554145;  // "EAUS" read little endian
 inline constexpr std::uint32_t kPioneerMagic = 0x44504145;     // "EAPD" read little endian
 
@@ -102,7 +102,8 @@ struct HeaderCheck {
     std::span<const std::byte> packet) noexcept;
 [[nodiscard]] Decoded<RobotStatus> decode_robot_status(std::span<const std::byte> packet) noexcept;
 /// An ultrasonic frame: at most kMaxUltrasonicReadings readings, beacon indices below 65536.
-[[nodiscard]] Decoded<UltrasonicFrame> decode_ultrasonic(std::span<const std::byte> packet) noexcept;
+[[nodiscard]] Decoded<UltrasonicFrame> decode_ultrasonic(
+    std::span<const std::byte> packet) noexcept;
 /// Pioneer packets: finite numbers, step_s in [0, 1], LED 0..4, speech at most kMaxSpeech bytes.
 [[nodiscard]] Decoded<PioneerCommand> decode_pioneer_command(
     std::span<const std::byte> packet) noexcept;

@@ -1,0 +1,109 @@
+#include "ethoarena/homecare_dds/convert.hpp"
+
+#include "ethoarena/runtime/runtime_types.hpp"
+
+namespace ethoarena::homecare_dds {
+
+using runtime::copy_bounded;
+
+Alert to_idl(const homecare::Alert& a) {
+  Alert out{};
+  out.id = a.id;
+  out.raised = a.raised;
+  out.time = a.time;
+  out.level = static_cast<std::uint8_t>(a.level);
+  out.reason = static_cast<std::uint8_t>(a.reason);
+  copy_bounded(out.room, a.room);
+  copy_bounded(out.zone, a.zone);
+  out.x = a.where.x();
+  out.y = a.where.y();
+  out.acknowledged = a.acknowledged;
+  copy_bounded(out.text, a.id == 0 ? std::string() : a.text());
+  return out;
+}
+
+homecare::Alert from_idl(const Alert& a) {
+  homecare::Alert out;
+  out.id = a.id;
+  out.raised = a.raised;
+  out.time = a.time;
+  out.level = static_cast<homecare::AlertLevel>(std::min<std::uint8_t>(a.level, 3));
+  out.reason = static_cast<homecare::AlertReason>(std::min<std::uint8_t>(a.reason, 2));
+  out.room = std::string(view(a.room));
+  out.zone = std::string(view(a.zone));
+  out.where = {a.x, a.y};
+  out.acknowledged = a.acknowledged;
+  return out;
+}
+
+TagFix to_idl(const homecare::Fix& f, std::uint32_t tag) {
+  TagFix out{};
+  out.tag = tag;
+  out.time = f.time;
+  out.x = f.position.x();
+  out.y = f.position.y();
+  out.z = f.position.z();
+  out.used = static_cast<std::uint8_t>(std::clamp(f.used, 0, 255));
+  out.rms = f.rms;
+  return out;
+}
+
+homecare::Fix from_idl(const TagFix& f) {
+  return {.time = f.time, .position = {f.x, f.y, f.z}, .used = f.used, .rms = f.rms};
+}
+
+DeviceCommand to_idl(const homecare::AlertDeviceState& d) {
+  DeviceCommand out{};
+  out.left_ear_deg = d.left_ear_deg;
+  out.right_ear_deg = d.right_ear_deg;
+  out.led = static_cast<std::uint8_t>(d.led);
+  out.led_on = d.led_on;
+  copy_bounded(out.speech, d.speech);
+  return out;
+}
+
+wire::AlertDevice to_wire(const DeviceCommand& d) {
+  return {.left_ear_deg = d.left_ear_deg,
+          .right_ear_deg = d.right_ear_deg,
+          .led = std::min<std::uint32_t>(d.led, 4),
+          .led_on = d.led_on,
+          .speech = std::string(view(d.speech))};
+}
+
+IncidentRecord to_idl(const homecare::IncidentRecord& r) {
+  IncidentRecord out{};
+  out.kind = static_cast<std::uint8_t>(r.spec.kind);
+  out.scheduled = r.spec.time;
+  copy_bounded(out.target, r.spec.target);
+  out.duration = r.spec.duration;
+  out.start = r.start;
+  out.end = r.end;
+  out.helped = r.helped;
+  copy_bounded(out.room, r.room);
+  copy_bounded(out.zone, r.zone);
+  out.x = r.at.x();
+  out.y = r.at.y();
+  return out;
+}
+
+homecare::IncidentRecord from_idl(const IncidentRecord& r) {
+  homecare::IncidentRecord out;
+  out.spec.kind =
+      static_cast<homecare::IncidentKind>(std::min<int>(r.kind, homecare::kIncidentKinds - 1));
+  out.spec.time = r.scheduled;
+  out.spec.target = std::string(view(r.target));
+  out.spec.duration = r.duration;
+  out.start = r.start;
+  out.end = r.end;
+  out.helped = r.helped;
+  out.room = std::string(view(r.room));
+  out.zone = std::string(view(r.zone));
+  out.at = {r.x, r.y};
+  return out;
+}
+
+homecare::Pose2 pose_of(const RobotState& r) {
+  return {r.x, r.y, r.theta};
+}
+
+}  // namespace ethoarena::homecare_dds
