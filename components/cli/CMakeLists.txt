@@ -1,10 +1,11 @@
 # The `ethoarena` CLI process: main.cpp and one <area>_commands.cpp per area registering its verbs.
 # ethoarena_cli_sst is the distributed SST run (`sst run`): a launch of deploy/launch/sst.yaml with
-# the SST's variables filled in; tests drive it directly.
-add_library(ethoarena_cli_sst STATIC src/sst_distributed.cpp src/sst_bench.cpp)
+# the SST's variables filled in, and `homecare run --distributed` (deploy/launch/homecare.yaml);
+# tests drive them directly.
+add_library(ethoarena_cli_sst STATIC src/sst_distributed.cpp src/sst_bench.cpp src/homecare_distributed.cpp)
 target_include_directories(ethoarena_cli_sst PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ethoarena_cli_sst PUBLIC ethoarena_common ethoarena_runtime ethoarena_launch ethoarena_sst
-  PRIVATE ethoarena_interfaces yaml-cpp fmt::fmt)
+  ethoarena_homecare PRIVATE ethoarena_interfaces yaml-cpp fmt::fmt)
 target_compile_definitions(ethoarena_cli_sst PRIVATE ETHOARENA_LAUNCH_DIR="${CMAKE_SOURCE_DIR}/deploy/launch")
 
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_commands.cpp)

@@ -1,5 +1,7 @@
 // `ethoarena homecare run`: the home-care monitoring system (core/homecare) in process, faster
-// than real time. The run and the report live in core/homecare; this file maps the command line.
+// than real time, or with --distributed as separate processes in lock-step (deploy/launch/
+// homecare.yaml, homecare_distributed.hpp). The run and the report live in core/homecare; this
+// file maps the command line.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -8,6 +10,8 @@
 #include <vector>
 
 #include "cli_context.hpp"
+#include "ethoarena/cli/homecare_distributed.hpp"
+#include "ethoarena/cli/sst_distributed.hpp"
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/homecare/incident.hpp"
 #include "ethoarena/homecare/monitoring_run.hpp"
@@ -23,6 +27,9 @@ void add_homecare_commands(CLI::App& app, Context& context) {
     std::string scene, model, out;
     std::uint64_t seed = 1;
     int days = 1;
+    double duration = 0;
+    bool distributed = false;
+    int domain = -1;
     std::vector<std::string> incidents;
     bool no_script = false;
     std::vector<std::string> failed;
@@ -30,14 +37,23 @@ void add_homecare_commands(CLI::App& app, Context& context) {
     bool force = false;
   };
   auto args = std::make_shared<Args>();
-  auto* run =
-      hc->add_subcommand("run", "Run N simulated days in process and write a report directory");
+  auto* run = hc->add_subcommand(
+      "run", "Run N simulated days (in process, or --distributed) and write a report directory");
   run->add_option("--scene", args->scene, "Scene file (default: <scenes>/homecare/apartment.home)");
   run->add_option("--model", args->model,
                   "Robot model file (default: <scenes>/homecare/robot.model)");
   run->add_option("--days", args->days, "Simulated days")
       ->capture_default_str()
       ->check(CLI::Range(1, homecare::kMaxDays));
+  run->add_option("--duration", args->duration,
+                  "Stop after this many simulated seconds (default: the whole days)")
+      ->check(CLI::Range(0.0, homecare::kMaxDays * 86400.0));
+  run->add_flag("--distributed", args->distributed,
+                "Run as separate processes in lock-step (deploy/launch/homecare.yaml); the same "
+                "report as in process");
+  run->add_option("--domain", args->domain,
+                  "Distributed: DDS domain id (default: $ETHOARENA_DOMAIN, else a private one)")
+      ->check(CLI::Range(0, 232));
   run->add_option("--seed", args->seed, "Random seed (same seed = same run)")
       ->capture_default_str();
   run->add_option("--incident", args->incidents,
@@ -58,11 +74,30 @@ void add_homecare_commands(CLI::App& app, Context& context) {
     o.model_file = args->model;
     o.seed = args->seed;
     o.days = args->days;
+    o.duration_s = args->duration;
     o.scripted = !args->no_script;
     for (const auto& s : args->incidents)
       o.incidents.push_back(homecare::parse_incident(s));
     o.ultrasonic.failed = args->failed;
     if (args->outliers >= 0) o.ultrasonic.outlier = args->outliers;
+    if (args->distributed) {
+      // Bad options fail here, before any process starts (as in process).
+      (void)homecare::prepare_run(homecare::checked_options(o));
+      const int domain = sst_run_domain(args->domain);
+      if (!context.quiet())
+        std::fprintf(stderr, "homecare: distributed lock-step run on DDS domain %d\n", domain);
+      const auto r = run_distributed_homecare({.run = o,
+                                               .out = args->out,
+                                               .force = args->force,
+                                               .domain = domain,
+                                               .quiet = context.quiet(),
+                                               .verbose = context.verbose()});
+      if (r.report && !context.quiet())
+        std::printf("wrote %s (report.json, report.txt, *.svg, timeline.csv, logs/) in %.1f s\n",
+                    args->out.c_str(), r.wall_s);
+      context.exit_code = r.exit_code;
+      return;
+    }
     homecare::MonitoringRun runner(std::move(o));
     const homecare::RunResult result = runner.run();
     homecare::write_report(result, args->out, policy);
