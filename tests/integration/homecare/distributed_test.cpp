@@ -2,14 +2,13 @@
 // caregiver, brain, ultrasonic simulator → UDP → adapter, Pioneer bridge ↔ UDP ↔ robot simulator)
 // on real DDS in lock-step. The reference is the in-process run (`ethoarena homecare run`), whose
 // report the distributed one must reproduce byte for byte.
-#include "ethoarena/cli/homecare_distributed.hpp"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "ethoarena/cli/homecare_distributed.hpp"
 #include "ethoarena/homecare/incident.hpp"
 #include "ethoarena/homecare/report.hpp"
 
@@ -61,8 +60,8 @@ TEST(DistributedHomecare, LockstepRunGivesTheInProcessReport) {
   EXPECT_TRUE(result.report);
   const std::string report = read_file(dir / "distributed" / "report.json");
   EXPECT_EQ(report, read_file(dir / "inprocess" / "report.json"));
-  for (const char* f : {"report.txt", "timeline.csv", "day1.svg", "plan.svg", "latency.svg",
-                        "positioning.svg"}) {
+  for (const char* f :
+       {"report.txt", "timeline.csv", "day1.svg", "plan.svg", "latency.svg", "positioning.svg"}) {
     EXPECT_EQ(read_file(dir / "distributed" / f), read_file(dir / "inprocess" / f)) << f;
   }
   // Not an empty equality: the fall was detected and delivered, the beacons gave fixes.

@@ -1,8 +1,8 @@
 # The home-care monitoring system as processes (docs/homecare.md, "Distributed"): the classes are the
-# library ethoarena_homecare_parts, which tests/unit/homecare_parts drives directly; each apps/*.cpp
+# library ethoarena_homecare_parts, which the tests drive directly (tests/unit/ispace,
+# tests/integration/homecare); each apps/*.cpp
 # only runs one of them as a process.
 add_library(ethoarena_homecare_parts STATIC
-  src/convert.cpp
   src/run_parameters.cpp
   src/step_part.cpp
   src/resident_part.cpp
@@ -14,7 +14,7 @@ add_library(ethoarena_homecare_parts STATIC
   src/pioneer_sim_part.cpp
   src/monitor_part.cpp)
 target_include_directories(ethoarena_homecare_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ethoarena_homecare_parts PUBLIC ethoarena_homecare ethoarena_idl_homecare
+target_link_libraries(ethoarena_homecare_parts PUBLIC ethoarena_homecare ethoarena_interfaces
   ethoarena_runtime ethoarena_ispace_io ethoarena_wire PRIVATE fmt::fmt)
 foreach(app monitor:ethoarena-homecare-monitor resident:ethoarena-homecare-resident
     caregiver:ethoarena-homecare-caregiver brain:ethoarena-homecare-brain

@@ -1,5 +1,4 @@
 #include "ethoarena/homecare_dds/convert.hpp"
-
 #include "ethoarena/runtime/runtime_types.hpp"
 
 namespace ethoarena::homecare_dds {

@@ -79,9 +79,12 @@ void UltrasonicAdapterPart::drain(const runtime::ComponentContext& ctx,
 
 void UltrasonicAdapterPart::on_view(runtime::ComponentContext& ctx,
                                     const homecare_dds::TickView& view) {
-  if (view.phase != homecare_dds::kPhaseStep) return;
-  std::optional<homecare::Fix> fix;
+  if (view.phase == homecare_dds::kPhaseInitial) return;
+  // Every datagram sent before this tick is counted in it (the final tick too: the last step's
+  // frame, which no step trilaterates).
   drain(ctx, pending_);
+  if (view.phase == homecare_dds::kPhaseFinal) return;
+  std::optional<homecare::Fix> fix;
   if (view.frame_step != 0) {
     const double time = time_of(view.frame_step);
     // The simulator stamped the frame with this step's time, rounded to µs (to_wire).
