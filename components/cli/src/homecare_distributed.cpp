@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 
 #include "ethoarena/cli/sst_distributed.hpp"
@@ -127,19 +126,9 @@ DistributedHomecareResult run_distributed_homecare(const DistributedHomecareOpti
   fs::remove_all(out / "logs");
   fs::rename(logs, out / "logs");
   if (!result.report) {
-    if (r.start_error_code != 0) {
-      result.exit_code = r.start_error_code;
-      result.failures.push_back(fmt::format("'{}' failed at start: {}", r.failed,
-                                            r.start_error.empty() ? r.reason : r.start_error));
-    } else if (r.signal != 0) {
-      result.exit_code = 128 + r.signal;
-      result.failures.push_back(
-          fmt::format("stopped by {} before the end: no report", ::strsignal(r.signal)));
-    } else {
-      if (result.exit_code == exit_code::kOk) result.exit_code = exit_code::kSoftware;
-      result.failures.push_back(fmt::format("no report was written to {} (logs in {})",
-                                            out.string(), (out / "logs").string()));
-    }
+    const LaunchFailure failure = failed_launch(r, result.exit_code, out, out / "logs");
+    result.exit_code = failure.exit_code;
+    result.failures.push_back(failure.message);
     std::fprintf(stderr, "homecare: %s\n", result.failures.back().c_str());
   }
   return result;

@@ -198,26 +198,30 @@ DistributedSstResult SstLaunch::wait(std::chrono::seconds time_limit) {
     fs::remove_all(out / "logs");
     fs::rename(log_dir_, out / "logs");
     log_dir_ = out / "logs";
-    if (r.start_error_code != 0) {
-      // A component failed at start (e.g. its model file does not parse): its own error line and
-      // exit code are the run's, as they would be in process.
-      result.exit_code = r.start_error_code;
-      result.failures.push_back(fmt::format("'{}' failed at start: {}", r.failed,
-                                            r.start_error.empty() ? r.reason : r.start_error));
-    } else if (r.signal != 0) {
-      // Interrupted (Ctrl-C): the shell's convention, 128 + the signal.
-      result.exit_code = 128 + r.signal;
-      result.failures.push_back(fmt::format("stopped by {} before the end: no report (logs in {})",
-                                            ::strsignal(r.signal), log_dir_.string()));
-    } else {
-      if (result.exit_code == exit_code::kOk) result.exit_code = exit_code::kSoftware;
-      result.failures.push_back(
-          fmt::format("no report was written to {} (logs in {})", out.string(), log_dir_.string()));
-    }
+    const LaunchFailure failure = failed_launch(r, result.exit_code, out, log_dir_);
+    result.exit_code = failure.exit_code;
+    result.failures.push_back(failure.message);
     // An error: printed also with -q (which keeps only results and errors).
     std::fprintf(stderr, "sst: %s\n", result.failures.back().c_str());
   }
   return result;
+}
+
+LaunchFailure failed_launch(const launch::LaunchResult& r, int code, const fs::path& out,
+                            const fs::path& logs) {
+  if (r.start_error_code != 0) {
+    // A component failed at start (e.g. its model file does not parse): its own error line and
+    // exit code are the run's, as they would be in process.
+    return {r.start_error_code, fmt::format("'{}' failed at start: {}", r.failed,
+                                            r.start_error.empty() ? r.reason : r.start_error)};
+  }
+  if (r.signal != 0) {
+    // Interrupted (Ctrl-C): the shell's convention, 128 + the signal.
+    return {128 + r.signal, fmt::format("stopped by {} before the end: no report (logs in {})",
+                                        ::strsignal(r.signal), logs.string())};
+  }
+  return {code == exit_code::kOk ? exit_code::kSoftware : code,
+          fmt::format("no report was written to {} (logs in {})", out.string(), logs.string())};
 }
 
 DistributedSstResult run_distributed_sst(const DistributedSstOptions& options) {

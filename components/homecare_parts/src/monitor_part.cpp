@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <sstream>
-
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/homecare/brain.hpp"
 #include "ethoarena/homecare/report.hpp"
@@ -51,15 +49,6 @@ class Inbox {
   std::string part_;
   std::map<std::uint64_t, Sample<T>> stash_;
 };
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 }  // namespace
 
@@ -125,7 +114,7 @@ void MonitorPart::on_configure(runtime::ComponentContext& ctx) {
   out_ = p.get_string("out");
   force_ = p.get_bool("force");
   if (!out_.empty()) check_output_dir(out_, OutputPolicy{.verb = "homecare run", .force = force_});
-  participants_ = split(p.get_string("participants"));
+  participants_ = comma_list(p.get_string("participants"));
   start_timeout_ = std::chrono::seconds(p.get_int("start_timeout"));
   step_timeout_ = std::chrono::seconds(p.get_int("step_timeout"));
   topics_ = std::make_unique<Topics>(ctx.participant());

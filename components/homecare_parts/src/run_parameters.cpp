@@ -5,9 +5,7 @@
 #include "ethoarena/homecare/incident.hpp"
 
 namespace ethoarena::homecare_parts {
-namespace {
-
-std::vector<std::string> split(const std::string& text) {
+std::vector<std::string> comma_list(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream in(text);
   std::string item;
@@ -15,8 +13,6 @@ std::vector<std::string> split(const std::string& text) {
     if (!item.empty()) out.push_back(item);
   return out;
 }
-
-}  // namespace
 
 void declare_run_parameters(runtime::Parameters& p) {
   p.declare("seed", 1, "random seed (as `ethoarena homecare run --seed`)");
@@ -37,10 +33,10 @@ homecare::RunOptions run_options(const runtime::Parameters& p) {
   o.duration_s = p.get_double("duration");
   o.scene_file = p.get_string("scene");
   o.model_file = p.get_string("model");
-  for (const auto& s : split(p.get_string("incidents")))
+  for (const auto& s : comma_list(p.get_string("incidents")))
     o.incidents.push_back(homecare::parse_incident(s));
   o.scripted = p.get_bool("scripted");
-  o.ultrasonic.failed = split(p.get_string("fail_beacons"));
+  o.ultrasonic.failed = comma_list(p.get_string("fail_beacons"));
   if (const double outliers = p.get_double("outliers"); outliers >= 0) {
     if (outliers > 0.5) throw Error(ErrorCategory::kUsage, "outliers must be in [0, 0.5]");
     o.ultrasonic.outlier = outliers;

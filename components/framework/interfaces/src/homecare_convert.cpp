@@ -3,6 +3,7 @@
 
 namespace ethoarena::homecare_dds {
 
+using runtime::bounded_view;
 using runtime::copy_bounded;
 
 Alert to_idl(const homecare::Alert& a) {
@@ -28,8 +29,8 @@ homecare::Alert from_idl(const Alert& a) {
   out.time = a.time;
   out.level = static_cast<homecare::AlertLevel>(std::min<std::uint8_t>(a.level, 3));
   out.reason = static_cast<homecare::AlertReason>(std::min<std::uint8_t>(a.reason, 2));
-  out.room = std::string(view(a.room));
-  out.zone = std::string(view(a.zone));
+  out.room = std::string(bounded_view(a.room));
+  out.zone = std::string(bounded_view(a.zone));
   out.where = {a.x, a.y};
   out.acknowledged = a.acknowledged;
   return out;
@@ -66,7 +67,7 @@ wire::AlertDevice to_wire(const DeviceCommand& d) {
           .right_ear_deg = d.right_ear_deg,
           .led = std::min<std::uint32_t>(d.led, 4),
           .led_on = d.led_on,
-          .speech = std::string(view(d.speech))};
+          .speech = std::string(bounded_view(d.speech))};
 }
 
 IncidentRecord to_idl(const homecare::IncidentRecord& r) {
@@ -90,13 +91,13 @@ homecare::IncidentRecord from_idl(const IncidentRecord& r) {
   out.spec.kind =
       static_cast<homecare::IncidentKind>(std::min<int>(r.kind, homecare::kIncidentKinds - 1));
   out.spec.time = r.scheduled;
-  out.spec.target = std::string(view(r.target));
+  out.spec.target = std::string(bounded_view(r.target));
   out.spec.duration = r.duration;
   out.start = r.start;
   out.end = r.end;
   out.helped = r.helped;
-  out.room = std::string(view(r.room));
-  out.zone = std::string(view(r.zone));
+  out.room = std::string(bounded_view(r.room));
+  out.zone = std::string(bounded_view(r.zone));
   out.at = {r.x, r.y};
   return out;
 }

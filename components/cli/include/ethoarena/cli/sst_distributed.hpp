@@ -68,6 +68,17 @@ struct DistributedSstResult {
 [[nodiscard]] std::map<std::string, std::string> sst_launch_variables(
     const DistributedSstOptions& options, const std::filesystem::path& frames_dir);
 
+/// Why a launch that wrote no report failed, and its exit code: a component that failed at start
+/// gives its own exit code and error line; a signal N gives 128 + N; otherwise `code` (70 when it
+/// was 0). Shared by the distributed SST and home-care runs.
+struct LaunchFailure {
+  int exit_code = 0;
+  std::string message;
+};
+[[nodiscard]] LaunchFailure failed_launch(const launch::LaunchResult& result, int code,
+                                          const std::filesystem::path& out,
+                                          const std::filesystem::path& logs);
+
 /// One distributed run. The constructor parses and validates the launch file (binaries,
 /// parameters: Error naming file:line:col) before anything starts; tests act on the running
 /// components through launcher().

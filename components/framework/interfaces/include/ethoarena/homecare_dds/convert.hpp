@@ -6,7 +6,6 @@
 /// one.
 
 #include <optional>
-#include <string_view>
 
 #include "ethoarena/homecare/alert.hpp"
 #include "ethoarena/homecare/alert_device.hpp"
@@ -17,15 +16,6 @@
 #include "ethoarena/wire/messages.hpp"
 
 namespace ethoarena::homecare_dds {
-
-/// A bounded C string field as a string_view.
-template <std::size_t N>
-[[nodiscard]] std::string_view view(const char (&field)[N]) noexcept {
-  std::size_t n = 0;
-  while (n < N && field[n] != '\0')
-    ++n;
-  return {field, n};
-}
 
 [[nodiscard]] Alert to_idl(const homecare::Alert& a);
 [[nodiscard]] homecare::Alert from_idl(const Alert& a);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ethoarena/runtime/qos.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/topic.hpp"
 #include "ethoarena/runtime/type_registry.hpp"
 #include "sst.h"  // idlc output
@@ -80,10 +81,7 @@ void add_sst_types(runtime::TypeRegistry& registry);
 /// A C string field as a string_view (bounded strings are char arrays).
 template <std::size_t N>
 [[nodiscard]] std::string_view view(const char (&field)[N]) noexcept {
-  std::size_t n = 0;
-  while (n < N && field[n] != '\0')
-    ++n;
-  return {field, n};
+  return runtime::bounded_view(field);
 }
 
 }  // namespace ethoarena::sst_dds

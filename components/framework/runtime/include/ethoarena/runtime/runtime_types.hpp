@@ -32,6 +32,15 @@ void copy_bounded(char (&field)[N], std::string_view text) noexcept {
   field[n] = '\0';
 }
 
+/// A bounded IDL string field (char[N]) as a string_view: up to its terminator or its end.
+template <std::size_t N>
+[[nodiscard]] std::string_view bounded_view(const char (&field)[N]) noexcept {
+  std::size_t n = 0;
+  while (n < N && field[n] != '\0')
+    ++n;
+  return {field, n};
+}
+
 }  // namespace ethoarena::runtime
 
 ETHOARENA_TOPIC_TYPE(ethoarena_runtime_Heartbeat);
