@@ -55,7 +55,7 @@ RunOptions checked_options(RunOptions options) {
   if (!(options.duration_s >= 0 && options.duration_s <= options.days * kDay)) {
     throw Error(
         ErrorCategory::kUsage,
-        fmt::format("--duration must be in (0, {}] s (the days asked for)", options.days * kDay));
+        fmt::format("--duration must be in [0, {}] s (0: the whole days)", options.days * kDay));
   }
   if (!(options.dt > 0 && options.dt <= 1)) {
     throw Error(ErrorCategory::kUsage, "the tick must be in (0, 1] s");
