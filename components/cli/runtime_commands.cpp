@@ -11,17 +11,19 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_context.hpp"
 #include "ethoarena/common/error.hpp"
-#include "ethoarena/demo_dds/topics.hpp"
-#include "ethoarena/ispace_dds/topics.hpp"
+#include "ethoarena/interfaces/known_types.hpp"
+#include "ethoarena/recording/recordable.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/introspection.hpp"
+#include "ethoarena/runtime/serialized_writer.hpp"
 #include "ethoarena/runtime/signals.hpp"
+#include "ethoarena/runtime/untyped_topic.hpp"
 #include "ethoarena/runtime/type_registry.hpp"
-#include "ethoarena/sst_dds/topics.hpp"
 
 namespace ethoarena::cli {
 namespace {
@@ -48,16 +50,7 @@ nanoseconds to_ns(double s) {
   return duration_cast<nanoseconds>(duration<double>(s));
 }
 
-/// Every type echo can print as JSON: the runtime's, the SST's (world, poses, dog, devices,
-/// observer), the Intelligent Space's (vision stats, robot status, tracked bodies) and the latency
-/// tool's (ping, demo state).
-rt::TypeRegistry known_types() {
-  rt::TypeRegistry registry = rt::with_runtime_types();
-  sst_dds::add_sst_types(registry);
-  ispace_dds::add_ispace_types(registry);
-  demo_dds::add_demo_types(registry);
-  return registry;
-}
+using interfaces::known_types;
 
 rt::Participant make_participant(const DdsOptions& o) {
   return rt::Participant(rt::DomainOptions{.domain_id = o.domain});
@@ -207,6 +200,127 @@ int topic_echo(const std::string& topic, const DdsOptions& o, long count, double
     std::fprintf(stderr, "echo: %ld of %ld samples within %.1f s\n", printed, count, duration_s);
     return exit_code::kFailure;
   }
+  return exit_code::kOk;
+}
+
+struct PubOptions {
+  std::string type;
+  double rate_hz = 1.0;
+  long times = 1;
+  double wait_matched_s = 5.0;
+  double linger_s = 5.0;
+};
+
+// The topic's contract (type and QoS) from the topic tables, or for a topic they do not list the
+// registered `--type` and a QoS to be copied from a reader of it (nullopt: not known yet).
+struct PubTarget {
+  const rt::RegisteredType* type = nullptr;
+  std::optional<rt::QosSpec> qos;
+};
+
+PubTarget pub_target(const std::string& topic, const std::string& type_name,
+                     const rt::TypeRegistry& registry) {
+  const auto type_list = [&] { return fmt::format("{}", fmt::join(registry.names(), ", ")); };
+  PubTarget t;
+  for (const auto& entry : recording::recordable_topic_table()) {
+    if (topic != entry.name) continue;
+    const std::string own = entry.descriptor->m_typename;
+    if (!type_name.empty() && type_name != own)
+      throw Error(ErrorCategory::kUsage,
+                  fmt::format("topic pub: topic '{}' has type {}, not {}", topic, own, type_name));
+    t.type = registry.find(own);
+    t.qos = entry.qos;
+    break;
+  }
+  if (t.qos && t.type == nullptr)
+    throw Error(ErrorCategory::kUsage,
+                fmt::format("topic pub: the type of '{}' has no JSON fields here", topic));
+  if (!t.qos) {
+    if (type_name.empty())
+      throw Error(ErrorCategory::kUsage,
+                  fmt::format("topic pub: '{}' is none of ethoarena's topics: name its type with "
+                              "--type (one of {})",
+                              topic, type_list()));
+    t.type = registry.find(type_name);
+    if (t.type == nullptr)
+      throw Error(ErrorCategory::kUsage, fmt::format("topic pub: unknown type '{}' (known: {})",
+                                                     type_name, type_list()));
+  }
+  return t;
+}
+
+// `topic pub TOPIC JSON`: the sample is checked before anything joins DDS; the writer has the
+// topic's QoS, waits (bounded) for a reader so that one sample is not lost, and for the readers'
+// acknowledgements before it goes.
+int topic_pub(const std::string& topic, const std::string& text, const PubOptions& p,
+              const DdsOptions& o, bool quiet) {
+  if (!std::isfinite(p.rate_hz) || p.rate_hz <= 0 || p.rate_hz > 10000)
+    throw Error(ErrorCategory::kUsage, "topic pub: --rate must be in (0, 10000] Hz");
+  if (p.times < 0) throw Error(ErrorCategory::kUsage, "topic pub: --times must be >= 0");
+  for (const double s : {p.wait_matched_s, p.linger_s}) {
+    if (!std::isfinite(s) || s < 0 || s > 3600)
+      throw Error(ErrorCategory::kUsage,
+                  "topic pub: --wait-matched and --linger must be in [0, 3600] seconds");
+  }
+  const rt::TypeRegistry registry = known_types();
+  PubTarget target = pub_target(topic, p.type, registry);
+  const std::string where = fmt::format("topic pub: {} sample", target.type->type_name);
+  const rt::DynamicSample sample = [&] {
+    const nlohmann::json j = rt::parse_bounded_json(text, where);
+    try {
+      return rt::sample_from_json(*target.type, j);
+    } catch (const Error& e) {
+      throw Error(e.category(), where + ": " + e.detail());
+    }
+  }();
+  const std::string shown = target.type->to_json(sample.get()).dump();
+
+  std::atomic<bool> stop{false};
+  rt::SignalWatcher signals{[&stop](int) { stop = true; }};
+  const rt::Participant participant = make_participant(o);
+  if (!target.qos) {
+    // Not one of ethoarena's topics: take the QoS of a reader already there (so it matches).
+    const auto seen = rt::discover_endpoints(
+        participant, to_ns(p.wait_matched_s), [&](const std::vector<rt::EndpointInfo>& es) {
+          return std::any_of(es.begin(), es.end(), [&](const rt::EndpointInfo& e) {
+            return e.topic == topic && !e.writer;
+          });
+        });
+    for (const auto& e : seen) {
+      if (e.topic == topic && !e.writer && !target.qos) target.qos = e.qos;
+    }
+    if (!target.qos) target.qos = rt::preset(rt::TopicKind::kState);
+  }
+  const rt::UntypedTopic dds_topic(participant, topic, *target.qos, *target.type->descriptor);
+  rt::Qos qos(*target.qos);
+  // Leaving does not dispose what was published (a state stays the last one written).
+  dds_qset_writer_data_lifecycle(qos.get(), false);
+  const rt::Entity writer(
+      rt::dds_check(dds_create_writer(participant.handle(), dds_topic.handle(), qos.get(), nullptr),
+                    "dds_create_writer(" + topic + ")"));
+  if (!rt::wait_for_readers(std::vector<dds_entity_t>{writer.get()}, to_ns(p.wait_matched_s)) &&
+      !quiet) {
+    std::fprintf(stderr, "topic pub: no reader of '%s' matched within %.1f s; publishing anyway\n",
+                 topic.c_str(), p.wait_matched_s);
+  }
+  const auto period = to_ns(1.0 / p.rate_hz);
+  auto next = steady_clock::now();
+  long sent = 0;
+  while (!stop && (p.times == 0 || sent < p.times)) {
+    rt::dds_check(dds_write(writer.get(), sample.get()), "dds_write(" + topic + ")");
+    ++sent;
+    if (!quiet) {
+      std::printf("publishing #%ld: %s\n", sent, shown.c_str());
+      std::fflush(stdout);
+    }
+    if (p.times != 0 && sent >= p.times) break;
+    next += period;
+    while (!stop && steady_clock::now() < next)
+      std::this_thread::sleep_for(std::min<nanoseconds>(next - steady_clock::now(), 50ms));
+  }
+  // Reliable readers acknowledge what was written; best-effort ones are not waited for.
+  if (dds_wait_for_acks(writer.get(), to_ns(p.linger_s).count()) == DDS_RETCODE_TIMEOUT && !quiet)
+    std::fprintf(stderr, "topic pub: not every reader acknowledged within %.1f s\n", p.linger_s);
   return exit_code::kOk;
 }
 
@@ -377,6 +491,36 @@ void add_runtime_commands(CLI::App& app, Context& context) {
     cmd->add_flag("--raw", *raw, "Print the serialized CDR (size + hex) even for known types");
     cmd->callback([=, &context] {
       context.exit_code = topic_echo(*name, *o, *count, *duration, *raw, context.quiet());
+    });
+  }
+  {
+    auto* cmd = topic->add_subcommand(
+        "pub", "Publish a sample given as JSON (the fields `topic echo` prints) on a topic");
+    auto o = std::make_shared<DdsOptions>();
+    auto p = std::make_shared<PubOptions>();
+    auto name = std::make_shared<std::string>();
+    auto text = std::make_shared<std::string>();
+    cmd->add_option("topic", *name, "Topic name")->required();
+    cmd->add_option("json", *text, "The sample as a JSON object (every field, as echo prints it)")
+        ->required();
+    cmd->add_option("--domain", o->domain, "DDS domain id (default: $ETHOARENA_DOMAIN, else 0)");
+    cmd->add_option("--type", p->type,
+                    "DDS type name (needed only for a topic that is not ethoarena's)");
+    cmd->add_option("-r,--rate", p->rate_hz, "Samples per second with --times > 1")
+        ->capture_default_str();
+    cmd->add_option("-t,--times", p->times, "Samples to publish (0 = until Ctrl-C)")
+        ->capture_default_str();
+    cmd->add_option("--wait-matched", p->wait_matched_s,
+                    "Seconds to wait for a reader before the first sample")
+        ->capture_default_str();
+    cmd->add_option("--linger", p->linger_s,
+                    "Seconds to wait for the readers' acknowledgements before leaving")
+        ->capture_default_str();
+    cmd->footer(
+        "Exit codes: 0 published, 2 usage (unknown topic or type, bad option), 65 a sample that "
+        "is no JSON or does not fit the type (the message names the field).");
+    cmd->callback([=, &context] {
+      context.exit_code = topic_pub(*name, *text, *p, *o, context.quiet());
     });
   }
   {

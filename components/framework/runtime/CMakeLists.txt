@@ -6,6 +6,7 @@ add_library(ethoarena_runtime STATIC
   src/dds_error.cpp
   src/heartbeat.cpp
   src/introspection.cpp
+  src/json_fields.cpp
   src/lifecycle.cpp
   src/liveness.cpp
   src/parameters.cpp

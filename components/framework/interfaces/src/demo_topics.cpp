@@ -3,13 +3,14 @@
 namespace ethoarena::demo_dds {
 
 void add_demo_types(runtime::TypeRegistry& registry) {
-  registry.add<Ping>([](const Ping& p) {
-    return nlohmann::json{
-        {"seq", p.seq}, {"sent_ns", p.sent_ns}, {"payload_bytes", p.payload._length}};
-  });
-  registry.add<DemoState>([](const DemoState& s) {
-    return nlohmann::json{{"id", s.id}, {"value", s.value}, {"source", s.source}};
-  });
+  registry.add(runtime::JsonFields<Ping>{}
+                   .value("seq", &Ping::seq)
+                   .value("sent_ns", &Ping::sent_ns)
+                   .byte_count("payload_bytes", &Ping::payload, std::uint32_t{16} << 20));
+  registry.add(runtime::JsonFields<DemoState>{}
+                   .value("id", &DemoState::id)
+                   .value("value", &DemoState::value)
+                   .value("source", &DemoState::source));
 }
 
 }  // namespace ethoarena::demo_dds

@@ -19,77 +19,73 @@ const std::vector<runtime::AnyTopicSpec>& all_topics() {
 }
 
 void add_ispace_types(runtime::TypeRegistry& registry) {
-  registry.add<VisionStats>([](const VisionStats& s) {
-    return nlohmann::json{{"component", s.component},
-                          {"received", s.received},
-                          {"published", s.published},
-                          {"dropped", s.dropped},
-                          {"stale", s.stale},
-                          {"out_of_order", s.out_of_order},
-                          {"seq_jumps", s.seq_jumps},
-                          {"resyncs", s.resyncs},
-                          {"refused_source", s.refused_source},
-                          {"malformed", s.malformed},
-                          {"truncated", s.truncated},
-                          {"oversized", s.oversized},
-                          {"wrong_magic", s.wrong_magic},
-                          {"wrong_version", s.wrong_version},
-                          {"kernel_drops", s.kernel_drops},
-                          {"unknown_tags", s.unknown_tags},
-                          {"low_confidence", s.low_confidence},
-                          {"last_seq", s.last_seq},
-                          {"last_capture_age_s", s.last_capture_age_s}};
-  });
-  registry.add<RobotState>([](const RobotState& r) {
-    return nlohmann::json{{"id", r.id},
-                          {"link_up", r.link_up},
-                          {"online", r.online},
-                          {"battery", r.battery},
-                          {"x", r.x},
-                          {"y", r.y},
-                          {"heading", r.heading},
-                          {"pose_source", r.pose_source},
-                          {"odom_x", r.odom_x},
-                          {"odom_y", r.odom_y},
-                          {"odom_heading", r.odom_heading},
-                          {"vx", r.vx},
-                          {"vy", r.vy},
-                          {"omega", r.omega},
-                          {"gripper", r.gripper},
-                          {"grip_phase", r.grip_phase},
-                          {"timed_out", r.timed_out},
-                          {"bad_commands", r.bad_commands},
-                          {"bad_poses", r.bad_poses},
-                          {"foreign_status", r.foreign_status},
-                          {"toy_x", r.toy_x},
-                          {"toy_y", r.toy_y},
-                          {"error_code", r.error_code},
-                          {"error_text", r.error_text},
-                          {"commands_sent", r.commands_sent},
-                          {"status_received", r.status_received},
-                          {"crc_errors", r.crc_errors},
-                          {"skipped_bytes", r.skipped_bytes},
-                          {"malformed", r.malformed},
-                          {"connects", r.connects},
-                          {"disconnects", r.disconnects}};
-  });
-  registry.add<TrackedBody>([](const TrackedBody& t) {
-    static constexpr const char* kStates[] = {"waiting", "fresh", "stale"};
-    return nlohmann::json{{"id", t.id},
-                          {"component", t.component},
-                          {"state", t.state < 3 ? kStates[t.state] : "?"},
-                          {"age_s", t.age_s},
-                          {"x", t.x},
-                          {"y", t.y},
-                          {"heading", t.heading},
-                          {"vx", t.vx},
-                          {"vy", t.vy},
-                          {"received", t.received},
-                          {"rejected", t.rejected},
-                          {"out_of_order", t.out_of_order},
-                          {"stale_events", t.stale_events},
-                          {"time", t.time}};
-  });
+  registry.add(runtime::JsonFields<VisionStats>{}
+                   .value("component", &VisionStats::component)
+                   .value("received", &VisionStats::received)
+                   .value("published", &VisionStats::published)
+                   .value("dropped", &VisionStats::dropped)
+                   .value("stale", &VisionStats::stale)
+                   .value("out_of_order", &VisionStats::out_of_order)
+                   .value("seq_jumps", &VisionStats::seq_jumps)
+                   .value("resyncs", &VisionStats::resyncs)
+                   .value("refused_source", &VisionStats::refused_source)
+                   .value("malformed", &VisionStats::malformed)
+                   .value("truncated", &VisionStats::truncated)
+                   .value("oversized", &VisionStats::oversized)
+                   .value("wrong_magic", &VisionStats::wrong_magic)
+                   .value("wrong_version", &VisionStats::wrong_version)
+                   .value("kernel_drops", &VisionStats::kernel_drops)
+                   .value("unknown_tags", &VisionStats::unknown_tags)
+                   .value("low_confidence", &VisionStats::low_confidence)
+                   .value("last_seq", &VisionStats::last_seq)
+                   .value("last_capture_age_s", &VisionStats::last_capture_age_s));
+  registry.add(runtime::JsonFields<RobotState>{}
+                   .value("id", &RobotState::id)
+                   .value("link_up", &RobotState::link_up)
+                   .value("online", &RobotState::online)
+                   .value("battery", &RobotState::battery)
+                   .value("x", &RobotState::x)
+                   .value("y", &RobotState::y)
+                   .value("heading", &RobotState::heading)
+                   .value("pose_source", &RobotState::pose_source)
+                   .value("odom_x", &RobotState::odom_x)
+                   .value("odom_y", &RobotState::odom_y)
+                   .value("odom_heading", &RobotState::odom_heading)
+                   .value("vx", &RobotState::vx)
+                   .value("vy", &RobotState::vy)
+                   .value("omega", &RobotState::omega)
+                   .value("gripper", &RobotState::gripper)
+                   .value("grip_phase", &RobotState::grip_phase)
+                   .value("timed_out", &RobotState::timed_out)
+                   .value("bad_commands", &RobotState::bad_commands)
+                   .value("bad_poses", &RobotState::bad_poses)
+                   .value("foreign_status", &RobotState::foreign_status)
+                   .value("toy_x", &RobotState::toy_x)
+                   .value("toy_y", &RobotState::toy_y)
+                   .value("error_code", &RobotState::error_code)
+                   .value("error_text", &RobotState::error_text)
+                   .value("commands_sent", &RobotState::commands_sent)
+                   .value("status_received", &RobotState::status_received)
+                   .value("crc_errors", &RobotState::crc_errors)
+                   .value("skipped_bytes", &RobotState::skipped_bytes)
+                   .value("malformed", &RobotState::malformed)
+                   .value("connects", &RobotState::connects)
+                   .value("disconnects", &RobotState::disconnects));
+  registry.add(runtime::JsonFields<TrackedBody>{}
+                   .value("id", &TrackedBody::id)
+                   .value("component", &TrackedBody::component)
+                   .names("state", &TrackedBody::state, {"waiting", "fresh", "stale"})
+                   .value("age_s", &TrackedBody::age_s)
+                   .value("x", &TrackedBody::x)
+                   .value("y", &TrackedBody::y)
+                   .value("heading", &TrackedBody::heading)
+                   .value("vx", &TrackedBody::vx)
+                   .value("vy", &TrackedBody::vy)
+                   .value("received", &TrackedBody::received)
+                   .value("rejected", &TrackedBody::rejected)
+                   .value("out_of_order", &TrackedBody::out_of_order)
+                   .value("stale_events", &TrackedBody::stale_events)
+                   .value("time", &TrackedBody::time));
 }
 
 }  // namespace ethoarena::ispace_dds

@@ -1,50 +1,103 @@
 #include "ethoarena/sst_dds/topics.hpp"
 
-#include <cstring>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 namespace ethoarena::sst_dds {
 namespace {
 
-using runtime::QosSpec;
+using runtime::JsonFields;
 
-nlohmann::json body_json(const ethoarena_sst_BodyState& b) {
-  return {{"x", b.x}, {"y", b.y}, {"vx", b.vx}, {"vy", b.vy}, {"heading", b.heading}};
+JsonFields<ethoarena_sst_BodyState> body_fields() {
+  using B = ethoarena_sst_BodyState;
+  return JsonFields<B>{}
+      .value("x", &B::x)
+      .value("y", &B::y)
+      .value("vx", &B::vx)
+      .value("vy", &B::vy)
+      .value("heading", &B::heading);
 }
 
-nlohmann::json human_json(const ethoarena_sst_HumanBody& h) {
-  return {{"body", body_json(h.body)},
-          {"role", h.role},
-          {"in_room", h.in_room},
-          {"sitting", h.sitting},
-          {"activity", h.activity}};
+JsonFields<ethoarena_sst_HumanBody> human_fields() {
+  using H = ethoarena_sst_HumanBody;
+  return JsonFields<H>{}
+      .nested("body", &H::body, body_fields())
+      .value("role", &H::role)
+      .value("in_room", &H::in_room)
+      .value("sitting", &H::sitting)
+      .value("activity", &H::activity);
 }
 
-nlohmann::json view_json(const ethoarena_sst_View& s) {
-  return {{"step", s.step},
-          {"time", s.time},
-          {"dog",
-           {{"body", body_json(s.dog.body)},
-            {"gaze", s.dog.gaze},
-            {"tail_rate", s.dog.tail_rate},
-            {"tail_length", s.dog.tail_length}}},
-          {"owner", human_json(s.owner)},
-          {"stranger", human_json(s.stranger)},
-          {"toy",
-           {{"x", s.toy.x},
-            {"y", s.toy.y},
-            {"vx", s.toy.vx},
-            {"vy", s.toy.vy},
-            {"holder", s.toy.holder},
-            {"last_thrower", s.toy.last_thrower}}}};
+JsonFields<View> view_fields() {
+  using D = ethoarena_sst_DogBody;
+  using Toy = ethoarena_sst_ToyBody;
+  return JsonFields<View>{}
+      .value("step", &View::step)
+      .value("time", &View::time)
+      .nested("dog", &View::dog,
+              JsonFields<D>{}
+                  .nested("body", &D::body, body_fields())
+                  .value("gaze", &D::gaze)
+                  .value("tail_rate", &D::tail_rate)
+                  .value("tail_length", &D::tail_length))
+      .nested("owner", &View::owner, human_fields())
+      .nested("stranger", &View::stranger, human_fields())
+      .nested("toy", &View::toy,
+              JsonFields<Toy>{}
+                  .value("x", &Toy::x)
+                  .value("y", &Toy::y)
+                  .value("vx", &Toy::vx)
+                  .value("vy", &Toy::vy)
+                  .value("holder", &Toy::holder)
+                  .value("last_thrower", &Toy::last_thrower));
 }
 
-template <class Seq>
-nlohmann::json named_values(const Seq& seq) {
-  nlohmann::json out = nlohmann::json::object();
-  for (std::uint32_t i = 0; i < seq._length; ++i)
-    out[seq._buffer[i].name] = seq._buffer[i].value;
-  return out;
+/// A HumanAction's target: null without one, else {kind, x, y, person, text}.
+JsonFields<HumanAction> action_fields() {
+  using A = HumanAction;
+  auto target = std::make_shared<const JsonFields<A>>(JsonFields<A>{}
+                                                          .value("kind", &A::target_kind)
+                                                          .value("x", &A::target_x)
+                                                          .value("y", &A::target_y)
+                                                          .value("person", &A::target_person)
+                                                          .value("text", &A::target_text));
+  return JsonFields<A>{}
+      .value("index", &A::index)
+      .value("time", &A::time)
+      .value("who", &A::who)
+      .value("kind", &A::kind)
+      .custom(
+          "target",
+          [target](const A& a) { return a.has_target ? target->to_json(a) : nlohmann::json(); },
+          [target](const nlohmann::json& j, A& a, const std::string& path) {
+            a.has_target = !j.is_null();
+            if (a.has_target) target->from_json(j, a, path);
+          });
+}
+
+/// DogInfo's secondary traits as an object name → value (at most 32, names of at most 48 bytes).
+JsonFields<DogInfo>& secondary_field(JsonFields<DogInfo>& fields) {
+  return fields.custom(
+      "secondary",
+      [](const DogInfo& i) {
+        nlohmann::json out = nlohmann::json::object();
+        for (std::uint32_t k = 0; k < i.secondary._length; ++k)
+          out[i.secondary._buffer[k].name] = i.secondary._buffer[k].value;
+        return out;
+      },
+      [](const nlohmann::json& j, DogInfo& i, const std::string& path) {
+        if (!j.is_object()) runtime::json_field_error(path, "expected an object name → number");
+        // Reuses the sequence reader on [{name, value}, …].
+        nlohmann::json list = nlohmann::json::array();
+        for (const auto& item : j.items())
+          list.push_back({{"name", item.key()}, {"value", item.value()}});
+        JsonFields<DogInfo>{}
+            .sequence("secondary", &DogInfo::secondary, 32,
+                      JsonFields<NamedValue>{}
+                          .value("name", &NamedValue::name)
+                          .value("value", &NamedValue::value))
+            .from_json(nlohmann::json{{"secondary", list}}, i);
+      });
 }
 
 }  // namespace
@@ -77,104 +130,98 @@ const TopicEntry* find_topic(std::string_view name) {
 }
 
 void add_sst_types(runtime::TypeRegistry& registry) {
-  registry.add<WorldUpdate>([](const WorldUpdate& u) {
-    nlohmann::json j{{"tick", u.tick}, {"phase", u.phase}, {"episode", u.episode}};
-    if (u.has_after) j["after"] = view_json(u.after);
-    if (u.has_decision) j["decision"] = view_json(u.decision);
-    return j;
-  });
-  registry.add<DogInfo>([](const DogInfo& i) {
-    nlohmann::json names = nlohmann::json::array();
-    for (std::uint32_t k = 0; k < i.state_names._length; ++k)
-      names.push_back(i.state_names._buffer[k]);
-    return nlohmann::json{{"id", i.id},
-                          {"profile", i.profile_name},
-                          {"profile_file", i.profile_file},
-                          {"anxiety", i.anxiety},
-                          {"acceptance", i.acceptance},
-                          {"attachment", i.attachment},
-                          {"secondary", named_values(i.secondary)},
-                          {"state_names", names}};
-  });
-  registry.add<DevicePose>([](const DevicePose& p) {
-    return nlohmann::json{{"id", p.id},    {"kind", p.kind},       {"x", p.x},
-                          {"y", p.y},      {"heading", p.heading}, {"vx", p.vx},
-                          {"vy", p.vy},    {"in_room", p.in_room}, {"step", p.step},
-                          {"time", p.time}};
-  });
-  registry.add<DogCommand>([](const DogCommand& c) {
-    return nlohmann::json{
-        {"id", c.id},  {"tick", c.tick}, {"step", c.step},           {"vx", c.vx},
-        {"vy", c.vy},  {"gaze", c.gaze}, {"tail_rate", c.tail_rate}, {"tail_length", c.tail_length},
-        {"toy", c.toy}};
-  });
-  registry.add<DogState>([](const DogState& s) {
-    nlohmann::json states = nlohmann::json::array();
-    for (std::uint32_t k = 0; k < s.states._length; ++k)
-      states.push_back(s.states._buffer[k]);
-    return nlohmann::json{
-        {"id", s.id}, {"tick", s.tick}, {"step", s.step}, {"time", s.time}, {"states", states}};
-  });
-  registry.add<DogProfile>([](const DogProfile& p) {
-    return nlohmann::json{{"id", p.id},
-                          {"anxiety", p.anxiety},
-                          {"acceptance", p.acceptance},
-                          {"attachment", p.attachment}};
-  });
-  registry.add<DeviceIntent>([](const DeviceIntent& i) {
-    nlohmann::json actions = nlohmann::json::array();
-    for (std::uint32_t k = 0; k < i.actions._length; ++k) {
-      const HumanAction& a = i.actions._buffer[k];
-      actions.push_back(
-          {{"index", a.index},
-           {"time", a.time},
-           {"who", a.who},
-           {"kind", a.kind},
-           {"target", a.has_target ? nlohmann::json(a.target_text) : nlohmann::json()}});
-    }
-    return nlohmann::json{{"id", i.id},
-                          {"component", i.component},
-                          {"role", i.role},
-                          {"tick", i.tick},
-                          {"actions", actions}};
-  });
-  registry.add<DeviceState>([](const DeviceState& s) {
-    return nlohmann::json{{"id", s.id},
-                          {"role", s.role},
-                          {"mode", s.mode},
-                          {"current_action", s.current_action},
-                          {"actions_sent", s.actions_sent},
-                          {"step", s.step}};
-  });
-  registry.add<ClockControl>([](const ClockControl& c) {
-    return nlohmann::json{{"seq", c.seq},
-                          {"paused", c.paused},
-                          {"speed", c.speed},
-                          {"steps", c.steps},
-                          {"sender", c.sender}};
-  });
-  registry.add<OperatorCommand>([](const OperatorCommand& c) {
-    return nlohmann::json{{"id", c.id}, {"seq", c.seq}, {"command", c.command}};
-  });
-  registry.add<ObserverEvent>([](const ObserverEvent& e) {
-    return nlohmann::json{{"step", e.step},
-                          {"time", e.time},
-                          {"episode", e.episode},
-                          {"behaviour", e.behaviour},
-                          {"contact_owner", e.contact_owner},
-                          {"contact_stranger", e.contact_stranger}};
-  });
-  registry.add<ObserverSummary>([](const ObserverSummary& s) {
-    return nlohmann::json{
-        {"steps", s.steps},
-        {"duration", s.duration},
-        {"report_json_bytes", s.report_json != nullptr ? std::strlen(s.report_json) : 0}};
-  });
-  registry.add<Frame>([](const Frame& f) {
-    return nlohmann::json{{"camera", f.camera},     {"seq", f.seq},           {"step", f.step},
-                          {"time", f.time},         {"width", f.width},       {"height", f.height},
-                          {"encoding", f.encoding}, {"bytes", f.data._length}};
-  });
+  using W = WorldUpdate;
+  registry.add(JsonFields<W>{}
+                   .value("tick", &W::tick)
+                   .names("phase", &W::phase, {"PHASE_INITIAL", "PHASE_DECISION", "PHASE_FINAL"})
+                   .value("episode", &W::episode)
+                   .optional("after", &W::has_after, &W::after, view_fields())
+                   .optional("decision", &W::has_decision, &W::decision, view_fields()));
+  JsonFields<DogInfo> info;
+  info.value("id", &DogInfo::id)
+      .value("profile", &DogInfo::profile_name)
+      .value("profile_file", &DogInfo::profile_file)
+      .value("anxiety", &DogInfo::anxiety)
+      .value("acceptance", &DogInfo::acceptance)
+      .value("attachment", &DogInfo::attachment);
+  secondary_field(info).sequence("state_names", &DogInfo::state_names, 64);
+  registry.add(std::move(info));
+  registry.add(JsonFields<DevicePose>{}
+                   .value("id", &DevicePose::id)
+                   .value("kind", &DevicePose::kind)
+                   .value("x", &DevicePose::x)
+                   .value("y", &DevicePose::y)
+                   .value("heading", &DevicePose::heading)
+                   .value("vx", &DevicePose::vx)
+                   .value("vy", &DevicePose::vy)
+                   .value("in_room", &DevicePose::in_room)
+                   .value("step", &DevicePose::step)
+                   .value("time", &DevicePose::time));
+  registry.add(JsonFields<DogCommand>{}
+                   .value("id", &DogCommand::id)
+                   .value("tick", &DogCommand::tick)
+                   .value("step", &DogCommand::step)
+                   .value("vx", &DogCommand::vx)
+                   .value("vy", &DogCommand::vy)
+                   .value("gaze", &DogCommand::gaze)
+                   .value("tail_rate", &DogCommand::tail_rate)
+                   .value("tail_length", &DogCommand::tail_length)
+                   .value("toy", &DogCommand::toy));
+  registry.add(JsonFields<DogState>{}
+                   .value("id", &DogState::id)
+                   .value("tick", &DogState::tick)
+                   .value("step", &DogState::step)
+                   .value("time", &DogState::time)
+                   .sequence("states", &DogState::states, 64));
+  registry.add(JsonFields<DogProfile>{}
+                   .value("id", &DogProfile::id)
+                   .value("anxiety", &DogProfile::anxiety)
+                   .value("acceptance", &DogProfile::acceptance)
+                   .value("attachment", &DogProfile::attachment));
+  registry.add(JsonFields<DeviceIntent>{}
+                   .value("id", &DeviceIntent::id)
+                   .value("component", &DeviceIntent::component)
+                   .value("role", &DeviceIntent::role)
+                   .value("tick", &DeviceIntent::tick)
+                   .sequence("actions", &DeviceIntent::actions, 16, action_fields()));
+  registry.add(JsonFields<DeviceState>{}
+                   .value("id", &DeviceState::id)
+                   .value("role", &DeviceState::role)
+                   .value("mode", &DeviceState::mode)
+                   .value("current_action", &DeviceState::current_action)
+                   .value("actions_sent", &DeviceState::actions_sent)
+                   .value("step", &DeviceState::step));
+  registry.add(JsonFields<ClockControl>{}
+                   .value("seq", &ClockControl::seq)
+                   .value("paused", &ClockControl::paused)
+                   .value("speed", &ClockControl::speed)
+                   .value("steps", &ClockControl::steps)
+                   .value("sender", &ClockControl::sender));
+  registry.add(JsonFields<OperatorCommand>{}
+                   .value("id", &OperatorCommand::id)
+                   .value("seq", &OperatorCommand::seq)
+                   .value("command", &OperatorCommand::command));
+  registry.add(JsonFields<ObserverEvent>{}
+                   .value("step", &ObserverEvent::step)
+                   .value("time", &ObserverEvent::time)
+                   .value("episode", &ObserverEvent::episode)
+                   .value("behaviour", &ObserverEvent::behaviour)
+                   .value("contact_owner", &ObserverEvent::contact_owner)
+                   .value("contact_stranger", &ObserverEvent::contact_stranger));
+  registry.add(JsonFields<ObserverSummary>{}
+                   .value("steps", &ObserverSummary::steps)
+                   .value("duration", &ObserverSummary::duration)
+                   .value("report_json", &ObserverSummary::report_json));
+  registry.add(JsonFields<Frame>{}
+                   .value("camera", &Frame::camera)
+                   .value("seq", &Frame::seq)
+                   .value("step", &Frame::step)
+                   .value("time", &Frame::time)
+                   .value("width", &Frame::width)
+                   .value("height", &Frame::height)
+                   .value("encoding", &Frame::encoding)
+                   .value("rendered_ns", &Frame::rendered_ns)
+                   .byte_count("bytes", &Frame::data, std::uint32_t{16} << 20));
 }
 
 }  // namespace ethoarena::sst_dds

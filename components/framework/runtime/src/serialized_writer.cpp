@@ -58,18 +58,26 @@ bool SerializedWriter::wait_for_acks(std::chrono::nanoseconds timeout) const {
 
 bool wait_for_readers(const std::vector<const SerializedWriter*>& writers,
                       std::chrono::nanoseconds timeout) {
-  const auto all = [&] {
-    return std::all_of(writers.begin(), writers.end(),
-                       [](const SerializedWriter* w) { return w->matched() > 0; });
+  std::vector<dds_entity_t> handles;
+  for (const SerializedWriter* w : writers)
+    handles.push_back(w->handle());
+  return wait_for_readers(handles, timeout);
+}
+
+bool wait_for_readers(const std::vector<dds_entity_t>& writers, std::chrono::nanoseconds timeout) {
+  const auto matched = [](dds_entity_t w) {
+    dds_publication_matched_status_t status{};
+    dds_check(dds_get_publication_matched_status(w, &status), "dds_get_publication_matched_status");
+    return status.current_count > 0;
   };
+  const auto all = [&] { return std::all_of(writers.begin(), writers.end(), matched); };
   if (writers.empty() || all()) return true;
   const dds_entity_t participant =
-      dds_check(dds_get_participant(writers.front()->handle()), "dds_get_participant");
+      dds_check(dds_get_participant(writers.front()), "dds_get_participant");
   const Entity waitset(dds_check(dds_create_waitset(participant), "dds_create_waitset"));
-  for (const SerializedWriter* w : writers) {
-    dds_check(dds_set_status_mask(w->handle(), DDS_PUBLICATION_MATCHED_STATUS),
-              "dds_set_status_mask");
-    dds_check(dds_waitset_attach(waitset.get(), w->handle(), w->handle()), "dds_waitset_attach");
+  for (const dds_entity_t w : writers) {
+    dds_check(dds_set_status_mask(w, DDS_PUBLICATION_MATCHED_STATUS), "dds_set_status_mask");
+    dds_check(dds_waitset_attach(waitset.get(), w, w), "dds_waitset_attach");
   }
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {

@@ -2,33 +2,53 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
+
 #include "ethoarena/runtime/lifecycle.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 
 namespace ethoarena::runtime {
 
+DynamicSample::DynamicSample(const dds_topic_descriptor_t& descriptor)
+    : descriptor_(&descriptor), data_(dds_alloc(descriptor.m_size)) {
+  std::memset(data_, 0, descriptor.m_size);
+}
+
+DynamicSample::~DynamicSample() {
+  if (data_ != nullptr) dds_sample_free(data_, descriptor_, DDS_FREE_ALL);
+}
+
+DynamicSample sample_from_json(const RegisteredType& type, const nlohmann::json& j) {
+  DynamicSample sample(*type.descriptor);
+  type.from_json(j, sample.get());
+  return sample;
+}
+
 TypeRegistry with_runtime_types() {
   TypeRegistry r;
-  r.add<Heartbeat>([](const Heartbeat& h) {
-    return nlohmann::json{{"name", h.name},
-                          {"ns", h.ns},
-                          {"state", std::string(to_string(static_cast<LifecycleState>(h.state)))},
-                          {"rate_hz", h.rate_hz},
-                          {"measured_rate_hz", h.measured_rate_hz},
-                          {"period_s", h.period_s},
-                          {"last_error", h.last_error},
-                          {"seq", h.seq},
-                          {"stamp_ns", h.stamp_ns},
-                          {"pid", h.pid},
-                          {"host", h.host}};
-  });
-  r.add<ClockTick>([](const ClockTick& t) {
-    return nlohmann::json{
-        {"seq", t.seq}, {"sim_time_ns", t.sim_time_ns}, {"dt_ns", t.dt_ns}, {"last", t.last}};
-  });
-  r.add<ClockAck>([](const ClockAck& a) {
-    return nlohmann::json{{"participant", a.participant}, {"seq", a.seq}};
-  });
+  std::vector<std::string> states;
+  for (std::uint8_t s = 0; s <= static_cast<std::uint8_t>(LifecycleState::kError); ++s)
+    states.emplace_back(to_string(static_cast<LifecycleState>(s)));
+  r.add(JsonFields<Heartbeat>{}
+            .value("name", &Heartbeat::name)
+            .value("ns", &Heartbeat::ns)
+            .names("state", &Heartbeat::state, states)
+            .value("rate_hz", &Heartbeat::rate_hz)
+            .value("measured_rate_hz", &Heartbeat::measured_rate_hz)
+            .value("period_s", &Heartbeat::period_s)
+            .value("last_error", &Heartbeat::last_error)
+            .value("seq", &Heartbeat::seq)
+            .value("stamp_ns", &Heartbeat::stamp_ns)
+            .value("pid", &Heartbeat::pid)
+            .value("host", &Heartbeat::host));
+  r.add(JsonFields<ClockTick>{}
+            .value("seq", &ClockTick::seq)
+            .value("sim_time_ns", &ClockTick::sim_time_ns)
+            .value("dt_ns", &ClockTick::dt_ns)
+            .value("last", &ClockTick::last));
+  r.add(JsonFields<ClockAck>{}
+            .value("participant", &ClockAck::participant)
+            .value("seq", &ClockAck::seq));
   return r;
 }
 

@@ -62,5 +62,7 @@ class SerializedWriter {
 /// Waits (bounded) until each writer has at least one matched reader; returns whether all have.
 bool wait_for_readers(const std::vector<const SerializedWriter*>& writers,
                       std::chrono::nanoseconds timeout);
+/// The same for DDS writer handles (any writer: typed, serialized or `topic pub`'s).
+bool wait_for_readers(const std::vector<dds_entity_t>& writers, std::chrono::nanoseconds timeout);
 
 }  // namespace ethoarena::runtime
