@@ -3,13 +3,14 @@
 // `topic info` (type, writers and readers with their QoS), `topic hz` (with the standard deviation
 // of the gaps), `record --all` (every recordable topic seen, the Intelligent Space's among them),
 // `bag info` (duration, topics, types, counts), a recording path that cannot be written failing at
-// once, and `replay --topics`.
+// once, and `replay --topics`; `topic pub` (domain 160) received by `topic echo` processes.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -141,6 +142,88 @@ TEST_F(RosTools, InfoHzRecordAllBagInfoAndReplayTopicsOnRealComponents) {
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.err.find("'no/such' is not in the recording"), std::string::npos)
       << unknown.err;
+}
+
+// `topic pub` in one process, `topic echo` in others: each echo receives exactly the values given
+// — a keyed state (a pose), an operator command (sent three times at a rate), a live profile
+// change and an enum field —, and the writer has the topic's QoS (echo's reader copies the
+// writer's and prints it). Bad samples are refused before anything joins DDS.
+TEST_F(RosTools, PubSendsExactlyTheGivenValuesToEchoProcesses) {
+  domain_ = "160";
+  struct Case {
+    std::string topic;
+    std::string json;
+    // The writer's reliability, durability, liveliness and lifespan as echo prints them (its own
+    // depth is 64): the topic's preset.
+    std::string qos;
+    int times = 1;
+  };
+  const std::vector<Case> cases{
+      {"ethoarena/sst/pose",
+       R"({"id":"stranger","kind":1,"x":1.25,"y":-0.5,"heading":3.0,"vx":0.125,"vy":0,"in_room":true,"step":42,"time":4.2})",
+       "reliable keep-last 64 transient-local liveliness 2000ms\n"},
+      {"ethoarena/sst/device/operator", R"({"id":"owner","seq":9,"command":"walk_to 3.0,2.5"})",
+       "reliable keep-last 64 volatile lifespan 300ms\n", 3},
+      {"ethoarena/sst/dog/profile",
+       R"({"id":"dog","anxiety":0.75,"acceptance":0.25,"attachment":0.5})",
+       "reliable keep-last 64 transient-local\n"},
+      {"ethoarena/sst/world", R"({"tick":7,"phase":"PHASE_FINAL","episode":3})",
+       "reliable keep-last 64 transient-local liveliness 2000ms\n"},
+  };
+  std::vector<std::unique_ptr<Process>> echoes;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    echoes.push_back(std::make_unique<Process>(
+        std::vector<std::string>{Bin("ethoarena"), "topic", "echo", cases[i].topic, "-n",
+                                 std::to_string(cases[i].times), "--timeout", "30"},
+        std::map<std::string, std::string>{{"ETHOARENA_DOMAIN", domain_},
+                                           {"CYCLONEDDS_URI", LoopbackUri()}},
+        dir_.path(), "echo" + std::to_string(i)));
+  }
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Result r = Cli({"topic", "pub", cases[i].topic, cases[i].json, "--times",
+                          std::to_string(cases[i].times), "--rate", "20", "--wait-matched", "20"},
+                         "pub" + std::to_string(i));
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("publishing #" + std::to_string(cases[i].times) + ": "),
+              std::string::npos)
+        << r.out;
+  }
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto st = echoes[i]->wait(30s);
+    ASSERT_TRUE(st && st->exited) << cases[i].topic;
+    EXPECT_EQ(st->code, 0) << echoes[i]->err();
+    std::istringstream out(echoes[i]->out());
+    std::string line;
+    int lines = 0;
+    while (std::getline(out, line)) {
+      ++lines;
+      EXPECT_EQ(nlohmann::json::parse(line), nlohmann::json::parse(cases[i].json)) << line;
+    }
+    EXPECT_EQ(lines, cases[i].times) << echoes[i]->out();
+    EXPECT_NE(echoes[i]->err().find(cases[i].qos), std::string::npos) << echoes[i]->err();
+  }
+  // Refused before DDS: exit 65 naming the field, 2 for an unknown topic or a bad option.
+  const Result missing =
+      Cli({"topic", "pub", "ethoarena/sst/device/operator", R"({"id":"owner","seq":1})"}, "bad1");
+  EXPECT_EQ(missing.code, 65);
+  EXPECT_NE(missing.err.find("ethoarena::sst::OperatorCommand sample: field 'command': missing"),
+            std::string::npos)
+      << missing.err;
+  const Result wrong = Cli({"topic", "pub", "ethoarena/sst/world",
+                            R"({"tick":1,"phase":"PHASE_LATE","episode":1})"},
+                           "bad2");
+  EXPECT_EQ(wrong.code, 65);
+  EXPECT_NE(wrong.err.find("field 'phase': expected one of PHASE_INITIAL"), std::string::npos)
+      << wrong.err;
+  const Result syntax = Cli({"topic", "pub", "ethoarena/sst/world", "{\"tick\":"}, "bad3");
+  EXPECT_EQ(syntax.code, 65);
+  EXPECT_NE(syntax.err.find("parse error at line 1"), std::string::npos) << syntax.err;
+  const Result unknown = Cli({"topic", "pub", "no/such/topic", "{}"}, "bad4");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("name its type with --type"), std::string::npos) << unknown.err;
+  const Result rate =
+      Cli({"topic", "pub", "ethoarena/sst/world", cases[3].json, "--rate", "0"}, "bad5");
+  EXPECT_EQ(rate.code, 2) << rate.err;
 }
 
 // A path that cannot be written fails before the recording starts (not after --duration).

@@ -147,7 +147,8 @@ class JsonFields {
             for (std::size_t i = 0; i < shared->size(); ++i) {
               if ((*shared)[i] == j.get_ref<const std::string&>()) index = i;
             }
-          } else if (j.is_number_unsigned() && j.get<std::uint64_t>() < shared->size()) {
+          } else if (j.is_number_integer() && j.get<std::int64_t>() >= 0 &&
+                     j.get<std::uint64_t>() < shared->size()) {
             index = j.get<std::size_t>();
           }
           if (index == shared->size()) {
