@@ -71,6 +71,7 @@ struct ArenaComponent::Topics {
         clock(p, sst_dds::topics::clock_control),
         world_writer(world),
         pose_writer(pose),
+        pose_v2_writer(p, sst_dds::topics::pose_v2),
         frame_writer(frame),
         command_reader(command),
         intent_reader(intent),
@@ -91,6 +92,8 @@ struct ArenaComponent::Topics {
   Topic<sst_dds::ClockControl> clock;  // the console's pause / step / speed (real time)
   Writer<sst_dds::WorldUpdate> world_writer;
   Writer<sst_dds::DevicePose> pose_writer;
+  // v2 (World time and the wall clock, each named) next to v1 during the deprecation window.
+  Writer<sst_dds::DevicePoseV2> pose_v2_writer;
   Writer<sst_dds::Frame> frame_writer;
   Reader<sst_dds::DogCommand> command_reader;
   Reader<sst_dds::DeviceIntent> intent_reader;
@@ -269,6 +272,9 @@ void ArenaComponent::publish_update(std::uint64_t tick, sst_dds::Phase phase,
 }
 
 void ArenaComponent::publish_poses(const sst::Snapshot& view) {
+  const std::int64_t computed_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                       std::chrono::system_clock::now().time_since_epoch())
+                                       .count();
   const auto pose = [&](const std::string& id, std::uint8_t kind, const sst::Vec2& position,
                         double heading, const sst::Vec2& velocity, bool in_room) {
     sst_dds::DevicePose p{};
@@ -283,6 +289,7 @@ void ArenaComponent::publish_poses(const sst::Snapshot& view) {
     p.step = view.step;
     p.time = view.time;
     topics_->pose_writer.write(p);
+    topics_->pose_v2_writer.write(sst_dds::to_v2(p, view.time, computed_ns));
   };
   pose(dog_id_, 0, view.dog.position, view.dog.heading, view.dog.velocity, true);
   const auto& o = view.human(sst::Role::kOwner);

@@ -30,7 +30,8 @@ void VisionAdapter::declare(runtime::Parameters& params) {
   params.declare("max_age_ms", 0.0,
                  "packets older than this (capture time vs our clock) are stale; 0 = off");
   params.declare("pose_topic", sst_dds::topics::pose.name,
-                 "topic the device poses are published on");
+                 "topic the device poses are published on (DevicePose; DevicePoseV2, with capture "
+                 "and simulation time, on its v2 name: ethoarena/sst/v2/pose)");
   params.declare("stats_period", 0.5, "seconds between VisionStats samples");
   params.declare("allow", "",
                  "IPv4 ADDR[/PREFIX] ranges, comma-separated, the positioning system may send from "
@@ -67,6 +68,10 @@ void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
   pose_topic_.emplace(ctx.participant(), ctx.resolve(p.get_string("pose_topic")),
                       sst_dds::topics::pose.qos);
   pose_writer_.emplace(*pose_topic_);
+  // v2 (capture time and simulation time, each named) next to v1 during the deprecation window.
+  pose_v2_topic_.emplace(ctx.participant(), sst_dds::v2_topic(pose_topic_->name()),
+                         sst_dds::topics::pose_v2.qos);
+  pose_v2_writer_.emplace(*pose_v2_topic_);
   stats_topic_.emplace(ctx.participant(), ctx.resolve(ispace_dds::topics::vision_stats.name),
                        ispace_dds::topics::vision_stats.qos);
   stats_writer_.emplace(*stats_topic_);
@@ -79,7 +84,7 @@ void VisionAdapter::on_configure(runtime::ComponentContext& ctx) {
                                                 : intake_->calibration().str()));
 }
 
-void VisionAdapter::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& /*tick*/) {
+void VisionAdapter::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) {
   queue_.clear();
   from_.clear();
   const ispace_io::DrainResult drained = socket_->drain(queue_, wire::kMaxPacketSize, &from_);
@@ -113,6 +118,9 @@ void VisionAdapter::on_execute(runtime::ComponentContext& ctx, const runtime::Ti
       out.step = result.frame->seq;
       out.time = t;
       pose_writer_->write(out);
+      pose_v2_writer_->write(sst_dds::to_v2(
+          out, std::chrono::duration<double>(tick.sim_time).count(),
+          static_cast<std::int64_t>(pose.capture_time_us) * 1000));
     }
   }
   if (std::chrono::steady_clock::now() >= next_stats_) publish_stats(ctx);

@@ -102,10 +102,14 @@ TEST_F(IspaceProcesses, VisionAdapterPublishesTheNewestOfABurstAndCountsBadPacke
   auto deep = sst_dds::topics::pose.qos;
   deep.depth = 0;  // keep every pose the adapter publishes
   runtime::Reader<sst_dds::DevicePose> pose_reader(poses, {}, deep);
+  // v2 of the same poses (sst_dds::v2_topic of the adapter's pose_topic): both clocks named.
+  runtime::Topic<sst_dds::DevicePoseV2> poses_v2(*participant_, sst_dds::topics::pose_v2);
+  runtime::Reader<sst_dds::DevicePoseV2> pose_v2_reader(poses_v2, {}, sst_dds::topics::pose_v2.qos);
   runtime::Topic<ispace_dds::VisionStats> stats(
       *participant_, ispace_dds::topics::vision_stats);
   runtime::Reader<ispace_dds::VisionStats> stats_reader(stats);
   // A slow cycle (2 Hz) so that the whole burst lands in one or two cycles.
+  const auto started = std::chrono::steady_clock::now();
   ChildProcess& adapter =
       start("vision_adapter", "ethoarena-vision-adapter",
             {"--listen", "127.0.0.1:" + std::to_string(port), "--map",
@@ -180,6 +184,22 @@ TEST_F(IspaceProcesses, VisionAdapterPublishesTheNewestOfABurstAndCountsBadPacke
       {}, 10s));
   EXPECT_EQ(xs.size(), last->published);
   EXPECT_DOUBLE_EQ(xs[xs.size() - 2], 1.0) << "the burst's newest packet (seq 1000) was published";
+  // The v2 pose of the last packet: its capture time is the packet's (1001 us after the epoch),
+  // its simulation time the adapter's clock (elapsed since it started, in real time).
+  std::optional<sst_dds::DevicePoseV2> v2;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        for (const auto& s : pose_v2_reader.take()) {
+          if (s.valid() && sst_dds::view(s->id) == "owner") v2 = s.data();
+        }
+        return v2 && v2->x == 1.5;
+      },
+      {}, 10s));
+  EXPECT_EQ(v2->capture_time_ns, 1001 * 1000);
+  EXPECT_EQ(v2->step, 1001U);
+  EXPECT_GT(v2->sim_time, 0.0);
+  EXPECT_LE(v2->sim_time,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   EXPECT_EQ(adapter.stop(), std::optional<int>(0));
 }
 
@@ -190,6 +210,9 @@ TEST_F(IspaceProcesses, VisionAdapterRefusesSendersOutsideAllowAndASpoofedSequen
   auto deep = sst_dds::topics::pose.qos;
   deep.depth = 0;
   runtime::Reader<sst_dds::DevicePose> pose_reader(poses, {}, deep);
+  // v2 of the same poses (sst_dds::v2_topic of the adapter's pose_topic): both clocks named.
+  runtime::Topic<sst_dds::DevicePoseV2> poses_v2(*participant_, sst_dds::topics::pose_v2);
+  runtime::Reader<sst_dds::DevicePoseV2> pose_v2_reader(poses_v2, {}, sst_dds::topics::pose_v2.qos);
   runtime::Topic<ispace_dds::VisionStats> stats(
       *participant_, ispace_dds::topics::vision_stats);
   runtime::Reader<ispace_dds::VisionStats> stats_reader(stats);

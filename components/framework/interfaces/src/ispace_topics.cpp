@@ -14,6 +14,8 @@ const std::vector<runtime::AnyTopicSpec>& all_topics() {
                             sst_dds::topics::pose.qos},
       runtime::AnyTopicSpec{topics::kObservedPose, &sst_dds::topics::pose.descriptor(),
                             sst_dds::topics::pose.qos},
+      runtime::AnyTopicSpec{topics::kObservedPoseV2, &sst_dds::topics::pose_v2.descriptor(),
+                            sst_dds::topics::pose_v2.qos},
   };
   return table;
 }

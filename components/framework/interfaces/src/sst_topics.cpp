@@ -1,5 +1,6 @@
 #include "ethoarena/sst_dds/topics.hpp"
 
+#include <cstring>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -107,6 +108,7 @@ const std::vector<TopicEntry>& all_topics() {
   static const std::vector<TopicEntry> table{
       runtime::erased(topics::world),
       runtime::erased(topics::pose),
+      runtime::erased(topics::pose_v2),
       runtime::erased(topics::dog_command),
       runtime::erased(topics::dog_state),
       runtime::erased(topics::dog_profile),
@@ -120,6 +122,28 @@ const std::vector<TopicEntry>& all_topics() {
       runtime::erased(topics::clock_control),
   };
   return table;
+}
+
+std::string v2_topic(std::string_view v1) {
+  const auto slash = v1.rfind('/');
+  if (slash == std::string_view::npos) return "v2/" + std::string(v1);
+  return std::string(v1.substr(0, slash + 1)) + "v2/" + std::string(v1.substr(slash + 1));
+}
+
+DevicePoseV2 to_v2(const DevicePose& pose, double sim_time, std::int64_t capture_time_ns) noexcept {
+  DevicePoseV2 out{};
+  std::memcpy(out.id, pose.id, sizeof out.id);
+  out.kind = pose.kind;
+  out.x = pose.x;
+  out.y = pose.y;
+  out.heading = pose.heading;
+  out.vx = pose.vx;
+  out.vy = pose.vy;
+  out.in_room = pose.in_room;
+  out.step = pose.step;
+  out.sim_time = sim_time;
+  out.capture_time_ns = capture_time_ns;
+  return out;
 }
 
 const TopicEntry* find_topic(std::string_view name) {
@@ -157,6 +181,19 @@ void add_sst_types(runtime::TypeRegistry& registry) {
                    .value("in_room", &DevicePose::in_room)
                    .value("step", &DevicePose::step)
                    .value("time", &DevicePose::time));
+  using P2 = DevicePoseV2;
+  registry.add(JsonFields<P2>{}
+                   .value("id", &P2::id)
+                   .value("kind", &P2::kind)
+                   .value("x", &P2::x)
+                   .value("y", &P2::y)
+                   .value("heading", &P2::heading)
+                   .value("vx", &P2::vx)
+                   .value("vy", &P2::vy)
+                   .value("in_room", &P2::in_room)
+                   .value("step", &P2::step)
+                   .value("sim_time", &P2::sim_time)
+                   .value("capture_time_ns", &P2::capture_time_ns));
   registry.add(JsonFields<DogCommand>{}
                    .value("id", &DogCommand::id)
                    .value("tick", &DogCommand::tick)

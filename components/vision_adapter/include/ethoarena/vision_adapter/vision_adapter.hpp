@@ -41,6 +41,9 @@ class VisionAdapter final : public runtime::Component {
   std::optional<wire::VisionIntake> intake_;
   std::optional<runtime::Topic<sst_dds::DevicePose>> pose_topic_;
   std::optional<runtime::Writer<sst_dds::DevicePose>> pose_writer_;
+  /// The same poses as DevicePoseV2 on sst_dds::v2_topic(pose_topic).
+  std::optional<runtime::Topic<sst_dds::DevicePoseV2>> pose_v2_topic_;
+  std::optional<runtime::Writer<sst_dds::DevicePoseV2>> pose_v2_writer_;
   std::optional<runtime::Topic<ispace_dds::VisionStats>> stats_topic_;
   std::optional<runtime::Writer<ispace_dds::VisionStats>> stats_writer_;
   ispace_io::AllowList allow_;

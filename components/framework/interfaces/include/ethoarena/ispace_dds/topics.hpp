@@ -38,6 +38,8 @@ inline constexpr TopicSpec<TrackedBody> tracking{"ethoarena/ispace/arena/trackin
 /// (the arena's Intelligent Space mode reads them there by default). Their QoS is the SST pose's.
 inline constexpr const char* kTruth = "ethoarena/ispace/sim/truth";
 inline constexpr const char* kObservedPose = "ethoarena/ispace/observed_pose";
+/// The vision adapter's DevicePoseV2 topic next to it (sst_dds::v2_topic; the SST pose's QoS).
+inline constexpr const char* kObservedPoseV2 = "ethoarena/ispace/v2/observed_pose";
 }  // namespace topics
 
 

@@ -4,6 +4,8 @@
 /// idl/sst/sst.idl and one TopicSpec (name + QoS) per topic. Every SST component and tool goes
 /// through these constants, so writers and readers of a topic always agree on name, type and QoS.
 
+#include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -18,6 +20,8 @@ using WorldUpdate = ethoarena_sst_WorldUpdate;
 using Phase = ethoarena_sst_Phase;  ///< ethoarena_sst_PHASE_INITIAL, _DECISION, _FINAL
 using View = ethoarena_sst_View;
 using DevicePose = ethoarena_sst_DevicePose;
+/// Version 2 of DevicePose: simulation time and capture (epoch) time, each named.
+using DevicePoseV2 = ethoarena_sst_v2_DevicePose;
 using DogCommand = ethoarena_sst_DogCommand;
 using DogState = ethoarena_sst_DogState;
 using DogProfile = ethoarena_sst_DogProfile;
@@ -44,6 +48,8 @@ using runtime::with_depth;
 inline constexpr TopicSpec<WorldUpdate> world{"ethoarena/sst/world",
                                               with_depth(preset(TopicKind::kState), 8)};
 inline constexpr TopicSpec<DevicePose> pose{"ethoarena/sst/pose", preset(TopicKind::kState)};
+/// The same poses as DevicePoseV2, published next to v1 during the deprecation window.
+inline constexpr TopicSpec<DevicePoseV2> pose_v2{"ethoarena/sst/v2/pose", preset(TopicKind::kState)};
 /// One command per step: keep-last 8.
 inline constexpr TopicSpec<DogCommand> dog_command{"ethoarena/sst/dog/command",
                                                    with_depth(preset(TopicKind::kCommand), 8)};
@@ -77,6 +83,15 @@ using TopicEntry = runtime::AnyTopicSpec;
 /// Adds the SST types (with JSON printers) to a registry.
 void add_sst_types(runtime::TypeRegistry& registry);
 
+/// The v2 topic of a v1 topic name: "v2/" before its last segment ("ethoarena/sst/pose" →
+/// "ethoarena/sst/v2/pose"), the naming docs/interop.md prescribes for a changed type.
+[[nodiscard]] std::string v2_topic(std::string_view v1);
+
+/// A v1 pose as v2 with its two clocks: `sim_time` (s on the writer's simulation clock) and
+/// `capture_time_ns` (ns since the Unix epoch).
+[[nodiscard]] DevicePoseV2 to_v2(const DevicePose& pose, double sim_time,
+                                 std::int64_t capture_time_ns) noexcept;
+
 /// A C string field as a string_view (bounded strings are char arrays).
 template <std::size_t N>
 [[nodiscard]] std::string_view view(const char (&field)[N]) noexcept {
@@ -90,6 +105,7 @@ template <std::size_t N>
 
 ETHOARENA_TOPIC_TYPE(ethoarena_sst_WorldUpdate);
 ETHOARENA_TOPIC_TYPE(ethoarena_sst_DevicePose);
+ETHOARENA_TOPIC_TYPE(ethoarena_sst_v2_DevicePose);
 ETHOARENA_TOPIC_TYPE(ethoarena_sst_DogCommand);
 ETHOARENA_TOPIC_TYPE(ethoarena_sst_DogInfo);
 ETHOARENA_TOPIC_TYPE(ethoarena_sst_DogState);
