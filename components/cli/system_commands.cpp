@@ -47,6 +47,13 @@ std::string progress_line(const sst::Scenario& scenario, double elapsed) {
                      episode, label.empty() ? "" : " (" + label + ")", t, scenario.duration(),
                      scenario.duration() - t);
 }
+// "replay: pass 2: 12.3 s of 30.0 s recorded, 345 of 1000 samples (34 %)".
+std::string replay_progress_line(std::uint64_t pass, const recording::ReplayProgress& p) {
+  return fmt::format("replay: pass {}: {:.1f} s of {:.1f} s recorded, {} of {} samples ({:.0f} %)",
+                     pass, p.at_s, p.total_s, p.done, p.total,
+                     p.total > 0 ? 100.0 * static_cast<double>(p.done) / static_cast<double>(p.total)
+                                 : 100.0);
+}
 }  // namespace
 
 int run_sst_distributed(const DistributedSstRequest& request, Context& context) {
@@ -366,16 +373,35 @@ void add_system_commands(CLI::App& app, Context& context) {
     auto options = rep->options;
     options.step_timeout = std::chrono::milliseconds(static_cast<long>(rep->step_timeout * 1000));
     options.max_gap = max_gap;
+    // Progress within a pass: on a terminal one line rewritten in place (at most 10 a second);
+    // elsewhere only with -v, a line every 10 s; never with -q.
+    const bool tty = ::isatty(STDERR_FILENO) == 1;
+    std::uint64_t pass = 1;
+    if (!context.quiet() && (tty || context.verbose())) {
+      options.progress = [&pass, tty, period = tty ? 0.1 : 10.0,
+                          last = std::chrono::steady_clock::time_point{}](
+                             const recording::ReplayProgress& p) mutable {
+        const auto now = std::chrono::steady_clock::now();
+        if (p.done < p.total && now - last < std::chrono::duration<double>(period)) return;
+        last = now;
+        std::fprintf(stderr, "%s%s", replay_progress_line(pass, p).c_str(),
+                     tty ? "\033[K\r" : "\n");
+      };
+    }
+    // A line that follows the progress line replaces it.
+    const char* clear = options.progress && tty ? "\r\033[K" : "";
     auto stats = replayer.run(options);
     // --loop: pass after pass (Ctrl-C ends it), each pass reported as it ends.
-    for (std::uint64_t pass = 2; rep->loop; ++pass) {
+    while (rep->loop) {
+      ++pass;
       if (!context.quiet())
-        std::fprintf(stderr, "replay: pass %llu done (%llu samples); starting pass %llu\n",
+        std::fprintf(stderr, "%sreplay: pass %llu done (%llu samples); starting pass %llu\n", clear,
                      static_cast<unsigned long long>(pass - 1),
                      static_cast<unsigned long long>(stats.written),
                      static_cast<unsigned long long>(pass));
       stats = replayer.run(options);
     }
+    if (options.progress && tty) std::fputs(clear, stderr);
     if (!context.quiet()) {
       std::printf("replayed %llu samples, %llu disposes, %llu unregisters",
                   static_cast<unsigned long long>(stats.written),

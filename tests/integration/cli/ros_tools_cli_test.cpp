@@ -3,7 +3,7 @@
 // `topic info` (type, writers and readers with their QoS), `topic hz` (with the standard deviation
 // of the gaps), `record --all` (every recordable topic seen, the Intelligent Space's among them),
 // `bag info` (duration, topics, types, counts), a recording path that cannot be written failing at
-// once, and `replay --topics`; `topic pub` (domain 160) received by `topic echo` processes.
+// once, `replay --topics` and its progress on a terminal (a pty); `topic pub` (domain 160) received by `topic echo` processes.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -16,6 +16,7 @@
 
 #include "ethoarena/recording/format.hpp"
 #include "ethoarena/testing/process.hpp"
+#include "ethoarena/testing/pty.hpp"
 #include "ethoarena/testing/udp_port.hpp"
 
 namespace ethoarena::testing {
@@ -138,6 +139,33 @@ TEST_F(RosTools, InfoHzRecordAllBagInfoAndReplayTopicsOnRealComponents) {
                          " samples"),
             std::string::npos)
       << one.out;
+  {
+    // On a terminal `replay --loop --topics` shows where it is within each pass (not only a line
+    // per pass); Ctrl-C ends it. The recording lasts about 1.5 s, replayed 4 times as fast.
+    Pty pty;
+    Process loop({Bin("ethoarena"), "replay", Path("all.rec").string(), "--loop", "--rate", "4", "--topics",
+                  "ethoarena/ispace/sim/robot"},
+                 {{"ETHOARENA_DOMAIN", domain_}, {"CYCLONEDDS_URI", LoopbackUri()}}, dir_.path(),
+                 "replay_loop", pty.slave_path());
+    const std::regex within_second_pass(R"(replay: pass 2: [0-9.]+ s of [0-9.]+ s recorded, [0-9]+ of [0-9]+ samples)");
+    EXPECT_TRUE(pty.read_until(
+        [&](const std::string& t) { return std::regex_search(t, within_second_pass); }, 30s))
+        << pty.text();
+    EXPECT_NE(pty.text().find("replay: pass 1 done ("), std::string::npos) << pty.text();
+    loop.signal(SIGINT);
+    EXPECT_TRUE(loop.wait(10s).has_value());
+    // -q: nothing on the terminal, not even the summary.
+    Pty quiet_pty;
+    Process quiet({Bin("ethoarena"), "-q", "replay", Path("all.rec").string(), "--rate", "0",
+                   "--topics", "ethoarena/ispace/sim/robot"},
+                  {{"ETHOARENA_DOMAIN", domain_}, {"CYCLONEDDS_URI", LoopbackUri()}}, dir_.path(),
+                  "replay_quiet", quiet_pty.slave_path());
+    const auto st = quiet.wait(30s);
+    ASSERT_TRUE(st && st->exited);
+    EXPECT_EQ(st->code, 0);
+    (void)quiet_pty.read_until([](const std::string&) { return false; }, 1s);
+    EXPECT_EQ(quiet_pty.text(), "");
+  }
   const Result unknown = Cli({"replay", Path("all.rec").string(), "--topics", "no/such"}, "bad");
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.err.find("'no/such' is not in the recording"), std::string::npos)

@@ -106,6 +106,10 @@ ReplayStats Replayer::Impl::run_realtime(const ReplayOptions& options) const {
                                     std::chrono::nanoseconds(static_cast<std::int64_t>(at)));
     }
     replay(i, stats);
+    if (options.progress) {
+      options.progress({i + 1, recording->samples.size(), static_cast<double>(offsets[i]) * 1e-9,
+                        static_cast<double>(offsets.back()) * 1e-9});
+    }
   }
   return stats;
 }
@@ -166,24 +170,41 @@ ReplayStats Replayer::Impl::run_lockstep(const ReplayOptions& options) const {
     ++stats.ticks;
     pending = false;
   };
+  const auto offsets = replay_offsets(*recording, options.max_gap);
+  std::size_t done = 0;
+  const auto report = [&](std::size_t i) {
+    ++done;
+    if (options.progress) {
+      options.progress({done, samples.size(), static_cast<double>(offsets[i]) * 1e-9,
+                        offsets.empty() ? 0.0 : static_cast<double>(offsets.back()) * 1e-9});
+    }
+  };
   for (const std::size_t i : order) {
     const RecordedSample& s = samples[i];
-    if (s.topic == *ack_topic) continue;  // the replay's own clients answer
+    if (s.topic == *ack_topic) {  // the replay's own clients answer
+      report(i);
+      continue;
+    }
     if (pending) {
       const auto barrier = last_ack.find(pending_seq);
       if (s.topic == *tick_topic || (barrier != last_ack.end() && s.source_ns > barrier->second))
         settle();
     }
     if (s.topic == *tick_topic) {
-      if (!s.valid_data || s.key_only) continue;
+      if (!s.valid_data || s.key_only) {
+        report(i);
+        continue;
+      }
       const auto tick = decode<runtime::ClockTick>(i);
       expected = master.publish(tick, s.source_ns);
       ++stats.written;
       pending = true;
       pending_seq = tick.seq;
+      report(i);
       continue;
     }
     replay(i, stats);
+    report(i);
   }
   settle();
   return stats;

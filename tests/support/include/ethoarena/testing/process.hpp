@@ -60,8 +60,11 @@ struct ExitStatus {
 class Process {
  public:
   /// Starts `argv[0]` (a path) with `env` added to (and overriding) the test's environment.
+  /// With `terminal` (a pseudo-terminal's slave, pty.hpp) stdout and stderr go there instead of
+  /// the log files, as in a user's shell.
   Process(std::vector<std::string> argv, const std::map<std::string, std::string>& env,
-          const std::filesystem::path& log_dir, const std::string& label)
+          const std::filesystem::path& log_dir, const std::string& label,
+          const std::filesystem::path& terminal = {})
       : out_(log_dir / (label + ".out")), err_(log_dir / (label + ".err")) {
     std::map<std::string, std::string> merged;
     for (char** e = environ; *e != nullptr; ++e) {
@@ -85,10 +88,16 @@ class Process {
 
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (terminal.empty()) {
+      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_.c_str(),
+                                       O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_.c_str(),
+                                       O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    } else {
+      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, terminal.c_str(),
+                                       O_RDWR | O_NOCTTY, 0);
+      posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    }
     // Cyclone's sockets are not close-on-exec: without this every child held the test's DDS ports.
     posix_spawn_file_actions_addclosefrom_np(&actions, 3);
     posix_spawnattr_t attr;

@@ -10,7 +10,9 @@
 /// exactly as the recorded ones did (see docs/distributed.md, "Record and replay").
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +21,14 @@
 #include "ethoarena/runtime/participant.hpp"
 
 namespace ethoarena::recording {
+
+/// Where a replay pass is: samples done of all, and the recorded time reached of the whole.
+struct ReplayProgress {
+  std::size_t done = 0;
+  std::size_t total = 0;
+  double at_s = 0;     ///< recorded time of the last sample written, from the first (gaps clamped)
+  double total_s = 0;  ///< recorded duration (gaps clamped)
+};
 
 struct ReplayOptions {
   /// Real time: pace factor on the recorded reception times (2 = twice as fast, 0 = as fast as
@@ -33,6 +43,8 @@ struct ReplayOptions {
   /// Real time: a longer gap between two samples' reception times is replayed as this long
   /// (long_gaps() lists them), so a recording with a far-future time stamp cannot stall a replay.
   std::chrono::nanoseconds max_gap{std::chrono::seconds(10)};
+  /// Called after each sample written (the caller decides how often to show it).
+  std::function<void(const ReplayProgress&)> progress;
 };
 
 struct ReplayStats {
