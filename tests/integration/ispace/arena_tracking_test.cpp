@@ -47,6 +47,8 @@ class ArenaTracking : public ::testing::Test {
     observed_writer_.emplace(*observed_topic_);
     pose_topic_.emplace(*participant_, sst_dds::topics::pose);
     poses_.emplace(*pose_topic_);
+    pose_v2_topic_.emplace(*participant_, sst_dds::topics::pose_v2);
+    poses_v2_.emplace(*pose_v2_topic_);
     tracking_topic_.emplace(*participant_, ispace_dds::topics::tracking);
     tracking_.emplace(*tracking_topic_);
   }
@@ -140,6 +142,8 @@ class ArenaTracking : public ::testing::Test {
   std::optional<runtime::Writer<sst_dds::DevicePose>> observed_writer_;
   std::optional<runtime::Topic<sst_dds::DevicePose>> pose_topic_;
   std::optional<runtime::Reader<sst_dds::DevicePose>> poses_;
+  std::optional<runtime::Topic<sst_dds::DevicePoseV2>> pose_v2_topic_;
+  std::optional<runtime::Reader<sst_dds::DevicePoseV2>> poses_v2_;
   std::optional<runtime::Topic<ispace_dds::TrackedBody>> tracking_topic_;
   std::optional<runtime::Reader<ispace_dds::TrackedBody>> tracking_;
   std::unique_ptr<Process> arena_;
@@ -147,6 +151,12 @@ class ArenaTracking : public ::testing::Test {
 
 TEST_F(ArenaTracking, TheDogFollowsItsObservedPosesIsHeldWhenTheyStopAndFollowsAgain) {
   use_domain(130);
+  const auto wall_ns = [] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::system_clock::now().time_since_epoch())
+        .count();
+  };
+  const std::int64_t started_ns = wall_ns();
   start_arena({"tracked=dog", "track_timeout_s=0.5"});
   // Walking along y = 2.5 at 0.5 m/s from x = 2: the arena's dog (which no dog brain commands, so a
   // simulated one would stand at its start, x ≈ 2.4) goes along, at the observed speed.
@@ -162,6 +172,15 @@ TEST_F(ArenaTracking, TheDogFollowsItsObservedPosesIsHeldWhenTheyStopAndFollowsA
   EXPECT_NEAR(seen.y, 2.5, 0.01);
   EXPECT_NEAR(seen.vx, 0.5, 0.05);
   EXPECT_NEAR(seen.vy, 0.0, 0.05);
+  // v2 of the arena's poses: World time (0.1 s per step) and the wall clock it was computed at.
+  std::optional<sst_dds::DevicePoseV2> v2;
+  for (const auto& s : poses_v2_->take()) {
+    if (s.valid() && sst_dds::view(s->id) == "dog") v2 = s.data();
+  }
+  ASSERT_TRUE(v2.has_value());
+  EXPECT_NEAR(v2->sim_time, 0.1 * static_cast<double>(v2->step), 1e-9);
+  EXPECT_GE(v2->capture_time_ns, started_ns);
+  EXPECT_LE(v2->capture_time_ns, wall_ns());
   const auto fresh = wait_tracking(
       [](const ispace_dds::TrackedBody& t) { return t.state == 1 && t.received > 10; }, 5s);
   ASSERT_TRUE(fresh.has_value());
