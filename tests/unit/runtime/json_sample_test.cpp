@@ -75,8 +75,9 @@ INSTANTIATE_TEST_SUITE_P(Registry, EveryRegisteredType, ::testing::ValuesIn(Regi
                          });
 
 TEST(JsonSample, EveryToolTypeIsRegistered) {
-  // The SST's 13 topic types, the Intelligent Space's 3, the runtime's 3 and the demo's 2.
-  EXPECT_EQ(Registry().names().size(), 21U);
+  // The SST's 13 topic types and DevicePose v2, the Intelligent Space's 3, the runtime's 3 and the
+  // demo's 2.
+  EXPECT_EQ(Registry().names().size(), 22U);
 }
 
 TEST(JsonSample, KeysFillTheFieldsTheIdlNames) {
