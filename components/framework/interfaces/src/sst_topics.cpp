@@ -53,6 +53,21 @@ JsonFields<View> view_fields() {
                   .value("last_thrower", &Toy::last_thrower));
 }
 
+/// The fields DevicePose v1 and v2 share (v1 adds `time`, v2 its two clocks).
+template <class P>
+JsonFields<P> pose_fields() {
+  return JsonFields<P>{}
+      .value("id", &P::id)
+      .value("kind", &P::kind)
+      .value("x", &P::x)
+      .value("y", &P::y)
+      .value("heading", &P::heading)
+      .value("vx", &P::vx)
+      .value("vy", &P::vy)
+      .value("in_room", &P::in_room)
+      .value("step", &P::step);
+}
+
 /// A HumanAction's target: null without one, else {kind, x, y, person, text}.
 JsonFields<HumanAction> action_fields() {
   using A = HumanAction;
@@ -170,30 +185,10 @@ void add_sst_types(runtime::TypeRegistry& registry) {
       .value("attachment", &DogInfo::attachment);
   secondary_field(info).sequence("state_names", &DogInfo::state_names, 64);
   registry.add(std::move(info));
-  registry.add(JsonFields<DevicePose>{}
-                   .value("id", &DevicePose::id)
-                   .value("kind", &DevicePose::kind)
-                   .value("x", &DevicePose::x)
-                   .value("y", &DevicePose::y)
-                   .value("heading", &DevicePose::heading)
-                   .value("vx", &DevicePose::vx)
-                   .value("vy", &DevicePose::vy)
-                   .value("in_room", &DevicePose::in_room)
-                   .value("step", &DevicePose::step)
-                   .value("time", &DevicePose::time));
-  using P2 = DevicePoseV2;
-  registry.add(JsonFields<P2>{}
-                   .value("id", &P2::id)
-                   .value("kind", &P2::kind)
-                   .value("x", &P2::x)
-                   .value("y", &P2::y)
-                   .value("heading", &P2::heading)
-                   .value("vx", &P2::vx)
-                   .value("vy", &P2::vy)
-                   .value("in_room", &P2::in_room)
-                   .value("step", &P2::step)
-                   .value("sim_time", &P2::sim_time)
-                   .value("capture_time_ns", &P2::capture_time_ns));
+  registry.add(pose_fields<DevicePose>().value("time", &DevicePose::time));
+  registry.add(pose_fields<DevicePoseV2>()
+                   .value("sim_time", &DevicePoseV2::sim_time)
+                   .value("capture_time_ns", &DevicePoseV2::capture_time_ns));
   registry.add(JsonFields<DogCommand>{}
                    .value("id", &DogCommand::id)
                    .value("tick", &DogCommand::tick)
