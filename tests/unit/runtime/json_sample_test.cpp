@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <random>
+#include <vector>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -229,6 +231,70 @@ TEST(JsonSample, JsonTextIsBoundedInSizeAndDepth) {
               std::string::npos)
         << e.what();
   }
+}
+
+// Every leaf of `j` (objects and arrays are walked), for structured mutations.
+void Leaves(json& j, std::vector<json*>& out) {
+  if (j.is_object() || j.is_array()) {
+    for (auto& v : j)
+      Leaves(v, out);
+  } else {
+    out.push_back(&j);
+  }
+}
+
+// A fuzzer's worth of hostile input in milliseconds (the sanitizer build has no DDS types): samples
+// of every type with a leaf replaced by a value of another kind or range, or their text with bytes
+// flipped, dropped or inserted. Each is accepted or refused with Error (parse); nothing else
+// escapes (no JSON library exception, no crash).
+TEST(JsonSample, RandomlyMutatedSamplesAreAcceptedOrRefusedCleanly) {
+  std::mt19937 rng(20261218);
+  const std::vector<json> values{nullptr,  true,  -1,   1.5,      std::uint64_t{1} << 63,
+                                 -1e300,   "",    "x",  json::array(), json::object(),
+                                 json::array({1, "a"}), std::string(300, 'a'), 255, 256, 65536};
+  const std::string alphabet = "{}[]\",:0123456789.-eEtrufalsn \\u";
+  int refused = 0;
+  int accepted = 0;
+  for (const std::string& name : Registry().names()) {
+    const RegisteredType& t = Type(name);
+    json base = t.to_json(DynamicSample(*t.descriptor).get());
+    int next = 0;
+    Distinct(base, next);
+    for (int round = 0; round < 150; ++round) {
+      std::string text;
+      if (round % 2 == 0) {
+        json m = base;
+        std::vector<json*> leaves;
+        Leaves(m, leaves);
+        if (leaves.empty()) continue;
+        *leaves[rng() % leaves.size()] = values[rng() % values.size()];
+        if (rng() % 4 == 0 && m.is_object() && !m.empty()) m.erase(m.begin());
+        text = m.dump();
+      } else {
+        text = base.dump();
+        for (int k = 0; k < 3; ++k) {
+          const std::size_t at = rng() % text.size();
+          switch (rng() % 3) {
+            case 0: text[at] = alphabet[rng() % alphabet.size()]; break;
+            case 1: text.erase(at, 1); break;
+            default: text.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+          }
+          if (text.empty()) text = "{";
+        }
+      }
+      try {
+        const DynamicSample s = sample_from_json(t, parse_bounded_json(text, "fuzz"));
+        ++accepted;
+      } catch (const Error& e) {
+        EXPECT_EQ(e.category(), ErrorCategory::kParse) << e.what();
+        ++refused;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << name << ": " << text << ": " << e.what();
+      }
+    }
+  }
+  EXPECT_GT(refused, 1000);
+  EXPECT_GT(accepted, 10);
 }
 
 }  // namespace
