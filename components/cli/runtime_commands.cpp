@@ -22,8 +22,8 @@
 #include "ethoarena/runtime/introspection.hpp"
 #include "ethoarena/runtime/serialized_writer.hpp"
 #include "ethoarena/runtime/signals.hpp"
-#include "ethoarena/runtime/untyped_topic.hpp"
 #include "ethoarena/runtime/type_registry.hpp"
+#include "ethoarena/runtime/untyped_topic.hpp"
 
 namespace ethoarena::cli {
 namespace {
@@ -243,8 +243,8 @@ PubTarget pub_target(const std::string& topic, const std::string& type_name,
                               topic, type_list()));
     t.type = registry.find(type_name);
     if (t.type == nullptr)
-      throw Error(ErrorCategory::kUsage, fmt::format("topic pub: unknown type '{}' (known: {})",
-                                                     type_name, type_list()));
+      throw Error(ErrorCategory::kUsage,
+                  fmt::format("topic pub: unknown type '{}' (known: {})", type_name, type_list()));
   }
   return t;
 }
@@ -519,9 +519,8 @@ void add_runtime_commands(CLI::App& app, Context& context) {
     cmd->footer(
         "Exit codes: 0 published, 2 usage (unknown topic or type, bad option), 65 a sample that "
         "is no JSON or does not fit the type (the message names the field).");
-    cmd->callback([=, &context] {
-      context.exit_code = topic_pub(*name, *text, *p, *o, context.quiet());
-    });
+    cmd->callback(
+        [=, &context] { context.exit_code = topic_pub(*name, *text, *p, *o, context.quiet()); });
   }
   {
     auto* cmd = topic->add_subcommand("hz", "Measure the publishing rate of a topic");

@@ -49,10 +49,10 @@ std::string progress_line(const sst::Scenario& scenario, double elapsed) {
 }
 // "replay: pass 2: 12.3 s of 30.0 s recorded, 345 of 1000 samples (34 %)".
 std::string replay_progress_line(std::uint64_t pass, const recording::ReplayProgress& p) {
-  return fmt::format("replay: pass {}: {:.1f} s of {:.1f} s recorded, {} of {} samples ({:.0f} %)",
-                     pass, p.at_s, p.total_s, p.done, p.total,
-                     p.total > 0 ? 100.0 * static_cast<double>(p.done) / static_cast<double>(p.total)
-                                 : 100.0);
+  return fmt::format(
+      "replay: pass {}: {:.1f} s of {:.1f} s recorded, {} of {} samples ({:.0f} %)", pass, p.at_s,
+      p.total_s, p.done, p.total,
+      p.total > 0 ? 100.0 * static_cast<double>(p.done) / static_cast<double>(p.total) : 100.0);
 }
 }  // namespace
 

@@ -118,9 +118,9 @@ void VisionAdapter::on_execute(runtime::ComponentContext& ctx, const runtime::Ti
       out.step = result.frame->seq;
       out.time = t;
       pose_writer_->write(out);
-      pose_v2_writer_->write(sst_dds::to_v2(
-          out, std::chrono::duration<double>(tick.sim_time).count(),
-          static_cast<std::int64_t>(pose.capture_time_us) * 1000));
+      pose_v2_writer_->write(
+          sst_dds::to_v2(out, std::chrono::duration<double>(tick.sim_time).count(),
+                         static_cast<std::int64_t>(pose.capture_time_us) * 1000));
     }
   }
   if (std::chrono::steady_clock::now() >= next_stats_) publish_stats(ctx);

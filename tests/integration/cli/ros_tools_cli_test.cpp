@@ -3,7 +3,8 @@
 // `topic info` (type, writers and readers with their QoS), `topic hz` (with the standard deviation
 // of the gaps), `record --all` (every recordable topic seen, the Intelligent Space's among them),
 // `bag info` (duration, topics, types, counts), a recording path that cannot be written failing at
-// once, `replay --topics` and its progress on a terminal (a pty); `topic pub` (domain 160) received by `topic echo` processes.
+// once, `replay --topics` and its progress on a terminal (a pty); `topic pub` (domain 160) received
+// by `topic echo` processes.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -143,11 +144,12 @@ TEST_F(RosTools, InfoHzRecordAllBagInfoAndReplayTopicsOnRealComponents) {
     // On a terminal `replay --loop --topics` shows where it is within each pass (not only a line
     // per pass); Ctrl-C ends it. The recording lasts about 1.5 s, replayed 4 times as fast.
     Pty pty;
-    Process loop({Bin("ethoarena"), "replay", Path("all.rec").string(), "--loop", "--rate", "4", "--topics",
-                  "ethoarena/ispace/sim/robot"},
+    Process loop({Bin("ethoarena"), "replay", Path("all.rec").string(), "--loop", "--rate", "4",
+                  "--topics", "ethoarena/ispace/sim/robot"},
                  {{"ETHOARENA_DOMAIN", domain_}, {"CYCLONEDDS_URI", LoopbackUri()}}, dir_.path(),
                  "replay_loop", pty.slave_path());
-    const std::regex within_second_pass(R"(replay: pass 2: [0-9.]+ s of [0-9.]+ s recorded, [0-9]+ of [0-9]+ samples)");
+    const std::regex within_second_pass(
+        R"(replay: pass 2: [0-9.]+ s of [0-9.]+ s recorded, [0-9]+ of [0-9]+ samples)");
     EXPECT_TRUE(pty.read_until(
         [&](const std::string& t) { return std::regex_search(t, within_second_pass); }, 30s))
         << pty.text();
@@ -212,8 +214,7 @@ TEST_F(RosTools, PubSendsExactlyTheGivenValuesToEchoProcesses) {
                           std::to_string(cases[i].times), "--rate", "20", "--wait-matched", "20"},
                          "pub" + std::to_string(i));
     EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("publishing #" + std::to_string(cases[i].times) + ": "),
-              std::string::npos)
+    EXPECT_NE(r.out.find("publishing #" + std::to_string(cases[i].times) + ": "), std::string::npos)
         << r.out;
   }
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -237,9 +238,9 @@ TEST_F(RosTools, PubSendsExactlyTheGivenValuesToEchoProcesses) {
   EXPECT_NE(missing.err.find("ethoarena::sst::OperatorCommand sample: field 'command': missing"),
             std::string::npos)
       << missing.err;
-  const Result wrong = Cli({"topic", "pub", "ethoarena/sst/world",
-                            R"({"tick":1,"phase":"PHASE_LATE","episode":1})"},
-                           "bad2");
+  const Result wrong =
+      Cli({"topic", "pub", "ethoarena/sst/world", R"({"tick":1,"phase":"PHASE_LATE","episode":1})"},
+          "bad2");
   EXPECT_EQ(wrong.code, 65);
   EXPECT_NE(wrong.err.find("field 'phase': expected one of PHASE_INITIAL"), std::string::npos)
       << wrong.err;

@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
-#include <random>
-#include <vector>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/interfaces/known_types.hpp"
@@ -83,9 +83,9 @@ TEST(JsonSample, EveryToolTypeIsRegistered) {
 }
 
 TEST(JsonSample, KeysFillTheFieldsTheIdlNames) {
-  const DynamicSample s = sample_from_json(
-      Type("ethoarena::sst::OperatorCommand"),
-      json::parse(R"({"id": "owner", "seq": 7, "command": "walk_to 1.5,2"})"));
+  const DynamicSample s =
+      sample_from_json(Type("ethoarena::sst::OperatorCommand"),
+                       json::parse(R"({"id": "owner", "seq": 7, "command": "walk_to 1.5,2"})"));
   const auto& c = *static_cast<const sst_dds::OperatorCommand*>(s.get());
   EXPECT_STREQ(c.id, "owner");
   EXPECT_EQ(c.seq, 7U);
@@ -145,8 +145,8 @@ TEST(JsonSample, OptionalNestedAndSequenceFieldsRoundTrip) {
       "secondary": {"curiosity": 0.5, "playfulness": 0.25},
       "state_names": ["DogExplore", "DogPlay"]})");
   EXPECT_EQ(RoundTrip("ethoarena::sst::DogInfo", info), info);
-  const json state = json::parse(
-      R"({"id": "dog", "tick": 4, "step": 8, "time": 0.8, "states": [0.25, 1, 0]})");
+  const json state =
+      json::parse(R"({"id": "dog", "tick": 4, "step": 8, "time": 0.8, "states": [0.25, 1, 0]})");
   EXPECT_EQ(RoundTrip("ethoarena::sst::DogState", state), state);
   const json intent = json::parse(R"({"id": "owner", "component": "owner_device", "role": 0,
       "tick": 9, "actions": [
@@ -249,9 +249,21 @@ void Leaves(json& j, std::vector<json*>& out) {
 // escapes (no JSON library exception, no crash).
 TEST(JsonSample, RandomlyMutatedSamplesAreAcceptedOrRefusedCleanly) {
   std::mt19937 rng(20261218);
-  const std::vector<json> values{nullptr,  true,  -1,   1.5,      std::uint64_t{1} << 63,
-                                 -1e300,   "",    "x",  json::array(), json::object(),
-                                 json::array({1, "a"}), std::string(300, 'a'), 255, 256, 65536};
+  const std::vector<json> values{nullptr,
+                                 true,
+                                 -1,
+                                 1.5,
+                                 std::uint64_t{1} << 63,
+                                 -1e300,
+                                 "",
+                                 "x",
+                                 json::array(),
+                                 json::object(),
+                                 json::array({1, "a"}),
+                                 std::string(300, 'a'),
+                                 255,
+                                 256,
+                                 65536};
   const std::string alphabet = "{}[]\",:0123456789.-eEtrufalsn \\u";
   int refused = 0;
   int accepted = 0;
@@ -275,9 +287,15 @@ TEST(JsonSample, RandomlyMutatedSamplesAreAcceptedOrRefusedCleanly) {
         for (int k = 0; k < 3; ++k) {
           const std::size_t at = rng() % text.size();
           switch (rng() % 3) {
-            case 0: text[at] = alphabet[rng() % alphabet.size()]; break;
-            case 1: text.erase(at, 1); break;
-            default: text.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+            case 0:
+              text[at] = alphabet[rng() % alphabet.size()];
+              break;
+            case 1:
+              text.erase(at, 1);
+              break;
+            default:
+              text.insert(at, 1, alphabet[rng() % alphabet.size()]);
+              break;
           }
           if (text.empty()) text = "{";
         }

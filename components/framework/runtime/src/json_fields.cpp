@@ -13,18 +13,24 @@ void json_field_error(const std::string& path, const std::string& what) {
 
 std::string json_kind(const nlohmann::json& j) {
   switch (j.type()) {
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::object: return "an object";
-    case nlohmann::json::value_t::array: return "an array";
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    case nlohmann::json::value_t::array:
+      return "an array";
     case nlohmann::json::value_t::string: {
       const auto& s = j.get_ref<const std::string&>();
       return s.size() <= 40 ? fmt::format("a string (\"{}\")", s) : "a string";
     }
-    case nlohmann::json::value_t::boolean: return j.get<bool>() ? "true" : "false";
+    case nlohmann::json::value_t::boolean:
+      return j.get<bool>() ? "true" : "false";
     case nlohmann::json::value_t::number_float:
     case nlohmann::json::value_t::number_integer:
-    case nlohmann::json::value_t::number_unsigned: return "a number (" + j.dump() + ")";
-    default: return "a value of another kind";
+    case nlohmann::json::value_t::number_unsigned:
+      return "a number (" + j.dump() + ")";
+    default:
+      return "a value of another kind";
   }
 }
 

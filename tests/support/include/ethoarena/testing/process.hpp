@@ -94,8 +94,8 @@ class Process {
       posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_.c_str(),
                                        O_WRONLY | O_CREAT | O_TRUNC, 0644);
     } else {
-      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, terminal.c_str(),
-                                       O_RDWR | O_NOCTTY, 0);
+      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, terminal.c_str(), O_RDWR | O_NOCTTY,
+                                       0);
       posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     }
     // Cyclone's sockets are not close-on-exec: without this every child held the test's DDS ports.

@@ -49,7 +49,8 @@ inline constexpr TopicSpec<WorldUpdate> world{"ethoarena/sst/world",
                                               with_depth(preset(TopicKind::kState), 8)};
 inline constexpr TopicSpec<DevicePose> pose{"ethoarena/sst/pose", preset(TopicKind::kState)};
 /// The same poses as DevicePoseV2, published next to v1 during the deprecation window.
-inline constexpr TopicSpec<DevicePoseV2> pose_v2{"ethoarena/sst/v2/pose", preset(TopicKind::kState)};
+inline constexpr TopicSpec<DevicePoseV2> pose_v2{"ethoarena/sst/v2/pose",
+                                                 preset(TopicKind::kState)};
 /// One command per step: keep-last 8.
 inline constexpr TopicSpec<DogCommand> dog_command{"ethoarena/sst/dog/command",
                                                    with_depth(preset(TopicKind::kCommand), 8)};

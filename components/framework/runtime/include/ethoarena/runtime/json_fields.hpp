@@ -197,7 +197,8 @@ class JsonFields {
   }
   /// A bounded sequence of structs with their own fields.
   template <class Seq, class E>
-  JsonFields& sequence(std::string key, Seq T::*member, std::uint32_t bound, JsonFields<E> element) {
+  JsonFields& sequence(std::string key, Seq T::*member, std::uint32_t bound,
+                       JsonFields<E> element) {
     auto shared = std::make_shared<const JsonFields<E>>(std::move(element));
     return sequence_of<Seq, E>(
         std::move(key), member, bound, [shared](const E& e) { return shared->to_json(e); },
@@ -245,8 +246,8 @@ class JsonFields {
       const auto it = j.find(f.key);
       if (it == j.end()) {
         if (f.present) continue;
-        json_field_error(json_path(path, f.key), "missing (every field is required: " +
-                                                     key_list() + ")");
+        json_field_error(json_path(path, f.key),
+                         "missing (every field is required: " + key_list() + ")");
       }
       f.from(*it, sample, json_path(path, f.key));
     }
