@@ -41,6 +41,7 @@ struct ChildResult {
   double wall_s = 0;
   double user_s = 0;  ///< CPU of the child and every descendant it reaped
   double sys_s = 0;
+  long wakeups = 0;  ///< voluntary context switches (a thread blocked and was woken), same tree
 };
 
 // A child process; stdout and stderr go to `log`, `env` is added to this process's environment.
@@ -112,7 +113,7 @@ class Child {
     pid_ = 0;
     const auto secs = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
     return ChildResult{status, std::chrono::duration<double>(Clock::now() - started_).count(),
-                       secs(ru.ru_utime), secs(ru.ru_stime)};
+                       secs(ru.ru_utime), secs(ru.ru_stime), ru.ru_nvcsw};
   }
 
  private:
@@ -177,6 +178,30 @@ ArenaDone arena_done(const fs::path& out) {
   return {std::stol(m[1]), std::stol(m[2]), std::stod(m[3])};
 }
 
+// UDP datagrams sent in this network namespace so far (/proc/net/snmp, "Udp: … OutDatagrams"): in
+// the bench's private namespace (`unshare -n`) only the run's own traffic. Nullopt where unreadable.
+std::optional<long> udp_out_datagrams() {
+  std::istringstream in(slurp("/proc/net/snmp"));
+  std::vector<std::string> names, values;
+  for (std::string l; std::getline(in, l);) {
+    if (l.rfind("Udp: ", 0) != 0) continue;
+    std::istringstream words(l.substr(5));
+    std::vector<std::string>& into = names.empty() ? names : values;
+    for (std::string w; words >> w;)
+      into.push_back(w);
+    if (!values.empty()) break;
+  }
+  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) {
+    if (names[i] == "OutDatagrams") return std::stol(values[i]);
+  }
+  return std::nullopt;
+}
+
+std::string per_tick(std::optional<long> before, std::optional<long> after, double ticks) {
+  if (!before || !after) return "n/a";
+  return fmt::format("{:.1f}", double(*after - *before) / ticks);
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -211,16 +236,19 @@ int lockstep_part(const std::string& self, const SstBenchOptions& o, const fs::p
       static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.seed), o.domain);
   std::printf(
       "| pair | in-process wall | distributed wall | ratio | ticks | arena us/tick | "
-      "CPU/tick user | CPU/tick sys | reports |\n|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+      "CPU/tick user | CPU/tick sys | wake-ups/tick | datagrams/tick | reports "
+      "|\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
   for (int i = 1; i <= o.pairs; ++i) {
     const fs::path in = dir / fmt::format("inprocess-{}", i);
     const fs::path dist = dir / fmt::format("lockstep-{}", i);
     const ChildResult a =
         run_to_end(sst_run(self, o, in, {"--inprocess"}), dir / fmt::format("inprocess-{}.log", i),
                    std::chrono::seconds(120));
+    const auto sent_before = udp_out_datagrams();
     const ChildResult b = run_to_end(
         sst_run(self, o, dist, {"--frame-rate", "0", "--domain", std::to_string(o.domain)}),
         dir / fmt::format("lockstep-{}.log", i), std::chrono::seconds(600));
+    const auto sent_after = udp_out_datagrams();
     const ArenaDone done = arena_done(dist);
     std::string which;
     const bool same = same_report(in, dist, &which);
@@ -229,9 +257,10 @@ int lockstep_part(const std::string& self, const SstBenchOptions& o, const fs::p
     in_wall.push_back(a.wall_s);
     dist_wall.push_back(b.wall_s);
     ratios.push_back(b.wall_s / a.wall_s);
-    std::printf("| %d | %.3f s | %.3f s | %.1fx | %ld | %.0f | %.0f us | %.0f us | %s |\n", i,
-                a.wall_s, b.wall_s, b.wall_s / a.wall_s, done.steps, 1e6 * done.wall_s / ticks,
-                1e6 * b.user_s / ticks, 1e6 * b.sys_s / ticks,
+    std::printf("| %d | %.3f s | %.3f s | %.1fx | %ld | %.0f | %.0f us | %.0f us | %.1f | %s | %s |\n",
+                i, a.wall_s, b.wall_s, b.wall_s / a.wall_s, done.steps, 1e6 * done.wall_s / ticks,
+                1e6 * b.user_s / ticks, 1e6 * b.sys_s / ticks, double(b.wakeups) / ticks,
+                per_tick(sent_before, sent_after, ticks).c_str(),
                 same ? "identical" : ("DIFFER: " + which).c_str());
     std::fflush(stdout);
   }
@@ -399,7 +428,9 @@ int run_sst_bench(const SstBenchOptions& options) {
   std::printf(
       "wall = whole process, start to exit (the in-process run includes loading the rule "
       "bases); CPU/tick = user and system time of the distributed run's whole process tree "
-      "(launcher + 6 components) / ticks\n");
+      "(launcher + 6 components) / ticks; wake-ups/tick = its voluntary context switches / ticks; "
+      "datagrams/tick = UDP datagrams sent in this network namespace during the run (start-up "
+      "and discovery included) / ticks\n");
   int failures = 0;
   try {
     if (options.pairs > 0) failures += lockstep_part(self.string(), options, dir);

@@ -30,10 +30,13 @@ TEST(SstBench, OnePairPrintsTheRatioIdenticalReportsAndRealTimeLatency) {
   EXPECT_EQ(st->code, 0) << bench.out() << bench.err();
   const std::string out = bench.out();
   // One row: pair 1, both walls, the ratio, 8400 ticks (the 14-minute test at 0.1 s), CPU per tick,
-  // and the byte-for-byte comparison of the five report files.
+  // wake-ups and datagrams per tick, and the byte-for-byte comparison of the five report files.
   const std::regex row(
-      R"(\| 1 \| [0-9.]+ s \| [0-9.]+ s \| [0-9.]+x \| 8400 \| [0-9]+ \| [0-9]+ us \| [0-9]+ us \| identical \|)");
-  EXPECT_TRUE(std::regex_search(out, row)) << out;
+      R"(\| 1 \| [0-9.]+ s \| [0-9.]+ s \| [0-9.]+x \| 8400 \| [0-9]+ \| [0-9]+ us \| [0-9]+ us \| ([0-9.]+) \| ([0-9.]+|n/a) \| identical \|)");
+  std::smatch r;
+  ASSERT_TRUE(std::regex_search(out, r, row)) << out;
+  // Every tick wakes at least the arena and the four clients that answer it.
+  EXPECT_GE(std::stod(r[1]), 5.0) << out;
   EXPECT_NE(out.find("median: in-process"), std::string::npos) << out;
   // Real time: the dog brain answered decision views (2 s at 10 Hz: about 20), and ddsperf ran.
   const std::regex sense_act(
