@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <utility>
 
 #include "ethoarena/arena/scene_view.hpp"
 #include "ethoarena/common/error.hpp"
@@ -226,7 +227,12 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
     ctx.log(fmt::format("Intelligent Space: {} follow the observed poses on {}",
                         fmt::join(ids, ", "), observed_topic_));
   }
-  if (lockstep_) master_.emplace(ctx.participant(), seconds(dt_));
+  if (lockstep_) {
+    master_.emplace(ctx.participant(), seconds(dt_));
+    // The dog brain's command and a device's intent are their acks (step_master).
+    master_->wake_on(topics_->command_reader.handle());
+    master_->wake_on(topics_->intent_reader.handle());
+  }
   if (frames) {
     gl_ = render::make_osmesa_context(frame_width_, frame_height_);
     renderer_ = std::make_unique<render::SceneRenderer>(*gl_);
@@ -299,13 +305,33 @@ void ArenaComponent::take_intents(std::uint64_t tick, std::set<std::string>* hea
       const auto& a = s->actions._buffer[i];
       sim_->announce(sst_dds::from_idl(a), a.index);
     }
-    if (heard != nullptr && s->tick == tick)
-      heard->insert(std::string(sst_dds::view(s->component)));
+    if (heard != nullptr && s->tick == tick) {
+      std::string component(sst_dds::view(s->component));
+      if (master_) master_->acknowledge(component, tick);
+      heard->insert(std::move(component));
+    }
   }
 }
 
+void ArenaComponent::take_command(std::uint64_t tick) {
+  for (const auto& s : topics_->command_reader.take(16)) {
+    if (!s.valid() || s->tick != tick) continue;
+    command_ = sst_dds::from_idl(s.data());
+    master_->acknowledge(dog_brain_, tick);
+  }
+}
+
+void ArenaComponent::step_master(std::uint64_t tick, bool last) {
+  heard_.clear();
+  command_.reset();
+  (void)master_->step(step_timeout_, last, [&] {
+    take_command(tick);
+    take_intents(tick, &heard_);
+  });
+}
+
 void ArenaComponent::wait_for_intents(runtime::ComponentContext& ctx, std::uint64_t tick) {
-  std::set<std::string> heard;
+  std::set<std::string>& heard = heard_;
   const auto deadline = Clock::now() + step_timeout_;
   for (;;) {
     take_intents(tick, &heard);
@@ -339,14 +365,11 @@ sst::DogCommand ArenaComponent::wait_for_command(runtime::ComponentContext& ctx,
   const bool brain_running = master_->registered().count(dog_brain_) != 0;
   const auto deadline = Clock::now() + (brain_running ? command_timeout_ + 1s : 0s);
   for (;;) {
-    std::optional<sst::DogCommand> found;
-    for (const auto& s : topics_->command_reader.take(16)) {
-      if (s.valid() && s->tick == tick) found = sst_dds::from_idl(s.data());
-    }
-    if (found) {
+    take_command(tick);  // or step_master already had it
+    if (command_) {
       if (dog_stopped_reported_) ctx.log("dog brain is back: the dog moves again");
       dog_stopped_reported_ = false;
-      return *found;
+      return *std::exchange(command_, std::nullopt);
     }
     if (Clock::now() >= deadline) break;
     (void)topics_->command_reader.wait_for_data(deadline - Clock::now());
@@ -408,7 +431,7 @@ void ArenaComponent::lockstep_step(runtime::ComponentContext& ctx) {
     publish_poses(initial);
     const std::uint64_t tick = master_->ticks_done() + 1;
     publish_update(tick, ethoarena_sst_PHASE_INITIAL, initial);
-    (void)master_->step(step_timeout_);
+    step_master(tick, false);
     wait_for_intents(ctx, tick);
     started_ = true;
     started_at_ = Clock::now();
@@ -418,7 +441,7 @@ void ArenaComponent::lockstep_step(runtime::ComponentContext& ctx) {
   const std::uint64_t tick = master_->ticks_done() + 1;
   if (sim_->finished()) {
     publish_update(tick, ethoarena_sst_PHASE_FINAL, std::nullopt);
-    (void)master_->step(step_timeout_, true);
+    step_master(tick, true);
     if (last_after_) maybe_render(*last_after_, true);
     const double wall = std::chrono::duration<double>(Clock::now() - started_at_).count();
     ctx.log(fmt::format(
@@ -430,7 +453,7 @@ void ArenaComponent::lockstep_step(runtime::ComponentContext& ctx) {
   }
   const sst::Snapshot decision = sim_->begin_step();
   publish_update(tick, ethoarena_sst_PHASE_DECISION, decision);
-  (void)master_->step(step_timeout_);
+  step_master(tick, false);
   const sst::DogCommand command = wait_for_command(ctx, tick);
   wait_for_intents(ctx, tick);
   take_dog_state();

@@ -221,6 +221,7 @@ void CyberdeviceComponent::on_execute(runtime::ComponentContext& ctx, const runt
       if (!s.valid() || s->tick != tick.seq) continue;
       seen = true;
       handle_update(ctx, s.data(), true);
+      ctx.lockstep_answered();  // the intent of this tick is the ack the arena counts
     }
     if (seen) return;
     if (Clock::now() >= deadline) {

@@ -199,7 +199,10 @@ void DogBrainComponent::on_execute(runtime::ComponentContext& ctx, const runtime
       // stale.
       if (!s.valid() || s->tick != tick.seq) continue;
       seen = true;
+      const auto decided = decisions_;
       handle_update(s.data());
+      // The command of this tick is the ack the arena counts: no ack datagram after it.
+      if (decisions_ != decided) ctx.lockstep_answered();
     }
     if (seen) break;
     if (Clock::now() >= deadline) {

@@ -36,6 +36,7 @@ LockstepMaster::LockstepMaster(const Participant& participant, std::chrono::nano
       ack_topic_(participant, topics::clock_ack),
       tick_writer_(tick_topic_),
       ack_reader_(ack_topic_),
+      waiter_(ack_reader_.handle()),
       dt_(dt),
       sim_time_(start_time),
       heartbeats_(participant) {}
@@ -116,14 +117,23 @@ void LockstepMaster::wait_for_participant_count(std::size_t count,
   }
 }
 
-Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last) {
+void LockstepMaster::acknowledge(const std::string& name, std::uint64_t seq) {
+  drain();  // a registration (or a leave) that came before the answer counts first
+  const auto it = acked_.find(name);
+  if (it != acked_.end()) it->second = std::max(it->second, seq);
+}
+
+void LockstepMaster::wake_on(dds_entity_t reader) { waiter_.add(reader); }
+
+Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last,
+                          const std::function<void()>& take_answers) {
   ClockTick t{};
   t.seq = seq_ + 1;
   t.sim_time_ns = sim_time_.count();
   t.dt_ns = dt_.count();
   t.last = last;
   const auto expected = publish(t);
-  await_acks(t.seq, expected, timeout);
+  await_acks(t.seq, expected, timeout, take_answers);
   const Tick done = to_tick(t);
   sim_time_ += dt_;
   return done;
@@ -141,10 +151,12 @@ std::set<std::string> LockstepMaster::publish(const ClockTick& tick,
 }
 
 void LockstepMaster::await_acks(std::uint64_t seq, const std::set<std::string>& expected,
-                                std::chrono::nanoseconds timeout) {
+                                std::chrono::nanoseconds timeout,
+                                const std::function<void()>& take_answers) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (bool first = true;; first = false) {
     drain();
+    if (take_answers) take_answers();
     std::set<std::string> missing;
     for (const auto& n : expected) {
       const auto it = acked_.find(n);
@@ -163,7 +175,7 @@ void LockstepMaster::await_acks(std::uint64_t seq, const std::set<std::string>& 
                               join_missing(missing)));
     }
     // Re-check the heartbeats of the late ones at least every 100 ms.
-    (void)ack_reader_.wait_for_data(
+    (void)waiter_.wait(
         std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(100)));
   }
 }
@@ -198,10 +210,12 @@ std::optional<Tick> LockstepClient::wait_tick(std::chrono::nanoseconds timeout) 
   }
 }
 
-void LockstepClient::ack(const Tick& tick) {
+void LockstepClient::ack(const Tick& tick) { ack(tick.seq); }
+
+void LockstepClient::ack(std::uint64_t seq) {
   ClockAck a{};
   copy_bounded(a.participant, name_);
-  a.seq = tick.seq;
+  a.seq = seq;
   ack_writer_.write(a);
 }
 

@@ -121,6 +121,7 @@ class Runner final : public ComponentContext {
     tick_source_reader_ = reader;
     tick_source_ = std::move(newest);
   }
+  void lockstep_answered() override { answered_ = mode_ == ClockMode::kLockstep; }
   void request_stop(int exit_code) override {
     {
       const std::lock_guard lock(mutex_);
@@ -294,6 +295,7 @@ class Runner final : public ComponentContext {
       // Heartbeats come from their own thread; wake at least once a second anyway.
       auto wake = std::min(SteadyClock::now() + std::chrono::seconds(1), end);
       if (mode_ == ClockMode::kRealtime && rate_hz_ > 0) wake = std::min(wake, next_exec);
+      if (deferred_ack_) wake = std::min(wake, deferred_ack_due_);
       const auto tokens = waitset_.wait(wake - SteadyClock::now());
       if (!drain_async_errors()) return;
       for (const dds_attach_t token : tokens) {
@@ -301,12 +303,24 @@ class Runner final : public ComponentContext {
           if (!guarded(callbacks_[static_cast<std::size_t>(token)])) return;
         } else if (token == kLockstepToken) {
           while (auto tick = next_tick()) {
+            // The master issued this tick, so it has what it waited for of the one before.
+            deferred_ack_.reset();
             sim_now_ = tick->sim_time;
+            answered_ = false;
             if (!execute(*tick)) return;
-            lockstep_->ack(*tick);
+            if (answered_ && !tick->last) {
+              deferred_ack_ = tick->seq;
+              deferred_ack_due_ = SteadyClock::now() + kDeferredAckDelay;
+            } else {
+              lockstep_->ack(*tick);
+            }
             if (tick->last) request_stop(0);
           }
         }
+      }
+      if (deferred_ack_ && SteadyClock::now() >= deferred_ack_due_) {
+        lockstep_->ack(*deferred_ack_);
+        deferred_ack_.reset();
       }
       const auto now = SteadyClock::now();
       if (mode_ == ClockMode::kRealtime && rate_hz_ > 0 && now >= next_exec) {
@@ -370,6 +384,10 @@ class Runner final : public ComponentContext {
 
   int finish() {
     detach_now_callbacks();
+    if (deferred_ack_ && lockstep_) {
+      (void)guarded([&] { lockstep_->ack(*deferred_ack_); });
+      deferred_ack_.reset();
+    }
     if (lifecycle_.state() == LifecycleState::kActive) {
       (void)guarded([&] { component_.on_deactivate(*this); });
       if (lifecycle_.state() == LifecycleState::kActive) transition(Transition::kDeactivate);
@@ -403,6 +421,9 @@ class Runner final : public ComponentContext {
   dds_entity_t tick_source_reader_ = 0;
   std::function<std::optional<Tick>()> tick_source_;
   std::uint64_t last_source_tick_ = 0;
+  bool answered_ = false;  ///< on_execute called lockstep_answered()
+  std::optional<std::uint64_t> deferred_ack_;  ///< a tick answered, not acked yet
+  SteadyClock::time_point deferred_ack_due_{};
   std::vector<std::function<void()>> callbacks_;
   std::vector<std::unique_ptr<NowCallback>> now_callbacks_;
   Lifecycle lifecycle_;

@@ -15,6 +15,13 @@ DataWaiter::DataWaiter(dds_entity_t reader)
   dds_check(dds_waitset_attach(waitset_.get(), condition_.get(), 0), "dds_waitset_attach");
 }
 
+void DataWaiter::add(dds_entity_t reader) {
+  Entity condition(
+      dds_check(dds_create_readcondition(reader, DDS_ANY_STATE), "dds_create_readcondition"));
+  dds_check(dds_waitset_attach(waitset_.get(), condition.get(), 0), "dds_waitset_attach");
+  more_.push_back(std::move(condition));
+}
+
 bool DataWaiter::wait(std::chrono::nanoseconds timeout) const {
   const dds_return_t n = dds_check(
       dds_waitset_wait(waitset_.get(), nullptr, 0, timeout.count() < 0 ? 0 : timeout.count()),

@@ -65,7 +65,13 @@ class ArenaComponent final : public runtime::Component {
   void publish_update(std::uint64_t tick, sst_dds::Phase phase,
                       const std::optional<sst::Snapshot>& decision);
   void publish_poses(const sst::Snapshot& view);
+  /// Announces the intents' actions; the devices whose intent names `tick` go into `heard` and
+  /// (lock-step) their intent counts as their ack of it.
   void take_intents(std::uint64_t tick, std::set<std::string>* heard);
+  /// Lock-step: the dog brain's command of `tick` into command_ (it counts as the brain's ack).
+  void take_command(std::uint64_t tick);
+  /// Lock-step: publishes the tick and waits for its acks, answers counting as acks.
+  void step_master(std::uint64_t tick, bool last);
   void wait_for_intents(runtime::ComponentContext& ctx, std::uint64_t tick);
   [[nodiscard]] sst::DogCommand wait_for_command(runtime::ComponentContext& ctx,
                                                  std::uint64_t tick);
@@ -111,6 +117,9 @@ class ArenaComponent final : public runtime::Component {
   bool done_ = false;
   bool dog_stopped_reported_ = false;
   std::set<std::string> lost_devices_;
+  // Lock-step, the tick in progress: the devices whose intent came, the dog brain's command.
+  std::set<std::string> heard_;
+  std::optional<sst::DogCommand> command_;
 
   // Intelligent Space: bodies that follow observed poses
   std::optional<TrackedBodies> tracking_;

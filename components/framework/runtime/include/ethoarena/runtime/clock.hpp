@@ -19,6 +19,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -68,7 +69,21 @@ class LockstepMaster {
 
   /// Publishes the next tick and waits for every registered participant's ack; throws
   /// Error(kMiddleware) naming the participants that did not answer within `timeout`.
-  Tick step(std::chrono::nanoseconds timeout, bool last = false);
+  /// `take_answers` (see await_acks) lets answers count as acks.
+  Tick step(std::chrono::nanoseconds timeout, bool last = false,
+            const std::function<void()>& take_answers = {});
+
+  /// Answers as acks. A client whose every answered tick ends with one sample on a topic the
+  /// master's owner reads anyway (the SST dog brain's command, a device's intent, each naming its
+  /// tick) need not send an ack datagram as well: the owner takes that sample and calls
+  /// acknowledge(name, seq), which counts exactly as an ack of `seq` from `name`. Only registered
+  /// participants are counted (registration, leaving and death stay the ack topic's and the
+  /// heartbeat's). The client defers its own ack (ComponentContext::lockstep_answered), so a
+  /// master that does not count answers still gets it, later.
+  void acknowledge(const std::string& name, std::uint64_t seq);
+  /// The waits of step() / await_acks also wake when `reader` has samples (an answer topic whose
+  /// samples take_answers takes; it must take them all, or the wait returns at once).
+  void wake_on(dds_entity_t reader);
   [[nodiscard]] std::uint64_t ticks_done() const noexcept { return seq_; }
 
   /// The two halves of step() for a master that issues given ticks (a replay re-issues recorded
@@ -78,9 +93,11 @@ class LockstepMaster {
   std::set<std::string> publish(const ClockTick& tick,
                                 std::optional<dds_time_t> source_time = std::nullopt);
   /// Waits until every participant of `expected` that is still registered acked `seq`; throws
-  /// Error(kMiddleware) naming those that did not within `timeout`.
+  /// Error(kMiddleware) naming those that did not within `timeout`. `take_answers`, when given, is
+  /// called before each look at the acks (it takes the answer topics and calls acknowledge()).
   void await_acks(std::uint64_t seq, const std::set<std::string>& expected,
-                  std::chrono::nanoseconds timeout);
+                  std::chrono::nanoseconds timeout,
+                  const std::function<void()>& take_answers = {});
   /// Readers matched by the tick writer.
   [[nodiscard]] int tick_readers() const { return tick_writer_.matched(); }
 
@@ -93,6 +110,7 @@ class LockstepMaster {
   Topic<ClockAck> ack_topic_;
   Writer<ClockTick> tick_writer_;
   Reader<ClockAck> ack_reader_;
+  DataWaiter waiter_;  ///< the ack reader and the readers of wake_on
   std::chrono::nanoseconds dt_;
   std::chrono::nanoseconds sim_time_;
   std::uint64_t seq_ = 0;
@@ -115,6 +133,8 @@ class LockstepClient {
   [[nodiscard]] std::optional<Tick> wait_tick(std::chrono::nanoseconds timeout);
   /// Tells the master that `tick` is done.
   void ack(const Tick& tick);
+  /// Acks with seq `seq` (a deferred ack: the highest tick done).
+  void ack(std::uint64_t seq);
   /// The tick reader, to attach to a waitset.
   [[nodiscard]] dds_entity_t tick_reader() const noexcept {
     return tick_reader_ ? tick_reader_->handle() : 0;

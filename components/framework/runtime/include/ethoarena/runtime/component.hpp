@@ -113,6 +113,15 @@ class ComponentContext {
   /// runner) ignores it.
   virtual void lockstep_ticks_from(dds_entity_t /*reader*/,
                                    std::function<std::optional<Tick>()> /*newest*/) {}
+  /// Lock-step, from on_execute: this tick's answer went out on a topic whose master counts it as
+  /// the ack (LockstepMaster::acknowledge; the SST arena counts the dog brain's command and a
+  /// device's intent). The runtime then holds the tick's ack back: when the next tick comes first,
+  /// the master evidently had what it needed and the ack datagram is never sent; otherwise it is
+  /// sent `kDeferredAckDelay` after the tick, so a master that does not count answers (a replay)
+  /// still gets every ack, only later. A `last` tick is acked at once. The default (a context that
+  /// is no component runner) ignores it.
+  virtual void lockstep_answered() {}
+  static constexpr std::chrono::milliseconds kDeferredAckDelay{20};
   /// Ends the run after the current step; `exit_code` becomes the process exit code. Thread-safe.
   virtual void request_stop(int exit_code = 0) = 0;
   /// Sets the exit code the process will return (e.g. from on_shutdown when a result is negative).

@@ -21,12 +21,16 @@ class DataWaiter {
   DataWaiter() = default;
   /// Any-state read condition on `reader`, on a waitset of the reader's participant.
   explicit DataWaiter(dds_entity_t reader);
-  /// True when the reader has samples (read or not), false when `timeout` passed first.
+  /// Also wakes when `reader` (of the same participant) has samples: one wait for several
+  /// readers, e.g. the lock-step master waiting for acks and for answers it counts as acks.
+  void add(dds_entity_t reader);
+  /// True when a reader has samples (read or not), false when `timeout` passed first.
   [[nodiscard]] bool wait(std::chrono::nanoseconds timeout) const;
 
  private:
   Entity waitset_;
   Entity condition_;
+  std::vector<Entity> more_;  ///< the read conditions of add()
 };
 
 class WaitSet {
