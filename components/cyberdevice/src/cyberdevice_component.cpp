@@ -53,7 +53,6 @@ struct CyberdeviceComponent::Topics {
         intent(p, sst_dds::topics::device_intent),
         state(p, sst_dds::topics::device_state),
         op(p, sst_dds::topics::operator_command),
-        world_reader(world),
         operator_reader(op),
         intent_writer(intent),
         state_writer(state) {}
@@ -61,7 +60,9 @@ struct CyberdeviceComponent::Topics {
   Topic<sst_dds::DeviceIntent> intent;
   Topic<sst_dds::DeviceState> state;
   Topic<sst_dds::OperatorCommand> op;
-  Reader<sst_dds::WorldUpdate> world_reader;
+  // A scripted device reads every update; a toy device only from its first operator command on
+  // (follow_world): it needs the World's time only to date a command.
+  std::optional<Reader<sst_dds::WorldUpdate>> world_reader;
   Reader<sst_dds::OperatorCommand> operator_reader;
   Writer<sst_dds::DeviceIntent> intent_writer;
   Writer<sst_dds::DeviceState> state_writer;
@@ -110,16 +111,32 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
   }
   topics_ = std::make_unique<Topics>(ctx.participant());
   publish_state(0);
-  sst_dds::tick_on_world_updates(ctx, topics_->world_reader);  // lock-step: one datagram per tick
-  if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
-    ctx.on_data(topics_->world_reader, [this, &ctx] {
+  if (ctx.clock_mode() == runtime::ClockMode::kLockstep) {
+    topics_->world_reader.emplace(topics_->world);
+    sst_dds::tick_on_world_updates(ctx, *topics_->world_reader);  // one datagram per tick
+  } else {
+    // A device without a script (the toy) has nothing to say to a world update until an operator
+    // gives it a command: until then it does not subscribe, which spares it (and the arena) a
+    // datagram and two thread wake-ups per step.
+    if (scripted_) follow_world(ctx);
+    ctx.on_data(topics_->operator_reader, [this, &ctx] {
       take_operator_commands(ctx);
-      for (const auto& s : topics_->world_reader.take(16)) {
-        if (s.valid()) handle_update(ctx, s.data(), false);
-      }
+      if (!operator_queue_.empty()) follow_world(ctx);
     });
-    ctx.on_data(topics_->operator_reader, [this, &ctx] { take_operator_commands(ctx); });
   }
+}
+
+void CyberdeviceComponent::follow_world(runtime::ComponentContext& ctx) {
+  if (topics_->world_reader) return;
+  // Transient-local: the newest update comes as soon as the reader matches the arena's writer,
+  // and a queued operator command goes out with it (as with any later update).
+  topics_->world_reader.emplace(topics_->world);
+  ctx.on_data(*topics_->world_reader, [this, &ctx] {
+    take_operator_commands(ctx);
+    for (const auto& s : topics_->world_reader->take(16)) {
+      if (s.valid()) handle_update(ctx, s.data(), false);
+    }
+  });
 }
 
 void CyberdeviceComponent::publish_state(std::uint64_t step) {
@@ -217,7 +234,7 @@ void CyberdeviceComponent::on_execute(runtime::ComponentContext& ctx, const runt
   const auto deadline = Clock::now() + std::chrono::seconds(10);
   for (;;) {
     bool seen = false;
-    for (const auto& s : topics_->world_reader.take(16)) {
+    for (const auto& s : topics_->world_reader->take(16)) {
       if (!s.valid() || s->tick != tick.seq) continue;
       seen = true;
       handle_update(ctx, s.data(), true);
@@ -228,7 +245,7 @@ void CyberdeviceComponent::on_execute(runtime::ComponentContext& ctx, const runt
       throw Error(ErrorCategory::kMiddleware,
                   fmt::format("tick {}: no world update from the arena", tick.seq));
     }
-    (void)topics_->world_reader.wait_for_data(deadline - Clock::now());
+    (void)topics_->world_reader->wait_for_data(deadline - Clock::now());
   }
 }
 

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <atomic>
+#include <deque>
 #include <algorithm>
 #include <charconv>
 #include <condition_variable>
@@ -424,7 +425,8 @@ class Runner final : public ComponentContext {
   bool answered_ = false;  ///< on_execute called lockstep_answered()
   std::optional<std::uint64_t> deferred_ack_;  ///< a tick answered, not acked yet
   SteadyClock::time_point deferred_ack_due_{};
-  std::vector<std::function<void()>> callbacks_;
+  // A deque: on_data from a running callback appends without moving the one that runs.
+  std::deque<std::function<void()>> callbacks_;
   std::vector<std::unique_ptr<NowCallback>> now_callbacks_;
   Lifecycle lifecycle_;
   SteadyClock::time_point start_ = SteadyClock::now();

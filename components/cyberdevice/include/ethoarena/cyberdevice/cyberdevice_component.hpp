@@ -51,6 +51,8 @@ class CyberdeviceComponent final : public runtime::Component {
   void handle_update(runtime::ComponentContext& ctx, const sst_dds::WorldUpdate& update,
                      bool always_send);
   void take_operator_commands(runtime::ComponentContext& ctx);
+  /// Real time: subscribes to the world updates (once), each handled as it comes.
+  void follow_world(runtime::ComponentContext& ctx);
   void publish_state(std::uint64_t step);
   /// The operator takes the person over ("operator") or hands it back ("script"): while held the
   /// script's actions are skipped; on release the latest scripted action that is due is re-issued,

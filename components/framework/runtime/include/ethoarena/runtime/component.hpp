@@ -85,6 +85,7 @@ class ComponentContext {
   [[nodiscard]] virtual std::chrono::nanoseconds now() const = 0;
 
   /// Calls `fn` on the component's main thread whenever `reader` has data (fn must take the data).
+  /// May be called from a hook or from such a callback (main thread) at any time.
   virtual void on_data(dds_entity_t reader, std::function<void()> fn) = 0;
   template <class T>
   void on_data(const Reader<T>& reader, std::function<void()> fn) {
