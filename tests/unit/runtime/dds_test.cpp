@@ -2,11 +2,13 @@
 // string) with its own id in the runtime range 1–49, so they run in parallel with anything else.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <set>
 #include <thread>
 
 #include "ethoarena/demo_dds/topics.hpp"
 #include "ethoarena/runtime/clock.hpp"
+#include "ethoarena/runtime/component.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/introspection.hpp"
 #include "ethoarena/runtime/reader.hpp"
@@ -330,6 +332,92 @@ TEST(TypeRegistry, HexDumpGroupsWordsAndTruncates) {
   const unsigned char bytes[6] = {0, 1, 0xab, 0xff, 0x10, 0x20};
   EXPECT_EQ(hex_dump(bytes, 6), "0001abff 1020");
   EXPECT_EQ(hex_dump(bytes, 6, 4), "0001abff … (+2 bytes)");
+}
+
+// Answers as acks (the SST's dog brain and devices): a component that calls lockstep_answered()
+// sends no ack datagram while its master, counting its answers (acknowledge), issues the next tick
+// first; a master that does not count answers still gets every ack, deferred; a `last` tick is
+// acked at once. A real component runner (in this process, its own participant) and a real master.
+// Domain 220.
+class Answerer final : public Component {
+ public:
+  void on_configure(ComponentContext& ctx) override {
+    topic_.emplace(ctx.participant(), "test/answer", TopicKind::kFrame);
+    writer_.emplace(*topic_);
+  }
+  void on_execute(ComponentContext& ctx, const Tick& tick) override {
+    Ping answer{};
+    answer.seq = tick.seq;
+    writer_->write(answer);
+    ctx.lockstep_answered();
+  }
+
+ private:
+  std::optional<Topic<Ping>> topic_;
+  std::optional<Writer<Ping>> writer_;
+};
+
+TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
+  const Participant p = MakeParticipant(220);
+  LockstepMaster master(p, 10ms);
+  const Topic<Ping> answers_topic(p, "test/answer", TopicKind::kFrame);
+  const Reader<Ping> answers(answers_topic);
+  master.wake_on(answers.handle());
+  const Topic<ClockAck> ack_topic(p, topics::clock_ack);
+  const Reader<ClockAck> acks(ack_topic, {}, [] {
+    auto q = topics::clock_ack.qos;
+    q.depth = 0;  // keep all: every ack datagram the component sent
+    return q;
+  }());
+  Answerer component;
+  std::thread runner([&] {
+    std::vector<std::string> args = {"answerer", "--name", "answerer", "--clock", "lockstep",
+                                     "--domain", "220", "-q"};
+    std::vector<char*> argv;
+    for (auto& a : args)
+      argv.push_back(a.data());
+    (void)run_component(component, static_cast<int>(argv.size()), argv.data(), {"answerer"});
+  });
+  master.wait_for_participants({"answerer"}, 10s);
+  EXPECT_FALSE(master.registered().count("ghost"));
+  master.acknowledge("ghost", 1);  // an answer from a participant that never registered
+  EXPECT_FALSE(master.registered().count("ghost"));
+  const auto take_answers = [&] {
+    for (const auto& s : answers.take(16)) {
+      if (s.valid()) master.acknowledge("answerer", s->seq);
+    }
+  };
+  constexpr std::uint64_t kCounted = 20;
+  for (std::uint64_t i = 1; i <= kCounted; ++i)
+    EXPECT_NO_THROW((void)master.step(10s, false, take_answers));
+  // A master that does not count answers: the deferred ack of tick kCounted + 1 releases it.
+  ClockTick t{};
+  t.seq = kCounted + 1;
+  auto expected = master.publish(t);
+  EXPECT_EQ(expected, std::set<std::string>{"answerer"});
+  EXPECT_NO_THROW(master.await_acks(t.seq, expected, 10s));
+  t.seq = kCounted + 2;
+  t.last = true;
+  expected = master.publish(t);
+  EXPECT_NO_THROW(master.await_acks(t.seq, expected, 10s));
+  runner.join();
+  std::set<std::uint64_t> acked;
+  const auto deadline = std::chrono::steady_clock::now() + 2s;
+  while (acked.count(kCounted + 2) == 0 && std::chrono::steady_clock::now() < deadline) {
+    for (const auto& s : acks.take(64)) {
+      if (s.valid()) acked.insert(s->seq);
+    }
+    (void)acks.wait_for_data(100ms);
+  }
+  EXPECT_TRUE(acked.count(0));               // registration
+  EXPECT_TRUE(acked.count(kCounted + 1));    // deferred, not dropped
+  EXPECT_TRUE(acked.count(kCounted + 2));    // last: at once
+  // The counted ticks went on their answers: at most a few (a loaded machine that took longer
+  // than the deferral between two ticks) were acked by datagram as well.
+  std::size_t counted_acks = 0;
+  for (std::uint64_t i = 1; i <= kCounted; ++i)
+    counted_acks += acked.count(i);
+  EXPECT_LE(counted_acks, kCounted / 2);
 }
 
 }  // namespace
