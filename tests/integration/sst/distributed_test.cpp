@@ -20,6 +20,8 @@
 #include "ethoarena/render/jpeg.hpp"
 #include "ethoarena/render/png.hpp"
 #include "ethoarena/runtime/reader.hpp"
+#include "ethoarena/runtime/runtime_types.hpp"
+#include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
 #include "ethoarena/testing/process.hpp"
 #include "sst_test_support.hpp"
@@ -329,6 +331,57 @@ TEST(DistributedSst, LateJoinerGetsEveryDeviceAtOnce) {
   }
   EXPECT_EQ(devices, (std::set<std::string>{"owner", "stranger", "toy"}));
   launch.launcher().stop();
+}
+
+// A device without a script (the toy) does not subscribe to world updates, so a run sends it none;
+// its first operator command subscribes it, and the command goes out dated with the World's time
+// from the update it then gets (the arena's latched one). Domain 221.
+TEST(DistributedSst, ToyDeviceFollowsTheWorldOnlyFromItsFirstOperatorCommand) {
+  const fs::path dir = fresh_dir("toy_device");
+  fs::create_directories(dir);
+  const auto p = test_participant(221);
+  const runtime::Topic<sst_dds::WorldUpdate> world_topic(p, sst_dds::topics::world);
+  const runtime::Writer<sst_dds::WorldUpdate> world(world_topic);
+  const runtime::Topic<sst_dds::OperatorCommand> op_topic(p, sst_dds::topics::operator_command);
+  const runtime::Writer<sst_dds::OperatorCommand> op(op_topic);
+  const runtime::Topic<sst_dds::DeviceIntent> intent_topic(p, sst_dds::topics::device_intent);
+  const runtime::Reader<sst_dds::DeviceIntent> intents(intent_topic);
+  const runtime::Topic<sst_dds::DeviceState> state_topic(p, sst_dds::topics::device_state);
+  const runtime::Reader<sst_dds::DeviceState> states(state_topic);
+  sst_dds::WorldUpdate u{};
+  u.phase = ethoarena_sst_PHASE_DECISION;
+  u.has_decision = true;
+  u.decision.time = 12.5;
+  u.decision.step = 125;
+  world.write(u);
+  Process toy({Bin("ethoarena-cyberdevice"), "--role", "toy", "--id", "toy", "--domain", "221"}, {},
+              dir, "toy");
+  // Up and discovered: its state came and its operator reader matched (its endpoints are
+  // announced together, a world reader among them if it had one).
+  ASSERT_TRUE(wait_for(states, [](const auto& s) { return sst_dds::view(s.id) == "toy"; }, 20s))
+      << toy.err();
+  const auto deadline = Clock::now() + 10s;
+  while (op.matched() < 1 && Clock::now() < deadline)
+    (void)states.wait_for_data(50ms);
+  ASSERT_EQ(op.matched(), 1);
+  EXPECT_EQ(world.matched(), 0) << "the toy subscribed to world updates without a command";
+  sst_dds::OperatorCommand c{};
+  runtime::copy_bounded(c.id, "toy");
+  c.seq = 1;
+  runtime::copy_bounded(c.command, "walk_to 1.0,1.0");
+  op.write(c);
+  std::optional<double> dated;
+  const auto until = Clock::now() + 10s;
+  while (!dated && Clock::now() < until) {
+    for (const auto& s : intents.take(16)) {
+      if (s.valid() && sst_dds::view(s->id) == "toy" && s->actions._length == 1)
+        dated = s->actions._buffer[0].time;
+    }
+    if (!dated) (void)intents.wait_for_data(100ms);
+  }
+  ASSERT_TRUE(dated) << toy.err();
+  EXPECT_DOUBLE_EQ(*dated, 12.5);  // the World's time in the update it got after the command
+  EXPECT_EQ(world.matched(), 1);
 }
 
 TEST(DistributedSst, FramesArriveOnTheFrameTopicAsJpeg) {

@@ -67,8 +67,8 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
     cli::SstLaunch launch(options);
     launch.start();
     // Joins the lock-step once it hears every writer it records (the arena's world and ticks,
-    // the brain's state and info, the acks of brain, owner, stranger and observer), and answers
-    // each tick at once.
+    // the brain's state and info, the ack writers of brain, owner, stranger and observer), and
+    // answers each tick at once.
     std::thread client([&] {
       if (!recorder.wait_for_writers({{sst_dds::topics::world.name, 1},
                                       {sst_dds::topics::dog_state.name, 1},
@@ -80,16 +80,19 @@ TEST(Replay, LockstepReplayGivesAFreshObserverTheRecordedReport) {
         return;
       }
       // Answers tick N once it holds what the run wrote before it (world updates, dog states,
-      // the others' acks, a few in flight): the writers keep only the last few samples, so a
-      // recorder that answered at once could fall further behind than their history when a
-      // loopback datagram is lost and waits for its retransmission.
+      // the acks, a few in flight): the writers keep only the last few samples, so a recorder
+      // that answered at once could fall further behind than their history when a loopback
+      // datagram is lost and waits for its retransmission. Acks per tick: the observer's and
+      // this recorder's own (the brain's command and the devices' intents are their acks,
+      // docs/runtime.md, "Answers are acks"); waiting for more would stall the run until the
+      // others' deferred acks come, 20 ms per tick.
       runtime::LockstepClient lockstep(p, "recorder");
       while (const auto tick = lockstep.wait_tick(30s)) {
         const std::uint64_t behind = tick->seq > 3 ? tick->seq - 3 : 0;
         if (!recorder.wait_for_topic_samples(sst_dds::topics::world.name, behind, 30s) ||
             !recorder.wait_for_topic_samples(sst_dds::topics::dog_state.name,
                                              behind > 1 ? behind - 1 : 0, 30s) ||
-            !recorder.wait_for_topic_samples(runtime::topics::clock_ack.name, 4 * behind, 30s)) {
+            !recorder.wait_for_topic_samples(runtime::topics::clock_ack.name, 2 * behind, 30s)) {
           ADD_FAILURE() << "the recorder fell behind at tick " << tick->seq;
           return;
         }
