@@ -133,10 +133,18 @@ class Reader {
     std::vector<Sample<T>> samples;
     // read() returns read samples again, so it cannot go on in batches: one call of `max`.
     const std::size_t batch = take ? std::min(max, kBatch) : max;
-    std::vector<T> raw(batch);  // value-initialised: zero, as DDS expects of an empty sample
-    std::vector<void*> buffers(batch);
-    std::vector<dds_sample_info_t> infos(batch);
-    samples.reserve(batch);
+    // Scratch buffers of this thread, kept between calls: most calls of a lock-step loop find
+    // nothing (a topic polled every tick, the look after the last sample) and then allocate
+    // nothing. Every element of `raw` is zero between calls, as DDS expects of an empty sample
+    // (a filled one is adopted by its Sample and reset below).
+    thread_local std::vector<T> raw;
+    thread_local std::vector<void*> buffers;
+    thread_local std::vector<dds_sample_info_t> infos;
+    if (raw.size() < batch) {
+      raw.resize(batch);  // value-initialised: zero
+      buffers.resize(batch);
+      infos.resize(batch);
+    }
     while (samples.size() < max) {
       const std::size_t want = std::min(batch, max - samples.size());
       for (std::size_t i = 0; i < want; ++i)
@@ -146,6 +154,7 @@ class Reader {
                                   : dds_read(reader_.get(), buffers.data(), infos.data(), want,
                                              static_cast<uint32_t>(want));
       dds_check(n, (take ? "dds_take(" : "dds_read(") + topic_name_ + ")");
+      if (samples.empty() && n > 0) samples.reserve(static_cast<std::size_t>(n));
       for (dds_return_t i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         samples.emplace_back(*descriptor_, raw[k], infos[k]);  // adopts the contents
