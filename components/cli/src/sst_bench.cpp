@@ -179,7 +179,8 @@ ArenaDone arena_done(const fs::path& out) {
 }
 
 // UDP datagrams sent in this network namespace so far (/proc/net/snmp, "Udp: … OutDatagrams"): in
-// the bench's private namespace (`unshare -n`) only the run's own traffic. Nullopt where unreadable.
+// the bench's private namespace (`unshare -n`) only the run's own traffic. Nullopt where
+// unreadable.
 std::optional<long> udp_out_datagrams() {
   std::istringstream in(slurp("/proc/net/snmp"));
   std::vector<std::string> names, values;
@@ -257,11 +258,12 @@ int lockstep_part(const std::string& self, const SstBenchOptions& o, const fs::p
     in_wall.push_back(a.wall_s);
     dist_wall.push_back(b.wall_s);
     ratios.push_back(b.wall_s / a.wall_s);
-    std::printf("| %d | %.3f s | %.3f s | %.1fx | %ld | %.0f | %.0f us | %.0f us | %.1f | %s | %s |\n",
-                i, a.wall_s, b.wall_s, b.wall_s / a.wall_s, done.steps, 1e6 * done.wall_s / ticks,
-                1e6 * b.user_s / ticks, 1e6 * b.sys_s / ticks, double(b.wakeups) / ticks,
-                per_tick(sent_before, sent_after, ticks).c_str(),
-                same ? "identical" : ("DIFFER: " + which).c_str());
+    std::printf(
+        "| %d | %.3f s | %.3f s | %.1fx | %ld | %.0f | %.0f us | %.0f us | %.1f | %s | %s |\n", i,
+        a.wall_s, b.wall_s, b.wall_s / a.wall_s, done.steps, 1e6 * done.wall_s / ticks,
+        1e6 * b.user_s / ticks, 1e6 * b.sys_s / ticks, double(b.wakeups) / ticks,
+        per_tick(sent_before, sent_after, ticks).c_str(),
+        same ? "identical" : ("DIFFER: " + which).c_str());
     std::fflush(stdout);
   }
   std::printf(

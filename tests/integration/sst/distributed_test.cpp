@@ -358,7 +358,8 @@ TEST(DistributedSst, ToyDeviceFollowsTheWorldOnlyFromItsFirstOperatorCommand) {
               dir, "toy");
   // Up and discovered: its state came and its operator reader matched (its endpoints are
   // announced together, a world reader among them if it had one).
-  ASSERT_TRUE(wait_for(states, [](const auto& s) { return sst_dds::view(s.id) == "toy"; }, 20s))
+  ASSERT_TRUE(wait_for(
+      states, [](const auto& s) { return sst_dds::view(s.id) == "toy"; }, 20s))
       << toy.err();
   const auto deadline = Clock::now() + 10s;
   while (op.matched() < 1 && Clock::now() < deadline)

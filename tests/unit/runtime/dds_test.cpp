@@ -371,8 +371,8 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
   }());
   Answerer component;
   std::thread runner([&] {
-    std::vector<std::string> args = {"answerer", "--name", "answerer", "--clock", "lockstep",
-                                     "--domain", "220", "-q"};
+    std::vector<std::string> args = {"answerer", "--name",   "answerer", "--clock",
+                                     "lockstep", "--domain", "220",      "-q"};
     std::vector<char*> argv;
     for (auto& a : args)
       argv.push_back(a.data());
@@ -409,9 +409,9 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
     }
     (void)acks.wait_for_data(100ms);
   }
-  EXPECT_TRUE(acked.count(0));               // registration
-  EXPECT_TRUE(acked.count(kCounted + 1));    // deferred, not dropped
-  EXPECT_TRUE(acked.count(kCounted + 2));    // last: at once
+  EXPECT_TRUE(acked.count(0));             // registration
+  EXPECT_TRUE(acked.count(kCounted + 1));  // deferred, not dropped
+  EXPECT_TRUE(acked.count(kCounted + 2));  // last: at once
   // The counted ticks went on their answers: at most a few (a loaded machine that took longer
   // than the deferral between two ticks) were acked by datagram as well.
   std::size_t counted_acks = 0;

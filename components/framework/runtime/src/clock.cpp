@@ -123,7 +123,9 @@ void LockstepMaster::acknowledge(const std::string& name, std::uint64_t seq) {
   if (it != acked_.end()) it->second = std::max(it->second, seq);
 }
 
-void LockstepMaster::wake_on(dds_entity_t reader) { waiter_.add(reader); }
+void LockstepMaster::wake_on(dds_entity_t reader) {
+  waiter_.add(reader);
+}
 
 Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last,
                           const std::function<void()>& take_answers) {
@@ -175,8 +177,7 @@ void LockstepMaster::await_acks(std::uint64_t seq, const std::set<std::string>& 
                               join_missing(missing)));
     }
     // Re-check the heartbeats of the late ones at least every 100 ms.
-    (void)waiter_.wait(
-        std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(100)));
+    (void)waiter_.wait(std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(100)));
   }
 }
 
@@ -210,7 +211,9 @@ std::optional<Tick> LockstepClient::wait_tick(std::chrono::nanoseconds timeout) 
   }
 }
 
-void LockstepClient::ack(const Tick& tick) { ack(tick.seq); }
+void LockstepClient::ack(const Tick& tick) {
+  ack(tick.seq);
+}
 
 void LockstepClient::ack(std::uint64_t seq) {
   ClockAck a{};

@@ -8,11 +8,11 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <atomic>
-#include <deque>
 #include <algorithm>
 #include <charconv>
 #include <condition_variable>
 #include <cstring>
+#include <deque>
 #include <cstdlib>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -422,7 +422,7 @@ class Runner final : public ComponentContext {
   dds_entity_t tick_source_reader_ = 0;
   std::function<std::optional<Tick>()> tick_source_;
   std::uint64_t last_source_tick_ = 0;
-  bool answered_ = false;  ///< on_execute called lockstep_answered()
+  bool answered_ = false;                      ///< on_execute called lockstep_answered()
   std::optional<std::uint64_t> deferred_ack_;  ///< a tick answered, not acked yet
   SteadyClock::time_point deferred_ack_due_{};
   // A deque: on_data from a running callback appends without moving the one that runs.

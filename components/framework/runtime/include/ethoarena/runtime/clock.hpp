@@ -96,8 +96,7 @@ class LockstepMaster {
   /// Error(kMiddleware) naming those that did not within `timeout`. `take_answers`, when given, is
   /// called before each look at the acks (it takes the answer topics and calls acknowledge()).
   void await_acks(std::uint64_t seq, const std::set<std::string>& expected,
-                  std::chrono::nanoseconds timeout,
-                  const std::function<void()>& take_answers = {});
+                  std::chrono::nanoseconds timeout, const std::function<void()>& take_answers = {});
   /// Readers matched by the tick writer.
   [[nodiscard]] int tick_readers() const { return tick_writer_.matched(); }
 
