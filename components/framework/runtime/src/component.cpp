@@ -13,6 +13,7 @@
 #include <condition_variable>
 #include <cstring>
 #include <deque>
+#include <exception>
 #include <cstdlib>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -123,6 +124,7 @@ class Runner final : public ComponentContext {
     tick_source_ = std::move(newest);
   }
   void lockstep_answered() override { answered_ = mode_ == ClockMode::kLockstep; }
+  void lockstep_on_receive_thread() override { rx_ticks_ = true; }
   void request_stop(int exit_code) override {
     {
       const std::lock_guard lock(mutex_);
@@ -149,9 +151,14 @@ class Runner final : public ComponentContext {
     if (!guarded([&] { component_.on_activate(*this); })) return finish();
     if (mode_ == ClockMode::kLockstep) {
       lockstep_.emplace(participant_, qualified_, /*read_ticks=*/!tick_source_);
-      if (tick_source_) {
+      if (tick_source_ && rx_ticks_) {
+        now_callbacks_.push_back(std::make_unique<NowCallback>(
+            NowCallback{tick_source_reader_, [this] { rx_run_ticks(); }, this}));
+      } else if (tick_source_) {
+        rx_ticks_ = false;
         waitset_.attach_reader(tick_source_reader_, kLockstepToken, DDS_NOT_READ_SAMPLE_STATE);
       } else {
+        rx_ticks_ = false;
         waitset_.attach_reader(lockstep_->tick_reader(), kLockstepToken);
       }
     }
@@ -296,32 +303,32 @@ class Runner final : public ComponentContext {
       // Heartbeats come from their own thread; wake at least once a second anyway.
       auto wake = std::min(SteadyClock::now() + std::chrono::seconds(1), end);
       if (mode_ == ClockMode::kRealtime && rate_hz_ > 0) wake = std::min(wake, next_exec);
-      if (deferred_ack_) wake = std::min(wake, deferred_ack_due_);
+      if (rx_ticks_) {
+        // The receive thread may defer an ack at any time: look every kDeferredAckDelay.
+        wake = std::min(wake, SteadyClock::now() + kDeferredAckDelay);
+      } else if (deferred_ack_) {
+        wake = std::min(wake, deferred_ack_due_);
+      }
       const auto tokens = waitset_.wait(wake - SteadyClock::now());
       if (!drain_async_errors()) return;
+      if (rx_ticks_ && !rx_handle_failure()) return;
       for (const dds_attach_t token : tokens) {
         if (token >= 0 && static_cast<std::size_t>(token) < callbacks_.size()) {
           if (!guarded(callbacks_[static_cast<std::size_t>(token)])) return;
         } else if (token == kLockstepToken) {
           while (auto tick = next_tick()) {
-            // The master issued this tick, so it has what it waited for of the one before.
-            deferred_ack_.reset();
-            sim_now_ = tick->sim_time;
-            answered_ = false;
+            begin_tick(*tick);
             if (!execute(*tick)) return;
-            if (answered_ && !tick->last) {
-              deferred_ack_ = tick->seq;
-              deferred_ack_due_ = SteadyClock::now() + kDeferredAckDelay;
-            } else {
-              lockstep_->ack(*tick);
-            }
-            if (tick->last) request_stop(0);
+            end_tick(*tick);
           }
         }
       }
-      if (deferred_ack_ && SteadyClock::now() >= deferred_ack_due_) {
-        lockstep_->ack(*deferred_ack_);
-        deferred_ack_.reset();
+      {
+        const std::lock_guard lock(tick_mutex_);
+        if (deferred_ack_ && SteadyClock::now() >= deferred_ack_due_) {
+          lockstep_->ack(*deferred_ack_);
+          deferred_ack_.reset();
+        }
       }
       const auto now = SteadyClock::now();
       if (mode_ == ClockMode::kRealtime && rate_hz_ > 0 && now >= next_exec) {
@@ -331,6 +338,59 @@ class Runner final : public ComponentContext {
       }
       if (now >= end) request_stop(0);
     }
+  }
+
+  void begin_tick(const Tick& tick) {
+    // The master issued this tick, so it has what it waited for of the one before.
+    deferred_ack_.reset();
+    sim_now_ = tick.sim_time;
+    answered_ = false;
+  }
+  void end_tick(const Tick& tick) {
+    if (answered_ && !tick.last) {
+      deferred_ack_ = tick.seq;
+      deferred_ack_due_ = SteadyClock::now() + kDeferredAckDelay;
+    } else {
+      lockstep_->ack(tick);
+    }
+    if (tick.last) request_stop(0);
+  }
+
+  // lockstep_on_receive_thread: the ticks of the tick source, executed by its data-available
+  // listener on Cyclone's receive thread. An exception stops the ticks there and goes to the main
+  // thread (rx_handle_failure), which handles it as on the main thread.
+  void rx_run_ticks() {
+    const std::lock_guard lock(tick_mutex_);
+    if (rx_failure_) return;
+    try {
+      while (auto tick = next_tick()) {
+        begin_tick(*tick);
+        ++executions_;
+        try {
+          component_.on_execute(*this, *tick);
+        } catch (...) {
+          rx_failure_ = std::current_exception();
+          rx_failed_tick_ = *tick;
+          waitset_.trigger();
+          return;
+        }
+        end_tick(*tick);
+      }
+    } catch (...) {  // DDS failing under next_tick or the ack
+      rx_failure_ = std::current_exception();
+      rx_failed_tick_.reset();
+      waitset_.trigger();
+    }
+  }
+  // False: leave the loop. A recovered failure acks its tick, as on the main thread.
+  bool rx_handle_failure() {
+    const std::lock_guard lock(tick_mutex_);
+    if (!rx_failure_) return true;
+    const std::exception_ptr failure = std::exchange(rx_failure_, nullptr);
+    if (!guarded([&] { std::rethrow_exception(failure); })) return false;
+    if (rx_failed_tick_) end_tick(*rx_failed_tick_);
+    rx_failed_tick_.reset();
+    return true;
   }
 
   // The next lock-step tick not executed yet, from the tick topic or the component's own source.
@@ -384,7 +444,7 @@ class Runner final : public ComponentContext {
   }
 
   int finish() {
-    detach_now_callbacks();
+    detach_now_callbacks();  // waits for a tick running on the receive thread
     if (deferred_ack_ && lockstep_) {
       (void)guarded([&] { lockstep_->ack(*deferred_ack_); });
       deferred_ack_.reset();
@@ -422,6 +482,11 @@ class Runner final : public ComponentContext {
   dds_entity_t tick_source_reader_ = 0;
   std::function<std::optional<Tick>()> tick_source_;
   std::uint64_t last_source_tick_ = 0;
+  // Lock-step ticks on the receive thread (rx): everything below is under tick_mutex_ then.
+  std::mutex tick_mutex_;
+  bool rx_ticks_ = false;
+  std::exception_ptr rx_failure_;
+  std::optional<Tick> rx_failed_tick_;
   bool answered_ = false;                      ///< on_execute called lockstep_answered()
   std::optional<std::uint64_t> deferred_ack_;  ///< a tick answered, not acked yet
   SteadyClock::time_point deferred_ack_due_{};

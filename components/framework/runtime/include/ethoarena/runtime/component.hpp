@@ -123,6 +123,13 @@ class ComponentContext {
   /// is no component runner) ignores it.
   virtual void lockstep_answered() {}
   static constexpr std::chrono::milliseconds kDeferredAckDelay{20};
+  /// Lock-step with lockstep_ticks_from, from on_configure: execute each tick on Cyclone's
+  /// receive thread as its sample arrives (one thread switch less per tick, as on_data_now) rather
+  /// than on the main thread. Only for a component whose on_execute needs nothing else to arrive
+  /// (it must not wait for another topic: the receive thread delivers it) and that has no main
+  /// thread callbacks touching the same state. Errors are handled on the main thread, as always.
+  /// The default (a context that is no component runner) ignores it.
+  virtual void lockstep_on_receive_thread() {}
   /// Ends the run after the current step; `exit_code` becomes the process exit code. Thread-safe.
   virtual void request_stop(int exit_code = 0) = 0;
   /// Sets the exit code the process will return (e.g. from on_shutdown when a result is negative).
