@@ -2,10 +2,12 @@
 // string) with its own id in the runtime range 1–49, so they run in parallel with anything else.
 #include <gtest/gtest.h>
 
+#include <mutex>
 #include <optional>
 #include <set>
 #include <thread>
 
+#include "ethoarena/common/error.hpp"
 #include "ethoarena/demo_dds/topics.hpp"
 #include "ethoarena/runtime/clock.hpp"
 #include "ethoarena/runtime/component.hpp"
@@ -418,6 +420,83 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
   for (std::uint64_t i = 1; i <= kCounted; ++i)
     counted_acks += acked.count(i);
   EXPECT_LE(counted_acks, kCounted / 2);
+}
+
+// lockstep_on_receive_thread: a component whose ticks come from a topic of its own executes them
+// on Cyclone's receive thread, in order, each acked; an exception there is handled on the main
+// thread as any other (the component fails with the error's exit code). Domain 222.
+class ReceiveThreadTicker final : public Component {
+ public:
+  void on_configure(ComponentContext& ctx) override {
+    topic_.emplace(ctx.participant(), "test/ticks", TopicKind::kFrame);
+    reader_.emplace(*topic_);
+    ctx.lockstep_ticks_from(reader_->handle(), [this]() -> std::optional<Tick> {
+      std::optional<Tick> newest;
+      for (const auto& s : reader_->read(4)) {
+        if (s.valid() && (!newest || s->seq > newest->seq)) newest = Tick{.seq = s->seq};
+      }
+      return newest;
+    });
+    ctx.lockstep_on_receive_thread();
+    main_thread = std::this_thread::get_id();
+  }
+  void on_execute(ComponentContext& /*ctx*/, const Tick& tick) override {
+    (void)reader_->take(4);
+    const std::lock_guard lock(mutex);
+    executed.push_back(tick.seq);
+    if (std::this_thread::get_id() == main_thread) ++on_main_thread;
+    if (tick.seq == fail_at) throw Error(ErrorCategory::kParse, "tick fails");
+  }
+  std::mutex mutex;
+  std::vector<std::uint64_t> executed;
+  int on_main_thread = 0;
+  std::thread::id main_thread;
+  std::uint64_t fail_at = 0;
+
+ private:
+  std::optional<Topic<Ping>> topic_;
+  std::optional<Reader<Ping>> reader_;
+};
+
+TEST(Dds, LockstepTicksRunOnTheReceiveThreadAndTheirErrorsOnTheMainThread) {
+  const Participant p = MakeParticipant(222);
+  LockstepMaster master(p, 10ms);
+  const Topic<Ping> ticks_topic(p, "test/ticks", TopicKind::kFrame);
+  const Writer<Ping> ticks(ticks_topic);
+  ReceiveThreadTicker component;
+  component.fail_at = 6;
+  int exit_code = -1;
+  std::thread runner([&] {
+    std::vector<std::string> args = {"ticker",   "--name",   "ticker", "--clock",
+                                     "lockstep", "--domain", "222",    "-q"};
+    std::vector<char*> argv;
+    for (auto& a : args)
+      argv.push_back(a.data());
+    exit_code = run_component(component, static_cast<int>(argv.size()), argv.data(), {"ticker"});
+  });
+  master.wait_for_participants({"ticker"}, 10s);
+  // The component's reader (created before it registered) is matched in this process at once.
+  const auto matched_by = std::chrono::steady_clock::now() + 10s;
+  while (ticks.matched() < 1 && std::chrono::steady_clock::now() < matched_by)
+    std::this_thread::sleep_for(1ms);
+  ASSERT_EQ(ticks.matched(), 1);
+  for (std::uint64_t seq = 1; seq <= 5; ++seq) {
+    Ping tick{};
+    tick.seq = seq;
+    ClockTick t{};
+    t.seq = seq;
+    const auto expected = master.publish(t);
+    ticks.write(tick);
+    EXPECT_NO_THROW(master.await_acks(seq, expected, 10s)) << seq;
+  }
+  Ping failing{};
+  failing.seq = 6;
+  ticks.write(failing);
+  runner.join();
+  EXPECT_EQ(exit_code, 65);  // the parse error's code, from the main thread's handling
+  const std::lock_guard lock(component.mutex);
+  EXPECT_EQ(component.executed, (std::vector<std::uint64_t>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(component.on_main_thread, 0);
 }
 
 }  // namespace

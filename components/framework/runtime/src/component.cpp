@@ -124,7 +124,7 @@ class Runner final : public ComponentContext {
     tick_source_ = std::move(newest);
   }
   void lockstep_answered() override { answered_ = mode_ == ClockMode::kLockstep; }
-  void lockstep_on_receive_thread() override { rx_ticks_ = true; }
+  void lockstep_on_receive_thread() override { rx_ticks_ = mode_ == ClockMode::kLockstep; }
   void request_stop(int exit_code) override {
     {
       const std::lock_guard lock(mutex_);
@@ -150,10 +150,19 @@ class Runner final : public ComponentContext {
     transition(Transition::kConfigure);
     if (!guarded([&] { component_.on_activate(*this); })) return finish();
     if (mode_ == ClockMode::kLockstep) {
-      lockstep_.emplace(participant_, qualified_, /*read_ticks=*/!tick_source_);
       if (tick_source_ && rx_ticks_) {
-        now_callbacks_.push_back(std::make_unique<NowCallback>(
-            NowCallback{tick_source_reader_, [this] { rx_run_ticks(); }, this}));
+        // Before registering: every tick for this participant comes after the master saw it
+        // register, so none arrives before the listener (which sees only data that arrives).
+        rx_callback_ = std::make_unique<NowCallback>(
+            NowCallback{tick_source_reader_, [this] { rx_run_ticks(); }, this});
+        attach_now_callback(*rx_callback_);
+      }
+      {
+        const std::lock_guard lock(tick_mutex_);
+        lockstep_.emplace(participant_, qualified_, /*read_ticks=*/!tick_source_);
+      }
+      if (rx_callback_) {
+        // ticks from the listener (rx_run_ticks)
       } else if (tick_source_) {
         rx_ticks_ = false;
         waitset_.attach_reader(tick_source_reader_, kLockstepToken, DDS_NOT_READ_SAMPLE_STATE);
@@ -361,7 +370,7 @@ class Runner final : public ComponentContext {
   // thread (rx_handle_failure), which handles it as on the main thread.
   void rx_run_ticks() {
     const std::lock_guard lock(tick_mutex_);
-    if (rx_failure_) return;
+    if (rx_failure_ || !lockstep_) return;  // not registered yet: no tick is for this one
     try {
       while (auto tick = next_tick()) {
         begin_tick(*tick);
@@ -428,17 +437,20 @@ class Runner final : public ComponentContext {
       cb->runner->report_error(e.what());
     }
   }
+  void attach_now_callback(NowCallback& cb) {
+    dds_listener_t* listener = dds_create_listener(&cb);
+    dds_lset_data_available(listener, &Runner::run_now_callback);
+    const dds_return_t rc = dds_set_listener(cb.reader, listener);  // copies it
+    dds_delete_listener(listener);
+    if (rc < 0) report_error(fmt::format("dds_set_listener failed: {}", dds_strretcode(rc)));
+  }
   void attach_now_callbacks() {
-    for (const auto& cb : now_callbacks_) {
-      dds_listener_t* listener = dds_create_listener(cb.get());
-      dds_lset_data_available(listener, &Runner::run_now_callback);
-      const dds_return_t rc = dds_set_listener(cb->reader, listener);  // copies it
-      dds_delete_listener(listener);
-      if (rc < 0) report_error(fmt::format("dds_set_listener failed: {}", dds_strretcode(rc)));
-    }
+    for (const auto& cb : now_callbacks_)
+      attach_now_callback(*cb);
   }
   // Waits for a call in progress (dds_set_listener does); a reader already deleted is fine.
   void detach_now_callbacks() noexcept {
+    if (rx_callback_) (void)dds_set_listener(rx_callback_->reader, nullptr);
     for (const auto& cb : now_callbacks_)
       (void)dds_set_listener(cb->reader, nullptr);
   }
@@ -486,6 +498,7 @@ class Runner final : public ComponentContext {
   std::mutex tick_mutex_;
   bool rx_ticks_ = false;
   std::exception_ptr rx_failure_;
+  std::unique_ptr<NowCallback> rx_callback_;
   std::optional<Tick> rx_failed_tick_;
   bool answered_ = false;                      ///< on_execute called lockstep_answered()
   std::optional<std::uint64_t> deferred_ack_;  ///< a tick answered, not acked yet
