@@ -341,6 +341,20 @@ TEST(TypeRegistry, HexDumpGroupsWordsAndTruncates) {
 // first; a master that does not count answers still gets every ack, deferred; a `last` tick is
 // acked at once. A real component runner (in this process, its own participant) and a real master.
 // Domain 220.
+// Runs `component` as `name` with --clock lockstep on `domain` in a thread of this process (the
+// component runner of every ethoarena component); its exit code lands in `exit_code`.
+std::thread RunLockstepComponent(Component& component, const std::string& name, int domain,
+                                 int& exit_code) {
+  return std::thread([&component, name, domain, &exit_code] {
+    std::vector<std::string> args = {
+        name, "--name", name, "--clock", "lockstep", "--domain", std::to_string(domain), "-q"};
+    std::vector<char*> argv;
+    for (auto& a : args)
+      argv.push_back(a.data());
+    exit_code = run_component(component, static_cast<int>(argv.size()), argv.data(), {name});
+  });
+}
+
 class Answerer final : public Component {
  public:
   void on_configure(ComponentContext& ctx) override {
@@ -372,14 +386,8 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
     return q;
   }());
   Answerer component;
-  std::thread runner([&] {
-    std::vector<std::string> args = {"answerer", "--name",   "answerer", "--clock",
-                                     "lockstep", "--domain", "220",      "-q"};
-    std::vector<char*> argv;
-    for (auto& a : args)
-      argv.push_back(a.data());
-    (void)run_component(component, static_cast<int>(argv.size()), argv.data(), {"answerer"});
-  });
+  int exit_code = -1;
+  std::thread runner = RunLockstepComponent(component, "answerer", 220, exit_code);
   master.wait_for_participants({"answerer"}, 10s);
   EXPECT_FALSE(master.registered().count("ghost"));
   master.acknowledge("ghost", 1);  // an answer from a participant that never registered
@@ -403,6 +411,7 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
   expected = master.publish(t);
   EXPECT_NO_THROW(master.await_acks(t.seq, expected, 10s));
   runner.join();
+  EXPECT_EQ(exit_code, 0);  // its last tick ended the run
   std::set<std::uint64_t> acked;
   const auto deadline = std::chrono::steady_clock::now() + 2s;
   while (acked.count(kCounted + 2) == 0 && std::chrono::steady_clock::now() < deadline) {
@@ -466,14 +475,7 @@ TEST(Dds, LockstepTicksRunOnTheReceiveThreadAndTheirErrorsOnTheMainThread) {
   ReceiveThreadTicker component;
   component.fail_at = 6;
   int exit_code = -1;
-  std::thread runner([&] {
-    std::vector<std::string> args = {"ticker",   "--name",   "ticker", "--clock",
-                                     "lockstep", "--domain", "222",    "-q"};
-    std::vector<char*> argv;
-    for (auto& a : args)
-      argv.push_back(a.data());
-    exit_code = run_component(component, static_cast<int>(argv.size()), argv.data(), {"ticker"});
-  });
+  std::thread runner = RunLockstepComponent(component, "ticker", 222, exit_code);
   master.wait_for_participants({"ticker"}, 10s);
   // The component's reader (created before it registered) is matched in this process at once.
   const auto matched_by = std::chrono::steady_clock::now() + 10s;
