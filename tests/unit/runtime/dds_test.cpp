@@ -2,11 +2,15 @@
 // string) with its own id in the runtime range 1–49, so they run in parallel with anything else.
 #include <gtest/gtest.h>
 
+#include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
+#include "ethoarena/common/error.hpp"
 #include "ethoarena/demo_dds/topics.hpp"
 #include "ethoarena/runtime/clock.hpp"
+#include "ethoarena/runtime/component.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/introspection.hpp"
 #include "ethoarena/runtime/reader.hpp"
@@ -330,6 +334,171 @@ TEST(TypeRegistry, HexDumpGroupsWordsAndTruncates) {
   const unsigned char bytes[6] = {0, 1, 0xab, 0xff, 0x10, 0x20};
   EXPECT_EQ(hex_dump(bytes, 6), "0001abff 1020");
   EXPECT_EQ(hex_dump(bytes, 6, 4), "0001abff … (+2 bytes)");
+}
+
+// Answers as acks (the SST's dog brain and devices): a component that calls lockstep_answered()
+// sends no ack datagram while its master, counting its answers (acknowledge), issues the next tick
+// first; a master that does not count answers still gets every ack, deferred; a `last` tick is
+// acked at once. A real component runner (in this process, its own participant) and a real master.
+// Domain 220.
+// Runs `component` as `name` with --clock lockstep on `domain` in a thread of this process (the
+// component runner of every ethoarena component); its exit code lands in `exit_code`.
+std::thread RunLockstepComponent(Component& component, const std::string& name, int domain,
+                                 int& exit_code) {
+  return std::thread([&component, name, domain, &exit_code] {
+    std::vector<std::string> args = {
+        name, "--name", name, "--clock", "lockstep", "--domain", std::to_string(domain), "-q"};
+    std::vector<char*> argv;
+    for (auto& a : args)
+      argv.push_back(a.data());
+    exit_code = run_component(component, static_cast<int>(argv.size()), argv.data(), {name});
+  });
+}
+
+class Answerer final : public Component {
+ public:
+  void on_configure(ComponentContext& ctx) override {
+    topic_.emplace(ctx.participant(), "test/answer", TopicKind::kFrame);
+    writer_.emplace(*topic_);
+  }
+  void on_execute(ComponentContext& ctx, const Tick& tick) override {
+    Ping answer{};
+    answer.seq = tick.seq;
+    writer_->write(answer);
+    ctx.lockstep_answered();
+  }
+
+ private:
+  std::optional<Topic<Ping>> topic_;
+  std::optional<Writer<Ping>> writer_;
+};
+
+TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
+  const Participant p = MakeParticipant(220);
+  LockstepMaster master(p, 10ms);
+  const Topic<Ping> answers_topic(p, "test/answer", TopicKind::kFrame);
+  const Reader<Ping> answers(answers_topic);
+  master.wake_on(answers.handle());
+  const Topic<ClockAck> ack_topic(p, topics::clock_ack);
+  const Reader<ClockAck> acks(ack_topic, {}, [] {
+    auto q = topics::clock_ack.qos;
+    q.depth = 0;  // keep all: every ack datagram the component sent
+    return q;
+  }());
+  Answerer component;
+  int exit_code = -1;
+  std::thread runner = RunLockstepComponent(component, "answerer", 220, exit_code);
+  master.wait_for_participants({"answerer"}, 10s);
+  EXPECT_FALSE(master.registered().count("ghost"));
+  master.acknowledge("ghost", 1);  // an answer from a participant that never registered
+  EXPECT_FALSE(master.registered().count("ghost"));
+  const auto take_answers = [&] {
+    for (const auto& s : answers.take(16)) {
+      if (s.valid()) master.acknowledge("answerer", s->seq);
+    }
+  };
+  constexpr std::uint64_t kCounted = 20;
+  for (std::uint64_t i = 1; i <= kCounted; ++i)
+    EXPECT_NO_THROW((void)master.step(10s, false, take_answers));
+  // A master that does not count answers: the deferred ack of tick kCounted + 1 releases it.
+  ClockTick t{};
+  t.seq = kCounted + 1;
+  auto expected = master.publish(t);
+  EXPECT_EQ(expected, std::set<std::string>{"answerer"});
+  EXPECT_NO_THROW(master.await_acks(t.seq, expected, 10s));
+  t.seq = kCounted + 2;
+  t.last = true;
+  expected = master.publish(t);
+  EXPECT_NO_THROW(master.await_acks(t.seq, expected, 10s));
+  runner.join();
+  EXPECT_EQ(exit_code, 0);  // its last tick ended the run
+  std::set<std::uint64_t> acked;
+  const auto deadline = std::chrono::steady_clock::now() + 2s;
+  while (acked.count(kCounted + 2) == 0 && std::chrono::steady_clock::now() < deadline) {
+    for (const auto& s : acks.take(64)) {
+      if (s.valid()) acked.insert(s->seq);
+    }
+    (void)acks.wait_for_data(100ms);
+  }
+  EXPECT_TRUE(acked.count(0));             // registration
+  EXPECT_TRUE(acked.count(kCounted + 1));  // deferred, not dropped
+  EXPECT_TRUE(acked.count(kCounted + 2));  // last: at once
+  // The counted ticks went on their answers: at most a few (a loaded machine that took longer
+  // than the deferral between two ticks) were acked by datagram as well.
+  std::size_t counted_acks = 0;
+  for (std::uint64_t i = 1; i <= kCounted; ++i)
+    counted_acks += acked.count(i);
+  EXPECT_LE(counted_acks, kCounted / 2);
+}
+
+// lockstep_on_receive_thread: a component whose ticks come from a topic of its own executes them
+// on Cyclone's receive thread, in order, each acked; an exception there is handled on the main
+// thread as any other (the component fails with the error's exit code). Domain 222.
+class ReceiveThreadTicker final : public Component {
+ public:
+  void on_configure(ComponentContext& ctx) override {
+    topic_.emplace(ctx.participant(), "test/ticks", TopicKind::kFrame);
+    reader_.emplace(*topic_);
+    ctx.lockstep_ticks_from(reader_->handle(), [this]() -> std::optional<Tick> {
+      std::optional<Tick> newest;
+      for (const auto& s : reader_->read(4)) {
+        if (s.valid() && (!newest || s->seq > newest->seq)) newest = Tick{.seq = s->seq};
+      }
+      return newest;
+    });
+    ctx.lockstep_on_receive_thread();
+    main_thread = std::this_thread::get_id();
+  }
+  void on_execute(ComponentContext& /*ctx*/, const Tick& tick) override {
+    (void)reader_->take(4);
+    const std::lock_guard lock(mutex);
+    executed.push_back(tick.seq);
+    if (std::this_thread::get_id() == main_thread) ++on_main_thread;
+    if (tick.seq == fail_at) throw Error(ErrorCategory::kParse, "tick fails");
+  }
+  std::mutex mutex;
+  std::vector<std::uint64_t> executed;
+  int on_main_thread = 0;
+  std::thread::id main_thread;
+  std::uint64_t fail_at = 0;
+
+ private:
+  std::optional<Topic<Ping>> topic_;
+  std::optional<Reader<Ping>> reader_;
+};
+
+TEST(Dds, LockstepTicksRunOnTheReceiveThreadAndTheirErrorsOnTheMainThread) {
+  const Participant p = MakeParticipant(222);
+  LockstepMaster master(p, 10ms);
+  const Topic<Ping> ticks_topic(p, "test/ticks", TopicKind::kFrame);
+  const Writer<Ping> ticks(ticks_topic);
+  ReceiveThreadTicker component;
+  component.fail_at = 6;
+  int exit_code = -1;
+  std::thread runner = RunLockstepComponent(component, "ticker", 222, exit_code);
+  master.wait_for_participants({"ticker"}, 10s);
+  // The component's reader (created before it registered) is matched in this process at once.
+  const auto matched_by = std::chrono::steady_clock::now() + 10s;
+  while (ticks.matched() < 1 && std::chrono::steady_clock::now() < matched_by)
+    std::this_thread::sleep_for(1ms);
+  ASSERT_EQ(ticks.matched(), 1);
+  for (std::uint64_t seq = 1; seq <= 5; ++seq) {
+    Ping tick{};
+    tick.seq = seq;
+    ClockTick t{};
+    t.seq = seq;
+    const auto expected = master.publish(t);
+    ticks.write(tick);
+    EXPECT_NO_THROW(master.await_acks(seq, expected, 10s)) << seq;
+  }
+  Ping failing{};
+  failing.seq = 6;
+  ticks.write(failing);
+  runner.join();
+  EXPECT_EQ(exit_code, 65);  // the parse error's code, from the main thread's handling
+  const std::lock_guard lock(component.mutex);
+  EXPECT_EQ(component.executed, (std::vector<std::uint64_t>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(component.on_main_thread, 0);
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include <charconv>
 #include <condition_variable>
 #include <cstring>
+#include <deque>
+#include <exception>
 #include <cstdlib>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -121,6 +123,8 @@ class Runner final : public ComponentContext {
     tick_source_reader_ = reader;
     tick_source_ = std::move(newest);
   }
+  void lockstep_answered() override { answered_ = mode_ == ClockMode::kLockstep; }
+  void lockstep_on_receive_thread() override { rx_ticks_ = mode_ == ClockMode::kLockstep; }
   void request_stop(int exit_code) override {
     {
       const std::lock_guard lock(mutex_);
@@ -146,10 +150,24 @@ class Runner final : public ComponentContext {
     transition(Transition::kConfigure);
     if (!guarded([&] { component_.on_activate(*this); })) return finish();
     if (mode_ == ClockMode::kLockstep) {
-      lockstep_.emplace(participant_, qualified_, /*read_ticks=*/!tick_source_);
-      if (tick_source_) {
+      if (tick_source_ && rx_ticks_) {
+        // Before registering: every tick for this participant comes after the master saw it
+        // register, so none arrives before the listener (which sees only data that arrives).
+        rx_callback_ = std::make_unique<NowCallback>(
+            NowCallback{tick_source_reader_, [this] { rx_run_ticks(); }, this});
+        attach_now_callback(*rx_callback_);
+      }
+      {
+        const std::lock_guard lock(tick_mutex_);
+        lockstep_.emplace(participant_, qualified_, /*read_ticks=*/!tick_source_);
+      }
+      if (rx_callback_) {
+        // ticks from the listener (rx_run_ticks)
+      } else if (tick_source_) {
+        rx_ticks_ = false;
         waitset_.attach_reader(tick_source_reader_, kLockstepToken, DDS_NOT_READ_SAMPLE_STATE);
       } else {
+        rx_ticks_ = false;
         waitset_.attach_reader(lockstep_->tick_reader(), kLockstepToken);
       }
     }
@@ -294,18 +312,31 @@ class Runner final : public ComponentContext {
       // Heartbeats come from their own thread; wake at least once a second anyway.
       auto wake = std::min(SteadyClock::now() + std::chrono::seconds(1), end);
       if (mode_ == ClockMode::kRealtime && rate_hz_ > 0) wake = std::min(wake, next_exec);
+      if (rx_ticks_) {
+        // The receive thread may defer an ack at any time: look every kDeferredAckDelay.
+        wake = std::min(wake, SteadyClock::now() + kDeferredAckDelay);
+      } else if (deferred_ack_) {
+        wake = std::min(wake, deferred_ack_due_);
+      }
       const auto tokens = waitset_.wait(wake - SteadyClock::now());
       if (!drain_async_errors()) return;
+      if (rx_ticks_ && !rx_handle_failure()) return;
       for (const dds_attach_t token : tokens) {
         if (token >= 0 && static_cast<std::size_t>(token) < callbacks_.size()) {
           if (!guarded(callbacks_[static_cast<std::size_t>(token)])) return;
         } else if (token == kLockstepToken) {
           while (auto tick = next_tick()) {
-            sim_now_ = tick->sim_time;
+            begin_tick(*tick);
             if (!execute(*tick)) return;
-            lockstep_->ack(*tick);
-            if (tick->last) request_stop(0);
+            end_tick(*tick);
           }
+        }
+      }
+      {
+        const std::lock_guard lock(tick_mutex_);
+        if (deferred_ack_ && SteadyClock::now() >= deferred_ack_due_) {
+          lockstep_->ack(*deferred_ack_);
+          deferred_ack_.reset();
         }
       }
       const auto now = SteadyClock::now();
@@ -316,6 +347,59 @@ class Runner final : public ComponentContext {
       }
       if (now >= end) request_stop(0);
     }
+  }
+
+  void begin_tick(const Tick& tick) {
+    // The master issued this tick, so it has what it waited for of the one before.
+    deferred_ack_.reset();
+    sim_now_ = tick.sim_time;
+    answered_ = false;
+  }
+  void end_tick(const Tick& tick) {
+    if (answered_ && !tick.last) {
+      deferred_ack_ = tick.seq;
+      deferred_ack_due_ = SteadyClock::now() + kDeferredAckDelay;
+    } else {
+      lockstep_->ack(tick);
+    }
+    if (tick.last) request_stop(0);
+  }
+
+  // lockstep_on_receive_thread: the ticks of the tick source, executed by its data-available
+  // listener on Cyclone's receive thread. An exception stops the ticks there and goes to the main
+  // thread (rx_handle_failure), which handles it as on the main thread.
+  void rx_run_ticks() {
+    const std::lock_guard lock(tick_mutex_);
+    if (rx_failure_ || !lockstep_) return;  // not registered yet: no tick is for this one
+    try {
+      while (auto tick = next_tick()) {
+        begin_tick(*tick);
+        ++executions_;
+        try {
+          component_.on_execute(*this, *tick);
+        } catch (...) {
+          rx_failure_ = std::current_exception();
+          rx_failed_tick_ = *tick;
+          waitset_.trigger();
+          return;
+        }
+        end_tick(*tick);
+      }
+    } catch (...) {  // DDS failing under next_tick or the ack
+      rx_failure_ = std::current_exception();
+      rx_failed_tick_.reset();
+      waitset_.trigger();
+    }
+  }
+  // False: leave the loop. A recovered failure acks its tick, as on the main thread.
+  bool rx_handle_failure() {
+    const std::lock_guard lock(tick_mutex_);
+    if (!rx_failure_) return true;
+    const std::exception_ptr failure = std::exchange(rx_failure_, nullptr);
+    if (!guarded([&] { std::rethrow_exception(failure); })) return false;
+    if (rx_failed_tick_) end_tick(*rx_failed_tick_);
+    rx_failed_tick_.reset();
+    return true;
   }
 
   // The next lock-step tick not executed yet, from the tick topic or the component's own source.
@@ -353,23 +437,30 @@ class Runner final : public ComponentContext {
       cb->runner->report_error(e.what());
     }
   }
+  void attach_now_callback(NowCallback& cb) {
+    dds_listener_t* listener = dds_create_listener(&cb);
+    dds_lset_data_available(listener, &Runner::run_now_callback);
+    const dds_return_t rc = dds_set_listener(cb.reader, listener);  // copies it
+    dds_delete_listener(listener);
+    if (rc < 0) report_error(fmt::format("dds_set_listener failed: {}", dds_strretcode(rc)));
+  }
   void attach_now_callbacks() {
-    for (const auto& cb : now_callbacks_) {
-      dds_listener_t* listener = dds_create_listener(cb.get());
-      dds_lset_data_available(listener, &Runner::run_now_callback);
-      const dds_return_t rc = dds_set_listener(cb->reader, listener);  // copies it
-      dds_delete_listener(listener);
-      if (rc < 0) report_error(fmt::format("dds_set_listener failed: {}", dds_strretcode(rc)));
-    }
+    for (const auto& cb : now_callbacks_)
+      attach_now_callback(*cb);
   }
   // Waits for a call in progress (dds_set_listener does); a reader already deleted is fine.
   void detach_now_callbacks() noexcept {
+    if (rx_callback_) (void)dds_set_listener(rx_callback_->reader, nullptr);
     for (const auto& cb : now_callbacks_)
       (void)dds_set_listener(cb->reader, nullptr);
   }
 
   int finish() {
-    detach_now_callbacks();
+    detach_now_callbacks();  // waits for a tick running on the receive thread
+    if (deferred_ack_ && lockstep_) {
+      (void)guarded([&] { lockstep_->ack(*deferred_ack_); });
+      deferred_ack_.reset();
+    }
     if (lifecycle_.state() == LifecycleState::kActive) {
       (void)guarded([&] { component_.on_deactivate(*this); });
       if (lifecycle_.state() == LifecycleState::kActive) transition(Transition::kDeactivate);
@@ -403,7 +494,17 @@ class Runner final : public ComponentContext {
   dds_entity_t tick_source_reader_ = 0;
   std::function<std::optional<Tick>()> tick_source_;
   std::uint64_t last_source_tick_ = 0;
-  std::vector<std::function<void()>> callbacks_;
+  // Lock-step ticks on the receive thread (rx): everything below is under tick_mutex_ then.
+  std::mutex tick_mutex_;
+  bool rx_ticks_ = false;
+  std::exception_ptr rx_failure_;
+  std::unique_ptr<NowCallback> rx_callback_;
+  std::optional<Tick> rx_failed_tick_;
+  bool answered_ = false;                      ///< on_execute called lockstep_answered()
+  std::optional<std::uint64_t> deferred_ack_;  ///< a tick answered, not acked yet
+  SteadyClock::time_point deferred_ack_due_{};
+  // A deque: on_data from a running callback appends without moving the one that runs.
+  std::deque<std::function<void()>> callbacks_;
   std::vector<std::unique_ptr<NowCallback>> now_callbacks_;
   Lifecycle lifecycle_;
   SteadyClock::time_point start_ = SteadyClock::now();

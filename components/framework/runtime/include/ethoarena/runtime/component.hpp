@@ -85,6 +85,7 @@ class ComponentContext {
   [[nodiscard]] virtual std::chrono::nanoseconds now() const = 0;
 
   /// Calls `fn` on the component's main thread whenever `reader` has data (fn must take the data).
+  /// May be called from a hook or from such a callback (main thread) at any time.
   virtual void on_data(dds_entity_t reader, std::function<void()> fn) = 0;
   template <class T>
   void on_data(const Reader<T>& reader, std::function<void()> fn) {
@@ -113,6 +114,22 @@ class ComponentContext {
   /// runner) ignores it.
   virtual void lockstep_ticks_from(dds_entity_t /*reader*/,
                                    std::function<std::optional<Tick>()> /*newest*/) {}
+  /// Lock-step, from on_execute: this tick's answer went out on a topic whose master counts it as
+  /// the ack (LockstepMaster::acknowledge; the SST arena counts the dog brain's command and a
+  /// device's intent). The runtime then holds the tick's ack back: when the next tick comes first,
+  /// the master evidently had what it needed and the ack datagram is never sent; otherwise it is
+  /// sent `kDeferredAckDelay` after the tick, so a master that does not count answers (a replay)
+  /// still gets every ack, only later. A `last` tick is acked at once. The default (a context that
+  /// is no component runner) ignores it.
+  virtual void lockstep_answered() {}
+  static constexpr std::chrono::milliseconds kDeferredAckDelay{20};
+  /// Lock-step with lockstep_ticks_from, from on_configure: execute each tick on Cyclone's
+  /// receive thread as its sample arrives (one thread switch less per tick, as on_data_now) rather
+  /// than on the main thread. Only for a component whose on_execute needs nothing else to arrive
+  /// (it must not wait for another topic: the receive thread delivers it) and that has no main
+  /// thread callbacks touching the same state. Errors are handled on the main thread, as always.
+  /// The default (a context that is no component runner) ignores it.
+  virtual void lockstep_on_receive_thread() {}
   /// Ends the run after the current step; `exit_code` becomes the process exit code. Thread-safe.
   virtual void request_stop(int exit_code = 0) = 0;
   /// Sets the exit code the process will return (e.g. from on_shutdown when a result is negative).
