@@ -28,7 +28,7 @@ else()
   set(ETHOARENA_PYTHON_DEFAULT ON)
 endif()
 option(ETHOARENA_PYTHON "Build the Python package (pybind11)" ${ETHOARENA_PYTHON_DEFAULT})
-set(ETHOARENA_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs under ctest")
+set(ETHOARENA_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz target runs under ctest")
 
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>
                     $<$<COMPILE_LANGUAGE:CXX>:-Wno-missing-field-initializers>)

@@ -24,6 +24,9 @@ function(ethoarena_gtest name)
   else()
     set(sanitized 0)
   endif()
+  # A test's own code is glue around the libraries it checks (those keep the build's -O3): -O1
+  # compiles the GoogleTest-heavy sources about a third faster, which CI's time budget needs.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_compile_definitions(${name} PRIVATE
     ETHOARENA_SANITIZED_BUILD=${sanitized}
     ETHOARENA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

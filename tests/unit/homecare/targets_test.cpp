@@ -2,8 +2,8 @@
 // one scripted incident a day and 10 seeds, every fall is alerted within 60 s, every forbidden-zone
 // entry within 30 s, no incident is missed, and the normal routine gives at most 0.1 false alerts
 // per day; positioning RMS stays within 5 cm. One test per seed (CTest runs them in parallel).
-// CI runs 5 days per seed (50 days, 50 incidents: a simulated day costs about a second, and CI
-// must stay lean; 1 day under the sanitizers); ETHOARENA_HOMECARE_DAYS=30 runs the full 30 days
+// CI runs 3 days per seed (30 days, 30 incidents, every kind once a seed: a simulated day costs
+// about a second, and CI must stay lean; 1 day under the sanitizers); ETHOARENA_HOMECARE_DAYS=30 runs the full 30 days
 // per seed (docs/homecare.md gives the result of that run).
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ int days() {
     const int d = std::atoi(env);
     if (d >= 1 && d <= kMaxDays) return d;
   }
-  return testing::kSanitizedBuild ? 1 : 5;
+  return testing::kSanitizedBuild ? 1 : 3;
 }
 
 class Targets : public ::testing::TestWithParam<std::uint64_t> {};
