@@ -11,8 +11,11 @@ import time
 class WebSocket:
     """A minimal RFC 6455 client: enough to speak to the console like a browser does."""
 
-    def __init__(self, host, port, path, origin=None):
+    def __init__(self, host, port, path, origin=None, tls=None):
+        """tls: an ssl.SSLContext to speak wss:// (TLS first, then the same upgrade)."""
         self.sock = socket.create_connection((host, port), timeout=10)
+        if tls is not None:
+            self.sock = tls.wrap_socket(self.sock, server_hostname=host)
         key = base64.b64encode(os.urandom(16)).decode()
         self.sock.sendall((f"GET {path} HTTP/1.1\r\nHost: {host}:{port}\r\nUpgrade: websocket\r\n"
                            f"Connection: Upgrade\r\nSec-WebSocket-Key: {key}\r\n"

@@ -16,6 +16,7 @@
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst/scene_inputs.hpp"
+#include "ethoarena/sst/statistics.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
 
 namespace ethoarena::arena {
@@ -365,6 +366,8 @@ sst::DogCommand ArenaComponent::latest_command(runtime::ComponentContext& ctx) {
       // sense → decide → act: the view went out, the dog brain's answer to it came back.
       latencies_us_.push_back(
           std::chrono::duration<double, std::micro>(Clock::now() - last_decision_at_).count());
+      // Its second hop alone (brain → arena): DDS source time to now, one host's wall clock.
+      command_hop_us_.push_back(static_cast<double>(dds_time() - s.info().source_timestamp) / 1e3);
       fresh_command_ = true;
     }
     if (s.valid()) {
@@ -653,15 +656,13 @@ void ArenaComponent::publish_frame(const sst::Snapshot& view, const render::Imag
 }
 
 void ArenaComponent::on_shutdown(runtime::ComponentContext& ctx) {
-  if (!latencies_us_.empty()) {
-    std::sort(latencies_us_.begin(), latencies_us_.end());
-    const auto at = [&](double q) {
-      return latencies_us_[std::min(latencies_us_.size() - 1,
-                                    static_cast<std::size_t>(q * latencies_us_.size()))];
-    };
-    ctx.log(fmt::format("sense-decide-act latency over {} steps: median {:.0f} us, p99 {:.0f} us",
-                        latencies_us_.size(), at(0.5), at(0.99)));
-  }
+  const auto summary = [&](const char* what, const std::vector<double>& us) {
+    if (us.empty()) return;
+    ctx.log(fmt::format("{} over {} steps: median {:.0f} us, p99 {:.0f} us", what, us.size(),
+                        sst::quantile(us, 0.5), sst::quantile(us, 0.99)));
+  };
+  summary("sense-decide-act latency", latencies_us_);
+  summary("command hop (dog brain -> arena) latency", command_hop_us_);
   renderer_.reset();
   gl_.reset();
 }

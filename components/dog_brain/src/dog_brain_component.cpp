@@ -11,6 +11,7 @@
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst/scene_inputs.hpp"
+#include "ethoarena/sst/statistics.hpp"
 #include "ethoarena/sst_dds/convert.hpp"
 #include "ethoarena/sst_dds/world_tick.hpp"
 
@@ -99,7 +100,12 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
       const std::lock_guard lock(model_mutex_);
       take_profile_changes(ctx);
       for (const auto& s : topics_->world_reader.take(16)) {
-        if (s.valid()) handle_update(s.data());
+        if (!s.valid()) continue;
+        // The view's hop (arena → dog brain): DDS source time to now, one host's wall clock.
+        if (s->phase == ethoarena_sst_PHASE_DECISION && view_hop_us_.size() < 1'000'000)
+          view_hop_us_.push_back(static_cast<double>(dds_time() - s.info().source_timestamp) /
+                                 1e3);
+        handle_update(s.data());
       }
       if (finished_) ctx.request_stop(0);
     });
@@ -186,6 +192,15 @@ void DogBrainComponent::handle_update(const sst_dds::WorldUpdate& update) {
   // The state first: whoever acts on the command (the arena) may also want the state of that tick.
   topics_->state_writer.write(state);
   topics_->command_writer.write(sst_dds::to_idl(command, id_, update.tick, view.step));
+}
+
+void DogBrainComponent::on_shutdown(runtime::ComponentContext& ctx) {
+  const std::lock_guard lock(model_mutex_);
+  if (view_hop_us_.empty()) return;
+  ctx.log(fmt::format("view hop (arena -> dog brain) latency over {} steps: median {:.0f} us, "
+                      "p99 {:.0f} us",
+                      view_hop_us_.size(), sst::quantile(view_hop_us_, 0.5),
+                      sst::quantile(view_hop_us_, 0.99)));
 }
 
 void DogBrainComponent::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) {

@@ -68,6 +68,10 @@ TEST(LaunchLabs, ParsesLabsAndGivesEachAUnicastConfig) {
   EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
   EXPECT_NE(xml.find("<ParticipantIndex>auto</ParticipantIndex>"), std::string::npos);
   EXPECT_NE(xml.find("<MaxAutoParticipantIndex>9</MaxAutoParticipantIndex>"), std::string::npos);
+  // Loss repair across labs: heartbeats every 20 ms, NackDelay 10 ms (Cyclone: 100 ms, 100 ms).
+  EXPECT_NE(xml.find("<HeartbeatInterval min=\"5ms\" minsched=\"10ms\">20ms</HeartbeatInterval>"),
+            std::string::npos);
+  EXPECT_NE(xml.find("<NackDelay>10ms</NackDelay>"), std::string::npos);
   for (const char* a : {"10.78.0.1", "10.78.0.2", "10.78.0.3"})
     EXPECT_NE(xml.find(std::string("<Peer Address=\"") + a + "\"/>"), std::string::npos) << a;
   EXPECT_NE(cyclone_lab_config(d, d.labs[0]).find("<NetworkInterface address=\"10.78.0.1\"/>"),

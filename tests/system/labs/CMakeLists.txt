@@ -40,6 +40,16 @@ target_include_directories(lab_security_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/
 add_dependencies(lab_security_tests ethoarena-lab-agent ethoarena-wan-router ethoarena
   ethoarena-ping ethoarena-pong)
 
+# A remote lab opens the arena lab's operator console across the router (40 ms RTT): HTTPS and wss
+# with its token, live state; no token / plain HTTP refused (DDS domain 210). Python: the console
+# tests' WebSocket client (tests/browser/console_ws.py) over TLS. Exit 77 = skipped (not root).
+find_program(ETHOARENA_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME labs.RemoteLabOpensTheConsoleOverTls
+  COMMAND ${ETHOARENA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/console_remote_lab_test.py
+          --bin ${CMAKE_BINARY_DIR}/bin --source ${CMAKE_SOURCE_DIR})
+set_tests_properties(labs.RemoteLabOpensTheConsoleOverTls PROPERTIES
+  LABELS system TIMEOUT 60 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
 # deploy/docker-compose.labs.yml (one network per lab, the labs meeting on `wan`) is valid compose.
 find_program(ETHOARENA_DOCKER_COMPOSE docker-compose)
 if(ETHOARENA_DOCKER_COMPOSE)

@@ -4,7 +4,9 @@
 // one JSON line: {"poses": {id: n}, "commands": {id: n}, "command_writer": "ok"|"refused: …"}.
 // With --read-world it also reports the world updates' steps (of the decision view, else of the
 // state after): first, last, count and how many steps between first and last never arrived
-// ("world": {...}). SIGTERM/SIGINT end it early (the JSON line is still printed). Exit 0; 4 when
+// ("world": {...}). With --write-world it writes one world update per 50 ms instead, phase
+// decision, whose decision view is step k (k = 1, 2, …), time 0.1·k and the dog at
+// x = 1 + 0.01·k, y = 2 (a live source for the console's tests). SIGTERM/SIGINT end it early (the JSON line is still printed). Exit 0; 4 when
 // the participant cannot be created (e.g. an expired certificate), with the reason.
 #include <signal.h>
 
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
   bool read_poses = false;
   bool read_commands = false;
   bool read_world = false;
+  bool write_world = false;
   ::signal(SIGTERM, on_signal);
   ::signal(SIGINT, on_signal);
   for (int i = 1; i < argc; ++i) {
@@ -68,6 +71,8 @@ int main(int argc, char** argv) {
       read_commands = true;
     else if (a == "--read-world")
       read_world = true;
+    else if (a == "--write-world")
+      write_world = true;
     else {
       std::fprintf(stderr, "lab-agent: unknown argument %s\n", a.c_str());
       return 2;
@@ -102,6 +107,8 @@ int main(int argc, char** argv) {
   if (read_commands) commands_in.emplace(*participant, sst_dds::topics::dog_command);
   std::optional<runtime::Reader<sst_dds::WorldUpdate>> world_in;
   if (read_world) world_in.emplace(*participant, sst_dds::topics::world);
+  std::optional<runtime::Writer<sst_dds::WorldUpdate>> world_out;
+  if (write_world) world_out.emplace(*participant, sst_dds::topics::world);
   std::uint64_t first = 0;
   std::uint64_t last = 0;
   std::uint64_t count = 0;
@@ -121,6 +128,17 @@ int main(int argc, char** argv) {
       set(c.id, command_id);
       c.tick = k;
       commands_out->write(c);
+    }
+    if (world_out) {
+      sst_dds::WorldUpdate u{};
+      u.phase = ethoarena_sst_PHASE_DECISION;
+      u.episode = 1;
+      u.has_decision = true;
+      u.decision.step = k;
+      u.decision.time = 0.1 * static_cast<double>(k);
+      u.decision.dog.body.x = 1.0 + 0.01 * static_cast<double>(k);
+      u.decision.dog.body.y = 2.0;
+      world_out->write(u);
     }
     if (poses_in)
       for (const auto& s : poses_in->take(64))

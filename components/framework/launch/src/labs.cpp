@@ -91,13 +91,14 @@ std::string cyclone_lab_config(const Deployment& d, const LabSpec& lab,
                               : fmt::format("<NetworkInterface name=\"{}\"/>", lab.interface);
   // Lease 10 s: a wide-area hiccup of a few seconds (docs/labs.md, "Lab drop-out") does not make
   // the labs forget each other; components still see a silent peer through its heartbeat.
+  // Loss repair (kWanRepairXml): a lost sample is asked for after the writer's next heartbeat.
   return fmt::format(
       "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\"><General><Interfaces>{}"
       "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
       "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>{}"
       "</MaxAutoParticipantIndex><Peers>{}</Peers><LeaseDuration>10s</LeaseDuration>"
-      "</Discovery>{}</Domain></CycloneDDS>",
-      nic, d.max_participants - 1, peers, security_xml);
+      "</Discovery>{}{}</Domain></CycloneDDS>",
+      nic, d.max_participants - 1, peers, kWanRepairXml, security_xml);
 }
 
 LaunchSpec lab_launch(const LaunchSpec& spec, const std::string& name,

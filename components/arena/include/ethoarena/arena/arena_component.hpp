@@ -141,6 +141,7 @@ class ArenaComponent final : public runtime::Component {
   std::uint64_t last_decision_step_ = 0;
   std::chrono::steady_clock::time_point last_decision_at_{};
   std::vector<double> latencies_us_;
+  std::vector<double> command_hop_us_;  // real time: the fresh command's DDS one-way latency
   bool fresh_command_ = false;
 
   // dog state → anxiety colour

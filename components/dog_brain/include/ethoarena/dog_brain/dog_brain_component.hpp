@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ethoarena/runtime/component.hpp"
 #include "ethoarena/sst/dog_model.hpp"
@@ -26,6 +27,8 @@ class DogBrainComponent final : public runtime::Component {
   void declare(runtime::Parameters& p) override;
   void on_configure(runtime::ComponentContext& ctx) override;
   void on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) override;
+  /// Real time: logs the view hop's one-way DDS latency (median, p99).
+  void on_shutdown(runtime::ComponentContext& ctx) override;
 
   [[nodiscard]] std::uint64_t decisions() const noexcept { return decisions_; }
 
@@ -41,6 +44,7 @@ class DogBrainComponent final : public runtime::Component {
   std::unique_ptr<sst::DogModel> model_;
   std::uint64_t decisions_ = 0;
   bool finished_ = false;
+  std::vector<double> view_hop_us_;  // real time: each decision view's DDS one-way latency
   /// Held by the real-time callbacks (Cyclone's receive threads): the model is stepped and
   /// given new profiles under it.
   std::mutex model_mutex_;

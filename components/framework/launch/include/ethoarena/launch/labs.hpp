@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ethoarena/common/error.hpp"
@@ -78,10 +79,20 @@ struct PortRange {
 };
 [[nodiscard]] PortRange lab_ports(int domain, const Deployment& deployment);
 
+/// Cyclone's loss repair between labs (docs/labs.md, "Lock-step across labs"): a reader learns
+/// that a sample was lost only from the writer's next heartbeat (Cyclone: every 100 ms while data
+/// is unacknowledged) and, when that heartbeat needs no answer, asks for it after its NackDelay
+/// (100 ms). A lock-step tick sends one sample per writer and waits for it, so each loss on the
+/// tick's path cost up to 200 ms + one round trip; with heartbeats every 20 ms (10 ms at the
+/// soonest) and a NackDelay of 10 ms it costs ≈ 30 ms + one round trip.
+inline constexpr std::string_view kWanRepairXml =
+    "<Internal><HeartbeatInterval min=\"5ms\" minsched=\"10ms\">20ms</HeartbeatInterval>"
+    "<NackDelay>10ms</NackDelay></Internal>";
+
 /// The Cyclone DDS configuration (XML, usable as CYCLONEDDS_URI) of a lab's processes: its
 /// interface (by name, else by address), multicast off, every lab's address as a unicast peer,
-/// automatic participant indices, a wide-area lease, and `security_xml` (a `<Security>` element,
-/// empty: none) inside the domain.
+/// automatic participant indices, a wide-area lease, the loss repair (kWanRepairXml), and
+/// `security_xml` (a `<Security>` element, empty: none) inside the domain.
 [[nodiscard]] std::string cyclone_lab_config(const Deployment& deployment, const LabSpec& lab,
                                              const std::string& security_xml = {});
 
