@@ -1,10 +1,9 @@
 #include "ethoarena/dog_brain/dog_brain_component.hpp"
 
-#include <mutex>
-
 #include <fmt/format.h>
 
 #include <chrono>
+#include <mutex>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/runtime/reader.hpp"
@@ -103,8 +102,7 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
         if (!s.valid()) continue;
         // The view's hop (arena → dog brain): DDS source time to now, one host's wall clock.
         if (s->phase == ethoarena_sst_PHASE_DECISION && view_hop_us_.size() < 1'000'000)
-          view_hop_us_.push_back(static_cast<double>(dds_time() - s.info().source_timestamp) /
-                                 1e3);
+          view_hop_us_.push_back(static_cast<double>(dds_time() - s.info().source_timestamp) / 1e3);
         handle_update(s.data());
       }
       if (finished_) ctx.request_stop(0);
@@ -197,10 +195,10 @@ void DogBrainComponent::handle_update(const sst_dds::WorldUpdate& update) {
 void DogBrainComponent::on_shutdown(runtime::ComponentContext& ctx) {
   const std::lock_guard lock(model_mutex_);
   if (view_hop_us_.empty()) return;
-  ctx.log(fmt::format("view hop (arena -> dog brain) latency over {} steps: median {:.0f} us, "
-                      "p99 {:.0f} us",
-                      view_hop_us_.size(), sst::quantile(view_hop_us_, 0.5),
-                      sst::quantile(view_hop_us_, 0.99)));
+  ctx.log(fmt::format(
+      "view hop (arena -> dog brain) latency over {} steps: median {:.0f} us, "
+      "p99 {:.0f} us",
+      view_hop_us_.size(), sst::quantile(view_hop_us_, 0.5), sst::quantile(view_hop_us_, 0.99)));
 }
 
 void DogBrainComponent::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) {

@@ -6,8 +6,9 @@
 // state after): first, last, count and how many steps between first and last never arrived
 // ("world": {...}). With --write-world it writes one world update per 50 ms instead, phase
 // decision, whose decision view is step k (k = 1, 2, …), time 0.1·k and the dog at
-// x = 1 + 0.01·k, y = 2 (a live source for the console's tests). SIGTERM/SIGINT end it early (the JSON line is still printed). Exit 0; 4 when
-// the participant cannot be created (e.g. an expired certificate), with the reason.
+// x = 1 + 0.01·k, y = 2 (a live source for the console's tests). SIGTERM/SIGINT end it early (the
+// JSON line is still printed). Exit 0; 4 when the participant cannot be created (e.g. an expired
+// certificate), with the reason.
 #include <signal.h>
 
 #include <atomic>

@@ -12,13 +12,12 @@
 // 4. loss: lock-step, secured, 40 ms RTT + 5 ms jitter + 2 % loss, with Cyclone's default loss
 //    repair timing and with the labs' (launch::kWanRepairXml).
 // Rows 1-3 have no loss or jitter: the numbers are the delay's. Domains 205-209, 211.
+#include <fmt/format.h>
 #include <gtest/gtest.h>  // ::testing::TempDir for the shared test helpers
 
 #include <cstdio>
 #include <regex>
 #include <set>
-
-#include <fmt/format.h>
 
 #include "sst_labs.hpp"
 
@@ -66,8 +65,8 @@ fs::path run_sst(const std::string& title, const std::string& wan, bool secured,
 }
 
 /// Lock-step: wall time per tick (ms) from the arena's "done: … (N us per lock-step step)" line.
-double lockstep_tick_ms(const std::string& title, const std::string& wan, bool secured,
-                        int domain, const fs::path& dir, bool repair = true) {
+double lockstep_tick_ms(const std::string& title, const std::string& wan, bool secured, int domain,
+                        const fs::path& dir, bool repair = true) {
   const fs::path out = run_sst(title, wan, secured, false, domain, dir, repair);
   if (out.empty()) return -1;
   const std::string done = log_line(out, "arena", "done: [^\n]*");
@@ -116,16 +115,17 @@ void hop(const std::string& title, bool secured, int domain, const fs::path& dir
 
 void lockstep_rows(const TempDir& tmp) {
   // Unsecured and secured alternate per RTT, so load drifts hit both alike.
-  std::printf("\n| lock-step, three labs | unsecured: ms per tick | beyond 0 ms, in RTTs | "
-              "secured: ms per tick | beyond 0 ms, in RTTs |\n|---|---|---|---|---|\n");
+  std::printf(
+      "\n| lock-step, three labs | unsecured: ms per tick | beyond 0 ms, in RTTs | "
+      "secured: ms per tick | beyond 0 ms, in RTTs |\n|---|---|---|---|---|\n");
   double base[2] = {0, 0};
   for (const int rtt : {0, 10, 40, 100}) {
     double tick[2];
     for (const int secured : {0, 1}) {
-      tick[secured] = lockstep_tick_ms(
-          "lock-step", "delay=" + std::to_string(rtt / 2) + "ms", secured != 0,
-          secured != 0 ? 209 : 211,
-          tmp.path() / ("l" + std::to_string(rtt) + (secured != 0 ? "s" : "u")));
+      tick[secured] =
+          lockstep_tick_ms("lock-step", "delay=" + std::to_string(rtt / 2) + "ms", secured != 0,
+                           secured != 0 ? 209 : 211,
+                           tmp.path() / ("l" + std::to_string(rtt) + (secured != 0 ? "s" : "u")));
       if (rtt == 0) base[secured] = tick[secured];
     }
     const auto rtts = [&](int secured) {
@@ -141,12 +141,13 @@ void lockstep_rows(const TempDir& tmp) {
 void loss_rows(const TempDir& tmp) {
   // The conditions of SstLabs.SecuredLockstepOverTheWanGivesTheInProcessReport, with Cyclone's
   // default repair timing and with the labs' (launch::kWanRepairXml).
-  std::printf("\n| lock-step, secured, 40 ms RTT, 5 ms jitter, 2 %% loss | ms per tick | in RTTs "
-              "|\n|---|---|---|\n");
+  std::printf(
+      "\n| lock-step, secured, 40 ms RTT, 5 ms jitter, 2 %% loss | ms per tick | in RTTs "
+      "|\n|---|---|---|\n");
   for (const bool repair : {false, true}) {
-    const double t = lockstep_tick_ms("lock-step", "delay=20ms,jitter=5ms,loss=2%", true, 209,
-                                      tmp.path() / (repair ? "loss-repair" : "loss-default"),
-                                      repair);
+    const double t =
+        lockstep_tick_ms("lock-step", "delay=20ms,jitter=5ms,loss=2%", true, 209,
+                         tmp.path() / (repair ? "loss-repair" : "loss-default"), repair);
     std::printf("| %s | %.1f | %.2f |\n",
                 repair ? "labs' repair timing (heartbeat 20 ms, NackDelay 10 ms)"
                        : "Cyclone's defaults (heartbeat 100 ms, NackDelay 100 ms)",
