@@ -6,9 +6,10 @@
 // state after): first, last, count and how many steps between first and last never arrived
 // ("world": {...}). With --write-world it writes one world update per 50 ms instead, phase
 // decision, whose decision view is step k (k = 1, 2, …), time 0.1·k and the dog at
-// x = 1 + 0.01·k, y = 2 (a live source for the console's tests). SIGTERM/SIGINT end it early (the
-// JSON line is still printed). Exit 0; 4 when the participant cannot be created (e.g. an expired
-// certificate), with the reason.
+// x = 1 + 0.01·k, y = 2, followed by that step's poses of the dog (the same place) and of the toy
+// (0.5, 0.5), as the arena writes them (a live source for the console's tests). SIGTERM/SIGINT end
+// it early (the JSON line is still printed). Exit 0; 4 when the participant cannot be created (e.g.
+// an expired certificate), with the reason.
 #include <signal.h>
 
 #include <atomic>
@@ -109,7 +110,13 @@ int main(int argc, char** argv) {
   std::optional<runtime::Reader<sst_dds::WorldUpdate>> world_in;
   if (read_world) world_in.emplace(*participant, sst_dds::topics::world);
   std::optional<runtime::Writer<sst_dds::WorldUpdate>> world_out;
-  if (write_world) world_out.emplace(*participant, sst_dds::topics::world);
+  std::optional<runtime::Writer<sst_dds::DevicePose>> dog_pose_out;
+  std::optional<runtime::Writer<sst_dds::DevicePose>> toy_pose_out;
+  if (write_world) {
+    world_out.emplace(*participant, sst_dds::topics::world);
+    dog_pose_out.emplace(*participant, sst_dds::topics::pose);
+    toy_pose_out.emplace(*participant, sst_dds::topics::pose);
+  }
   std::uint64_t first = 0;
   std::uint64_t last = 0;
   std::uint64_t count = 0;
@@ -140,6 +147,18 @@ int main(int argc, char** argv) {
       u.decision.dog.body.x = 1.0 + 0.01 * static_cast<double>(k);
       u.decision.dog.body.y = 2.0;
       world_out->write(u);
+      // The step's authoritative poses, as the arena writes them after the update (toy last).
+      for (const char* id : {"dog", "toy"}) {
+        sst_dds::DevicePose p{};
+        set(p.id, id);
+        p.kind = id[0] == 'd' ? 0 : 2;
+        p.x = id[0] == 'd' ? u.decision.dog.body.x : 0.5;
+        p.y = id[0] == 'd' ? 2.0 : 0.5;
+        p.in_room = true;
+        p.step = k;
+        p.time = u.decision.time;
+        (id[0] == 'd' ? *dog_pose_out : *toy_pose_out).write(p);
+      }
     }
     if (poses_in)
       for (const auto& s : poses_in->take(64))
