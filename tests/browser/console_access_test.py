@@ -21,10 +21,8 @@ import subprocess
 import sys
 import tempfile
 import time
-import urllib.error
-import urllib.request
 
-from console_ws import WebSocket
+from console_ws import WebSocket, http_status
 
 ADDRESS = "10.199.0.1"
 DOMAIN = 194
@@ -44,14 +42,6 @@ def wait_port(port, proc, timeout=20):
         except OSError:
             time.sleep(0.05)  # polling for the listening socket
     raise AssertionError("the console does not listen")
-
-
-def http_status(url, context=None):
-    try:
-        with urllib.request.urlopen(url, timeout=5, context=context) as r:
-            return r.status, dict(r.headers), r.read()
-    except urllib.error.HTTPError as e:
-        return e.code, dict(e.headers), e.read()
 
 
 def start_console(console, port, tokens, extra=()):

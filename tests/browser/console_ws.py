@@ -1,4 +1,4 @@
-"""A minimal RFC 6455 WebSocket client for the console's tests and benchmark (the Python of
+"""A minimal RFC 6455 WebSocket client (and an HTTP GET) for the console's tests and benchmark (the Python of
 Debian 12 has no WebSocket package; this is what a browser does, without the browser)."""
 import base64
 import json
@@ -6,6 +6,17 @@ import os
 import socket
 import struct
 import time
+import urllib.error
+import urllib.request
+
+
+def http_status(url, context=None, timeout=5):
+    """(status, headers, body) of a GET; HTTP errors are answers too. context: an SSLContext."""
+    try:
+        with urllib.request.urlopen(url, timeout=timeout, context=context) as r:
+            return r.status, dict(r.headers), r.read()
+    except urllib.error.HTTPError as e:
+        return e.code, dict(e.headers), e.read()
 
 
 class WebSocket:

@@ -29,7 +29,6 @@ import sys
 import tempfile
 import time
 import urllib.error
-import urllib.request
 
 PREFIX = "ea-con"
 ARENA, REMOTE = "10.78.0.1", "10.78.0.2"
@@ -77,22 +76,13 @@ def wait_for(what, check, proc, timeout=20):
     raise AssertionError(f"{what}: not ready in {timeout} s")
 
 
-def http(url, context=None):
-    """(status, headers, body) of a GET; HTTP errors are answers too."""
-    try:
-        with urllib.request.urlopen(url, timeout=10, context=context) as r:
-            return r.status, dict(r.headers), r.read()
-    except urllib.error.HTTPError as e:
-        return e.code, dict(e.headers), e.read()
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bin", required=True)
     ap.add_argument("--source", required=True, help="the repository (deploy/, tests/browser/)")
     args = ap.parse_args()
     sys.path.insert(0, os.path.join(args.source, "tests", "browser"))
-    from console_ws import WebSocket  # the console tests' RFC 6455 client
+    from console_ws import WebSocket, http_status  # the console tests' client
 
     if os.geteuid() != 0:
         print("SKIP: needs root (CAP_NET_ADMIN) to create network namespaces")
@@ -161,7 +151,7 @@ def main():
 
         print("2. without the token: refused")
         for path in ("/", "/api/state", "/?token=wrong-token-wrong-token-wrong"):
-            status, _, _ = http(base + path, tls)
+            status, _, _ = http_status(base + path, tls)
             assert status == 401, f"HTTPS {path}: {status}"
         for path in ("/ws", "/ws?token=wrong-token-wrong-token-wrong"):
             ws = WebSocket(ARENA, PORT, path, origin=base, tls=tls)
@@ -170,15 +160,13 @@ def main():
 
         print("3. plain HTTP: no answer")
         try:
-            status, _, body = http(f"http://{ARENA}:{PORT}/?token={OPERATOR}")
+            status, _, body = http_status(f"http://{ARENA}:{PORT}/?token={OPERATOR}")
             raise AssertionError(f"plain HTTP was answered: {status} {body[:80]!r}")
-        except (urllib.error.URLError, ConnectionError, OSError) as e:
-            if isinstance(e, urllib.error.HTTPError):
-                raise
+        except (urllib.error.URLError, OSError) as e:  # http_status returns HTTP errors
             print(f"  plain HTTP: {type(e).__name__} (the TLS handshake failed, connection closed)")
 
         print("4. HTTPS with the token")
-        status, headers, body = http(f"{base}/?token={OPERATOR}", tls)
+        status, headers, body = http_status(f"{base}/?token={OPERATOR}", tls)
         assert status == 200 and b"ethoarena console" in body, status
         cookie = headers.get("Set-Cookie", "")
         assert "ethoarena_console=" in cookie and "Secure" in cookie, cookie
