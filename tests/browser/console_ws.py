@@ -1,4 +1,4 @@
-"""A minimal RFC 6455 WebSocket client for the console's tests and benchmark (the Python of
+"""A minimal RFC 6455 WebSocket client (and an HTTP GET) for the console's tests and benchmark (the Python of
 Debian 12 has no WebSocket package; this is what a browser does, without the browser)."""
 import base64
 import json
@@ -6,13 +6,27 @@ import os
 import socket
 import struct
 import time
+import urllib.error
+import urllib.request
+
+
+def http_status(url, context=None, timeout=5):
+    """(status, headers, body) of a GET; HTTP errors are answers too. context: an SSLContext."""
+    try:
+        with urllib.request.urlopen(url, timeout=timeout, context=context) as r:
+            return r.status, dict(r.headers), r.read()
+    except urllib.error.HTTPError as e:
+        return e.code, dict(e.headers), e.read()
 
 
 class WebSocket:
     """A minimal RFC 6455 client: enough to speak to the console like a browser does."""
 
-    def __init__(self, host, port, path, origin=None):
+    def __init__(self, host, port, path, origin=None, tls=None):
+        """tls: an ssl.SSLContext to speak wss:// (TLS first, then the same upgrade)."""
         self.sock = socket.create_connection((host, port), timeout=10)
+        if tls is not None:
+            self.sock = tls.wrap_socket(self.sock, server_hostname=host)
         key = base64.b64encode(os.urandom(16)).decode()
         self.sock.sendall((f"GET {path} HTTP/1.1\r\nHost: {host}:{port}\r\nUpgrade: websocket\r\n"
                            f"Connection: Upgrade\r\nSec-WebSocket-Key: {key}\r\n"
