@@ -80,6 +80,26 @@ DecodeStatus parse(std::span<const std::byte> packet, std::uint32_t magic, Packe
   return DecodeStatus::kOk;
 }
 
+/// The one decoding skeleton of every link: header and protobuf (parse), then `convert(message,
+/// value)` checks the message's values and fills the C++ value, answering kOk or why not. A throw
+/// inside (an allocation failure) is a malformed packet: a receiver never crashes on one.
+template <typename Value, typename Message, typename Convert>
+Decoded<Value> decode_as(std::span<const std::byte> packet, std::uint32_t magic, PacketKind kind,
+                         Convert convert) noexcept {
+  Decoded<Value> result;
+  Message message;
+  result.status = parse(packet, magic, kind, message);
+  if (result.status != DecodeStatus::kOk) return result;
+  try {
+    Value value{};
+    result.status = convert(message, value);
+    if (result.status == DecodeStatus::kOk) result.value = std::move(value);
+  } catch (...) {
+    result.status = DecodeStatus::kMalformed;
+  }
+  return result;
+}
+
 Pose2 from_pb(const pb::Pose2& p) {
   return {.x = p.x(), .y = p.y(), .heading = p.heading()};
 }
@@ -212,34 +232,25 @@ std::vector<std::byte> encode(const VisionFrame& frame) {
 }
 
 Decoded<VisionFrame> decode_vision(std::span<const std::byte> packet) noexcept {
-  Decoded<VisionFrame> result;
-  pb::VisionPacket message;
-  result.status = parse(packet, kVisionMagic, PacketKind::kVision, message);
-  if (result.status != DecodeStatus::kOk) return result;
-  if (static_cast<std::size_t>(message.objects_size()) > kMaxObjects) {
-    result.status = DecodeStatus::kOversized;
-    return result;
-  }
-  try {
-    VisionFrame frame{
-        .seq = message.seq(), .capture_time_us = message.capture_time_us(), .objects = {}};
-    frame.objects.reserve(static_cast<std::size_t>(message.objects_size()));
-    for (const pb::TaggedObject& object : message.objects()) {
-      const TaggedObject value{
-          .id = object.id(),
-          .pose = {.x = object.x(), .y = object.y(), .heading = object.heading()},
-          .confidence = object.confidence()};
-      if (!finite(value.pose) || !(value.confidence >= 0.0F && value.confidence <= 1.0F)) {
-        result.status = DecodeStatus::kMalformed;
-        return result;
-      }
-      frame.objects.push_back(value);
-    }
-    result.value = std::move(frame);
-  } catch (...) {
-    result.status = DecodeStatus::kMalformed;
-  }
-  return result;
+  return decode_as<VisionFrame, pb::VisionPacket>(
+      packet, kVisionMagic, PacketKind::kVision,
+      [](const pb::VisionPacket& message, VisionFrame& frame) {
+        if (static_cast<std::size_t>(message.objects_size()) > kMaxObjects)
+          return DecodeStatus::kOversized;
+        frame.seq = message.seq();
+        frame.capture_time_us = message.capture_time_us();
+        frame.objects.reserve(static_cast<std::size_t>(message.objects_size()));
+        for (const pb::TaggedObject& object : message.objects()) {
+          const TaggedObject value{
+              .id = object.id(),
+              .pose = {.x = object.x(), .y = object.y(), .heading = object.heading()},
+              .confidence = object.confidence()};
+          if (!finite(value.pose) || !(value.confidence >= 0.0F && value.confidence <= 1.0F))
+            return DecodeStatus::kMalformed;
+          frame.objects.push_back(value);
+        }
+        return DecodeStatus::kOk;
+      });
 }
 
 std::vector<std::byte> encode(const RobotCommand& command) {
@@ -266,31 +277,30 @@ std::vector<std::byte> encode(const RobotCommand& command) {
 }
 
 Decoded<RobotCommand> decode_robot_command(std::span<const std::byte> packet) noexcept {
-  Decoded<RobotCommand> result;
-  pb::RobotCommand message;
-  result.status = parse(packet, kRobotMagic, PacketKind::kRobotCommand, message);
-  if (result.status != DecodeStatus::kOk) return result;
-  RobotCommand command;
-  command.seq = message.seq();
-  command.time_us = message.time_us();
-  if (message.has_target()) {
-    command.motion = from_pb(message.target());
-  } else {
-    command.motion = from_pb(message.velocity());
-  }
-  command.head = {
-      .pan = message.head().pan(), .tilt = message.head().tilt(), .roll = message.head().roll()};
-  command.tail = {.wag_rate_hz = message.tail().wag_rate_hz(), .length = message.tail().length()};
-  const int gripper = message.gripper();
-  command.stop = message.stop();
-  const bool motion_ok = std::visit([](const auto& m) { return finite(m); }, command.motion);
-  if (!motion_ok || !finite(command.head) || !finite(command.tail) || gripper < 0 || gripper > 2) {
-    result.status = DecodeStatus::kMalformed;
-    return result;
-  }
-  command.gripper = static_cast<GripperCommand>(gripper);
-  result.value = std::move(command);
-  return result;
+  return decode_as<RobotCommand, pb::RobotCommand>(
+      packet, kRobotMagic, PacketKind::kRobotCommand,
+      [](const pb::RobotCommand& message, RobotCommand& command) {
+        command.seq = message.seq();
+        command.time_us = message.time_us();
+        if (message.has_target()) {
+          command.motion = from_pb(message.target());
+        } else {
+          command.motion = from_pb(message.velocity());
+        }
+        command.head = {.pan = message.head().pan(),
+                        .tilt = message.head().tilt(),
+                        .roll = message.head().roll()};
+        command.tail = {.wag_rate_hz = message.tail().wag_rate_hz(),
+                        .length = message.tail().length()};
+        const int gripper = message.gripper();
+        command.stop = message.stop();
+        const bool motion_ok = std::visit([](const auto& m) { return finite(m); }, command.motion);
+        if (!motion_ok || !finite(command.head) || !finite(command.tail) || gripper < 0 ||
+            gripper > 2)
+          return DecodeStatus::kMalformed;
+        command.gripper = static_cast<GripperCommand>(gripper);
+        return DecodeStatus::kOk;
+      });
 }
 
 std::vector<std::byte> encode(const RobotStatus& status) {
@@ -312,31 +322,25 @@ std::vector<std::byte> encode(const RobotStatus& status) {
 }
 
 Decoded<RobotStatus> decode_robot_status(std::span<const std::byte> packet) noexcept {
-  Decoded<RobotStatus> result;
-  pb::RobotStatus message;
-  result.status = parse(packet, kRobotMagic, PacketKind::kRobotStatus, message);
-  if (result.status != DecodeStatus::kOk) return result;
-  const int gripper = message.gripper();
-  if (!finite(message.odometry()) || !std::isfinite(message.battery()) || gripper < 0 ||
-      gripper > 4 || !finite(from_pb(message.velocity()))) {
-    result.status = DecodeStatus::kMalformed;
-    return result;
-  }
-  try {
-    result.value = RobotStatus{.seq = message.seq(),
-                               .time_us = message.time_us(),
-                               .online = message.online(),
-                               .battery = message.battery(),
-                               .odometry = from_pb(message.odometry()),
-                               .velocity = from_pb(message.velocity()),
-                               .gripper = static_cast<GripperState>(gripper),
-                               .error_code = message.error_code(),
-                               .error_text = message.error_text(),
-                               .last_command_seq = message.last_command_seq()};
-  } catch (...) {
-    result.status = DecodeStatus::kMalformed;
-  }
-  return result;
+  return decode_as<RobotStatus, pb::RobotStatus>(
+      packet, kRobotMagic, PacketKind::kRobotStatus,
+      [](const pb::RobotStatus& message, RobotStatus& status) {
+        const int gripper = message.gripper();
+        if (!finite(message.odometry()) || !std::isfinite(message.battery()) || gripper < 0 ||
+            gripper > 4 || !finite(from_pb(message.velocity())))
+          return DecodeStatus::kMalformed;
+        status = RobotStatus{.seq = message.seq(),
+                             .time_us = message.time_us(),
+                             .online = message.online(),
+                             .battery = message.battery(),
+                             .odometry = from_pb(message.odometry()),
+                             .velocity = from_pb(message.velocity()),
+                             .gripper = static_cast<GripperState>(gripper),
+                             .error_code = message.error_code(),
+                             .error_text = message.error_text(),
+                             .last_command_seq = message.last_command_seq()};
+        return DecodeStatus::kOk;
+      });
 }
 
 std::vector<std::byte> encode(const UltrasonicFrame& frame) {
@@ -355,30 +359,21 @@ std::vector<std::byte> encode(const UltrasonicFrame& frame) {
 }
 
 Decoded<UltrasonicFrame> decode_ultrasonic(std::span<const std::byte> packet) noexcept {
-  Decoded<UltrasonicFrame> result;
-  pb::UltrasonicFrame message;
-  result.status = parse(packet, kUltrasonicMagic, PacketKind::kUltrasonic, message);
-  if (result.status != DecodeStatus::kOk) return result;
-  if (static_cast<std::size_t>(message.readings_size()) > kMaxUltrasonicReadings) {
-    result.status = DecodeStatus::kOversized;
-    return result;
-  }
-  try {
-    UltrasonicFrame frame{
-        .seq = message.seq(), .time_us = message.time_us(), .tag = message.tag(), .readings = {}};
-    frame.readings.reserve(static_cast<std::size_t>(message.readings_size()));
-    for (const pb::UltrasonicReading& r : message.readings()) {
-      if (r.beacon() > 0xFFFFU) {
-        result.status = DecodeStatus::kMalformed;
-        return result;
-      }
-      frame.readings.push_back({.beacon = r.beacon(), .tof_us = r.tof_us()});
-    }
-    result.value = std::move(frame);
-  } catch (...) {
-    result.status = DecodeStatus::kMalformed;
-  }
-  return result;
+  return decode_as<UltrasonicFrame, pb::UltrasonicFrame>(
+      packet, kUltrasonicMagic, PacketKind::kUltrasonic,
+      [](const pb::UltrasonicFrame& message, UltrasonicFrame& frame) {
+        if (static_cast<std::size_t>(message.readings_size()) > kMaxUltrasonicReadings)
+          return DecodeStatus::kOversized;
+        frame.seq = message.seq();
+        frame.time_us = message.time_us();
+        frame.tag = message.tag();
+        frame.readings.reserve(static_cast<std::size_t>(message.readings_size()));
+        for (const pb::UltrasonicReading& r : message.readings()) {
+          if (r.beacon() > 0xFFFFU) return DecodeStatus::kMalformed;
+          frame.readings.push_back({.beacon = r.beacon(), .tof_us = r.tof_us()});
+        }
+        return DecodeStatus::kOk;
+      });
 }
 
 namespace {
@@ -420,27 +415,20 @@ std::vector<std::byte> encode(const PioneerCommand& command) {
 }
 
 Decoded<PioneerCommand> decode_pioneer_command(std::span<const std::byte> packet) noexcept {
-  Decoded<PioneerCommand> result;
-  pb::PioneerCommand message;
-  result.status = parse(packet, kPioneerMagic, PacketKind::kPioneerCommand, message);
-  if (result.status != DecodeStatus::kOk) return result;
-  try {
-    PioneerCommand c{.seq = message.seq(),
-                     .time_us = message.time_us(),
-                     .v = message.v(),
-                     .w = message.w(),
-                     .step_s = message.step_s(),
-                     .device = from_pb(message.device()),
-                     .stop = message.stop()};
-    if (!finite(c.v) || !finite(c.w) || !(c.step_s >= 0 && c.step_s <= 1) || !valid(c.device)) {
-      result.status = DecodeStatus::kMalformed;
-      return result;
-    }
-    result.value = std::move(c);
-  } catch (...) {
-    result.status = DecodeStatus::kMalformed;
-  }
-  return result;
+  return decode_as<PioneerCommand, pb::PioneerCommand>(
+      packet, kPioneerMagic, PacketKind::kPioneerCommand,
+      [](const pb::PioneerCommand& message, PioneerCommand& c) {
+        c = PioneerCommand{.seq = message.seq(),
+                           .time_us = message.time_us(),
+                           .v = message.v(),
+                           .w = message.w(),
+                           .step_s = message.step_s(),
+                           .device = from_pb(message.device()),
+                           .stop = message.stop()};
+        const bool ok =
+            finite(c.v) && finite(c.w) && c.step_s >= 0 && c.step_s <= 1 && valid(c.device);
+        return ok ? DecodeStatus::kOk : DecodeStatus::kMalformed;
+      });
 }
 
 std::vector<std::byte> encode(const PioneerStatus& status) {
@@ -463,32 +451,24 @@ std::vector<std::byte> encode(const PioneerStatus& status) {
 }
 
 Decoded<PioneerStatus> decode_pioneer_status(std::span<const std::byte> packet) noexcept {
-  Decoded<PioneerStatus> result;
-  pb::PioneerStatus message;
-  result.status = parse(packet, kPioneerMagic, PacketKind::kPioneerStatus, message);
-  if (result.status != DecodeStatus::kOk) return result;
-  try {
-    PioneerStatus s{.seq = message.seq(),
-                    .time_us = message.time_us(),
-                    .x = message.x(),
-                    .y = message.y(),
-                    .theta = message.theta(),
-                    .v = message.v(),
-                    .w = message.w(),
-                    .bumped = message.bumped(),
-                    .stopped_by_silence = message.stopped_by_silence(),
-                    .last_command_seq = message.last_command_seq(),
-                    .device = from_pb(message.device())};
-    if (!finite(s.x) || !finite(s.y) || !finite(s.theta) || !finite(s.v) || !finite(s.w) ||
-        !valid(s.device)) {
-      result.status = DecodeStatus::kMalformed;
-      return result;
-    }
-    result.value = std::move(s);
-  } catch (...) {
-    result.status = DecodeStatus::kMalformed;
-  }
-  return result;
+  return decode_as<PioneerStatus, pb::PioneerStatus>(
+      packet, kPioneerMagic, PacketKind::kPioneerStatus,
+      [](const pb::PioneerStatus& message, PioneerStatus& s) {
+        s = PioneerStatus{.seq = message.seq(),
+                          .time_us = message.time_us(),
+                          .x = message.x(),
+                          .y = message.y(),
+                          .theta = message.theta(),
+                          .v = message.v(),
+                          .w = message.w(),
+                          .bumped = message.bumped(),
+                          .stopped_by_silence = message.stopped_by_silence(),
+                          .last_command_seq = message.last_command_seq(),
+                          .device = from_pb(message.device())};
+        const bool ok = finite(s.x) && finite(s.y) && finite(s.theta) && finite(s.v) &&
+                        finite(s.w) && valid(s.device);
+        return ok ? DecodeStatus::kOk : DecodeStatus::kMalformed;
+      });
 }
 
 }  // namespace ethoarena::wire

@@ -24,6 +24,7 @@
 #include "ethoarena/runtime/writer.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
 #include "ethoarena/testing/process.hpp"
+#include "ethoarena/testing/pty.hpp"
 #include "sst_test_support.hpp"
 
 namespace ethoarena::testing {
@@ -215,6 +216,44 @@ TEST(DistributedSst, KilledCyberdeviceIsReportedAndTheRunCarriesOn) {
             std::string::npos);
   EXPECT_NE(read_file(dir / "out" / "logs" / "arena.log").find("device 'stranger' is not running"),
             std::string::npos);
+}
+
+// On a terminal a real-time run says where it is (episode, simulated time, time left) on one line
+// rewritten in place, and ends with its report (domain 173; a 4-second scenario).
+TEST(DistributedSst, RealTimeRunShowsItsProgressOnATerminal) {
+  const TempDir dir;
+  std::ofstream(dir.path() / "tiny.scenario") << "duration 4\nepisode 1 0 dog + owner\n"
+                                                 "0 owner appear owner_chair\n"
+                                                 "0 owner sit owner_chair\n";
+  Pty pty;
+  Process run({Bin("ethoarena"), "sst", "run", "--realtime", "--domain", "173", "--frame-rate", "0",
+               "--scenario", (dir.path() / "tiny.scenario").string(), "--out",
+               (dir.path() / "out").string()},
+              {}, dir.path(), "sst_run", pty.slave_path());
+  const std::regex line(R"(sst: episode 1 \(dog \+ owner\), ([0-9]+) s of 4 s simulated, about ([0-9]+) s left +\r)");
+  const auto updates = [&line](const std::string& text) {
+    return std::distance(std::sregex_iterator(text.begin(), text.end(), line),
+                         std::sregex_iterator());
+  };
+  EXPECT_TRUE(pty.read_until([&](const std::string& t) { return updates(t) >= 2; }, 60s))
+      << pty.text();
+  const auto st = run.wait(60s);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->code, 0) << pty.text();
+  (void)pty.read_until([](const std::string&) { return false; }, 500ms);  // the rest, to its end
+  // The seconds count up, and the time left down with them.
+  const std::string text = pty.text();
+  std::vector<int> done, left;
+  for (std::sregex_iterator it(text.begin(), text.end(), line), end; it != end; ++it) {
+    done.push_back(std::stoi((*it)[1]));
+    left.push_back(std::stoi((*it)[2]));
+  }
+  ASSERT_GE(done.size(), 2U) << text;
+  EXPECT_TRUE(std::is_sorted(done.begin(), done.end())) << text;
+  EXPECT_LT(done.front(), done.back()) << text;
+  for (std::size_t i = 0; i < done.size(); ++i)
+    EXPECT_EQ(done[i] + left[i], 4) << text;
+  EXPECT_TRUE(fs::exists(dir.path() / "out" / "report.json"));
 }
 
 // Ctrl-C on `ethoarena sst run --realtime`: every component is stopped, none outlives the CLI, and
