@@ -114,7 +114,8 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
   if (ctx.clock_mode() == runtime::ClockMode::kLockstep) {
     topics_->world_reader.emplace(topics_->world);
     sst_dds::tick_on_world_updates(ctx, *topics_->world_reader);  // one datagram per tick
-    ctx.lockstep_on_receive_thread();  // a tick needs only its update: on the receive thread
+    // Not on the receive thread (lockstep_on_receive_thread): a tick writes a reliable intent, and
+    // a write that waits for a slow reader's acknowledgements there waits for itself (docs/runtime.md).
   } else {
     // A device without a script (the toy) has nothing to say to a world update until an operator
     // gives it a command: until then it does not subscribe, which spares it (and the arena) a

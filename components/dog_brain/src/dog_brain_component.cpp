@@ -87,8 +87,8 @@ void DogBrainComponent::on_configure(runtime::ComponentContext& ctx) {
                                      ctx.clock_mode() == runtime::ClockMode::kLockstep);
   publish_info();
   sst_dds::tick_on_world_updates(ctx, topics_->world_reader);  // lock-step: one datagram per tick
-  // A tick needs only its world update: it runs on the receive thread as that arrives.
-  ctx.lockstep_on_receive_thread();
+  // Ticks run on the main thread, not on the receive thread (lockstep_on_receive_thread): a tick
+  // writes the reliable command, which may have to wait for a slow reader (docs/runtime.md).
   if (ctx.clock_mode() == runtime::ClockMode::kRealtime) {
     // On the receive thread: the view's answer is the sense → act path (docs/perf.md). A profile
     // change applies at once, also while the arena is paused (the console's sliders). The two

@@ -99,8 +99,9 @@ std::vector<std::string> role_writes(launch::LabRole role) {
   std::vector<std::string> w{"ethoarena/heartbeat", "ethoarena/clock/ack"};
   switch (role) {
     case LabRole::kArena:
+      // The pose in both versions while v1 is deprecated (docs/interop.md, type evolution).
       w.insert(w.end(), {"ethoarena/clock/tick", "ethoarena/sst/world", "ethoarena/sst/pose",
-                         "ethoarena/sst/frame"});
+                         "ethoarena/sst/v2/pose", "ethoarena/sst/frame"});
       break;
     case LabRole::kBrain:
       w.insert(w.end(),
