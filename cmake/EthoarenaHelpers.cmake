@@ -24,9 +24,14 @@ function(ethoarena_gtest name)
   else()
     set(sanitized 0)
   endif()
-  # A test's own code is glue around the libraries it checks (those keep the build's -O3): -O1
-  # compiles the GoogleTest-heavy sources about a third faster, which CI's time budget needs.
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  # A test's own code is glue around the libraries it checks (those keep the build's -O3 / -O2):
+  # -O1 compiles the GoogleTest-heavy sources about a third faster, and GoogleTest/GoogleMock are
+  # parsed once per test executable (a precompiled header), which CI's time budget needs.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+  list(LENGTH ARG_SOURCES source_count)
+  if(source_count GREATER 1)
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+  endif()
   target_compile_definitions(${name} PRIVATE
     ETHOARENA_SANITIZED_BUILD=${sanitized}
     ETHOARENA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

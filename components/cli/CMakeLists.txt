@@ -16,3 +16,9 @@ target_link_libraries(ethoarena PRIVATE ethoarena_cli_sst ethoarena_recording et
   ethoarena_launch ethoarena_runtime ethoarena_five ethoarena_friq ethoarena_behaviours ethoarena_automaton ethoarena_sst
   ethoarena_common ethoarena_homecare CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
   ethoarena_security)
+# Build time (CI's budget, docs/perf.md "CI time"): CLI11, nlohmann/json and fmt are parsed once
+# for all the CLI's sources, and the command tables (argument handling only; the work is done in
+# the -O3 libraries) compile at -O1.
+target_precompile_headers(ethoarena PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h>)
+set_source_files_properties(main.cpp ${command_sources} TARGET_DIRECTORY ethoarena PROPERTIES
+  COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
