@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <poll.h>
-#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -24,12 +23,11 @@
 
 #include "ethoarena/cli/sst_distributed.hpp"
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/common/spawn.hpp"
 #include "ethoarena/runtime/participant.hpp"
 #include "ethoarena/runtime/reader.hpp"
 #include "ethoarena/runtime/waitset.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
-
-extern char** environ;
 
 namespace ethoarena::cli {
 namespace fs = std::filesystem;
@@ -50,41 +48,12 @@ class Child {
   Child(const std::vector<std::string>& argv, const fs::path& log,
         const std::vector<std::string>& env = {})
       : started_(Clock::now()) {
-    std::vector<std::string> environment(env);
-    for (char** e = environ; *e != nullptr; ++e)
-      environment.emplace_back(*e);  // a later entry does not override an earlier one in glibc
-    std::vector<char*> args;
-    for (const auto& a : argv)
-      args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    std::vector<char*> envp;
-    for (const auto& e : environment)
-      envp.push_back(const_cast<char*>(e.c_str()));
-    envp.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    posix_spawn_file_actions_addclosefrom_np(&actions, 3);  // not this process's DDS sockets
-    // The child starts with no signal blocked and SIGINT/SIGTERM at their defaults, whatever
-    // this process (or a DDS thread of it) had.
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    sigset_t none;
-    sigemptyset(&none);
-    posix_spawnattr_setsigmask(&attr, &none);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGTERM);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-    const int rc = ::posix_spawn(&pid_, args[0], &actions, &attr, args.data(), envp.data());
-    posix_spawnattr_destroy(&attr);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
-      throw Error(ErrorCategory::kIo, fmt::format("cannot start {}: {}", argv[0], ::strerror(rc)));
+    SpawnDef def{.argv = argv, .env = current_environment(), .output = log};
+    for (const auto& kv : env) {
+      const auto eq = kv.find('=');
+      def.env[kv.substr(0, eq)] = eq == std::string::npos ? std::string() : kv.substr(eq + 1);
     }
+    pid_ = spawn(def);
     pidfd_ = static_cast<int>(::syscall(SYS_pidfd_open, pid_, 0));
   }
   ~Child() {

@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <poll.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/eventhandler.h>
@@ -22,10 +21,10 @@
 #include <sstream>
 #include <system_error>
 
+#include "ethoarena/common/error.hpp"
 #include "ethoarena/common/printable.hpp"
+#include "ethoarena/common/spawn.hpp"
 #include "labs_parse.hpp"
-
-extern char** environ;
 
 namespace ethoarena::launch {
 namespace {
@@ -295,22 +294,18 @@ std::string components_in(const std::vector<fs::path>& dirs) {
 std::optional<std::string> describe(const fs::path& binary) {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) return std::nullopt;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);  // e.g. DDS sockets
-  std::string b = binary.string();
-  std::string flag = "--describe";
-  char* argv[] = {b.data(), flag.data(), nullptr};
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, b.c_str(), &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (rc != 0) {
+  try {
+    pid = ethoarena::spawn({.argv = {binary.string(), "--describe"},
+                            .env = current_environment(),
+                            .error_output = "/dev/null",
+                            .stdout_fd = fds[1]});
+  } catch (const Error&) {
     ::close(fds[0]);
+    ::close(fds[1]);
     return std::nullopt;
   }
+  ::close(fds[1]);
   std::string out;
   char buf[4096];
   pollfd p{fds[0], POLLIN, 0};
@@ -549,8 +544,9 @@ LaunchSpec read_spec(const YAML::Node& root, const fs::path& file, const ParseOp
   if (!root.IsMap())
     throw Error(ErrorCategory::kParse, at(file, root),
                 "a launch file is a mapping with 'components'");
-  std::set<std::string> top_keys{"launch", "args", "domain", "dds_config", "grace_period",
-                                 "startup_timeout", "main",   "components"};
+  std::set<std::string> top_keys{"launch",     "args",         "domain",
+                                 "dds_config", "grace_period", "startup_timeout",
+                                 "main",       "components"};
   top_keys.insert(std::begin(detail::kLabKeys), std::end(detail::kLabKeys));
   check_keys(file, root, top_keys, "the launch file");
   LaunchSpec spec;

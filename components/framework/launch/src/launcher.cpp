@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/eventfd.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -17,11 +16,10 @@
 #include <map>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/common/spawn.hpp"
 #include "ethoarena/runtime/component.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/signals.hpp"
-
-extern char** environ;
 
 namespace ethoarena::launch {
 namespace {
@@ -59,12 +57,7 @@ class Fd {
 };
 
 std::map<std::string, std::string> launch_environment(const LaunchSpec& spec) {
-  std::map<std::string, std::string> env;
-  for (char** e = environ; *e != nullptr; ++e) {
-    const std::string kv = *e;
-    const auto eq = kv.find('=');
-    if (eq != std::string::npos) env[kv.substr(0, eq)] = kv.substr(eq + 1);
-  }
+  std::map<std::string, std::string> env = current_environment();
   if (spec.dds_config) env["CYCLONEDDS_URI"] = *spec.dds_config;
   if (spec.domain) env["ETHOARENA_DOMAIN"] = std::to_string(*spec.domain);
   return env;
@@ -132,58 +125,21 @@ struct Launcher::State {
     argv.insert(argv.end(), s.args.begin(), s.args.end());
     for (const auto& p : s.params)
       argv.insert(argv.end(), {"--param", p.key + "=" + p.value});
-    std::vector<char*> args;
-    for (auto& a : argv)
-      args.push_back(a.data());
-    args.push_back(nullptr);
-    auto merged = env;
+    SpawnDef def{.argv = std::move(argv), .env = env};
     for (const auto& [k, v] : s.env)
-      merged[k] = v;
+      def.env[k] = v;
     // An ethoarena component dies with the launcher (runtime: PR_SET_PDEATHSIG), so nothing is
     // orphaned when the launcher itself is killed.
-    merged["ETHOARENA_LAUNCHER_PID"] = std::to_string(::getpid());
-    std::vector<std::string> env_strings;
-    for (const auto& [k, v] : merged)
-      env_strings.push_back(k + "=" + v);
-    std::vector<char*> envp;
-    for (auto& e : env_strings)
-      envp.push_back(e.data());
-    envp.push_back(nullptr);
-
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    const std::string log_file =
-        options.log_dir.empty() ? std::string() : (options.log_dir / (s.name + ".log")).string();
-    if (!log_file.empty()) {
-      const int flags = O_WRONLY | O_CREAT | (c.starts == 0 ? O_TRUNC : O_APPEND);
-      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(), flags, 0644);
-      posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    }
-    // Nothing else of the launcher's: Cyclone's sockets are not close-on-exec, and a component
-    // holding the launcher's DDS ports would keep them bound after the launcher is gone.
-    posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    posix_spawnattr_setpgroup(&attr, 0);  // own process group: the launcher decides when it stops
-    sigset_t none;
-    sigemptyset(&none);
-    posix_spawnattr_setsigmask(&attr, &none);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGTERM);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setflags(
-        &attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    def.env["ETHOARENA_LAUNCHER_PID"] = std::to_string(::getpid());
+    if (!options.log_dir.empty()) def.output = options.log_dir / (s.name + ".log");
+    def.append = c.starts > 0;
+    def.own_process_group = true;  // the launcher decides when its children stop
     // A wrapper (`ip netns exec …`) is looked up in $PATH; a component binary is a resolved path.
-    const int rc = s.wrapper.empty()
-                       ? posix_spawn(&c.pid, args[0], &actions, &attr, args.data(), envp.data())
-                       : posix_spawnp(&c.pid, args[0], &actions, &attr, args.data(), envp.data());
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
-    if (rc != 0) {
-      throw Error(ErrorCategory::kRuntime, fmt::format("component '{}': cannot start {}: {}",
-                                                       s.name, argv[0], std::strerror(rc)));
+    def.search_path = !s.wrapper.empty();
+    try {
+      c.pid = ethoarena::spawn(def);
+    } catch (const Error& e) {
+      throw Error(ErrorCategory::kRuntime, fmt::format("component '{}': {}", s.name, e.detail()));
     }
     c.pidfd = static_cast<int>(::syscall(SYS_pidfd_open, c.pid, 0));
     ++c.starts;

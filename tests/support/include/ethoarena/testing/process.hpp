@@ -1,11 +1,10 @@
 #pragma once
-// Child processes for integration and system tests: posix_spawn of a built binary with extra
-// environment, stdout/stderr captured to files, waits with deadlines on a pidfd (no sleeps),
+// Child processes for integration and system tests: a built binary started (common/spawn.hpp) with
+// extra environment, stdout/stderr captured to files, waits with deadlines on a pidfd (no sleeps),
 // SIGKILL on destruction.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,7 +20,7 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "ethoarena/common/spawn.hpp"
 
 namespace ethoarena::testing {
 
@@ -66,61 +65,23 @@ class Process {
           const std::filesystem::path& log_dir, const std::string& label,
           const std::filesystem::path& terminal = {})
       : out_(log_dir / (label + ".out")), err_(log_dir / (label + ".err")) {
-    std::map<std::string, std::string> merged;
-    for (char** e = environ; *e != nullptr; ++e) {
-      const std::string kv = *e;
-      const auto eq = kv.find('=');
-      if (eq != std::string::npos) merged[kv.substr(0, eq)] = kv.substr(eq + 1);
-    }
+    SpawnDef def{.argv = std::move(argv), .env = current_environment()};
     for (const auto& [k, v] : env)
-      merged[k] = v;
-    std::vector<std::string> env_strings;
-    for (const auto& [k, v] : merged)
-      env_strings.push_back(k + "=" + v);
-    std::vector<char*> envp;
-    for (auto& s : env_strings)
-      envp.push_back(s.data());
-    envp.push_back(nullptr);
-    std::vector<char*> args;
-    for (auto& a : argv)
-      args.push_back(a.data());
-    args.push_back(nullptr);
-
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
+      def.env[k] = v;
     if (terminal.empty()) {
-      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_.c_str(),
-                                       O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_.c_str(),
-                                       O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      def.output = out_;
+      def.error_output = err_;
     } else {
-      posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, terminal.c_str(), O_RDWR | O_NOCTTY,
-                                       0);
-      posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+      def.output = terminal;  // stdout and stderr, as in a user's shell
     }
-    // Cyclone's sockets are not close-on-exec: without this every child held the test's DDS ports.
-    posix_spawn_file_actions_addclosefrom_np(&actions, 3);
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    // The test runner may have SIGINT/SIGTERM blocked or ignored: give children the defaults.
-    sigset_t none;
-    sigemptyset(&none);
-    posix_spawnattr_setsigmask(&attr, &none);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGTERM);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-    const int rc = posix_spawn(&pid_, args[0], &actions, &attr, args.data(), envp.data());
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
-    if (rc != 0) throw std::runtime_error("posix_spawn " + argv[0] + ": " + std::to_string(rc));
+    pid_ = spawn(def);
     pidfd_ = static_cast<int>(::syscall(SYS_pidfd_open, pid_, 0));
   }
   /// Starts `program args…` with the test's environment; output goes to `<log>.out` / `<log>.err`.
-  Process(const std::string& program, std::vector<std::string> args, const std::filesystem::path& log)
-      : Process(with_program(program, std::move(args)), {}, log.parent_path(), log.stem().string()) {}
+  Process(const std::string& program, std::vector<std::string> args,
+          const std::filesystem::path& log)
+      : Process(with_program(program, std::move(args)), {}, log.parent_path(),
+                log.stem().string()) {}
   ~Process() {
     if (!status_) {
       ::kill(pid_, SIGKILL);
@@ -184,7 +145,8 @@ class Process {
   [[nodiscard]] std::string output() const { return out() + err(); }
 
  private:
-  static std::vector<std::string> with_program(const std::string& program, std::vector<std::string> args) {
+  static std::vector<std::string> with_program(const std::string& program,
+                                               std::vector<std::string> args) {
     args.insert(args.begin(), program);
     return args;
   }
