@@ -7,7 +7,8 @@ add_library(ethoarena_common
   src/build_info.cpp
   src/key_value_text.cpp
   src/scenes_dir.cpp
-  src/spawn.cpp)
+  src/spawn.cpp
+  src/text_lines.cpp)
 add_library(ethoarena::common ALIAS ethoarena_common)
 target_include_directories(ethoarena_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -8,15 +8,10 @@
 #include <map>
 
 #include "ethoarena/common/printable.hpp"
+#include "ethoarena/common/text_lines.hpp"
 
 namespace ethoarena {
 namespace {
-
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
-}
 
 double to_number(std::string_view s, const KeyValueEntry& e, double lo, double hi) {
   double v = 0.0;
@@ -53,11 +48,11 @@ std::pair<double, double> KeyValueEntry::point(double lo, double hi) const {
   std::string_view x;
   std::string_view y;
   if (split != std::string_view::npos) {
-    x = trim(v.substr(0, split));
-    y = trim(v.substr(split + 1));
+    x = trim_blanks(v.substr(0, split));
+    y = trim_blanks(v.substr(split + 1));
   } else if (split = v.find_first_of(" \t"); split != std::string_view::npos) {
-    x = trim(v.substr(0, split));
-    y = trim(v.substr(split + 1));
+    x = trim_blanks(v.substr(0, split));
+    y = trim_blanks(v.substr(split + 1));
   } else {
     throw Error(ErrorCategory::kParse, where,
                 fmt::format("{} needs a point 'x, y', got '{}'", key, printable(value)));
@@ -70,19 +65,12 @@ std::vector<KeyValueEntry> parse_key_values(std::string_view text, const std::st
                                             std::string_view what) {
   std::vector<KeyValueEntry> out;
   std::map<std::string, int, std::less<>> first_line;
-  int line_no = 0;
-  while (!text.empty()) {
-    ++line_no;
-    const auto nl = text.find('\n');
-    std::string_view line = text.substr(0, nl);
-    text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
-    if (const auto h = line.find('#'); h != std::string_view::npos) line = line.substr(0, h);
-    line = trim(line);
-    if (line.empty()) continue;
-    const auto gap = line.find_first_of(" \t");
-    const std::string_view key = line.substr(0, gap);
-    const std::string_view rest = gap == std::string_view::npos ? "" : trim(line.substr(gap));
-    const SourceLocation where{file, line_no, 0};
+  for (const TextLine& line : text_lines(text, file)) {
+    const auto gap = line.text.find_first_of(" \t");
+    const std::string_view key = line.text.substr(0, gap);
+    const std::string_view rest =
+        gap == std::string_view::npos ? "" : trim_blanks(line.text.substr(gap));
+    const SourceLocation& where = line.where;
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string names;
       for (const std::string_view a : allowed)
@@ -91,7 +79,7 @@ std::vector<KeyValueEntry> parse_key_values(std::string_view text, const std::st
           ErrorCategory::kParse, where,
           fmt::format("unknown {} key '{}' (expected one of: {})", what, printable(key), names));
     }
-    if (const auto [it, fresh] = first_line.emplace(std::string(key), line_no); !fresh) {
+    if (const auto [it, fresh] = first_line.emplace(std::string(key), where.line); !fresh) {
       throw Error(ErrorCategory::kParse, where,
                   fmt::format("duplicate key '{}' (first given on line {})", key, it->second));
     }

@@ -9,17 +9,10 @@
 #include "ethoarena/common/parse_number.hpp"
 #include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/common/text_lines.hpp"
 
 namespace ethoarena::sst {
 namespace {
-
-std::vector<std::string> split_words(std::string_view line) {
-  std::vector<std::string> words;
-  std::istringstream in{std::string(line)};
-  for (std::string w; in >> w;)
-    words.push_back(w);
-  return words;
-}
 
 std::optional<double> parse_number(std::string_view s) {
   return parse_finite(s);
@@ -81,19 +74,10 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
   sc.file_ = file;
   double last_time = 0.0;
   int duration_line = 0;
-  int line_no = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const auto nl = text.find('\n', pos);
-    std::string_view line =
-        text.substr(pos, nl == std::string_view::npos ? text.size() - pos : nl - pos);
-    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
-    ++line_no;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos)
-      line = line.substr(0, hash);
-    const auto words = split_words(line);
-    if (words.empty()) continue;
-    const SourceLocation where{file, line_no, 0};
+  for (const TextLine& line : text_lines(text, file)) {
+    const auto views = split_words(line.text);
+    const std::vector<std::string> words(views.begin(), views.end());
+    const SourceLocation& where = line.where;
     auto fail = [&](const std::string& msg) { return Error(ErrorCategory::kParse, where, msg); };
     auto need_time = [&](const std::string& w) {
       const auto t = parse_time(w);
@@ -113,7 +97,7 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
                                 "day unless raised: sst run --max-scenario-duration)",
                                 sc.duration_, options.max_duration));
       }
-      duration_line = line_no;
+      duration_line = where.line;
       continue;
     }
     if (words[0] == "episode") {
@@ -236,7 +220,7 @@ Scenario Scenario::parse(std::string_view text, const std::string& file, const R
     }
     sc.actions_.push_back(std::move(a));
   }
-  const SourceLocation at_end{file, std::max(line_no, 1), 0};
+  const SourceLocation at_end{file, std::max(line_count(text), 1), 0};
   if (duration_line == 0) throw Error(ErrorCategory::kParse, at_end, "missing 'duration <time>'");
   if (options.require_episodes && sc.episodes_.empty()) {
     throw Error(ErrorCategory::kValidation, at_end,
