@@ -9,7 +9,7 @@
 include(CMakePackageConfigHelpers)
 
 set(ETHOARENA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ethoarena)
-set(ETHOARENA_EXPORTED_LIBS common five friq automaton sst)
+set(ETHOARENA_EXPORTED_LIBS common five friq automaton physics sst)
 foreach(lib IN LISTS ETHOARENA_EXPORTED_LIBS)
   # The installed targets are ethoarena::<lib>, the names of the build tree's ALIAS targets.
   set_target_properties(ethoarena_${lib} PROPERTIES EXPORT_NAME ${lib})

@@ -4,7 +4,9 @@
 add_library(ethoarena_homecare
   src/apartment.cpp
   src/scene_file.cpp
+  src/walls.cpp
   src/floor_plan.cpp
+  src/home_world.cpp
   src/incident.cpp
   src/resident.cpp
   src/ultrasonic.cpp
@@ -21,6 +23,6 @@ add_library(ethoarena_homecare
 add_library(ethoarena::homecare ALIAS ethoarena_homecare)
 target_include_directories(ethoarena_homecare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ethoarena_homecare PUBLIC ethoarena_automaton ethoarena_common ethoarena_wire Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE ethoarena_physics nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(ethoarena_homecare PRIVATE
   ETHOARENA_HOMECARE_SOURCE_SCENES="${CMAKE_SOURCE_DIR}/scenes")

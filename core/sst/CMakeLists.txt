@@ -22,5 +22,5 @@ add_library(ethoarena::sst ALIAS ethoarena_sst)
 target_include_directories(ethoarena_sst PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ethoarena_sst PUBLIC ethoarena_automaton ethoarena_common Eigen3::Eigen
-  PRIVATE PkgConfig::BULLET nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+  PRIVATE ethoarena_physics nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 target_compile_definitions(ethoarena_sst PRIVATE ETHOARENA_SST_SOURCE_SCENES="${CMAKE_SOURCE_DIR}/scenes")

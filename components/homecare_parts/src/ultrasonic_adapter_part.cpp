@@ -30,10 +30,8 @@ void UltrasonicAdapterPart::declare_part(runtime::Parameters& p) {
 void UltrasonicAdapterPart::configure_part(runtime::ComponentContext& ctx) {
   const auto& p = ctx.params();
   const homecare::Scene scene = homecare::load_scene(options().scene_file);
-  std::vector<homecare::Vec3> beacons;
-  for (const auto& b : scene.apartment.beacons)
-    beacons.push_back(b.at);
-  trilaterator_.emplace(std::move(beacons), options().trilateration);
+  trilaterator_.emplace(
+      homecare::Trilaterator::for_apartment(scene.apartment, options().trilateration));
   if (p.get_int("tag") < 0 || p.get_int("tag") > 0xFFFFFFFFLL)
     throw Error(ErrorCategory::kUsage, "tag must be a 32-bit id");
   tag_ = static_cast<std::uint32_t>(p.get_int("tag"));

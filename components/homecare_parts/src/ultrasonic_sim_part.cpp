@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "ethoarena/homecare/ultrasonic_intake.hpp"
+#include "ethoarena/homecare_dds/convert.hpp"
 #include "ethoarena/wire/packet.hpp"
 
 namespace ethoarena::homecare_parts {
@@ -28,7 +29,8 @@ void UltrasonicSimPart::on_view(runtime::ComponentContext& ctx,
   if (view.phase != homecare_dds::kPhaseStep) return;
   if (!schedule_.frame_due(static_cast<long long>(view.step))) return;
   const homecare::RangeFrame frame =
-      sonar_->measure({view.tag_x, view.tag_y, view.tag_z}, time_of(view.step));
+      sonar_->measure({view.tag_x, view.tag_y, view.tag_z}, time_of(view.step),
+                      homecare_dds::pose_of(view.robot));
   if (socket_->send_to(wire::encode(homecare::to_wire(frame)), to_)) {
     ++sent_;
   } else if (++refused_ == 1) {

@@ -6,6 +6,8 @@
 #include <limits>
 #include <queue>
 
+#include "ethoarena/homecare/walls.hpp"
+
 namespace ethoarena::homecare {
 namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -21,34 +23,19 @@ FloorPlan::FloorPlan(const Apartment& apt, double radius, bool furniture_blocks,
   std::vector<int> room(n, -1);
   for (int idx = 0; idx < static_cast<int>(n); ++idx)
     room[static_cast<std::size_t>(idx)] = apt.room_at(centre(idx));
-  // Obstacles: outside, walls (a neighbour in another room), furniture.
+  // Obstacles: outside, walls (walls.hpp: the same walls as the Bullet world's), furniture.
+  const std::vector<Rect> walls = wall_rects(apt);
   std::vector<std::uint8_t> obstacle(n, 0);
-  for (int y = 0; y < rows_; ++y) {
-    for (int x = 0; x < cols_; ++x) {
-      const auto i = static_cast<std::size_t>(y * cols_ + x);
-      const Vec2 c = centre(static_cast<int>(i));
-      bool wall = room[i] < 0;
-      for (int k = 0; k < 4 && !wall; ++k) {
-        const int nx = x + kDx[k], ny = y + kDy[k];
-        if (nx < 0 || ny < 0 || nx >= cols_ || ny >= rows_) {
-          wall = true;
-        } else if (room[static_cast<std::size_t>(ny * cols_ + nx)] != room[i]) {
-          wall = true;
-        }
-      }
-      if (wall && room[i] >= 0) {
-        for (const auto& d : apt.doorways) {
-          if (d.front_door) continue;  // the front door stays shut for the planner
-          if (d.area.contains(c)) wall = false;
-        }
-      }
-      bool blocked = wall;
-      if (furniture_blocks) {
-        for (const auto& f : apt.furniture)
-          if (f.footprint.contains(c)) blocked = true;
-      }
-      obstacle[i] = blocked ? 1 : 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 c = centre(static_cast<int>(i));
+    bool blocked = room[i] < 0;
+    for (const auto& w : walls)
+      if (!blocked && w.contains(c)) blocked = true;
+    if (furniture_blocks) {
+      for (const auto& f : apt.furniture)
+        if (f.footprint.contains(c)) blocked = true;
     }
+    obstacle[i] = blocked ? 1 : 0;
   }
   // Clearance: brute-force distance to obstacles within the radius (the radius is a few cells).
   const int reach = static_cast<int>(std::ceil(radius / cell_));

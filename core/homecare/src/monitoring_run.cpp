@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ethoarena/common/scenes_dir.hpp"
+#include "ethoarena/homecare/home_world.hpp"
 
 namespace ethoarena::homecare {
 namespace {
@@ -177,20 +178,16 @@ RunResult MonitoringRun::run() {
   Brain brain = Brain::load(options_.model_file, apt, options_.brain);
   Resident resident(apt, setup.scene.routine, setup.incidents, options_.seed);
   UltrasonicSimulator sonar(apt, options_.ultrasonic, options_.seed);
-  std::vector<Vec3> beacons;
-  for (const auto& b : apt.beacons)
-    beacons.push_back(b.at);
-  Trilaterator trilaterator(beacons, options_.trilateration);
+  Trilaterator trilaterator = Trilaterator::for_apartment(apt, options_.trilateration);
   const Place& dock = apt.place(apt.dock_place);
-  DiffDrive robot(Pose2{dock.at.x(), dock.at.y(), 0});
-  const FloorPlan body(apt, bumper_radius(robot.limits()), true);
+  HomeWorld world(apt, Pose2{dock.at.x(), dock.at.y(), 0});
   Caregiver caregiver(apt, options_.caregiver, options_.seed);
   RunRecorder recorder(options_, apt, brain.automaton().state_names());
 
   const double dt = options_.dt;
   const RunSchedule schedule = run_schedule(options_);
   Bus prev;
-  prev.robot = robot.pose();
+  prev.robot = world.base().pose();
   prev.resident = resident.state();
   for (long long k = 1; k <= schedule.ticks; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -201,7 +198,7 @@ RunResult MonitoringRun::run() {
     next.resident = resident.state();
     // Ultrasonic cycle: the tag where it was at the end of the last tick.
     if (schedule.frame_due(k)) {
-      next.frame = sonar.measure(prev.resident.tag, t);
+      next.frame = sonar.measure(prev.resident.tag, t, prev.robot);
       next.frame_truth = prev.resident.tag;
     }
     // Adapter: trilateration of the last tick's frame.
@@ -217,8 +214,8 @@ RunResult MonitoringRun::run() {
     next.alert = out.alert;
     next.device = out.device;
     // Robot base.
-    robot.step(prev.drive, dt, [&](const Vec2& p) { return !body.free(p); });
-    next.robot = robot.pose();
+    world.drive(prev.drive, dt);
+    next.robot = world.base().pose();
     // Caregiver.
     const CaregiverEvents ev =
         caregiver.step(t, prev.alert, prev.robot.position(), prev.resident.tag.head<2>());

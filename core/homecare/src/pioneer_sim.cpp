@@ -1,19 +1,13 @@
 #include "ethoarena/homecare/pioneer_sim.hpp"
 
-#include <algorithm>
 
 namespace ethoarena::homecare {
-namespace {
-constexpr double kMaxStep = 0.01;  ///< real-time integration step [s]
-}  // namespace
-
 PioneerSim::PioneerSim(const Apartment& apartment, PioneerSimConfig config)
     : config_(config),
-      body_(apartment, bumper_radius(config.limits), true),
-      base_(config.start, config.limits) {}
+      world_(apartment, config.start, config.limits) {}
 
 void PioneerSim::step(DriveCommand command, double dt) {
-  base_.step(command, dt, [this](const Vec2& p) { return !body_.free(p); });
+  world_.drive(command, dt);
 }
 
 std::optional<wire::PioneerStatus> PioneerSim::apply(const wire::PioneerCommand& command,
@@ -38,27 +32,28 @@ std::optional<wire::PioneerStatus> PioneerSim::apply(const wire::PioneerCommand&
 
 void PioneerSim::advance(double now) {
   if (config_.lockstep) return;
-  while (now_ < now) {
-    const double dt = std::min(kMaxStep, now - now_);
-    if (!silent_ && now_ + dt - last_command_ > config_.silence_s) {
+  const double h = world_.settings().physics_step;
+  while (static_cast<double>(steps_ + 1) * h <= now) {
+    if (!silent_ && static_cast<double>(steps_ + 1) * h - last_command_ > config_.silence_s) {
       silent_ = true;
       wanted_ = {};
     }
-    step(wanted_, dt);
-    now_ += dt;
+    step(wanted_, h);
+    ++steps_;
+    now_ = static_cast<double>(steps_) * h;
   }
 }
 
 wire::PioneerStatus PioneerSim::status(std::uint64_t time_us) {
-  const Pose2& p = base_.pose();
+  const Pose2& p = world_.base().pose();
   return {.seq = ++status_seq_,
           .time_us = time_us,
           .x = p.x,
           .y = p.y,
           .theta = p.theta,
-          .v = base_.velocity().v,
-          .w = base_.velocity().w,
-          .bumped = base_.bumped(),
+          .v = world_.base().velocity().v,
+          .w = world_.base().velocity().w,
+          .bumped = world_.base().bumped(),
           .stopped_by_silence = silent_,
           .last_command_seq = last_seq_,
           .device = device_};

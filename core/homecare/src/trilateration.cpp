@@ -12,6 +12,19 @@ constexpr std::size_t kMaxReadings = 12;  ///< a frame with more is cut (bounded
 Trilaterator::Trilaterator(std::vector<Vec3> beacons, TrilaterationSettings settings)
     : beacons_(std::move(beacons)), settings_(settings) {}
 
+Trilaterator Trilaterator::for_apartment(const Apartment& apartment,
+                                         TrilaterationSettings settings) {
+  std::vector<Vec3> beacons;
+  for (const auto& b : apartment.beacons)
+    beacons.push_back(b.at);
+  settings.area = apartment.extent();
+  return Trilaterator(std::move(beacons), settings);
+}
+
+bool Trilaterator::inside(const Vec3& x) const {
+  return settings_.area.distance(x.head<2>()) <= settings_.area_margin;
+}
+
 bool Trilaterator::linear(const std::vector<Obs>& obs, Vec3& x) {
   if (obs.size() < 3) return false;
   double zmin = obs[0].beacon.z(), zmax = zmin;
@@ -85,7 +98,7 @@ std::optional<Fix> Trilaterator::acquire(const std::vector<Obs>& obs, double t) 
   if (obs.size() == 3) {
     Vec3 x;
     double rms = 0;
-    if (!linear(obs, x) || !refine(obs, x, rms)) return std::nullopt;
+    if (!linear(obs, x) || !refine(obs, x, rms) || !inside(x)) return std::nullopt;
     const Fix f{t, x, 3, rms};
     if (pending_ && t - pending_->time <= 0.5 &&
         (pending_->position - x).norm() <= settings_.confirm_m) {
@@ -95,10 +108,16 @@ std::optional<Fix> Trilaterator::acquire(const std::vector<Obs>& obs, double t) 
     pending_ = f;
     return std::nullopt;
   }
-  // Every triple; the one with the most inliers (then the lowest RMS over them) wins.
+  // Every triple; the one with the most inliers (then the lowest RMS over them) wins. A triple
+  // that makes some other range too *short* is contradicted (an echo is only ever longer). Three
+  // inliers are enough when that triple is the only one not contradicted: the others' ranges are
+  // then all explained as echoes (a blocked beacon hears a wall's reflection).
   std::size_t best_inliers = 0;
   double best_rms = 1e9;
   Vec3 best = Vec3::Zero();
+  int explained = 0;  // triples with three inliers and only longer ranges beside
+  Vec3 explained_at = Vec3::Zero();
+  double explained_rms = 0;
   std::vector<Obs> triple(3), agree;
   for (std::size_t a = 0; a < obs.size(); ++a)
     for (std::size_t b = a + 1; b < obs.size(); ++b)
@@ -106,18 +125,34 @@ std::optional<Fix> Trilaterator::acquire(const std::vector<Obs>& obs, double t) 
         triple = {obs[a], obs[b], obs[c]};
         Vec3 x;
         double rms = 0;
-        if (!linear(triple, x) || !refine(triple, x, rms)) continue;
+        if (!linear(triple, x) || !refine(triple, x, rms) || !inside(x)) continue;
         agree.clear();
-        for (const auto& o : obs)
-          if (std::abs((x - o.beacon).norm() - o.range) <= inlier) agree.push_back(o);
+        bool contradicted = false;
+        for (const auto& o : obs) {
+          const double r = o.range - (x - o.beacon).norm();
+          if (std::abs(r) <= inlier) {
+            agree.push_back(o);
+          } else if (r < 0) {
+            contradicted = true;
+          }
+        }
+        if (agree.size() == 3 && !contradicted) {
+          ++explained;
+          explained_at = x;
+          explained_rms = rms;
+        }
         if (agree.size() < 4) continue;
-        if (!refine(agree, x, rms)) continue;
+        if (!refine(agree, x, rms) || !inside(x)) continue;
         if (agree.size() > best_inliers || (agree.size() == best_inliers && rms < best_rms)) {
           best_inliers = agree.size();
           best_rms = rms;
           best = x;
         }
       }
+  if (best_inliers < 4 && explained == 1 && explained_rms <= settings_.max_rms) {
+    counters_.rejected += obs.size() - 3;
+    return Fix{t, explained_at, 3, explained_rms};
+  }
   if (best_inliers < 4 || best_rms > settings_.max_rms) return std::nullopt;
   counters_.rejected += obs.size() - best_inliers;
   return Fix{t, best, static_cast<int>(best_inliers), best_rms};
@@ -142,14 +177,21 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
   }
   std::optional<Fix> fix;
   const double t = frame.time;
+  bool contradicted = false;
   if (last_ && t - last_->time <= settings_.track_timeout && t >= last_->time) {
     const double gate = settings_.gate_m + settings_.gate_speed * (t - last_->time);
     std::vector<Obs>& kept = kept_;
     kept.clear();
-    for (const auto& o : obs)
-      if (std::abs((last_->position - o.beacon).norm() - o.range) <= gate) kept.push_back(o);
+    for (const auto& o : obs) {
+      const double r = o.range - (last_->position - o.beacon).norm();
+      if (std::abs(r) <= gate) {
+        kept.push_back(o);
+      } else if (r < 0) {
+        contradicted = true;  // shorter than the track allows: the track is a ghost
+      }
+    }
     counters_.rejected += obs.size() - kept.size();
-    if (kept.size() >= 3) {
+    if (kept.size() >= 3 && !contradicted) {
       Vec3 x = last_->position;
       double rms = 0;
       bool ok = refine(kept, x, rms);
@@ -166,7 +208,7 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
         x = last_->position;
         ok = refine(kept, x, rms);
       }
-      if (ok && rms <= settings_.max_rms &&
+      if (ok && rms <= settings_.max_rms && inside(x) &&
           (x - last_->position).norm() <=
               settings_.gate_m + settings_.max_speed * (t - last_->time)) {
         fix = Fix{t, x, static_cast<int>(kept.size()), rms};
@@ -174,7 +216,8 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
       }
     }
   }
-  if (!fix && (!last_ || t - last_->time > settings_.track_timeout)) fix = acquire(obs, t);
+  if (!fix && (!last_ || t - last_->time > settings_.track_timeout || contradicted))
+    fix = acquire(obs, t);
   if (fix) {
     last_ = fix;
     pending_.reset();

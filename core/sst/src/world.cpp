@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "ethoarena/physics/bullet_world.hpp"
 #include "ethoarena/sst/random.hpp"
 
 namespace ethoarena::sst {
@@ -98,19 +99,12 @@ const char* to_string(ToyHolder h) noexcept {
 
 struct World::Impl {
   WorldSettings settings;
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  physics::BulletWorld physics;  ///< owns the bodies
+  btDiscreteDynamicsWorld& world = physics.world();
 
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
-  std::vector<std::unique_ptr<btRigidBody>> statics;
-  btRigidBody* dog = nullptr;  // non-owning views into `bodies`
+  btRigidBody* dog = nullptr;  // non-owning views into `physics`
   std::array<btRigidBody*, kHumanCount> humans{};
   btRigidBody* toy = nullptr;
-  std::vector<std::unique_ptr<btRigidBody>> bodies;
 
   DogCommand dog_command;
   std::array<HumanCommand, kHumanCount> human_commands{};
@@ -138,7 +132,6 @@ struct World::Impl {
   std::array<double, kBodyCount> masses{};
 
   explicit Impl(WorldSettings s, std::uint64_t seed) : settings(std::move(s)) {
-    world.setGravity(btVector3(0, 0, 0));
     const Room& r = settings.room;
     const double w = r.wall;
     // Walls: bottom, left, right, and the top wall in two pieces around the door.
@@ -173,42 +166,19 @@ struct World::Impl {
     human_heading = {-std::numbers::pi / 2, -std::numbers::pi / 2};
   }
 
-  ~Impl() {
-    for (auto& b : bodies) {
-      if (b.get() != toy || toy_in_world) world.removeRigidBody(b.get());
-    }
-    for (auto& b : statics)
-      world.removeRigidBody(b.get());
-  }
-
   void add_box(const Vec2& centre, const Vec2& half, int group, int mask) {
-    auto& shape = shapes.emplace_back(
-        std::make_unique<btBoxShape>(btVector3(btScalar(half.x()), 0.5f, btScalar(half.y()))));
-    auto& ms = motion_states.emplace_back(std::make_unique<btDefaultMotionState>(
-        btTransform(btQuaternion::getIdentity(), to_bt(centre))));
-    btRigidBody::btRigidBodyConstructionInfo info(0, ms.get(), shape.get());
-    auto& body = statics.emplace_back(std::make_unique<btRigidBody>(info));
-    body->setFriction(0);
-    body->setRestitution(0.3f);
-    world.addRigidBody(body.get(), group, mask == -1 ? 0xFFFF : mask);
+    physics.add_static_box(to_bt(centre), btVector3(btScalar(half.x()), 0.5f, btScalar(half.y())),
+                           group, mask == -1 ? 0xFFFF : mask);
   }
 
   btRigidBody* add_body(std::unique_ptr<btCollisionShape> owned_shape, double mass, const Vec2& at,
                         int group, int mask, double damping) {
-    auto& shape = shapes.emplace_back(std::move(owned_shape));
-    auto& ms = motion_states.emplace_back(std::make_unique<btDefaultMotionState>(
-        btTransform(btQuaternion::getIdentity(), to_bt(at))));
-    btVector3 inertia(0, 0, 0);
-    shape->calculateLocalInertia(btScalar(mass), inertia);
-    btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass), ms.get(), shape.get(), inertia);
-    info.m_friction = 0;
-    info.m_linearDamping = btScalar(damping);
-    auto& body = bodies.emplace_back(std::make_unique<btRigidBody>(info));
-    body->setLinearFactor(btVector3(1, 0, 1));
-    body->setAngularFactor(btVector3(0, 0, 0));
-    body->setActivationState(DISABLE_DEACTIVATION);
-    world.addRigidBody(body.get(), group, mask);
-    return body.get();
+    btRigidBody& body =
+        physics.add_body(std::move(owned_shape), mass,
+                         btTransform(btQuaternion::getIdentity(), to_bt(at)), group, mask, damping);
+    body.setLinearFactor(btVector3(1, 0, 1));  // planar
+    body.setAngularFactor(btVector3(0, 0, 0));
+    return &body;
   }
 
   static Vec2 position(const btRigidBody* b) { return from_bt(b->getWorldTransform().getOrigin()); }
@@ -474,7 +444,7 @@ bool World::human_drop_toy(Role role) {
 
 void World::step(double dt) {
   const double h = impl_->settings.physics_step;
-  const long n = std::max(1L, std::lround(dt / h));
+  const long n = physics::fixed_step_count(dt, h);
   impl_->begin_tracked_step();
   for (long k = 0; k < n; ++k) {
     impl_->place_tracked(static_cast<double>(k + 1) / static_cast<double>(n));

@@ -39,7 +39,7 @@ void BM_TrilaterationFrame(benchmark::State& state) {
   std::vector<RangeFrame> frames;
   for (int k = 0; k < 1000; ++k)
     frames.push_back(sim.measure({3.0 + 0.001 * k, 2.0, 1.42}, 0.1 * k));
-  Trilaterator tri(beacons);
+  Trilaterator tri = Trilaterator::for_apartment(scene.apartment);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(tri.update(frames[i % frames.size()]));

@@ -2,13 +2,14 @@
 // (core/wire), the ultrasonic adapter's intake (every dropped datagram counted, and why) and the
 // simulated Pioneer behind ethoarena-pioneer-sim (lock-step steps equal the in-process base; the
 // base stops when commands go silent; it never moves sideways). References: the packet layout of
-// core/wire packet.hpp, the in-process DiffDrive, circle geometry.
+// core/wire packet.hpp, the in-process base (HomeWorld), circle geometry.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/homecare/home_world.hpp"
 #include "ethoarena/homecare/pioneer_sim.hpp"
 #include "ethoarena/homecare/ultrasonic_intake.hpp"
 #include "ethoarena/wire/packet.hpp"
@@ -131,16 +132,16 @@ PioneerSimConfig at_dock(bool lockstep) {
 }
 
 TEST(PioneerSim, LockstepStepsAreExactlyTheInProcessBase) {
-  // The in-process run's base: a DiffDrive with the bumper floor plan (monitoring_run.cpp).
+  // The in-process run's base: the robot of a HomeWorld (monitoring_run.cpp).
   const Apartment& apt = scene().apartment;
   const PioneerSimConfig config = at_dock(true);
-  DiffDrive reference(config.start);
-  const FloorPlan body(apt, bumper_radius(reference.limits()), true);
+  HomeWorld world(apt, config.start);
+  const DiffDrive& reference = world.base();
   PioneerSim sim(apt, config);
   for (std::uint64_t i = 1; i <= 300; ++i) {
     const double v = 0.6 * std::sin(0.05 * static_cast<double>(i));
     const double w = 1.2 * std::cos(0.031 * static_cast<double>(i));
-    reference.step({v, w}, 0.1, [&](const Vec2& p) { return !body.free(p); });
+    world.drive({v, w}, 0.1);
     const auto status = sim.apply({.seq = i, .v = v, .w = w, .step_s = 0.1}, 0.0);
     ASSERT_TRUE(status.has_value());
     EXPECT_EQ(status->last_command_seq, i);

@@ -60,7 +60,9 @@ TEST(Positioning, RmsWithinFiveCentimetresAtTenHertzWithThreeOfFourBeaconsAndOut
   UltrasonicSimulator sim(a, us, 42);
   Trilaterator tri(beacons(a));
   // The resident walks loops through the living room at 0.6 m/s (standing tag height), sits, and
-  // lies on the floor for a while: ten minutes at 10 Hz.
+  // lies on the floor for a while: ten minutes at 10 Hz. (Sitting and lying in the open, clear of
+  // the coffee table: lying half under it, its top shadows the beacons, which
+  // HomeWorld.WardrobeBlocksTheLineOfSightOfTheBeaconAboveIt and the run tests cover.)
   double sq = 0;
   int fixes = 0, frames = 0;
   const Vec2 c{3.2, 2.4};
@@ -68,7 +70,7 @@ TEST(Positioning, RmsWithinFiveCentimetresAtTenHertzWithThreeOfFourBeaconsAndOut
     const double t = k * 0.1;
     const double ang = 0.6 * t / 1.4;
     Vec3 tag(c.x() + 1.4 * std::cos(ang), c.y() + 1.4 * std::sin(ang), 1.42);
-    if (k >= 4000) tag = {2.0, 2.0, k < 5000 ? 1.0 : 0.12};
+    if (k >= 4000) tag = {3.0, 2.0, k < 5000 ? 1.0 : 0.12};
     const auto fix = tri.update(sim.measure(tag, t));
     ++frames;
     if (!fix) continue;
@@ -113,7 +115,9 @@ TEST(Positioning, StandingSittingAndLyingAreSeparatedByHeight) {
     Trilaterator tri(beacons(a));
     int low = 0, n = 0;
     for (int k = 0; k < 600; ++k) {
-      if (const auto fix = tri.update(sim.measure({8.0, 2.2, z}, 0.1 * k))) {
+      // In the kitchen, 0.6 m clear of the table's edge (at 0.4 m a tag on the floor is below
+      // the table's top on the line to K1 and K2: shadowed).
+      if (const auto fix = tri.update(sim.measure({8.0, 2.4, z}, 0.1 * k))) {
         ++n;
         if (fix->position.z() < 0.45) ++low;
         EXPECT_NEAR(fix->position.z(), z, 0.25);

@@ -65,6 +65,24 @@ class DiffDrive {
   void step(DriveCommand cmd, double dt) {
     step(cmd, dt, [](const Vec2&) { return false; });
   }
+  /// Applies the command for dt, moving the body with `sweep(from, to)`: it returns how far along
+  /// the straight chord from `from` to `to` the body gets (`to` when free) and whether something
+  /// stopped it. Stopped: the base ends there, its forward speed zero, and `bumped()` is true;
+  /// its heading still turns (a round body turns on the spot). The chord is the arc's to within
+  /// its sagitta (about 1.5 mm for a 0.1 s step at full speed and turn rate).
+  template <class Sweep>
+  void step_swept(DriveCommand cmd, double dt, const Sweep& sweep) {
+    const Pose2 before = pose_;
+    advance(cmd, dt);
+    bumped_ = false;
+    if (pose_.x == before.x && pose_.y == before.y) return;
+    const auto [reached, blocked] = sweep(before.position(), pose_.position());
+    if (!blocked) return;
+    bumped_ = true;
+    pose_.x = reached.x();
+    pose_.y = reached.y();
+    velocity_.v = 0;
+  }
 
   [[nodiscard]] const Pose2& pose() const noexcept { return pose_; }
   void set_pose(const Pose2& p) noexcept { pose_ = p; }

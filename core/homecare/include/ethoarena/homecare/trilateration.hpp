@@ -13,12 +13,18 @@
 /// four or more ranges left, the worst residual is dropped while the fit is poor. Without a track
 /// (start, or after a second without a fix) every triple of ranges is tried and the one most other
 /// ranges agree with wins; with only three ranges, two consecutive solutions must agree before a
-/// track starts. docs/homecare.md explains the choice of thresholds.
+/// track starts. Since an echo is only ever longer than the direct path, a range much *shorter*
+/// than a solution predicts contradicts it: a track so contradicted is dropped at once (it was a
+/// ghost made of an echo) and the frame acquires afresh; and when no triple has a fourth range
+/// agreeing, the one triple that no range contradicts (the others all longer: a beacon whose line
+/// of sight is blocked hears a wall's reflection) gives the fix. docs/homecare.md explains the
+/// choice of thresholds.
 
 #include <cstdint>
 #include <optional>
 #include <vector>
 
+#include "ethoarena/homecare/apartment.hpp"
 #include "ethoarena/homecare/geometry.hpp"
 #include "ethoarena/homecare/ultrasonic.hpp"
 
@@ -38,6 +44,10 @@ struct TrilaterationSettings {
       2.5;                ///< a fix implying a faster move than this from the last is refused [m/s]
   double max_rms = 0.05;  ///< a fit with a larger residual RMS is not accepted [m]
   double track_timeout = 1.0;  ///< without a fix for this long, the track is lost [s]
+  /// Where the tag can be in the plan (the apartment; `for_apartment` sets it): a solution
+  /// farther outside than `area_margin` is no fix (an echo's ghost behind a wall).
+  Rect area{-1e9, -1e9, 1e9, 1e9};
+  double area_margin = 0.1;  ///< [m]
   double confirm_m = 0.15;     ///< two three-range solutions this close start a track [m]
   double speed_of_sound = kSpeedOfSound;
 };
@@ -53,6 +63,9 @@ struct TrilaterationCounters {
 class Trilaterator {
  public:
   Trilaterator(std::vector<Vec3> beacons, TrilaterationSettings settings = {});
+  /// The apartment's beacons, in file order, and its extent as the area.
+  [[nodiscard]] static Trilaterator for_apartment(const Apartment& apartment,
+                                                  TrilaterationSettings settings = {});
   /// One frame in; a fix out when the frame allows one. Readings naming an unknown beacon are
   /// ignored (counted as rejected).
   [[nodiscard]] std::optional<Fix> update(const RangeFrame& frame);
@@ -64,6 +77,8 @@ class Trilaterator {
     Vec3 beacon;
     double range;
   };
+  /// Within the area (and its margin) in the plan.
+  [[nodiscard]] bool inside(const Vec3& x) const;
   /// Gauss–Newton from x; returns false when it diverges. rms is the residual RMS.
   [[nodiscard]] static bool refine(const std::vector<Obs>& obs, Vec3& x, double& rms);
   /// The linear solution (no prior).
