@@ -66,9 +66,13 @@ void PioneerSimPart::on_execute(runtime::ComponentContext& ctx, const runtime::T
     if (const auto status = sim_->apply(*d.value, now_s()))
       (void)socket_->send_to(wire::encode(*status), from);
   }
-  if (lockstep_) return;
+  if (lockstep_) {
+    report_bumps(ctx);
+    return;
+  }
   const double now = now_s();
   sim_->advance(now);
+  report_bumps(ctx);
   if (sim_->stopped_by_silence() && !was_silent_) {
     ++stats_.silences;
     if (sim_->commands() > 0) ctx.log("no command for too long: the base is stopped");
@@ -78,6 +82,16 @@ void PioneerSimPart::on_execute(runtime::ComponentContext& ctx, const runtime::T
     next_status_ = now + status_period_;
     (void)socket_->send_to(wire::encode(sim_->status(ispace_io::wall_us())), *peer_);
   }
+}
+
+void PioneerSimPart::report_bumps(runtime::ComponentContext& ctx) {
+  if (sim_->bumps() == bumps_reported_) return;
+  bumps_reported_ = sim_->bumps();
+  const homecare::Pose2& p = sim_->base().pose();
+  if (auto line = log_.event(fmt::format("the base bumped into something at ({:.2f}, {:.2f}); {} "
+                                         "bumps so far",
+                                         p.x, p.y, bumps_reported_)))
+    ctx.log(*line);
 }
 
 }  // namespace ethoarena::homecare_parts

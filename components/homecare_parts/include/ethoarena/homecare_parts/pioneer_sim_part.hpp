@@ -40,6 +40,8 @@ class PioneerSimPart final : public runtime::Component {
 
  private:
   [[nodiscard]] double now_s() const;
+  /// Logs (throttled) when the base bumped into a wall or furniture since the last call.
+  void report_bumps(runtime::ComponentContext& ctx);
   std::unique_ptr<homecare::Scene> scene_;
   std::optional<homecare::PioneerSim> sim_;
   std::optional<ispace_io::UdpSocket> socket_;
@@ -49,6 +51,7 @@ class PioneerSimPart final : public runtime::Component {
   PioneerSimStats stats_;
   bool lockstep_ = false;
   bool was_silent_ = false;
+  std::uint64_t bumps_reported_ = 0;
   double status_period_ = 0.05;
   double next_status_ = 0;
   std::vector<std::byte> datagram_;
