@@ -28,9 +28,8 @@ void UltrasonicSimPart::on_view(runtime::ComponentContext& ctx,
                                 const homecare_dds::TickView& view) {
   if (view.phase != homecare_dds::kPhaseStep) return;
   if (!schedule_.frame_due(static_cast<long long>(view.step))) return;
-  const homecare::RangeFrame frame =
-      sonar_->measure({view.tag_x, view.tag_y, view.tag_z}, time_of(view.step),
-                      homecare_dds::pose_of(view.robot));
+  const homecare::RangeFrame frame = sonar_->measure(
+      {view.tag_x, view.tag_y, view.tag_z}, time_of(view.step), homecare_dds::pose_of(view.robot));
   if (socket_->send_to(wire::encode(homecare::to_wire(frame)), to_)) {
     ++sent_;
   } else if (++refused_ == 1) {

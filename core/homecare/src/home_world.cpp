@@ -59,8 +59,8 @@ struct HomeWorld::Impl {
     }
     const double radius = bumper_radius(limits);
     const double h = settings.robot_height;
-    robot = &physics.add_object(std::make_unique<btCylinderShapeZ>(btVector3(
-                                    btScalar(radius), btScalar(radius), btScalar(h / 2))),
+    robot = &physics.add_object(std::make_unique<btCylinderShapeZ>(
+                                    btVector3(btScalar(radius), btScalar(radius), btScalar(h / 2))),
                                 pose_transform(start), kRobot, kAll);
   }
 

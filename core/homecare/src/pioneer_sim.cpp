@@ -1,10 +1,8 @@
 #include "ethoarena/homecare/pioneer_sim.hpp"
 
-
 namespace ethoarena::homecare {
 PioneerSim::PioneerSim(const Apartment& apartment, PioneerSimConfig config)
-    : config_(config),
-      world_(apartment, config.start, config.limits) {}
+    : config_(config), world_(apartment, config.start, config.limits) {}
 
 void PioneerSim::step(DriveCommand command, double dt) {
   world_.drive(command, dt);

@@ -40,8 +40,10 @@ std::optional<double> UltrasonicSimulator::reflected_path(std::size_t beacon,
       int axis;
       double face;
       double into;
-    } faces[4] = {{0, part.x0 + half, -1}, {0, part.x1 - half, +1},
-                  {1, part.y0 + half, -1}, {1, part.y1 - half, +1}};
+    } faces[4] = {{0, part.x0 + half, -1},
+                  {0, part.x1 - half, +1},
+                  {1, part.y0 + half, -1},
+                  {1, part.y1 - half, +1}};
     for (const auto& f : faces) {
       Vec3 image = tag;
       image[f.axis] = 2 * f.face - tag[f.axis];

@@ -60,7 +60,7 @@ std::vector<Rect> wall_rects(const Apartment& apt, double thickness) {
           const int beyond = apt.room_at(point_on(e, mid, e.out * kProbe));
           const Vec2 on = point_on(e, mid, 0);
           bool wall = beyond < 0 || beyond > static_cast<int>(room);  // each shared border once
-          if (beyond == static_cast<int>(room)) wall = false;          // inside one room
+          if (beyond == static_cast<int>(room)) wall = false;         // inside one room
           for (const auto& d : apt.doorways)
             if (!d.front_door && d.area.contains(on)) wall = false;
           if (wall && !open) {

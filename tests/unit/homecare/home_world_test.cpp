@@ -2,12 +2,13 @@
 // sight through it. Golden values from the scene file's numbers, worked out by hand here: the
 // kitchen table's face, the front wall, the Pioneer's bumper radius (0.26 m circumscribed − 4 cm
 // = 0.22 m, pioneer.hpp), the distances from the bedroom's beacons to a tag by Pythagoras.
+#include "ethoarena/homecare/home_world.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "ethoarena/homecare/home_world.hpp"
 #include "ethoarena/homecare/ultrasonic.hpp"
 #include "homecare_test_support.hpp"
 

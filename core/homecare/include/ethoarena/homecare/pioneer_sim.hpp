@@ -58,7 +58,7 @@ class PioneerSim {
   HomeWorld world_;
   wire::AlertDevice device_;
   DriveCommand wanted_;
-  double now_ = 0;         ///< lock-step: the last command's time; real time: steps_ · step
+  double now_ = 0;           ///< lock-step: the last command's time; real time: steps_ · step
   std::uint64_t steps_ = 0;  ///< real time: physics steps integrated
   double last_command_ = 0;
   bool silent_ = false;

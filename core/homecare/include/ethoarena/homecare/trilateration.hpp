@@ -48,7 +48,7 @@ struct TrilaterationSettings {
   /// farther outside than `area_margin` is no fix (an echo's ghost behind a wall).
   Rect area{-1e9, -1e9, 1e9, 1e9};
   double area_margin = 0.1;  ///< [m]
-  double confirm_m = 0.15;     ///< two three-range solutions this close start a track [m]
+  double confirm_m = 0.15;   ///< two three-range solutions this close start a track [m]
   double speed_of_sound = kSpeedOfSound;
 };
 

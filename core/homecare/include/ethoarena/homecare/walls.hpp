@@ -2,8 +2,8 @@
 /// @file
 /// The apartment's walls, derived once from its rooms and doorways, for everyone who needs them:
 /// the occupancy grid that plans paths (floor_plan.hpp) and the Bullet world the robot and the
-/// ultrasound move in (home_world.hpp). A wall runs along every stretch of a room's border where the
-/// other side is another room or outside, except where a doorway opens it; the front door stays
+/// ultrasound move in (home_world.hpp). A wall runs along every stretch of a room's border where
+/// the other side is another room or outside, except where a doorway opens it; the front door stays
 /// closed (it is a wall). Each wall is a rectangle `thickness` wide centred on the border, so it
 /// reaches thickness / 2 into each side (5 cm each side by default: one grid cell).
 
