@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// The apartment as an occupancy grid (5 cm cells) for whoever moves in it: walls are the borders
-/// between cells of different rooms (or outside) except where a doorway opens them; furniture is
-/// an obstacle unless the mover may step onto it (a resident sits on the sofa, a robot never).
+/// The apartment as an occupancy grid (5 cm cells) for whoever plans a path in it: a cell is a wall
+/// when its centre is in one of the apartment's walls (walls.hpp: the same walls the Bullet world
+/// is built of) or outside every room; furniture is an obstacle unless the mover may step onto it
+/// (a resident sits on the sofa, a robot never).
 /// A mover of radius r may stand in a cell whose distance to the nearest obstacle exceeds r.
 /// Navigation is by distance fields: `field_to(goal)` runs Dijkstra from the goal over the free
 /// cells once; from there any position's next step downhill leads to the goal along the shortest
