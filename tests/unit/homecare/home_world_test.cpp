@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "ethoarena/homecare/ultrasonic.hpp"
+#include "ethoarena/homecare/walls.hpp"
 #include "homecare_test_support.hpp"
 
 namespace ethoarena::homecare {
@@ -18,6 +21,34 @@ namespace {
 using testing::scene;
 
 constexpr double kBumper = 0.22;  // 0.26 − 0.04 [m]
+
+TEST(Walls, FollowTheRoomsWithGapsAtDoorwaysAndTheFrontDoorShut) {
+  // From the scene file by hand: the living room's top (y = 4.5, x 0–6.5) borders the bedroom
+  // (x 0–4) and the bathroom (x 4–6.5) with the doorway x 2.6–3.6 in it, so two stretches: 0–2.6
+  // and 3.6–6.5 (bedroom and bathroom parts run on as one wall); the hall's top (y = 8, x 6.5–10)
+  // holds the front door (x 8.3–9.3) but is one unbroken wall. 10 cm thick, centred on the border.
+  const std::vector<Rect> walls = wall_rects(scene().apartment);
+  auto has = [&](Rect r) {
+    return std::any_of(walls.begin(), walls.end(), [&](const Rect& w) {
+      return std::abs(w.x0 - r.x0) < 1e-9 && std::abs(w.y0 - r.y0) < 1e-9 &&
+             std::abs(w.x1 - r.x1) < 1e-9 && std::abs(w.y1 - r.y1) < 1e-9;
+    });
+  };
+  EXPECT_TRUE(has({0, 4.45, 2.6, 4.55}));
+  EXPECT_TRUE(has({3.6, 4.45, 6.5, 4.55}));
+  EXPECT_TRUE(has({6.5, 7.95, 10, 8.05}));
+  // Each shared border once: nothing at the doorway's middle, one wall at (5, 4.5).
+  EXPECT_EQ(std::count_if(walls.begin(), walls.end(),
+                          [](const Rect& w) {
+                            return w.contains({3.1, 4.5});
+                          }),
+            0);
+  EXPECT_EQ(std::count_if(walls.begin(), walls.end(),
+                          [](const Rect& w) {
+                            return w.contains({5.0, 4.5});
+                          }),
+            1);
+}
 
 TEST(HomeWorld, RobotDrivenIntoFurnitureStopsAtItsFaceAndCannotPass) {
   // The kitchen table spans y 1.0–1.8 under x 7.6–8.6; the robot comes from above, heading −y.
