@@ -12,6 +12,7 @@
 #include "ethoarena/common/parse_number.hpp"
 #include "ethoarena/common/printable.hpp"
 #include "ethoarena/common/staged_output.hpp"
+#include "ethoarena/common/text_lines.hpp"
 
 namespace ethoarena::homecare {
 namespace {
@@ -134,29 +135,11 @@ Scene parse_scene(std::string_view text, const std::string& file) {
     place_refs.push_back(n);
     place_refs_where.push_back(w);
   };
-  int line_no = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const auto nl = text.find('\n', pos);
-    std::string_view line =
-        text.substr(pos, nl == std::string_view::npos ? text.size() - pos : nl - pos);
-    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
-    ++line_no;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos)
-      line = line.substr(0, hash);
-    std::vector<std::string_view> w;
-    const SourceLocation where{file, line_no, 0};
-    for (std::size_t i = 0; i < line.size();) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
-        ++i;
-      const std::size_t b = i;
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
-        ++i;
-      if (i > b) w.push_back(line.substr(b, i - b));
-      if (w.size() > kMaxWords)
-        throw Error(ErrorCategory::kParse, where, "too many words on one line");
-    }
-    if (w.empty()) continue;
+  for (const TextLine& line : text_lines(text, file)) {
+    const SourceLocation& where = line.where;
+    const std::vector<std::string_view> w = split_words(line.text);
+    if (w.size() > kMaxWords)
+      throw Error(ErrorCategory::kParse, where, "too many words on one line");
     if (++statements > kMaxStatements) {
       throw Error(ErrorCategory::kValidation, where,
                   fmt::format("more than {} statements", kMaxStatements));
@@ -278,7 +261,7 @@ Scene parse_scene(std::string_view text, const std::string& file) {
           printable(k)));
     }
   }
-  const SourceLocation end{file, std::max(line_no, 1), 0};
+  const SourceLocation end{file, std::max(line_count(text), 1), 0};
   if (!have_size) throw Error(ErrorCategory::kParse, end, "expected 'size <width> <depth>'");
   if (a.rooms.empty()) throw Error(ErrorCategory::kValidation, end, "the apartment has no room");
   if (a.beacons.size() < 3)
