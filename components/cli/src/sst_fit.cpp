@@ -97,6 +97,12 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
                     names[k], r.tolerance, 100 * res.share_within[k], res.median_error[k],
                     res.p90_error[k]);
       }
+      for (std::size_t k = 0; k < 3; ++k) {
+        std::printf(
+            "  %-10s  information bound at the truth: median SD %.3f; 1.645 SD <= %.2f for "
+            "%5.1f %% of dogs\n",
+            names[k], res.median_bound[k], r.tolerance, 100 * res.share_bound_within[k]);
+      }
       std::printf(
           "  fit explains the figures at least as well as the true profile: %.0f %% of dogs\n",
           100 * res.share_fit_at_least_as_good);

@@ -174,7 +174,7 @@ void DogModel::set_profile(const Profile& profile) {
       x.push_back(ref.name == "Anxiety" ? f[0] : ref.name == "Acceptance" ? f[1] : f[2]);
     }
     const double y = rule.evaluate(x);
-    const double v = std::isfinite(y) ? y * individual_.base_rate_of(k) : 0.0;
+    const double v = std::isfinite(y) ? y : 0.0;
     automaton_.set_input(secondary_inputs_[k], std::clamp(v, 0.0, 1.0));
   }
 }
@@ -388,7 +388,7 @@ DogCommand DogModel::fuse(const Snapshot& view, double dt) {
   const double wag =
       std::max({s(kGreetO), s(kGreetS), 0.7 * s(kPlayO), 0.7 * s(kPlayS), 0.45 * s(kPetting)});
   cmd.tail_rate = 3.5 * wag;
-  cmd.tail_length = std::clamp(0.9 - 0.7 * s(kAnx), 0.1, 1.0);
+  cmd.tail_length = std::clamp(0.9 - 0.7 * s(kAnx) + individual_.tail_carriage, 0.1, 1.0);
   // Toy: pick up when going for it and within reach, drop when with the partner or bored.
   // After dropping the toy the dog leaves it for the person to throw (no pick-up for a while).
   drop_cooldown_ = std::max(0.0, drop_cooldown_ - dt);

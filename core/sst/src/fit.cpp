@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "ethoarena/common/error.hpp"
@@ -45,16 +46,23 @@ struct Distance {
   Distance(const ProfileGrid& grid, const ObservedDog& observed, const FitOptions& o)
       : obs(observed_cells(grid, observed)) {
     const auto n = static_cast<Eigen::Index>(obs.size());
-    const double floor2 = o.floor_s * o.floor_s;
+    // A cell's floor (and the equal weighting's unit) in the figure's own unit.
+    const auto scale = [&](Eigen::Index i) {
+      return fit_figure_scale(grid.cells()[obs[static_cast<std::size_t>(i)].first].figure);
+    };
+    const auto floor2 = [&](Eigen::Index i) {
+      return o.floor_s * o.floor_s * scale(i) * scale(i);
+    };
     w = Eigen::MatrixXd::Zero(n, n);
     if (o.weighting == FitOptions::Weighting::kEqual) {
-      w.diagonal().setConstant(1.0 / (15.0 * 15.0));
+      for (Eigen::Index i = 0; i < n; ++i)
+        w(i, i) = 1.0 / (15.0 * 15.0 * scale(i) * scale(i));
       return;
     }
     if (o.weighting == FitOptions::Weighting::kIndividualSd) {
       for (Eigen::Index i = 0; i < n; ++i) {
         const double sd = grid.individual_sd()[obs[static_cast<std::size_t>(i)].first];
-        w(i, i) = 1.0 / (sd * sd + floor2);
+        w(i, i) = 1.0 / (sd * sd + floor2(i));
       }
       return;
     }
@@ -65,7 +73,7 @@ struct Distance {
       for (Eigen::Index j = 0; j < n; ++j) {
         const double v = grid.individual_covariance(obs[static_cast<std::size_t>(i)].first,
                                                     obs[static_cast<std::size_t>(j)].first);
-        c(i, j) = i == j ? v + floor2 : 0.7 * v;
+        c(i, j) = i == j ? v + floor2(i) : 0.7 * v;
       }
     }
     w = c.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
@@ -114,7 +122,7 @@ ObservedDog ObservedDog::parse(std::string_view text, const std::string& file) {
       for (std::size_t c = 1; c < header.size(); ++c) {
         std::string name = header[c];
         if (name.ends_with("_s")) name.resize(name.size() - 2);
-        const auto& names = episode_figure_names();
+        const auto& names = fit_figure_names();
         if (std::find(names.begin(), names.end(), name) == names.end()) {
           throw Error(ErrorCategory::kParse, SourceLocation{file, line_no, static_cast<int>(c + 1)},
                       fmt::format("unknown figure '{}' (expected one of: {})", printable(header[c]),
@@ -160,8 +168,9 @@ ObservedDog ObservedDog::load(const std::filesystem::path& file) {
 ObservedDog ObservedDog::from(const std::vector<EpisodeSummary>& episodes) {
   ObservedDog o;
   for (const auto& e : episodes) {
-    for (const auto& f : episode_figure_names())
-      o.seconds[e.episode][f] = episode_figure(e, f);
+    for (const auto& f : fit_figure_names()) {
+      if (const auto v = fit_figure(e, f)) o.seconds[e.episode][f] = *v;
+    }
   }
   return o;
 }
@@ -180,6 +189,36 @@ double fit_loss(const ProfileGrid& grid, const ObservedDog& observed, const Prof
   return Distance(grid, observed, options)(m);
 }
 
+std::array<double, 3> fit_bound(const ProfileGrid& grid, const ObservedDog& observed,
+                                const ProfileGrid::Point& p, const FitOptions& options) {
+  const Distance distance(grid, observed, options);
+  const auto n = static_cast<Eigen::Index>(distance.obs.size());
+  Eigen::MatrixXd j(n, 3);
+  std::vector<double> lo_m(grid.cells().size()), hi_m(grid.cells().size());
+  for (Eigen::Index k = 0; k < 3; ++k) {
+    ProfileGrid::Point lo = p, hi = p;
+    lo[k] = std::max(0.0, p[k] - 0.05);
+    hi[k] = std::min(1.0, p[k] + 0.05);
+    grid.mean_at(lo, lo_m);
+    grid.mean_at(hi, hi_m);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::size_t c = distance.obs[static_cast<std::size_t>(i)].first;
+      j(i, k) = (hi_m[c] - lo_m[c]) / (hi[k] - lo[k]);
+    }
+  }
+  const Eigen::Matrix3d info = j.transpose() * distance.w * j;
+  std::array<double, 3> out{};
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(info);
+  if (!lu.isInvertible()) {
+    out.fill(std::numeric_limits<double>::infinity());
+    return out;
+  }
+  const Eigen::Matrix3d cov = lu.inverse();
+  for (Eigen::Index k = 0; k < 3; ++k)
+    out[static_cast<std::size_t>(k)] = std::sqrt(std::max(0.0, cov(k, k)));
+  return out;
+}
+
 double simulated_loss(const RunOptions& base, const ProfileGrid& grid, const ObservedDog& observed,
                       const Profile& profile, const FitOptions& options) {
   std::vector<double> m(grid.cells().size(), 0.0);
@@ -196,9 +235,10 @@ double simulated_loss(const RunOptions& base, const ProfileGrid& grid, const Obs
   });
   for (const auto& r : runs) {
     for (const auto& e : r) {
-      for (const auto& f : episode_figure_names()) {
-        if (const std::size_t c = grid.cell_index(e.episode, f); c < m.size())
-          m[c] += episode_figure(e, f) / static_cast<double>(k);
+      for (const auto& f : fit_figure_names()) {
+        const std::size_t c = grid.cell_index(e.episode, f);
+        const auto v = fit_figure(e, f);
+        if (c < m.size() && v) m[c] += *v / static_cast<double>(k);
       }
     }
   }
@@ -350,6 +390,7 @@ std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
       w.dogs[i].fitted = {f.profile.anxiety, f.profile.acceptance, f.profile.attachment};
       w.dogs[i].loss = f.loss;
       w.dogs[i].truth_loss = fit_loss(grid, observed[i], w.dogs[i].truth, wo);
+      w.dogs[i].bound = fit_bound(grid, observed[i], w.dogs[i].truth, wo);
     });
     w.runs = grid.nodes() * grid.dogs() + runs.size();
     w.share_fit_at_least_as_good =
@@ -365,6 +406,14 @@ std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
         if (err.back() <= options.tolerance) within += 1;
       }
       w.share_within[k] = err.empty() ? 0 : within / static_cast<double>(err.size());
+      std::vector<double> bounds;
+      for (const auto& d : w.dogs)
+        bounds.push_back(d.bound[k]);
+      w.median_bound[k] = quantile(bounds, 0.5);
+      w.share_bound_within[k] =
+          static_cast<double>(std::count_if(bounds.begin(), bounds.end(),
+                                            [&](double b) { return 1.645 * b <= options.tolerance; })) /
+          static_cast<double>(std::max<std::size_t>(1, bounds.size()));
       w.median_error[k] = quantile(err, 0.5);
       w.p90_error[k] = quantile(err, 0.9);
     }
@@ -389,7 +438,7 @@ std::string fit_csv(const ObservedDog& observed, const FitResult& fit) {
   std::string out = "episode,figure,observed_s,fitted_s\n";
   for (const auto& [ep, figs] : fit.simulated.seconds) {
     const auto oe = observed.seconds.find(ep);
-    for (const auto& k : episode_figure_names()) {
+    for (const auto& k : fit_figure_names()) {
       const auto it = figs.find(k);
       if (it == figs.end()) continue;
       std::string obs;

@@ -198,6 +198,17 @@ const Frame& Observer::observe(const Snapshot& view, double dt) {
       sum.circling_s += dt;
       break;
   }
+  for (int h = 0; h < kHumanCount; ++h) {
+    if (distance[h] <= cfg.near_distance && !close_[h]) {
+      close_[h] = true;
+      ++(h == 0 ? sum.approaches_owner : sum.approaches_stranger);
+    } else if (distance[h] > 1.5) {
+      close_[h] = false;
+    }
+  }
+  if (dog.tail_length < 0.5) sum.tail_low_s += dt;
+  if (dog.tail_length > 0.75) sum.tail_high_s += dt;
+  if (dog.tail_rate >= 0.7) sum.wagging_s += dt;
   if (distance[0] <= cfg.near_distance) sum.near_owner_s += dt;
   if (distance[1] <= cfg.near_distance) sum.near_stranger_s += dt;
   if ((dog.position - door).norm() <= cfg.near_distance) sum.near_door_s += dt;

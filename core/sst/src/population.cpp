@@ -245,6 +245,62 @@ double episode_figure(const EpisodeSummary& e, std::string_view n) {
   throw Error(ErrorCategory::kRuntime, fmt::format("no episode figure '{}'", n));
 }
 
+const std::vector<std::string>& fit_figure_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = episode_figure_names();
+    for (const char* f :
+         {"tail_low", "tail_high", "wagging", "approaches_owner", "approaches_stranger",
+          "greet_owner_latency", "greet_owner_score", "greet_stranger_latency",
+          "greet_stranger_score", "follow_owner_door", "follow_stranger_door"})
+      n.emplace_back(f);
+    return n;
+  }();
+  return names;
+}
+
+std::optional<double> fit_figure(const EpisodeSummary& e, std::string_view n) {
+  if (n == "tail_low") return e.tail_low_s;
+  if (n == "tail_high") return e.tail_high_s;
+  if (n == "wagging") return e.wagging_s;
+  if (n == "approaches_owner") return e.approaches_owner;
+  if (n == "approaches_stranger") return e.approaches_stranger;
+  const auto greeting = [&](Role who) -> const GreetingScore* {
+    for (const auto& g : e.greetings) {
+      if (g.who == who) return &g;
+    }
+    return nullptr;
+  };
+  const auto separation = [&](Role who) -> const SeparationScore* {
+    for (const auto& s : e.separations) {
+      if (s.who == who) return &s;
+    }
+    return nullptr;
+  };
+  const double window = ObserverSettings{}.greeting_window_s;
+  for (const Role who : {Role::kOwner, Role::kStranger}) {
+    const std::string person = who == Role::kOwner ? "owner" : "stranger";
+    if (n == "greet_" + person + "_latency" || n == "greet_" + person + "_score") {
+      const GreetingScore* g = greeting(who);
+      if (g == nullptr) return std::nullopt;
+      if (n.ends_with("_score")) return g->total();
+      return g->latency_s < 0 ? window : g->latency_s;
+    }
+    if (n == "follow_" + person + "_door") {
+      const SeparationScore* s = separation(who);
+      if (s == nullptr) return std::nullopt;
+      return s->near_door_window_s;
+    }
+  }
+  return episode_figure(e, n);
+}
+
+double fit_figure_scale(std::string_view n) {
+  if (n.ends_with("_latency")) return 0.4;  // 2 s of latency weigh as 5 s of an episode
+  if (n.ends_with("_score") || n.starts_with("approaches_")) return 0.1;  // half a point
+  if (n.starts_with("follow_")) return 0.2;                               // 1 s of 6
+  return 1.0;
+}
+
 std::string episode_type(const EpisodeSummary& e) {
   std::string t;
   for (const auto& p : e.present)

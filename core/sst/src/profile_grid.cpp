@@ -79,20 +79,25 @@ ProfileGrid ProfileGrid::simulate(const RunOptions& base, std::size_t levels, st
     InProcessRun run(std::move(o));
     runs[i] = run.run().episodes;
   });
+  // The cells: every fit figure the scenario's episodes have (a greeting figure only where a
+  // person enters); the scenario is the same for every run, so every run has the same cells.
   std::vector<FigureCell> cells;
   for (const auto& e : runs.front()) {
-    for (const auto& f : episode_figure_names())
-      cells.push_back({e.episode, f, episode_type(e), e.duration_s});
+    for (const auto& f : fit_figure_names()) {
+      if (fit_figure(e, f)) cells.push_back({e.episode, f, episode_type(e), e.duration_s});
+    }
   }
   std::vector<double> values;
   values.reserve(runs.size() * cells.size());
   for (const auto& r : runs) {
-    if (r.size() * episode_figure_names().size() != cells.size()) {
-      throw Error(ErrorCategory::kRuntime, "grid runs differ in their episodes");
-    }
+    const std::size_t before = values.size();
     for (const auto& e : r) {
-      for (const auto& f : episode_figure_names())
-        values.push_back(episode_figure(e, f));
+      for (const auto& f : fit_figure_names()) {
+        if (const auto v = fit_figure(e, f)) values.push_back(*v);
+      }
+    }
+    if (values.size() - before != cells.size()) {
+      throw Error(ErrorCategory::kRuntime, "grid runs differ in their episodes");
     }
   }
   return ProfileGrid(levels, dogs, std::move(cells), std::move(values));

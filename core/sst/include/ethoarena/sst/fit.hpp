@@ -70,6 +70,15 @@ struct FitResult {
 [[nodiscard]] double fit_loss(const ProfileGrid& grid, const ObservedDog& observed,
                               const ProfileGrid::Point& p, const FitOptions& options);
 
+/// How precisely the observed cells can fix each factor at profile `p` (docs/sst.md,
+/// "Identifiability"): the square roots of the diagonal of (JᵀWJ)⁻¹, J the surface's slope in the
+/// factors (central differences of 0.05), W the distance's weight (the inverse individual
+/// covariance for kCovariance). A factor moves the figures beyond the individual spread where this
+/// is small; ±0.1 for 90 % of dogs needs about ≤ 0.1 / 1.645 = 0.061.
+[[nodiscard]] std::array<double, 3> fit_bound(const ProfileGrid& grid, const ObservedDog& observed,
+                                              const ProfileGrid::Point& p,
+                                              const FitOptions& options);
+
 /// The same loss with the grid's dogs (or, with another options.seed, other dogs) simulated at
 /// `profile` instead of interpolated.
 [[nodiscard]] double simulated_loss(const RunOptions& base, const ProfileGrid& grid,
@@ -110,6 +119,7 @@ struct RecoveredDog {
   ProfileGrid::Point truth{}, fitted{};
   double loss = 0;        ///< at the fit
   double truth_loss = 0;  ///< at the true profile (on the same surface)
+  std::array<double, 3> bound{};  ///< fit_bound at the true profile
 };
 struct RecoveryResult {
   FitOptions::Weighting weighting{};
@@ -119,6 +129,9 @@ struct RecoveryResult {
   /// Share of dogs whose fitted loss is at most the loss at their true profile: the figures are
   /// explained as well by the fit as by the truth (no fit could find the truth from them).
   double share_fit_at_least_as_good = 0;
+  /// Per factor: the median fit_bound over the dogs, and the share of dogs whose bound allows the
+  /// tolerance at 90 % (1.645 × bound ≤ tolerance): the factor is identifiable to the tolerance.
+  std::array<double, 3> median_bound{}, share_bound_within{};
   std::size_t runs = 0;
 };
 /// One result per weighting (the same dogs and grid for each).

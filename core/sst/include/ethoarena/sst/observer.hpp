@@ -81,6 +81,12 @@ struct EpisodeSummary {
   double near_owner_s = 0, near_stranger_s = 0, near_door_s = 0, near_toy_s = 0;
   double circling_s = 0;  ///< the class running in circles (exclusive with the four above)
   double play_with_owner_s = 0, play_with_stranger_s = 0;
+  /// Tail carriage and wagging as ethologists code them: tail low (height < 0.5, lowered or
+  /// tucked), tail high (> 0.75), wagging (≥ 0.7 Hz, the greeting's "wags" threshold).
+  double tail_low_s = 0, tail_high_s = 0, wagging_s = 0;
+  /// Approaches: the dog comes within the near distance of the person after having been more
+  /// than 1.5 m away (so staying close counts once).
+  int approaches_owner = 0, approaches_stranger = 0;
   std::vector<GreetingScore> greetings;
   std::vector<SeparationScore> separations;
 };
@@ -110,6 +116,7 @@ class Observer {
   std::vector<std::array<double, kHumanCount>> presence_;  ///< seconds present per episode
   std::array<bool, kHumanCount> was_in_{};
   std::array<double, kHumanCount> bout_{};
+  std::array<bool, kHumanCount> close_{};  ///< within the near distance since the last approach
   struct OpenGreeting {
     std::size_t episode;
     std::size_t index;

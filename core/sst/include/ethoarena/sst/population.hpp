@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -65,6 +66,20 @@ struct PopulationDog {
 /// circling, contact_owner, contact_stranger, near_owner, near_stranger, near_door, near_toy.
 [[nodiscard]] const std::vector<std::string>& episode_figure_names();
 [[nodiscard]] double episode_figure(const EpisodeSummary& e, std::string_view name);
+/// The figures a profile fit reads (docs/sst.md, "Fitting a profile to a dog"): the seconds of
+/// episode_figure_names() and, per episode, the tail figures (tail_low, tail_high, wagging:
+/// seconds), approaches_owner / approaches_stranger (counts), the greeting of a person who entered
+/// in the episode (greet_owner_latency / greet_stranger_latency: seconds to the approach, the
+/// greeting window when none; greet_owner_score / greet_stranger_score: the total 0–9) and
+/// following a person who left in it (follow_owner_door / follow_stranger_door: seconds near the
+/// door in the follow window).
+[[nodiscard]] const std::vector<std::string>& fit_figure_names();
+/// Figure `name` of the episode; nullopt where the episode has no such event (no entry of that
+/// person: no greeting figure).
+[[nodiscard]] std::optional<double> fit_figure(const EpisodeSummary& e, std::string_view name);
+/// The figure's unit relative to the time-budget seconds, for the fit's distance: 1 for the
+/// seconds of an episode, smaller for latencies, scores and counts.
+[[nodiscard]] double fit_figure_scale(std::string_view name);
 /// "owner", "owner+stranger", "stranger", "alone": who is present for most of the episode.
 [[nodiscard]] std::string episode_type(const EpisodeSummary& e);
 
