@@ -52,6 +52,8 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
                 "Observed figures = the grid's surface at the true profile (no run noise)");
   cmd->add_flag("--compare-weightings", args->compare,
                 "Fit every dog with each distance weighting (equal, individual-sd, covariance)");
+  cmd->add_flag("--information", args->r.information,
+                "Also simulate a second grid and print each factor's information bound");
   cmd->add_flag("--nominal", args->nominal,
                 "Every dog (and the grid) the nominal individual: no individual variation");
   cmd->add_option("--scenario", args->in.scenario, "Scenario");
@@ -97,7 +99,7 @@ void add_sst_fit_bench_command(CLI::App& sst, Context& context) {
                     names[k], r.tolerance, 100 * res.share_within[k], res.median_error[k],
                     res.p90_error[k]);
       }
-      for (std::size_t k = 0; k < 3; ++k) {
+      for (std::size_t k = 0; k < 3 && r.information; ++k) {
         std::printf(
             "  %-10s  information bound at the truth: median SD %.3f; 1.645 SD <= %.2f for "
             "%5.1f %% of dogs\n",

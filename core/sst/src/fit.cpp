@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "ethoarena/common/error.hpp"
@@ -189,31 +190,41 @@ double fit_loss(const ProfileGrid& grid, const ObservedDog& observed, const Prof
   return Distance(grid, observed, options)(m);
 }
 
-std::array<double, 3> fit_bound(const ProfileGrid& grid, const ObservedDog& observed,
-                                const ProfileGrid::Point& p, const FitOptions& options) {
+std::array<double, 3> fit_bound(const ProfileGrid& grid, const ProfileGrid& other,
+                                const ObservedDog& observed, const ProfileGrid::Point& p,
+                                const FitOptions& options) {
+  if (other.cells().size() != grid.cells().size()) {
+    throw Error(ErrorCategory::kUsage, "fit_bound needs two grids of the same cells");
+  }
   const Distance distance(grid, observed, options);
   const auto n = static_cast<Eigen::Index>(distance.obs.size());
-  Eigen::MatrixXd j(n, 3);
-  std::vector<double> lo_m(grid.cells().size()), hi_m(grid.cells().size());
-  for (Eigen::Index k = 0; k < 3; ++k) {
-    ProfileGrid::Point lo = p, hi = p;
-    lo[k] = std::max(0.0, p[k] - 0.05);
-    hi[k] = std::min(1.0, p[k] + 0.05);
-    grid.mean_at(lo, lo_m);
-    grid.mean_at(hi, hi_m);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const std::size_t c = distance.obs[static_cast<std::size_t>(i)].first;
-      j(i, k) = (hi_m[c] - lo_m[c]) / (hi[k] - lo[k]);
+  auto slope = [&](const ProfileGrid& g) {
+    Eigen::MatrixXd j(n, 3);
+    std::vector<double> lo_m(g.cells().size()), hi_m(g.cells().size());
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      ProfileGrid::Point lo = p, hi = p;
+      lo[kk] = std::max(0.0, p[kk] - 0.05);
+      hi[kk] = std::min(1.0, p[kk] + 0.05);
+      g.mean_at(lo, lo_m);
+      g.mean_at(hi, hi_m);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const std::size_t c = distance.obs[static_cast<std::size_t>(i)].first;
+        j(i, k) = (hi_m[c] - lo_m[c]) / (hi[kk] - lo[kk]);
+      }
     }
-  }
-  const Eigen::Matrix3d info = j.transpose() * distance.w * j;
+    return j;
+  };
+  const Eigen::MatrixXd j1 = slope(grid), j2 = slope(other);
+  const Eigen::Matrix3d cross = j1.transpose() * distance.w * j2;
+  const Eigen::Matrix3d info = 0.5 * (cross + cross.transpose());
   std::array<double, 3> out{};
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu(info);
-  if (!lu.isInvertible()) {
+  const Eigen::LLT<Eigen::Matrix3d> llt(info);
+  if (llt.info() != Eigen::Success) {
     out.fill(std::numeric_limits<double>::infinity());
     return out;
   }
-  const Eigen::Matrix3d cov = lu.inverse();
+  const Eigen::Matrix3d cov = llt.solve(Eigen::Matrix3d::Identity());
   for (Eigen::Index k = 0; k < 3; ++k)
     out[static_cast<std::size_t>(k)] = std::sqrt(std::max(0.0, cov(k, k)));
   return out;
@@ -346,6 +357,11 @@ std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
   fo.seed = derive_seed(options.seed, 1);
   const ProfileGrid grid =
       ProfileGrid::simulate(base, fo.levels, fo.seeds, fo.seed, fo.jobs, options.drawn);
+  std::optional<ProfileGrid> other;
+  if (options.information) {
+    other = ProfileGrid::simulate(base, fo.levels, fo.seeds, derive_seed(options.seed, 2), fo.jobs,
+                                  options.drawn);
+  }
   RecoveryResult r;
   r.dogs.resize(options.dogs);
   std::vector<ObservedDog> observed(options.dogs);
@@ -390,9 +406,9 @@ std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
       w.dogs[i].fitted = {f.profile.anxiety, f.profile.acceptance, f.profile.attachment};
       w.dogs[i].loss = f.loss;
       w.dogs[i].truth_loss = fit_loss(grid, observed[i], w.dogs[i].truth, wo);
-      w.dogs[i].bound = fit_bound(grid, observed[i], w.dogs[i].truth, wo);
+      if (other) w.dogs[i].bound = fit_bound(grid, *other, observed[i], w.dogs[i].truth, wo);
     });
-    w.runs = grid.nodes() * grid.dogs() + runs.size();
+    w.runs = grid.nodes() * grid.dogs() * (other ? 2 : 1) + runs.size();
     w.share_fit_at_least_as_good =
         static_cast<double>(
             std::count_if(w.dogs.begin(), w.dogs.end(),

@@ -249,7 +249,7 @@ const std::vector<std::string>& fit_figure_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = episode_figure_names();
     for (const char* f :
-         {"tail_low", "tail_high", "wagging", "approaches_owner", "approaches_stranger",
+         {"tail_position", "wagging", "approaches_owner", "approaches_stranger",
           "greet_owner_latency", "greet_owner_score", "greet_stranger_latency",
           "greet_stranger_score", "follow_owner_door", "follow_stranger_door"})
       n.emplace_back(f);
@@ -259,8 +259,7 @@ const std::vector<std::string>& fit_figure_names() {
 }
 
 std::optional<double> fit_figure(const EpisodeSummary& e, std::string_view n) {
-  if (n == "tail_low") return e.tail_low_s;
-  if (n == "tail_high") return e.tail_high_s;
+  if (n == "tail_position") return e.duration_s > 0 ? e.tail_position_s / e.duration_s : 3.0;
   if (n == "wagging") return e.wagging_s;
   if (n == "approaches_owner") return e.approaches_owner;
   if (n == "approaches_stranger") return e.approaches_stranger;
@@ -297,6 +296,7 @@ std::optional<double> fit_figure(const EpisodeSummary& e, std::string_view n) {
 double fit_figure_scale(std::string_view n) {
   if (n.ends_with("_latency")) return 0.4;  // 2 s of latency weigh as 5 s of an episode
   if (n.ends_with("_score") || n.starts_with("approaches_")) return 0.1;  // half a point
+  if (n == "tail_position") return 0.04;  // a fifth of a step of the 1–5 scale
   if (n.starts_with("follow_")) return 0.2;                               // 1 s of 6
   return 1.0;
 }

@@ -71,11 +71,16 @@ struct FitResult {
                               const ProfileGrid::Point& p, const FitOptions& options);
 
 /// How precisely the observed cells can fix each factor at profile `p` (docs/sst.md,
-/// "Identifiability"): the square roots of the diagonal of (JᵀWJ)⁻¹, J the surface's slope in the
-/// factors (central differences of 0.05), W the distance's weight (the inverse individual
-/// covariance for kCovariance). A factor moves the figures beyond the individual spread where this
-/// is small; ±0.1 for 90 % of dogs needs about ≤ 0.1 / 1.645 = 0.061.
-[[nodiscard]] std::array<double, 3> fit_bound(const ProfileGrid& grid, const ObservedDog& observed,
+/// "Identifiability"): the square roots of the diagonal of I⁻¹, I = ½(J₁ᵀWJ₂ + J₂ᵀWJ₁) the
+/// information of the observed cells, J₁ and J₂ the slopes of the two grids' surfaces in the
+/// factors (central differences of 0.05), W the distance's weight on `grid` (the inverse individual
+/// covariance for kCovariance). The grids must have the same cells and different dogs: the slope
+/// of one K-dog surface carries its seed noise, which JᵀWJ of one grid would count as information;
+/// the cross product of two independent surfaces does not. Infinite where I is not positive
+/// definite. A factor moves the figures beyond the individual spread where this is small; ±0.1 for
+/// 90 % of dogs needs about ≤ 0.1 / 1.645 = 0.061.
+[[nodiscard]] std::array<double, 3> fit_bound(const ProfileGrid& grid, const ProfileGrid& other,
+                                              const ObservedDog& observed,
                                               const ProfileGrid::Point& p,
                                               const FitOptions& options);
 
@@ -111,6 +116,8 @@ struct RecoveryOptions {
   bool noise_free = false;
   double tolerance = 0.1;
   FitOptions fit;
+  /// Simulate a second grid (other dogs) and give each dog its fit_bound (doubles the grid's cost).
+  bool information = false;
   /// Fit every dog with each of these weightings (empty: fit.weighting only).
   std::vector<FitOptions::Weighting> weightings;
 };
@@ -119,7 +126,7 @@ struct RecoveredDog {
   ProfileGrid::Point truth{}, fitted{};
   double loss = 0;        ///< at the fit
   double truth_loss = 0;  ///< at the true profile (on the same surface)
-  std::array<double, 3> bound{};  ///< fit_bound at the true profile
+  std::array<double, 3> bound{};  ///< fit_bound at the true profile (with information)
 };
 struct RecoveryResult {
   FitOptions::Weighting weighting{};

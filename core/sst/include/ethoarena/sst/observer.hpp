@@ -84,6 +84,9 @@ struct EpisodeSummary {
   /// Tail carriage and wagging as ethologists code them: tail low (height < 0.5, lowered or
   /// tucked), tail high (> 0.75), wagging (≥ 0.7 Hz, the greeting's "wags" threshold).
   double tail_low_s = 0, tail_high_s = 0, wagging_s = 0;
+  /// Tail position on the ethogram's 1–5 scale (1 tucked < 0.3, 2 low < 0.5, 3 horizontal < 0.7,
+  /// 4 high < 0.85, 5 erect), integrated over the episode (seconds × score; / duration = mean).
+  double tail_position_s = 0;
   /// Approaches: the dog comes within the near distance of the person after having been more
   /// than 1.5 m away (so staying close counts once).
   int approaches_owner = 0, approaches_stranger = 0;
