@@ -174,7 +174,7 @@ void DogModel::set_profile(const Profile& profile) {
       x.push_back(ref.name == "Anxiety" ? f[0] : ref.name == "Acceptance" ? f[1] : f[2]);
     }
     const double y = rule.evaluate(x);
-    const double v = std::isfinite(y) ? y : 0.0;
+    const double v = std::isfinite(y) ? y * individual_.base_rate_of(k) : 0.0;
     automaton_.set_input(secondary_inputs_[k], std::clamp(v, 0.0, 1.0));
   }
 }

@@ -35,6 +35,8 @@ Individual Individual::draw(std::uint64_t seed) {
   d.door_dwell_s = 6.0 * lognormal(rng, 0.5, 0.3, 3.0);
   d.speed = lognormal(rng, 0.2, 0.6, 1.5);
   d.wander_s = 8.0 * lognormal(rng, 0.3, 0.5, 2.0);
+  for (std::size_t k = 0; k < kBaseRates; ++k)
+    d.base_rate.push_back(lognormal(rng, kBaseRateSigma, 0.5, 2.0));
   d.tail_carriage = std::clamp(0.08 * normal(rng), -0.2, 0.2);
   return d;
 }
@@ -48,6 +50,8 @@ std::vector<std::pair<std::string, double>> Individual::values() const {
                                                    {"speed", speed},
                                                    {"wander_s", wander_s},
                                                    {"tail_carriage", tail_carriage}};
+  for (std::size_t k = 0; k < kBaseRates; ++k)
+    v.emplace_back("base_rate_" + std::to_string(k + 1), base_rate_of(k));
   return v;
 }
 
