@@ -219,12 +219,15 @@ std::array<double, 3> fit_bound(const ProfileGrid& grid, const ProfileGrid& othe
   const Eigen::Matrix3d cross = j1.transpose() * distance.w * j2;
   const Eigen::Matrix3d info = 0.5 * (cross + cross.transpose());
   std::array<double, 3> out{};
-  const Eigen::LLT<Eigen::Matrix3d> llt(info);
-  if (llt.info() != Eigen::Success) {
+  // Not positive definite (up to rounding): some combination of the factors moves nothing.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(info);
+  const Eigen::Vector3d ev = eig.eigenvalues();
+  if (eig.info() != Eigen::Success || !(ev.minCoeff() > 1e-9 * std::max(1e-300, ev.maxCoeff()))) {
     out.fill(std::numeric_limits<double>::infinity());
     return out;
   }
-  const Eigen::Matrix3d cov = llt.solve(Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d cov =
+      eig.eigenvectors() * ev.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose();
   for (Eigen::Index k = 0; k < 3; ++k)
     out[static_cast<std::size_t>(k)] = std::sqrt(std::max(0.0, cov(k, k)));
   return out;

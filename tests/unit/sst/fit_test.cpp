@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ethoarena/sst/nelder_mead.hpp"
+#include "ethoarena/sst/population.hpp"
 #include "ethoarena/sst/profile_grid.hpp"
 #include "ethoarena/sst/random.hpp"
 #include "sst_test_support.hpp"
@@ -105,6 +108,69 @@ TEST(ProfileGrid, InterpolatesTrilinearlyAndPoolsTheIndividualSd) {
   EXPECT_EQ(grid.cell_index(1, "near_owner"), 1u);
   EXPECT_EQ(grid.cell_index(2, "door"), 2u);  // not in the grid
   EXPECT_THROW(ProfileGrid(levels, 2, cells, {1.0, 2.0}), Error);
+}
+
+TEST(ObservedDog, ReadsTheFiguresBeyondTheTimeBudget) {
+  // Greeting, following, approach and tail figures are read like seconds; an old file (seconds
+  // only) still reads (above).
+  const auto o = ObservedDog::parse(
+      "episode,greet_owner_latency,greet_owner_score,follow_owner_door,approaches_owner,"
+      "tail_position,wagging\n4,2.5,7.5,NA,3,3.8,40\n",
+      "dog.csv");
+  EXPECT_DOUBLE_EQ(o.seconds.at(4).at("greet_owner_latency"), 2.5);
+  EXPECT_DOUBLE_EQ(o.seconds.at(4).at("greet_owner_score"), 7.5);
+  EXPECT_FALSE(o.seconds.at(4).contains("follow_owner_door"));
+  EXPECT_DOUBLE_EQ(o.seconds.at(4).at("tail_position"), 3.8);
+  // A greeting figure exists only where the person entered; no approach is the whole window.
+  EpisodeSummary e;
+  e.duration_s = 100;
+  e.tail_position_s = 380;
+  EXPECT_FALSE(fit_figure(e, "greet_owner_latency").has_value());
+  EXPECT_FALSE(fit_figure(e, "follow_stranger_door").has_value());
+  GreetingScore g;
+  g.who = Role::kStranger;
+  g.approach = 1;
+  g.enthusiasm = 2;
+  e.greetings.push_back(g);
+  EXPECT_DOUBLE_EQ(*fit_figure(e, "greet_stranger_latency"), ObserverSettings{}.greeting_window_s);
+  EXPECT_DOUBLE_EQ(*fit_figure(e, "greet_stranger_score"), 3.0);
+  EXPECT_DOUBLE_EQ(*fit_figure(e, "tail_position"), 3.8);
+  EXPECT_FALSE(fit_figure(e, "greet_owner_score").has_value());
+}
+
+TEST(Fit, InformationBoundOfALinearSurface) {
+  // Three cells, each moved by one factor (20, 10 and 40 s over the scale), two dogs ±3 s apart
+  // (individual variance 18 s²), weights 1 / (18 + 5²): the bound is √43 / slope per factor. A
+  // cell that no factor moves adds nothing; a factor that moves nothing is not identifiable.
+  const std::size_t levels = 3;
+  auto grid_of = [&](double sign, double acceptance_slope) {
+    std::vector<FigureCell> cells = {
+        {1, "door", "owner", 120}, {1, "near_owner", "owner", 120},
+        {1, "playing", "owner", 120}, {1, "near_toy", "owner", 120}};
+    std::vector<double> values;
+    for (std::size_t n = 0; n < levels * levels * levels; ++n) {
+      const double a = static_cast<double>(n / 9) / 2, b = static_cast<double>(n / 3 % 3) / 2,
+                   c = static_cast<double>(n % 3) / 2;
+      for (const double offset : {-3.0, 3.0}) {
+        values.push_back(20 * a + sign * offset);
+        values.push_back(acceptance_slope * b + offset);
+        values.push_back(40 * c + offset);
+        values.push_back(7 + offset);
+      }
+    }
+    return ProfileGrid(levels, 2, cells, values);
+  };
+  FitOptions o;
+  o.weighting = FitOptions::Weighting::kIndividualSd;
+  ObservedDog observed;
+  for (const char* f : {"door", "near_owner", "playing", "near_toy"})
+    observed.seconds[1][f] = 10;
+  const auto b = fit_bound(grid_of(1, 10), grid_of(-1, 10), observed, {0.3, 0.6, 0.5}, o);
+  EXPECT_NEAR(b[0], std::sqrt(43.0) / 20, 1e-9);
+  EXPECT_NEAR(b[1], std::sqrt(43.0) / 10, 1e-9);
+  EXPECT_NEAR(b[2], std::sqrt(43.0) / 40, 1e-9);
+  const auto flat = fit_bound(grid_of(1, 0), grid_of(-1, 0), observed, {0.3, 0.6, 0.5}, o);
+  EXPECT_TRUE(std::isinf(flat[1]));
 }
 
 TEST(ProfileGrid, SimulatedNodesAreTheRunsThemselvesWhateverTheThreads) {

@@ -102,6 +102,32 @@ TEST(Observer, ScoresAGreetingAfterAnEntryAndASeparationAfterAnExit) {
   EXPECT_GT(sum[1].door_s, 4.5);  // episode 2 starts at 10 s
 }
 
+TEST(Observer, CodesApproachesTailPositionAndWagging) {
+  // Approaches count coming within 1 m after more than 1.5 m away (staying close, or backing off
+  // to 1.2 m, is still the same approach); the tail position is the mean 1–5 score.
+  Observer o = make();
+  Snapshot s = base_view(0);
+  const Vec2 owner = s.humans[0].position;
+  const double away[] = {3.0, 0.8, 0.7, 1.2, 0.8, 2.0, 0.9, 3.0, 0.5};  // approaches: 3
+  int step = 0;
+  for (const double d : away) {
+    for (int i = 0; i < 10; ++i) {
+      s.time = 0.1 * ++step;
+      s.dog.position = owner + Vec2(d, 0.3);
+      s.dog.tail_length = step <= 45 ? 0.2 : 0.9;  // tucked (1), then erect (5)
+      s.dog.tail_rate = step <= 30 ? 2.0 : 0.0;
+      o.observe(s, 0.1);
+    }
+  }
+  const EpisodeSummary e = o.summary()[0];
+  EXPECT_EQ(e.approaches_owner, 3);
+  EXPECT_EQ(e.approaches_stranger, 0);
+  EXPECT_NEAR(e.tail_position_s, 4.5 * 1 + 4.5 * 5, 1e-9);
+  EXPECT_NEAR(e.tail_low_s, 4.5, 1e-9);
+  EXPECT_NEAR(e.tail_high_s, 4.5, 1e-9);
+  EXPECT_NEAR(e.wagging_s, 3.0, 1e-9);
+}
+
 TEST(Observer, DetectsRunningInCircles) {
   Observer o = make();
   Snapshot s = base_view(0);
