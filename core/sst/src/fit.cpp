@@ -51,9 +51,7 @@ struct Distance {
     const auto scale = [&](Eigen::Index i) {
       return fit_figure_scale(grid.cells()[obs[static_cast<std::size_t>(i)].first].figure);
     };
-    const auto floor2 = [&](Eigen::Index i) {
-      return o.floor_s * o.floor_s * scale(i) * scale(i);
-    };
+    const auto floor2 = [&](Eigen::Index i) { return o.floor_s * o.floor_s * scale(i) * scale(i); };
     w = Eigen::MatrixXd::Zero(n, n);
     if (o.weighting == FitOptions::Weighting::kEqual) {
       for (Eigen::Index i = 0; i < n; ++i)
@@ -429,10 +427,10 @@ std::vector<RecoveryResult> recover_synthetic_dogs(const RunOptions& base,
       for (const auto& d : w.dogs)
         bounds.push_back(d.bound[k]);
       w.median_bound[k] = quantile(bounds, 0.5);
-      w.share_bound_within[k] =
-          static_cast<double>(std::count_if(bounds.begin(), bounds.end(),
-                                            [&](double b) { return 1.645 * b <= options.tolerance; })) /
-          static_cast<double>(std::max<std::size_t>(1, bounds.size()));
+      w.share_bound_within[k] = static_cast<double>(std::count_if(
+                                    bounds.begin(), bounds.end(),
+                                    [&](double b) { return 1.645 * b <= options.tolerance; })) /
+                                static_cast<double>(std::max<std::size_t>(1, bounds.size()));
       w.median_error[k] = quantile(err, 0.5);
       w.p90_error[k] = quantile(err, 0.9);
     }

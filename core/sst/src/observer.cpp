@@ -210,7 +210,11 @@ const Frame& Observer::observe(const Snapshot& view, double dt) {
   if (dog.tail_length > 0.75) sum.tail_high_s += dt;
   if (dog.tail_rate >= 0.7) sum.wagging_s += dt;
   const double tail = dog.tail_length;
-  sum.tail_position_s += dt * (tail < 0.3 ? 1 : tail < 0.5 ? 2 : tail < 0.7 ? 3 : tail < 0.85 ? 4 : 5);
+  sum.tail_position_s += dt * (tail < 0.3    ? 1
+                               : tail < 0.5  ? 2
+                               : tail < 0.7  ? 3
+                               : tail < 0.85 ? 4
+                                             : 5);
   if (distance[0] <= cfg.near_distance) sum.near_owner_s += dt;
   if (distance[1] <= cfg.near_distance) sum.near_stranger_s += dt;
   if ((dog.position - door).norm() <= cfg.near_distance) sum.near_door_s += dt;

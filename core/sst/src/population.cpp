@@ -248,10 +248,9 @@ double episode_figure(const EpisodeSummary& e, std::string_view n) {
 const std::vector<std::string>& fit_figure_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = episode_figure_names();
-    for (const char* f :
-         {"tail_position", "wagging", "approaches_owner", "approaches_stranger",
-          "greet_owner_latency", "greet_owner_score", "greet_stranger_latency",
-          "greet_stranger_score", "follow_owner_door", "follow_stranger_door"})
+    for (const char* f : {"tail_position", "wagging", "approaches_owner", "approaches_stranger",
+                          "greet_owner_latency", "greet_owner_score", "greet_stranger_latency",
+                          "greet_stranger_score", "follow_owner_door", "follow_stranger_door"})
       n.emplace_back(f);
     return n;
   }();
@@ -296,8 +295,8 @@ std::optional<double> fit_figure(const EpisodeSummary& e, std::string_view n) {
 double fit_figure_scale(std::string_view n) {
   if (n.ends_with("_latency")) return 0.4;  // 2 s of latency weigh as 5 s of an episode
   if (n.ends_with("_score") || n.starts_with("approaches_")) return 0.1;  // half a point
-  if (n == "tail_position") return 0.04;  // a fifth of a step of the 1–5 scale
-  if (n.starts_with("follow_")) return 0.2;                               // 1 s of 6
+  if (n == "tail_position") return 0.04;     // a fifth of a step of the 1–5 scale
+  if (n.starts_with("follow_")) return 0.2;  // 1 s of 6
   return 1.0;
 }
 

@@ -37,7 +37,8 @@ nlohmann::ordered_json episode_json(const EpisodeSummary& e) {
                  {"toy", r3(e.near_toy_s)}};
   j["circling_s"] = r3(e.circling_s);
   j["play_with_s"] = {{"owner", r3(e.play_with_owner_s)}, {"stranger", r3(e.play_with_stranger_s)}};
-  j["tail_s"] = {{"low", r3(e.tail_low_s)}, {"high", r3(e.tail_high_s)}, {"wagging", r3(e.wagging_s)}};
+  j["tail_s"] = {
+      {"low", r3(e.tail_low_s)}, {"high", r3(e.tail_high_s)}, {"wagging", r3(e.wagging_s)}};
   j["tail_position"] = r3(e.duration_s > 0 ? e.tail_position_s / e.duration_s : 3.0);
   j["approaches"] = {{"owner", e.approaches_owner}, {"stranger", e.approaches_stranger}};
   J greetings = J::array();

@@ -144,9 +144,10 @@ TEST(Fit, InformationBoundOfALinearSurface) {
   // cell that no factor moves adds nothing; a factor that moves nothing is not identifiable.
   const std::size_t levels = 3;
   auto grid_of = [&](double sign, double acceptance_slope) {
-    std::vector<FigureCell> cells = {
-        {1, "door", "owner", 120}, {1, "near_owner", "owner", 120},
-        {1, "playing", "owner", 120}, {1, "near_toy", "owner", 120}};
+    std::vector<FigureCell> cells = {{1, "door", "owner", 120},
+                                     {1, "near_owner", "owner", 120},
+                                     {1, "playing", "owner", 120},
+                                     {1, "near_toy", "owner", 120}};
     std::vector<double> values;
     for (std::size_t n = 0; n < levels * levels * levels; ++n) {
       const double a = static_cast<double>(n / 9) / 2, b = static_cast<double>(n / 3 % 3) / 2,

@@ -124,8 +124,8 @@ struct RecoveryOptions {
 struct RecoveredDog {
   std::uint64_t seed = 0;
   ProfileGrid::Point truth{}, fitted{};
-  double loss = 0;        ///< at the fit
-  double truth_loss = 0;  ///< at the true profile (on the same surface)
+  double loss = 0;                ///< at the fit
+  double truth_loss = 0;          ///< at the true profile (on the same surface)
   std::array<double, 3> bound{};  ///< fit_bound at the true profile (with information)
 };
 struct RecoveryResult {

@@ -3,9 +3,9 @@
 /// A dog is its profile (Anxiety / Acceptance / Attachment) plus the individual variation every
 /// real dog has: how fast it reacts, how long an interest lasts, how close it comes to people, how
 /// much the door draws it, how fast it moves, how it carries its tail, and (narrowly) its base
-/// rates of the secondary parameters that the factors set. Individual::nominal() is the population's median dog
-/// (every multiplier 1); Individual::draw(seed) draws one dog from the distributions docs/sst.md
-/// documents
+/// rates of the secondary parameters that the factors set. Individual::nominal() is the
+/// population's median dog (every multiplier 1); Individual::draw(seed) draws one dog from the
+/// distributions docs/sst.md documents
 /// ("Individual dogs"), the same on every platform for a seed.
 
 #include <cstddef>

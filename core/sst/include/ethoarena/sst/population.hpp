@@ -68,9 +68,9 @@ struct PopulationDog {
 [[nodiscard]] double episode_figure(const EpisodeSummary& e, std::string_view name);
 /// The figures a profile fit reads (docs/sst.md, "Fitting a profile to a dog"): the seconds of
 /// episode_figure_names() and, per episode, the tail figures (tail_position: the mean 1–5 score;
-/// wagging: seconds), approaches_owner / approaches_stranger (counts), the greeting of a person who entered
-/// in the episode (greet_owner_latency / greet_stranger_latency: seconds to the approach, the
-/// greeting window when none; greet_owner_score / greet_stranger_score: the total 0–9) and
+/// wagging: seconds), approaches_owner / approaches_stranger (counts), the greeting of a person who
+/// entered in the episode (greet_owner_latency / greet_stranger_latency: seconds to the approach,
+/// the greeting window when none; greet_owner_score / greet_stranger_score: the total 0–9) and
 /// following a person who left in it (follow_owner_door / follow_stranger_door: seconds near the
 /// door in the follow window).
 [[nodiscard]] const std::vector<std::string>& fit_figure_names();
