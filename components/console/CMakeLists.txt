@@ -3,7 +3,7 @@
 # need no DDS, so the core-only sanitizer/fuzz build builds them too.
 add_library(ethoarena_console_protocol STATIC src/protocol.cpp src/access.cpp src/claims.cpp)
 target_include_directories(ethoarena_console_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ethoarena_console_protocol PUBLIC ethoarena_common
+target_link_libraries(ethoarena_console_protocol PUBLIC ethoarena_common ethoarena_homecare
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 if(ETHOARENA_CORE_ONLY)
   return()
@@ -11,7 +11,8 @@ endif()
 
 find_package(Boost 1.74 REQUIRED)   # Beast and Asio are header-only
 find_package(OpenSSL REQUIRED)
-add_library(ethoarena_console STATIC src/world_state.cpp src/http_server.cpp src/console_component.cpp)
+add_library(ethoarena_console STATIC src/world_state.cpp src/homecare_scene.cpp src/http_server.cpp
+  src/console_component.cpp)
 target_include_directories(ethoarena_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ethoarena_console
   PUBLIC ethoarena_console_protocol ethoarena_runtime ethoarena_interfaces ethoarena_sst nlohmann_json::nlohmann_json

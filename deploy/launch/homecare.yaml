@@ -2,7 +2,8 @@
 # `ethoarena homecare run --distributed` starts these components with the launcher of
 # `ethoarena launch` (docs/launch.md) on a private DDS domain and fills in ${…}. By hand:
 #   ethoarena launch deploy/launch/homecare.yaml --domain 42 --set out=/tmp/hc --set duration=600
-# Lock-step: the monitor is the clock master; every other DDS part answers each tick. The UDP
+# Lock-step: the monitor is the clock master; every other DDS part answers each tick. With speed > 0
+# (`--realtime --speed X`) the monitor paces the ticks by the wall clock, X simulated seconds a second. The UDP
 # links (beacons → adapter, bridge ↔ robot) carry the wire formats of idl/wire/ultrasonic.proto
 # and idl/wire/pioneer.proto. `ethoarena launch deploy/launch/homecare.yaml --show-args` lists
 # the arguments; each has a default, so `--check` works without any --set.
@@ -21,6 +22,9 @@ args:
   force: {default: "false", description: "replace a non-empty directory that is no earlier report"}
   ultrasonic_port: {default: "7610", description: "UDP port of the ultrasonic adapter on 127.0.0.1"}
   robot_port: {default: "7620", description: "UDP port of the robot (pioneer_sim) on 127.0.0.1"}
+  speed: {default: "0", description: "real time: simulated seconds per wall second (0: lock-step as fast as possible)"}
+  console: {default: "127.0.0.1:8080", description: "HOST:PORT of the operator console (homecare run leaves it out without --console)"}
+  console_tokens: {default: "", description: "the console's token file (empty: none; required off loopback)"}
 dds_config: ../cyclonedds/loopback.xml
 startup_timeout: 20
 components:
@@ -57,10 +61,18 @@ components:
     executable: ethoarena-homecare-brain
     clock: lockstep
     params: *run
+  # Optional: the operator console with its home-care scene (docs/console.md, "Scenes"): the
+  # apartment, resident, robot and alerts live, and buttons that trigger incidents.
+  # `ethoarena homecare run --distributed --realtime --console HOST:PORT` keeps it; without
+  # --console it is left out. It is no lock-step part.
+  - name: console
+    executable: ethoarena-console
+    required: false
+    params: {listen: "${console}", tokens: "${console_tokens}", scene: homecare, homecare_scene: "${scene}"}
   # The run is done when the monitor (last tick, report written) has exited; the others are then
   # stopped.
   - name: monitor
     executable: ethoarena-homecare-monitor
     wait: true
-    args: [--param, "out=${out}", --param, "force=${force}"]
+    args: [--param, "out=${out}", --param, "force=${force}", --param, "speed=${speed}"]
     params: *run

@@ -6,14 +6,20 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
 #include "ethoarena/cli/sst_distributed.hpp"
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/homecare/incident.hpp"
+#include "ethoarena/homecare_dds/convert.hpp"
+#include "ethoarena/homecare_dds/topics.hpp"
 #include "ethoarena/launch/launch_file.hpp"
 #include "ethoarena/launch/launcher.hpp"
+#include "ethoarena/runtime/participant.hpp"
+#include "ethoarena/runtime/serialized_writer.hpp"
+#include "ethoarena/runtime/writer.hpp"
 
 namespace ethoarena::cli {
 namespace fs = std::filesystem;
@@ -50,6 +56,11 @@ std::string incident_text(const homecare::IncidentSpec& i) {
   return s;
 }
 
+/// The simulated seconds of a run (its duration, else its whole days).
+double simulated_seconds(const homecare::RunOptions& r) {
+  return r.duration_s > 0 ? r.duration_s : r.days * 86400.0;
+}
+
 fs::path default_homecare_launch_file() {
   return default_launch_file().parent_path() / "homecare.yaml";
 }
@@ -78,7 +89,12 @@ std::map<std::string, std::string> homecare_launch_variables(
           {"out", fs::absolute(options.out).string()},
           {"force", options.force ? "true" : "false"},
           {"ultrasonic_port", std::to_string(ultrasonic)},
-          {"robot_port", std::to_string(robot)}};
+          {"robot_port", std::to_string(robot)},
+          {"speed", fmt::format("{}", options.speed)},
+          {"console", options.console},
+          {"console_tokens", options.console_tokens.empty()
+                                 ? std::string()
+                                 : fs::absolute(options.console_tokens).string()}};
 }
 
 DistributedHomecareResult run_distributed_homecare(const DistributedHomecareOptions& options) {
@@ -94,6 +110,10 @@ DistributedHomecareResult run_distributed_homecare(const DistributedHomecareOpti
   launch::LaunchSpec spec = launch::parse_launch_file(
       options.launch_file.empty() ? default_homecare_launch_file() : options.launch_file, parse);
   spec.domain = options.domain;
+  // The operator console is optional: without --console its component is left out.
+  if (options.console.empty())
+    std::erase_if(spec.components,
+                  [](const launch::ComponentSpec& c) { return c.name == "console"; });
   fs::create_directories(out.parent_path());
   fs::remove_all(logs);
   fs::create_directories(logs);
@@ -114,7 +134,12 @@ DistributedHomecareResult run_distributed_homecare(const DistributedHomecareOpti
   const auto started = std::chrono::steady_clock::now();
   launch::Launcher launcher(std::move(spec), std::move(run));
   launcher.start();
-  const launch::LaunchResult r = launcher.run(std::chrono::minutes(10));
+  auto limit = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::minutes(10));
+  if (options.speed > 0) {
+    const double simulated = simulated_seconds(options.run);
+    limit += std::chrono::seconds(static_cast<long long>(std::ceil(simulated / options.speed)));
+  }
+  const launch::LaunchResult r = launcher.run(limit);
   DistributedHomecareResult result;
   result.exit_code = r.exit_code;
   result.failures = r.failures;
@@ -132,6 +157,42 @@ DistributedHomecareResult run_distributed_homecare(const DistributedHomecareOpti
     std::fprintf(stderr, "homecare: %s\n", result.failures.back().c_str());
   }
   return result;
+}
+
+int send_incident(const IncidentRequest& request, bool quiet) {
+  if (!std::isfinite(request.duration) || request.duration < 0 ||
+      request.duration > homecare_dds::kMaxIncidentDuration)
+    throw Error(ErrorCategory::kUsage,
+                fmt::format("homecare incident: --duration must be in [0, {}] s",
+                            homecare_dds::kMaxIncidentDuration));
+  if (!request.target.empty() && request.kind != homecare::IncidentKind::kWander)
+    throw Error(ErrorCategory::kUsage, "homecare incident: --zone is for a wander only");
+  const runtime::Participant participant(runtime::DomainOptions{.domain_id = request.domain});
+  const runtime::Topic<homecare_dds::IncidentCommand> topic(participant,
+                                                            homecare_dds::topics::incident_command);
+  const runtime::Writer<homecare_dds::IncidentCommand> writer(topic);
+  const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(request.wait_s));
+  if (!runtime::wait_for_readers(std::vector<dds_entity_t>{writer.handle()}, wait)) {
+    std::fprintf(stderr,
+                 "homecare incident: no resident reads %s on DDS domain %d (waited %.1f s); "
+                 "nothing sent\n",
+                 homecare_dds::topics::incident_command.name, request.domain, request.wait_s);
+    return exit_code::kFailure;
+  }
+  const auto seq = static_cast<std::uint64_t>(::getpid());
+  writer.write(homecare_dds::incident_command(request.kind, request.target, request.duration,
+                                              request.by, seq));
+  if (!writer.wait_for_acks(wait)) {
+    std::fprintf(stderr, "homecare incident: the resident did not acknowledge within %.1f s\n",
+                 request.wait_s);
+    return exit_code::kFailure;
+  }
+  if (!quiet)
+    std::printf("sent %s (command %llu) to the resident on DDS domain %d\n",
+                homecare::to_string(request.kind), static_cast<unsigned long long>(seq),
+                request.domain);
+  return exit_code::kOk;
 }
 
 }  // namespace ethoarena::cli

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/console/homecare_scene.hpp"
 #include "ethoarena/recording/recorder.hpp"
 #include "ethoarena/runtime/heartbeat.hpp"
 #include "ethoarena/runtime/reader.hpp"
@@ -198,6 +199,9 @@ void ConsoleComponent::declare(runtime::Parameters& p) {
   p.declare("stranger_id", "stranger", "device id of the stranger");
   p.declare("toy_id", "toy", "device id of the toy");
   p.declare("message_rate", 40.0, "messages per second a browser may send (flood limit)");
+  p.declare("scene", "sst", "what the run is: sst (Strange Situation Test) or homecare");
+  p.declare("homecare_scene", "",
+            "homecare: the apartment's scene file (default: scenes/homecare/apartment.home)");
 }
 
 void ConsoleComponent::on_configure(runtime::ComponentContext& ctx) {
@@ -236,14 +240,23 @@ void ConsoleComponent::on_configure(runtime::ComponentContext& ctx) {
     }
   }
   topics_ = std::make_unique<Topics>(ctx.participant());
-  ctx.on_data(topics_->world_reader, [this] { take_world(); });
-  ctx.on_data(topics_->pose_reader, [this] { take_poses(); });
-  ctx.on_data(topics_->dog_state_reader, [this] { take_others(); });
-  ctx.on_data(topics_->dog_info_reader, [this] { take_others(); });
-  ctx.on_data(topics_->device_state_reader, [this] { take_others(); });
-  ctx.on_data(topics_->observer_reader, [this] { take_others(); });
-  ctx.on_data(topics_->summary_reader, [this] { take_others(); });
-  ctx.on_data(topics_->frame_reader, [this] { take_frames(); });
+  if (const std::string scene = p.get_string("scene"); scene == "homecare") {
+    scene_ = std::make_unique<HomecareScene>(ctx.participant(), p.get_string("homecare_scene"));
+    for (const dds_entity_t reader : scene_->readers())
+      ctx.on_data(reader, [this] { take_scene(); });
+  } else if (scene == "sst") {
+    ctx.on_data(topics_->world_reader, [this] { take_world(); });
+    ctx.on_data(topics_->pose_reader, [this] { take_poses(); });
+    ctx.on_data(topics_->dog_state_reader, [this] { take_others(); });
+    ctx.on_data(topics_->dog_info_reader, [this] { take_others(); });
+    ctx.on_data(topics_->device_state_reader, [this] { take_others(); });
+    ctx.on_data(topics_->observer_reader, [this] { take_others(); });
+    ctx.on_data(topics_->summary_reader, [this] { take_others(); });
+    ctx.on_data(topics_->frame_reader, [this] { take_frames(); });
+  } else {
+    throw Error(ErrorCategory::kUsage,
+                fmt::format("scene '{}': expected sst or homecare", scene.substr(0, 40)));
+  }
   const std::string listen = p.get_string("listen");
   server_ = std::make_unique<HttpServer>(std::move(options), *this);
   const auto addr = parse_listen_address(listen);
@@ -318,6 +331,14 @@ void ConsoleComponent::take_others() {
   }
 }
 
+void ConsoleComponent::take_scene() {
+  std::lock_guard lock(mutex_);
+  bool push = false;
+  for (const auto& e : scene_->take(push))
+    publish_event_locked(e);
+  if (push) push_state_locked();
+}
+
 void ConsoleComponent::take_frames() {
   for (const auto& s : topics_->frame_reader.take(4)) {
     if (!s.valid() || sst_dds::view(s->encoding) != "jpeg") continue;
@@ -352,10 +373,9 @@ void ConsoleComponent::watch_components() {
     }
     if (it->second == alive) continue;
     it->second = alive;
-    publish_event_locked(world_.add_event(
-        "component", alive      ? fmt::format("component '{}' is back", peer.name)
-                     : finished ? fmt::format("component '{}' has finished", peer.name)
-                                : fmt::format("component '{}' is lost", peer.name)));
+    add_event_locked("component", alive      ? fmt::format("component '{}' is back", peer.name)
+                                  : finished ? fmt::format("component '{}' has finished", peer.name)
+                                             : fmt::format("component '{}' is lost", peer.name));
   }
 }
 
@@ -382,7 +402,8 @@ void ConsoleComponent::on_shutdown(runtime::ComponentContext& ctx) {
 // ---- state -----------------------------------------------------------------------------------
 
 json ConsoleComponent::full_state() const {
-  json j = world_.state();
+  json j = scene_ ? scene_->state() : world_.state();
+  if (!scene_) j["scene"] = "sst";
   const auto holder = [&](Person p) {
     const auto& h = claims_.holder(p);
     return h ? json{{"client", h->client}, {"name", h->name}} : json();
@@ -414,6 +435,11 @@ json ConsoleComponent::full_state() const {
 
 void ConsoleComponent::push_state_locked() {
   if (server_) server_->publish_state(std::make_shared<const std::string>(dump(full_state())));
+}
+
+void ConsoleComponent::add_event_locked(std::string kind, std::string text) {
+  publish_event_locked(scene_ ? scene_->add_event(std::move(kind), std::move(text))
+                              : world_.add_event(std::move(kind), std::move(text)));
 }
 
 void ConsoleComponent::publish_event_locked(const Event& e) {
@@ -485,7 +511,7 @@ std::optional<HttpReply> ConsoleComponent::get(const std::string& path, const Cl
 std::string ConsoleComponent::hello(const ClientInfo& client) {
   std::lock_guard lock(mutex_);
   json events = json::array();
-  for (const auto& e : world_.events())
+  for (const auto& e : scene_ ? scene_->events() : world_.events())
     events.push_back(to_json(e));
   return dump({{"type", "hello"},
                {"client", client.id},
@@ -539,6 +565,15 @@ std::string ConsoleComponent::command(const ClientInfo& client, const ClientComm
   const char* name = command_name(c);
   if (const auto* ping = std::get_if<Ping>(&c)) {
     return dump({{"type", "pong"}, {"t", ping->t}});
+  }
+  if (scene_) {
+    const auto text = scene_->command(who, c);
+    if (!text)
+      return error_message("unknown_command",
+                           fmt::format("the {} scene has no '{}' command", scene_->name(), name));
+    log(*text);
+    add_event_locked("command", fmt::format("{}: {}", who, *text));
+    return ack(name, *text);
   }
   if (std::holds_alternative<Pause>(c) || std::holds_alternative<Resume>(c)) {
     clock_.paused = std::holds_alternative<Pause>(c);

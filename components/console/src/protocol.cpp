@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -172,6 +174,31 @@ ParseResult parse_object(const json& j) {
     const auto on = f.flag("on");
     return done(Record{on.value_or(false)});
   }
+  if (cmd == "incident") {
+    const auto it = j.find("kind");
+    std::optional<homecare::IncidentKind> kind;
+    if (it != j.end() && it->is_string())
+      kind = homecare::parse_incident_kind(it->get_ref<const std::string&>());
+    if (!kind) f.fail("incident: 'kind' must be \"fall\", \"wander\" or \"inactive\"");
+    TriggerIncident t{kind.value_or(homecare::IncidentKind::kFall), {}};
+    if (const auto z = j.find("zone"); z != j.end()) {
+      const bool name_ok = z->is_string() && !z->get_ref<const std::string&>().empty() &&
+                           z->get_ref<const std::string&>().size() <= kMaxZoneName &&
+                           std::all_of(z->get_ref<const std::string&>().begin(),
+                                       z->get_ref<const std::string&>().end(), [](char c) {
+                                         return std::isalnum(static_cast<unsigned char>(c)) ||
+                                                c == '_' || c == '-';
+                                       });
+      if (!name_ok)
+        f.fail(fmt::format("incident: 'zone' must be 1 to {} characters of A-Z a-z 0-9 _ -",
+                           kMaxZoneName));
+      else if (t.kind != homecare::IncidentKind::kWander)
+        f.fail("incident: only a wander has a 'zone'");
+      else
+        t.zone = z->get_ref<const std::string&>();
+    }
+    return done(std::move(t));
+  }
   if (cmd == "ping") {
     const auto t = f.number("t", -1e300, 1e300);
     return done(Ping{t.value_or(0)});
@@ -182,7 +209,7 @@ ParseResult parse_object(const json& j) {
   }
   return ProtocolError{ProtocolError::Kind::kUnknownCommand,
                        fmt::format("unknown command '{}' (known: pause, resume, step, speed, take, "
-                                   "release, move, act, profile, record, ping)",
+                                   "release, move, act, profile, record, ping, incident)",
                                    shown)};
 }
 
@@ -219,7 +246,7 @@ const char* to_string(ProtocolError::Kind k) noexcept {
 const char* command_name(const ClientCommand& c) noexcept {
   static constexpr const char* kNames[] = {"pause",   "resume",  "step", "speed",
                                            "take",    "release", "move", "act",
-                                           "profile", "record",  "ping"};
+                                           "profile", "record",  "ping", "incident"};
   static_assert(std::size(kNames) == std::variant_size_v<ClientCommand>);
   return kNames[c.index()];
 }

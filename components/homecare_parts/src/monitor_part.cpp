@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
+
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/homecare/brain.hpp"
 #include "ethoarena/homecare/report.hpp"
@@ -17,6 +19,7 @@ using runtime::Sample;
 using runtime::Topic;
 using runtime::Writer;
 constexpr auto kBatch = std::chrono::milliseconds(20);  ///< steps per execution, by wall time
+constexpr double kMaxSpeed = 10000.0;                    ///< real time: the largest speed-up
 
 /// The answers of one part, by tick: the sample of a tick is waited for (an ack may overtake it).
 template <class T>
@@ -99,6 +102,9 @@ void MonitorPart::declare(runtime::Parameters& p) {
             "the lock-step parts to wait for (component names, comma-separated)");
   p.declare("start_timeout", 30, "seconds to wait for every part to register");
   p.declare("step_timeout", 10, "seconds to wait for a tick's acks and answers");
+  p.declare("speed", 0.0,
+            "real time: simulated seconds per wall-clock second (0: lock-step as fast as "
+            "possible)");
 }
 
 void MonitorPart::on_configure(runtime::ComponentContext& ctx) {
@@ -117,6 +123,10 @@ void MonitorPart::on_configure(runtime::ComponentContext& ctx) {
   participants_ = comma_list(p.get_string("participants"));
   start_timeout_ = std::chrono::seconds(p.get_int("start_timeout"));
   step_timeout_ = std::chrono::seconds(p.get_int("step_timeout"));
+  speed_ = p.get_double("speed");
+  if (!std::isfinite(speed_) || speed_ < 0 || speed_ > kMaxSpeed)
+    throw Error(ErrorCategory::kUsage,
+                fmt::format("speed {} is not in [0, {}] (0: lock-step)", speed_, kMaxSpeed));
   topics_ = std::make_unique<Topics>(ctx.participant());
   prev_ = std::make_unique<Previous>();
   master_.emplace(
@@ -163,6 +173,11 @@ void MonitorPart::begin(runtime::ComponentContext& ctx) {
   prev_->robot = robot->robot;
   started_ = true;
   started_at_ = Clock::now();
+  paced_from_ = ctx.now();
+  if (speed_ > 0)
+    ctx.log(fmt::format("real time, {} x the wall clock: {:.1f} s simulated in {:.1f} s", speed_,
+                        static_cast<double>(schedule_.ticks) * options_.dt,
+                        static_cast<double>(schedule_.ticks) * options_.dt / speed_));
 }
 
 void MonitorPart::step(long long k) {
@@ -230,6 +245,10 @@ void MonitorPart::finish(runtime::ComponentContext& ctx) {
   ctx.log(fmt::format("done: {} steps in {:.2f} s wall-clock ({:.0f} us per lock-step step)",
                       schedule_.ticks, wall,
                       1e6 * wall / std::max<double>(1, static_cast<double>(schedule_.ticks))));
+  if (speed_ > 0)
+    ctx.log(fmt::format("real time, {} x: at most {:.2f} s simulated ({:.3f} s wall) behind the "
+                        "clock",
+                        speed_, max_lag_s_, max_lag_s_ / speed_));
   if (!out_.empty()) {
     homecare::write_report(*result_, out_, OutputPolicy{.verb = "homecare run", .force = force_});
     ctx.log("report written to " + out_);
@@ -244,7 +263,14 @@ void MonitorPart::on_execute(runtime::ComponentContext& ctx, const runtime::Tick
     return;
   }
   const auto until = Clock::now() + kBatch;
-  while (k_ < schedule_.ticks && Clock::now() < until)
+  long long due = schedule_.ticks;
+  if (speed_ > 0) {
+    // The steps the scaled wall clock has reached (step k at k * dt / speed after the start).
+    const double elapsed = std::chrono::duration<double>(ctx.now() - paced_from_).count();
+    due = std::min(due, static_cast<long long>(std::floor(elapsed * speed_ / options_.dt)));
+    max_lag_s_ = std::max(max_lag_s_, static_cast<double>(due - k_ - 1) * options_.dt);
+  }
+  while (k_ < due && Clock::now() < until)
     step(++k_);
   if (k_ >= schedule_.ticks) finish(ctx);
 }

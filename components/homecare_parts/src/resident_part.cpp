@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "ethoarena/common/error.hpp"
 #include "ethoarena/homecare_dds/convert.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 
@@ -13,6 +14,8 @@ void ResidentPart::configure_part(runtime::ComponentContext& ctx) {
                                                    setup_->incidents, options().seed);
   topic_.emplace(ctx.participant(), homecare_dds::topics::resident_step);
   writer_.emplace(*topic_);
+  command_topic_.emplace(ctx.participant(), homecare_dds::topics::incident_command);
+  command_reader_.emplace(*command_topic_);
   ctx.log(fmt::format("scene {}, {} incidents scripted, seed {}", options().scene_file.string(),
                       setup_->incidents.size(), options().seed));
 }
@@ -37,9 +40,36 @@ void ResidentPart::publish(std::uint64_t tick, bool final) {
   writer_->write(out);
 }
 
-void ResidentPart::on_view(runtime::ComponentContext& /*ctx*/, const homecare_dds::TickView& view) {
+void ResidentPart::take_commands(const runtime::ComponentContext& ctx, double t) {
+  for (const auto& s : command_reader_->take(16)) {
+    if (!s.valid()) continue;
+    try {
+      homecare::IncidentSpec spec =
+          homecare_dds::incident_from_command(s.data(), setup_->scene.apartment, t);
+      ctx.log(fmt::format("incident command {} from '{}': {} at {:.1f} s{}", s->seq,
+                          runtime::bounded_view(s->by), homecare::to_string(spec.kind), t,
+                          spec.target.empty() ? "" : " in " + spec.target));
+      resident_->add_incident(std::move(spec));
+      ++commands_.taken;
+    } catch (const Error& e) {
+      ++commands_.rejected;
+      if (auto line = log_.event(fmt::format("rejected {} ({} rejected so far)", e.what(),
+                                             commands_.rejected)))
+        ctx.log(*line);
+    }
+  }
+}
+
+void ResidentPart::on_shutdown(runtime::ComponentContext& ctx) {
+  if (commands_.taken + commands_.rejected > 0)
+    ctx.log(fmt::format("incident commands: {} taken, {} rejected", commands_.taken,
+                        commands_.rejected));
+}
+
+void ResidentPart::on_view(runtime::ComponentContext& ctx, const homecare_dds::TickView& view) {
   if (view.phase == homecare_dds::kPhaseStep) {
     const double t = time_of(view.step);
+    take_commands(ctx, t);
     if (view.help) resident_->help(t);
     resident_->step(t, options().dt);
   }

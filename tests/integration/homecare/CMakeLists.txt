@@ -1,4 +1,4 @@
-# Real processes on real DDS (loopback config, domain ids 150–159) and real UDP: the distributed
+# Real processes on real DDS (loopback config, domain ids 150–159 and 85) and real UDP: the distributed
 # home-care run (deploy/launch/homecare.yaml) against the in-process one.
 ethoarena_gtest(homecare_distributed_tests
   SOURCES distributed_test.cpp

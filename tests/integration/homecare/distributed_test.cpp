@@ -6,11 +6,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <sstream>
 
 #include "ethoarena/cli/homecare_distributed.hpp"
 #include "ethoarena/homecare/incident.hpp"
 #include "ethoarena/homecare/report.hpp"
+#include "ethoarena/testing/process.hpp"
 
 namespace ethoarena::testing {
 namespace {
@@ -75,6 +77,59 @@ TEST(DistributedHomecare, LockstepRunGivesTheInProcessReport) {
   EXPECT_NE(adapter.find("1500 datagrams: 1500 frames accepted, 0 malformed"), std::string::npos)
       << adapter;
   EXPECT_TRUE(fs::exists(dir / "distributed" / "logs" / "monitor.log"));
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+    ++n;
+  return n;
+}
+
+/// `ethoarena homecare incident KIND …` as its own process on the run's domain.
+ExitStatus send_incident(const fs::path& dir, const std::string& label,
+                         std::vector<std::string> args) {
+  args.insert(args.begin(), {Bin("ethoarena"), "homecare", "incident"});
+  for (const char* a : {"--domain", "85", "--wait", "30"})
+    args.emplace_back(a);
+  Process p(std::move(args), {{"CYCLONEDDS_URI", LoopbackUri()}}, dir, label);
+  const auto status = p.wait(std::chrono::seconds(60));
+  EXPECT_TRUE(status.has_value()) << label;
+  return status.value_or(ExitStatus{});
+}
+
+// Real time at 50 x: no scripted incident; an operator's fall, sent by another process while the
+// run goes, is taken by the resident, alerted and delivered to the caregiver; a wander into a zone
+// the apartment does not have is rejected (logged, counted) and the run goes on.
+TEST(DistributedHomecare, RealtimeRunTakesALiveIncidentCommand) {
+  const fs::path dir = fresh_dir("realtime");
+  fs::create_directories(dir);
+  auto options = short_run(85, dir / "run");
+  options.run.incidents.clear();
+  options.run.duration_s = 200;
+  options.speed = 50;
+  auto run = std::async(std::launch::async, [&] { return cli::run_distributed_homecare(options); });
+  // Each waits for the resident's reader and for its acknowledgement of the command.
+  const ExitStatus bad = send_incident(dir, "bad", {"wander", "--zone", "nowhere"});
+  const ExitStatus fall = send_incident(dir, "fall", {"fall"});
+  const auto result = run.get();
+  ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front())
+                                 << "; logs in " << (dir / "run" / "logs");
+  EXPECT_TRUE(bad.exited && bad.code == 0) << read_file(dir / "bad.err");
+  EXPECT_TRUE(fall.exited && fall.code == 0) << read_file(dir / "fall.err");
+  // The run kept the wall clock (200 s at 50 x: 4 s, plus the start) and wrote its report.
+  EXPECT_GE(result.wall_s, 4.0);
+  const std::string report = read_file(dir / "run" / "report.json");
+  EXPECT_EQ(count(report, "\"kind\": \"fall\""), 1U) << report;
+  EXPECT_EQ(count(report, "\"kind\": \"wander\""), 0U) << report;
+  EXPECT_NE(report.find("\"detected\": true"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"delivered\": true"), std::string::npos) << report;
+  const std::string resident = read_file(dir / "run" / "logs" / "resident.log");
+  EXPECT_NE(resident.find("no forbidden zone 'nowhere'"), std::string::npos) << resident;
+  EXPECT_NE(resident.find("incident commands: 1 taken, 1 rejected"), std::string::npos)
+      << resident;
+  const std::string monitor = read_file(dir / "run" / "logs" / "monitor.log");
+  EXPECT_NE(monitor.find("real time, 50 x"), std::string::npos) << monitor;
 }
 
 TEST(DistributedHomecare, BadModelFailsTheRunAtStartWithItsOwnError) {

@@ -117,6 +117,47 @@ TEST(ConsoleProtocol, BadArgumentsSayWhatWasExpected) {
   }
 }
 
+TEST(ConsoleProtocol, IncidentCommandsParse) {
+  const auto fall = std::get<TriggerIncident>(ok(R"({"cmd":"incident","kind":"fall"})"));
+  EXPECT_EQ(fall.kind, homecare::IncidentKind::kFall);
+  EXPECT_TRUE(fall.zone.empty());
+  const auto wander =
+      std::get<TriggerIncident>(ok(R"({"cmd":"incident","kind":"wander","zone":"front_door"})"));
+  EXPECT_EQ(wander.kind, homecare::IncidentKind::kWander);
+  EXPECT_EQ(wander.zone, "front_door");
+  EXPECT_EQ(std::get<TriggerIncident>(ok(R"({"cmd":"incident","kind":"inactive"})")).kind,
+            homecare::IncidentKind::kInactive);
+  const ClientCommand c = TriggerIncident{};
+  EXPECT_STREQ(command_name(c), "incident");
+  EXPECT_TRUE(needs_operator(c));  // a viewer cannot trigger one
+}
+
+TEST(ConsoleProtocol, BadIncidentCommandsAreRejected) {
+  for (const char* text : {R"({"cmd":"incident"})", R"({"cmd":"incident","kind":"Fall"})",
+                           R"({"cmd":"incident","kind":2})", R"({"cmd":"incident","kind":"flood"})"}) {
+    const ProtocolError e = fails(text);
+    EXPECT_EQ(e.kind, ProtocolError::Kind::kBadArgument) << text;
+    EXPECT_NE(e.message.find("'kind' must be \"fall\", \"wander\" or \"inactive\""),
+              std::string::npos)
+        << e.message;
+  }
+  for (const char* text : {R"({"cmd":"incident","kind":"wander","zone":""})",
+                           R"({"cmd":"incident","kind":"wander","zone":"a b"})",
+                           R"({"cmd":"incident","kind":"wander","zone":7})",
+                           R"({"cmd":"incident","kind":"wander","zone":"x\u0000y"})"}) {
+    const ProtocolError e = fails(text);
+    EXPECT_EQ(e.kind, ProtocolError::Kind::kBadArgument) << text;
+    EXPECT_NE(e.message.find("'zone' must be 1 to 40 characters"), std::string::npos) << e.message;
+  }
+  EXPECT_EQ(fails(std::string(R"({"cmd":"incident","kind":"wander","zone":")") +
+                  std::string(41, 'z') + "\"}")
+                .kind,
+            ProtocolError::Kind::kBadArgument);
+  EXPECT_NE(fails(R"({"cmd":"incident","kind":"fall","zone":"stove"})")
+                .message.find("only a wander has a 'zone'"),
+            std::string::npos);
+}
+
 TEST(ConsoleProtocol, OversizedAndDeepMessagesAreRefusedBeforeParsing) {
   std::string big = R"({"cmd":"ping","t":0,"pad":")" + std::string(kMaxMessageBytes, 'x') + "\"}";
   EXPECT_EQ(fails(big).kind, ProtocolError::Kind::kTooLarge);

@@ -14,6 +14,7 @@
 #include "ethoarena/interfaces/known_types.hpp"
 #include "ethoarena/runtime/json_fields.hpp"
 #include "ethoarena/runtime/type_registry.hpp"
+#include "ethoarena/homecare_dds/topics.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
 
 namespace ethoarena::runtime {
@@ -77,9 +78,22 @@ INSTANTIATE_TEST_SUITE_P(Registry, EveryRegisteredType, ::testing::ValuesIn(Regi
                          });
 
 TEST(JsonSample, EveryToolTypeIsRegistered) {
-  // The SST's 13 topic types and DevicePose v2, the Intelligent Space's 3, the runtime's 3 and the
-  // demo's 2.
-  EXPECT_EQ(Registry().names().size(), 22U);
+  // The SST's 13 topic types and DevicePose v2, the Intelligent Space's 3, the runtime's 3, the
+  // demo's 2 and home care's 6 public ones.
+  EXPECT_EQ(Registry().names().size(), 28U);
+}
+
+TEST(JsonSample, HomecareIncidentCommandTakesTheScriptsKindNames) {
+  const DynamicSample s = sample_from_json(
+      Type("ethoarena::homecare::IncidentCommand"),
+      json::parse(R"({"seq": 3, "kind": "wander", "target": "front_door", "by": "lab"})"));
+  const auto& c = *static_cast<const homecare_dds::IncidentCommand*>(s.get());
+  EXPECT_EQ(c.kind, 1U);  // IDL: 0 fall, 1 wander, 2 inactive
+  EXPECT_STREQ(c.target, "front_door");
+  EXPECT_EQ(c.seq, 3U);
+  EXPECT_THROW((void)sample_from_json(Type("ethoarena::homecare::IncidentCommand"),
+                                      json::parse(R"({"kind": "flood"})")),
+               Error);
 }
 
 TEST(JsonSample, KeysFillTheFieldsTheIdlNames) {

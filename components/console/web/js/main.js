@@ -4,6 +4,7 @@
 import { Connection, withToken } from './connection.js';
 import { PlanView } from './plan_view.js';
 import { AutomatonBars, EventLog, ObserverPanel } from './panels.js';
+import { HomeView } from './home_view.js';
 
 const $ = (id) => document.getElementById(id);
 const KEYS = { s: 'sit', p: 'pet', g: 'play', t: 'throw', l: 'leave', e: 'enter', x: 'passive' };
@@ -16,6 +17,8 @@ const plan = new PlanView($('plan'), (person, x, y) => send({ cmd: 'move', perso
 const bars = new AutomatonBars($('automaton'));
 const observer = new ObserverPanel($('observer'), $('observer-episode'));
 const events = new EventLog($('events'));
+const home = new HomeView($('home-plan'));
+const TITLES = { sst: 'ethoarena · Strange Situation Test', homecare: 'ethoarena · Home care' };
 
 const connection = new Connection({
   onStatus(connected, why) {
@@ -63,8 +66,47 @@ function note(message, bad) {
   s.className = `run ${bad ? 'bad' : ''}`;
 }
 
+// The scene (the run's, in every state) picks the panels: SST or home care.
+function showScene(scene) {
+  if (document.body.dataset.scene === scene) return;
+  document.body.dataset.scene = scene;
+  $('title').textContent = TITLES[scene] ?? `ethoarena · ${scene}`;
+}
+
+function showHome(state) {
+  home.update(state);
+  const operator = page.role === 'operator';
+  const r = state.resident;
+  $('home-info').textContent = `${state.clock} · ${state.phase}`;
+  $('resident-info').textContent = r
+    ? `Resident: ${r.posture}${r.walking ? ', walking' : ''} in the ${r.room || '?'} (${r.doing}) at (${r.x.toFixed(2)}, ${r.y.toFixed(2)}, ${r.z.toFixed(2)}) m`
+    : 'Resident: not seen yet';
+  const a = state.alert;
+  const alert = $('alert');
+  alert.dataset.level = a && a.level !== 'closed' ? a.level : 'none';
+  alert.dataset.id = a ? a.id : 0;
+  alert.textContent = a
+    ? `Alert ${a.id}: ${a.level} · ${a.reason} · ${a.room}${a.zone ? ` · ${a.zone}` : ''}${a.acknowledged ? ' · acknowledged' : ''} — ${a.text}`
+    : 'no alert';
+  const b = state.robot;
+  $('robot-info').textContent = b
+    ? `Robot at (${b.x.toFixed(2)}, ${b.y.toFixed(2)}) m, LED ${b.led_on ? b.led : 'off'}${b.speech ? ` · says “${b.speech}”` : ''}`
+    : '';
+  for (const btn of document.querySelectorAll('#incidents button')) btn.disabled = !operator;
+  const acks = $('acks');
+  if (acks.children.length !== state.acks.length) {
+    acks.replaceChildren(...state.acks.map((k) => {
+      const li = document.createElement('li');
+      li.textContent = `alert ${k.id} by ${k.by} at ${k.time.toFixed(1)} s`;
+      return li;
+    }));
+  }
+}
+
 function showState(state) {
   page.lastState = state;
+  showScene(state.scene ?? 'sst');
+  if (state.scene === 'homecare') { showHome(state); return; }
   plan.update(state);
   const held = ['owner', 'stranger'].filter((p) => state.claims?.[p]?.client === page.client);
   page.held = held;
@@ -119,6 +161,9 @@ function showState(state) {
 }
 
 // ---- controls -------------------------------------------------------------------------------------
+for (const b of document.querySelectorAll('#incidents button')) {
+  b.addEventListener('click', () => send({ cmd: 'incident', kind: b.dataset.incident }));
+}
 for (const id of ['pause', 'resume', 'step']) $(id).addEventListener('click', () => send({ cmd: id }));
 $('speed').addEventListener('change', (e) => send({ cmd: 'speed', value: Number(e.target.value) }));
 for (const p of ['owner', 'stranger']) {

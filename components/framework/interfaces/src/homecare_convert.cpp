@@ -1,4 +1,11 @@
 #include "ethoarena/homecare_dds/convert.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "ethoarena/common/error.hpp"
+#include "ethoarena/common/printable.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 
 namespace ethoarena::homecare_dds {
@@ -104,6 +111,49 @@ homecare::IncidentRecord from_idl(const IncidentRecord& r) {
 
 homecare::Pose2 pose_of(const RobotState& r) {
   return {r.x, r.y, r.theta};
+}
+
+IncidentCommand incident_command(homecare::IncidentKind kind, std::string_view target,
+                                 double duration, std::string_view by, std::uint64_t seq) {
+  IncidentCommand out{};
+  out.seq = seq;
+  out.kind = static_cast<std::uint8_t>(kind);
+  copy_bounded(out.target, target);
+  out.duration = duration;
+  copy_bounded(out.by, by);
+  return out;
+}
+
+homecare::IncidentSpec incident_from_command(const IncidentCommand& c,
+                                             const homecare::Apartment& apartment, double now) {
+  const auto bad = [&](const std::string& what) {
+    return Error(ErrorCategory::kValidation,
+                 fmt::format("incident command {} from '{}': {}", c.seq,
+                             printable(bounded_view(c.by)), what));
+  };
+  if (c.kind >= homecare::kIncidentKinds)
+    throw bad(fmt::format("unknown kind {} (0 fall, 1 wander, 2 inactive)", c.kind));
+  homecare::IncidentSpec spec;
+  spec.kind = static_cast<homecare::IncidentKind>(c.kind);
+  spec.time = now;
+  spec.target = std::string(bounded_view(c.target));
+  if (!spec.target.empty()) {
+    if (spec.kind != homecare::IncidentKind::kWander)
+      throw bad(fmt::format("a {} has no target (got '{}')", homecare::to_string(spec.kind),
+                            printable(spec.target)));
+    bool known = false;
+    std::string zones;
+    for (const auto& z : apartment.zones) {
+      known = known || z.name == spec.target;
+      zones += (zones.empty() ? "" : ", ") + z.name;
+    }
+    if (!known)
+      throw bad(fmt::format("no forbidden zone '{}' (zones: {})", printable(spec.target), zones));
+  }
+  if (!std::isfinite(c.duration) || c.duration < 0 || c.duration > kMaxIncidentDuration)
+    throw bad(fmt::format("duration {} s is not in [0, {}]", c.duration, kMaxIncidentDuration));
+  spec.duration = c.duration;
+  return spec;
 }
 
 }  // namespace ethoarena::homecare_dds

@@ -1,6 +1,7 @@
 #include "ethoarena/interfaces/known_types.hpp"
 
 #include "ethoarena/demo_dds/topics.hpp"
+#include "ethoarena/homecare_dds/topics.hpp"
 #include "ethoarena/ispace_dds/topics.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
 
@@ -11,6 +12,7 @@ runtime::TypeRegistry known_types() {
   sst_dds::add_sst_types(registry);
   ispace_dds::add_ispace_types(registry);
   demo_dds::add_demo_types(registry);
+  homecare_dds::add_homecare_types(registry);
   return registry;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/homecare_dds/topics.hpp"
 #include "ethoarena/ispace_dds/topics.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
@@ -13,6 +14,8 @@ std::vector<RecordableTopic> recordable_topic_table() {
   std::vector<RecordableTopic> out = sst_dds::all_topics();
   const auto& ispace = ispace_dds::all_topics();
   out.insert(out.end(), ispace.begin(), ispace.end());
+  const auto& homecare = homecare_dds::all_topics();
+  out.insert(out.end(), homecare.begin(), homecare.end());
   out.push_back(runtime::erased(runtime::topics::heartbeat));
   out.push_back(runtime::erased(runtime::topics::clock_tick));
   out.push_back(runtime::erased(runtime::topics::clock_ack));

@@ -8,6 +8,8 @@
 /// → the device follows the operator; walk, sit, pet, play, throw, leave, enter; release → back to
 /// the script), live profile changes (→ the dog brain) and movement recordings (the recorder's
 /// file format, replayable with `ethoarena replay`). Every command is logged with who sent it.
+/// With `scene: homecare` the state and the scene's commands come from a ConsoleScene plug-in
+/// (HomecareScene) instead; server, access, flood limits and protocol checks stay the same.
 
 #include <atomic>
 #include <filesystem>
@@ -19,6 +21,7 @@
 #include <vector>
 
 #include "ethoarena/console/claims.hpp"
+#include "ethoarena/console/console_scene.hpp"
 #include "ethoarena/console/http_server.hpp"
 #include "ethoarena/console/world_state.hpp"
 #include "ethoarena/runtime/component.hpp"
@@ -67,6 +70,7 @@ class ConsoleComponent final : public runtime::Component, public ConsoleBackend 
   void take_others();
   void take_frames();
   void watch_components();
+  void take_scene();
 
   // with mutex_ held
   nlohmann::json full_state() const;
@@ -74,6 +78,8 @@ class ConsoleComponent final : public runtime::Component, public ConsoleBackend 
   void send_operator(Person person, const std::string& statement);
   void publish_clock(const std::string& sender);
   void publish_event_locked(const Event& e);
+  /// An event in the scene's log (the SST's WorldState, or the plug-in's), sent to the browsers.
+  void add_event_locked(std::string kind, std::string text);
   void push_state_locked();
   std::string start_recording(const std::string& who);
   std::string stop_recording(const std::string& who);
@@ -82,6 +88,8 @@ class ConsoleComponent final : public runtime::Component, public ConsoleBackend 
   std::unique_ptr<Topics> topics_;
   mutable std::mutex mutex_;
   WorldState world_;
+  /// The scene plug-in (`scene` parameter); null: the SST scene (world_ and the SST topics).
+  std::unique_ptr<ConsoleScene> scene_;
   Claims claims_;
   ethoarena_sst_ClockControl clock_{};
   std::uint64_t operator_seq_ = 0;

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <variant>
 
+#include "ethoarena/homecare/incident.hpp"
+
 namespace ethoarena::console {
 
 /// The largest client message the console reads; longer ones are dropped (kTooLarge).
@@ -69,8 +71,18 @@ struct Ping {
   double t = 0;
 };
 
-using ClientCommand =
-    std::variant<Pause, Resume, Step, Speed, Take, Release, Move, Act, SetProfile, Record, Ping>;
+/// Home-care scene: an incident of the resident now, as `ethoarena homecare incident KIND` (the
+/// console publishes it as the IncidentCommand). "kind" is one of the incident script's kinds
+/// (fall, wander, inactive); "zone" (a wander only, optional) names a forbidden zone: 1 to
+/// kMaxZoneName characters of [A-Za-z0-9_-] — whether the apartment has it is the resident's check.
+struct TriggerIncident {
+  homecare::IncidentKind kind = homecare::IncidentKind::kFall;
+  std::string zone;
+};
+inline constexpr std::size_t kMaxZoneName = 40;
+
+using ClientCommand = std::variant<Pause, Resume, Step, Speed, Take, Release, Move, Act, SetProfile,
+                                   Record, Ping, TriggerIncident>;
 
 /// The "cmd" name of a command, e.g. "take".
 [[nodiscard]] const char* command_name(const ClientCommand& c) noexcept;

@@ -8,6 +8,13 @@
 /// in-process one. Tick 1 is the initial phase (resident and robot report where they start), tick k
 /// + 1 computes step k, the last tick is the final phase (the resident reports the incidents); then
 /// it stops.
+///
+/// Real time (`speed` > 0, `ethoarena homecare run --distributed --realtime`): the same lock-step
+/// exchange, paced by the runtime's real-time clock (ComponentContext::now, the wall time since
+/// activation) scaled by `speed`: step k is issued when k · dt / speed wall seconds have passed
+/// since the initial phase, never before. Live input (an operator's incident command) is then
+/// taken at the step it arrives in. When the parts cannot keep up the run falls behind the clock
+/// (it never skips a step); the largest lag is logged at the end.
 
 #include <chrono>
 #include <map>
@@ -65,6 +72,9 @@ class MonitorPart final : public runtime::Component {
   std::chrono::seconds start_timeout_{30};
   std::chrono::seconds step_timeout_{10};
   std::chrono::steady_clock::time_point started_at_{};
+  double speed_ = 0;                     ///< > 0: real time, this many times the wall clock
+  std::chrono::nanoseconds paced_from_{};  ///< ctx.now() when step 1 was due
+  double max_lag_s_ = 0;                 ///< simulated seconds the run was behind its clock
   std::optional<homecare::RunResult> result_;
 };
 

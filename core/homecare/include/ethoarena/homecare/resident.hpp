@@ -57,6 +57,9 @@ class Resident {
   void step(double t, double dt);
   [[nodiscard]] const ResidentState& state() const noexcept { return state_; }
   [[nodiscard]] const std::vector<IncidentRecord>& incidents() const noexcept { return records_; }
+  /// A live incident (an operator's command): joins the script at `spec.time` (not before the
+  /// current time), after the incidents already due; begins when the one going on is over.
+  void add_incident(IncidentSpec spec);
   /// The caregiver has arrived: the incident going on (if any) is over; the resident recovers.
   void help(double t);
   /// The resident's floor position.

@@ -6,9 +6,12 @@
 /// one.
 
 #include <optional>
+#include <string_view>
 
 #include "ethoarena/homecare/alert.hpp"
 #include "ethoarena/homecare/alert_device.hpp"
+#include "ethoarena/homecare/apartment.hpp"
+#include "ethoarena/homecare/incident.hpp"
 #include "ethoarena/homecare/pioneer.hpp"
 #include "ethoarena/homecare/resident.hpp"
 #include "ethoarena/homecare/trilateration.hpp"
@@ -26,5 +29,18 @@ namespace ethoarena::homecare_dds {
 [[nodiscard]] IncidentRecord to_idl(const homecare::IncidentRecord& r);
 [[nodiscard]] homecare::IncidentRecord from_idl(const IncidentRecord& r);
 [[nodiscard]] homecare::Pose2 pose_of(const RobotState& r);
+
+/// An operator's live incident as a command (strings cut to their bounds).
+[[nodiscard]] IncidentCommand incident_command(homecare::IncidentKind kind, std::string_view target,
+                                               double duration, std::string_view by,
+                                               std::uint64_t seq);
+/// The longest duration an incident command may ask for [s] (one day).
+inline constexpr double kMaxIncidentDuration = 86400.0;
+/// A received incident command as the script's spec beginning at `now`. Throws
+/// Error(kValidation) saying what is wrong: an unknown kind, a target for another kind than
+/// wander, a zone `apartment` does not have, a duration not in [0, kMaxIncidentDuration].
+[[nodiscard]] homecare::IncidentSpec incident_from_command(const IncidentCommand& c,
+                                                           const homecare::Apartment& apartment,
+                                                           double now);
 
 }  // namespace ethoarena::homecare_dds

@@ -4,8 +4,11 @@
 /// idl/homecare/homecare.idl and one TopicSpec (name + QoS) per topic (docs/homecare.md,
 /// "Distributed"). Every home-care process goes through these constants.
 
+#include <vector>
+
 #include "ethoarena/runtime/qos.hpp"
 #include "ethoarena/runtime/topic.hpp"
+#include "ethoarena/runtime/type_registry.hpp"
 #include "homecare.h"  // idlc output
 
 namespace ethoarena::homecare_dds {
@@ -24,6 +27,7 @@ using BrainStep = ethoarena_homecare_BrainStep;
 using RobotStep = ethoarena_homecare_RobotStep;
 using CaregiverStep = ethoarena_homecare_CaregiverStep;
 using UltrasonicStats = ethoarena_homecare_UltrasonicStats;
+using IncidentCommand = ethoarena_homecare_IncidentCommand;
 
 /// TickView::phase.
 inline constexpr std::uint8_t kPhaseInitial = 0;
@@ -60,7 +64,19 @@ inline constexpr TopicSpec<TagFix> fix{"ethoarena/homecare/fix", preset(TopicKin
 inline constexpr TopicSpec<RobotState> robot{"ethoarena/homecare/robot", preset(TopicKind::kState)};
 inline constexpr TopicSpec<UltrasonicStats> ultrasonic_stats{"ethoarena/homecare/ultrasonic/stats",
                                                              preset(TopicKind::kState)};
+/// An operator's live incident for the resident: reliable keep-last 16, volatile, no lifespan (a
+/// busy resident still gets it).
+inline constexpr TopicSpec<IncidentCommand> incident_command{
+    "ethoarena/homecare/incident_command",
+    runtime::without_lifespan(with_depth(preset(TopicKind::kCommand), 16))};
 }  // namespace topics
+
+/// The public home-care topics above with their contracts (the recorder's table, `ethoarena
+/// record`, `topic pub`): alert, alert ack, fix, robot, ultrasonic stats, incident command.
+[[nodiscard]] const std::vector<runtime::AnyTopicSpec>& all_topics();
+
+/// Adds the JSON fields of the public home-care types (`ethoarena topic echo/pub`).
+void add_homecare_types(runtime::TypeRegistry& registry);
 
 }  // namespace ethoarena::homecare_dds
 
@@ -75,3 +91,4 @@ ETHOARENA_TOPIC_TYPE(ethoarena_homecare_BrainStep);
 ETHOARENA_TOPIC_TYPE(ethoarena_homecare_RobotStep);
 ETHOARENA_TOPIC_TYPE(ethoarena_homecare_CaregiverStep);
 ETHOARENA_TOPIC_TYPE(ethoarena_homecare_UltrasonicStats);
+ETHOARENA_TOPIC_TYPE(ethoarena_homecare_IncidentCommand);
