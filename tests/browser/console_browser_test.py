@@ -113,6 +113,23 @@ class Echo:
             self.proc.kill()
 
 
+def shut_down(drivers, echoes, run):
+    """Best-effort cleanup: the browsers, the echo processes, then the run (SIGINT, then SIGKILL)."""
+    for d in drivers:
+        try:
+            d.quit()
+        except Exception:  # noqa: BLE001 - best effort cleanup
+            pass
+    for e in echoes:
+        e.stop()
+    if run.poll() is None:
+        run.send_signal(signal.SIGINT)
+        try:
+            run.wait(20)
+        except subprocess.TimeoutExpired:
+            run.kill()
+
+
 def free_port():
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -364,19 +381,7 @@ def main():
         ok = True
         print(f"PASS console browser test in {time.monotonic() - started:.1f} s")
     finally:
-        for d in drivers:
-            try:
-                d.quit()
-            except Exception:  # noqa: BLE001 - best effort cleanup
-                pass
-        for e in echoes:
-            e.stop()
-        if run.poll() is None:
-            run.send_signal(signal.SIGINT)
-            try:
-                run.wait(20)
-            except subprocess.TimeoutExpired:
-                run.kill()
+        shut_down(drivers, echoes, run)
         log.close()
         if ok:
             shutil.rmtree(work, ignore_errors=True)

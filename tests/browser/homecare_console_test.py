@@ -21,7 +21,6 @@ import argparse
 import json
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
@@ -30,7 +29,7 @@ import time
 from selenium.webdriver.common.by import By
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from console_browser_test import TOKENS, Console, Echo, browser, free_port, wait_until  # noqa: E402
+from console_browser_test import TOKENS, Console, Echo, browser, free_port, shut_down, wait_until  # noqa: E402
 
 DOMAIN = 86
 SCALE, MARGIN = 50, 0.3  # home_view.js: px per metre, margin [m]
@@ -142,19 +141,7 @@ def main():
         ok = True
         print(f"PASS home-care console browser test in {time.monotonic() - started:.1f} s")
     finally:
-        for d in drivers:
-            try:
-                d.quit()
-            except Exception:  # noqa: BLE001 - best effort cleanup
-                pass
-        for e in echoes:
-            e.stop()
-        if run.poll() is None:
-            run.send_signal(signal.SIGINT)
-            try:
-                run.wait(20)
-            except subprocess.TimeoutExpired:
-                run.kill()
+        shut_down(drivers, echoes, run)
         log.close()
         if ok:
             shutil.rmtree(work, ignore_errors=True)

@@ -7,4 +7,5 @@ ethoarena_gtest(homecare_distributed_tests
   PROPERTIES TIMEOUT 120)
 add_dependencies(homecare_distributed_tests ethoarena ethoarena-homecare-monitor
   ethoarena-homecare-resident ethoarena-homecare-caregiver ethoarena-homecare-brain
-  ethoarena-ultrasonic-sim ethoarena-ultrasonic-adapter ethoarena-pioneer-bridge ethoarena-pioneer-sim)
+  ethoarena-ultrasonic-sim ethoarena-ultrasonic-adapter ethoarena-pioneer-bridge ethoarena-pioneer-sim
+  ethoarena-console)  # homecare.yaml names the (optional) console

@@ -6,6 +6,6 @@ ethoarena_gtest(console_protocol_tests
 if(NOT ETHOARENA_CORE_ONLY)
   # The state the console serves, built from IDL samples (no DDS participant).
   ethoarena_gtest(console_state_tests
-    SOURCES world_state_test.cpp
+    SOURCES world_state_test.cpp homecare_scene_test.cpp
     LIBS ethoarena_console)
 endif()
