@@ -86,13 +86,16 @@ TEST(JsonSample, EveryToolTypeIsRegistered) {
 TEST(JsonSample, HomecareIncidentCommandTakesTheScriptsKindNames) {
   const DynamicSample s = sample_from_json(
       Type("ethoarena::homecare::IncidentCommand"),
-      json::parse(R"({"seq": 3, "kind": "wander", "target": "front_door", "by": "lab"})"));
+      json::parse(R"({"seq": 3, "kind": "wander", "target": "front_door", "duration": 60,
+                      "by": "lab"})"));
   const auto& c = *static_cast<const homecare_dds::IncidentCommand*>(s.get());
   EXPECT_EQ(c.kind, 1U);  // IDL: 0 fall, 1 wander, 2 inactive
   EXPECT_STREQ(c.target, "front_door");
   EXPECT_EQ(c.seq, 3U);
+  EXPECT_EQ(c.duration, 60.0);
   EXPECT_THROW((void)sample_from_json(Type("ethoarena::homecare::IncidentCommand"),
-                                      json::parse(R"({"kind": "flood"})")),
+                                      json::parse(R"({"seq": 3, "kind": "flood", "target": "",
+                                                      "duration": 0, "by": "lab"})")),
                Error);
 }
 
