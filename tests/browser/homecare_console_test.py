@@ -12,8 +12,9 @@ AssertionError with what it saw):
   2. a click on "Wander" becomes an IncidentCommand on DDS (kind wander, signed by alice); the
      resident walks (its element moves on the page, drawn where its data says) into the forbidden
      zone and the forbidden-zone alert appears on the page;
-  3. a click on "Fall" becomes an IncidentCommand (kind fall); once the wander is over the resident
-     falls, the page shows them lying and the lying-on-the-floor alert (also on the alert topic);
+  3. once the caregiver has ended the wander and its alert has closed on the page, a click on
+     "Fall" becomes an IncidentCommand (kind fall) and the lying-on-the-floor alert is on the alert
+     topic and on the page;
   4. a viewer's incident is refused by the console (forbidden, counted), nothing is published;
  and a screenshot of the page is kept (PNG) in the artefact directory.
 """
@@ -41,6 +42,7 @@ def resident_on_page(d):
       if (!r || r.getAttribute('visibility') !== 'visible') return null;
       return {cx: Number(r.getAttribute('cx')), cy: Number(r.getAttribute('cy')),
               x: Number(r.dataset.x), y: Number(r.dataset.y), posture: r.dataset.posture,
+              walking: r.dataset.walking === '1',
               depth: Number(document.getElementById('home-plan').dataset.depthM)};""")
 
 
@@ -98,7 +100,7 @@ def main():
         print("2. Wander: the resident walks into the forbidden zone, the alert shows")
         click(a, "incident-wander")
         commands.wait_for(lambda s: s["kind"] == "wander" and s["by"] == "alice", 10, "of alice's wander")
-        seen = []
+        seen, walking = [], []
         def moved():
             r = resident_on_page(a)
             if r is None:
@@ -108,12 +110,18 @@ def main():
             assert abs(r["cy"] - (r["depth"] + MARGIN - r["y"]) * SCALE) < 1e-6, r
             if not seen or (r["cx"], r["cy"]) != seen[-1]:
                 seen.append((r["cx"], r["cy"]))
-            return len(seen) >= 5
-        wait_until(moved, 20, "the resident's element to move")
-        print(f"  the resident's element took {len(seen)} positions")
+                walking.append(r["walking"])
+            return sum(walking) >= 5
+        wait_until(moved, 20, "the resident's element to walk (5 positions while walking)")
+        print(f"  the resident's element took {len(seen)} positions, {sum(walking)} of them walking")
         wait_until(lambda: a.find_element(By.ID, "alert").get_attribute("data-level") != "none"
                    and "forbidden" in a.find_element(By.ID, "alert").text, 30, "the forbidden-zone alert on the page")
         print(f"  page: {a.find_element(By.ID, 'alert').text}")
+
+        # The caregiver comes, the wander is over and the alert closes; a fall queued before would
+        # begin in the zone, under the same open alert.
+        wait_until(lambda: a.find_element(By.ID, "alert").get_attribute("data-level") == "none", 40,
+                   "the wander's alert to close on the page")
 
         print("3. Fall: the lying-on-the-floor alert on the page and on DDS")
         click(a, "incident-fall")

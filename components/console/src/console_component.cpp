@@ -408,14 +408,16 @@ json ConsoleComponent::full_state() const {
     const auto& h = claims_.holder(p);
     return h ? json{{"client", h->client}, {"name", h->name}} : json();
   };
-  j["claims"] = {{"owner", holder(Person::kOwner)}, {"stranger", holder(Person::kStranger)}};
-  j["clock"] = {{"paused", clock_.paused}, {"speed", clock_.speed}, {"steps", clock_.steps}};
-  j["recording"] = {{"on", recording_ != nullptr},
-                    {"records", recording_ ? recording_->records.load() : 0},
-                    {"files", json::array()}};
-  for (const auto& f : recordings_)
-    j["recording"]["files"].push_back(f.filename().string());
-  if (frame_meta_) j["frame"] = *frame_meta_;
+  if (!scene_) {  // the SST's sections: take-over, clock control, recordings, camera
+    j["claims"] = {{"owner", holder(Person::kOwner)}, {"stranger", holder(Person::kStranger)}};
+    j["clock"] = {{"paused", clock_.paused}, {"speed", clock_.speed}, {"steps", clock_.steps}};
+    j["recording"] = {{"on", recording_ != nullptr},
+                      {"records", recording_ ? recording_->records.load() : 0},
+                      {"files", json::array()}};
+    for (const auto& f : recordings_)
+      j["recording"]["files"].push_back(f.filename().string());
+    if (frame_meta_) j["frame"] = *frame_meta_;
+  }
   if (server_) {
     const ServerStats s = server_->stats();
     j["console"] = {{"clients", s.clients},

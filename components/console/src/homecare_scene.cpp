@@ -153,6 +153,7 @@ json HomecareScene::apartment_json(const homecare::Apartment& a, double t) {
 
 json HomecareScene::state() const {
   json j;
+  j["type"] = "state";  // the WebSocket message's type, as the SST's state
   j["scene"] = "homecare";
   j["time"] = time_;
   j["clock"] = homecare::clock_text(time_);

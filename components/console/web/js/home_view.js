@@ -71,6 +71,7 @@ export class HomeView {
       this.resident.setAttribute('rx', (lying ? 0.45 : 0.18) * SCALE);
       this.resident.setAttribute('ry', (lying ? 0.12 : 0.18) * SCALE);
       this.resident.dataset.posture = r.posture;
+      this.resident.dataset.walking = r.walking ? '1' : '0';
       this.resident.dataset.x = r.x;
       this.resident.dataset.y = r.y;
       this.resident.setAttribute('visibility', 'visible');
