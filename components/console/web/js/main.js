@@ -83,7 +83,7 @@ function showHome(state) {
     : 'Resident: not seen yet';
   const a = state.alert;
   const alert = $('alert');
-  alert.dataset.level = a && a.level !== 'closed' ? a.level : 'none';
+  alert.dataset.level = a ? a.level : 'none';  // 'none': closed
   alert.dataset.id = a ? a.id : 0;
   alert.textContent = a
     ? `Alert ${a.id}: ${a.level} · ${a.reason} · ${a.room}${a.zone ? ` · ${a.zone}` : ''}${a.acknowledged ? ' · acknowledged' : ''} — ${a.text}`
