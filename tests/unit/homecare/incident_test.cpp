@@ -5,6 +5,8 @@
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/homecare/geometry.hpp"
+#include "ethoarena/homecare/monitoring_run.hpp"
+#include "ethoarena/homecare/resident.hpp"
 
 namespace ethoarena::homecare {
 namespace {
@@ -49,6 +51,36 @@ TEST(Incident, ScriptedPlanHasOneIncidentPerDayKindsInTurn) {
     }
   }
   EXPECT_NE(scripted_incidents(30, 6, {"front_door"})[0].time, plan[0].time);  // seeded
+}
+
+// A live incident (an operator's command) joins the script at the step it is added in, never in
+// the past, and waits for the one going on.
+TEST(Incident, LiveIncidentBeginsAtItsStepAfterTheOneGoingOn) {
+  RunOptions o;
+  o.scripted = false;
+  const RunSetup setup = prepare_run(checked_options(o));
+  Resident r(setup.scene.apartment, setup.scene.routine, {}, 1);
+  constexpr double dt = 0.1;
+  double t = 0;
+  for (; t < 100; t += dt)
+    r.step(t, dt);
+  EXPECT_TRUE(r.incidents().empty());
+  r.add_incident({.kind = IncidentKind::kFall, .time = 5});  // asked for the past: begins now
+  r.add_incident({.kind = IncidentKind::kInactive, .time = 0});
+  ASSERT_EQ(r.incidents().size(), 2U);
+  EXPECT_EQ(r.incidents()[0].spec.kind, IncidentKind::kFall);  // equal times: in order added
+  EXPECT_GE(r.incidents()[0].spec.time, 99.0);
+  r.step(t, dt);
+  EXPECT_EQ(r.state().incident, 0);
+  EXPECT_NEAR(r.incidents()[0].start, t, 1e-9);  // a fall begins where the resident is
+  EXPECT_EQ(r.state().posture, Posture::kLie);
+  for (int i = 0; i < 600; ++i)  // a minute later the fall is still going on, the other waits
+    r.step(t += dt, dt);
+  EXPECT_EQ(r.state().incident, 0);
+  EXPECT_LT(r.incidents()[1].start, 0);
+  r.help(t);
+  r.step(t += dt, dt);
+  EXPECT_EQ(r.state().incident, 1);  // helped: the waiting one begins
 }
 
 }  // namespace

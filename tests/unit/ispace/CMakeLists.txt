@@ -3,4 +3,5 @@
 # real loopback UDP sockets.
 ethoarena_gtest(ispace_unit_tests
   SOURCES robot_bridge_test.cpp vision_adapter_test.cpp allow_list_test.cpp ultrasonic_adapter_test.cpp
+    incident_command_test.cpp
   LIBS ethoarena_robot_bridge ethoarena_vision_adapter ethoarena_ispace_io ethoarena_homecare_parts)
