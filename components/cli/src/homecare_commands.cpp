@@ -157,9 +157,10 @@ void add_homecare_commands(CLI::App& app, Context& context) {
   incident->add_option("--duration", inc->duration,
                        "wander: seconds in the zone; inactive: seconds standing still (0: the "
                        "default)");
-  incident->add_option("--domain", inc->domain,
-                       "The run's DDS domain id (default: $ETHOARENA_DOMAIN; `homecare run` "
-                       "prints it)")
+  incident
+      ->add_option("--domain", inc->domain,
+                   "The run's DDS domain id (default: $ETHOARENA_DOMAIN; `homecare run` "
+                   "prints it)")
       ->check(CLI::Range(0, 232));
   incident->add_option("--wait", inc->wait, "Seconds to wait for the resident")
       ->capture_default_str()
@@ -167,9 +168,9 @@ void add_homecare_commands(CLI::App& app, Context& context) {
   incident->callback([inc, &context] {
     const auto kind = homecare::parse_incident_kind(inc->kind);
     if (!kind)
-      throw Error(ErrorCategory::kUsage,
-                  fmt::format("homecare incident: unknown kind '{}' (fall, wander, inactive)",
-                              inc->kind));
+      throw Error(
+          ErrorCategory::kUsage,
+          fmt::format("homecare incident: unknown kind '{}' (fall, wander, inactive)", inc->kind));
     int domain = inc->domain;
     if (domain < 0) {
       const auto env = runtime::domain_from_environment();

@@ -90,8 +90,8 @@ std::vector<Event> HomecareScene::take(bool& push) {
   std::vector<Event> out;
   for (const auto& s : topics_->resident_reader.take(32)) {
     if (!s.valid()) continue;
-    resident_ = Resident{s->tag_x, s->tag_y, s->tag_z, s->posture, s->walking,
-                         std::string(bounded_view(s->doing))};
+    resident_ = Resident{s->tag_x,   s->tag_y,   s->tag_z,
+                         s->posture, s->walking, std::string(bounded_view(s->doing))};
   }
   for (const auto& s : topics_->fix_reader.take(32)) {
     if (s.valid()) fix_ = s.data();
@@ -105,8 +105,8 @@ std::vector<Event> HomecareScene::take(bool& push) {
     if (!s.valid()) continue;
     const homecare::Alert a = homecare_dds::from_idl(s.data());
     const bool is_new = !alert_ || alert_->id != s->id;
-    const bool changed = is_new || alert_->level != s->level ||
-                         alert_->acknowledged != s->acknowledged;
+    const bool changed =
+        is_new || alert_->level != s->level || alert_->acknowledged != s->acknowledged;
     alert_ = s.data();
     if (!changed) continue;
     std::string text = alert_line(a);
@@ -119,8 +119,8 @@ std::vector<Event> HomecareScene::take(bool& push) {
     acks_.push_back(s.data());
     while (acks_.size() > kAcks)
       acks_.pop_front();
-    out.push_back(push_event(
-        "ack", fmt::format("{} acknowledged alert {}", bounded_view(s->by), s->id)));
+    out.push_back(
+        push_event("ack", fmt::format("{} acknowledged alert {}", bounded_view(s->by), s->id)));
   }
   const auto now = std::chrono::steady_clock::now();
   if (!out.empty() || now - last_push_ >= kPushPeriod) {
@@ -147,7 +147,7 @@ json HomecareScene::apartment_json(const homecare::Apartment& a, double t) {
   json zones = json::array();
   for (const auto& z : a.zones)
     zones.push_back({{"name", z.name}, {"rect", rect(z.area)}, {"active", z.active(t)}});
-  return {{"width", a.width}, {"depth", a.depth},   {"rooms", rooms},
+  return {{"width", a.width},  {"depth", a.depth},       {"rooms", rooms},
           {"doorways", doors}, {"furniture", furniture}, {"zones", zones}};
 }
 
@@ -161,7 +161,8 @@ json HomecareScene::state() const {
   j["apartment"] = apartment_json(scene_.apartment, time_);
   j["resident"] = nullptr;
   if (resident_) {
-    const auto posture = static_cast<homecare::Posture>(std::min<std::uint8_t>(resident_->posture, 3));
+    const auto posture =
+        static_cast<homecare::Posture>(std::min<std::uint8_t>(resident_->posture, 3));
     j["resident"] = {{"x", resident_->x},
                      {"y", resident_->y},
                      {"z", resident_->z},
@@ -170,8 +171,8 @@ json HomecareScene::state() const {
                      {"doing", resident_->doing},
                      {"room", scene_.apartment.room_name({resident_->x, resident_->y})}};
   }
-  j["fix"] = fix_ ? json{{"x", fix_->x}, {"y", fix_->y}, {"z", fix_->z}, {"time", fix_->time}}
-                  : json();
+  j["fix"] =
+      fix_ ? json{{"x", fix_->x}, {"y", fix_->y}, {"z", fix_->z}, {"time", fix_->time}} : json();
   j["robot"] = nullptr;
   if (robot_) {
     const auto led = static_cast<homecare::LedColour>(std::min<std::uint8_t>(robot_->led, 4));

@@ -19,7 +19,7 @@ using runtime::Sample;
 using runtime::Topic;
 using runtime::Writer;
 constexpr auto kBatch = std::chrono::milliseconds(20);  ///< steps per execution, by wall time
-constexpr double kMaxSpeed = 10000.0;                    ///< real time: the largest speed-up
+constexpr double kMaxSpeed = 10000.0;                   ///< real time: the largest speed-up
 
 /// The answers of one part, by tick: the sample of a tick is waited for (an ack may overtake it).
 template <class T>
@@ -246,9 +246,10 @@ void MonitorPart::finish(runtime::ComponentContext& ctx) {
                       schedule_.ticks, wall,
                       1e6 * wall / std::max<double>(1, static_cast<double>(schedule_.ticks))));
   if (speed_ > 0)
-    ctx.log(fmt::format("real time, {} x: at most {:.2f} s simulated ({:.3f} s wall) behind the "
-                        "clock",
-                        speed_, max_lag_s_, max_lag_s_ / speed_));
+    ctx.log(
+        fmt::format("real time, {} x: at most {:.2f} s simulated ({:.3f} s wall) behind the "
+                    "clock",
+                    speed_, max_lag_s_, max_lag_s_ / speed_));
   if (!out_.empty()) {
     homecare::write_report(*result_, out_, OutputPolicy{.verb = "homecare run", .force = force_});
     ctx.log("report written to " + out_);

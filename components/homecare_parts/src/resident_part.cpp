@@ -53,8 +53,8 @@ void ResidentPart::take_commands(const runtime::ComponentContext& ctx, double t)
       ++commands_.taken;
     } catch (const Error& e) {
       ++commands_.rejected;
-      if (auto line = log_.event(fmt::format("rejected {} ({} rejected so far)", e.detail(),
-                                             commands_.rejected)))
+      if (auto line = log_.event(
+              fmt::format("rejected {} ({} rejected so far)", e.detail(), commands_.rejected)))
         ctx.log(*line);
     }
   }

@@ -171,9 +171,9 @@ void Resident::add_incident(IncidentSpec spec) {
   spec.time = std::max(spec.time, time_);
   // Into the part of the script not begun yet, in time order (stable: after equal times).
   const auto first = records_.begin() + static_cast<std::ptrdiff_t>(next_incident_);
-  const auto at = std::upper_bound(
-      first, records_.end(), spec.time,
-      [](double t, const IncidentRecord& r) { return t < r.spec.time; });
+  const auto at =
+      std::upper_bound(first, records_.end(), spec.time,
+                       [](double t, const IncidentRecord& r) { return t < r.spec.time; });
   records_.insert(at, IncidentRecord{std::move(spec)});
 }
 

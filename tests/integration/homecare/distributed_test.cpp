@@ -126,8 +126,7 @@ TEST(DistributedHomecare, RealtimeRunTakesALiveIncidentCommand) {
   EXPECT_NE(report.find("\"delivered\": true"), std::string::npos) << report;
   const std::string resident = read_file(dir / "run" / "logs" / "resident.log");
   EXPECT_NE(resident.find("no forbidden zone 'nowhere'"), std::string::npos) << resident;
-  EXPECT_NE(resident.find("incident commands: 1 taken, 1 rejected"), std::string::npos)
-      << resident;
+  EXPECT_NE(resident.find("incident commands: 1 taken, 1 rejected"), std::string::npos) << resident;
   const std::string monitor = read_file(dir / "run" / "logs" / "monitor.log");
   EXPECT_NE(monitor.find("real time, 50 x"), std::string::npos) << monitor;
 }

@@ -1,8 +1,9 @@
 // The console's home-care scene: the apartment as the page draws it, from the shipped scene file
 // (its rooms, furniture and the two forbidden zones, forbidden from 22:00 to 06:00).
+#include "ethoarena/console/homecare_scene.hpp"
+
 #include <gtest/gtest.h>
 
-#include "ethoarena/console/homecare_scene.hpp"
 #include "ethoarena/homecare/monitoring_run.hpp"
 
 namespace ethoarena::console {

@@ -133,8 +133,9 @@ TEST(ConsoleProtocol, IncidentCommandsParse) {
 }
 
 TEST(ConsoleProtocol, BadIncidentCommandsAreRejected) {
-  for (const char* text : {R"({"cmd":"incident"})", R"({"cmd":"incident","kind":"Fall"})",
-                           R"({"cmd":"incident","kind":2})", R"({"cmd":"incident","kind":"flood"})"}) {
+  for (const char* text :
+       {R"({"cmd":"incident"})", R"({"cmd":"incident","kind":"Fall"})",
+        R"({"cmd":"incident","kind":2})", R"({"cmd":"incident","kind":"flood"})"}) {
     const ProtocolError e = fails(text);
     EXPECT_EQ(e.kind, ProtocolError::Kind::kBadArgument) << text;
     EXPECT_NE(e.message.find("'kind' must be \"fall\", \"wander\" or \"inactive\""),

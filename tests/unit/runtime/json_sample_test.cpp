@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/homecare_dds/topics.hpp"
 #include "ethoarena/interfaces/known_types.hpp"
 #include "ethoarena/runtime/json_fields.hpp"
 #include "ethoarena/runtime/type_registry.hpp"
-#include "ethoarena/homecare_dds/topics.hpp"
 #include "ethoarena/sst_dds/topics.hpp"
 
 namespace ethoarena::runtime {

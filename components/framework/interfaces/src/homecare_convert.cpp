@@ -1,11 +1,10 @@
-#include "ethoarena/homecare_dds/convert.hpp"
-
 #include <fmt/format.h>
 
 #include <cmath>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/common/printable.hpp"
+#include "ethoarena/homecare_dds/convert.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 
 namespace ethoarena::homecare_dds {
@@ -127,9 +126,8 @@ IncidentCommand incident_command(homecare::IncidentKind kind, std::string_view t
 homecare::IncidentSpec incident_from_command(const IncidentCommand& c,
                                              const homecare::Apartment& apartment, double now) {
   const auto bad = [&](const std::string& what) {
-    return Error(ErrorCategory::kValidation,
-                 fmt::format("incident command {} from '{}': {}", c.seq,
-                             printable(bounded_view(c.by)), what));
+    return Error(ErrorCategory::kValidation, fmt::format("incident command {} from '{}': {}", c.seq,
+                                                         printable(bounded_view(c.by)), what));
   };
   if (c.kind >= homecare::kIncidentKinds)
     throw bad(fmt::format("unknown kind {} (0 fall, 1 wander, 2 inactive)", c.kind));

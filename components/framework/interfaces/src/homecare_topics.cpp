@@ -1,11 +1,10 @@
-#include "ethoarena/homecare_dds/topics.hpp"
-
 #include <string>
 #include <vector>
 
 #include "ethoarena/homecare/alert.hpp"
 #include "ethoarena/homecare/alert_device.hpp"
 #include "ethoarena/homecare/incident.hpp"
+#include "ethoarena/homecare_dds/topics.hpp"
 
 namespace ethoarena::homecare_dds {
 namespace {
@@ -21,9 +20,12 @@ std::vector<std::string> enum_names(int n) {
 
 const std::vector<runtime::AnyTopicSpec>& all_topics() {
   static const std::vector<runtime::AnyTopicSpec> table{
-      runtime::erased(topics::alert),           runtime::erased(topics::alert_ack),
-      runtime::erased(topics::fix),             runtime::erased(topics::robot),
-      runtime::erased(topics::ultrasonic_stats), runtime::erased(topics::incident_command),
+      runtime::erased(topics::alert),
+      runtime::erased(topics::alert_ack),
+      runtime::erased(topics::fix),
+      runtime::erased(topics::robot),
+      runtime::erased(topics::ultrasonic_stats),
+      runtime::erased(topics::incident_command),
   };
   return table;
 }
@@ -83,7 +85,8 @@ void add_homecare_types(runtime::TypeRegistry& registry) {
                    .value("rejected_readings", &UltrasonicStats::rejected_readings));
   registry.add(JsonFields<IncidentCommand>{}
                    .value("seq", &IncidentCommand::seq)
-                   .names("kind", &IncidentCommand::kind, enum_names<homecare::IncidentKind>(homecare::kIncidentKinds))
+                   .names("kind", &IncidentCommand::kind,
+                          enum_names<homecare::IncidentKind>(homecare::kIncidentKinds))
                    .value("target", &IncidentCommand::target)
                    .value("duration", &IncidentCommand::duration)
                    .value("by", &IncidentCommand::by));

@@ -72,9 +72,9 @@ class MonitorPart final : public runtime::Component {
   std::chrono::seconds start_timeout_{30};
   std::chrono::seconds step_timeout_{10};
   std::chrono::steady_clock::time_point started_at_{};
-  double speed_ = 0;                     ///< > 0: real time, this many times the wall clock
+  double speed_ = 0;                       ///< > 0: real time, this many times the wall clock
   std::chrono::nanoseconds paced_from_{};  ///< ctx.now() when step 1 was due
-  double max_lag_s_ = 0;                 ///< simulated seconds the run was behind its clock
+  double max_lag_s_ = 0;                   ///< simulated seconds the run was behind its clock
   std::optional<homecare::RunResult> result_;
 };
 

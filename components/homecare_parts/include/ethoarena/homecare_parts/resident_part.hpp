@@ -14,8 +14,8 @@
 #include <optional>
 
 #include "ethoarena/homecare/resident.hpp"
-#include "ethoarena/ispace_io/log_throttle.hpp"
 #include "ethoarena/homecare_parts/step_part.hpp"
+#include "ethoarena/ispace_io/log_throttle.hpp"
 #include "ethoarena/runtime/writer.hpp"
 
 namespace ethoarena::homecare_parts {
