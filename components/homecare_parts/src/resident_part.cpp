@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "ethoarena/common/error.hpp"
+#include "ethoarena/common/printable.hpp"
 #include "ethoarena/homecare_dds/convert.hpp"
 #include "ethoarena/runtime/runtime_types.hpp"
 
@@ -47,8 +48,8 @@ void ResidentPart::take_commands(const runtime::ComponentContext& ctx, double t)
       homecare::IncidentSpec spec =
           homecare_dds::incident_from_command(s.data(), setup_->scene.apartment, t);
       ctx.log(fmt::format("incident command {} from '{}': {} at {:.1f} s{}", s->seq,
-                          runtime::bounded_view(s->by), homecare::to_string(spec.kind), t,
-                          spec.target.empty() ? "" : " in " + spec.target));
+                          printable(runtime::bounded_view(s->by)), homecare::to_string(spec.kind),
+                          t, spec.target.empty() ? "" : " in " + spec.target));
       resident_->add_incident(std::move(spec));
       ++commands_.taken;
     } catch (const Error& e) {
