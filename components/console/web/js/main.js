@@ -90,7 +90,7 @@ function showHome(state) {
     : 'no alert';
   const b = state.robot;
   $('robot-info').textContent = b
-    ? `Robot at (${b.x.toFixed(2)}, ${b.y.toFixed(2)}) m, LED ${b.led_on ? b.led : 'off'}${b.speech ? ` · says “${b.speech}”` : ''}`
+    ? `Robot at (${b.x.toFixed(2)}, ${b.y.toFixed(2)}) m · alert device: LED ${b.led_on ? b.led : 'off'}, ears ${b.left_ear_deg.toFixed(0)}° / ${b.right_ear_deg.toFixed(0)}°${b.speech ? ` · says “${b.speech}”` : ''}`
     : '';
   for (const btn of document.querySelectorAll('#incidents button')) btn.disabled = !operator;
   const acks = $('acks');
