@@ -182,20 +182,19 @@ ParseResult parse_object(const json& j) {
     if (!kind) f.fail("incident: 'kind' must be \"fall\", \"wander\" or \"inactive\"");
     TriggerIncident t{kind.value_or(homecare::IncidentKind::kFall), {}};
     if (const auto z = j.find("zone"); z != j.end()) {
+      const std::string* zone = z->is_string() ? &z->get_ref<const std::string&>() : nullptr;
       const bool name_ok =
-          z->is_string() && !z->get_ref<const std::string&>().empty() &&
-          z->get_ref<const std::string&>().size() <= kMaxZoneName &&
-          std::all_of(z->get_ref<const std::string&>().begin(),
-                      z->get_ref<const std::string&>().end(), [](char c) {
-                        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-                      });
+          zone != nullptr && !zone->empty() && zone->size() <= kMaxZoneName &&
+          std::all_of(zone->begin(), zone->end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+          });
       if (!name_ok)
         f.fail(fmt::format("incident: 'zone' must be 1 to {} characters of A-Z a-z 0-9 _ -",
                            kMaxZoneName));
       else if (t.kind != homecare::IncidentKind::kWander)
         f.fail("incident: only a wander has a 'zone'");
       else
-        t.zone = z->get_ref<const std::string&>();
+        t.zone = *zone;
     }
     return done(std::move(t));
   }
