@@ -257,18 +257,25 @@ void evaluate(RunResult& result, const std::vector<IncidentRecord>& incidents) {
     r.happened = rec.start >= 0;
     result.incidents.push_back(r);
   }
-  // Each alert belongs to the incident going on when it was raised (if any).
+  // Each alert belongs to the incident going on when it was raised (the latest begun, when live
+  // incidents follow each other closely), else to the first whose window around it holds it.
   for (std::size_t a = 0; a < result.alerts.size(); ++a) {
     auto& al = result.alerts[a];
+    const double t = al.first.raised;
+    int going_on = -1;
+    int in_window = -1;
     for (std::size_t i = 0; i < result.incidents.size(); ++i) {
       const auto& rec = result.incidents[i].record;
       if (rec.start < 0) continue;
-      const double end = rec.end < 0 ? 1e18 : rec.end + kMatchAfter;
-      if (al.first.raised >= rec.start - kMatchBefore && al.first.raised <= end) {
-        al.incident = static_cast<int>(i);
-        break;
-      }
+      const double end = rec.end < 0 ? 1e18 : rec.end;
+      if (t >= rec.start && t <= end &&
+          (going_on < 0 ||
+           rec.start >= result.incidents[static_cast<std::size_t>(going_on)].record.start))
+        going_on = static_cast<int>(i);
+      if (in_window < 0 && t >= rec.start - kMatchBefore && t <= end + kMatchAfter)
+        in_window = static_cast<int>(i);
     }
+    al.incident = going_on >= 0 ? going_on : in_window;
     if (al.incident >= 0) {
       auto& inc = result.incidents[static_cast<std::size_t>(al.incident)];
       if (!inc.detected) {

@@ -149,5 +149,40 @@ TEST(Evaluate, MatchesAlertsToIncidentsAndCountsTheRestAsFalse) {
   EXPECT_EQ(r.alerts[1].incident, -1);
 }
 
+// Live incidents may follow each other within the after-window of the first: an alert raised while
+// the second is going on is the second's (a real-time run: a wander helped at 52 s, a fall at 74 s
+// alerted at 89.5 s); one raised in the first's window with nothing going on stays the first's.
+TEST(Evaluate, AnAlertIsTheIncidentsGoingOnWhenItWasRaised) {
+  RunResult r;
+  r.days = 1;
+  const auto record = [](IncidentKind kind, double start, double end) {
+    IncidentRecord rec;
+    rec.spec.kind = kind;
+    rec.spec.time = start;
+    rec.start = start;
+    rec.end = end;
+    return rec;
+  };
+  AlertRecord zone;
+  zone.first.id = 1;
+  zone.first.raised = 14.5;
+  AlertRecord lying;
+  lying.first.id = 2;
+  lying.first.raised = 89.5;
+  AlertRecord late;
+  late.first.id = 3;
+  late.first.raised = 60;  // between the two: nothing going on
+  r.alerts = {zone, lying, late};
+  evaluate(r,
+           {record(IncidentKind::kWander, 10.4, 51.8), record(IncidentKind::kFall, 73.9, 158.6)});
+  EXPECT_EQ(r.alerts[0].incident, 0);
+  EXPECT_EQ(r.alerts[1].incident, 1);
+  EXPECT_EQ(r.alerts[2].incident,
+            0);  // the first window that holds it (the wander's ends at 171.8)
+  EXPECT_TRUE(r.incidents[1].detected);
+  EXPECT_NEAR(r.incidents[1].detection_latency, 15.6, 1e-9);
+  EXPECT_EQ(r.missed, 0);
+}
+
 }  // namespace
 }  // namespace ethoarena::homecare
