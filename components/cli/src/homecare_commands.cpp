@@ -113,6 +113,9 @@ void add_homecare_commands(CLI::App& app, Context& context) {
       if (!context.quiet())
         std::fprintf(stderr, "homecare: distributed %s run on DDS domain %d\n", mode.c_str(),
                      domain);
+      if (!args->console.empty() && !context.quiet())
+        std::fprintf(stderr, "homecare: operator console at http://%s/%s\n", args->console.c_str(),
+                     args->console_tokens.empty() ? "" : "?token=<your token>");
       const auto r = run_distributed_homecare({.run = o,
                                                .out = args->out,
                                                .force = args->force,
