@@ -1,4 +1,4 @@
-# Real processes on real DDS (loopback config, domain ids 150–159) and real UDP: the distributed
+# Real processes on real DDS (loopback config, domain ids 150–159 and 85) and real UDP: the distributed
 # home-care run (deploy/launch/homecare.yaml) against the in-process one.
 ethoarena_gtest(homecare_distributed_tests
   SOURCES distributed_test.cpp
@@ -7,4 +7,5 @@ ethoarena_gtest(homecare_distributed_tests
   PROPERTIES TIMEOUT 120)
 add_dependencies(homecare_distributed_tests ethoarena ethoarena-homecare-monitor
   ethoarena-homecare-resident ethoarena-homecare-caregiver ethoarena-homecare-brain
-  ethoarena-ultrasonic-sim ethoarena-ultrasonic-adapter ethoarena-pioneer-bridge ethoarena-pioneer-sim)
+  ethoarena-ultrasonic-sim ethoarena-ultrasonic-adapter ethoarena-pioneer-bridge ethoarena-pioneer-sim
+  ethoarena-console)  # homecare.yaml names the (optional) console
