@@ -132,6 +132,10 @@ void ArenaComponent::declare(runtime::Parameters& p) {
   p.declare("devices", "owner,stranger",
             "lock-step names of the scripted devices (one intent per tick)");
   p.declare("dog_brain", "dog_brain", "lock-step name of the dog brain");
+  p.declare("listeners", "observer",
+            "lock-step participants that only listen: a tick waits for their ack of the tick "
+            "listener_window before it (the last tick for all of it)");
+  p.declare("listener_window", 1, "lock-step: how many ticks a listener may be behind (0: none)");
   p.declare("step_timeout_s", 10.0, "lock-step: longest wait for the acks of one tick");
   p.declare("start_timeout_s", 30.0,
             "longest wait at the start: lock-step for every participant, real time for the "
@@ -236,6 +240,10 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
     // The dog brain's command and a device's intent are their acks (step_master).
     master_->wake_on(topics_->command_reader.handle());
     master_->wake_on(topics_->intent_reader.handle());
+    // The observer only listens: off the critical path (docs/runtime.md, "Listeners behind").
+    const auto window = static_cast<std::uint64_t>(std::max<std::int64_t>(0, p.get_int("listener_window")));
+    for (const auto& name : split_list(p.get_string("listeners")))
+      master_->allow_lag(name, window);
   }
   if (frames) {
     gl_ = render::make_osmesa_context(frame_width_, frame_height_);
@@ -346,7 +354,8 @@ void ArenaComponent::wait_for_intents(runtime::ComponentContext& ctx, std::uint6
     const auto registered = master_->registered();
     std::vector<std::string> missing;
     for (const auto& d : devices_) {
-      if (heard.count(d) != 0) continue;
+      // A horizon at or beyond this tick: the device said it has nothing to announce until then.
+      if (heard.count(d) != 0 || master_->horizon(d) >= tick) continue;
       if (registered.count(d) == 0) {
         if (lost_devices_.insert(d).second) {
           ctx.log(fmt::format(

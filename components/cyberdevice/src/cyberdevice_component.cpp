@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/runtime/reader.hpp"
@@ -80,6 +82,9 @@ void CyberdeviceComponent::declare(runtime::Parameters& p) {
   p.declare("room", "", "room geometry file (default: scenes/sst/room.scene)");
   p.declare("lookahead_s", 0.25,
             "announce actions this long before they are due (at least the control period)");
+  p.declare("horizon_s", 10.0,
+            "lock-step: with nothing to announce, tell the clock master 'nothing from me' for up "
+            "to this long (simulated) instead of answering every tick; 0: answer every tick");
 }
 
 void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
@@ -94,6 +99,7 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
   }
   scripted_ = mode == "script" && role_ != DeviceRole::kToy;
   lookahead_ = p.get_double("lookahead_s");
+  horizon_s_ = p.get_double("horizon_s");
   if (scripted_) {
     const sst::SceneInputs scene =
         sst::SceneInputs{.scenario = p.get_string("scenario"), .room = p.get_string("room")}
@@ -189,12 +195,30 @@ void CyberdeviceComponent::set_held(runtime::ComponentContext& ctx, bool held) {
   publish_state(step_);
 }
 
-void CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
+std::uint64_t CyberdeviceComponent::lockstep_horizon(const sst_dds::WorldUpdate& u) const {
+  if (!scripted_ || held_ || !operator_queue_.empty() || !u.has_decision || u.decision.step == 0 ||
+      !(horizon_s_ > 0)) {
+    return 0;
+  }
+  // One tick per step of dt; the World's time is the sum of its steps (dt from the view itself).
+  const double dt = u.decision.time / static_cast<double>(u.decision.step);
+  if (!(dt > 0)) return 0;
+  // The first time something may be due: the next action's announcement, two steps before the
+  // end (the final tick is always answered), or horizon_s from now. Tick n + k has the time
+  // time_ + k dt; a margin of dt/1000 keeps rounding of the World's sum on the safe side.
+  double until = std::min(scenario_->duration() - 2 * dt, time_ + horizon_s_);
+  if (next_ < script_.size()) until = std::min(until, script_[next_].second.time - lookahead_);
+  const double k = std::floor((until - 1e-3 * dt - time_) / dt);
+  if (!(k >= 1)) return 0;
+  return u.tick + static_cast<std::uint64_t>(k);
+}
+
+bool CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
                                          const sst_dds::WorldUpdate& u, bool always_send) {
   if (u.phase == ethoarena_sst_PHASE_FINAL) {
     finished_ = true;
     if (ctx.clock_mode() == runtime::ClockMode::kRealtime) ctx.request_stop(0);
-    if (!always_send) return;
+    if (!always_send) return false;
   }
   std::vector<sst_dds::HumanAction> actions;
   std::uint64_t step = 0;
@@ -216,7 +240,18 @@ void CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
     current_ = describe(action);
   }
   operator_queue_.clear();
-  if (actions.empty() && !always_send) return;
+  if (actions.empty()) {
+    if (!always_send) return false;
+    // Inside the horizon given: the master does not wait for an answer, so none is sent.
+    if (u.tick <= promised_ && u.phase != ethoarena_sst_PHASE_FINAL) return false;
+    // Nothing due for a while: a horizon instead of an empty intent each tick. Only on a tick
+    // without an intent: an ack beyond the tick must never overtake this tick's intent.
+    if (const std::uint64_t horizon = lockstep_horizon(u); horizon > u.tick) {
+      promised_ = horizon;
+      ctx.lockstep_horizon(horizon);
+      return false;
+    }
+  }
   sst_dds::DeviceIntent intent{};
   runtime::copy_bounded(intent.id, id_);
   runtime::copy_bounded(intent.component, ctx.qualified_name());
@@ -229,6 +264,7 @@ void CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
     sent_ += static_cast<std::uint32_t>(actions.size());
     publish_state(step);
   }
+  return true;
 }
 
 void CyberdeviceComponent::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) {
@@ -239,8 +275,8 @@ void CyberdeviceComponent::on_execute(runtime::ComponentContext& ctx, const runt
     for (const auto& s : topics_->world_reader->take(16)) {
       if (!s.valid() || s->tick != tick.seq) continue;
       seen = true;
-      handle_update(ctx, s.data(), true);
-      ctx.lockstep_answered();  // the intent of this tick is the ack the arena counts
+      // The intent of this tick is the ack the arena counts; without one, a horizon was given.
+      if (handle_update(ctx, s.data(), true)) ctx.lockstep_answered();
     }
     if (seen) return;
     if (Clock::now() >= deadline) {

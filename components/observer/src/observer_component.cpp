@@ -126,14 +126,22 @@ void ObserverComponent::observe(const sst::Snapshot& after) {
 bool ObserverComponent::take_updates(runtime::ComponentContext& ctx, std::uint64_t tick) {
   watch_peers(false);
   bool seen = false;
-  for (const auto& s : topics_->world_reader.take(16)) {
-    if (!s.valid()) continue;
-    if (tick == 0 || s->tick == tick) seen = true;
-    // Each step's `after` arrives once; a repeated one (e.g. a late-joiner's latched copy) is
-    // skipped.
-    if (s->has_after && (steps_ == 0 || s->after.step > last_step_))
-      observe(sst_dds::from_idl(s->after));
-    if (s->phase == ethoarena_sst_PHASE_FINAL) finish(ctx);
+  // Lock-step: one update at a time, up to this tick's. The observer may be a tick behind
+  // (LockstepMaster::allow_lag), so the next tick's update can be here already: it stays unread
+  // and is executed (and acked) as its own tick.
+  const std::size_t batch = tick == 0 ? 16 : 1;
+  for (bool more = true; more && !seen;) {
+    const auto samples = topics_->world_reader.take(batch);
+    more = tick != 0 && !samples.empty();
+    for (const auto& s : samples) {
+      if (!s.valid()) continue;
+      if (tick == 0 || s->tick >= tick) seen = true;
+      // Each step's `after` arrives once; a repeated one (e.g. a late-joiner's latched copy) is
+      // skipped.
+      if (s->has_after && (steps_ == 0 || s->after.step > last_step_))
+        observe(sst_dds::from_idl(s->after));
+      if (s->phase == ethoarena_sst_PHASE_FINAL) finish(ctx);
+    }
   }
   return seen;
 }

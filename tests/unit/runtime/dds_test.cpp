@@ -276,6 +276,46 @@ TEST(Dds, LockstepClientWithoutTickReaderIsWaitedForAndGetsNoTick) {
   EXPECT_EQ(master.tick_readers(), 1);
 }
 
+// Horizons and listeners behind (docs/runtime.md): an ack beyond the current tick lets the master
+// run up to it without that participant; a listener with a window of 1 is waited for one tick
+// late, and the last tick waits for all of it. Domain 110.
+TEST(Dds, LockstepMasterSkipsAHorizonAndLetsAListenerLag) {
+  const Participant p = MakeParticipant(110);
+  LockstepMaster master(p, 10ms);
+  master.allow_lag("listener", 1);
+  LockstepClient device(p, "device", /*read_ticks=*/false);
+  LockstepClient listener(p, "listener", /*read_ticks=*/false);
+  master.wait_for_participants({"device", "listener"}, 10s);
+  device.ack(3);  // "nothing from me up to tick 3"
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (master.horizon("device") != 3 && std::chrono::steady_clock::now() < deadline)
+    (void)master.registered();
+  EXPECT_EQ(master.horizon("device"), 3u);
+  EXPECT_EQ(master.horizon("listener"), 0u);
+  EXPECT_NO_THROW((void)master.step(10s));  // tick 1: the listener owes nothing yet
+  listener.ack(1);
+  EXPECT_NO_THROW((void)master.step(10s));  // tick 2: the listener's ack of 1 is enough
+  try {
+    (void)master.step(300ms);  // tick 3: the listener's ack of 2 is missing; the device's is not
+    ADD_FAILURE() << "tick 3 passed without the listener's ack of tick 2";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("listener"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("device"), std::string::npos) << e.what();
+  }
+  device.ack(4);
+  listener.ack(3);
+  try {
+    (void)master.step(300ms, /*last=*/true);  // the last tick waits for the listener's ack of it
+    ADD_FAILURE() << "the last tick passed without the listener's ack of it";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("listener"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("device"), std::string::npos) << e.what();
+  }
+  listener.ack(4);
+  EXPECT_NO_THROW(master.await_acks(4, {"device", "listener"}, 10s));
+  EXPECT_EQ(master.horizon("listener"), 0u);  // acks of the tick itself are no horizon
+}
+
 TEST(Dds, LockstepMasterNamesMissingParticipants) {
   const Participant p = MakeParticipant(8);
   LockstepMaster master(p, 10ms);

@@ -53,6 +53,11 @@ void LockstepMaster::drain() {
       }
       auto& last = acked_[name];
       last = std::max(last, s->seq);
+      // Beyond the tick being waited for: a horizon (see horizon()).
+      if (s->seq > seq_) {
+        auto& h = horizon_[name];
+        h = std::max(h, s->seq);
+      }
     }
   }
 }
@@ -127,6 +132,15 @@ void LockstepMaster::wake_on(dds_entity_t reader) {
   waiter_.add(reader);
 }
 
+std::uint64_t LockstepMaster::horizon(const std::string& name) const {
+  const auto it = horizon_.find(name);
+  return it == horizon_.end() ? 0 : it->second;
+}
+
+void LockstepMaster::allow_lag(const std::string& name, std::uint64_t window) {
+  lag_[name] = window;
+}
+
 Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last,
                           const std::function<void()>& take_answers) {
   ClockTick t{};
@@ -135,7 +149,7 @@ Tick LockstepMaster::step(std::chrono::nanoseconds timeout, bool last,
   t.dt_ns = dt_.count();
   t.last = last;
   const auto expected = publish(t);
-  await_acks(t.seq, expected, timeout, take_answers);
+  await(t.seq, expected, timeout, take_answers, /*lagged=*/!last);
   const Tick done = to_tick(t);
   sim_time_ += dt_;
   return done;
@@ -155,6 +169,17 @@ std::set<std::string> LockstepMaster::publish(const ClockTick& tick,
 void LockstepMaster::await_acks(std::uint64_t seq, const std::set<std::string>& expected,
                                 std::chrono::nanoseconds timeout,
                                 const std::function<void()>& take_answers) {
+  await(seq, expected, timeout, take_answers, /*lagged=*/false);
+}
+
+void LockstepMaster::await(std::uint64_t seq, const std::set<std::string>& expected,
+                           std::chrono::nanoseconds timeout,
+                           const std::function<void()>& take_answers, bool lagged) {
+  const auto needed = [&](const std::string& name) {
+    if (!lagged) return seq;
+    const auto it = lag_.find(name);
+    return it == lag_.end() ? seq : seq - std::min(seq, it->second);
+  };
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (bool first = true;; first = false) {
     drain();
@@ -162,7 +187,7 @@ void LockstepMaster::await_acks(std::uint64_t seq, const std::set<std::string>& 
     std::set<std::string> missing;
     for (const auto& n : expected) {
       const auto it = acked_.find(n);
-      if (it != acked_.end() && it->second < seq) missing.insert(n);
+      if (it != acked_.end() && it->second < needed(n)) missing.insert(n);
     }
     // Heartbeats only matter while someone is late (the common case costs nothing).
     if (!missing.empty() && !first) {

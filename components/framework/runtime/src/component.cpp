@@ -124,6 +124,9 @@ class Runner final : public ComponentContext {
     tick_source_ = std::move(newest);
   }
   void lockstep_answered() override { answered_ = mode_ == ClockMode::kLockstep; }
+  void lockstep_horizon(std::uint64_t seq) override {
+    if (mode_ == ClockMode::kLockstep) horizon_ = seq;
+  }
   void lockstep_on_receive_thread() override { rx_ticks_ = mode_ == ClockMode::kLockstep; }
   void request_stop(int exit_code) override {
     {
@@ -354,9 +357,17 @@ class Runner final : public ComponentContext {
     deferred_ack_.reset();
     sim_now_ = tick.sim_time;
     answered_ = false;
+    horizon_ = 0;
   }
   void end_tick(const Tick& tick) {
-    if (answered_ && !tick.last) {
+    if (tick.last) {
+      lockstep_->ack(tick);
+    } else if (horizon_ > tick.seq && horizon_ > acked_through_) {
+      lockstep_->ack(horizon_);  // covers this tick and every one up to the horizon
+      acked_through_ = horizon_;
+    } else if (tick.seq <= acked_through_) {
+      // Inside a horizon already acked: nothing to send (an answer, if any, is applied as it comes).
+    } else if (answered_) {
       deferred_ack_ = tick.seq;
       deferred_ack_due_ = SteadyClock::now() + kDeferredAckDelay;
     } else {
@@ -501,6 +512,8 @@ class Runner final : public ComponentContext {
   std::unique_ptr<NowCallback> rx_callback_;
   std::optional<Tick> rx_failed_tick_;
   bool answered_ = false;                      ///< on_execute called lockstep_answered()
+  std::uint64_t horizon_ = 0;        ///< on_execute's lockstep_horizon() of this tick
+  std::uint64_t acked_through_ = 0;  ///< the highest horizon acked
   std::optional<std::uint64_t> deferred_ack_;  ///< a tick answered, not acked yet
   SteadyClock::time_point deferred_ack_due_{};
   // A deque: on_data from a running callback appends without moving the one that runs.

@@ -48,8 +48,17 @@ class CyberdeviceComponent final : public runtime::Component {
 
  private:
   struct Topics;
-  void handle_update(runtime::ComponentContext& ctx, const sst_dds::WorldUpdate& update,
+  /// Announces what is due at `update` (and queued operator actions); true when an intent went
+  /// out. `always_send` (lock-step): answer every tick, with an empty intent or — a scripted
+  /// device with nothing due for a while — with a horizon instead (lockstep_horizon()).
+  bool handle_update(runtime::ComponentContext& ctx, const sst_dds::WorldUpdate& update,
                      bool always_send);
+  /// Lock-step: the last tick up to which this device has nothing to announce, counted from
+  /// `update` (a decision); 0 when that is not beyond this tick. The script's announcements depend
+  /// on the World's time alone (an action is announced lookahead_s before it is due, whatever
+  /// the World looks like), so the next one, the end of the run and `horizon_s` bound it; an
+  /// operator (held, or a queued command) makes it "now".
+  [[nodiscard]] std::uint64_t lockstep_horizon(const sst_dds::WorldUpdate& update) const;
   void take_operator_commands(runtime::ComponentContext& ctx);
   /// Real time: subscribes to the world updates (once), each handled as it comes.
   void follow_world(runtime::ComponentContext& ctx);
@@ -63,6 +72,7 @@ class CyberdeviceComponent final : public runtime::Component {
   DeviceRole role_ = DeviceRole::kOwner;
   bool scripted_ = true;
   double lookahead_ = 0.25;
+  double horizon_s_ = 10.0;  ///< lock-step: the longest horizon, in simulated seconds
   std::unique_ptr<Topics> topics_;
   std::unique_ptr<sst::Scenario> scenario_;
   std::vector<std::pair<std::uint32_t, sst::Action>> script_;  ///< this role's actions, in order
@@ -75,6 +85,7 @@ class CyberdeviceComponent final : public runtime::Component {
   bool finished_ = false;
   bool held_ = false;  ///< an operator holds the person (operator mode)
   std::uint64_t step_ = 0;
+  std::uint64_t promised_ = 0;  ///< lock-step: the horizon given (no answers up to this tick)
 };
 
 }  // namespace ethoarena::cyberdevice

@@ -86,6 +86,20 @@ class LockstepMaster {
   void wake_on(dds_entity_t reader);
   [[nodiscard]] std::uint64_t ticks_done() const noexcept { return seq_; }
 
+  /// Horizons. An ack whose seq is beyond the tick being waited for ("nothing from me up to tick
+  /// H") lets the master run ticks up to H without waiting for that participant (every wait counts
+  /// the highest seq acked). horizon() is the highest such seq `name` announced (0: none), so the
+  /// owner can tell "it promised silence" from "it acked this tick" (whose answer may still be on
+  /// its way).
+  [[nodiscard]] std::uint64_t horizon(const std::string& name) const;
+
+  /// Listeners one tick (or `window` ticks) behind. step(n) then waits for `name`'s ack of n −
+  /// window instead of n, so a participant that only listens (it answers nothing the next tick
+  /// needs) leaves the critical path; a `last` step still waits for its ack of the last tick.
+  /// Its samples must be deep enough to hold window + 1 unread ticks. await_acks (the replay) is
+  /// not affected.
+  void allow_lag(const std::string& name, std::uint64_t window);
+
   /// The two halves of step() for a master that issues given ticks (a replay re-issues recorded
   /// ones, with their seq, times and `last`, and releases other samples between the two):
   /// publishes `tick` (stamped `source_time` when given) and returns the participants whose acks
@@ -102,6 +116,9 @@ class LockstepMaster {
 
  private:
   void drain();
+  void await(std::uint64_t seq, const std::set<std::string>& expected,
+             std::chrono::nanoseconds timeout, const std::function<void()>& take_answers,
+             bool lagged);
   /// Peers whose heartbeat is dead (refreshed at most every 50 ms).
   [[nodiscard]] std::set<std::string> dead();
 
@@ -114,6 +131,8 @@ class LockstepMaster {
   std::chrono::nanoseconds sim_time_;
   std::uint64_t seq_ = 0;
   std::map<std::string, std::uint64_t> acked_;  ///< participant → last acked seq
+  std::map<std::string, std::uint64_t> horizon_;  ///< participant → its highest horizon ack
+  std::map<std::string, std::uint64_t> lag_;      ///< participant → ticks it may be behind
   HeartbeatMonitor heartbeats_;
   std::set<std::string> dead_;  ///< heartbeats dead at dead_checked_
   std::chrono::steady_clock::time_point dead_checked_{};

@@ -123,6 +123,13 @@ class ComponentContext {
   /// is no component runner) ignores it.
   virtual void lockstep_answered() {}
   static constexpr std::chrono::milliseconds kDeferredAckDelay{20};
+  /// Lock-step, from on_execute of a tick that wrote no answer: "nothing from me up to tick
+  /// `seq`" (a horizon, > this tick). The runtime acks `seq` at once instead of this tick, and
+  /// acks none of the ticks up to `seq` (unless a `last` one, or a later horizon); the master does
+  /// not wait for this component until tick seq + 1 (LockstepMaster::horizon). A component that
+  /// must answer sooner after all (an operator took over) answers as usual; only its synchrony
+  /// with the ticks waits for the horizon. Ignored at or below this tick and outside lock-step.
+  virtual void lockstep_horizon(std::uint64_t /*seq*/) {}
   /// Lock-step with lockstep_ticks_from, from on_configure: execute each tick on Cyclone's
   /// receive thread as its sample arrives (one thread switch less per tick, as on_data_now) rather
   /// than on the main thread. Only for a component whose on_execute needs nothing else to arrive
