@@ -271,12 +271,18 @@ void CyberdeviceComponent::on_execute(runtime::ComponentContext& ctx, const runt
   take_operator_commands(ctx);
   const auto deadline = Clock::now() + std::chrono::seconds(10);
   for (;;) {
+    // One update at a time, in order, up to this tick's: inside a horizon the arena does not wait
+    // for this device, so the next tick's update may be here already; it stays unread and is
+    // executed as its own tick (a taken one would be a tick never answered).
     bool seen = false;
-    for (const auto& s : topics_->world_reader->take(16)) {
-      if (!s.valid() || s->tick != tick.seq) continue;
-      seen = true;
+    for (auto samples = topics_->world_reader->take(1); !samples.empty() && !seen;
+         samples = topics_->world_reader->take(1)) {
+      const auto& s = samples.front();
+      if (!s.valid()) continue;
+      seen = s->tick >= tick.seq;
       // The intent of this tick is the ack the arena counts; without one, a horizon was given.
-      if (handle_update(ctx, s.data(), true)) ctx.lockstep_answered();
+      if (handle_update(ctx, s.data(), true) && seen) ctx.lockstep_answered();
+      if (seen) break;
     }
     if (seen) return;
     if (Clock::now() >= deadline) {
