@@ -52,11 +52,27 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
   options.scene.seed = 3;
   options.frame_rate = 0.05;  // a frame every 20 simulated seconds
   const std::string expected = in_process_report(options, dir / "inprocess");
+  // The scripted devices' intents (keep-all): with horizons (docs/runtime.md, "Horizons") they
+  // answer when an action is due or a horizon of at most 10 simulated seconds ends, not each of
+  // the 8402 ticks.
+  const auto p = test_participant(50);
+  const runtime::Topic<sst_dds::DeviceIntent> intent_topic(p, sst_dds::topics::device_intent);
+  const runtime::Reader<sst_dds::DeviceIntent> intents(intent_topic);
   const auto result = cli::run_distributed_sst(options);
   ASSERT_EQ(result.exit_code, 0) << (result.failures.empty() ? "" : result.failures.front())
                                  << "; logs in " << (dir / "distributed" / "logs");
   EXPECT_TRUE(result.failures.empty());
   EXPECT_EQ(read_file(dir / "distributed" / "report.json"), expected);
+  std::map<std::string, int> intents_from;
+  for (auto got = intents.take(64); !got.empty(); got = intents.take(64)) {
+    for (const auto& s : got) {
+      if (s.valid()) ++intents_from[std::string(sst_dds::view(s->id))];
+    }
+  }
+  for (const char* device : {"owner", "stranger"}) {
+    EXPECT_GT(intents_from[device], 0) << device;      // the reader heard the run
+    EXPECT_LT(intents_from[device], 1000) << device;  // an intent per tick would be 8402
+  }
   for (const char* f : {"report.txt", "timeline.csv", "plan_view.svg", "states.svg"}) {
     EXPECT_EQ(read_file(dir / "distributed" / f), read_file(dir / "inprocess" / f)) << f;
   }
