@@ -93,6 +93,9 @@ struct ArenaComponent::Topics {
   Topic<sst_dds::Frame> frame;
   Topic<sst_dds::ClockControl> clock;  // the console's pause / step / speed (real time)
   Writer<sst_dds::WorldUpdate> world_writer;
+  // Lock-step: the scripted devices' world updates, only on the ticks they need (publish_update).
+  std::optional<Topic<sst_dds::WorldUpdate>> device_world;
+  std::optional<Writer<sst_dds::WorldUpdate>> device_world_writer;
   Writer<sst_dds::DevicePose> pose_writer;
   // v2 (World time and the wall clock, each named) next to v1 during the deprecation window.
   Writer<sst_dds::DevicePoseV2> pose_v2_writer;
@@ -240,6 +243,8 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
     // The dog brain's command and a device's intent are their acks (step_master).
     master_->wake_on(topics_->command_reader.handle());
     master_->wake_on(topics_->intent_reader.handle());
+    topics_->device_world.emplace(ctx.participant(), sst_dds::topics::device_world);
+    topics_->device_world_writer.emplace(*topics_->device_world);
     // The observer only listens: off the critical path (docs/runtime.md, "Listeners behind").
     const auto window = static_cast<std::uint64_t>(std::max<std::int64_t>(0, p.get_int("listener_window")));
     for (const auto& name : split_list(p.get_string("listeners")))
@@ -284,6 +289,17 @@ void ArenaComponent::publish_update(std::uint64_t tick, sst_dds::Phase phase,
     u.decision = sst_dds::to_idl(*decision);
   }
   topics_->world_writer.write(u);
+  if (topics_->device_world_writer && devices_need(tick, phase)) {
+    topics_->device_world_writer->write(u);
+  }
+}
+
+bool ArenaComponent::devices_need(std::uint64_t tick, sst_dds::Phase phase) {
+  // The first and the last tick always; otherwise a tick beyond some device's horizon (a device
+  // without one, e.g. held by an operator, has horizon 0 and gets every tick).
+  if (phase != ethoarena_sst_PHASE_DECISION) return true;
+  return std::any_of(devices_.begin(), devices_.end(),
+                     [&](const std::string& d) { return master_->horizon(d) < tick; });
 }
 
 void ArenaComponent::publish_poses(const sst::Snapshot& view) {

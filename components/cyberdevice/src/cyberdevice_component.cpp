@@ -50,8 +50,9 @@ sst::Action parse_operator_command(const std::string& command, sst::Role who, do
 }
 
 struct CyberdeviceComponent::Topics {
-  explicit Topics(const runtime::Participant& p)
-      : world(p, sst_dds::topics::world),
+  // Lock-step: the world updates on the ticks the devices need (docs/runtime.md, "Horizons").
+  Topics(const runtime::Participant& p, bool lockstep)
+      : world(p, lockstep ? sst_dds::topics::device_world : sst_dds::topics::world),
         intent(p, sst_dds::topics::device_intent),
         state(p, sst_dds::topics::device_state),
         op(p, sst_dds::topics::operator_command),
@@ -82,7 +83,7 @@ void CyberdeviceComponent::declare(runtime::Parameters& p) {
   p.declare("room", "", "room geometry file (default: scenes/sst/room.scene)");
   p.declare("lookahead_s", 0.25,
             "announce actions this long before they are due (at least the control period)");
-  p.declare("horizon_s", 10.0,
+  p.declare("horizon_s", 2.0,
             "lock-step: with nothing to announce, tell the clock master 'nothing from me' for up "
             "to this long (simulated) instead of answering every tick; 0: answer every tick");
 }
@@ -100,6 +101,10 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
   scripted_ = mode == "script" && role_ != DeviceRole::kToy;
   lookahead_ = p.get_double("lookahead_s");
   horizon_s_ = p.get_double("horizon_s");
+  if (!(horizon_s_ >= 0)) {
+    throw Error(ErrorCategory::kValidation,
+                fmt::format("horizon_s {}: expected 0 or more seconds", horizon_s_));
+  }
   if (scripted_) {
     const sst::SceneInputs scene =
         sst::SceneInputs{.scenario = p.get_string("scenario"), .room = p.get_string("room")}
@@ -115,7 +120,8 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
     }
     ctx.log(fmt::format("{} actions for {} from {}", script_.size(), p.get_string("role"), path));
   }
-  topics_ = std::make_unique<Topics>(ctx.participant());
+  topics_ = std::make_unique<Topics>(ctx.participant(),
+                                     ctx.clock_mode() == runtime::ClockMode::kLockstep);
   publish_state(0);
   if (ctx.clock_mode() == runtime::ClockMode::kLockstep) {
     topics_->world_reader.emplace(topics_->world);

@@ -471,6 +471,44 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
   EXPECT_LE(counted_acks, kCounted / 2);
 }
 
+// lockstep_horizon: a component that says at tick 2 "nothing from me up to tick 6" sends one ack of
+// 6 and no ack for ticks 3 to 6, and the master runs them without waiting for it. Domain 111.
+class HorizonGiver final : public Component {
+ public:
+  void on_execute(ComponentContext& ctx, const Tick& tick) override {
+    if (tick.seq == 2) ctx.lockstep_horizon(6);
+  }
+};
+
+TEST(Dds, LockstepHorizonIsOneAckAndNoneForTheTicksInsideIt) {
+  const Participant p = MakeParticipant(111);
+  LockstepMaster master(p, 10ms);
+  const Topic<ClockAck> ack_topic(p, topics::clock_ack);
+  const Reader<ClockAck> acks(ack_topic, {}, [] {
+    auto q = topics::clock_ack.qos;
+    q.depth = 0;  // keep all: every ack datagram the component sent
+    return q;
+  }());
+  HorizonGiver component;
+  int exit_code = -1;
+  std::thread runner = RunLockstepComponent(component, "giver", 111, exit_code);
+  master.wait_for_participants({"giver"}, 10s);
+  for (std::uint64_t i = 1; i <= 8; ++i)
+    EXPECT_NO_THROW((void)master.step(10s, i == 8));
+  runner.join();
+  EXPECT_EQ(exit_code, 0);
+  EXPECT_EQ(master.horizon("giver"), 6u);
+  std::set<std::uint64_t> acked;
+  const auto deadline = std::chrono::steady_clock::now() + 2s;
+  while (acked.count(8) == 0 && std::chrono::steady_clock::now() < deadline) {
+    for (const auto& s : acks.take(64)) {
+      if (s.valid()) acked.insert(s->seq);
+    }
+    (void)acks.wait_for_data(100ms);
+  }
+  EXPECT_EQ(acked, (std::set<std::uint64_t>{0, 1, 6, 7, 8}));
+}
+
 // lockstep_on_receive_thread: a component whose ticks come from a topic of its own executes them
 // on Cyclone's receive thread, in order, each acked; an exception there is handled on the main
 // thread as any other (the component fails with the error's exit code). Domain 222.

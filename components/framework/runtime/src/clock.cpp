@@ -49,6 +49,7 @@ void LockstepMaster::drain() {
       const std::string name = s->participant;
       if (!s.valid()) {
         acked_.erase(name);  // the participant left: do not wait for it any more
+        horizon_.erase(name);
         continue;
       }
       auto& last = acked_[name];

@@ -64,6 +64,9 @@ class ArenaComponent final : public runtime::Component {
   void realtime_step(runtime::ComponentContext& ctx);
   void publish_update(std::uint64_t tick, sst_dds::Phase phase,
                       const std::optional<sst::Snapshot>& decision);
+  /// Lock-step: whether the scripted devices get this tick's update (device_world): the first and
+  /// last tick, and a tick beyond some device's horizon.
+  [[nodiscard]] bool devices_need(std::uint64_t tick, sst_dds::Phase phase);
   void publish_poses(const sst::Snapshot& view);
   /// Announces the intents' actions; the devices whose intent names `tick` go into `heard` and
   /// (lock-step) their intent counts as their ack of it.

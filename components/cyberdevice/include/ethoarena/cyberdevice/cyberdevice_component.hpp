@@ -72,7 +72,7 @@ class CyberdeviceComponent final : public runtime::Component {
   DeviceRole role_ = DeviceRole::kOwner;
   bool scripted_ = true;
   double lookahead_ = 0.25;
-  double horizon_s_ = 10.0;  ///< lock-step: the longest horizon, in simulated seconds
+  double horizon_s_ = 2.0;  ///< lock-step: the longest horizon, in simulated seconds
   std::unique_ptr<Topics> topics_;
   std::unique_ptr<sst::Scenario> scenario_;
   std::vector<std::pair<std::uint32_t, sst::Action>> script_;  ///< this role's actions, in order

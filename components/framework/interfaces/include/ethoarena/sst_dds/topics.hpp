@@ -48,6 +48,11 @@ using runtime::with_depth;
 /// The arena's world updates: reliable keep-last 8 transient-local, lock-step readers never lose one.
 inline constexpr TopicSpec<WorldUpdate> world{"ethoarena/sst/world",
                                               with_depth(preset(TopicKind::kState), 8)};
+/// Lock-step: the world updates the scripted devices need, the same samples as `world` but only
+/// on the ticks some device is waited for (after its horizon) and the first and last
+/// (docs/runtime.md, "Horizons"); same QoS.
+inline constexpr TopicSpec<WorldUpdate> device_world{"ethoarena/sst/device/world",
+                                                     with_depth(preset(TopicKind::kState), 8)};
 inline constexpr TopicSpec<DevicePose> pose{"ethoarena/sst/pose", preset(TopicKind::kState)};
 /// The same poses as DevicePoseV2, published next to v1 during the deprecation window.
 inline constexpr TopicSpec<DevicePoseV2> pose_v2{"ethoarena/sst/v2/pose",
