@@ -296,10 +296,15 @@ void ArenaComponent::publish_update(std::uint64_t tick, sst_dds::Phase phase,
 
 bool ArenaComponent::devices_need(std::uint64_t tick, sst_dds::Phase phase) {
   // The first and the last tick always; otherwise a tick beyond some device's horizon (a device
-  // without one, e.g. held by an operator, has horizon 0 and gets every tick).
+  // without one, e.g. held by an operator, has horizon 0 and gets every tick), also of a
+  // participant not named in `devices` that gave one.
   if (phase != ethoarena_sst_PHASE_DECISION) return true;
-  return std::any_of(devices_.begin(), devices_.end(),
-                     [&](const std::string& d) { return master_->horizon(d) < tick; });
+  if (std::any_of(devices_.begin(), devices_.end(),
+                  [&](const std::string& d) { return master_->horizon(d) < tick; })) {
+    return true;
+  }
+  const auto& all = master_->horizons();
+  return std::any_of(all.begin(), all.end(), [&](const auto& h) { return h.second < tick; });
 }
 
 void ArenaComponent::publish_poses(const sst::Snapshot& view) {

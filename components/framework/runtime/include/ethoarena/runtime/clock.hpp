@@ -92,6 +92,10 @@ class LockstepMaster {
   /// owner can tell "it promised silence" from "it acked this tick" (whose answer may still be on
   /// its way).
   [[nodiscard]] std::uint64_t horizon(const std::string& name) const;
+  /// Every participant that announced a horizon, with its highest one (a leave removes it).
+  [[nodiscard]] const std::map<std::string, std::uint64_t>& horizons() const noexcept {
+    return horizon_;
+  }
 
   /// Listeners one tick (or `window` ticks) behind. step(n) then waits for `name`'s ack of n −
   /// window instead of n, so a participant that only listens (it answers nothing the next tick
