@@ -215,7 +215,8 @@ std::uint64_t CyberdeviceComponent::lockstep_horizon(const sst_dds::WorldUpdate&
   double until = std::min(scenario_->duration() - 2 * dt, time_ + horizon_s_);
   if (next_ < script_.size()) until = std::min(until, script_[next_].second.time - lookahead_);
   const double k = std::floor((until - 1e-3 * dt - time_) / dt);
-  if (!(k >= 1)) return 0;
+  // A horizon of one tick would look like an early ack to the master (LockstepMaster::horizon).
+  if (!(k >= 2)) return 0;
   return u.tick + static_cast<std::uint64_t>(k);
 }
 

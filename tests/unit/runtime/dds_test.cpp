@@ -314,6 +314,10 @@ TEST(Dds, LockstepMasterSkipsAHorizonAndLetsAListenerLag) {
   listener.ack(4);
   EXPECT_NO_THROW(master.await_acks(4, {"device", "listener"}, 10s));
   EXPECT_EQ(master.horizon("listener"), 0u);  // acks of the tick itself are no horizon
+  // Tick 5's ack before tick 5 is published (a client that saw the tick first): no horizon.
+  listener.ack(5);
+  EXPECT_NO_THROW(master.await_acks(5, {"listener"}, 10s));
+  EXPECT_EQ(master.horizon("listener"), 0u);
 }
 
 TEST(Dds, LockstepMasterNamesMissingParticipants) {

@@ -54,8 +54,10 @@ void LockstepMaster::drain() {
       }
       auto& last = acked_[name];
       last = std::max(last, s->seq);
-      // Beyond the tick being waited for: a horizon (see horizon()).
-      if (s->seq > seq_) {
+      // Beyond the tick being waited for and the next one: a horizon (see horizon()). The next
+      // one's ack is a plain ack that came early: a client that takes its ticks from a sample
+      // of the owner's (lockstep_ticks_from) may see tick n + 1 before the master publishes it.
+      if (s->seq > seq_ + 1) {
         auto& h = horizon_[name];
         h = std::max(h, s->seq);
       }

@@ -90,7 +90,8 @@ class LockstepMaster {
   /// H") lets the master run ticks up to H without waiting for that participant (every wait counts
   /// the highest seq acked). horizon() is the highest such seq `name` announced (0: none), so the
   /// owner can tell "it promised silence" from "it acked this tick" (whose answer may still be on
-  /// its way).
+  /// its way). Only an ack at least two beyond the tick being waited for is a horizon: the next
+  /// tick's ack may come early from a client that sees that tick before the master publishes it.
   [[nodiscard]] std::uint64_t horizon(const std::string& name) const;
   /// Every participant that announced a horizon, with its highest one (a leave removes it).
   [[nodiscard]] const std::map<std::string, std::uint64_t>& horizons() const noexcept {

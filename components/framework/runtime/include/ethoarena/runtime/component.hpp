@@ -124,7 +124,8 @@ class ComponentContext {
   virtual void lockstep_answered() {}
   static constexpr std::chrono::milliseconds kDeferredAckDelay{20};
   /// Lock-step, from on_execute of a tick that wrote no answer: "nothing from me up to tick
-  /// `seq`" (a horizon, > this tick). The runtime acks `seq` at once instead of this tick, and
+  /// `seq`" (a horizon, > this tick; the master takes only one of at least this tick + 2 for a
+  /// horizon, see LockstepMaster::horizon). The runtime acks `seq` at once instead of this tick, and
   /// acks none of the ticks up to `seq` (unless a `last` one, or a later horizon); the master does
   /// not wait for this component until tick seq + 1 (LockstepMaster::horizon). A component that
   /// must answer sooner after all (an operator took over) answers as usual; only its synchrony
