@@ -399,6 +399,28 @@ std::thread RunLockstepComponent(Component& component, const std::string& name, 
   });
 }
 
+// A keep-all reader of the acks: every ack datagram sent.
+Reader<ClockAck> AllAcks(const Topic<ClockAck>& topic) {
+  return Reader<ClockAck>(topic, {}, [] {
+    auto q = topics::clock_ack.qos;
+    q.depth = 0;
+    return q;
+  }());
+}
+
+// The seqs `acks` got, once `last` is among them (or after 2 s).
+std::set<std::uint64_t> AckedSeqs(const Reader<ClockAck>& acks, std::uint64_t last) {
+  std::set<std::uint64_t> acked;
+  const auto deadline = std::chrono::steady_clock::now() + 2s;
+  while (acked.count(last) == 0 && std::chrono::steady_clock::now() < deadline) {
+    for (const auto& s : acks.take(64)) {
+      if (s.valid()) acked.insert(s->seq);
+    }
+    (void)acks.wait_for_data(100ms);
+  }
+  return acked;
+}
+
 class Answerer final : public Component {
  public:
   void on_configure(ComponentContext& ctx) override {
@@ -424,11 +446,7 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
   const Reader<Ping> answers(answers_topic);
   master.wake_on(answers.handle());
   const Topic<ClockAck> ack_topic(p, topics::clock_ack);
-  const Reader<ClockAck> acks(ack_topic, {}, [] {
-    auto q = topics::clock_ack.qos;
-    q.depth = 0;  // keep all: every ack datagram the component sent
-    return q;
-  }());
+  const Reader<ClockAck> acks = AllAcks(ack_topic);
   Answerer component;
   int exit_code = -1;
   std::thread runner = RunLockstepComponent(component, "answerer", 220, exit_code);
@@ -456,14 +474,7 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
   EXPECT_NO_THROW(master.await_acks(t.seq, expected, 10s));
   runner.join();
   EXPECT_EQ(exit_code, 0);  // its last tick ended the run
-  std::set<std::uint64_t> acked;
-  const auto deadline = std::chrono::steady_clock::now() + 2s;
-  while (acked.count(kCounted + 2) == 0 && std::chrono::steady_clock::now() < deadline) {
-    for (const auto& s : acks.take(64)) {
-      if (s.valid()) acked.insert(s->seq);
-    }
-    (void)acks.wait_for_data(100ms);
-  }
+  const std::set<std::uint64_t> acked = AckedSeqs(acks, kCounted + 2);
   EXPECT_TRUE(acked.count(0));             // registration
   EXPECT_TRUE(acked.count(kCounted + 1));  // deferred, not dropped
   EXPECT_TRUE(acked.count(kCounted + 2));  // last: at once
@@ -488,11 +499,7 @@ TEST(Dds, LockstepHorizonIsOneAckAndNoneForTheTicksInsideIt) {
   const Participant p = MakeParticipant(111);
   LockstepMaster master(p, 10ms);
   const Topic<ClockAck> ack_topic(p, topics::clock_ack);
-  const Reader<ClockAck> acks(ack_topic, {}, [] {
-    auto q = topics::clock_ack.qos;
-    q.depth = 0;  // keep all: every ack datagram the component sent
-    return q;
-  }());
+  const Reader<ClockAck> acks = AllAcks(ack_topic);
   HorizonGiver component;
   int exit_code = -1;
   std::thread runner = RunLockstepComponent(component, "giver", 111, exit_code);
@@ -502,14 +509,7 @@ TEST(Dds, LockstepHorizonIsOneAckAndNoneForTheTicksInsideIt) {
   runner.join();
   EXPECT_EQ(exit_code, 0);
   EXPECT_EQ(master.horizon("giver"), 6u);
-  std::set<std::uint64_t> acked;
-  const auto deadline = std::chrono::steady_clock::now() + 2s;
-  while (acked.count(8) == 0 && std::chrono::steady_clock::now() < deadline) {
-    for (const auto& s : acks.take(64)) {
-      if (s.valid()) acked.insert(s->seq);
-    }
-    (void)acks.wait_for_data(100ms);
-  }
+  const std::set<std::uint64_t> acked = AckedSeqs(acks, 8);
   EXPECT_EQ(acked, (std::set<std::uint64_t>{0, 1, 6, 7, 8}));
 }
 
