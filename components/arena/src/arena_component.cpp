@@ -246,7 +246,8 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
     topics_->device_world.emplace(ctx.participant(), sst_dds::topics::device_world);
     topics_->device_world_writer.emplace(*topics_->device_world);
     // The observer only listens: off the critical path (docs/runtime.md, "Listeners behind").
-    const auto window = static_cast<std::uint64_t>(std::max<std::int64_t>(0, p.get_int("listener_window")));
+    const auto window =
+        static_cast<std::uint64_t>(std::max<std::int64_t>(0, p.get_int("listener_window")));
     for (const auto& name : split_list(p.get_string("listeners")))
       master_->allow_lag(name, window);
   }

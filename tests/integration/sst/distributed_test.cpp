@@ -70,7 +70,7 @@ TEST(DistributedSst, LockstepRunGivesTheInProcessReport) {
     }
   }
   for (const char* device : {"owner", "stranger"}) {
-    EXPECT_GT(intents_from[device], 0) << device;      // the reader heard the run
+    EXPECT_GT(intents_from[device], 0) << device;     // the reader heard the run
     EXPECT_LT(intents_from[device], 1000) << device;  // an intent per tick would be 8402
   }
   for (const char* f : {"report.txt", "timeline.csv", "plan_view.svg", "states.svg"}) {

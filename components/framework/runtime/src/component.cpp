@@ -366,7 +366,7 @@ class Runner final : public ComponentContext {
       lockstep_->ack(horizon_);  // covers this tick and every one up to the horizon
       acked_through_ = horizon_;
     } else if (tick.seq <= acked_through_) {
-      // Inside a horizon already acked: nothing to send (an answer, if any, is applied as it comes).
+      // Inside a horizon already acked: nothing to send (an answer is applied as it comes).
     } else if (answered_) {
       deferred_ack_ = tick.seq;
       deferred_ack_due_ = SteadyClock::now() + kDeferredAckDelay;
@@ -512,8 +512,8 @@ class Runner final : public ComponentContext {
   std::unique_ptr<NowCallback> rx_callback_;
   std::optional<Tick> rx_failed_tick_;
   bool answered_ = false;                      ///< on_execute called lockstep_answered()
-  std::uint64_t horizon_ = 0;        ///< on_execute's lockstep_horizon() of this tick
-  std::uint64_t acked_through_ = 0;  ///< the highest horizon acked
+  std::uint64_t horizon_ = 0;                  ///< on_execute's lockstep_horizon() of this tick
+  std::uint64_t acked_through_ = 0;            ///< the highest horizon acked
   std::optional<std::uint64_t> deferred_ack_;  ///< a tick answered, not acked yet
   SteadyClock::time_point deferred_ack_due_{};
   // A deque: on_data from a running callback appends without moving the one that runs.

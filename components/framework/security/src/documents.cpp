@@ -100,9 +100,9 @@ std::vector<std::string> role_writes(launch::LabRole role) {
   switch (role) {
     case LabRole::kArena:
       // The pose in both versions while v1 is deprecated (docs/interop.md, type evolution).
-      w.insert(w.end(), {"ethoarena/clock/tick", "ethoarena/sst/world", "ethoarena/sst/pose",
-                         "ethoarena/sst/v2/pose", "ethoarena/sst/frame",
-                         "ethoarena/sst/device/world"});
+      w.insert(w.end(),
+               {"ethoarena/clock/tick", "ethoarena/sst/world", "ethoarena/sst/pose",
+                "ethoarena/sst/v2/pose", "ethoarena/sst/frame", "ethoarena/sst/device/world"});
       break;
     case LabRole::kBrain:
       w.insert(w.end(),

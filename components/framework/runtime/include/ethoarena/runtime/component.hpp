@@ -125,10 +125,10 @@ class ComponentContext {
   static constexpr std::chrono::milliseconds kDeferredAckDelay{20};
   /// Lock-step, from on_execute of a tick that wrote no answer: "nothing from me up to tick
   /// `seq`" (a horizon, > this tick; the master takes only one of at least this tick + 2 for a
-  /// horizon, see LockstepMaster::horizon). The runtime acks `seq` at once instead of this tick, and
-  /// acks none of the ticks up to `seq` (unless a `last` one, or a later horizon); the master does
-  /// not wait for this component until tick seq + 1 (LockstepMaster::horizon). A component that
-  /// must answer sooner after all (an operator took over) answers as usual; only its synchrony
+  /// horizon, see LockstepMaster::horizon). The runtime acks `seq` at once instead of this tick,
+  /// and acks none of the ticks up to `seq` (unless a `last` one, or a later horizon); the master
+  /// does not wait for this component until tick seq + 1 (LockstepMaster::horizon). A component
+  /// that must answer sooner after all (an operator took over) answers as usual; only its synchrony
   /// with the ticks waits for the horizon. Ignored at or below this tick and outside lock-step.
   virtual void lockstep_horizon(std::uint64_t /*seq*/) {}
   /// Lock-step with lockstep_ticks_from, from on_configure: execute each tick on Cyclone's
