@@ -133,7 +133,8 @@ void ArenaComponent::declare(runtime::Parameters& p) {
   p.declare("participants", "dog_brain,owner,stranger,observer",
             "lock-step participants to wait for before the first tick");
   p.declare("devices", "owner,stranger",
-            "lock-step names of the scripted devices (one intent per tick)");
+            "lock-step names of the scripted devices (an intent, or a horizon, on each tick they "
+            "are waited for)");
   p.declare("dog_brain", "dog_brain", "lock-step name of the dog brain");
   p.declare("listeners", "observer",
             "lock-step participants that only listen: a tick waits for their ack of the tick "
