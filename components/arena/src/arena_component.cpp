@@ -93,6 +93,9 @@ struct ArenaComponent::Topics {
   Topic<sst_dds::Frame> frame;
   Topic<sst_dds::ClockControl> clock;  // the console's pause / step / speed (real time)
   Writer<sst_dds::WorldUpdate> world_writer;
+  // Lock-step: the scripted devices' world updates, only on the ticks they need (publish_update).
+  std::optional<Topic<sst_dds::WorldUpdate>> device_world;
+  std::optional<Writer<sst_dds::WorldUpdate>> device_world_writer;
   Writer<sst_dds::DevicePose> pose_writer;
   // v2 (World time and the wall clock, each named) next to v1 during the deprecation window.
   Writer<sst_dds::DevicePoseV2> pose_v2_writer;
@@ -130,8 +133,13 @@ void ArenaComponent::declare(runtime::Parameters& p) {
   p.declare("participants", "dog_brain,owner,stranger,observer",
             "lock-step participants to wait for before the first tick");
   p.declare("devices", "owner,stranger",
-            "lock-step names of the scripted devices (one intent per tick)");
+            "lock-step names of the scripted devices (an intent, or a horizon, on each tick they "
+            "are waited for)");
   p.declare("dog_brain", "dog_brain", "lock-step name of the dog brain");
+  p.declare("listeners", "observer",
+            "lock-step participants that only listen: a tick waits for their ack of the tick "
+            "listener_window before it (the last tick for all of it)");
+  p.declare("listener_window", 1, "lock-step: how many ticks a listener may be behind (0: none)");
   p.declare("step_timeout_s", 10.0, "lock-step: longest wait for the acks of one tick");
   p.declare("start_timeout_s", 30.0,
             "longest wait at the start: lock-step for every participant, real time for the "
@@ -236,6 +244,13 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
     // The dog brain's command and a device's intent are their acks (step_master).
     master_->wake_on(topics_->command_reader.handle());
     master_->wake_on(topics_->intent_reader.handle());
+    topics_->device_world.emplace(ctx.participant(), sst_dds::topics::device_world);
+    topics_->device_world_writer.emplace(*topics_->device_world);
+    // The observer only listens: off the critical path (docs/runtime.md, "Listeners behind").
+    const auto window =
+        static_cast<std::uint64_t>(std::max<std::int64_t>(0, p.get_int("listener_window")));
+    for (const auto& name : split_list(p.get_string("listeners")))
+      master_->allow_lag(name, window);
   }
   if (frames) {
     gl_ = render::make_osmesa_context(frame_width_, frame_height_);
@@ -276,6 +291,22 @@ void ArenaComponent::publish_update(std::uint64_t tick, sst_dds::Phase phase,
     u.decision = sst_dds::to_idl(*decision);
   }
   topics_->world_writer.write(u);
+  if (topics_->device_world_writer && devices_need(tick, phase)) {
+    topics_->device_world_writer->write(u);
+  }
+}
+
+bool ArenaComponent::devices_need(std::uint64_t tick, sst_dds::Phase phase) {
+  // The first and the last tick always; otherwise a tick beyond some device's horizon (a device
+  // without one, e.g. held by an operator, has horizon 0 and gets every tick), also of a
+  // participant not named in `devices` that gave one.
+  if (phase != ethoarena_sst_PHASE_DECISION) return true;
+  if (std::any_of(devices_.begin(), devices_.end(),
+                  [&](const std::string& d) { return master_->horizon(d) < tick; })) {
+    return true;
+  }
+  const auto& all = master_->horizons();
+  return std::any_of(all.begin(), all.end(), [&](const auto& h) { return h.second < tick; });
 }
 
 void ArenaComponent::publish_poses(const sst::Snapshot& view) {
@@ -346,7 +377,8 @@ void ArenaComponent::wait_for_intents(runtime::ComponentContext& ctx, std::uint6
     const auto registered = master_->registered();
     std::vector<std::string> missing;
     for (const auto& d : devices_) {
-      if (heard.count(d) != 0) continue;
+      // A horizon at or beyond this tick: the device said it has nothing to announce until then.
+      if (heard.count(d) != 0 || master_->horizon(d) >= tick) continue;
       if (registered.count(d) == 0) {
         if (lost_devices_.insert(d).second) {
           ctx.log(fmt::format(

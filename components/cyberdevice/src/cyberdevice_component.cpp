@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "ethoarena/common/error.hpp"
 #include "ethoarena/runtime/reader.hpp"
@@ -48,8 +50,9 @@ sst::Action parse_operator_command(const std::string& command, sst::Role who, do
 }
 
 struct CyberdeviceComponent::Topics {
-  explicit Topics(const runtime::Participant& p)
-      : world(p, sst_dds::topics::world),
+  // Lock-step: the world updates on the ticks the devices need (docs/runtime.md, "Horizons").
+  Topics(const runtime::Participant& p, bool lockstep)
+      : world(p, lockstep ? sst_dds::topics::device_world : sst_dds::topics::world),
         intent(p, sst_dds::topics::device_intent),
         state(p, sst_dds::topics::device_state),
         op(p, sst_dds::topics::operator_command),
@@ -80,6 +83,9 @@ void CyberdeviceComponent::declare(runtime::Parameters& p) {
   p.declare("room", "", "room geometry file (default: scenes/sst/room.scene)");
   p.declare("lookahead_s", 0.25,
             "announce actions this long before they are due (at least the control period)");
+  p.declare("horizon_s", 2.0,
+            "lock-step: with nothing to announce, tell the clock master 'nothing from me' for up "
+            "to this long (simulated) instead of answering every tick; 0: answer every tick");
 }
 
 void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
@@ -94,6 +100,11 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
   }
   scripted_ = mode == "script" && role_ != DeviceRole::kToy;
   lookahead_ = p.get_double("lookahead_s");
+  horizon_s_ = p.get_double("horizon_s");
+  if (!(horizon_s_ >= 0)) {
+    throw Error(ErrorCategory::kValidation,
+                fmt::format("horizon_s {}: expected 0 or more seconds", horizon_s_));
+  }
   if (scripted_) {
     const sst::SceneInputs scene =
         sst::SceneInputs{.scenario = p.get_string("scenario"), .room = p.get_string("room")}
@@ -109,7 +120,8 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
     }
     ctx.log(fmt::format("{} actions for {} from {}", script_.size(), p.get_string("role"), path));
   }
-  topics_ = std::make_unique<Topics>(ctx.participant());
+  topics_ = std::make_unique<Topics>(ctx.participant(),
+                                     ctx.clock_mode() == runtime::ClockMode::kLockstep);
   publish_state(0);
   if (ctx.clock_mode() == runtime::ClockMode::kLockstep) {
     topics_->world_reader.emplace(topics_->world);
@@ -189,12 +201,31 @@ void CyberdeviceComponent::set_held(runtime::ComponentContext& ctx, bool held) {
   publish_state(step_);
 }
 
-void CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
+std::uint64_t CyberdeviceComponent::lockstep_horizon(const sst_dds::WorldUpdate& u) const {
+  if (!scripted_ || held_ || !operator_queue_.empty() || !u.has_decision || u.decision.step == 0 ||
+      !(horizon_s_ > 0)) {
+    return 0;
+  }
+  // One tick per step of dt; the World's time is the sum of its steps (dt from the view itself).
+  const double dt = u.decision.time / static_cast<double>(u.decision.step);
+  if (!(dt > 0)) return 0;
+  // The first time something may be due: the next action's announcement, two steps before the
+  // end (the final tick is always answered), or horizon_s from now. Tick n + k has the time
+  // time_ + k dt; a margin of dt/1000 keeps rounding of the World's sum on the safe side.
+  double until = std::min(scenario_->duration() - 2 * dt, time_ + horizon_s_);
+  if (next_ < script_.size()) until = std::min(until, script_[next_].second.time - lookahead_);
+  const double k = std::floor((until - 1e-3 * dt - time_) / dt);
+  // A horizon of one tick would look like an early ack to the master (LockstepMaster::horizon).
+  if (!(k >= 2)) return 0;
+  return u.tick + static_cast<std::uint64_t>(k);
+}
+
+bool CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
                                          const sst_dds::WorldUpdate& u, bool always_send) {
   if (u.phase == ethoarena_sst_PHASE_FINAL) {
     finished_ = true;
     if (ctx.clock_mode() == runtime::ClockMode::kRealtime) ctx.request_stop(0);
-    if (!always_send) return;
+    if (!always_send) return false;
   }
   std::vector<sst_dds::HumanAction> actions;
   std::uint64_t step = 0;
@@ -216,7 +247,18 @@ void CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
     current_ = describe(action);
   }
   operator_queue_.clear();
-  if (actions.empty() && !always_send) return;
+  if (actions.empty()) {
+    if (!always_send) return false;
+    // Inside the horizon given: the master does not wait for an answer, so none is sent.
+    if (u.tick <= promised_ && u.phase != ethoarena_sst_PHASE_FINAL) return false;
+    // Nothing due for a while: a horizon instead of an empty intent each tick. Only on a tick
+    // without an intent: an ack beyond the tick must never overtake this tick's intent.
+    if (const std::uint64_t horizon = lockstep_horizon(u); horizon > u.tick) {
+      promised_ = horizon;
+      ctx.lockstep_horizon(horizon);
+      return false;
+    }
+  }
   sst_dds::DeviceIntent intent{};
   runtime::copy_bounded(intent.id, id_);
   runtime::copy_bounded(intent.component, ctx.qualified_name());
@@ -229,18 +271,25 @@ void CyberdeviceComponent::handle_update(runtime::ComponentContext& ctx,
     sent_ += static_cast<std::uint32_t>(actions.size());
     publish_state(step);
   }
+  return true;
 }
 
 void CyberdeviceComponent::on_execute(runtime::ComponentContext& ctx, const runtime::Tick& tick) {
   take_operator_commands(ctx);
   const auto deadline = Clock::now() + std::chrono::seconds(10);
   for (;;) {
+    // One update at a time, in order, up to this tick's: inside a horizon the arena does not wait
+    // for this device, so the next tick's update may be here already; it stays unread and is
+    // executed as its own tick (a taken one would be a tick never answered).
     bool seen = false;
-    for (const auto& s : topics_->world_reader->take(16)) {
-      if (!s.valid() || s->tick != tick.seq) continue;
-      seen = true;
-      handle_update(ctx, s.data(), true);
-      ctx.lockstep_answered();  // the intent of this tick is the ack the arena counts
+    for (auto samples = topics_->world_reader->take(1); !samples.empty() && !seen;
+         samples = topics_->world_reader->take(1)) {
+      const auto& s = samples.front();
+      if (!s.valid()) continue;
+      seen = s->tick >= tick.seq;
+      // The intent of this tick is the ack the arena counts; without one, a horizon was given.
+      if (handle_update(ctx, s.data(), true) && seen) ctx.lockstep_answered();
+      if (seen) break;
     }
     if (seen) return;
     if (Clock::now() >= deadline) {

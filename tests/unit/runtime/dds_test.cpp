@@ -276,6 +276,50 @@ TEST(Dds, LockstepClientWithoutTickReaderIsWaitedForAndGetsNoTick) {
   EXPECT_EQ(master.tick_readers(), 1);
 }
 
+// Horizons and listeners behind (docs/runtime.md): an ack beyond the current tick lets the master
+// run up to it without that participant; a listener with a window of 1 is waited for one tick
+// late, and the last tick waits for all of it. Domain 110.
+TEST(Dds, LockstepMasterSkipsAHorizonAndLetsAListenerLag) {
+  const Participant p = MakeParticipant(110);
+  LockstepMaster master(p, 10ms);
+  master.allow_lag("listener", 1);
+  LockstepClient device(p, "device", /*read_ticks=*/false);
+  LockstepClient listener(p, "listener", /*read_ticks=*/false);
+  master.wait_for_participants({"device", "listener"}, 10s);
+  device.ack(3);  // "nothing from me up to tick 3"
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (master.horizon("device") != 3 && std::chrono::steady_clock::now() < deadline)
+    (void)master.registered();
+  EXPECT_EQ(master.horizon("device"), 3u);
+  EXPECT_EQ(master.horizon("listener"), 0u);
+  EXPECT_NO_THROW((void)master.step(10s));  // tick 1: the listener owes nothing yet
+  listener.ack(1);
+  EXPECT_NO_THROW((void)master.step(10s));  // tick 2: the listener's ack of 1 is enough
+  try {
+    (void)master.step(300ms);  // tick 3: the listener's ack of 2 is missing; the device's is not
+    ADD_FAILURE() << "tick 3 passed without the listener's ack of tick 2";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("listener"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("device"), std::string::npos) << e.what();
+  }
+  device.ack(4);
+  listener.ack(3);
+  try {
+    (void)master.step(300ms, /*last=*/true);  // the last tick waits for the listener's ack of it
+    ADD_FAILURE() << "the last tick passed without the listener's ack of it";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("listener"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("device"), std::string::npos) << e.what();
+  }
+  listener.ack(4);
+  EXPECT_NO_THROW(master.await_acks(4, {"device", "listener"}, 10s));
+  EXPECT_EQ(master.horizon("listener"), 0u);  // acks of the tick itself are no horizon
+  // Tick 5's ack before tick 5 is published (a client that saw the tick first): no horizon.
+  listener.ack(5);
+  EXPECT_NO_THROW(master.await_acks(5, {"listener"}, 10s));
+  EXPECT_EQ(master.horizon("listener"), 0u);
+}
+
 TEST(Dds, LockstepMasterNamesMissingParticipants) {
   const Participant p = MakeParticipant(8);
   LockstepMaster master(p, 10ms);
@@ -355,6 +399,28 @@ std::thread RunLockstepComponent(Component& component, const std::string& name, 
   });
 }
 
+// A keep-all reader of the acks: every ack datagram sent.
+Reader<ClockAck> AllAcks(const Topic<ClockAck>& topic) {
+  return Reader<ClockAck>(topic, {}, [] {
+    auto q = topics::clock_ack.qos;
+    q.depth = 0;
+    return q;
+  }());
+}
+
+// The seqs `acks` got, once `last` is among them (or after 2 s).
+std::set<std::uint64_t> AckedSeqs(const Reader<ClockAck>& acks, std::uint64_t last) {
+  std::set<std::uint64_t> acked;
+  const auto deadline = std::chrono::steady_clock::now() + 2s;
+  while (acked.count(last) == 0 && std::chrono::steady_clock::now() < deadline) {
+    for (const auto& s : acks.take(64)) {
+      if (s.valid()) acked.insert(s->seq);
+    }
+    (void)acks.wait_for_data(100ms);
+  }
+  return acked;
+}
+
 class Answerer final : public Component {
  public:
   void on_configure(ComponentContext& ctx) override {
@@ -380,11 +446,7 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
   const Reader<Ping> answers(answers_topic);
   master.wake_on(answers.handle());
   const Topic<ClockAck> ack_topic(p, topics::clock_ack);
-  const Reader<ClockAck> acks(ack_topic, {}, [] {
-    auto q = topics::clock_ack.qos;
-    q.depth = 0;  // keep all: every ack datagram the component sent
-    return q;
-  }());
+  const Reader<ClockAck> acks = AllAcks(ack_topic);
   Answerer component;
   int exit_code = -1;
   std::thread runner = RunLockstepComponent(component, "answerer", 220, exit_code);
@@ -412,14 +474,7 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
   EXPECT_NO_THROW(master.await_acks(t.seq, expected, 10s));
   runner.join();
   EXPECT_EQ(exit_code, 0);  // its last tick ended the run
-  std::set<std::uint64_t> acked;
-  const auto deadline = std::chrono::steady_clock::now() + 2s;
-  while (acked.count(kCounted + 2) == 0 && std::chrono::steady_clock::now() < deadline) {
-    for (const auto& s : acks.take(64)) {
-      if (s.valid()) acked.insert(s->seq);
-    }
-    (void)acks.wait_for_data(100ms);
-  }
+  const std::set<std::uint64_t> acked = AckedSeqs(acks, kCounted + 2);
   EXPECT_TRUE(acked.count(0));             // registration
   EXPECT_TRUE(acked.count(kCounted + 1));  // deferred, not dropped
   EXPECT_TRUE(acked.count(kCounted + 2));  // last: at once
@@ -429,6 +484,33 @@ TEST(Dds, LockstepAnswerCountsAsTheAckAndTheAckDatagramIsDeferred) {
   for (std::uint64_t i = 1; i <= kCounted; ++i)
     counted_acks += acked.count(i);
   EXPECT_LE(counted_acks, kCounted / 2);
+}
+
+// lockstep_horizon: a component that says at tick 2 "nothing from me up to tick 6" sends one ack of
+// 6 and no ack for ticks 3 to 6, and the master runs them without waiting for it. Domain 111.
+class HorizonGiver final : public Component {
+ public:
+  void on_execute(ComponentContext& ctx, const Tick& tick) override {
+    if (tick.seq == 2) ctx.lockstep_horizon(6);
+  }
+};
+
+TEST(Dds, LockstepHorizonIsOneAckAndNoneForTheTicksInsideIt) {
+  const Participant p = MakeParticipant(111);
+  LockstepMaster master(p, 10ms);
+  const Topic<ClockAck> ack_topic(p, topics::clock_ack);
+  const Reader<ClockAck> acks = AllAcks(ack_topic);
+  HorizonGiver component;
+  int exit_code = -1;
+  std::thread runner = RunLockstepComponent(component, "giver", 111, exit_code);
+  master.wait_for_participants({"giver"}, 10s);
+  for (std::uint64_t i = 1; i <= 8; ++i)
+    EXPECT_NO_THROW((void)master.step(10s, i == 8));
+  runner.join();
+  EXPECT_EQ(exit_code, 0);
+  EXPECT_EQ(master.horizon("giver"), 6u);
+  const std::set<std::uint64_t> acked = AckedSeqs(acks, 8);
+  EXPECT_EQ(acked, (std::set<std::uint64_t>{0, 1, 6, 7, 8}));
 }
 
 // lockstep_on_receive_thread: a component whose ticks come from a topic of its own executes them
