@@ -12,6 +12,7 @@ find_package(pybind11 2.6 REQUIRED CONFIG)
 
 # The extension is a shared object, so the static libraries it links need position-independent code.
 set_target_properties(ethoarena_common ethoarena_five ethoarena_friq ethoarena_automaton ethoarena_sst
+  ethoarena_physics
   PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(ETHOARENA_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
