@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "ethoarena/automaton/model_file.hpp"
 
@@ -66,6 +67,17 @@ Brain Brain::load(const std::filesystem::path& model_file, const Apartment& apar
     b.states_.push_back(a.state_index(n));
   }
   a.compile();
+  // ResidentNeedsHelp read per reason (Brain::need_for) needs each of its inputs as an observation.
+  const auto& need = a.transition(b.states_[kNeed]);
+  const auto& obs = observation_names();
+  for (const auto& in : need.inputs()) {
+    const auto o = std::find(obs.begin(), obs.end(), in.name);
+    if (o == obs.end()) {
+      throw Error(ErrorCategory::kValidation, in.where,
+                  fmt::format("{} may read observations only, not '{}'", need.source(), in.name));
+    }
+    b.need_inputs_.push_back(static_cast<std::size_t>(o - obs.begin()));
+  }
   return b;
 }
 
@@ -128,6 +140,35 @@ void Brain::evaluate_symptoms(double t, const std::optional<Fix>& fix) {
   a.set_input(obs_[kFixAge], std::min(age, 1e6));
 }
 
+double Brain::need_for(AlertReason reason) const {
+  const auto own = [](AlertReason r) -> std::size_t {
+    switch (r) {
+      case AlertReason::kLyingOnFloor:
+        return kTimeOnFloor;
+      case AlertReason::kForbiddenZone:
+        return kTimeInZone;
+      case AlertReason::kInactivity:
+        return kInactivity;
+    }
+    return kObsCount;
+  };
+  std::vector<double> x(need_inputs_.size());
+  for (std::size_t i = 0; i < need_inputs_.size(); ++i) {
+    const std::size_t o = need_inputs_[i];
+    const bool other_reason = o == kTimeOnFloor || o == kTimeInZone || o == kInactivity;
+    x[i] = other_reason && o != own(reason) ? 0.0 : automaton_.input(obs_[o]);
+  }
+  const double y = automaton_.transition(states_[kNeed]).evaluate(x);
+  return std::isfinite(y) ? y : 0.0;
+}
+
+std::optional<AlertReason> Brain::most_urgent_reason() const {
+  for (const auto r :
+       {AlertReason::kLyingOnFloor, AlertReason::kForbiddenZone, AlertReason::kInactivity})
+    if (need_for(r) >= settings_.raise_need) return r;
+  return std::nullopt;
+}
+
 void Brain::update_alert(double t, bool& changed) {
   const double need = automaton_.state(states_[kNeed]);
   const double urgency = automaton_.state(states_[kUrgency]);
@@ -140,11 +181,12 @@ void Brain::update_alert(double t, bool& changed) {
     a.raised = t;
     a.time = t;
     a.level = AlertLevel::kNotify;
+    // The most urgent reason that alone needs help; else (only their sum does) the first present.
     const double floor_s = automaton_.input(obs_[kTimeOnFloor]);
     const double zone_s = automaton_.input(obs_[kTimeInZone]);
-    a.reason = floor_s > 0  ? AlertReason::kLyingOnFloor
-               : zone_s > 0 ? AlertReason::kForbiddenZone
-                            : AlertReason::kInactivity;
+    a.reason = most_urgent_reason().value_or(floor_s > 0  ? AlertReason::kLyingOnFloor
+                                             : zone_s > 0 ? AlertReason::kForbiddenZone
+                                                          : AlertReason::kInactivity);
     a.zone = a.reason == AlertReason::kForbiddenZone ? zone_ : std::string();
     a.where = position_.head<2>();
     a.room = apt_->room_name(a.where);
@@ -153,6 +195,14 @@ void Brain::update_alert(double t, bool& changed) {
     return;
   }
   if (need < settings_.clear_need) {
+    alert_.level = AlertLevel::kNone;
+    changed = true;
+    return;
+  }
+  // A more urgent condition (a fall in the forbidden zone whose alert is open) supersedes the open
+  // alert: it closes now, and the next think raises the new one, unacknowledged, so that it
+  // escalates and calls the caregiver again.
+  if (const auto r = most_urgent_reason(); r && *r < alert_.reason) {
     alert_.level = AlertLevel::kNone;
     changed = true;
     return;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -150,6 +151,64 @@ TEST(Brain, AcknowledgementCallsTheDeliveryOffAndTheAlertClosesWhenTheResidentIs
   EXPECT_LT(o.final_need, 0.25);
   b.acknowledge(999);  // an unknown id changes nothing
   EXPECT_EQ(b.alert().level, AlertLevel::kNone);
+}
+
+// Issue 16: a fall in the forbidden zone while the zone's alert is open (acknowledged) is a more
+// urgent condition: the zone's alert closes and a new lying-on-the-floor alert, unacknowledged, is
+// raised and escalates again (the caregiver is called again).
+TEST(Brain, FallInsideTheZoneWhileItsAlertIsOpenRaisesANewAlertThatEscalates) {
+  Brain b = load();
+  const double t0 = 23 * 3600.0, fall = t0 + 60;
+  const Vec3 door(8.8, 7.4, 1.42), door_floor(8.8, 7.4, 0.12);
+  std::uint32_t zone_alert = 0, fall_alert = 0;
+  double zone_closed = -1, fall_raised = -1;
+  AlertLevel fall_max = AlertLevel::kNone;
+  (void)drive(
+      b, t0, 240, [&](double t) { return t < fall ? door : door_floor; },
+      [&](double t, Brain& br) {
+        const Alert& a = br.alert();
+        if (zone_alert == 0 && a.id != 0) {
+          zone_alert = a.id;
+          EXPECT_EQ(a.reason, AlertReason::kForbiddenZone);
+        }
+        if (a.id == zone_alert && !a.acknowledged && t > a.raised + 5) br.acknowledge(a.id);
+        if (zone_alert != 0 && a.id == zone_alert && a.level == AlertLevel::kNone &&
+            zone_closed < 0)
+          zone_closed = t;
+        if (a.id != 0 && a.id != zone_alert && fall_alert == 0) {
+          fall_alert = a.id;
+          fall_raised = a.raised;
+          EXPECT_EQ(a.reason, AlertReason::kLyingOnFloor);
+          EXPECT_FALSE(a.acknowledged);
+        }
+        if (a.id == fall_alert) fall_max = std::max(fall_max, a.level);
+      });
+  ASSERT_NE(zone_alert, 0u);
+  ASSERT_NE(fall_alert, 0u) << "no alert of its own for the fall";
+  EXPECT_GE(zone_closed, fall);               // the zone's alert held until the fall ...
+  EXPECT_LE(zone_closed, fall_raised);        // ... and closed before the fall's was raised
+  EXPECT_GE(fall_raised, fall + 5);           // not at the first low fix
+  EXPECT_LE(fall_raised, fall + 60);          // the fall target
+  EXPECT_EQ(fall_max, AlertLevel::kDeliver);  // unacknowledged, it escalated all the way
+}
+
+// Lying on the floor in the zone from the start: the zone's alert comes first (6 s against 20 s),
+// the fall's supersedes it, and the lesser zone condition, still there, never takes over again.
+TEST(Brain, LyingInTheZoneEndsWithOneFallAlertThatIsNotSupersededBack) {
+  Brain b = load();
+  const double t0 = 23 * 3600.0;
+  std::vector<std::pair<std::uint32_t, AlertReason>> alerts;
+  (void)drive(
+      b, t0, 180, [&](double) { return Vec3(8.8, 7.4, 0.12); },
+      [&](double, Brain& br) {
+        const Alert& a = br.alert();
+        if (a.id != 0 && (alerts.empty() || alerts.back().first != a.id))
+          alerts.emplace_back(a.id, a.reason);
+      });
+  ASSERT_EQ(alerts.size(), 2u);
+  EXPECT_EQ(alerts[0].second, AlertReason::kForbiddenZone);
+  EXPECT_EQ(alerts[1].second, AlertReason::kLyingOnFloor);
+  EXPECT_NE(b.alert().level, AlertLevel::kNone);  // still open: the resident is still down
 }
 
 TEST(Brain, ModelWithoutARequiredStateIsRejectedNamingTheFile) {

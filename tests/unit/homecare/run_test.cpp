@@ -100,6 +100,50 @@ TEST(Run, NormalRoutineWithItsNormalEventsRaisesNoAlert) {
   (void)bathroom_night;                   // seeded: may or may not happen on day 1
 }
 
+// Issue 16, reproduced in process: a wander into the forbidden zone, then a fall asked for 0.4 s
+// later. The fall begins when the caregiver ends the wander, the resident lying in the zone whose
+// alert is open and acknowledged; the fall still gets an alert of its own, within its target, and
+// it is delivered; the wander's alert closes. In the same run (one simulated day, not two) the
+// reverse order: a fall, then a wander asked for 0.4 s later, begun when the fall is helped.
+TEST(Run, OverlappingIncidentsEachGetTheirOwnAlertAndEveryAlertCloses) {
+  RunOptions o = options(1, 1);
+  o.scripted = false;
+  const double first = 23 * 3600.0, second = first + 20 * 60;
+  const auto at = [](IncidentSpec spec, double t) {
+    spec.time = t;
+    return spec;
+  };
+  const IncidentSpec wander = parse_incident("wander@1:23:00/front_door");
+  const IncidentSpec fall = parse_incident("fall@1:23:00");
+  o.incidents = {at(wander, first), at(fall, first + 0.4), at(fall, second),
+                 at(wander, second + 0.4)};
+  o.duration_s = second + 10 * 60;
+  const RunResult r = MonitoringRun(o).run();
+  ASSERT_EQ(r.incidents.size(), 4u) << report_text(r);
+  for (const auto& i : r.incidents) {
+    ASSERT_TRUE(i.happened) << report_text(r);
+    ASSERT_TRUE(i.detected) << report_text(r);
+    EXPECT_LE(i.detection_latency, i.target()) << report_text(r);
+    EXPECT_TRUE(i.delivered) << report_text(r);
+  }
+  const IncidentResult& w = r.incidents[0];
+  const IncidentResult& f = r.incidents[1];
+  ASSERT_EQ(f.record.spec.kind, IncidentKind::kFall);
+  EXPECT_NEAR(f.record.start, w.record.end,
+              0.2);                         // the overlap: the fall began as the wander ended
+  EXPECT_EQ(f.record.room, w.record.room);  // where the wander was
+  const AlertRecord& wa = r.alerts.at(static_cast<std::size_t>(w.alert));
+  const AlertRecord& fa = r.alerts.at(static_cast<std::size_t>(f.alert));
+  EXPECT_EQ(wa.first.reason, AlertReason::kForbiddenZone);
+  EXPECT_EQ(fa.first.reason, AlertReason::kLyingOnFloor);
+  EXPECT_NE(fa.first.id, wa.first.id);
+  EXPECT_LE(wa.cleared, fa.first.raised);  // closed (superseded) before the fall's was raised
+  for (const auto& a : r.alerts)
+    EXPECT_GE(a.cleared, 0) << "alert " << a.first.id << " never closed\n" << report_text(r);
+  EXPECT_EQ(r.missed, 0);
+  EXPECT_EQ(r.false_alerts, 0);
+}
+
 TEST(Run, BadInputFailsBeforeAnythingRuns) {
   RunOptions o = options(1, 1);
   o.days = 0;

@@ -15,7 +15,8 @@ namespace ethoarena::homecare {
 enum class AlertLevel : std::uint8_t { kNone = 0, kNotify = 1, kSound = 2, kDeliver = 3 };
 [[nodiscard]] const char* to_string(AlertLevel l) noexcept;
 
-/// What the system believes is wrong (from the observation that raised the alert).
+/// What the system believes is wrong (from the observation that raised the alert), most urgent
+/// first: a more urgent reason supersedes an open alert of a less urgent one (a new alert).
 enum class AlertReason : std::uint8_t { kLyingOnFloor = 0, kForbiddenZone = 1, kInactivity = 2 };
 [[nodiscard]] const char* to_string(AlertReason r) noexcept;
 

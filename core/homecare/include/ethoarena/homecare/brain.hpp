@@ -79,6 +79,10 @@ class Brain {
   Brain(const Apartment& apartment, BrainSettings settings);
   void evaluate_symptoms(double t, const std::optional<Fix>& fix);
   void update_alert(double t, bool& changed);
+  /// ResidentNeedsHelp's conclusion from `reason`'s observation alone (the other reasons' at 0).
+  [[nodiscard]] double need_for(AlertReason reason) const;
+  /// The most urgent reason (AlertReason's order) that alone needs help (need_for ≥ raise_need).
+  [[nodiscard]] std::optional<AlertReason> most_urgent_reason() const;
   [[nodiscard]] DriveCommand fuse(double t, const Pose2& robot);
 
   const Apartment* apt_;
@@ -87,6 +91,7 @@ class Brain {
   automaton::Fusion fusion_;
   std::vector<std::size_t> obs_;
   std::vector<std::size_t> states_;
+  std::vector<std::size_t> need_inputs_;  ///< ResidentNeedsHelp's inputs, as observation indices
   FloorPlan nav_;
   FloorPlan::Field to_caregiver_;
   FloorPlan::Field to_dock_;
