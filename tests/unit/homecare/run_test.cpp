@@ -100,25 +100,41 @@ TEST(Run, NormalRoutineWithItsNormalEventsRaisesNoAlert) {
   (void)bathroom_night;                   // seeded: may or may not happen on day 1
 }
 
+/// The shipped scene with the front door forbidden all day (00:00–23:59 instead of 22:00–06:00),
+/// so that a run about a wander needs minutes of simulated time, not a day.
+std::filesystem::path scene_with_front_door_forbidden_all_day() {
+  std::string text = slurp(testing::scene_file());
+  const std::string night = "forbidden front_door 7.8 6.6 10 8    22:00 06:00";
+  const auto at = text.find(night);
+  if (at == std::string::npos) return {};
+  text.replace(at, night.size(), "forbidden front_door 7.8 6.6 10 8    00:00 23:59");
+  const auto file = std::filesystem::temp_directory_path() / "homecare_run_test_all_day.home";
+  std::ofstream(file) << text;
+  return file;
+}
+
 // Issue 16, reproduced in process: a wander into the forbidden zone, then a fall asked for 0.4 s
 // later. The fall begins when the caregiver ends the wander, the resident lying in the zone whose
 // alert is open and acknowledged; the fall still gets an alert of its own, within its target, and
-// it is delivered; the wander's alert closes. In the same run (one simulated day, not two) the
-// reverse order: a fall, then a wander asked for 0.4 s later, begun when the fall is helped.
+// it is delivered; the wander's alert closes. In the same run the reverse order: a fall, then a
+// wander asked for 0.4 s later, begun when the fall is helped.
 TEST(Run, OverlappingIncidentsEachGetTheirOwnAlertAndEveryAlertCloses) {
   RunOptions o = options(1, 1);
+  o.scene_file = scene_with_front_door_forbidden_all_day();
+  ASSERT_FALSE(o.scene_file.empty()) << "the shipped scene's front_door line changed";
   o.scripted = false;
-  const double first = 23 * 3600.0, second = first + 20 * 60;
+  const double first = 10, second = first + 20 * 60;
   const auto at = [](IncidentSpec spec, double t) {
     spec.time = t;
     return spec;
   };
-  const IncidentSpec wander = parse_incident("wander@1:23:00/front_door");
-  const IncidentSpec fall = parse_incident("fall@1:23:00");
+  const IncidentSpec wander = parse_incident("wander@1:00:00/front_door");
+  const IncidentSpec fall = parse_incident("fall@1:00:00");
   o.incidents = {at(wander, first), at(fall, first + 0.4), at(fall, second),
                  at(wander, second + 0.4)};
   o.duration_s = second + 10 * 60;
   const RunResult r = MonitoringRun(o).run();
+  std::filesystem::remove(o.scene_file);
   ASSERT_EQ(r.incidents.size(), 4u) << report_text(r);
   for (const auto& i : r.incidents) {
     ASSERT_TRUE(i.happened) << report_text(r);
