@@ -91,13 +91,16 @@ std::string cyclone_lab_config(const Deployment& d, const LabSpec& lab,
                               : fmt::format("<NetworkInterface name=\"{}\"/>", lab.interface);
   // Lease 10 s: a wide-area hiccup of a few seconds (docs/labs.md, "Lab drop-out") does not make
   // the labs forget each other; components still see a silent peer through its heartbeat.
+  // Participant announcements (SPDP) every second instead of Cyclone's 30 s: one lost to the WAN,
+  // or one a secured participant refused because it came before the local participant was ready
+  // ("Remote secure participant … not allowed"), is repeated within a second, not half a minute.
   // Loss repair (kWanRepairXml): a lost sample is asked for after the writer's next heartbeat.
   return fmt::format(
       "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\"><General><Interfaces>{}"
       "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
       "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>{}"
       "</MaxAutoParticipantIndex><Peers>{}</Peers><LeaseDuration>10s</LeaseDuration>"
-      "</Discovery>{}{}</Domain></CycloneDDS>",
+      "<SPDPInterval>1s</SPDPInterval></Discovery>{}{}</Domain></CycloneDDS>",
       nic, d.max_participants - 1, peers, kWanRepairXml, security_xml);
 }
 
