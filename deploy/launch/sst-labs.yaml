@@ -50,6 +50,9 @@ components:
       sync: "${sync}"
       frames_out: "${frames_out}"
       frame_rate: "${frame_rate}"
+      # Over a WAN the dog brain's answer takes a round trip (40 ms in the test bed) plus its
+      # decision: wait up to 90 ms of the 100 ms step for it rather than half a step (docs/labs.md).
+      command_wait: "0.9"
 
 labs:
   # The arena and the ethologist's observer: the world, its frames, the report.

@@ -29,7 +29,6 @@ using runtime::Topic;
 using runtime::Writer;
 using Clock = std::chrono::steady_clock;
 
-
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -145,6 +144,10 @@ void ArenaComponent::declare(runtime::Parameters& p) {
             "longest wait at the start: lock-step for every participant, real time for the "
             "devices' announcements of the actions due at the start");
   p.declare("command_timeout_s", 0.5, "the dog stops when no command came for this long");
+  p.declare("command_wait", 0.5,
+            "real time: the share of a step the arena waits for the dog brain's answer to that "
+            "step's view before it acts on the newest command (0 to 0.95; raise it over a WAN "
+            "whose round trip exceeds half a step)");
   p.declare("frame_rate", 2.0, "frames per simulated second (0: no frames)");
   p.declare("frame_width", 640, "frame width [px]");
   p.declare("frame_height", 480, "frame height [px]");
@@ -189,6 +192,13 @@ void ArenaComponent::on_configure(runtime::ComponentContext& ctx) {
   step_timeout_ = seconds(p.get_double("step_timeout_s"));
   start_timeout_ = seconds(p.get_double("start_timeout_s"));
   command_timeout_ = seconds(p.get_double("command_timeout_s"));
+  command_wait_ = p.get_double("command_wait");
+  if (!(command_wait_ >= 0.0 && command_wait_ <= 0.95)) {
+    throw Error(ErrorCategory::kValidation,
+                fmt::format("command_wait {}: expected a share of the step from 0 to 0.95 (the "
+                            "step itself needs the rest)",
+                            command_wait_));
+  }
   frame_rate_ = p.get_double("frame_rate");
   frame_width_ = static_cast<int>(p.get_int("frame_width"));
   frame_height_ = static_cast<int>(p.get_int("frame_height"));
@@ -638,15 +648,19 @@ void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
   publish_update(0, ethoarena_sst_PHASE_DECISION, decision);
   last_decision_step_ = decision.step;
   last_decision_at_ = Clock::now();
-  // Act on the answer to this very view if the brain gives it within half a step (it normally does
-  // in well under a millisecond); otherwise on its newest command, until that is too old.
-  const auto budget = last_decision_at_ + seconds(dt_ / (2 * std::max(1.0, clock_speed_)));
+  // Act on the answer to this very view if the brain gives it within `command_wait` of a step (on
+  // one host it does in well under a millisecond); otherwise on its newest command, until that is
+  // too old.
+  const auto budget =
+      last_decision_at_ + seconds(dt_ * command_wait_ / std::max(1.0, clock_speed_));
   while (!fresh_command_ && Clock::now() < budget) {
     if (!topics_->command_reader.wait_for_data(budget - Clock::now())) break;
     (void)latest_command(ctx);
   }
-  fresh_command_ = false;
   const sst::DogCommand command = latest_command(ctx);
+  ++realtime_steps_;
+  if (!fresh_command_) ++late_command_steps_;
+  fresh_command_ = false;  // after the take: an answer taken here belongs to this step only
   if (tracking_) tracking_->apply(sim_->world());
   last_after_ = sim_->end_step(command);
   publish_poses(*last_after_);
@@ -725,6 +739,12 @@ void ArenaComponent::on_shutdown(runtime::ComponentContext& ctx) {
   };
   summary("sense-decide-act latency", latencies_us_);
   summary("command hop (dog brain -> arena) latency", command_hop_us_);
+  if (realtime_steps_ > 0) {
+    ctx.log(
+        fmt::format("{} of {} real-time steps acted on an older command (the step's answer "
+                    "came after command_wait)",
+                    late_command_steps_, realtime_steps_));
+  }
   renderer_.reset();
   gl_.reset();
 }

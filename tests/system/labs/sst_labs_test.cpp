@@ -80,16 +80,31 @@ TEST(SstLabs, SecuredRealtimeOverTheWanStaysWithinTolerance) {
   EXPECT_EQ(rec["world"]["missing"].get<int>(), 0);
   EXPECT_GE(rec["world"]["distinct"].get<int>(), 150);
   EXPECT_GE(rec["world"]["last"].get<int>(), 209);
+  // The labs file's command_wait (0.9 of a step) covers the 40 ms round trip: the dog acts on the
+  // answer to the step's own view except where the loss delayed the view or the answer (2 % each
+  // way); with half a step it missed about half of them.
+  const std::string arena_log = read_file(o.out / "logs" / "arena.log");
+  const auto late = arena_log.find(" real-time steps acted on an older command");
+  ASSERT_NE(late, std::string::npos) << arena_log;
+  const auto line = arena_log.rfind('\n', late);
+  int late_steps = -1;
+  int steps = -1;
+  ASSERT_EQ(std::sscanf(arena_log.c_str() + (line == std::string::npos ? 0 : line + 1),
+                        "[arena] %d of %d", &late_steps, &steps),
+            2)
+      << arena_log;
+  std::printf("steps on an older command: %d of %d\n", late_steps, steps);
+  EXPECT_EQ(steps, 210);
+  EXPECT_LE(late_steps, steps / 5);
   const auto wan = nlohmann::json::parse(read_file(o.out / "report.json"));
   const auto ref = nlohmann::json::parse(in_process_report(o, dir / "inprocess"));
   EXPECT_FALSE(wan.contains("degraded"));
   ASSERT_EQ(wan["episodes"].size(), ref["episodes"].size());
-  // docs/labs.md, "Tolerances": a real-time run is not deterministic (at 40 ms round trip the
-  // dog's command for a step misses the arena's half-step wait about half the time, and it then
-  // acts on the one before), so the dog's path drifts; what must hold: the same seven episodes
-  // with the same people present, each episode's classes summing to its length, and every
-  // activity class summed over the run within 25 % of the run's length (5.25 s of 21 s) of the
-  // in-process run.
+  // docs/labs.md, "Tolerances": a real-time run is not deterministic (where a step's command comes
+  // late the dog acts on the one before), so the dog's path may drift; what must hold: the same
+  // seven episodes with the same people present, each episode's classes summing to its length, and
+  // every activity class summed over the run within 25 % of the run's length (5.25 s of 21 s) of
+  // the in-process run.
   std::map<std::string, double> wan_total;
   std::map<std::string, double> ref_total;
   for (std::size_t e = 0; e < ref["episodes"].size(); ++e) {
