@@ -12,6 +12,7 @@ args:
   seed: {default: "1", description: "random seed (as ethoarena homecare run --seed)"}
   days: {default: "1", description: "simulated days"}
   duration: {default: "0", description: "simulated seconds (0: the whole days)"}
+  timeline_day: {default: "1", description: "the day of timeline.csv and dayN.svg"}
   scene: {default: "", description: "scene file (empty: scenes/homecare/apartment.home)"}
   model: {default: "", description: "robot model file (empty: scenes/homecare/robot.model)"}
   incidents: {default: "", description: "extra incidents, comma-separated KIND@DAY:HH:MM[:SS][/ZONE]"}
@@ -38,7 +39,8 @@ components:
     args: [--param, "robot=127.0.0.1:${robot_port}"]
     params: &run {seed: "${seed}", days: "${days}", duration: "${duration}", scene: "${scene}",
                   model: "${model}", incidents: "${incidents}", scripted: "${scripted}",
-                  fail_beacons: "${fail_beacons}", outliers: "${outliers}"}
+                  fail_beacons: "${fail_beacons}", outliers: "${outliers}",
+                  timeline_day: "${timeline_day}"}
   - name: ultrasonic_adapter
     executable: ethoarena-ultrasonic-adapter
     clock: lockstep

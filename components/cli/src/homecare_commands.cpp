@@ -28,6 +28,7 @@ void add_homecare_commands(CLI::App& app, Context& context) {
     std::string scene, model, out;
     std::uint64_t seed = 1;
     int days = 1;
+    int timeline_day = 1;
     double duration = 0;
     bool distributed = false;
     int domain = -1;
@@ -79,6 +80,10 @@ void add_homecare_commands(CLI::App& app, Context& context) {
                   "(repeatable), e.g. fall@1:10:30");
   run->add_flag("--no-scripted-incidents", args->no_script,
                 "Only the --incident ones (default: also one scripted incident per day)");
+  run->add_option("--timeline-day", args->timeline_day,
+                  "The day that timeline.csv and dayN.svg show (default 1), e.g. the day of an "
+                  "incident to look into")
+      ->check(CLI::Range(1, 366));
   run->add_option("--fail-beacon", args->failed, "A beacon id that is silent all run (repeatable)");
   run->add_option("--outliers", args->outliers, "Share of multipath outlier ranges (default 0.05)")
       ->check(CLI::Range(0.0, 0.5));
@@ -94,6 +99,7 @@ void add_homecare_commands(CLI::App& app, Context& context) {
     o.days = args->days;
     o.duration_s = args->duration;
     o.scripted = !args->no_script;
+    o.trace_day = args->timeline_day;
     for (const auto& s : args->incidents)
       o.incidents.push_back(homecare::parse_incident(s));
     o.ultrasonic.failed = args->failed;
@@ -137,8 +143,9 @@ void add_homecare_commands(CLI::App& app, Context& context) {
     if (!context.quiet()) {
       std::fputs(homecare::report_text(result).c_str(), stdout);
       std::printf(
-          "\nwrote %s/{report.json,report.txt,latency.svg,positioning.svg,day1.svg,plan.svg}\n",
-          args->out.c_str());
+          "\nwrote %s/{report.json,report.txt,latency.svg,positioning.svg,day%d.svg,"
+          "plan.svg,timeline.csv}\n",
+          args->out.c_str(), result.options.trace_day);
     }
     context.exit_code = exit_code::kOk;
   });

@@ -79,6 +79,7 @@ std::map<std::string, std::string> homecare_launch_variables(
     robot = free_udp_port();
   return {{"seed", std::to_string(r.seed)},
           {"days", std::to_string(r.days)},
+          {"timeline_day", std::to_string(r.trace_day)},
           {"duration", fmt::format("{}", r.duration_s)},
           {"scene", r.scene_file.empty() ? "" : fs::absolute(r.scene_file).string()},
           {"model", r.model_file.empty() ? "" : fs::absolute(r.model_file).string()},

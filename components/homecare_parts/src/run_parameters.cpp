@@ -23,6 +23,7 @@ void declare_run_parameters(runtime::Parameters& p) {
   p.declare("incidents", "", "extra incidents, comma-separated KIND@DAY:HH:MM[:SS][/ZONE]");
   p.declare("scripted", true, "add the scripted plan (one incident a day)");
   p.declare("fail_beacons", "", "beacon ids that are silent, comma-separated");
+  p.declare("timeline_day", 1, "the day of timeline.csv and dayN.svg");
   p.declare("outliers", -1.0, "share of multipath outlier ranges (-1: the default 0.05)");
 }
 
@@ -36,6 +37,7 @@ homecare::RunOptions run_options(const runtime::Parameters& p) {
   for (const auto& s : comma_list(p.get_string("incidents")))
     o.incidents.push_back(homecare::parse_incident(s));
   o.scripted = p.get_bool("scripted");
+  o.trace_day = static_cast<int>(p.get_int("timeline_day"));
   o.ultrasonic.failed = comma_list(p.get_string("fail_beacons"));
   if (const double outliers = p.get_double("outliers"); outliers >= 0) {
     if (outliers > 0.5) throw Error(ErrorCategory::kUsage, "outliers must be in [0, 0.5]");

@@ -58,6 +58,11 @@ RunOptions checked_options(RunOptions options) {
         ErrorCategory::kUsage,
         fmt::format("--duration must be in [0, {}] s (0: the whole days)", options.days * kDay));
   }
+  if (options.trace_day < 1 || options.trace_day > options.days) {
+    throw Error(ErrorCategory::kUsage,
+                fmt::format("--timeline-day must be 1..{} (the days), not {}", options.days,
+                            options.trace_day));
+  }
   if (!(options.dt > 0 && options.dt <= 1)) {
     throw Error(ErrorCategory::kUsage, "the tick must be in (0, 1] s");
   }
@@ -102,7 +107,8 @@ RunSchedule run_schedule(const RunOptions& options) {
   s.ticks = static_cast<long long>(std::llround(duration / dt));
   s.frame_every = std::max(1LL, std::llround(1.0 / (options.ultrasonic.rate_hz * dt)));
   s.trace_every = std::max(1LL, std::llround(kTraceEvery / dt));
-  s.trace_until = options.trace ? std::llround(kDay / dt) : 0;
+  s.trace_from = std::llround((options.trace_day - 1) * kDay / dt);
+  s.trace_until = options.trace ? std::llround(options.trace_day * kDay / dt) : 0;
   return s;
 }
 

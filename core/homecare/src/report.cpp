@@ -222,7 +222,8 @@ void write_positioning_svg(const RunResult& r, const std::filesystem::path& file
 
 void write_day_svg(const RunResult& r, const std::filesystem::path& file) {
   svg::Chart chart;
-  chart.title = "Day 1: tag height, observations, automaton states, alert level";
+  chart.title = fmt::format("Day {}: tag height, observations, automaton states, alert level",
+                            r.options.trace_day);
   std::vector<double> hours;
   for (const auto& row : r.trace)
     hours.push_back(row.time / 3600);
@@ -295,11 +296,11 @@ void write_plan_svg(const RunResult& r, const std::filesystem::path& file) {
     const std::string colour = i.detected ? "#d62728" : "black";
     c.circle(X(i.record.at.x()), Y(i.record.at.y()), 6, {colour, "none", 2, 1, ""});
   }
-  c.text(
-      pad, a.depth * scale + 2 * pad + 12,
-      "blue: resident day 1 · green dashed: robot day 1 · dots: beacons · red circles: incidents "
-      "(black: missed) · red zones: forbidden at night",
-      11);
+  c.text(pad, a.depth * scale + 2 * pad + 12,
+         fmt::format("blue: resident day {0} · green dashed: robot day {0} · dots: beacons · red "
+                     "circles: incidents (black: missed) · red zones: forbidden at night",
+                     r.options.trace_day),
+         11);
   c.write(file);
 }
 
@@ -334,7 +335,7 @@ void write_report(const RunResult& result, const std::filesystem::path& dir,
   write_positioning_svg(result, out.path("positioning.svg"));
   if (!result.trace.empty()) {
     write_file_atomically(out.path("timeline.csv"), timeline_csv(result));
-    write_day_svg(result, out.path("day1.svg"));
+    write_day_svg(result, out.path(fmt::format("day{}.svg", result.options.trace_day)));
   }
   write_plan_svg(result, out.path("plan.svg"));
   out.commit();

@@ -4,13 +4,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ethoarena/homecare/walls.hpp"
+
 namespace ethoarena::homecare {
 namespace {
 constexpr std::size_t kMaxReadings = 12;  ///< a frame with more is cut (bounded work)
 }
 
 Trilaterator::Trilaterator(std::vector<Vec3> beacons, TrilaterationSettings settings)
-    : beacons_(std::move(beacons)), settings_(settings) {}
+    : beacons_(std::move(beacons)),
+      settings_(std::move(settings)),
+      previous_range_(beacons_.size(), -1.0) {}
 
 Trilaterator Trilaterator::for_apartment(const Apartment& apartment,
                                          TrilaterationSettings settings) {
@@ -18,11 +22,29 @@ Trilaterator Trilaterator::for_apartment(const Apartment& apartment,
   for (const auto& b : apartment.beacons)
     beacons.push_back(b.at);
   settings.area = apartment.extent();
+  settings.walls = wall_rects(apartment);
   return Trilaterator(std::move(beacons), settings);
 }
 
 bool Trilaterator::inside(const Vec3& x) const {
   return settings_.area.distance(x.head<2>()) <= settings_.area_margin;
+}
+
+bool Trilaterator::plausible(const std::vector<Obs>& obs, const Vec3& x) const {
+  if (!inside(x)) return false;
+  for (const auto& o : obs)
+    for (const auto& w : settings_.walls)
+      if (w.meets_segment(o.beacon.head<2>(), x.head<2>())) return false;
+  return true;
+}
+
+bool Trilaterator::still(const std::vector<Obs>& obs, double t) const {
+  if (!(t > previous_time_ && t - previous_time_ <= settings_.track_timeout)) return false;
+  for (const auto& o : obs) {
+    const double before = previous_range_[o.index];
+    if (before < 0 || std::abs(o.range - before) > settings_.still_m) return false;
+  }
+  return true;
 }
 
 bool Trilaterator::linear(const std::vector<Obs>& obs, Vec3& x) {
@@ -63,10 +85,15 @@ bool Trilaterator::linear(const std::vector<Obs>& obs, Vec3& x) {
   return x.allFinite();
 }
 
-bool Trilaterator::refine(const std::vector<Obs>& obs, Vec3& x, double& rms) {
-  for (int it = 0; it < 8; ++it) {
+bool Trilaterator::refine(const std::vector<Obs>& obs, Vec3& x, double& rms, const Vec3* prior,
+                          double weight) {
+  for (int it = 0; it < (prior ? 12 : 8); ++it) {
     Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
     Vec3 Jtr = Vec3::Zero();
+    if (prior) {
+      JtJ.diagonal().setConstant(weight);
+      Jtr = weight * (x - *prior);
+    }
     for (const auto& o : obs) {
       const Vec3 d = x - o.beacon;
       const double n = d.norm();
@@ -76,9 +103,14 @@ bool Trilaterator::refine(const std::vector<Obs>& obs, Vec3& x, double& rms) {
       JtJ += j * j.transpose();
       Jtr += j * r;
     }
-    const double det = JtJ.determinant();
-    if (!(std::abs(det) > 1e-12)) return false;
-    const Vec3 step = -(JtJ.inverse() * Jtr);
+    Vec3 step;
+    if (prior) {
+      step = -JtJ.ldlt().solve(Jtr);  // two ranges and the prior: positive definite
+    } else {
+      const double det = JtJ.determinant();
+      if (!(std::abs(det) > 1e-12)) return false;
+      step = -(JtJ.inverse() * Jtr);
+    }
     if (!step.allFinite()) return false;
     x += step;
     if (step.squaredNorm() < 1e-8) break;  // 0.1 mm
@@ -98,7 +130,7 @@ std::optional<Fix> Trilaterator::acquire(const std::vector<Obs>& obs, double t) 
   if (obs.size() == 3) {
     Vec3 x;
     double rms = 0;
-    if (!linear(obs, x) || !refine(obs, x, rms) || !inside(x)) return std::nullopt;
+    if (!linear(obs, x) || !refine(obs, x, rms) || !plausible(obs, x)) return std::nullopt;
     const Fix f{t, x, 3, rms};
     if (pending_ && t - pending_->time <= 0.5 &&
         (pending_->position - x).norm() <= settings_.confirm_m) {
@@ -125,7 +157,7 @@ std::optional<Fix> Trilaterator::acquire(const std::vector<Obs>& obs, double t) 
         triple = {obs[a], obs[b], obs[c]};
         Vec3 x;
         double rms = 0;
-        if (!linear(triple, x) || !refine(triple, x, rms) || !inside(x)) continue;
+        if (!linear(triple, x) || !refine(triple, x, rms) || !plausible(triple, x)) continue;
         agree.clear();
         bool contradicted = false;
         for (const auto& o : obs) {
@@ -142,7 +174,7 @@ std::optional<Fix> Trilaterator::acquire(const std::vector<Obs>& obs, double t) 
           explained_rms = rms;
         }
         if (agree.size() < 4) continue;
-        if (!refine(agree, x, rms) || !inside(x)) continue;
+        if (!refine(agree, x, rms) || !plausible(agree, x)) continue;
         if (agree.size() > best_inliers || (agree.size() == best_inliers && rms < best_rms)) {
           best_inliers = agree.size();
           best_rms = rms;
@@ -173,7 +205,7 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
       ++counters_.rejected;
       continue;
     }
-    obs.push_back({beacons_[r.beacon], range});
+    obs.push_back({beacons_[r.beacon], range, r.beacon});
   }
   std::optional<Fix> fix;
   const double t = frame.time;
@@ -208,16 +240,30 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
         x = last_->position;
         ok = refine(kept, x, rms);
       }
-      if (ok && rms <= settings_.max_rms && inside(x) &&
+      if (ok && rms <= settings_.max_rms && plausible(kept, x) &&
           (x - last_->position).norm() <=
               settings_.gate_m + settings_.max_speed * (t - last_->time)) {
         fix = Fix{t, x, static_cast<int>(kept.size()), rms};
         counters_.rejected += removed;
       }
+    } else if (kept.size() == 2 && !contradicted && still(kept, t)) {
+      Vec3 x = last_->position;
+      double rms = 0;
+      if (refine(kept, x, rms, &last_->position, settings_.prior_weight) &&
+          rms <= settings_.max_rms && plausible(kept, x) &&
+          (x - last_->position).norm() <=
+              settings_.gate_m + settings_.max_speed * (t - last_->time)) {
+        fix = Fix{t, x, 2, rms};
+        ++counters_.two_range;
+      }
     }
   }
   if (!fix && (!last_ || t - last_->time > settings_.track_timeout || contradicted))
     fix = acquire(obs, t);
+  std::fill(previous_range_.begin(), previous_range_.end(), -1.0);
+  for (const auto& o : obs)
+    previous_range_[o.index] = o.range;
+  previous_time_ = t;
   if (fix) {
     last_ = fix;
     pending_.reset();

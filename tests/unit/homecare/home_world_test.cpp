@@ -74,6 +74,16 @@ TEST(HomeWorld, RobotDrivenIntoFurnitureStopsAtItsFaceAndCannotPass) {
   EXPECT_GT(world.base().pose().y, stop + 0.05);
 }
 
+TEST(Rect, MeetsASegmentThatCrossesOrEndsInItOnly) {
+  const Rect wall{2.0, 0.0, 2.1, 3.0};                         // a vertical wall 10 cm thick
+  EXPECT_TRUE(wall.meets_segment({1.0, 1.0}, {3.0, 2.0}));     // through it
+  EXPECT_TRUE(wall.meets_segment({1.0, 1.0}, {2.05, 1.0}));    // ends inside it
+  EXPECT_FALSE(wall.meets_segment({1.0, 1.0}, {1.95, 2.0}));   // ends short of it
+  EXPECT_FALSE(wall.meets_segment({1.0, 3.5}, {3.0, 3.2}));    // passes beyond its end
+  EXPECT_FALSE(wall.meets_segment({2.5, 0.5}, {2.5, 2.5}));    // parallel, beside it
+  EXPECT_TRUE(wall.meets_segment({2.05, -1.0}, {2.05, 4.0}));  // along it
+}
+
 TEST(HomeWorld, FrontDoorIsAWallAndDoorwaysAreOpen) {
   // Heading +y from the hall towards the front door (x 8.3–9.3 in the wall at y = 8, 10 cm thick):
   // the base stops at 8 − 0.05 − 0.22.

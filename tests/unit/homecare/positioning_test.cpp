@@ -161,5 +161,70 @@ TEST(Positioning, BeaconsHearOnlyTheirOwnRoomAndFailedBeaconsAreSilent) {
   }
 }
 
+/// A frame of exact direct ranges from `direct` and the given echo ranges (longer than direct).
+RangeFrame with_echoes(const Apartment& a, const Vec3& tag, std::vector<std::uint16_t> direct,
+                       const std::vector<std::pair<std::uint16_t, double>>& echoes, double t) {
+  RangeFrame f = exact(a, tag, std::move(direct), t);
+  for (const auto& [id, range] : echoes)
+    f.readings.push_back(
+        {id, static_cast<std::uint32_t>(std::lround(range / kSpeedOfSound * 1e6))});
+  return f;
+}
+
+// The case of seed 7's day 16 (docs/homecare.md, Evaluation): the resident falls in the kitchen
+// at (7.978, 2.025) and lies with her tag 0.12 m above the floor where the table shadows K1 (no
+// reading) and K2 (only its wall reflection, 4.76 m against a direct 3.12 m). Only K3 and K4
+// (indices 6, 7) reach the tag directly. Before, the gate lost the tag in the fall (its ranges
+// grow ≈ 0.19 m per cycle), and the three readings K2-echo, K3, K4 gave a ghost at y ≈ 5.1 in the
+// hall, 2 m up, which the track then followed: the fall was not seen. Now the gate follows the
+// fall, a wall between the kitchen's K2 and the hall refuses the ghost, and the two direct ranges
+// carry the track at the point of their circle nearest to it: on the floor, where she is.
+TEST(Positioning, FallWhereOnlyTwoBeaconsReachTheTagIsTrackedToTheFloorNotToAGhost) {
+  const Apartment& a = testing::scene().apartment;
+  ASSERT_EQ(a.beacons[4].id, "K1");
+  ASSERT_EQ(a.beacons[7].id, "K4");
+  Trilaterator tri = Trilaterator::for_apartment(a);
+  const Vec2 at{7.978, 2.025};
+  double t = 0;
+  for (int k = 0; k < 10; ++k, t += 0.1)
+    (void)tri.update(exact(a, {at.x(), at.y(), 1.42}, {4, 5, 6, 7}, t));
+  ASSERT_TRUE(tri.last().has_value());
+  // The fall: 0.25 m down per 0.1 s cycle; from 0.42 m the table shadows K1 and K2.
+  for (const double z : {1.17, 0.92, 0.67}) {
+    (void)tri.update(exact(a, {at.x(), at.y(), z}, {4, 5, 6, 7}, t));
+    t += 0.1;
+  }
+  int fixes = 0;
+  double worst = 0;
+  for (int k = 0; k < 600; ++k, t += 0.1) {
+    const double z = k == 0 ? 0.42 : k == 1 ? 0.17 : 0.12;
+    const Vec3 tag{at.x(), at.y(), z};
+    const auto fix = tri.update(with_echoes(a, tag, {6, 7}, {{5, 4.76}}, t));
+    if (!fix) continue;
+    ++fixes;
+    EXPECT_LT(fix->position.y(), 3.0) << "a fix outside the kitchen at t " << t;
+    if (k >= 10) worst = std::max(worst, (fix->position - tag).norm());
+  }
+  EXPECT_GE(fixes, 590);   // a minute of the resident lying there: tracked all along
+  EXPECT_LT(worst, 0.25);  // on the floor where she lies (the prior picks the circle's point)
+  EXPECT_LT(tri.last()->position.z(), 0.35);
+}
+
+// With no track, the same three readings give no fix: their only solution is seen through a wall.
+TEST(Positioning, SolutionBehindAWallFromTheBeaconsUsedIsNoFix) {
+  const Apartment& a = testing::scene().apartment;
+  Trilaterator tri = Trilaterator::for_apartment(a);
+  const Vec3 tag{7.978, 2.025, 0.12};
+  for (int k = 0; k < 30; ++k)
+    EXPECT_FALSE(tri.update(with_echoes(a, tag, {6, 7}, {{5, 4.76}}, 0.1 * k)).has_value());
+  // Without the walls (the plain constructor) the ghost is taken: the test's reason to exist.
+  Trilaterator blind(beacons(a));
+  std::optional<Fix> ghost;
+  for (int k = 0; k < 30 && !ghost; ++k)
+    ghost = blind.update(with_echoes(a, tag, {6, 7}, {{5, 4.76}}, 0.1 * k));
+  ASSERT_TRUE(ghost.has_value());
+  EXPECT_GT(ghost->position.y(), 3.0);
+}
+
 }  // namespace
 }  // namespace ethoarena::homecare

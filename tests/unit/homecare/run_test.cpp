@@ -173,6 +173,29 @@ TEST(Run, BadInputFailsBeforeAnythingRuns) {
   o = options(1, 1);
   o.incidents.push_back(parse_incident("wander@1:23:00/garden"));
   EXPECT_THROW((void)MonitoringRun(o).run(), Error);
+  o = options(2, 1);
+  o.trace_day = 3;  // the timeline of a day the run does not have
+  EXPECT_THROW(MonitoringRun{o}, Error);
+}
+
+// `--timeline-day N`: the timeline's rows are day N's, every 2 s (43200 a day), none of another.
+TEST(Run, TimelineShowsTheDayAskedFor) {
+  RunOptions o = options(3, 1);
+  o.trace_day = 2;
+  const RunSchedule s = run_schedule(o);
+  long long rows = 0, first = 0, last = 0;
+  for (long long k = 1; k <= s.ticks; ++k) {
+    if (!s.trace_due(k)) continue;
+    if (rows++ == 0) first = k;
+    last = k;
+  }
+  EXPECT_EQ(rows, 43200);
+  EXPECT_DOUBLE_EQ(static_cast<double>(first) * o.dt, kDay + 2.0);
+  EXPECT_DOUBLE_EQ(static_cast<double>(last) * o.dt, 2 * kDay);
+  o.trace = false;
+  const RunSchedule none = run_schedule(o);
+  for (long long k = 1; k <= none.ticks; ++k)
+    ASSERT_FALSE(none.trace_due(k));
 }
 
 TEST(Evaluate, MatchesAlertsToIncidentsAndCountsTheRestAsFalse) {

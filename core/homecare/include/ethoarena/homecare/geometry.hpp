@@ -29,6 +29,28 @@ struct Rect {
     const double dy = std::max({y0 - p.y(), 0.0, p.y() - y1});
     return std::hypot(dx, dy);
   }
+  /// Whether the segment a → b touches the rectangle (Liang–Barsky: clip the segment's parameter
+  /// range [0, 1] by the four half-planes; it meets the rectangle if anything is left).
+  [[nodiscard]] bool meets_segment(const Vec2& a, const Vec2& b) const {
+    double lo = 0, hi = 1;
+    const Vec2 d = b - a;
+    const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+    const double q[4] = {a.x() - x0, x1 - a.x(), a.y() - y0, y1 - a.y()};
+    for (int i = 0; i < 4; ++i) {
+      if (p[i] == 0) {
+        if (q[i] < 0) return false;  // parallel and outside this side
+        continue;
+      }
+      const double r = q[i] / p[i];
+      if (p[i] < 0) {
+        lo = std::max(lo, r);
+      } else {
+        hi = std::min(hi, r);
+      }
+      if (lo > hi) return false;
+    }
+    return true;
+  }
 };
 
 /// A daily window [from, to) in seconds after midnight; from > to wraps over midnight.

@@ -50,7 +50,8 @@ struct RunOptions {
   TrilaterationSettings trilateration;
   CaregiverSettings caregiver;
   BrainSettings brain;
-  bool trace = true;  ///< keep a timeline of day 1 (every 10 s)
+  bool trace = true;  ///< keep a timeline of day `trace_day` (every 2 s)
+  int trace_day = 1;  ///< the day of the timeline, 1 … days
 };
 
 /// `<scenes>/homecare/…` defaults: $ETHOARENA_SCENES, else a `scenes/` found upwards from the
@@ -123,7 +124,7 @@ struct RunResult {
   PositioningStats positioning;
   std::vector<std::string> observation_names;
   std::vector<std::string> state_names;
-  std::vector<TraceRow> trace;  ///< day 1, every 10 s
+  std::vector<TraceRow> trace;  ///< day options.trace_day, every 2 s
   Apartment apartment;
 };
 
@@ -145,10 +146,11 @@ struct RunSchedule {
   long long ticks = 0;        ///< steps in the run
   long long frame_every = 1;  ///< an ultrasonic cycle every this many steps
   long long trace_every = 1;  ///< a timeline row every this many steps …
-  long long trace_until = 0;  ///< … up to this step (day 1)
+  long long trace_from = 0;   ///< … after this step …
+  long long trace_until = 0;  ///< … up to this step (the timeline's day)
   [[nodiscard]] bool frame_due(long long k) const { return k % frame_every == 0; }
   [[nodiscard]] bool trace_due(long long k) const {
-    return k <= trace_until && k % trace_every == 0;
+    return k > trace_from && k <= trace_until && k % trace_every == 0;
   }
 };
 [[nodiscard]] RunSchedule run_schedule(const RunOptions& options);

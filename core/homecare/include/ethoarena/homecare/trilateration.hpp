@@ -17,8 +17,14 @@
 /// than a solution predicts contradicts it: a track so contradicted is dropped at once (it was a
 /// ghost made of an echo) and the frame acquires afresh; and when no triple has a fourth range
 /// agreeing, the one triple that no range contradicts (the others all longer: a beacon whose line
-/// of sight is blocked hears a wall's reflection) gives the fix. docs/homecare.md explains the
-/// choice of thresholds.
+/// of sight is blocked hears a wall's reflection) gives the fix. Ultrasound does not pass walls: a
+/// solution is refused when the plan line from a beacon it uses to it crosses a wall (a ghost of
+/// an echo, seen "through" a wall). With only two ranges left after the gate (a person lying
+/// behind furniture that shadows the other beacons), a recent track goes on at the point nearest
+/// to its last fix that both ranges allow (the two spheres leave a circle; the prior picks the
+/// point of it) — but only while the tag is still (both ranges as in the last frame, within the
+/// noise), since a moving tag drifts along that circle unseen. docs/homecare.md explains the choice
+/// of thresholds.
 
 #include <cstdint>
 #include <optional>
@@ -38,8 +44,10 @@ struct Fix {
 };
 
 struct TrilaterationSettings {
-  double gate_m = 0.08;     ///< gate at zero age [m]
-  double gate_speed = 0.8;  ///< growth of the gate per second since the last fix [m/s]
+  double gate_m = 0.08;  ///< gate at zero age [m]
+  /// Growth of the gate per second since the last fix [m/s]: a fall moves the tag down at up to
+  /// ≈ 2.5 m/s, its ranges by up to ≈ 0.2 m in a 0.1 s cycle, which the gate must follow.
+  double gate_speed = 1.5;
   double max_speed =
       2.5;                ///< a fix implying a faster move than this from the last is refused [m/s]
   double max_rms = 0.05;  ///< a fit with a larger residual RMS is not accepted [m]
@@ -49,6 +57,14 @@ struct TrilaterationSettings {
   Rect area{-1e9, -1e9, 1e9, 1e9};
   double area_margin = 0.1;  ///< [m]
   double confirm_m = 0.15;   ///< two three-range solutions this close start a track [m]
+  /// Plan rectangles no ultrasound passes (`for_apartment`: the apartment's walls).
+  std::vector<Rect> walls;
+  /// Weight of the last fix in a two-range update (relative to a range's; small: the ranges
+  /// decide, the prior only picks the point on their circle).
+  double prior_weight = 0.01;
+  /// A two-range update needs both ranges within this of the last frame's [m] (3 σ of the
+  /// difference of two readings with 1 cm noise: the tag is still).
+  double still_m = 0.045;
   double speed_of_sound = kSpeedOfSound;
 };
 
@@ -56,8 +72,9 @@ struct TrilaterationCounters {
   std::uint64_t frames = 0;
   std::uint64_t fixes = 0;
   std::uint64_t readings = 0;
-  std::uint64_t rejected = 0;  ///< readings dropped as outliers
-  std::uint64_t no_fix = 0;    ///< frames without a fix
+  std::uint64_t rejected = 0;   ///< readings dropped as outliers
+  std::uint64_t no_fix = 0;     ///< frames without a fix
+  std::uint64_t two_range = 0;  ///< fixes from two ranges and the track
 };
 
 class Trilaterator {
@@ -76,13 +93,22 @@ class Trilaterator {
   struct Obs {
     Vec3 beacon;
     double range;
+    std::size_t index = 0;  ///< the beacon's
   };
   /// Within the area (and its margin) in the plan.
   [[nodiscard]] bool inside(const Vec3& x) const;
-  /// Gauss–Newton from x; returns false when it diverges. rms is the residual RMS.
-  [[nodiscard]] static bool refine(const std::vector<Obs>& obs, Vec3& x, double& rms);
+  /// Inside, and no wall between x and any of the beacons of obs.
+  [[nodiscard]] bool plausible(const std::vector<Obs>& obs, const Vec3& x) const;
+  /// Every range of obs as in the last frame (within still_m), that frame recent.
+  [[nodiscard]] bool still(const std::vector<Obs>& obs, double t) const;
+  /// Gauss–Newton from x; returns false when it diverges. rms is the residual RMS of the ranges.
+  /// With a prior, the point also pays weight · |x − prior|² (two ranges: the prior picks the
+  /// point of their circle).
+  [[nodiscard]] static bool refine(const std::vector<Obs>& obs, Vec3& x, double& rms,
+                                   const Vec3* prior = nullptr, double weight = 0);
   /// The linear solution (no prior).
   [[nodiscard]] static bool linear(const std::vector<Obs>& obs, Vec3& x);
+  /// A fix without a track.
   [[nodiscard]] std::optional<Fix> acquire(const std::vector<Obs>& obs, double t);
 
   std::vector<Vec3> beacons_;
@@ -90,7 +116,9 @@ class Trilaterator {
   TrilaterationCounters counters_;
   std::optional<Fix> last_;
   std::optional<Fix> pending_;
-  std::vector<Obs> obs_, kept_;  ///< reused buffers (no allocation per frame)
+  std::vector<Obs> obs_, kept_;         ///< reused buffers (no allocation per frame)
+  std::vector<double> previous_range_;  ///< per beacon: its reading of the last frame (or −1)
+  double previous_time_ = -1e9;
 };
 
 }  // namespace ethoarena::homecare
