@@ -57,6 +57,9 @@ using namespace interop;
 constexpr std::uint64_t kCommandTick = 56;  // t = 5.6 s: the owner sits in her chair (1.0, 0.9)
 constexpr double kTargetX = 4.5;
 constexpr const char* kCommand = "walk_to 4.5,1.5";
+/// Readers of ethoarena/sst/device/operator in sst_interop.yaml's run: the owner's and the
+/// stranger's cyberdevices, and this client's own (which sees the bridge forward).
+constexpr int kCommandReaders = 3;
 constexpr std::uint64_t kRosCommandTick = 150;  // t = 15 s: the stranger is in the room until 0:16
 constexpr const char* kRosCommand = "walk_to 0.8,4.0";
 const std::set<std::string> kDevices{"dog", "owner", "stranger", "toy"};
@@ -99,11 +102,22 @@ class Client {
 
   template <class T>
   dds::DataWriter* writer(const std::string& topic, const Preset& qos) {
-    dds::DataWriter* w =
-        publisher_->create_datawriter(topic_for<T>(topic, 64 * 1024), writer_qos(qos));
+    auto listener = std::make_unique<WriterListener>(*this);
+    dds::DataWriter* w = publisher_->create_datawriter(topic_for<T>(topic, 64 * 1024),
+                                                       writer_qos(qos), listener.get());
     if (w == nullptr) throw std::runtime_error("cannot create a writer of " + topic);
+    writer_listeners_.push_back(std::move(listener));
     return w;
   }
+
+  /// Readers matched with writer w (ours included: Fast DDS matches within the participant too).
+  int matched(const dds::DataWriter* w) {
+    const std::lock_guard lock(mutex_);
+    const auto it = matched_.find(w);
+    return it == matched_.end() ? 0 : it->second;
+  }
+  /// Notified (under mutex()) whenever a writer's match count changes.
+  std::condition_variable_any& match_changed() { return match_changed_; }
 
   std::recursive_mutex& mutex() { return mutex_; }
   /// Samples that arrived but did not decode, over all topics.
@@ -115,6 +129,16 @@ class Client {
   }
 
  private:
+  struct WriterListener final : dds::DataWriterListener {
+    explicit WriterListener(Client& c) : client(c) {}
+    void on_publication_matched(dds::DataWriter* writer,
+                                const dds::PublicationMatchedStatus& status) override {
+      const std::lock_guard lock(client.mutex_);
+      client.matched_[writer] = status.current_count;
+      client.match_changed_.notify_all();
+    }
+    Client& client;
+  };
   struct ListenerBase : dds::DataReaderListener {
     virtual ~ListenerBase() = default;
   };
@@ -170,6 +194,9 @@ class Client {
   dds::Publisher* publisher_ = nullptr;
   std::map<std::string, dds::Topic*> topics_;
   std::vector<std::unique_ptr<ListenerBase>> listeners_;
+  std::vector<std::unique_ptr<WriterListener>> writer_listeners_;
+  std::map<const dds::DataWriter*, int> matched_;
+  std::condition_variable_any match_changed_;
   std::vector<std::function<int()>> failure_counters_;
   std::recursive_mutex
       mutex_;  // recursive: a write from a listener may deliver to our own reader at once
@@ -471,6 +498,15 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
         // Writes happen without our mutex: Fast DDS may deliver to our own readers in the same
         // call, and its listener threads take our mutex while holding their reader's lock.
         if (t.seq == kCommandTick) {  // Fast DDS -> the owner's cyberdevice
+          // The command topic is volatile: a sample written before a reader matched is not
+          // that reader's. Discovery across the two implementations usually completes before
+          // the first tick, but a lost discovery datagram is repaired only at Fast DDS's next
+          // heartbeat (seconds): hold this tick (the run waits for our ack) until the owner's
+          // and the stranger's devices (and our own reader) have matched.
+          checks.expect(client.match_changed().wait_for(
+                            lock, std::chrono::seconds(20),
+                            [&] { return client.matched(command_writer) >= kCommandReaders; }),
+                        "the devices' readers match the operator command writer");
           ea::OperatorCommand c{"owner", 1, kCommand};
           command_time = static_cast<double>(t.sim_time_ns) * 1e-9;
           lock.unlock();
@@ -479,6 +515,10 @@ int run(int domain, std::chrono::seconds timeout, std::vector<std::string> comma
           checks.expect(command_sent, "operator command written");
         }
         if (t.seq == kRosCommandTick) {  // ROS 2 -> bridge -> the stranger's cyberdevice
+          checks.expect(client.match_changed().wait_for(
+                            lock, std::chrono::seconds(20),
+                            [&] { return client.matched(ros_command_writer) >= 1; }),
+                        "the bridge's reader matches the ROS 2 operator command writer");
           ros2::OperatorCommand c{"stranger", 1, kRosCommand};
           lock.unlock();
           const bool written = ros_command_writer->write(&c);

@@ -127,7 +127,12 @@ void CyberdeviceComponent::on_configure(runtime::ComponentContext& ctx) {
     topics_->world_reader.emplace(topics_->world);
     sst_dds::tick_on_world_updates(ctx, *topics_->world_reader);  // one datagram per tick
     // Not on the receive thread (lockstep_on_receive_thread): a tick writes a reliable intent, and
-    // a write that waits for a slow reader's acknowledgements there waits for itself (docs/runtime.md).
+    // a write that waits for a slow reader's acknowledgements there waits for itself
+    // (docs/runtime.md). Operator commands are taken as they come, not only on the ticks this
+    // device executes: inside a horizon it executes none (up to horizon_s of simulated time), and a
+    // command waiting in the reader meanwhile would outlive its 300 ms lifespan when the run is
+    // slow. Queued, it goes out with the device's next intent.
+    ctx.on_data(topics_->operator_reader, [this, &ctx] { take_operator_commands(ctx); });
   } else {
     // A device without a script (the toy) has nothing to say to a world update until an operator
     // gives it a command: until then it does not subscribe, which spares it (and the arena) a

@@ -206,6 +206,7 @@ TEST(Positioning, FallWhereOnlyTwoBeaconsReachTheTagIsTrackedToTheFloorNotToAGho
     if (k >= 10) worst = std::max(worst, (fix->position - tag).norm());
   }
   EXPECT_GE(fixes, 590);   // a minute of the resident lying there: tracked all along
+  EXPECT_GE(tri.counters().two_range, 590U);  // by the two ranges and the track
   EXPECT_LT(worst, 0.25);  // on the floor where she lies (the prior picks the circle's point)
   EXPECT_LT(tri.last()->position.z(), 0.35);
 }
