@@ -65,9 +65,9 @@ TEST_P(Targets, EveryFallWithin60sEveryZoneEntryWithin30sNoneMissedFewFalseAlert
 }
 
 #if ETHOARENA_SANITIZED_BUILD  // testing::kSanitizedBuild, as the preprocessor sees it
-// Under the sanitizers a simulated day costs ~22 s: three seeds (1 day each) run the code paths
-// there; the Release build checks the targets on all ten.
-INSTANTIATE_TEST_SUITE_P(ThreeSeeds, Targets, ::testing::Range<std::uint64_t>(1, 4));
+// Under the sanitizers a simulated day costs ~43 s (the Bullet world and its rays): one seed (one
+// day) runs the code paths there; the Release build checks the targets on all ten.
+INSTANTIATE_TEST_SUITE_P(OneSeed, Targets, ::testing::Values<std::uint64_t>(1));
 #else
 INSTANTIATE_TEST_SUITE_P(TenSeeds, Targets, ::testing::Range<std::uint64_t>(1, 11));
 #endif
