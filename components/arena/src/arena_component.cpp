@@ -658,7 +658,6 @@ void ArenaComponent::realtime_step(runtime::ComponentContext& ctx) {
     (void)latest_command(ctx);
   }
   const sst::DogCommand command = latest_command(ctx);
-  ++realtime_steps_;
   if (!fresh_command_) ++late_command_steps_;
   fresh_command_ = false;  // after the take: an answer taken here belongs to this step only
   if (tracking_) tracking_->apply(sim_->world());
@@ -739,11 +738,11 @@ void ArenaComponent::on_shutdown(runtime::ComponentContext& ctx) {
   };
   summary("sense-decide-act latency", latencies_us_);
   summary("command hop (dog brain -> arena) latency", command_hop_us_);
-  if (realtime_steps_ > 0) {
+  if (!lockstep_ && sim_ && sim_->steps() > 0) {
     ctx.log(
         fmt::format("{} of {} real-time steps acted on an older command (the step's answer "
                     "came after command_wait)",
-                    late_command_steps_, realtime_steps_));
+                    late_command_steps_, sim_->steps()));
   }
   renderer_.reset();
   gl_.reset();

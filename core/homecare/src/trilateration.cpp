@@ -223,10 +223,13 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
       }
     }
     counters_.rejected += obs.size() - kept.size();
-    if (kept.size() >= 3 && !contradicted) {
+    // Three or more ranges fix the tag; two only while it is still, with the track as prior.
+    const bool two = kept.size() == 2;
+    if (!contradicted && (kept.size() >= 3 || (two && still(kept, t)))) {
       Vec3 x = last_->position;
       double rms = 0;
-      bool ok = refine(kept, x, rms);
+      bool ok = two ? refine(kept, x, rms, &last_->position, settings_.prior_weight)
+                    : refine(kept, x, rms);
       std::size_t removed = 0;
       while (ok && rms > settings_.max_rms && kept.size() > 3) {
         std::size_t worst = 0;
@@ -245,16 +248,7 @@ std::optional<Fix> Trilaterator::update(const RangeFrame& frame) {
               settings_.gate_m + settings_.max_speed * (t - last_->time)) {
         fix = Fix{t, x, static_cast<int>(kept.size()), rms};
         counters_.rejected += removed;
-      }
-    } else if (kept.size() == 2 && !contradicted && still(kept, t)) {
-      Vec3 x = last_->position;
-      double rms = 0;
-      if (refine(kept, x, rms, &last_->position, settings_.prior_weight) &&
-          rms <= settings_.max_rms && plausible(kept, x) &&
-          (x - last_->position).norm() <=
-              settings_.gate_m + settings_.max_speed * (t - last_->time)) {
-        fix = Fix{t, x, 2, rms};
-        ++counters_.two_range;
+        if (two) ++counters_.two_range;
       }
     }
   }

@@ -96,7 +96,6 @@ class ArenaComponent final : public runtime::Component {
   std::uint64_t seed_ = 1;
   double dt_ = 0.1;
   double command_wait_ = 0.5;  ///< share of a real-time step waited for the step's command
-  std::uint64_t realtime_steps_ = 0;
   std::uint64_t late_command_steps_ = 0;  ///< real-time steps acting on an older command
   bool lockstep_ = true;
   std::vector<std::string> participants_;
